@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.16)
+project(Armature VERSION 0.1.0 LANGUAGES C CXX)
+
+# Skeletal character animation for VTK: skeletons, forward kinematics, skinning and IK
+# as VTK filters over a VTK-free math core (Filters/Core).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build shared libraries (required by the Python wrapping)" ON)
+option(ARMATURE_WRAP_PYTHON "Wrap the modules for Python" OFF)
+option(ARMATURE_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARMATURE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+include(CTest)
+include(GNUInstallDirs)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+if(ARMATURE_ENABLE_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Debian's VTK config pulls Qt5/MPI/HDF5 when no components are listed.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+  FiltersCore FiltersGeneral FiltersSources FiltersHybrid IOGeometry IOXML IOLegacy
+  RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingLabel RenderingFreeType
+  InteractionStyle IOImage TestingCore TestingRendering
+  OPTIONAL_COMPONENTS Python)
+find_package(glm REQUIRED)
+
+# The VTK-free math core: plain C++17 + GLM. Compiled once as an object library and
+# linked into the Filters module, the unit tests, the benchmark and the fuzzers.
+add_subdirectory(Filters/Core)
+
+vtk_module_scan(
+  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+                    "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+  REQUEST_MODULES   Armature::Filters
+  PROVIDES_MODULES  armature_modules
+  ENABLE_TESTS      "${BUILD_TESTING}")
+
+vtk_module_build(
+  MODULES             ${armature_modules}
+  INSTALL_EXPORT      ArmatureTargets
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/armature"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/Armature"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "0"
+  TEST_DIRECTORY_NAME "Testing"
+  TEST_DATA_TARGET    ArmatureData)
+
+add_subdirectory(Examples)
+if(BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

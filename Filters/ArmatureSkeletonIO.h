@@ -1,0 +1,52 @@
+// Private bridge between the skeleton data contract (vtkPolyData arrays) and the core.
+// Not wrapped: it exposes core types.
+#ifndef ArmatureSkeletonIO_h
+#define ArmatureSkeletonIO_h
+
+#include "AnimationClip.h"
+#include "Skeleton.h"
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkFieldData;
+class vtkPolyData;
+
+namespace armature
+{
+namespace vtk
+{
+
+/// Reads JointName, JointParent, RestLocal and the optional InverseBind and PoseLocal point
+/// arrays into `out` and finalizes it (validation, derived inverse binds, FK). Returns "" or a
+/// message naming the array, the joint and the problem.
+std::string ReadSkeleton(vtkPolyData* skeleton, Skeleton& out);
+
+/// Writes the skeleton into `out` following the data contract: one point per joint at its
+/// PoseWorld origin, one line (parent, child) per non-root joint, and the point arrays
+/// JointName, JointParent, RestLocal, InverseBind, PoseLocal, PoseWorld, Skinning. Other point,
+/// cell and field arrays already in `out` (e.g. from a shallow copy of the input) are kept.
+void WriteSkeleton(const Skeleton& skeleton, vtkPolyData* out);
+
+/// Reads the clips stored in field data (ClipNames, ClipChannels, ClipChannelKeyOffsets,
+/// ClipKeyTimes, ClipKeyValues; see docs/DataContract.md). No ClipNames array: no clips, "".
+std::string ReadClips(vtkFieldData* fd, std::vector<AnimationClip>& clips);
+
+/// Replaces the clip arrays of `fd` with `clips`.
+void WriteClips(const std::vector<AnimationClip>& clips, vtkFieldData* fd);
+
+/// Poses `skeleton` (finalized) with `clip` at `time` (clamped to the clip): PoseLocal, then
+/// PoseWorld and Skinning. Returns "" or why the clip cannot drive the skeleton.
+std::string PoseFromClip(const AnimationClip& clip, double time, Skeleton& skeleton);
+
+/// True for arrays of an integer element type (char ... unsigned long long, vtkIdType).
+bool IsIntegerArray(vtkDataArray* array);
+
+/// Removes the clip arrays from `fd`.
+void RemoveClips(vtkFieldData* fd);
+
+} // namespace vtk
+} // namespace armature
+
+#endif

@@ -1,0 +1,24 @@
+set(classes
+  vtkForwardKinematics
+  vtkKeyframeAnimation
+  vtkSkeletonBuilder
+  vtkSkeletonReader
+  vtkSkinningFilter
+  )
+
+set(private_headers
+  ArmatureSkeletonIO.h
+  )
+
+set(sources
+  ArmatureSkeletonIO.cxx
+  $<TARGET_OBJECTS:ArmatureCore>
+  )
+
+vtk_module_add_module(Armature::Filters
+  CLASSES ${classes}
+  SOURCES ${sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_include(Armature::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
+vtk_module_link(Armature::Filters PRIVATE glm::glm)
+vtk_module_definitions(Armature::Filters PRIVATE GLM_ENABLE_EXPERIMENTAL)

@@ -1,0 +1,79 @@
+// An animation clip: translation / rotation / scale channels of joints, sampled into a pose.
+#ifndef AnimationClip_h
+#define AnimationClip_h
+
+#include "ArmatureMath.h"
+#include "ArmatureSpan.h"
+#include "KeyframeTrack.h"
+
+#include <string>
+#include <vector>
+
+namespace armature
+{
+
+enum class TrackPath : int
+{
+  Translation = 0, ///< 3 values
+  Rotation = 1,    ///< 4 values, quaternion (x, y, z, w)
+  Scale = 2        ///< 3 values
+};
+
+/// One animated property of one joint.
+struct AnimationChannel
+{
+  int Joint = 0;
+  TrackPath Path = TrackPath::Rotation;
+  Interpolation Mode = Interpolation::Linear;
+  std::vector<double> Times;  ///< #K
+  std::vector<double> Values; ///< #K by C, or #K by 3 by C for CubicSpline
+
+  TrackView View() const;
+  static int ComponentsOf(TrackPath path) { return path == TrackPath::Rotation ? 4 : 3; }
+};
+
+/// A named set of channels. A joint's properties without a channel keep their rest values,
+/// as glTF node animation does.
+struct AnimationClip
+{
+  std::string Name;
+  std::vector<AnimationChannel> Channels;
+
+  /// "" or what is wrong, naming the channel (no channels, joint out of range, bad track,
+  /// two channels for the same joint property).
+  std::string Validate(std::size_t numberOfJoints) const;
+  /// Earliest and latest key time over all channels (0, 0 when there are none).
+  void TimeRange(double range[2]) const;
+  /// Sorted union of every channel's key times.
+  std::vector<double> KeyTimes() const;
+};
+
+/// Samples a clip into local poses. Prepare once per clip and skeleton (it decomposes the
+/// rest transforms of animated joints), then Sample at any time without allocating.
+class ClipSampler
+{
+public:
+  /// restLocal: #J. Returns "" or why the clip cannot drive this skeleton (validation, or an
+  /// animated joint whose rest transform has shear and so has no T/R/S to override).
+  std::string Prepare(const AnimationClip& clip, Span<const Mat4> restLocal);
+  /// poseLocal: #J. Joints without channels get their rest transform. Time is clamped to
+  /// the clip's range.
+  void Sample(double time, Span<Mat4> poseLocal) const;
+
+private:
+  const AnimationClip* Clip = nullptr;
+  std::vector<Mat4> Rest;
+  struct JointTRS
+  {
+    int Joint;
+    Vec3 T;
+    Quat R;
+    Vec3 S;
+    int Channel[3]; // per path, -1 when not animated
+  };
+  std::vector<JointTRS> Animated;
+};
+
+} // namespace armature
+
+#endif

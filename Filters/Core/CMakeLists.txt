@@ -1,0 +1,15 @@
+# VTK-free math core: plain C++17 + GLM. Each job or function has its own file pair.
+add_library(ArmatureCore OBJECT
+  ArmatureMath.cxx
+  SkeletonHierarchy.cxx
+  Skeleton.cxx
+  ForwardKinematicsJob.cxx
+  SkinningJob.cxx
+  KeyframeTrack.cxx
+  AnimationClip.cxx
+  BVHParser.cxx
+  )
+set_target_properties(ArmatureCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(ArmatureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(ArmatureCore PUBLIC GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(ArmatureCore PUBLIC glm::glm)

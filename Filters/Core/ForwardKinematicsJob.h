@@ -1,0 +1,56 @@
+// Forward kinematics: local-to-parent transforms to character-space (world) transforms.
+#ifndef ForwardKinematicsJob_h
+#define ForwardKinematicsJob_h
+
+#include "ArmatureMath.h"
+#include "ArmatureSpan.h"
+
+#include <string>
+
+namespace armature
+{
+
+/// World[j] = World[parent(j)] * Local[j] (the seed's M_ia = M_(p)a M_ip M_il when Local is
+/// the pose M_ip M_il; M_id = M_(p)d M_ip when Local is the rest pose). Roots: World = Local.
+///
+/// Inputs:
+///   Parents  #J parent index, -1 for roots
+///   Order    #J joints with parents before children (see OrderHierarchy)
+///   Local    #J local-to-parent transforms (affine)
+/// Outputs:
+///   World    #J character-space transforms (may not alias Local)
+struct LocalToWorldJob
+{
+  Span<const int> Parents;
+  Span<const int> Order;
+  Span<const Mat4> Local;
+  Span<Mat4> World;
+
+  /// "" when the spans are consistent, else the reason.
+  std::string Validate() const;
+  /// Requires Validate() == "".
+  void Run() const;
+};
+
+/// Skinning[j] = World[j] * InverseBind[j] (the seed's M_ia M_id^-1), also converted to the
+/// compact 3x4 palette used by SkinningJob.
+///
+/// Inputs:  World, InverseBind  #J
+/// Outputs: Skinning (#J 4x4; may be empty), Palette (#J 3x4)
+struct SkinningPaletteJob
+{
+  Span<const Mat4> World;
+  Span<const Mat4> InverseBind;
+  Span<Mat4> Skinning;
+  Span<Affine34<double>> Palette;
+
+  std::string Validate() const;
+  void Run() const;
+};
+
+/// Multiplies two affine matrices (bottom rows (0,0,0,1)) with 36 multiplies instead of 64.
+Mat4 AffineMultiply(const Mat4& a, const Mat4& b);
+
+} // namespace armature
+
+#endif

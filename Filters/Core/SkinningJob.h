@@ -1,0 +1,102 @@
+// Linear blend skinning on raw interleaved arrays: v_a = sum_i w_i M_ia M_id^-1 v_d.
+#ifndef SkinningJob_h
+#define SkinningJob_h
+
+#include "ArmatureMath.h"
+#include "ArmatureSpan.h"
+
+#include <cstdint>
+#include <string>
+
+namespace armature
+{
+
+/// Element type of a raw array handed to the core.
+enum class ScalarType : std::uint8_t
+{
+  Int8,
+  UInt8,
+  Int16,
+  UInt16,
+  Int32,
+  UInt32,
+  Int64,
+  UInt64,
+  Float32,
+  Float64
+};
+
+/// One set of influences (glTF JOINTS_n / WEIGHTS_n): Components joint indices and as many
+/// weights per vertex, interleaved and tightly packed (#V by Components each).
+/// Joints: any integer type; weights: Float32 or Float64.
+struct InfluenceSet
+{
+  const void* Joints = nullptr;
+  ScalarType JointType = ScalarType::UInt16;
+  const void* Weights = nullptr;
+  ScalarType WeightType = ScalarType::Float32;
+  int Components = 4;
+};
+
+/// An interleaved per-vertex vector array (#V by Components) read from In and written to Out
+/// (In == Out allowed). Float32 or Float64. Components: 3 (points, normals) or 3/4 for
+/// tangents (w, the handedness, is copied).
+struct VertexStream
+{
+  const void* In = nullptr;
+  void* Out = nullptr;
+  ScalarType Type = ScalarType::Float32;
+  int Components = 3;
+};
+
+/// Skins positions, normals and tangents of #V vertices.
+///
+/// Positions are transformed by the blended matrix B = sum w_i S_i (S = palette), normals by
+/// B's cofactor matrix (det(L) L^-T for the linear part L: correct also when the blend is not
+/// rigid, the sign keeps mirrored joints facing out) and renormalised, tangents by L and
+/// renormalised (w kept). Whatever the storage type, the blend and the transforms are computed
+/// in double precision and rounded once when stored: float points then stay within a few ulps
+/// of the exact result (a single-precision blend loses up to ~1e-6 relative on deep skeletons).
+///
+/// Weights: with NormalizeWeights the blend is divided by the weight sum (as VTK's glTF reader
+/// does); a vertex whose weights are all zero keeps its rest position and is counted. Zero
+/// weights are skipped, so their joint index is never read. Indices are range-checked in Run
+/// as well (a bad index is skipped), so stale data can never read out of bounds; call
+/// CheckInfluences first to report them.
+struct SkinningJob
+{
+  std::size_t NumberOfVertices = 0;
+  Span<const Affine34<double>> Palette;     ///< #J
+  Span<const InfluenceSet> Influences;      ///< #S sets
+  VertexStream Points;                      ///< required
+  VertexStream Normals;                     ///< optional (In == nullptr: none)
+  VertexStream Tangents;                    ///< optional
+  bool NormalizeWeights = true;
+
+  /// "" when the job is well formed (non-null arrays, supported types and components).
+  std::string Validate() const;
+
+  /// Skins vertices [begin, end). Thread-safe for disjoint ranges. Returns the number of
+  /// vertices in the range whose weights are all zero.
+  std::size_t Run(std::size_t begin, std::size_t end) const;
+};
+
+/// Result of CheckInfluences.
+struct InfluenceReport
+{
+  std::string Error;                   ///< "" when every influence is usable
+  std::size_t ZeroWeightVertices = 0;  ///< vertices whose weights are all zero
+  std::size_t NonUnitWeightVertices = 0; ///< vertices whose weights do not sum to 1 (1e-3)
+};
+
+/// Checks every influence of #V vertices: weights finite and non-negative, joint indices of
+/// non-zero weights in [0, numberOfJoints). The error names the vertex, the set, the value.
+InfluenceReport CheckInfluences(Span<const InfluenceSet> sets, std::size_t numberOfVertices,
+  std::size_t numberOfJoints);
+
+/// Bytes per element of a ScalarType.
+std::size_t ScalarSize(ScalarType t);
+
+} // namespace armature
+
+#endif

@@ -1,0 +1,492 @@
+#include "vtkSkinningFilter.h"
+
+#include "ArmatureSkeletonIO.h"
+#include "SkinningJob.h"
+
+#include "vtkCellData.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkSkinningFilter);
+
+namespace
+{
+
+bool ToScalarType(int vtkType, armature::ScalarType& out)
+{
+  using armature::ScalarType;
+  switch (vtkType)
+  {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+      out = ScalarType::Int8;
+      return true;
+    case VTK_UNSIGNED_CHAR:
+      out = ScalarType::UInt8;
+      return true;
+    case VTK_SHORT:
+      out = ScalarType::Int16;
+      return true;
+    case VTK_UNSIGNED_SHORT:
+      out = ScalarType::UInt16;
+      return true;
+    case VTK_INT:
+      out = ScalarType::Int32;
+      return true;
+    case VTK_UNSIGNED_INT:
+      out = ScalarType::UInt32;
+      return true;
+    case VTK_LONG:
+    case VTK_LONG_LONG:
+    case VTK_ID_TYPE:
+      out = sizeof(long) == 8 || vtkType != VTK_LONG ? ScalarType::Int64 : ScalarType::Int32;
+      return true;
+    case VTK_UNSIGNED_LONG:
+    case VTK_UNSIGNED_LONG_LONG:
+      out = sizeof(unsigned long) == 8 || vtkType != VTK_UNSIGNED_LONG ? ScalarType::UInt64
+                                                                        : ScalarType::UInt32;
+      return true;
+    case VTK_FLOAT:
+      out = ScalarType::Float32;
+      return true;
+    case VTK_DOUBLE:
+      out = ScalarType::Float64;
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Arrays handed to the core must be contiguous (array-of-structures). Anything else (an SOA
+// or implicit array) is copied once into a plain array of the same element type.
+vtkDataArray* Contiguous(vtkDataArray* a, std::vector<vtkSmartPointer<vtkDataArray>>& keep)
+{
+  if (a->HasStandardMemoryLayout())
+  {
+    return a;
+  }
+  vtkSmartPointer<vtkDataArray> copy =
+    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(a->GetDataType()));
+  copy->DeepCopy(a);
+  keep.push_back(copy);
+  return copy;
+}
+
+// An output array of `like`'s type and shape, reused from the previous execution when no one
+// else holds it (the pipeline released it from the old output).
+vtkDataArray* OutputArray(
+  vtkDataArray* like, const char* name, vtkSmartPointer<vtkDataArray>& cached)
+{
+  if (!cached || cached->GetReferenceCount() != 1 || cached->GetDataType() != like->GetDataType() ||
+    cached->GetNumberOfComponents() != like->GetNumberOfComponents() ||
+    cached->GetNumberOfTuples() != like->GetNumberOfTuples())
+  {
+    cached = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(like->GetDataType()));
+    cached->SetNumberOfComponents(like->GetNumberOfComponents());
+    cached->SetNumberOfTuples(like->GetNumberOfTuples());
+  }
+  cached->SetName(name);
+  cached->Modified();
+  return cached;
+}
+
+armature::VertexStream Stream(vtkDataArray* in, vtkDataArray* out)
+{
+  armature::VertexStream s;
+  s.In = in->GetVoidPointer(0);
+  s.Out = out->GetVoidPointer(0);
+  s.Components = in->GetNumberOfComponents();
+  ToScalarType(in->GetDataType(), s.Type);
+  return s;
+}
+
+} // namespace
+
+struct vtkSkinningFilter::vtkInternals
+{
+  // Per block (flat index): validation results and reusable output arrays.
+  struct Block
+  {
+    std::vector<std::pair<vtkDataArray*, vtkMTimeType>> CheckedArrays;
+    std::size_t CheckedJoints = 0;
+    std::size_t ZeroWeightVertices = 0;
+    vtkSmartPointer<vtkDataArray> Points, Normals, Tangents;
+  };
+  std::map<unsigned int, Block> Blocks;
+
+  armature::Skeleton Skeleton;
+
+  bool Skin(vtkSkinningFilter* self, vtkPointSet* input, vtkPointSet* output, Block& cache,
+    const std::string& where);
+};
+
+vtkSkinningFilter::vtkSkinningFilter()
+  : Internals(new vtkInternals)
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkSkinningFilter::~vtkSkinningFilter() = default;
+
+void vtkSkinningFilter::SetSkeletonConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkSkinningFilter::SetSkeletonData(vtkDataObject* skeleton)
+{
+  this->SetInputData(1, skeleton);
+}
+
+int vtkSkinningFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  }
+  return 1;
+}
+
+int vtkSkinningFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The executive copies time only from port 0; the animation lives on the skeleton port.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* skeletonInfo = inputVector[1]->GetInformationObject(0);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  if (skeletonInfo)
+  {
+    outInfo->CopyEntry(skeletonInfo, vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    outInfo->CopyEntry(skeletonInfo, vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  }
+  return 1;
+}
+
+int vtkSkinningFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* meshInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* skeletonInfo = inputVector[1]->GetInformationObject(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  for (vtkInformation* in : { meshInfo, skeletonInfo })
+  {
+    if (!in)
+    {
+      continue;
+    }
+    if (outInfo->Has(SDDP::UPDATE_TIME_STEP()))
+    {
+      in->Set(SDDP::UPDATE_TIME_STEP(), outInfo->Get(SDDP::UPDATE_TIME_STEP()));
+    }
+    else
+    {
+      in->Remove(SDDP::UPDATE_TIME_STEP());
+    }
+  }
+  if (meshInfo)
+  {
+    meshInfo->CopyEntry(outInfo, SDDP::UPDATE_PIECE_NUMBER());
+    meshInfo->CopyEntry(outInfo, SDDP::UPDATE_NUMBER_OF_PIECES());
+    meshInfo->CopyEntry(outInfo, SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  }
+  if (skeletonInfo)
+  {
+    // Every piece needs the whole skeleton.
+    skeletonInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+    skeletonInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+    skeletonInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  return 1;
+}
+
+bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet* input,
+  vtkPointSet* output, Block& cache, const std::string& where)
+{
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
+
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (n == 0)
+  {
+    return true; // Empty mesh: empty result.
+  }
+  vtkPointData* pd = input->GetPointData();
+  std::vector<vtkSmartPointer<vtkDataArray>> keep;
+
+  // Influence sets JOINTS_s / WEIGHTS_s, contiguous from 0.
+  std::vector<armature::InfluenceSet> sets;
+  std::vector<vtkDataArray*> setArrays;
+  for (int s = 0;; ++s)
+  {
+    const std::string jn = "JOINTS_" + std::to_string(s);
+    const std::string wn = "WEIGHTS_" + std::to_string(s);
+    vtkAbstractArray* ja = pd->GetAbstractArray(jn.c_str());
+    vtkAbstractArray* wa = pd->GetAbstractArray(wn.c_str());
+    if (!ja && !wa)
+    {
+      break;
+    }
+    if (!ja || !wa)
+    {
+      vtkErrorWithObjectMacro(self, << where << "has " << (ja ? jn : wn) << " but no "
+                                    << (ja ? wn : jn) << " point array");
+      return false;
+    }
+    vtkDataArray* j = vtkDataArray::SafeDownCast(ja);
+    vtkDataArray* w = vtkDataArray::SafeDownCast(wa);
+    armature::InfluenceSet set;
+    if (!j || !armature::vtk::IsIntegerArray(j) || !ToScalarType(j->GetDataType(), set.JointType))
+    {
+      vtkErrorWithObjectMacro(self, << where << jn << " must be an integer array (unsigned char, "
+                                    << "unsigned short or int), not " << ja->GetDataTypeAsString());
+      return false;
+    }
+    if (!w || (w->GetDataType() != VTK_FLOAT && w->GetDataType() != VTK_DOUBLE))
+    {
+      vtkErrorWithObjectMacro(self, << where << wn << " must be a float or double array, not "
+                                    << wa->GetDataTypeAsString());
+      return false;
+    }
+    ToScalarType(w->GetDataType(), set.WeightType);
+    if (j->GetNumberOfComponents() != w->GetNumberOfComponents())
+    {
+      vtkErrorWithObjectMacro(self, << where << jn << " has " << j->GetNumberOfComponents()
+                                    << " components but " << wn << " has "
+                                    << w->GetNumberOfComponents());
+      return false;
+    }
+    if (j->GetNumberOfTuples() != n || w->GetNumberOfTuples() != n)
+    {
+      vtkErrorWithObjectMacro(self, << where << jn << "/" << wn << " must have one tuple per point ("
+                                    << n << ")");
+      return false;
+    }
+    j = Contiguous(j, keep);
+    w = Contiguous(w, keep);
+    set.Components = j->GetNumberOfComponents();
+    set.Joints = j->GetVoidPointer(0);
+    set.Weights = w->GetVoidPointer(0);
+    sets.push_back(set);
+    setArrays.push_back(j);
+    setArrays.push_back(w);
+  }
+  if (sets.empty())
+  {
+    vtkErrorWithObjectMacro(self, << where << "has no JOINTS_0/WEIGHTS_0 point arrays to skin with");
+    return false;
+  }
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    const char* name = pd->GetArrayName(a);
+    for (const char* prefix : { "JOINTS_", "WEIGHTS_" })
+    {
+      const std::size_t len = std::char_traits<char>::length(prefix);
+      if (name && std::string(name).compare(0, len, prefix) == 0 &&
+        std::atoi(name + len) >= static_cast<int>(sets.size()))
+      {
+        vtkErrorWithObjectMacro(self, << where << "has " << name << " but the influence sets must be "
+                                      << "numbered from 0 without gaps (found " << sets.size() << ")");
+        return false;
+      }
+    }
+  }
+
+  // Check the influences once per change of the arrays, not per time step.
+  std::vector<std::pair<vtkDataArray*, vtkMTimeType>> key;
+  for (vtkDataArray* a : setArrays)
+  {
+    key.emplace_back(a, a->GetMTime());
+  }
+  if (key != cache.CheckedArrays || cache.CheckedJoints != this->Skeleton.size())
+  {
+    cache.CheckedArrays.clear();
+    const armature::InfluenceReport report =
+      armature::CheckInfluences(sets, static_cast<std::size_t>(n), this->Skeleton.size());
+    if (!report.Error.empty())
+    {
+      vtkErrorWithObjectMacro(self, << where << report.Error);
+      return false;
+    }
+    cache.CheckedArrays = key;
+    cache.CheckedJoints = this->Skeleton.size();
+    cache.ZeroWeightVertices = report.ZeroWeightVertices;
+  }
+
+  armature::SkinningJob job;
+  job.NumberOfVertices = static_cast<std::size_t>(n);
+  job.Palette = this->Skeleton.Palette;
+  job.Influences = sets;
+  job.NormalizeWeights = self->GetNormalizeWeights();
+
+  vtkDataArray* inPoints = input->GetPoints()->GetData();
+  if (inPoints->GetDataType() != VTK_FLOAT && inPoints->GetDataType() != VTK_DOUBLE)
+  {
+    // Integer points: skin in double.
+    vtkSmartPointer<vtkDataArray> d = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(VTK_DOUBLE));
+    d->DeepCopy(inPoints);
+    keep.push_back(d);
+    inPoints = d;
+  }
+  inPoints = Contiguous(inPoints, keep);
+  vtkDataArray* outPoints = OutputArray(inPoints, "Points", cache.Points);
+  job.Points = Stream(inPoints, outPoints);
+
+  auto vectors = [&](vtkDataArray* attribute, const char* fallback, bool tangent) -> vtkDataArray* {
+    vtkDataArray* a = attribute ? attribute : pd->GetArray(fallback);
+    if (!a || (a->GetDataType() != VTK_FLOAT && a->GetDataType() != VTK_DOUBLE))
+    {
+      return nullptr;
+    }
+    const int c = a->GetNumberOfComponents();
+    return (c == 3 || (tangent && c == 4)) && a->GetNumberOfTuples() == n ? Contiguous(a, keep) : nullptr;
+  };
+  vtkDataArray* inNormals = vectors(pd->GetNormals(), "Normals", false);
+  vtkDataArray* inTangents = vectors(pd->GetTangents(), "Tangents", true);
+  vtkDataArray* outNormals = nullptr;
+  vtkDataArray* outTangents = nullptr;
+  if (inNormals)
+  {
+    const char* name = inNormals->GetName() ? inNormals->GetName() : "Normals";
+    outNormals = OutputArray(inNormals, name, cache.Normals);
+    job.Normals = Stream(inNormals, outNormals);
+  }
+  if (inTangents)
+  {
+    const char* name = inTangents->GetName() ? inTangents->GetName() : "Tangents";
+    outTangents = OutputArray(inTangents, name, cache.Tangents);
+    job.Tangents = Stream(inTangents, outTangents);
+  }
+
+  const std::string error = job.Validate();
+  if (!error.empty())
+  {
+    vtkErrorWithObjectMacro(self, << where << error);
+    return false;
+  }
+  vtkSMPTools::For(0, n, 2048, [&job](vtkIdType begin, vtkIdType end) {
+    job.Run(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+  });
+
+  vtkNew<vtkPoints> points;
+  points->SetData(outPoints);
+  output->SetPoints(points);
+  vtkPointData* outPD = output->GetPointData();
+  if (outNormals)
+  {
+    const bool active = pd->GetNormals() == inNormals;
+    outPD->AddArray(outNormals);
+    if (active || !pd->GetNormals())
+    {
+      outPD->SetActiveNormals(outNormals->GetName());
+    }
+  }
+  if (outTangents)
+  {
+    outPD->AddArray(outTangents);
+    outPD->SetActiveTangents(outTangents->GetName());
+  }
+  self->NumberOfZeroWeightVertices += static_cast<vtkIdType>(cache.ZeroWeightVertices);
+  return true;
+}
+
+int vtkSkinningFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
+  vtkDataObject* output = vtkDataObject::GetData(outputVector);
+  vtkPolyData* skeleton = vtkPolyData::GetData(inputVector[1]);
+  this->NumberOfZeroWeightVertices = 0;
+  if (!skeleton)
+  {
+    vtkErrorMacro("no skeleton: connect one to port 1 (SetSkeletonConnection)");
+    return 0;
+  }
+  const std::string error = armature::vtk::ReadSkeleton(skeleton, this->Internals->Skeleton);
+  if (!error.empty())
+  {
+    vtkErrorMacro("invalid skeleton: " << error);
+    return 0;
+  }
+
+  bool ok = true;
+  if (auto* inSet = vtkPointSet::SafeDownCast(input))
+  {
+    ok = this->Internals->Skin(this, inSet, vtkPointSet::SafeDownCast(output), this->Internals->Blocks[0], "mesh ");
+  }
+  else if (auto* inComposite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    auto* outComposite = vtkCompositeDataSet::SafeDownCast(output);
+    outComposite->CopyStructure(inComposite);
+    vtkSmartPointer<vtkCompositeDataIterator> it =
+      vtkSmartPointer<vtkCompositeDataIterator>::Take(inComposite->NewIterator());
+    for (it->InitTraversal(); ok && !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      vtkDataObject* block = it->GetCurrentDataObject();
+      auto* blockSet = vtkPointSet::SafeDownCast(block);
+      if (!blockSet)
+      {
+        outComposite->SetDataSet(it, block); // not skinnable: passed through
+        continue;
+      }
+      vtkSmartPointer<vtkPointSet> skinned = vtkSmartPointer<vtkPointSet>::Take(blockSet->NewInstance());
+      const unsigned int index = it->GetCurrentFlatIndex();
+      ok = this->Internals->Skin(this, blockSet, skinned, this->Internals->Blocks[index],
+        "block " + std::to_string(index) + ": ");
+      outComposite->SetDataSet(it, skinned);
+    }
+  }
+  else
+  {
+    vtkErrorMacro("the mesh must be a vtkPointSet or a composite dataset of them");
+    return 0;
+  }
+  if (!ok)
+  {
+    output->Initialize();
+    return 0;
+  }
+  if (this->NumberOfZeroWeightVertices > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfZeroWeightVertices
+                    << " vertices have all-zero weights and keep their rest position");
+  }
+  vtkInformation* skeletonData = skeleton->GetInformation();
+  if (skeletonData->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    output->GetInformation()->Set(
+      vtkDataObject::DATA_TIME_STEP(), skeletonData->Get(vtkDataObject::DATA_TIME_STEP()));
+  }
+  return 1;
+}
+
+void vtkSkinningFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NormalizeWeights: " << (this->NormalizeWeights ? "On" : "Off") << "\n";
+  os << indent << "NumberOfZeroWeightVertices: " << this->NumberOfZeroWeightVertices << "\n";
+}

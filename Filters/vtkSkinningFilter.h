@@ -1,0 +1,91 @@
+/**
+ * @class   vtkSkinningFilter
+ * @brief   Linear blend skinning of a mesh by a skeleton, per time step.
+ *
+ * Port 0: the mesh, any vtkPointSet (polydata, unstructured grid...) or a composite dataset of
+ * them (skinned block by block), in bind pose, with point arrays JOINTS_0 (integer, joint
+ * indices into the skeleton) and WEIGHTS_0 (float or double) with the same number of
+ * components (4 in glTF), and optionally JOINTS_1/WEIGHTS_1... for more influences.
+ * Port 1: the skeleton (Armature data contract). PoseWorld and Skinning are always recomputed
+ * from its PoseLocal, so an edited PoseLocal takes effect.
+ *
+ * Output: the mesh with skinned points v_a = sum_i w_i M_ia M_id^-1 v_d (same precision as the
+ * input points), normals transformed by the blended matrix's inverse-transpose (its cofactor,
+ * exact also when the blend is not rigid) and renormalised, tangents transformed by its linear
+ * part and renormalised (w kept), every other array passed through and the topology shared.
+ * The input is never modified.
+ *
+ * Weights are normalised to sum to 1 when NormalizeWeights is on (the default, as VTK's glTF
+ * reader does). A vertex whose weights are all zero keeps its rest position; such vertices
+ * are counted in one warning per execution. Bad input (missing or mismatched arrays, joint
+ * indices out of range, negative or NaN weights, an invalid skeleton) is an error that names
+ * the vertex, array or joint.
+ *
+ * Time comes from the skeleton port: TIME_STEPS and TIME_RANGE are those of port 1, and
+ * `UpdateTimeStep(t)` on this filter poses the skeleton at t and skins the mesh with it. The
+ * skeleton is always requested whole, while pieces requested downstream go to the mesh port.
+ *
+ * The kernel runs with vtkSMPTools on raw float/double points; validation of the weights runs
+ * once per change of the influence arrays, and output arrays are reused across time steps
+ * when nothing else holds them.
+ */
+#ifndef vtkSkinningFilter_h
+#define vtkSkinningFilter_h
+
+#include "vtkArmatureFiltersModule.h" // For export macro
+#include "vtkPassInputTypeAlgorithm.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkPointSet;
+
+class VTKARMATUREFILTERS_EXPORT vtkSkinningFilter : public vtkPassInputTypeAlgorithm
+{
+public:
+  static vtkSkinningFilter* New();
+  vtkTypeMacro(vtkSkinningFilter, vtkPassInputTypeAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The skeleton (port 1).
+   */
+  void SetSkeletonConnection(vtkAlgorithmOutput* output);
+  void SetSkeletonData(vtkDataObject* skeleton);
+  ///@}
+
+  ///@{
+  /**
+   * Divide each vertex's blend by its weight sum. Default on.
+   */
+  vtkSetMacro(NormalizeWeights, bool);
+  vtkGetMacro(NormalizeWeights, bool);
+  vtkBooleanMacro(NormalizeWeights, bool);
+  ///@}
+
+  /**
+   * Vertices whose weights were all zero in the last execution (kept at rest).
+   */
+  vtkGetMacro(NumberOfZeroWeightVertices, vtkIdType);
+
+protected:
+  vtkSkinningFilter();
+  ~vtkSkinningFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool NormalizeWeights = true;
+  vtkIdType NumberOfZeroWeightVertices = 0;
+
+private:
+  vtkSkinningFilter(const vtkSkinningFilter&) = delete;
+  void operator=(const vtkSkinningFilter&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(ArmatureCoreTests
+  TestMath.cxx
+  TestSkeletonHierarchy.cxx
+  TestForwardKinematics.cxx
+  TestSkinningJob.cxx
+  TestKeyframeTrack.cxx
+  TestBVHParser.cxx
+  )
+target_compile_definitions(ArmatureCoreTests PRIVATE ARMATURE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
+target_link_libraries(ArmatureCoreTests PRIVATE ArmatureCore GTest::gtest GTest::gtest_main)
+gtest_discover_tests(ArmatureCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
