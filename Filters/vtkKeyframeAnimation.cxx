@@ -210,13 +210,15 @@ int vtkKeyframeAnimation::RequestData(
       vtkErrorMacro(<< error);
       return 0;
     }
-    if (this->ActiveClip >= static_cast<int>(clips.size()))
+    if (this->ActiveClip > 0 && this->ActiveClip >= static_cast<int>(clips.size()))
     {
       vtkErrorMacro("ActiveClip is " << this->ActiveClip << " but the input stores "
                                      << clips.size() << " clips");
       return 0;
     }
-    clip = this->ActiveClip >= 0 ? &clips[this->ActiveClip] : nullptr;
+    clip = this->ActiveClip >= 0 && this->ActiveClip < static_cast<int>(clips.size())
+      ? &clips[this->ActiveClip]
+      : nullptr;
   }
 
   if (clip && this->Internals->Clip.Channels.empty() &&

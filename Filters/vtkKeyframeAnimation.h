@@ -90,7 +90,7 @@ public:
   ///@{
   /**
    * When this filter has no channels: which clip stored in the input plays. -1 plays none
-   * (the input's pose passes through). Default 0.
+   * (the input's pose passes through). Default 0: the first stored clip, if any.
    */
   vtkSetMacro(ActiveClip, int);
   vtkGetMacro(ActiveClip, int);

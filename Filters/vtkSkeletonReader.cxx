@@ -101,13 +101,13 @@ int vtkSkeletonReader::RequestInformation(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
-  if (this->ActiveClip >= static_cast<int>(in.Clips.size()))
+  if (this->ActiveClip > 0 && this->ActiveClip >= static_cast<int>(in.Clips.size()))
   {
     vtkErrorMacro("ActiveClip is " << this->ActiveClip << " but '" << this->FileName
                                    << "' stores " << in.Clips.size() << " clips");
     return 0;
   }
-  if (this->ActiveClip >= 0)
+  if (this->ActiveClip >= 0 && this->ActiveClip < static_cast<int>(in.Clips.size()))
   {
     const auto& clip = in.Clips[this->ActiveClip];
     const std::vector<double> times = clip.KeyTimes();

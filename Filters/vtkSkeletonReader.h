@@ -32,7 +32,8 @@ public:
 
   ///@{
   /**
-   * Which stored clip plays (-1: none). Default 0.
+   * Which stored clip plays (-1: none). Default 0, the first clip if the file has any;
+   * a file without clips outputs its stored pose.
    */
   vtkSetMacro(ActiveClip, int);
   vtkGetMacro(ActiveClip, int);

@@ -1,0 +1,321 @@
+#include "ArmatureCLIUtilities.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkExecutive.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkObject.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLDataSetWriter.h"
+#include "vtkXMLMultiBlockDataWriter.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLUnstructuredGridReader.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+
+namespace armature
+{
+namespace cli
+{
+
+class ErrorCapture::Observer : public vtkCommand
+{
+public:
+  static Observer* New() { return new Observer; }
+  std::vector<std::string>* Errors = nullptr;
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    if (event != vtkCommand::ErrorEvent || !callData)
+    {
+      return;
+    }
+    std::string message = static_cast<const char*>(callData);
+    // Drop VTK's "ERROR: In file, line N\nvtkClass (0x...): " prefix and trailing newlines.
+    if (message.compare(0, 10, "ERROR: In ") == 0 && message.find('\n') != std::string::npos)
+    {
+      message = message.substr(message.find('\n') + 1);
+    }
+    const std::size_t prefix = message.find("): ");
+    if (prefix != std::string::npos && prefix < 80)
+    {
+      message = message.substr(prefix + 3);
+    }
+    if (message.find("returned failure for request") != std::string::npos)
+    {
+      return; // the executive's echo of an error already captured
+    }
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+    {
+      message.pop_back();
+    }
+    this->Errors->push_back(message);
+  }
+};
+
+ErrorCapture::ErrorCapture()
+{
+  vtkNew<Observer> observer;
+  observer->Errors = &this->Errors;
+  this->Command = observer.Get();
+}
+
+ErrorCapture::~ErrorCapture() = default;
+
+void ErrorCapture::Watch(vtkObject* object)
+{
+  object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
+  {
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  }
+}
+
+std::string ErrorCapture::Message(const std::string& fallback) const
+{
+  if (this->Errors.empty())
+  {
+    return fallback;
+  }
+  std::string all;
+  for (const std::string& e : this->Errors)
+  {
+    all += (all.empty() ? "" : "; ") + e;
+  }
+  return all;
+}
+
+std::string Extension(const std::string& path)
+{
+  std::string ext = vtksys::SystemTools::GetFilenameLastExtension(path);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+namespace
+{
+template <class Reader>
+vtkSmartPointer<vtkPointSet> Read(const std::string& path, std::string& error)
+{
+  vtkNew<Reader> reader;
+  ErrorCapture errors;
+  errors.Watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  if (errors.Failed() || reader->GetErrorCode() != 0 || !reader->GetOutput())
+  {
+    error = "cannot read " + path + ": " + errors.Message("not a valid VTK XML file");
+    return nullptr;
+  }
+  vtkSmartPointer<vtkPointSet> out = reader->GetOutput();
+  return out;
+}
+} // namespace
+
+vtkSmartPointer<vtkPointSet> ReadPointSet(const std::string& path, std::string& error)
+{
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    error = "cannot open " + path;
+    return nullptr;
+  }
+  const std::string ext = Extension(path);
+  if (ext == ".vtp")
+  {
+    return Read<vtkXMLPolyDataReader>(path, error);
+  }
+  if (ext == ".vtu")
+  {
+    return Read<vtkXMLUnstructuredGridReader>(path, error);
+  }
+  error = "unsupported mesh file type '" + ext + "' for " + path + " (expected .vtp or .vtu)";
+  return nullptr;
+}
+
+bool IsSkeletonFile(const std::string& path)
+{
+  std::string error;
+  vtkSmartPointer<vtkPointSet> data = ReadPointSet(path, error);
+  return data && data->GetPointData()->GetAbstractArray("JointName");
+}
+
+bool CanWrite(vtkDataObject* data, const std::string& path, std::string& error)
+{
+  const std::string ext = Extension(path);
+  if (ext == ".vtp" && !vtkPolyData::SafeDownCast(data))
+  {
+    error = "cannot write a " + std::string(data->GetClassName()) + " to " + path + " (use .vtu)";
+    return false;
+  }
+  if (ext == ".vtu" && !vtkPointSet::SafeDownCast(data))
+  {
+    error = "cannot write a " + std::string(data->GetClassName()) + " to " + path;
+    return false;
+  }
+  if (ext == ".vtm" && !vtkCompositeDataSet::SafeDownCast(data))
+  {
+    error = "cannot write a " + std::string(data->GetClassName()) + " to " + path + " (use .vtp)";
+    return false;
+  }
+  if (ext != ".vtp" && ext != ".vtu" && ext != ".vtm")
+  {
+    error = "unsupported output file type '" + ext + "' (expected .vtp, .vtu or .vtm)";
+    return false;
+  }
+  return true;
+}
+
+bool WriteDataObject(vtkDataObject* data, const std::string& path, std::string& error)
+{
+  if (!CanWrite(data, path, error))
+  {
+    return false;
+  }
+  const std::string ext = Extension(path);
+  vtkSmartPointer<vtkXMLWriter> writer;
+  if (ext == ".vtp")
+  {
+    writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  }
+  else if (ext == ".vtu")
+  {
+    vtkSmartPointer<vtkDataObject> grid = data;
+    if (!vtkUnstructuredGrid::SafeDownCast(data))
+    {
+      // A polydata written as .vtu: the dataset writer picks the right format by type, so
+      // use the unstructured writer only for grids and the generic one otherwise.
+      writer = vtkSmartPointer<vtkXMLDataSetWriter>::New();
+    }
+    else
+    {
+      writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+    }
+  }
+  else
+  {
+    writer = vtkSmartPointer<vtkXMLMultiBlockDataWriter>::New();
+  }
+  ErrorCapture errors;
+  errors.Watch(writer);
+  writer->SetInputDataObject(data);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToAppended();
+  if (!writer->Write() || errors.Failed())
+  {
+    error = "cannot write " + path + ": " + errors.Message("write failed");
+    return false;
+  }
+  return true;
+}
+
+std::vector<ClipSummary> SummarizeClips(vtkFieldData* fd)
+{
+  std::vector<ClipSummary> clips;
+  auto* names = vtkStringArray::SafeDownCast(fd ? fd->GetAbstractArray("ClipNames") : nullptr);
+  vtkDataArray* channels = fd ? fd->GetArray("ClipChannels") : nullptr;
+  vtkDataArray* offsets = fd ? fd->GetArray("ClipChannelKeyOffsets") : nullptr;
+  vtkDataArray* times = fd ? fd->GetArray("ClipKeyTimes") : nullptr;
+  if (!names || !channels || !offsets || !times)
+  {
+    return clips;
+  }
+  clips.resize(static_cast<std::size_t>(names->GetNumberOfValues()));
+  std::vector<bool> first(clips.size(), true);
+  for (std::size_t c = 0; c < clips.size(); ++c)
+  {
+    clips[c].Name = names->GetValue(static_cast<vtkIdType>(c));
+  }
+  for (vtkIdType ch = 0; ch < channels->GetNumberOfTuples(); ++ch)
+  {
+    const auto clip = static_cast<std::size_t>(channels->GetComponent(ch, 0));
+    const auto b = static_cast<vtkIdType>(offsets->GetComponent(ch, 0));
+    const auto e = static_cast<vtkIdType>(offsets->GetComponent(ch + 1, 0));
+    if (clip >= clips.size() || e <= b)
+    {
+      continue;
+    }
+    ClipSummary& s = clips[clip];
+    ++s.Channels;
+    s.Keys += e - b;
+    const double t0 = times->GetComponent(b, 0);
+    const double t1 = times->GetComponent(e - 1, 0);
+    s.Start = first[clip] ? t0 : std::min(s.Start, t0);
+    s.End = first[clip] ? t1 : std::max(s.End, t1);
+    first[clip] = false;
+  }
+  return clips;
+}
+
+InfluenceStatistics ComputeInfluenceStatistics(vtkPointSet* mesh)
+{
+  InfluenceStatistics st;
+  vtkPointData* pd = mesh->GetPointData();
+  st.HasNormals = pd->GetNormals() || pd->GetArray("Normals");
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<double> sums(static_cast<std::size_t>(n), 0.0);
+  std::vector<int> nonZero(static_cast<std::size_t>(n), 0);
+  for (int s = 0;; ++s)
+  {
+    vtkDataArray* j = pd->GetArray(("JOINTS_" + std::to_string(s)).c_str());
+    vtkDataArray* w = pd->GetArray(("WEIGHTS_" + std::to_string(s)).c_str());
+    if (!j && !w)
+    {
+      break;
+    }
+    if (!j || !w || j->GetNumberOfComponents() != w->GetNumberOfComponents() ||
+      j->GetNumberOfTuples() != n || w->GetNumberOfTuples() != n)
+    {
+      st.Error = "JOINTS_" + std::to_string(s) + "/WEIGHTS_" + std::to_string(s) +
+        " are missing one of the pair or do not match in shape";
+      break;
+    }
+    ++st.Sets;
+    const int c = j->GetNumberOfComponents();
+    st.Components += c;
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      for (int k = 0; k < c; ++k)
+      {
+        const double weight = w->GetComponent(v, k);
+        if (!std::isfinite(weight) || weight < 0)
+        {
+          if (st.Error.empty())
+          {
+            st.Error = "vertex " + std::to_string(v) + " has weight " + std::to_string(weight);
+          }
+          continue;
+        }
+        if (weight != 0)
+        {
+          sums[v] += weight;
+          ++nonZero[v];
+          st.MaxJoint = std::max(st.MaxJoint, static_cast<long long>(j->GetComponent(v, k)));
+        }
+      }
+    }
+  }
+  if (st.Sets > 0 && n > 0)
+  {
+    st.MinSum = *std::min_element(sums.begin(), sums.end());
+    st.MaxSum = *std::max_element(sums.begin(), sums.end());
+    st.MaxNonZero = *std::max_element(nonZero.begin(), nonZero.end());
+    st.ZeroWeight = std::count(sums.begin(), sums.end(), 0.0);
+  }
+  return st;
+}
+
+} // namespace cli
+} // namespace armature

@@ -1,0 +1,85 @@
+// Helpers shared by the `armature` subcommands: error capture, file I/O, summaries.
+#ifndef ArmatureCLIUtilities_h
+#define ArmatureCLIUtilities_h
+
+#include "vtkCommand.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+class vtkFieldData;
+class vtkObject;
+class vtkPointSet;
+
+namespace armature
+{
+namespace cli
+{
+
+/// Collects the error (and warning) messages of the VTK objects it watches, so the tool can
+/// report them once, prefixed with its own name, instead of VTK's multi-line dumps.
+class ErrorCapture
+{
+public:
+  ErrorCapture();
+  ~ErrorCapture();
+  void Watch(vtkObject* object);
+  bool Failed() const { return !this->Errors.empty(); }
+  /// The captured errors joined by "; ", or `fallback` when there are none.
+  std::string Message(const std::string& fallback) const;
+
+private:
+  class Observer;
+  vtkSmartPointer<vtkCommand> Command;
+  std::vector<std::string> Errors;
+};
+
+/// Lower-case extension with the dot (".vtp"), "" when none.
+std::string Extension(const std::string& path);
+
+/// A .vtp whose point data has a JointName array.
+bool IsSkeletonFile(const std::string& path);
+
+/// Reads a .vtp or .vtu mesh; nullptr with `error` set when it cannot.
+vtkSmartPointer<vtkPointSet> ReadPointSet(const std::string& path, std::string& error);
+
+/// Whether `data` can be written to `path` by its extension (.vtp: polydata, .vtu: any point
+/// set, .vtm: composite).
+bool CanWrite(vtkDataObject* data, const std::string& path, std::string& error);
+
+/// Writes with the XML writer that the extension names (binary, appended, compressed).
+bool WriteDataObject(vtkDataObject* data, const std::string& path, std::string& error);
+
+struct ClipSummary
+{
+  std::string Name;
+  int Channels = 0;
+  long long Keys = 0;
+  double Start = 0;
+  double End = 0;
+};
+
+/// One entry per clip stored in a skeleton's field data (see docs/DataContract.md).
+std::vector<ClipSummary> SummarizeClips(vtkFieldData* fd);
+
+struct InfluenceStatistics
+{
+  int Sets = 0;
+  int Components = 0; ///< influences per vertex over all sets
+  int MaxNonZero = 0;
+  long long MaxJoint = -1;
+  double MinSum = 0;
+  double MaxSum = 0;
+  long long ZeroWeight = 0;
+  bool HasNormals = false;
+  std::string Error; ///< a missing WEIGHTS_n, a negative or NaN weight...
+};
+
+InfluenceStatistics ComputeInfluenceStatistics(vtkPointSet* mesh);
+
+} // namespace cli
+} // namespace armature
+
+#endif

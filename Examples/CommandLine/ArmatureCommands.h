@@ -1,0 +1,40 @@
+// Subcommands of the `armature` command-line tool. Each takes the arguments after its name
+// and returns the process exit code (0 success, 1 bad input or failure, 2 usage error).
+#ifndef ArmatureCommands_h
+#define ArmatureCommands_h
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace armature
+{
+namespace cli
+{
+
+/// Parsed command line: positional arguments and --options (with or without values).
+struct Arguments
+{
+  std::vector<std::string> Positional;
+  std::map<std::string, std::string> Options;
+
+  /// valueOptions: the options that take a value (e.g. "-o", "--time"); the others are flags.
+  /// Returns "" or a usage error.
+  std::string Parse(int argc, char** argv, const std::vector<std::string>& valueOptions,
+    const std::vector<std::string>& flags);
+  bool Has(const std::string& option) const { return this->Options.count(option) > 0; }
+  std::string Get(const std::string& option, const std::string& fallback = "") const;
+  /// Parses a finite number; returns false with a message on error.
+  bool GetNumber(const std::string& option, double& value, std::string& error) const;
+};
+
+int Info(int argc, char** argv);
+int Skin(int argc, char** argv);
+
+/// Prints "armature <command>: error: message" to stderr; returns 1.
+int Fail(const std::string& command, const std::string& message);
+
+} // namespace cli
+} // namespace armature
+
+#endif

@@ -1,0 +1,44 @@
+// armature: inspect, skin and pose skeletal characters from the command line.
+#include "ArmatureCommands.h"
+
+#include <cstring>
+#include <iostream>
+
+namespace
+{
+void Usage(std::ostream& os)
+{
+  os << "usage: armature <command> [arguments]\n"
+        "\n"
+        "commands:\n"
+        "  info FILE [--json]\n"
+        "      joints, hierarchy, clips and time range of a skeleton (.vtp), or the influence\n"
+        "      statistics of a skinned mesh (.vtp, .vtu)\n"
+        "  skin MESH.vtp|.vtu SKELETON.vtp -o OUT.vtp|.vtu [--time T] [--no-normalize]\n"
+        "      skins the mesh with the skeleton (posed at time T of its stored clip)\n"
+        "\n"
+        "Errors go to stderr with exit code 1 (2 for usage errors).\n";
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help") ||
+    !std::strcmp(argv[1], "help"))
+  {
+    Usage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  if (command == "info")
+  {
+    return armature::cli::Info(argc - 2, argv + 2);
+  }
+  if (command == "skin")
+  {
+    return armature::cli::Skin(argc - 2, argv + 2);
+  }
+  std::cerr << "armature: unknown command '" << command << "'\n\n";
+  Usage(std::cerr);
+  return 2;
+}
