@@ -1,1 +1,2 @@
 add_subdirectory(CommandLine)
+add_subdirectory(SeedArmData)
