@@ -118,6 +118,14 @@ std::string Skeleton::UpdatePose()
   }
   LocalToWorldJob fk{ this->Parents, this->Order, this->PoseLocal, this->PoseWorld };
   fk.Run();
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    // Finite locals can still overflow when composed down a long chain of large scales.
+    if (!IsFinite(this->PoseWorld[j]))
+    {
+      return "PoseWorld of " + JointLabel(*this, j) + " overflows (the chain's scales are too large)";
+    }
+  }
   SkinningPaletteJob palette{ this->PoseWorld, this->InverseBind, this->Skinning, this->Palette };
   palette.Run();
   return std::string();

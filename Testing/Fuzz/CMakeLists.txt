@@ -41,3 +41,4 @@ function(armature_add_fuzzer name)
 endfunction()
 
 armature_add_fuzzer(FuzzBVHParser)
+armature_add_fuzzer(FuzzSkeletonAndSkinning)
