@@ -1,8 +1,10 @@
 set(classes
+  vtkBVHReader
   vtkForwardKinematics
   vtkKeyframeAnimation
   vtkSkeletonBuilder
   vtkSkeletonReader
+  vtkSkeletonRetarget
   vtkSkinningFilter
   )
 

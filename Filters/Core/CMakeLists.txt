@@ -8,6 +8,7 @@ add_library(ArmatureCore OBJECT
   KeyframeTrack.cxx
   AnimationClip.cxx
   BVHParser.cxx
+  Retarget.cxx
   )
 set_target_properties(ArmatureCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ArmatureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

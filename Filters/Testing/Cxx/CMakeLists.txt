@@ -6,5 +6,10 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestSkinningFilter.cxx
   TestSkinningBadInput.cxx
   TestSkeletonBadInput.cxx
+  TestBVHReader.cxx
+  TestBVHReaderBadInput.cxx
+  TestSkeletonRetarget.cxx
   )
 vtk_test_cxx_executable(vtkArmatureFiltersCxxTests tests)
+target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE
+  ARMATURE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
