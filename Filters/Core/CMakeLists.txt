@@ -9,6 +9,10 @@ add_library(ArmatureCore OBJECT
   AnimationClip.cxx
   BVHParser.cxx
   Retarget.cxx
+  JointLimits.cxx
+  TwoBoneSolver.cxx
+  CCDSolver.cxx
+  FABRIKSolver.cxx
   )
 set_target_properties(ArmatureCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ArmatureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,601 @@
+#include "FABRIKSolver.h"
+
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace armature
+{
+
+using namespace ik_detail;
+
+namespace
+{
+/// v normalized; the normalized fallback when v vanishes; any unit vector when both do.
+inline Vec3 Direction(const Vec3& v, const Vec3& fallback)
+{
+  const double n2 = glm::dot(v, v);
+  if (n2 > 1e-280)
+  {
+    return v * (1.0 / std::sqrt(n2));
+  }
+  const double f2 = glm::dot(fallback, fallback);
+  if (f2 > 1e-280)
+  {
+    return fallback * (1.0 / std::sqrt(f2));
+  }
+  return Vec3(1.0, 0.0, 0.0);
+}
+} // namespace
+
+void FABRIKSolver::Reserve(int numJoints, int maxGoals)
+{
+  numJoints = numJoints > 0 ? numJoints : 0;
+  maxGoals = maxGoals > 0 ? maxGoals : 0;
+  if (static_cast<int>(this->JointNode.size()) < numJoints)
+  {
+    this->JointNode.resize(numJoints, -1);
+    this->Nodes.resize(numJoints);
+    this->Topo.resize(numJoints);
+    this->Children.resize(numJoints);
+    this->From.resize(numJoints);
+    this->To.resize(numJoints);
+  }
+  if (static_cast<int>(this->GoalNode.size()) < maxGoals)
+  {
+    this->GoalNode.resize(maxGoals);
+  }
+}
+
+std::string FABRIKSolver::CheckInputs() const
+{
+  return CheckGoals(this->Skeleton, this->Goals, this->Limits, this->Settings);
+}
+
+std::string FABRIKSolver::Validate() const
+{
+  std::string why = this->CheckInputs();
+  if (!why.empty())
+  {
+    return why;
+  }
+  // Run the setup on a scratch solver: the same checks Run() makes, without writing.
+  FABRIKSolver probe;
+  probe.Skeleton = this->Skeleton;
+  probe.Goals = this->Goals;
+  probe.Limits = this->Limits;
+  probe.Settings = this->Settings;
+  probe.Reserve(
+    static_cast<int>(this->Skeleton.Parents.size()), static_cast<int>(this->Goals.size()));
+  const char* reason = probe.Build();
+  probe.Unbuild();
+  return reason ? std::string(reason) : std::string();
+}
+
+void FABRIKSolver::Unbuild()
+{
+  for (int i = 0; i < this->NodeCount; ++i)
+  {
+    this->JointNode[this->Nodes[i].Joint] = -1;
+  }
+  this->NodeCount = 0;
+}
+
+// The world transform of n's parent frame; scratch holds it when it must be computed.
+const Mat4& FABRIKSolver::ParentFrame(const Node& n, Mat4& scratch) const
+{
+  if (n.Parent < 0)
+  {
+    return n.Gap;
+  }
+  const Mat4& w = this->Nodes[n.Parent].World;
+  if (n.GapIdentity)
+  {
+    return w;
+  }
+  scratch = AffineMultiply(w, n.Gap);
+  return scratch;
+}
+
+// Gathers the goal tree, decomposes the rotating joints and runs FK over the tree.
+// Returns nullptr, or why not (workspace reset).
+const char* FABRIKSolver::Build()
+{
+  const Span<const int> parents = this->Skeleton.Parents;
+  const Span<Mat4> pose = this->Skeleton.PoseLocal;
+  const int numGoals = static_cast<int>(this->Goals.size());
+  const int numJoints = static_cast<int>(parents.size());
+  this->NodeCount = 0;
+  for (int gi = 0; gi < numGoals; ++gi)
+  {
+    const IKGoal& g = this->Goals[gi];
+    int length = 0;
+    CheckPath(parents, g.Root, g.Effector, length);
+    int depth = 0;
+    for (int j = parents[g.Root]; j >= 0 && depth <= numJoints; j = parents[j])
+    {
+      ++depth;
+    }
+    depth += length; // the effector's depth
+    for (int j = g.Effector;; j = parents[j], --depth)
+    {
+      int node = this->JointNode[j];
+      if (node < 0)
+      {
+        node = this->NodeCount++;
+        this->JointNode[j] = node;
+        Node& nd = this->Nodes[node];
+        nd.Joint = j;
+        nd.Depth = depth;
+        nd.Parent = -1;
+        nd.Active = false;
+        nd.GapIdentity = false;
+        nd.Dirty = false;
+        nd.ChildCount = 0;
+        nd.TargetCount = 0;
+        nd.TargetSum = Vec3(0.0);
+        nd.Limit = nullptr;
+        nd.Local = pose[j];
+      }
+      Node& nd = this->Nodes[node];
+      if (j == g.Effector)
+      {
+        nd.TargetSum += g.Target;
+        ++nd.TargetCount;
+        this->GoalNode[gi] = node;
+      }
+      if (j == g.Root)
+      {
+        break;
+      }
+      nd.Active = true;
+    }
+  }
+  const int count = this->NodeCount;
+  int* topo = this->Topo.data();
+  for (int i = 0; i < count; ++i)
+  {
+    topo[i] = numGoals == 1 ? count - 1 - i : i; // one chain was gathered effector first
+  }
+  if (numGoals > 1)
+  {
+    std::sort(topo,
+      topo + count,
+      [this](int a, int b) { return this->Nodes[a].Depth < this->Nodes[b].Depth; });
+  }
+
+  // Where each node's parent frame hangs from.
+  for (int i = 0; i < count; ++i)
+  {
+    Node& nd = this->Nodes[i];
+    if (!IsFinite(Vec3(nd.Local[3])))
+    {
+      this->Unbuild();
+      return "a chain translation is not finite";
+    }
+    if (nd.Active)
+    {
+      nd.Parent = this->JointNode[parents[nd.Joint]];
+      nd.GapIdentity = true;
+      ++this->Nodes[nd.Parent].ChildCount;
+      continue;
+    }
+    Mat4 gap(1.0);
+    int k = parents[nd.Joint];
+    for (int steps = 0; k >= 0 && this->JointNode[k] < 0 && steps <= numJoints; ++steps)
+    {
+      gap = AffineMultiply(pose[k], gap);
+      k = parents[k];
+    }
+    if (!IsUsableFrame(gap))
+    {
+      this->Unbuild();
+      return "the world transform above a chain root is not finite and invertible";
+    }
+    nd.Gap = gap;
+    nd.Parent = k >= 0 ? this->JointNode[k] : -1;
+    nd.GapIdentity = k >= 0 && k == parents[nd.Joint];
+  }
+  int begin = 0;
+  for (int i = 0; i < count; ++i)
+  {
+    Node& nd = this->Nodes[i];
+    nd.ChildBegin = begin;
+    begin += nd.ChildCount;
+    nd.ChildCount = 0;
+  }
+  bool positional = this->Settings.MaxStepAngle == 0.0;
+  for (int t = 0; t < count; ++t)
+  {
+    const int i = topo[t];
+    Node& nd = this->Nodes[i];
+    if (nd.Active)
+    {
+      Node& parent = this->Nodes[nd.Parent];
+      this->Children[parent.ChildBegin + parent.ChildCount++] = i;
+    }
+    else if (nd.Parent >= 0)
+    {
+      positional = false; // hangs below a joint another chain moves
+    }
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    Node& nd = this->Nodes[i];
+    if (nd.ChildCount == 0)
+    {
+      continue;
+    }
+    if (nd.ChildCount > 1)
+    {
+      positional = false;
+    }
+    if (!IsTRS(nd.Local))
+    {
+      this->Unbuild();
+      return "a chain pose matrix does not decompose into T * R * S";
+    }
+    nd.Limit = LimitOf(this->Limits, nd.Joint);
+    if (nd.Limit)
+    {
+      TRS rest;
+      if (!Decompose(nd.Local, nd.X) || !Decompose(this->Skeleton.RestLocal[nd.Joint], rest))
+      {
+        this->Unbuild();
+        return "a limited joint's rest matrix does not decompose into T * R * S";
+      }
+      nd.Rest = rest.R;
+      nd.HingeAxis = rest.R * glm::normalize(nd.Limit->Axis);
+      // Start inside the limits, whatever the incoming pose.
+      nd.X.R = ApplyLimit(*nd.Limit, nd.Rest, nd.X.R);
+      nd.Local = ComposeTRS(nd.X.T, nd.X.R, nd.X.S);
+      nd.Dirty = true;
+      positional = false;
+    }
+  }
+  this->Positional = positional;
+
+  // FK over the tree; bone lengths.
+  for (int t = 0; t < count; ++t)
+  {
+    Node& nd = this->Nodes[topo[t]];
+    Mat4 scratch;
+    nd.World = AffineMultiply(this->ParentFrame(nd, scratch), nd.Local);
+    nd.P = Vec3(nd.World[3]);
+    nd.Length = nd.Active ? glm::length(nd.P - this->Nodes[nd.Parent].P) : 0.0;
+  }
+  return nullptr;
+}
+
+// One backward and one forward pass over the tree.
+void FABRIKSolver::Passes()
+{
+  Node* nodes = this->Nodes.data();
+  const int* topo = this->Topo.data();
+  const int count = this->NodeCount;
+  for (int t = 0; t < count; ++t)
+  {
+    Node& nd = nodes[topo[t]];
+    nd.Acc = nd.TargetSum;
+    nd.Count = nd.TargetCount;
+  }
+  // Backward: children first; a sub-base averages what its branches (and target) propose.
+  for (int t = count - 1; t >= 0; --t)
+  {
+    Node& nd = nodes[topo[t]];
+    nd.B = nd.Count > 0.0 ? (nd.Count == 1.0 ? nd.Acc : nd.Acc / nd.Count) : nd.P;
+    if (nd.Active)
+    {
+      Node& parent = nodes[nd.Parent];
+      parent.Acc += nd.B + nd.Length * Direction(parent.P - nd.B, parent.P - nd.P);
+      parent.Count += 1.0;
+    }
+  }
+  // Forward: tops stay where their (unmoved) parent frames put them.
+  this->Forward();
+}
+
+// Turns the rotating joints toward the positions in P (parents first), applies damping and
+// limits, and runs FK: P becomes the true pose.
+void FABRIKSolver::Rigidify(bool damp)
+{
+  Node* nodes = this->Nodes.data();
+  const int* topo = this->Topo.data();
+  const int count = this->NodeCount;
+  const double maxStep = this->Settings.MaxStepAngle;
+  const bool clampStep = damp && maxStep > 0.0;
+  const double cosHalf = std::cos(0.5 * maxStep);
+  const double sinHalf = std::sin(0.5 * maxStep);
+  for (int t = 0; t < count; ++t)
+  {
+    Node& nd = nodes[topo[t]];
+    Mat4 scratch;
+    const Mat4& frame = this->ParentFrame(nd, scratch);
+    const Vec3 origin = TransformPoint(frame, Vec3(nd.Local[3]));
+    if (nd.ChildCount == 1 && !nd.Limit && !clampStep)
+    {
+      // The common case, kept short (it is a dependency chain down the tree): the target
+      // direction in the parent frame only needs the adjugate of the frame, and the
+      // rotation is built as a matrix.
+      const Node& child = nodes[this->Children[nd.ChildBegin]];
+      const glm::dmat3 linear(nd.Local); // R * S
+      const Vec3 c0(frame[0]), c1(frame[1]), c2(frame[2]);
+      const Vec3 x01 = glm::cross(c0, c1), x12 = glm::cross(c1, c2), x20 = glm::cross(c2, c0);
+      const Vec3 r = child.P - origin;
+      Vec3 to(glm::dot(x12, r), glm::dot(x20, r), glm::dot(x01, r)); // det(M) M^-1 r
+      if (glm::dot(c0, x12) < 0.0)
+      {
+        to = -to;
+      }
+      const glm::dmat3 turned = MinimalRotationMatrix(linear * Vec3(child.Local[3]), to) * linear;
+      nd.Local[0] = glm::dvec4(turned[0], 0.0);
+      nd.Local[1] = glm::dvec4(turned[1], 0.0);
+      nd.Local[2] = glm::dvec4(turned[2], 0.0);
+      nd.Dirty = true;
+    }
+    else if (nd.ChildCount > 0)
+    {
+      const glm::dmat3 linear(nd.Local); // R * S
+      const glm::dmat3 inv = glm::inverse(glm::dmat3(frame));
+      Quat q;
+      if (nd.ChildCount == 1)
+      {
+        const Node& child = nodes[this->Children[nd.ChildBegin]];
+        const Vec3 from = linear * Vec3(child.Local[3]);
+        const Vec3 to = inv * (child.P - origin);
+        q = (nd.Limit && nd.Limit->Kind == JointLimit::Hinge)
+          ? HingeRotation(nd.HingeAxis, from, to)
+          : MinimalRotation(from, to);
+      }
+      else
+      {
+        for (int c = 0; c < nd.ChildCount; ++c)
+        {
+          const Node& child = nodes[this->Children[nd.ChildBegin + c]];
+          this->From[c] = linear * Vec3(child.Local[3]);
+          this->To[c] = inv * (child.P - origin);
+        }
+        q = BestFitRotation(
+          this->From.data(), this->To.data(), nd.ChildCount, Quat(1.0, 0.0, 0.0, 0.0));
+      }
+      if (clampStep)
+      {
+        q = ClampRotationAngle(q, cosHalf, sinHalf);
+      }
+      if (nd.Limit)
+      {
+        nd.X.R = ApplyLimit(*nd.Limit, nd.Rest, glm::normalize(q * nd.X.R));
+        nd.Local = ComposeTRS(nd.X.T, nd.X.R, nd.X.S);
+      }
+      else
+      {
+        // T * (q R) * S without re-decomposing: only the rotation changes.
+        const glm::dmat3 turned = glm::mat3_cast(q) * linear;
+        nd.Local[0] = glm::dvec4(turned[0], 0.0);
+        nd.Local[1] = glm::dvec4(turned[1], 0.0);
+        nd.Local[2] = glm::dvec4(turned[2], 0.0);
+      }
+      nd.Dirty = true;
+    }
+    nd.World = AffineMultiply(frame, nd.Local);
+    nd.P = origin;
+  }
+}
+
+// Forward pass alone: every active node placed at its bone length from its parent toward
+// B. Restores the bone lengths of any set of B positions.
+void FABRIKSolver::Forward()
+{
+  Node* nodes = this->Nodes.data();
+  const int* topo = this->Topo.data();
+  for (int t = 0; t < this->NodeCount; ++t)
+  {
+    Node& nd = nodes[topo[t]];
+    if (nd.Active)
+    {
+      const Vec3& base = nodes[nd.Parent].P;
+      nd.P = base + nd.Length * Direction(nd.B - base, nd.P - base);
+    }
+  }
+}
+
+// Extrapolation for the slow regimes of FABRIK (chains nearly straight or folded, where an
+// iteration is an alternating projection between nearly tangent spheres and the error
+// shrinks by only cos^2 of the joint angle). When two successive iterations moved the
+// joints along nearly the same direction, search along that direction: first the Aitken
+// step rho / (1 - rho) (rho the ratio of the step sizes; a plain step when rho ~ 1), then
+// doubling while the goal distance keeps falling; the best length-restored candidate is
+// kept. Returns whether the displacement of this iteration was kept as the next reference.
+bool FABRIKSolver::Accelerate(bool haveStep)
+{
+  Node* nodes = this->Nodes.data();
+  const int count = this->NodeCount;
+  if (!haveStep)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      nodes[i].Step = nodes[i].P - nodes[i].Prev;
+    }
+    return true;
+  }
+  double dd = 0.0, dp = 0.0, pp = 0.0;
+  for (int i = 0; i < count; ++i)
+  {
+    const Vec3 step = nodes[i].P - nodes[i].Prev;
+    dd += glm::dot(step, step);
+    dp += glm::dot(step, nodes[i].Step);
+    pp += glm::dot(nodes[i].Step, nodes[i].Step);
+  }
+  if (!(dd > 0.0) || !(pp > 0.0) || dp < 0.99 * std::sqrt(dd * pp) || dd < 0.04 * pp)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      nodes[i].Step = nodes[i].P - nodes[i].Prev;
+    }
+    return true;
+  }
+  const double rho = std::sqrt(dd / pp);
+  double best = this->GoalDistance();
+  for (int i = 0; i < count; ++i)
+  {
+    nodes[i].Base = nodes[i].P;
+    nodes[i].Best = nodes[i].P;
+  }
+  double f = rho < 0.95 ? rho / (1.0 - rho) : 1.0;
+  for (int trial = 0; trial < 8; ++trial, f *= 2.0)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      nodes[i].B = nodes[i].Base + f * (nodes[i].Base - nodes[i].Prev);
+      nodes[i].P = nodes[i].Base;
+    }
+    this->Forward();
+    const double d = this->GoalDistance();
+    if (!(d < best))
+    {
+      break;
+    }
+    best = d;
+    for (int i = 0; i < count; ++i)
+    {
+      nodes[i].Best = nodes[i].P;
+    }
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    nodes[i].P = nodes[i].Best;
+  }
+  return false;
+}
+
+// FABRIK cannot bend a straight chain whose line passes through the target: every pass
+// keeps the joints on that line. Such a start (single goal) is bent slightly off the line
+// first, every bone tilted by about 0.1 rad toward one perpendicular.
+bool FABRIKSolver::Unfold()
+{
+  Node* nodes = this->Nodes.data();
+  const int* topo = this->Topo.data();
+  const Vec3 top = nodes[topo[0]].P;
+  const Vec3 line = this->Goals[0].Target - top;
+  const double lineLength = glm::length(line);
+  if (this->NodeCount < 2 || !(lineLength > 0.0))
+  {
+    return false;
+  }
+  const Vec3 dir = line / lineLength;
+  for (int t = 1; t < this->NodeCount; ++t)
+  {
+    const Node& nd = nodes[topo[t]];
+    const Vec3 bone = nd.P - nodes[nd.Parent].P;
+    if (glm::length(glm::cross(bone, dir)) > 1e-9 * nd.Length)
+    {
+      return false; // not collinear: FABRIK bends it as usual
+    }
+  }
+  const Vec3 side = AnyPerpendicular(dir);
+  for (int t = 1; t < this->NodeCount; ++t)
+  {
+    Node& nd = nodes[topo[t]];
+    nd.B = nd.P + (0.1 * t) * nd.Length * side;
+  }
+  this->Forward();
+  return true;
+}
+
+double FABRIKSolver::GoalDistance() const
+{
+  double worst = 0.0;
+  for (std::size_t g = 0; g < this->Goals.size(); ++g)
+  {
+    worst = std::max(worst, glm::length(this->Nodes[this->GoalNode[g]].P - this->Goals[g].Target));
+  }
+  return worst;
+}
+
+bool FABRIKSolver::Run()
+{
+  if (!this->CheckInputs().empty())
+  {
+    return false;
+  }
+  const int numGoals = static_cast<int>(this->Goals.size());
+  this->Reserve(static_cast<int>(this->Skeleton.Parents.size()), numGoals);
+  if (this->Build())
+  {
+    return false;
+  }
+  const IKSettings& settings = this->Settings;
+  const bool unfolded = numGoals == 1 && settings.MaxIterations > 0 &&
+    this->GoalDistance() > settings.Tolerance && this->Unfold();
+  int iterations = 0;
+  if (this->Positional)
+  {
+    bool moved = false;
+    if (numGoals == 1 && settings.MaxIterations > 0 && this->NodeCount > 1)
+    {
+      // Out of reach: the optimum is the straight chain at the target, FABRIK's limit.
+      const Node& top = this->Nodes[this->Topo[0]];
+      double reach = 0.0;
+      for (int t = 1; t < this->NodeCount; ++t)
+      {
+        reach += this->Nodes[this->Topo[t]].Length;
+      }
+      const Vec3 toTarget = this->Goals[0].Target - top.P;
+      if (glm::length(toTarget) > reach && this->GoalDistance() > settings.Tolerance)
+      {
+        const Vec3 dir = Direction(toTarget, toTarget);
+        for (int t = 1; t < this->NodeCount; ++t)
+        {
+          Node& nd = this->Nodes[this->Topo[t]];
+          nd.P = this->Nodes[nd.Parent].P + nd.Length * dir;
+        }
+        iterations = 1;
+        moved = true;
+      }
+    }
+    bool haveStep = false;
+    while (!moved && iterations<settings.MaxIterations&& this->GoalDistance()> settings.Tolerance)
+    {
+      for (int i = 0; i < this->NodeCount; ++i)
+      {
+        this->Nodes[i].Prev = this->Nodes[i].P;
+      }
+      this->Passes();
+      ++iterations;
+      haveStep = this->Accelerate(haveStep);
+    }
+    if (iterations > 0 || unfolded)
+    {
+      this->Rigidify(false);
+    }
+  }
+  else
+  {
+    while (iterations<settings.MaxIterations&& this->GoalDistance()> settings.Tolerance)
+    {
+      this->Passes();
+      this->Rigidify(true);
+      ++iterations;
+    }
+  }
+
+  // P is now FK of the final rotations (Rigidify, or Build when nothing moved).
+  const double distance = this->GoalDistance();
+  const Span<Mat4> pose = this->Skeleton.PoseLocal;
+  for (int i = 0; i < this->NodeCount; ++i)
+  {
+    const Node& nd = this->Nodes[i];
+    if (nd.Dirty)
+    {
+      pose[nd.Joint] = nd.Local;
+    }
+  }
+  this->Unbuild();
+  this->Result.Iterations = iterations;
+  this->Result.Distance = distance;
+  this->Result.Reached = distance <= settings.Tolerance;
+  return true;
+}
+
+} // namespace armature
