@@ -49,7 +49,7 @@ public:
       message = message.substr(message.find('\n') + 1);
     }
     const std::size_t prefix = message.find("): ");
-    if (prefix != std::string::npos && prefix < 80)
+    if (prefix < 80) // npos when absent
     {
       message = message.substr(prefix + 3);
     }

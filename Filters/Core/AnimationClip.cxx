@@ -70,8 +70,11 @@ std::string AnimationClip::Validate(std::size_t numberOfJoints) const
     const std::string e = ValidateTrack(ch.View());
     if (!e.empty())
     {
-      return where + " (" + PathName(ch.Path) + " of joint " + std::to_string(ch.Joint) +
-        "): " + e;
+      std::string message = where;
+      message += " (";
+      message += PathName(ch.Path);
+      message += " of joint " + std::to_string(ch.Joint) + "): " + e;
+      return message;
     }
   }
   return std::string();
