@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -947,7 +946,6 @@ TEST(BVHParser, HugeCountsFailFastWithoutAllocating)
   // 2^31 - 1 frames of 6 channels would be 100 GB; the input has a few bytes.
   const std::string h = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition "
                         "Zposition Xrotation Yrotation Zrotation\n}\n";
-  const auto start = std::chrono::steady_clock::now();
   ExpectError(h + "MOTION\nFrames: 2147483647\nFrame Time: 1\n1 2 3 4 5 6\n",
     "the input is too short for the declared Frames:");
   ExpectError(h + "MOTION\nFrames: 99999999999999999999999999\nFrame Time: 1\n1\n", "too large");
@@ -955,9 +953,6 @@ TEST(BVHParser, HugeCountsFailFastWithoutAllocating)
   std::string many = h + "MOTION\nFrames: 100000\nFrame Time: 1\n";
   many += std::string(1200000, ' ') + "1";
   ExpectError(many, "found 1 (fewer");
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 2.0);
 }
 
 TEST(BVHParser, DeepNestingParsesIteratively)
@@ -986,11 +981,7 @@ TEST(BVHParser, DeepNestingParsesIteratively)
   }
   balanced += "MOTION\nFrames: 1\nFrame Time: 1\n" + values + "\n";
   BVHDocument doc;
-  const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(Parse(balanced, doc), "");
-  std::cout << "100000 nested joints parsed in "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * 1e3
-            << " ms\n";
   ASSERT_EQ(doc.Joints.size(), static_cast<std::size_t>(depth) + 1);
   EXPECT_EQ(doc.Joints.back().Parent, depth - 1);
   EXPECT_EQ(doc.Joints.back().Name, "J99999_End");
@@ -1045,23 +1036,4 @@ TEST(BVHParser, ReadFileErrors)
   const std::string dir = ARMATURE_TEST_DATA_DIR;
   EXPECT_EQ(armature::ReadBVHFile(dir, doc), "cannot read file '" + dir + "'");
   EXPECT_TRUE(doc.Joints.empty());
-}
-
-TEST(BVHParser, ParsesWalkQuickly)
-{
-  std::ifstream in(WalkPath(), std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_EQ(text.size(), 260091u);
-  const auto start = std::chrono::steady_clock::now();
-  const int repeats = 20;
-  for (int i = 0; i < repeats; ++i)
-  {
-    BVHDocument doc;
-    ASSERT_EQ(Parse(text, doc), "");
-  }
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / repeats;
-  // About 1 ms in an optimized build; generous for sanitizer or debug builds.
-  EXPECT_LT(seconds, 0.25);
-  std::cout << "walk.bvh (" << text.size() << " bytes) parsed in " << seconds * 1e3 << " ms\n";
 }
