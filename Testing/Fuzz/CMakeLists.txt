@@ -40,5 +40,7 @@ function(armature_add_fuzzer name)
   target_link_options(${name} PRIVATE ${ARMATURE_FUZZ_FLAGS})
 endfunction()
 
+# corpus FuzzBVHParser: bvh
 armature_add_fuzzer(FuzzBVHParser)
+# corpus FuzzSkeletonAndSkinning: skinning
 armature_add_fuzzer(FuzzSkeletonAndSkinning)
