@@ -32,8 +32,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersSources FiltersHybrid IOGeometry IOXML IOLegacy
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingLabel RenderingFreeType
-  InteractionStyle IOImage TestingCore TestingRendering
-  OPTIONAL_COMPONENTS Python)
+  InteractionStyle IOImage IOMovie TestingCore TestingRendering
+  OPTIONAL_COMPONENTS Python IOOggTheora)
 find_package(glm REQUIRED)
 
 # The VTK-free math core: plain C++17 + GLM. Compiled once as an object library and
@@ -43,7 +43,7 @@ add_subdirectory(Filters/Core)
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
-  REQUEST_MODULES   Armature::Filters
+  REQUEST_MODULES   Armature::Filters Armature::Rendering
   PROVIDES_MODULES  armature_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 

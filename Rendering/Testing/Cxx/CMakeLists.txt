@@ -1,0 +1,11 @@
+# Unit tests (no baseline) and regression image tests (baselines in ../Data/Baseline, compared
+# by vtkRegressionTestImage). All need a display: run them under xvfb-run.
+vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
+  NO_DATA
+  TestSkeletonGlyphFilter.cxx,NO_VALID
+  TestSkinWeightColoring.cxx,NO_VALID
+  TestSkeletonAnimationPlayer.cxx,NO_VALID
+  TestSeedArmPoses.cxx
+  TestSkinWeightDisplay.cxx
+  )
+vtk_test_cxx_executable(vtkArmatureRenderingCxxTests tests RENDERING_FACTORY)
