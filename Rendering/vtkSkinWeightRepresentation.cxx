@@ -4,7 +4,8 @@
 
 #include "vtkActor.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkDataSetMapper.h"
+#include "vtkCompositePolyDataMapper.h"
+#include "vtkDataSetSurfaceFilter.h"
 #include "vtkLookupTable.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -18,7 +19,8 @@ vtkStandardNewMacro(vtkSkinWeightRepresentation);
 
 vtkSkinWeightRepresentation::vtkSkinWeightRepresentation()
 {
-  this->Mapper->SetInputConnection(this->Coloring->GetOutputPort());
+  this->Surface->SetInputConnection(this->Coloring->GetOutputPort());
+  this->Mapper->SetInputConnection(this->Surface->GetOutputPort());
   this->Mapper->SetScalarModeToUsePointFieldData();
   this->Mapper->SelectColorArray("Weight");
   this->Mapper->SetColorModeToMapScalars();
@@ -155,8 +157,10 @@ void vtkSkinWeightRepresentation::UpdateColors()
   {
     return;
   }
-  // Update keeps the time step the mapper asked for (stored in the same output information).
-  this->Coloring->Update();
+  // Update the stage the mapper reads: the time step requested on the mapper's input (by
+  // vtkSkeletonAnimationPlayer) is stored in that stage's output information, so this update
+  // happens at that time. Updating the colouring filter itself would not see that request.
+  this->Surface->Update();
   vtkStringArray* names = nullptr;
   if (this->Coloring->GetNumberOfInputConnections(1) > 0)
   {

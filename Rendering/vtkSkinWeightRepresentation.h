@@ -3,8 +3,10 @@
  * @brief   A prop that draws a skinned mesh coloured by its weights, with a scalar bar.
  *
  * Connect the mesh (bind pose or skinned: vtkSkinningFilter passes JOINTS_n / WEIGHTS_n
- * through) and, optionally, the skeleton (for joint names). A vtkSkinWeightColoring feeds a
- * vtkDataSetMapper and a vtkActor; a vtkScalarBarActor shows the legend:
+ * through) and, optionally, the skeleton (for joint names). The mesh may be any vtkDataSet or
+ * a composite of them (the glTF character reader's multiblock): a vtkSkinWeightColoring and a
+ * vtkDataSetSurfaceFilter (both run block by block) feed a vtkCompositePolyDataMapper and a
+ * vtkActor; a vtkScalarBarActor shows the legend:
  *
  * - JOINT_WEIGHT: the weight of one joint (JointName or JointIndex; the legend is titled
  *   with the joint name) with the continuous
@@ -29,7 +31,8 @@
 class vtkActor;
 class vtkAlgorithmOutput;
 class vtkDataObject;
-class vtkDataSetMapper;
+class vtkCompositePolyDataMapper;
+class vtkDataSetSurfaceFilter;
 class vtkLookupTable;
 class vtkScalarBarActor;
 class vtkSkinWeightColoring;
@@ -114,7 +117,8 @@ protected:
   void UpdateColors();
 
   vtkNew<vtkSkinWeightColoring> Coloring;
-  vtkNew<vtkDataSetMapper> Mapper;
+  vtkNew<vtkDataSetSurfaceFilter> Surface;
+  vtkNew<vtkCompositePolyDataMapper> Mapper;
   vtkNew<vtkActor> Actor;
   vtkNew<vtkLookupTable> Colors;
   vtkNew<vtkScalarBarActor> ScalarBar;
