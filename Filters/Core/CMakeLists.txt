@@ -5,6 +5,9 @@ add_library(ArmatureCore OBJECT
   Skeleton.cxx
   ForwardKinematicsJob.cxx
   SkinningJob.cxx
+  DualQuaternionSkinningJob.cxx
+  SkinWeights.cxx
+  SkinWeightTools.cxx
   KeyframeTrack.cxx
   AnimationClip.cxx
   BVHParser.cxx
@@ -18,3 +21,9 @@ set_target_properties(ArmatureCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ArmatureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(ArmatureCore PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(ArmatureCore PUBLIC glm::glm)
+# Automatic skin weights: OpenMesh for the mesh connectivity, Eigen's sparse Cholesky for the
+# bone heat solves. Both stay private (only SkinWeights*.cxx and SkinWeightsMesh.h include
+# them); targets consuming $<TARGET_OBJECTS:ArmatureCore> link OpenMeshCore themselves.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+target_link_libraries(ArmatureCore PRIVATE Eigen3::Eigen OpenMeshCore)

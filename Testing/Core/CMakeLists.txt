@@ -6,6 +6,8 @@ add_executable(ArmatureCoreTests
   TestSkeletonHierarchy.cxx
   TestForwardKinematics.cxx
   TestSkinningJob.cxx
+  TestDualQuaternionSkinning.cxx
+  TestSkinWeights.cxx
   TestKeyframeTrack.cxx
   TestBVHParser.cxx
   TestInverseKinematics.cxx

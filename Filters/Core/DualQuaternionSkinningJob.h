@@ -1,0 +1,102 @@
+// Dual-quaternion skinning (Kavan, Collins, Zara and O'Sullivan, "Geometric Skinning with
+// Approximate Dual Quaternion Blending", ACM TOG 27(4), 2008) on raw interleaved arrays, with
+// the paper's two-phase treatment of scale and shear.
+//
+// Same shape as SkinningJob (and the same InfluenceSet / VertexStream / ScalarType types): the
+// palette is prepared once per pose by DualQuaternionPalette::Build, then
+// DualQuaternionSkinningJob::Run skins disjoint vertex ranges, thread-safe.
+#ifndef DualQuaternionSkinningJob_h
+#define DualQuaternionSkinningJob_h
+
+#include "ArmatureMath.h"
+#include "ArmatureSpan.h"
+#include "SkinningJob.h"
+
+#include <string>
+#include <vector>
+
+namespace armature
+{
+
+/// One joint of the DQS palette: its skinning matrix S = M_ia M_id^-1 split as
+///
+///   S = C * K,   C = [R | t] rigid (det R = +1), K = [P | c - P c] (affine, fixes the pivot c),
+///
+/// where R is the rotation nearest to S's linear part A (polar decomposition via the SVD,
+/// A = U S V^T, R = U V^T with the sign of U's last column chosen so that det R = +1), P =
+/// R^T A the residual stretch/shear (symmetric positive semi-definite unless S mirrors, in which
+/// case P holds the reflection), c the joint's bind position. C is stored as a unit dual
+/// quaternion. For a rigid joint (|P - I| <= 1e-10) K is the identity and Rigid is true.
+struct DualQuaternionJoint
+{
+  double Real[4];           ///< rotation quaternion (x, y, z, w), unit, w >= 0 not guaranteed
+  double Dual[4];           ///< dual part (x, y, z, w): 0.5 * (t, 0) * Real
+  Affine34<double> Stretch; ///< K, row-major 3x4 (identity when Rigid)
+  Affine34<double> Matrix;  ///< S itself (single-influence vertices use it directly)
+  bool Rigid = true;
+};
+
+/// The per-pose DQS palette.
+struct DualQuaternionPalette
+{
+  std::vector<DualQuaternionJoint> Joints; ///< #J
+  bool AllRigid = true;                    ///< every joint rigid: the stretch phase is skipped
+
+  /// skinning: #J skinning matrices S_j (finite, affine; singular allowed: a bone scaled to
+  /// zero); pivots: #J bind positions c_j (the origin of M_jd), or empty for the origin.
+  /// The pivot only matters for non-rigid joints: their stretch is applied about it, so a
+  /// joint scaled in place scales its vertices about the joint, not about the world origin.
+  /// Returns "" or a message naming the joint and the problem. Allocates only when #J grows.
+  std::string Build(Span<const Mat4> skinning, Span<const Vec3> pivots);
+};
+
+/// The bind positions c_j = origin of inverse(InverseBind_j), the pivots for Build.
+void BindPositions(Span<const Mat4> inverseBind, std::vector<Vec3>& out);
+
+/// Skins positions, normals and tangents of #V vertices by dual-quaternion blending.
+///
+/// Per vertex, with the non-zero influences (w_i, j_i) in set order:
+///   - no influence (all weights zero): the rest position is kept and the vertex counted;
+///   - a single joint (every non-zero weight on the same joint): v_a = S_j v_d, exactly what
+///     linear blend skinning gives (the palette matrix itself, whatever the weights' sum);
+///   - otherwise (Kavan's two-phase skinning):
+///       K_b = sum w_i K_i / sum w_i                      (phase 1: stretch, linear blend)
+///       q_b = sum w_i s_i q_i, s_i = sign(<r_0, r_i>)    (phase 2: rigid, dual quaternions)
+///     where r_i is the real part of q_i and r_0 that of the first influence, so every
+///     quaternion is taken in the hemisphere of the first (antipodality: q and -q are the same
+///     rotation, the blend takes the short way). q_b / |real(q_b)| is a unit dual quaternion
+///     [R_b | t_b], and v_a = R_b (K_b v_d) + t_b. <r_0, q_b> >= w_0 > 0, so the normalisation
+///     never divides by zero. For rigid palettes K_b is the identity and phase 1 is skipped.
+///   - normals: by the cofactor of the linear part L = R_b L(K_b), i.e. rotated by R_b (exactly,
+///     when the joints are rigid) after K_b's inverse-transpose, then renormalised; tangents by L,
+///     renormalised, w kept.
+///
+/// Weights always act relative to their sum (the dual quaternion is normalised by
+/// construction and K_b is divided by the weight sum): there is no un-normalised DQS.
+/// Influences with zero weight are skipped and bad joint indices are skipped, as in
+/// SkinningJob (call CheckInfluences first to report them).
+///
+/// Accuracy: computed in double precision and rounded once when stored. For rigid skeletons
+/// the result is the exact DQS; for joints with scale or shear it is the two-phase
+/// approximation above (exact for single-joint vertices and for blends of joints with equal
+/// stretch about the same pivot), never a silent rigid truncation.
+struct DualQuaternionSkinningJob
+{
+  std::size_t NumberOfVertices = 0;
+  const DualQuaternionPalette* Palette = nullptr; ///< built for the current pose
+  Span<const InfluenceSet> Influences;            ///< #S sets
+  VertexStream Points;                            ///< required
+  VertexStream Normals;                           ///< optional (In == nullptr: none)
+  VertexStream Tangents;                          ///< optional
+
+  /// "" when the job is well formed (non-null arrays, supported types and components).
+  std::string Validate() const;
+
+  /// Skins vertices [begin, end). Thread-safe for disjoint ranges. Returns the number of
+  /// vertices in the range whose weights are all zero.
+  std::size_t Run(std::size_t begin, std::size_t end) const;
+};
+
+} // namespace armature
+
+#endif
