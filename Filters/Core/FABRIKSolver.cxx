@@ -136,6 +136,7 @@ const char* FABRIKSolver::Build()
         nd.TargetCount = 0;
         nd.TargetSum = Vec3(0.0);
         nd.Limit = nullptr;
+        nd.Anchor = false;
         nd.Local = pose[j];
       }
       Node& nd = this->Nodes[node];
@@ -219,6 +220,10 @@ const char* FABRIKSolver::Build()
     {
       positional = false; // hangs below a joint another chain moves
     }
+    if (nd.Parent >= 0)
+    {
+      this->Nodes[nd.Parent].Anchor = true;
+    }
   }
   for (int i = 0; i < count; ++i)
   {
@@ -261,8 +266,16 @@ const char* FABRIKSolver::Build()
   {
     Node& nd = this->Nodes[topo[t]];
     Mat4 scratch;
-    nd.World = AffineMultiply(this->ParentFrame(nd, scratch), nd.Local);
-    nd.P = Vec3(nd.World[3]);
+    const Mat4& frame = this->ParentFrame(nd, scratch);
+    if (nd.Anchor)
+    {
+      nd.World = AffineMultiply(frame, nd.Local);
+      nd.P = Vec3(nd.World[3]);
+    }
+    else
+    {
+      nd.P = TransformPoint(frame, Vec3(nd.Local[3]));
+    }
     nd.Length = nd.Active ? glm::length(nd.P - this->Nodes[nd.Parent].P) : 0.0;
   }
   return nullptr;
@@ -333,6 +346,10 @@ void FABRIKSolver::Rigidify(bool damp)
       nd.Local[1] = glm::dvec4(turned[1], 0.0);
       nd.Local[2] = glm::dvec4(turned[2], 0.0);
       nd.Dirty = true;
+      nd.World = Mat4(glm::dmat3(frame) * turned); // it has a child: its frame is needed
+      nd.World[3] = glm::dvec4(origin, 1.0);
+      nd.P = origin;
+      continue;
     }
     else if (nd.ChildCount > 0)
     {
@@ -378,7 +395,10 @@ void FABRIKSolver::Rigidify(bool damp)
       }
       nd.Dirty = true;
     }
-    nd.World = AffineMultiply(frame, nd.Local);
+    if (nd.Anchor)
+    {
+      nd.World = AffineMultiply(frame, nd.Local);
+    }
     nd.P = origin;
   }
 }

@@ -76,6 +76,7 @@ private:
     bool Active;      // the edge from Parent is a chain bone (Parent is the parent joint)
     bool GapIdentity; // parent frame == Parent's frame
     bool Dirty;       // rotation changed, write back
+    bool Anchor;      // some node's parent frame hangs from this one: World is kept
     int ChildBegin;   // active children, into Children
     int ChildCount;
     int TargetCount; // goals whose effector this is
