@@ -1,2 +1,3 @@
 add_subdirectory(CommandLine)
 add_subdirectory(SeedArmData)
+add_subdirectory(ArmSkinning)

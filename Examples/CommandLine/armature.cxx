@@ -16,6 +16,15 @@ void Usage(std::ostream& os)
         "      statistics of a skinned mesh (.vtp, .vtu)\n"
         "  skin MESH.vtp|.vtu SKELETON.vtp -o OUT.vtp|.vtu [--time T] [--no-normalize]\n"
         "      skins the mesh with the skeleton (posed at time T of its stored clip)\n"
+        "  render [FILE | MESH SKELETON.vtp] -o OUT.png [--time T | --frames DIR [--fps N]]\n"
+        "         [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels] [--weights JOINT |\n"
+        "         --dominant] [--clip K|NAME]\n"
+        "      renders off screen a glTF character (.gltf, .glb), a mesh skinned by a\n"
+        "      skeleton, or a skeleton (.vtp); no FILE: the bundled character (RiggedFigure,\n"
+        "      CC-BY 4.0 Cesium). --skeleton draws the bones over the semi-transparent mesh,\n"
+        "      --weights colours the mesh by one joint's weight, --dominant by its dominant\n"
+        "      joint; --frames writes every frame (DIR/frame_NNNN.png), --movie an Ogg Theora\n"
+        "      movie\n"
         "\n"
         "Errors go to stderr with exit code 1 (2 for usage errors).\n";
 }
@@ -37,6 +46,10 @@ int main(int argc, char** argv)
   if (command == "skin")
   {
     return armature::cli::Skin(argc - 2, argv + 2);
+  }
+  if (command == "render")
+  {
+    return armature::cli::Render(argc - 2, argv + 2);
   }
   std::cerr << "armature: unknown command '" << command << "'\n\n";
   Usage(std::cerr);

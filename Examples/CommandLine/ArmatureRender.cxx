@@ -1,0 +1,532 @@
+// `armature render`: off-screen pictures of a character, a skinned mesh or a skeleton, at one
+// time of its clip or for every frame (PNG files, or an Ogg Theora movie where VTK has one).
+#include "ArmatureCLIUtilities.h"
+#include "ArmatureCommands.h"
+#include "ArmatureSeedArm.h"
+
+#include "vtkSkeletonAnimationPlayer.h"
+#include "vtkSkeletonGlyphFilter.h"
+#include "vtkSkeletonReader.h"
+#include "vtkSkeletonRepresentation.h"
+#include "vtkSkinWeightColoring.h"
+#include "vtkSkinWeightRepresentation.h"
+#include "vtkSkinningFilter.h"
+#if __has_include("vtkGLTFCharacterReader.h")
+#include "vtkGLTFCharacterReader.h"
+#define ARMATURE_RENDER_GLTF 1
+#endif
+
+#include "vtkActor.h"
+#include "vtkBoundingBox.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkCompositePolyDataMapper2.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#ifdef ARMATURE_HAVE_OGG_THEORA
+#include "vtkOggTheoraWriter.h"
+#endif
+
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace armature
+{
+namespace cli
+{
+namespace
+{
+
+const char* const RenderUsage =
+  "usage: armature render [FILE | MESH.vtp|.vtu SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
+  "                       [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels]\n"
+  "                       [--weights JOINT | --dominant] [--clip K|NAME] -o OUT.png\n";
+
+/// What is drawn: a mesh (skinned, or none) and a skeleton, and where time comes from.
+struct Scene
+{
+  std::string Description;
+  vtkSmartPointer<vtkAlgorithm> TimeSource;
+  vtkSmartPointer<vtkAlgorithm> MeshSource; ///< output 0: the skinned mesh, or null
+  vtkSmartPointer<vtkAlgorithm> SkeletonSource;
+  int SkeletonPort = 0;
+  double LeafBoneLength = 0.5;
+  std::vector<vtkSmartPointer<vtkObject>> Keep; ///< upstream objects kept alive
+};
+
+/// The bundled character, found next to an installed binary or in the source tree.
+std::string DefaultCharacter()
+{
+  if (const char* env = std::getenv("ARMATURE_DEFAULT_CHARACTER"))
+  {
+    return env;
+  }
+  std::vector<std::string> candidates;
+#ifdef ARMATURE_INSTALLED_CHARACTER
+  candidates.push_back(ARMATURE_INSTALLED_CHARACTER);
+#endif
+#ifdef ARMATURE_SOURCE_CHARACTER
+  candidates.push_back(ARMATURE_SOURCE_CHARACTER);
+#endif
+  for (const std::string& c : candidates)
+  {
+    if (vtksys::SystemTools::FileExists(c, true))
+    {
+      return c;
+    }
+  }
+  return std::string();
+}
+
+/// The seed's arm, built in code: the fallback when no character file is available.
+void SeedArm(Scene& scene)
+{
+  auto skeleton = example::MakeArmSkeleton();
+  auto animation = example::MakeArmAnimation(skeleton->GetOutputPort());
+  auto skinning = vtkSmartPointer<vtkSkinningFilter>::New();
+  skinning->SetInputData(example::MakeArmMesh(true));
+  skinning->SetSkeletonConnection(animation->GetOutputPort());
+  scene.Description = "the seed arm";
+  scene.TimeSource = animation;
+  scene.MeshSource = skinning;
+  scene.SkeletonSource = animation;
+  scene.LeafBoneLength = example::ArmLeafBoneLength;
+  scene.Keep.push_back(skeleton);
+}
+
+bool IsIndex(const std::string& s)
+{
+  return !s.empty() &&
+    std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+/// Sets up `scene` from the positional arguments. Returns "" or an error.
+std::string LoadScene(const std::vector<std::string>& files,
+  const std::string& clip,
+  Scene& scene,
+  ErrorCapture& errors)
+{
+  std::string file = files.empty() ? DefaultCharacter() : files[0];
+  if (files.empty() && file.empty())
+  {
+    SeedArm(scene);
+    return std::string();
+  }
+  if (!vtksys::SystemTools::FileExists(file, true))
+  {
+    return "cannot open " + file;
+  }
+  const std::string ext = Extension(file);
+  if (ext == ".gltf" || ext == ".glb")
+  {
+#ifdef ARMATURE_RENDER_GLTF
+    if (files.size() > 1)
+    {
+      return "a glTF character is one file (it holds its mesh and skeleton)";
+    }
+    auto reader = vtkSmartPointer<vtkGLTFCharacterReader>::New();
+    errors.Watch(reader);
+    reader->SetFileName(file.c_str());
+    if (!clip.empty())
+    {
+      if (clip == "none")
+      {
+        reader->SetActiveClip(-1);
+      }
+      else if (IsIndex(clip))
+      {
+        reader->SetActiveClip(std::atoi(clip.c_str()));
+      }
+      else
+      {
+        reader->SetActiveClipName(clip.c_str());
+      }
+    }
+    auto skinning = vtkSmartPointer<vtkSkinningFilter>::New();
+    errors.Watch(skinning);
+    skinning->SetInputConnection(0, reader->GetOutputPort(0));
+    skinning->SetSkeletonConnection(reader->GetOutputPort(1));
+    scene.Description = vtksys::SystemTools::GetFilenameName(file);
+    scene.TimeSource = skinning;
+    scene.MeshSource = skinning;
+    scene.SkeletonSource = reader;
+    scene.SkeletonPort = 1;
+    return std::string();
+#else
+    return "this build has no glTF character reader";
+#endif
+  }
+  if (ext != ".vtp" && ext != ".vtu")
+  {
+    return "unsupported file type '" + ext + "' (expected .gltf, .glb, .vtp or .vtu)";
+  }
+  auto skeletonReader = vtkSmartPointer<vtkSkeletonReader>::New();
+  errors.Watch(skeletonReader);
+  if (!clip.empty())
+  {
+    if (!IsIndex(clip) && clip != "none")
+    {
+      return "--clip takes an index (or none) for a .vtp skeleton";
+    }
+    skeletonReader->SetActiveClip(clip == "none" ? -1 : std::atoi(clip.c_str()));
+  }
+  if (files.size() == 1)
+  {
+    if (!IsSkeletonFile(file))
+    {
+      return file + " is not a skeleton (no JointName array); give a mesh and its skeleton";
+    }
+    skeletonReader->SetFileName(file.c_str());
+    scene.Description = vtksys::SystemTools::GetFilenameName(file);
+    scene.TimeSource = skeletonReader;
+    scene.SkeletonSource = skeletonReader;
+    return std::string();
+  }
+  std::string error;
+  vtkSmartPointer<vtkPointSet> mesh = ReadPointSet(file, error);
+  if (!mesh)
+  {
+    return error;
+  }
+  if (!vtksys::SystemTools::FileExists(files[1], true) || !IsSkeletonFile(files[1]))
+  {
+    return files[1] + " is not a skeleton file (.vtp with a JointName array)";
+  }
+  skeletonReader->SetFileName(files[1].c_str());
+  auto skinning = vtkSmartPointer<vtkSkinningFilter>::New();
+  errors.Watch(skinning);
+  skinning->SetInputData(0, mesh);
+  skinning->SetSkeletonConnection(skeletonReader->GetOutputPort());
+  scene.Description = vtksys::SystemTools::GetFilenameName(file);
+  scene.TimeSource = skinning;
+  scene.MeshSource = skinning;
+  scene.SkeletonSource = skeletonReader;
+  return std::string();
+}
+
+void MergeBounds(vtkDataObject* data, vtkBoundingBox& box)
+{
+  if (auto* ds = vtkDataSet::SafeDownCast(data))
+  {
+    if (ds->GetNumberOfPoints() > 0)
+    {
+      double b[6];
+      ds->GetBounds(b);
+      box.AddBounds(b);
+    }
+  }
+  else if (auto* cd = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cd->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      MergeBounds(it->GetCurrentDataObject(), box);
+    }
+  }
+}
+
+bool ParseSize(const std::string& text, int& w, int& h)
+{
+  char x = 0;
+  char rest = 0;
+  return std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X') &&
+    w >= 16 && h >= 16 && w <= 8192 && h <= 8192;
+}
+
+} // namespace
+
+int Render(int argc, char** argv)
+{
+  Arguments args;
+  std::string error = args.Parse(argc,
+    argv,
+    { "-o", "--time", "--frames", "--fps", "--movie", "--size", "--weights", "--clip" },
+    { "--skeleton", "--labels", "--dominant" });
+  const bool anyOutput = args.Has("-o") || args.Has("--frames") || args.Has("--movie");
+  if (error.empty() && args.Positional.size() > 2)
+  {
+    error = "too many files";
+  }
+  if (error.empty() && !anyOutput)
+  {
+    error = "nothing to write: give -o OUT.png, --frames DIR or --movie OUT.ogv";
+  }
+  if (error.empty() && args.Has("--time") && (args.Has("--frames") || args.Has("--movie")))
+  {
+    error = "--time is for one picture; --frames and --movie render the whole clip";
+  }
+  if (error.empty() && args.Has("--weights") && args.Has("--dominant"))
+  {
+    error = "--weights and --dominant are exclusive";
+  }
+  int width = 800, height = 600;
+  if (error.empty() && args.Has("--size") && !ParseSize(args.Get("--size"), width, height))
+  {
+    error = "--size expects WxH between 16x16 and 8192x8192, got '" + args.Get("--size") + "'";
+  }
+  double time = 0, fps = 24;
+  const bool timed = args.Has("--time");
+  if (error.empty() && timed)
+  {
+    args.GetNumber("--time", time, error);
+  }
+  if (error.empty() && args.Has("--fps") && args.GetNumber("--fps", fps, error) && !(fps > 0))
+  {
+    error = "--fps must be positive";
+  }
+  if (!error.empty())
+  {
+    std::cerr << RenderUsage << "armature render: error: " << error << "\n";
+    return 2;
+  }
+#ifndef ARMATURE_HAVE_OGG_THEORA
+  if (args.Has("--movie"))
+  {
+    return Fail("render", "this build has no movie writer (VTK::IOOggTheora was not found)");
+  }
+#endif
+
+  ErrorCapture errors;
+  Scene scene;
+  error = LoadScene(args.Positional, args.Get("--clip"), scene, errors);
+  if (!error.empty())
+  {
+    return Fail("render", error);
+  }
+  const bool weights = args.Has("--weights") || args.Has("--dominant");
+  if (weights && !scene.MeshSource)
+  {
+    return Fail("render", "--weights and --dominant need a skinned mesh, not a skeleton alone");
+  }
+  const bool drawSkeleton = args.Has("--skeleton") || args.Has("--labels") || !scene.MeshSource;
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  window->SetMultiSamples(0);
+  window->SetAlphaBitPlanes(1);
+  vtkNew<vtkRenderer> renderer;
+  renderer->GradientBackgroundOn();
+  renderer->SetBackground(0.12, 0.13, 0.15);
+  renderer->SetBackground2(0.36, 0.38, 0.43);
+  renderer->UseFXAAOn();
+  window->AddRenderer(renderer);
+
+  // What the bounds of the animation are computed from (the mapper inputs).
+  std::vector<vtkAlgorithm*> bounded;
+  vtkNew<vtkSkinWeightRepresentation> weightDisplay;
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  vtkNew<vtkCompositePolyDataMapper2> meshMapper;
+  vtkNew<vtkActor> mesh;
+  const double meshOpacity = drawSkeleton ? (weights ? 0.55 : 0.35) : 1.0;
+  if (scene.MeshSource && weights)
+  {
+    weightDisplay->SetInputConnection(scene.MeshSource->GetOutputPort(0));
+    weightDisplay->SetSkeletonConnection(scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
+    errors.Watch(weightDisplay->GetColoring());
+    if (args.Has("--dominant"))
+    {
+      weightDisplay->SetColorModeToDominantJoint();
+    }
+    else if (IsIndex(args.Get("--weights")))
+    {
+      weightDisplay->SetJointIndex(std::atoi(args.Get("--weights").c_str()));
+    }
+    else
+    {
+      weightDisplay->SetJointName(args.Get("--weights").c_str());
+    }
+    weightDisplay->GetActor()->GetProperty()->SetOpacity(meshOpacity);
+    renderer->AddViewProp(weightDisplay);
+    bounded.push_back(weightDisplay->GetColoring());
+  }
+  else if (scene.MeshSource)
+  {
+    surface->SetInputConnection(scene.MeshSource->GetOutputPort(0));
+    meshMapper->SetInputConnection(surface->GetOutputPort());
+    meshMapper->ScalarVisibilityOff();
+    mesh->SetMapper(meshMapper);
+    vtkProperty* p = mesh->GetProperty();
+    p->SetColor(0.85, 0.78, 0.72);
+    p->SetSpecular(0.25);
+    p->SetSpecularPower(20);
+    p->SetOpacity(meshOpacity);
+    if (meshOpacity < 1)
+    {
+      p->BackfaceCullingOn(); // one layer of skin over the bones
+    }
+    renderer->AddActor(mesh);
+    bounded.push_back(surface);
+  }
+  vtkNew<vtkSkeletonRepresentation> skeleton;
+  if (drawSkeleton)
+  {
+    skeleton->SetInputConnection(scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
+    skeleton->GetGlyphFilter()->SetLeafBoneLength(scene.LeafBoneLength);
+    skeleton->SetLabelVisibility(args.Has("--labels"));
+    errors.Watch(skeleton->GetGlyphFilter());
+    renderer->AddViewProp(skeleton);
+    bounded.push_back(skeleton->GetGlyphFilter());
+  }
+  if (meshOpacity < 1)
+  {
+    renderer->SetUseDepthPeeling(1);
+    renderer->SetMaximumNumberOfPeels(8);
+    renderer->SetOcclusionRatio(0.0);
+  }
+
+  vtkNew<vtkSkeletonAnimationPlayer> player;
+  player->SetRenderWindow(window);
+  player->SetTimeSource(scene.TimeSource);
+  player->SetFrameRate(fps);
+  player->UpdateTimeInformation();
+  if (errors.Failed())
+  {
+    return Fail("render", errors.Message("cannot read the input"));
+  }
+  double range[2];
+  player->GetTimeRange(range);
+  if (!timed)
+  {
+    time = range[0];
+  }
+  const bool allFrames = args.Has("--frames") || args.Has("--movie");
+
+  // One camera for every frame: the bounds over the times shown (sampled when there are many),
+  // seen from the front (+z, y up, as glTF characters face) a little from the side and above.
+  vtkBoundingBox box;
+  const int frames = player->GetNumberOfFrames();
+  std::vector<double> sampleTimes;
+  if (allFrames)
+  {
+    const int step = std::max(1, frames / 48);
+    for (int i = 0; i < frames; i += step)
+    {
+      sampleTimes.push_back(player->GetFrameTime(i));
+    }
+    sampleTimes.push_back(player->GetFrameTime(frames - 1));
+  }
+  else
+  {
+    sampleTimes.push_back(time);
+  }
+  for (double t : sampleTimes)
+  {
+    for (vtkAlgorithm* a : bounded)
+    {
+      a->UpdateTimeStep(t);
+      if (errors.Failed())
+      {
+        return Fail("render", errors.Message("the pipeline failed"));
+      }
+      MergeBounds(a->GetOutputDataObject(0), box);
+    }
+  }
+  if (!box.IsValid())
+  {
+    return Fail("render", "nothing to draw: the input is empty");
+  }
+  double bounds[6];
+  box.GetBounds(bounds);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(0, 0, 1);
+  camera->SetViewUp(0, 1, 0);
+  camera->Azimuth(25);
+  camera->Elevation(12);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCamera(bounds);
+  camera->Zoom(1.15);
+
+  // Long renders report progress on stderr, every tenth of the frames.
+  struct Progress
+  {
+    int Frames;
+    int Last = -1;
+  } progress{ frames };
+  vtkNew<vtkCallbackCommand> onProgress;
+  if (allFrames)
+  {
+    onProgress->SetClientData(&progress);
+    onProgress->SetCallback(
+      [](vtkObject* caller, unsigned long, void* data, void*)
+      {
+        auto* p = static_cast<Progress*>(data);
+        const int frame = static_cast<vtkSkeletonAnimationPlayer*>(caller)->GetCurrentFrame() + 1;
+        const int tenth = (10 * frame) / p->Frames;
+        if (p->Frames >= 10 && tenth != p->Last)
+        {
+          p->Last = tenth;
+          std::cerr << "armature render: frame " << frame << "/" << p->Frames << "\n";
+        }
+      });
+    player->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  }
+  if (args.Has("--frames"))
+  {
+    const std::string dir = args.Get("--frames");
+    if (player->WriteFrames(dir.c_str(), "frame") < 0 || errors.Failed())
+    {
+      return Fail("render", errors.Message("cannot write the frames to " + dir));
+    }
+    std::cout << "wrote " << frames << " frames (" << range[0] << " to " << range[1] << " s at "
+              << fps << " fps) of " << scene.Description << " to " << dir << "\n";
+  }
+#ifdef ARMATURE_HAVE_OGG_THEORA
+  if (args.Has("--movie"))
+  {
+    const std::string movie = args.Get("--movie");
+    vtkNew<vtkOggTheoraWriter> writer;
+    writer->SetFileName(movie.c_str());
+    writer->SetRate(std::max(1, static_cast<int>(fps + 0.5)));
+    writer->SetQuality(2);
+    errors.Watch(writer);
+    if (!player->WriteMovie(writer) || errors.Failed())
+    {
+      return Fail("render", errors.Message("cannot write the movie " + movie));
+    }
+    std::cout << "wrote " << frames << " frames of " << scene.Description << " to " << movie
+              << "\n";
+  }
+#endif
+  if (args.Has("-o"))
+  {
+    const std::string out = args.Get("-o");
+    if (Extension(out) != ".png")
+    {
+      return Fail("render", "-o writes a PNG image: give a .png file name");
+    }
+    const std::string folder = vtksys::SystemTools::GetFilenamePath(out);
+    if (!folder.empty() && !vtksys::SystemTools::MakeDirectory(folder))
+    {
+      return Fail("render", "cannot create the folder " + folder);
+    }
+    player->SetAnimationTime(time);
+    if (errors.Failed() || !player->WriteImage(out.c_str()))
+    {
+      return Fail("render", errors.Message("cannot write " + out));
+    }
+    std::cout << "wrote " << out << " (" << scene.Description << " at t = " << time << ")\n";
+  }
+  return 0;
+}
+
+} // namespace cli
+} // namespace armature
