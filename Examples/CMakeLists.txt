@@ -1,3 +1,4 @@
 add_subdirectory(CommandLine)
 add_subdirectory(SeedArmData)
+add_subdirectory(BVHPlayback)
 add_subdirectory(ArmSkinning)

@@ -194,6 +194,7 @@ int vtkSkeletonRetarget::RequestData(vtkInformation*,
   vtkPolyData* sourceInput = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NumberOfMappedJoints = 0;
+  this->NumberOfAlignedJoints = 0;
   if (!targetInput)
   {
     vtkErrorMacro("no target skeleton on port 0");
@@ -220,6 +221,10 @@ int vtkSkeletonRetarget::RequestData(vtkInformation*,
 
   armature::RetargetOptions options;
   options.RootTranslationScale = this->RootTranslationScale;
+  options.AlignBoneDirections = this->AlignBoneDirections;
+  options.UseSourceRootReference = this->UseSourceRootReference;
+  options.SourceRootReference = armature::Vec3(
+    this->SourceRootReference[0], this->SourceRootReference[1], this->SourceRootReference[2]);
   const double* r = this->SourceToTargetRotation;
   const double axisLength = std::sqrt(r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
   if (!std::isfinite(r[0]) || !(axisLength > 0.0) || !std::isfinite(axisLength))
@@ -247,6 +252,7 @@ int vtkSkeletonRetarget::RequestData(vtkInformation*,
     return 0;
   }
   this->NumberOfMappedJoints = static_cast<int>(retargeter.GetNumberOfMappedJoints());
+  this->NumberOfAlignedJoints = static_cast<int>(retargeter.GetNumberOfAlignedJoints());
 
   output->ShallowCopy(targetInput);
   armature::vtk::WriteSkeleton(target, output);
@@ -268,10 +274,15 @@ void vtkSkeletonRetarget::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RootTranslationScale: " << this->RootTranslationScale << "\n";
+  os << indent << "UseSourceRootReference: " << (this->UseSourceRootReference ? "On" : "Off")
+     << ", SourceRootReference: (" << this->SourceRootReference[0] << ", "
+     << this->SourceRootReference[1] << ", " << this->SourceRootReference[2] << ")\n";
   os << indent << "SourceToTargetRotation: " << this->SourceToTargetRotation[0]
      << " degrees about (" << this->SourceToTargetRotation[1] << ", "
      << this->SourceToTargetRotation[2] << ", " << this->SourceToTargetRotation[3] << ")\n";
+  os << indent << "AlignBoneDirections: " << (this->AlignBoneDirections ? "On" : "Off") << "\n";
   os << indent << "NumberOfMappedJoints: " << this->NumberOfMappedJoints << "\n";
+  os << indent << "NumberOfAlignedJoints: " << this->NumberOfAlignedJoints << "\n";
   os << indent << "Mappings: " << this->Internals->Mapping.size()
      << (this->Internals->Mapping.empty() ? " (joints with equal names)" : "") << "\n";
   for (const auto& pair : this->Internals->Mapping)

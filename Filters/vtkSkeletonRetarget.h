@@ -16,11 +16,19 @@
  *   Pt_t = W * Ps_s * As_s^-1 * W^-1 * At_t,    local rotation = Pt_parent(t)^-1 * Pt_t
  *
  * (P posed and A rest world rotations, s source and t target joint, W = SourceToTarget); see
- * Filters/Core/Retarget.h for the derivation and its assumptions (both rest poses the same
- * posture). Target joints without a source keep their rest local transform; translations and
- * scales stay at rest, except that a non-zero RootTranslationScale k moves the joints driven by
- * a source root by k times the source root's displacement from rest (so a walk moves forward;
- * k converts units, e.g. 0.01 from a centimetre take to a metre character).
+ * Filters/Core/Retarget.h for the derivation. The formula assumes both rest poses are the
+ * same posture; when they are not (a CMU take's T-pose with splayed legs on an A-pose
+ * character), AlignBoneDirections turns each target bone's reference direction onto the source
+ * bone's rest direction first (At_t becomes B_t * At_t, B_t the shortest arc from the target's
+ * rest bone to the source's), so every target bone with a single driven child then points
+ * along its source bone. Target joints without a source keep their rest local transform;
+ * translations and scales stay at rest, except for root motion: with a non-zero
+ * RootTranslationScale k, the target tree of a joint driven by a source root (moved through its
+ * topmost ancestor, so that unmapped ancestors such as a glTF armature node travel along) is
+ * displaced by W * k * (source root position - reference), the reference being the source
+ * root's rest position or SourceRootReference (for a BVH, whose root rests at the origin while
+ * the take stands above it: pass its first-frame root position). So a walk moves forward; k
+ * converts units (e.g. 0.01 from a centimetre take to a metre character).
  *
  * Output: the target skeleton with the new PoseLocal, PoseWorld, Skinning and points; its
  * other arrays pass through, except the clip arrays of its field data, removed because they no
@@ -78,6 +86,18 @@ public:
 
   ///@{
   /**
+   * The source root position that corresponds to the target's rest position (source units),
+   * used when UseSourceRootReference is on. Default off: the source root's rest position.
+   */
+  vtkSetVector3Macro(SourceRootReference, double);
+  vtkGetVector3Macro(SourceRootReference, double);
+  vtkSetMacro(UseSourceRootReference, bool);
+  vtkGetMacro(UseSourceRootReference, bool);
+  vtkBooleanMacro(UseSourceRootReference, bool);
+  ///@}
+
+  ///@{
+  /**
    * W: rotation from the source's world axes to the target's, as an angle in degrees about an
    * axis (e.g. 180 about Y when the take faces the other way). Default none.
    */
@@ -85,10 +105,25 @@ public:
   void GetSourceToTargetRotation(double& angleDegrees, double& x, double& y, double& z) const;
   ///@}
 
+  ///@{
+  /**
+   * Correct differing rest postures by aligning the rest bone directions (see above).
+   * Default off.
+   */
+  vtkSetMacro(AlignBoneDirections, bool);
+  vtkGetMacro(AlignBoneDirections, bool);
+  vtkBooleanMacro(AlignBoneDirections, bool);
+  ///@}
+
   /**
    * Target joints driven by a source joint in the last execution.
    */
   vtkGetMacro(NumberOfMappedJoints, int);
+
+  /**
+   * Target joints whose bone direction was aligned in the last execution.
+   */
+  vtkGetMacro(NumberOfAlignedJoints, int);
 
 protected:
   vtkSkeletonRetarget();
@@ -100,8 +135,12 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double RootTranslationScale = 0.0;
+  double SourceRootReference[3] = { 0.0, 0.0, 0.0 };
+  bool UseSourceRootReference = false;
   double SourceToTargetRotation[4] = { 0.0, 0.0, 1.0, 0.0 }; // angle (degrees), axis
+  bool AlignBoneDirections = false;
   int NumberOfMappedJoints = 0;
+  int NumberOfAlignedJoints = 0;
 
 private:
   vtkSkeletonRetarget(const vtkSkeletonRetarget&) = delete;

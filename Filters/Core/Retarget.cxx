@@ -49,6 +49,49 @@ std::string RestFrames(const Skeleton& s,
   return std::string();
 }
 
+// World rest positions, top-down, and the diagonal of their bounding box.
+std::vector<Vec3> RestPositions(const Skeleton& s, double& size)
+{
+  std::vector<Mat4> world(s.size());
+  std::vector<Vec3> p(s.size());
+  Vec3 lo(0.0), hi(0.0);
+  bool first = true;
+  for (const int j : s.Order)
+  {
+    const std::size_t u = static_cast<std::size_t>(j);
+    const int parent = s.Parents[u];
+    world[u] =
+      parent < 0 ? s.RestLocal[u] : world[static_cast<std::size_t>(parent)] * s.RestLocal[u];
+    p[u] = Vec3(world[u][3]);
+    lo = first ? p[u] : glm::min(lo, p[u]);
+    hi = first ? p[u] : glm::max(hi, p[u]);
+    first = false;
+  }
+  size = glm::length(hi - lo);
+  return p;
+}
+
+// The shortest-arc rotation taking direction a onto direction b (both non-zero).
+Quat ShortestArc(Vec3 a, Vec3 b)
+{
+  a = glm::normalize(a);
+  b = glm::normalize(b);
+  const double d = glm::dot(a, b);
+  if (d < -1.0 + 1e-12)
+  {
+    // Half a turn about any axis perpendicular to a.
+    Vec3 axis = glm::cross(a, Vec3(1.0, 0.0, 0.0));
+    if (glm::length(axis) < 1e-6)
+    {
+      axis = glm::cross(a, Vec3(0.0, 1.0, 0.0));
+    }
+    axis = glm::normalize(axis);
+    return Quat(0.0, axis.x, axis.y, axis.z);
+  }
+  const Vec3 c = glm::cross(a, b);
+  return glm::normalize(Quat(1.0 + d, c.x, c.y, c.z));
+}
+
 } // namespace
 
 std::string Retargeter::Prepare(const Skeleton& source,
@@ -57,9 +100,16 @@ std::string Retargeter::Prepare(const Skeleton& source,
   const RetargetOptions& options)
 {
   this->SourceOf.clear();
+  this->AlignedJoints = 0;
   if (!std::isfinite(options.RootTranslationScale))
   {
     return "RootTranslationScale must be finite";
+  }
+  if (options.UseSourceRootReference &&
+    !(std::isfinite(options.SourceRootReference.x) &&
+      std::isfinite(options.SourceRootReference.y) && std::isfinite(options.SourceRootReference.z)))
+  {
+    return "SourceRootReference must be finite";
   }
   const Quat& w = options.SourceToTarget;
   const double wn = std::sqrt(w.w * w.w + w.x * w.x + w.y * w.y + w.z * w.z);
@@ -148,9 +198,112 @@ std::string Retargeter::Prepare(const Skeleton& source,
   this->TargetOrder = target.Order;
   this->TargetRestLocal = target.RestLocal;
   this->SourceOf = std::move(sourceOf);
+
+  // Reference rotations B * At (B: rest bone directions aligned, identity when off).
+  this->TargetReference = this->TargetRestWorld;
+  this->AlignedJoints = 0;
+  if (options.AlignBoneDirections)
+  {
+    double sourceSize = 0.0, targetSize = 0.0;
+    const std::vector<Vec3> ps = RestPositions(source, sourceSize);
+    const std::vector<Vec3> pt = RestPositions(target, targetSize);
+    const double sourceEps = 1e-9 * (sourceSize > 0.0 ? sourceSize : 1.0);
+    const double targetEps = 1e-9 * (targetSize > 0.0 ? targetSize : 1.0);
+    std::vector<std::vector<int>> children(nt);
+    for (std::size_t j = 0; j < nt; ++j)
+    {
+      if (target.Parents[j] >= 0)
+      {
+        children[static_cast<std::size_t>(target.Parents[j])].push_back(static_cast<int>(j));
+      }
+    }
+    std::vector<int> stack, found;
+    for (std::size_t t = 0; t < nt; ++t)
+    {
+      const int s = this->SourceOf[t];
+      if (s < 0)
+      {
+        continue;
+      }
+      // The nearest driven descendants of t.
+      found.clear();
+      stack.assign(children[t].rbegin(), children[t].rend());
+      while (!stack.empty() && found.size() < 2)
+      {
+        const int c = stack.back();
+        stack.pop_back();
+        if (this->SourceOf[static_cast<std::size_t>(c)] >= 0)
+        {
+          found.push_back(c);
+        }
+        else
+        {
+          stack.insert(stack.end(),
+            children[static_cast<std::size_t>(c)].rbegin(),
+            children[static_cast<std::size_t>(c)].rend());
+        }
+      }
+      if (found.size() != 1)
+      {
+        continue;
+      }
+      const std::size_t tc = static_cast<std::size_t>(found[0]);
+      const std::size_t sc = static_cast<std::size_t>(this->SourceOf[tc]);
+      const Vec3 bt = pt[tc] - pt[t];
+      const Vec3 bs = this->Options.SourceToTarget * (ps[sc] - ps[static_cast<std::size_t>(s)]);
+      if (glm::length(bt) > targetEps && glm::length(bs) > sourceEps)
+      {
+        this->TargetReference[t] = ShortestArc(bt, bs) * this->TargetRestWorld[t];
+        ++this->AlignedJoints;
+      }
+    }
+  }
   this->SourcePoseWorld.assign(ns, Quat(1.0, 0.0, 0.0, 0.0));
   this->TargetPoseWorld.assign(nt, Quat(1.0, 0.0, 0.0, 0.0));
-  this->TargetWorld.assign(nt, Mat4(1.0));
+  this->RootMotion.clear();
+  // In mapping order (or joint order for the default mapping): source roots and the top of the
+  // target tree they drive, each target tree once.
+  std::vector<int> drivenInOrder;
+  if (mapping.empty())
+  {
+    for (std::size_t t = 0; t < nt; ++t)
+    {
+      drivenInOrder.push_back(this->SourceOf[t] >= 0 ? static_cast<int>(t) : -1);
+    }
+  }
+  else
+  {
+    for (const auto& pair : mapping)
+    {
+      drivenInOrder.push_back(targetIndex[pair.second]);
+    }
+  }
+  for (const int t : drivenInOrder)
+  {
+    if (t < 0)
+    {
+      continue;
+    }
+    const int s = this->SourceOf[static_cast<std::size_t>(t)];
+    if (s < 0 || source.Parents[static_cast<std::size_t>(s)] >= 0)
+    {
+      continue;
+    }
+    int top = t;
+    while (target.Parents[static_cast<std::size_t>(top)] >= 0)
+    {
+      top = target.Parents[static_cast<std::size_t>(top)];
+    }
+    bool taken = false;
+    for (const auto& m : this->RootMotion)
+    {
+      taken = taken || m.second == top;
+    }
+    if (!taken)
+    {
+      this->RootMotion.emplace_back(s, top);
+    }
+  }
   this->TargetLocal.assign(nt, Mat4(1.0));
   return std::string();
 }
@@ -208,24 +361,29 @@ std::string Retargeter::Apply(Span<const Mat4> sourcePoseLocal, Span<Mat4> targe
     {
       const std::size_t su = static_cast<std::size_t>(s);
       const Quat world = w * this->SourcePoseWorld[su] * this->SourceRestWorldInverse[su] *
-        wInverse * this->TargetRestWorld[u];
+        wInverse * this->TargetReference[u];
       local = glm::normalize(glm::conjugate(parentWorld) * world);
-      if (k != 0.0 && this->SourceParents[su] < 0)
-      {
-        // World displacement of the source root, into the target parent's frame.
-        const Vec3 d = w * (k * (Vec3(sourcePoseLocal[su][3]) - this->SourceRestTranslation[su]));
-        const glm::dmat3 parentLinear =
-          p < 0 ? glm::dmat3(1.0) : glm::dmat3(this->TargetWorld[static_cast<std::size_t>(p)]);
-        translation += glm::inverse(parentLinear) * d;
-      }
     }
     this->TargetPoseWorld[u] = parentWorld * local;
     // Undriven joints keep their rest matrix exactly.
     this->TargetLocal[u] =
       s >= 0 ? ComposeTRS(translation, local, this->TargetS[u]) : this->TargetRestLocal[u];
-    this->TargetWorld[u] = p < 0
-      ? this->TargetLocal[u]
-      : this->TargetWorld[static_cast<std::size_t>(p)] * this->TargetLocal[u];
+  }
+  // Root motion: a target root's local transform is its world transform, so its translation
+  // takes the world displacement as is.
+  if (k != 0.0)
+  {
+    for (const auto& m : this->RootMotion)
+    {
+      const std::size_t r = static_cast<std::size_t>(m.first);
+      // A source root's local translation is its world position.
+      const Vec3 reference = this->Options.UseSourceRootReference
+        ? this->Options.SourceRootReference
+        : this->SourceRestTranslation[r];
+      const Vec3 d = w * (k * (Vec3(sourcePoseLocal[r][3]) - reference));
+      Mat4& top = this->TargetLocal[static_cast<std::size_t>(m.second)];
+      top[3] += glm::dvec4(d, 0.0);
+    }
   }
   for (std::size_t j = 0; j < nt; ++j)
   {

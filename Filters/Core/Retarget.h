@@ -31,16 +31,35 @@
 //
 // Target joints without a source keep their rest local rotation (qt = rt), so a target chain
 // with extra joints between two mapped ones (a twist bone) follows correctly. Translations and
-// scales of the target stay at their rest values (bone lengths are the target's), except that
-// with RootTranslationScale k != 0, a target joint driven by a source ROOT moves in world by
-// W * k * (pose translation - rest translation of the source root): the take walks instead of
-// walking in place, k converting its units (e.g. 0.01 for a centimetre take on a metre
-// character).
+// scales of the target stay at their rest values (bone lengths are the target's), except for
+// root motion: with RootTranslationScale k != 0, when source ROOT r drives target joint t, the
+// whole target tree of t (its topmost ancestor's translation, so that unmapped ancestors such as
+// a glTF scene or armature node travel along) moves in world by
 //
-// Assumption: both rest poses are the same posture (T-pose on T-pose, A-pose on A-pose);
-// differing rest postures are not corrected (a T-pose take on an A-pose character raises the
-// arms by the difference). World rotations are composed from local rotations only: exact
-// when scales are uniform, an approximation under non-uniform scale.
+//   d = W * k * (Ps(r) - ref),   ref = SourceRootReference if set, else the rest position of r
+//
+// (Ps(r) the source root's posed position): the take walks instead of walking on the spot, k
+// converting its units (e.g. 0.01 for a centimetre take on a metre character). A BVH root
+// usually rests at the origin while the take stands above it, so pass the take's first-frame
+// root position as the reference to start from the target's rest position. When several source
+// roots reach the same target tree, the first mapping pair wins.
+//
+// Rest postures: the formula assumes both rest poses are the same posture (T-pose on T-pose).
+// When they differ (a CMU take rests in a T-pose with splayed legs, a glTF character often
+// in an A-pose), AlignBoneDirections corrects them: for each driven target joint t whose
+// nearest driven descendants in the target are a single joint t' (driven by s'), let
+// b_t = p(t') - p(t) and b_s = p(s') - p(s) be the rest bone vectors (world rest positions p),
+// and B_t the shortest-arc rotation taking b_t onto W * b_s. Then
+//
+//   Pt_t = W * Ps_s * As_s^-1 * W^-1 * B_t * At_t
+//
+// i.e. the target's reference posture is its rest pose with each bone turned onto the source's
+// rest bone direction, and every such target bone points exactly along W times its source
+// bone, whatever the two rest postures (twist about the bone follows the source's). Joints
+// with several driven branches below (hips, chest) or with a zero-length bone get B = identity.
+//
+// World rotations are composed from local rotations only: exact when scales are uniform, an
+// approximation under non-uniform scale.
 #ifndef Retarget_h
 #define Retarget_h
 
@@ -59,8 +78,13 @@ struct RetargetOptions
 {
   /// k above; 0: rotations only (the default).
   double RootTranslationScale = 0.0;
+  /// ref above, in source units, when UseSourceRootReference.
+  bool UseSourceRootReference = false;
+  Vec3 SourceRootReference = Vec3(0.0);
   /// W above.
   Quat SourceToTarget = Quat(1.0, 0.0, 0.0, 0.0);
+  /// Correct differing rest postures (B above). Default off (B = identity).
+  bool AlignBoneDirections = false;
 };
 
 /// Poses a target skeleton from a source skeleton's pose through a name mapping. Prepare once
@@ -89,6 +113,8 @@ public:
   std::size_t GetNumberOfMappedJoints() const;
   /// Per target joint, the index of the source joint that drives it, or -1.
   const std::vector<int>& GetSourceOfTarget() const { return this->SourceOf; }
+  /// Number of target joints whose bone direction AlignBoneDirections corrects (B defined).
+  std::size_t GetNumberOfAlignedJoints() const { return this->AlignedJoints; }
 
 private:
   RetargetOptions Options;
@@ -104,12 +130,15 @@ private:
   std::vector<Quat> TargetR;
   std::vector<Vec3> TargetS;
   std::vector<Quat> TargetRestWorld; // At
+  std::vector<Quat> TargetReference; // B * At (At without AlignBoneDirections)
   std::vector<Mat4> TargetRestLocal;
   std::vector<int> SourceOf;
+  std::size_t AlignedJoints = 0;
   // Scratch for Apply.
   std::vector<Quat> SourcePoseWorld;
   std::vector<Quat> TargetPoseWorld;
-  std::vector<Mat4> TargetWorld;
+  // Root motion: (source root, topmost target ancestor of the joint it drives).
+  std::vector<std::pair<int, int>> RootMotion;
   std::vector<Mat4> TargetLocal;
 };
 

@@ -108,6 +108,55 @@ int TestSkeletonRetarget(int, char*[])
     }
   }
 
+  // --- Root motion moves the whole target tree, through its topmost (unmapped) ancestor ----
+  {
+    Forest source;
+    source.Names = { "S" };
+    source.Parents = { -1 };
+    source.RestLocal = { Identity() };
+    source.PoseLocal = { Multiply(Translation(4, 5, 6), Rotation(kPi / 2, 0, 0, 1)) };
+    Forest target;
+    target.Names = { "Top", "T" };
+    target.Parents = { -1, 0 };
+    target.RestLocal = { Multiply(Translation(0, 0, 5), Rotation(kPi / 2, 1, 0, 0)),
+      Translation(1, 2, 3) };
+    target.PoseLocal = target.RestLocal;
+    vtkNew<vtkSkeletonRetarget> retarget;
+    retarget->SetInputData(MakeSkeleton(target, false));
+    retarget->SetSourceData(MakeSkeleton(source));
+    retarget->SetMapping("S", "T");
+    retarget->SetRootTranslationScale(1);
+    retarget->Update();
+    double p[3];
+    retarget->GetOutput()->GetPoint(1, p); // rest (1, -3, 7) + (4, 5, 6)
+    ARMATURE_CHECK_NEAR(p[0], 5, 1e-14);
+    ARMATURE_CHECK_NEAR(p[1], 2, 1e-14);
+    ARMATURE_CHECK_NEAR(p[2], 13, 1e-14);
+    retarget->GetOutput()->GetPoint(0, p); // the unmapped top moved along
+    ARMATURE_CHECK_NEAR(p[0], 4, 1e-14);
+    ARMATURE_CHECK_NEAR(p[1], 5, 1e-14);
+    ARMATURE_CHECK_NEAR(p[2], 11, 1e-14);
+    // T's world rotation: the source's delta (Rz 90) on its rest (Rx 90).
+    const M16 expected = Multiply(Rotation(kPi / 2, 0, 0, 1), Rotation(kPi / 2, 1, 0, 0));
+    const M16 world = Tuple16(retarget->GetOutput()->GetPointData()->GetArray("PoseWorld"), 1);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        ARMATURE_CHECK_NEAR(world[4 * r + c], expected[4 * r + c], 1e-14);
+      }
+    }
+    // With a reference position and k = 0.5: displaced by 0.5 * ((4, 5, 6) - (2, 1, 0)).
+    retarget->SetSourceRootReference(2, 1, 0);
+    retarget->UseSourceRootReferenceOn();
+    retarget->SetRootTranslationScale(0.5);
+    retarget->Update();
+    retarget->GetOutput()->GetPoint(1, p);
+    ARMATURE_CHECK_NEAR(p[0], 1 + 1, 1e-14);
+    ARMATURE_CHECK_NEAR(p[1], -3 + 2, 1e-14);
+    ARMATURE_CHECK_NEAR(p[2], 7 + 3, 1e-14);
+  }
+
   // --- walk.bvh onto a skeleton with other joint frames, names and order -------------------
   const std::string walkPath = std::string(ARMATURE_TEST_DATA_DIR) + "/walk.bvh";
   vtkNew<vtkBVHReader> bvh;
@@ -118,8 +167,16 @@ int TestSkeletonRetarget(int, char*[])
   ARMATURE_CHECK(nj == 38);
   vtkDataArray* restLocal = rest->GetPointData()->GetArray("RestLocal");
   vtkDataArray* parentArray = rest->GetPointData()->GetArray("JointParent");
-  auto* nameArray =
-    vtkStringArray::SafeDownCast(rest->GetPointData()->GetAbstractArray("JointName"));
+  // Copies: the reader's arrays are replaced at each update.
+  std::vector<std::string> names(nj);
+  {
+    auto* nameArray =
+      vtkStringArray::SafeDownCast(rest->GetPointData()->GetAbstractArray("JointName"));
+    for (vtkIdType j = 0; j < nj; ++j)
+    {
+      names[j] = nameArray->GetValue(j);
+    }
+  }
   // Rest world positions: the sum of the offsets down each chain.
   std::vector<std::array<double, 3>> restPosition(nj);
   std::vector<int> sourceParent(nj);
@@ -137,8 +194,7 @@ int TestSkeletonRetarget(int, char*[])
   // random world frame at the same rest position, plus a twist joint halfway along
   // LeftUpLeg -> LeftLeg that LeftLeg hangs from.
   const int leftUpLeg = 2, leftLeg = 3;
-  ARMATURE_CHECK(
-    nameArray->GetValue(leftUpLeg) == "LeftUpLeg" && nameArray->GetValue(leftLeg) == "LeftLeg");
+  ARMATURE_CHECK(names.at(leftUpLeg) == "LeftUpLeg" && names.at(leftLeg) == "LeftLeg");
   std::mt19937 rng(11);
   std::vector<vtkIdType> order(nj); // target index -> source index
   std::vector<int> targetOf(nj);
@@ -155,7 +211,7 @@ int TestSkeletonRetarget(int, char*[])
   for (vtkIdType k = 0; k < nj; ++k)
   {
     const vtkIdType s = order[k];
-    target.Names[k] = "tgt_" + nameArray->GetValue(s);
+    target.Names[k] = "tgt_" + names.at(s);
     target.Parents[k] = sourceParent[s] < 0 ? -1 : targetOf[sourceParent[s]];
     world[k] = Multiply(
       Translation(restPosition[s][0], restPosition[s][1], restPosition[s][2]), RandomRotation(rng));
@@ -184,7 +240,7 @@ int TestSkeletonRetarget(int, char*[])
   retarget->SetMapping("Hips", "wrong"); // replaced below
   for (vtkIdType s = 0; s < nj; ++s)
   {
-    retarget->SetMapping(nameArray->GetValue(s).c_str(), target.Names[targetOf[s]].c_str());
+    retarget->SetMapping(names.at(s).c_str(), target.Names[targetOf[s]].c_str());
   }
   ARMATURE_CHECK(retarget->GetNumberOfMappings() == 39);
   retarget->RemoveMapping("wrong");
@@ -242,6 +298,120 @@ int TestSkeletonRetarget(int, char*[])
     }
   }
   ARMATURE_CHECK(errors->Errors.empty());
+
+  // --- AlignBoneDirections: another rest posture and other proportions ---------------------
+  {
+    // Every rest bone of the take turned by up to 60 degrees and scaled by 0.5 to 2; random
+    // joint frames; the target faces the source's -X (W = 90 degrees about Y).
+    std::uniform_real_distribution<double> angle(-kPi / 3, kPi / 3), length(0.5, 2.0);
+    Forest posture;
+    posture.Names.resize(nj);
+    posture.Parents = sourceParent;
+    std::vector<std::array<double, 3>> p(nj);
+    std::vector<M16> w(nj);
+    const M16 facing = Rotation(kPi / 2, 0, 1, 0);
+    for (vtkIdType j = 0; j < nj; ++j)
+    {
+      posture.Names[j] = "alt_" + names.at(j);
+      const int parent = sourceParent[j];
+      double bone[3] = { 0, 0, 0 };
+      for (int i = 0; i < 3; ++i)
+      {
+        bone[i] = restPosition[j][i] - (parent < 0 ? 0.0 : restPosition[parent][i]);
+      }
+      const M16 turn = Multiply(Scale(length(rng), length(rng), length(rng)),
+        Multiply(Rotation(angle(rng), 1, 0, 0), Rotation(angle(rng), 0, 0, 1)));
+      const std::array<double, 3> b = Apply(Multiply(facing, turn), bone);
+      for (int i = 0; i < 3; ++i)
+      {
+        p[j][i] = (parent < 0 ? 0.0 : p[parent][i]) + b[i];
+      }
+      w[j] = Multiply(Translation(p[j][0], p[j][1], p[j][2]), RandomRotation(rng));
+      posture.RestLocal.push_back(parent < 0 ? w[j] : Multiply(Inverse(w[parent]), w[j]));
+    }
+    posture.PoseLocal = posture.RestLocal;
+    vtkNew<vtkSkeletonRetarget> aligned;
+    aligned->SetInputData(MakeSkeleton(posture, false));
+    aligned->SetSourceConnection(bvh->GetOutputPort());
+    for (vtkIdType j = 0; j < nj; ++j)
+    {
+      aligned->SetMapping(names.at(j).c_str(), posture.Names[j].c_str());
+    }
+    aligned->SetSourceToTargetRotation(90, 0, 1, 0);
+    aligned->AlignBoneDirectionsOn();
+    // Single-child joints: their bone must follow the source bone's direction (turned by W).
+    std::vector<int> childCount(nj, 0), onlyChild(nj, -1);
+    for (vtkIdType j = 0; j < nj; ++j)
+    {
+      if (sourceParent[j] >= 0)
+      {
+        ++childCount[sourceParent[j]];
+        onlyChild[sourceParent[j]] = static_cast<int>(j);
+      }
+    }
+    int single = 0;
+    for (vtkIdType j = 0; j < nj; ++j)
+    {
+      single += childCount[j] == 1 ? 1 : 0;
+    }
+    for (double t : { 0.0, 40.5 * ft, 222 * ft })
+    {
+      ARMATURE_CHECK(aligned->UpdateTimeStep(t));
+      ARMATURE_CHECK(aligned->GetNumberOfAlignedJoints() == single);
+      vtkPolyData* out = aligned->GetOutput();
+      vtkPolyData* source = bvh->GetOutput();
+      for (vtkIdType j = 0; j < nj; ++j)
+      {
+        if (childCount[j] != 1)
+        {
+          continue;
+        }
+        double a[3], b[3], c[3], d[3];
+        out->GetPoint(j, a);
+        out->GetPoint(onlyChild[j], b);
+        source->GetPoint(j, c);
+        source->GetPoint(onlyChild[j], d);
+        const double vt[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+        const double sv[3] = { d[0] - c[0], d[1] - c[1], d[2] - c[2] };
+        const std::array<double, 3> vs = Apply(facing, sv);
+        const double nt = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+        const double ns = std::sqrt(vs[0] * vs[0] + vs[1] * vs[1] + vs[2] * vs[2]);
+        for (int i = 0; i < 3; ++i)
+        {
+          ARMATURE_CHECK_NEAR(vt[i] / nt, vs[i] / ns, 1e-9);
+        }
+      }
+    }
+    // Root motion from the first frame, doubled and turned by W.
+    bvh->UpdateTimeStep(0);
+    double reference[3];
+    bvh->GetOutput()->GetPoint(0, reference);
+    aligned->SetRootTranslationScale(2);
+    aligned->SetSourceRootReference(reference);
+    aligned->UseSourceRootReferenceOn();
+    for (double t : { 0.0, 300 * ft })
+    {
+      ARMATURE_CHECK(aligned->UpdateTimeStep(t));
+      double root[3], hips[3];
+      aligned->GetOutput()->GetPoint(0, root);
+      bvh->GetOutput()->GetPoint(0, hips);
+      const double delta[3] = {
+        2 * (hips[0] - reference[0]), 2 * (hips[1] - reference[1]), 2 * (hips[2] - reference[2])
+      };
+      const std::array<double, 3> expected = Apply(facing, delta);
+      for (int i = 0; i < 3; ++i)
+      {
+        ARMATURE_CHECK_NEAR(root[i], expected[i], 1e-9);
+      }
+    }
+    aligned->SetRootTranslationScale(0);
+
+    // Off: the bones keep the target's own rest directions at the source's rest pose, so they
+    // do not follow the source's.
+    aligned->AlignBoneDirectionsOff();
+    ARMATURE_CHECK(aligned->UpdateTimeStep(0));
+    ARMATURE_CHECK(aligned->GetNumberOfAlignedJoints() == 0);
+  }
 
   // --- Default mapping by equal names; the target's clip arrays are dropped ---------------
   {

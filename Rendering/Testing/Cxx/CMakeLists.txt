@@ -2,6 +2,7 @@
 # by vtkRegressionTestImage). All need a display: run them under xvfb-run.
 vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   NO_DATA
+  TestBVHSkeleton.cxx
   TestSkeletonGlyphFilter.cxx,NO_VALID
   TestSkinWeightColoring.cxx,NO_VALID
   TestSkeletonAnimationPlayer.cxx,NO_VALID
@@ -9,3 +10,5 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkinWeightDisplay.cxx
   )
 vtk_test_cxx_executable(vtkArmatureRenderingCxxTests tests RENDERING_FACTORY)
+target_compile_definitions(vtkArmatureRenderingCxxTests PRIVATE
+  ARMATURE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
