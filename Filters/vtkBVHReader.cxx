@@ -4,8 +4,10 @@
 #include "BVHParser.h"
 
 #include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -34,6 +36,9 @@ struct vtkBVHReader::vtkInternals
   armature::BVHDocument Take;
   armature::Skeleton Rest; // finalized, rest pose
   std::vector<armature::AnimationClip> Clips;
+  // The clip arrays, built once per take and shared by every output (they do not change with
+  // the time).
+  vtkNew<vtkFieldData> ClipArrays;
   std::vector<double> TimeSteps;
   std::vector<std::string> ChannelText;
 
@@ -53,6 +58,7 @@ struct vtkBVHReader::vtkInternals
     this->Take = armature::BVHDocument();
     this->Rest = armature::Skeleton();
     this->Clips.clear();
+    this->ClipArrays->Initialize();
     this->TimeSteps.clear();
     this->ChannelText.clear();
   }
@@ -334,11 +340,13 @@ int vtkBVHReader::RequestInformation(vtkInformation*,
   if (!this->StoreClip)
   {
     in.Clips.clear();
+    in.ClipArrays->Initialize();
   }
   else if (in.Clips.empty())
   {
     in.Clips.push_back(
       MakeClip(in.Take, in.TimeSteps, vtksys::SystemTools::GetFilenameWithoutLastExtension(file)));
+    armature::vtk::WriteClips(in.Clips, in.ClipArrays);
   }
 
   const double range[2] = { 0.0, armature::BVHDuration(in.Take) };
@@ -378,7 +386,11 @@ int vtkBVHReader::RequestData(vtkInformation*,
   }
   output->Initialize();
   armature::vtk::WriteSkeleton(skeleton, output);
-  armature::vtk::WriteClips(in.Clips, output->GetFieldData());
+  armature::vtk::RemoveClips(output->GetFieldData());
+  for (int a = 0; a < in.ClipArrays->GetNumberOfArrays(); ++a)
+  {
+    output->GetFieldData()->AddArray(in.ClipArrays->GetAbstractArray(a));
+  }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   return 1;
 }
