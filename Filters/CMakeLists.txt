@@ -1,6 +1,7 @@
 set(classes
   vtkBVHReader
   vtkForwardKinematics
+  vtkGLTFCharacterReader
   vtkKeyframeAnimation
   vtkSkeletonBuilder
   vtkSkeletonReader
@@ -9,10 +10,12 @@ set(classes
   )
 
 set(private_headers
+  ArmatureGLTFAccessor.h
   ArmatureSkeletonIO.h
   )
 
 set(sources
+  ArmatureGLTFAccessor.cxx
   ArmatureSkeletonIO.cxx
   $<TARGET_OBJECTS:ArmatureCore>
   )

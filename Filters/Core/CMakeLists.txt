@@ -12,6 +12,7 @@ add_library(ArmatureCore OBJECT
   AnimationClip.cxx
   BVHParser.cxx
   Retarget.cxx
+  GLTFSkeletonMapping.cxx
   JointLimits.cxx
   TwoBoneSolver.cxx
   CCDSolver.cxx
