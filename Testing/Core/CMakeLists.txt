@@ -10,6 +10,7 @@ add_executable(ArmatureCoreTests
   TestSkinWeights.cxx
   TestKeyframeTrack.cxx
   TestBVHParser.cxx
+  TestGLTFSkeletonMapping.cxx
   TestInverseKinematics.cxx
   )
 target_compile_definitions(ArmatureCoreTests PRIVATE ARMATURE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")

@@ -6,6 +6,10 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestSkinningFilter.cxx
   TestSkinningBadInput.cxx
   TestSkeletonBadInput.cxx
+  TestGLTFCharacterReader.cxx
+  TestGLTFInterpolation.cxx
+  TestGLTFMoreInfluences.cxx
+  TestGLTFBadInput.cxx
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestSkeletonRetarget.cxx

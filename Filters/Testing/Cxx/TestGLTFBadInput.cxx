@@ -1,0 +1,381 @@
+// Malformed glTF files, written to the test's temporary folder: every one gives one clear
+// error from vtkGLTFCharacterReader (asserted by substring), no output and no crash, and the
+// reader reads a good file afterwards.
+#include "vtkGLTFCharacterReader.h"
+
+#include "../../../Testing/Common/ArmatureTestUtilities.h"
+#include "GLTFTestWriter.h"
+
+#include "vtkMultiBlockDataSet.h"
+#include "vtkTestUtilities.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+using namespace armature_test;
+
+namespace
+{
+
+/// The data of a small valid character; cases change a part of it.
+struct Character
+{
+  std::vector<float> Positions = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+  std::vector<std::uint8_t> Joints = { 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0 };
+  std::vector<float> Weights = { 1, 0, 0, 0, 1, 0, 0, 0, 0.5f, 0.5f, 0, 0 };
+  std::vector<std::uint16_t> Indices = { 0, 1, 2 };
+  int InverseBinds = 2;
+  std::vector<float> Times = { 0, 1 };
+  std::vector<float> Rotations = { 0, 0, 0, 1, 0, 0, 0.6f, 0.8f };
+  /// Applied to the writer after the valid document is set up (JSON edits).
+  std::function<void(GLTFTestWriter&)> Edit;
+
+  GLTFTestWriter Writer() const
+  {
+    GLTFTestWriter w;
+    const int pos = w.Add(this->Positions, GLTF_FLOAT, "VEC3", false, true); // 0
+    const int jnt = w.Add(this->Joints, GLTF_UNSIGNED_BYTE, "VEC4");         // 1
+    const int wgt = w.Add(this->Weights, GLTF_FLOAT, "VEC4");                // 2
+    const int idx = w.Add(this->Indices, GLTF_UNSIGNED_SHORT, "SCALAR");     // 3
+    std::vector<float> ibm;
+    for (int k = 0; k < this->InverseBinds; ++k)
+    {
+      const std::vector<float> m = ColumnMajor(Identity());
+      ibm.insert(ibm.end(), m.begin(), m.end());
+    }
+    const int inv = w.Add(ibm, GLTF_FLOAT, "MAT4");                       // 4
+    const int in = w.Add(this->Times, GLTF_FLOAT, "SCALAR", false, true); // 5
+    const int out = w.Add(this->Rotations, GLTF_FLOAT, "VEC4");           // 6
+    w.Nodes =
+      "{\"name\": \"a\", \"children\": [1]}, {\"name\": \"b\", \"translation\": [0, 1, 0]}, "
+      "{\"name\": \"m\", \"mesh\": 0, \"skin\": 0}";
+    w.SceneNodes = "0, 2";
+    w.Meshes = "{\"primitives\": [{\"attributes\": {\"POSITION\": " + std::to_string(pos) +
+      ", \"JOINTS_0\": " + std::to_string(jnt) + ", \"WEIGHTS_0\": " + std::to_string(wgt) +
+      "}, \"indices\": " + std::to_string(idx) + "}]}";
+    w.Skins = "{\"joints\": [0, 1], \"inverseBindMatrices\": " + std::to_string(inv) + "}";
+    w.Animations = "{\"name\": \"wave\", \"channels\": [{\"sampler\": 0, \"target\": {\"node\": 1, "
+                   "\"path\": \"rotation\"}}], \"samplers\": [{\"input\": " +
+      std::to_string(in) + ", \"output\": " + std::to_string(out) + "}]}";
+    if (this->Edit)
+    {
+      this->Edit(w);
+    }
+    return w;
+  }
+};
+
+void Replace(std::string& s, const std::string& from, const std::string& to)
+{
+  const std::size_t at = s.find(from);
+  if (at != std::string::npos)
+  {
+    s.replace(at, from.size(), to);
+  }
+}
+
+struct Case
+{
+  const char* Name;
+  /// Writes the file(s) for the case and returns the path to read.
+  std::function<std::string(const std::string& dir)> Make;
+  const char* Expected;
+};
+
+std::string WriteCharacter(const std::string& path,
+  const Character& c,
+  GLTFTestWriter::Container container = GLTFTestWriter::Container::Embedded)
+{
+  c.Writer().Write(path, container);
+  return path;
+}
+
+std::string Truncate(const std::string& path, double fraction)
+{
+  std::ifstream in(path, std::ios::binary);
+  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  GLTFTestWriter::WriteFile(path, all.substr(0, static_cast<std::size_t>(all.size() * fraction)));
+  return path;
+}
+
+} // namespace
+
+int TestGLTFBadInput(int argc, char* argv[])
+{
+  char* tempDirC =
+    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string dir = std::string(tempDirC) + "/";
+  delete[] tempDirC;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+
+  auto edited = [](std::function<void(Character&)> change)
+  {
+    Character c;
+    change(c);
+    return c;
+  };
+  auto json = [](std::function<void(GLTFTestWriter&)> edit)
+  {
+    Character c;
+    c.Edit = edit;
+    return c;
+  };
+
+  const Case cases[] = {
+    { "missing file",
+      [](const std::string& d) { return d + "no_such_file.gltf"; },
+      "cannot open glTF file" },
+    { "wrong extension",
+      [](const std::string& d)
+      {
+        GLTFTestWriter::WriteFile(d + "bad.txt", "{}");
+        return d + "bad.txt";
+      },
+      "is not a glTF file" },
+    { "not JSON",
+      [](const std::string& d)
+      {
+        GLTFTestWriter::WriteFile(d + "garbage.gltf", "\x01\x02 not json {{{");
+        return d + "garbage.gltf";
+      },
+      "cannot read glTF file" },
+    { "truncated .gltf",
+      [](const std::string& d)
+      { return Truncate(WriteCharacter(d + "truncated.gltf", Character()), 0.6); },
+      "cannot read glTF file" },
+    { "truncated .glb",
+      [](const std::string& d)
+      {
+        return Truncate(
+          WriteCharacter(d + "truncated.glb", Character(), GLTFTestWriter::Container::GLB), 0.7);
+      },
+      "cannot read glTF file" },
+    { "truncated external buffer",
+      [](const std::string& d)
+      {
+        const std::string path =
+          WriteCharacter(d + "short_bin.gltf", Character(), GLTFTestWriter::Container::External);
+        Truncate(path + ".bin", 0.5);
+        return path;
+      },
+      "buffer file" },
+    { "buffer shorter than its views",
+      [&](const std::string& d)
+      {
+        GLTFTestWriter w = Character().Writer();
+        const std::string bin = w.Bin.substr(0, w.Bin.size() / 2);
+        GLTFTestWriter::WriteFile(d + "short_uri.gltf",
+          w.Json(GLTFTestWriter::DataUri(bin), static_cast<long long>(bin.size())));
+        return d + "short_uri.gltf";
+      },
+      "(truncated file?)" },
+    { "bad accessor index",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "bad_accessor.gltf",
+          json(
+            [](GLTFTestWriter& w) { Replace(w.Meshes, "\"POSITION\": 0", "\"POSITION\": 99"); }));
+      },
+      "accessor 99 does not exist (the file has 7 accessors)" },
+    { "accessor beyond its bufferView",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "long_accessor.gltf",
+          json(
+            [](GLTFTestWriter& w) { Replace(w.Accessors[2], "\"count\": 3", "\"count\": 3000"); }));
+      },
+      "accessor 2 reads bytes 0 to 48000 of bufferView 2, which has 48 bytes" },
+    { "bad bufferView index",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "bad_view.gltf",
+          json([](GLTFTestWriter& w)
+            { Replace(w.Accessors[0], "\"bufferView\": 0", "\"bufferView\": 12"); }));
+      },
+      "uses bufferView 12, which does not exist" },
+    { "joint index beyond the skin",
+      [&](const std::string& d) {
+        return WriteCharacter(d + "bad_joint.gltf", edited([](Character& c) { c.Joints[4] = 5; }));
+      },
+      "vertex 1 JOINTS_0 refers to joint 5 but skin 0 has 2 joints" },
+    { "skin joint not a node",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "bad_skin_joint.gltf",
+          json([](GLTFTestWriter& w) { Replace(w.Skins, "[0, 1]", "[0, 42]"); }));
+      },
+      "skin 0 joint 1 is node 42 but the file has 3 nodes" },
+    { "wrong count of inverse bind matrices",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(
+          d + "bad_ibm_count.gltf", edited([](Character& c) { c.InverseBinds = 1; }));
+      },
+      "skin 0 has 1 inverse bind matrices for 2 joints" },
+    { "singular inverse bind matrix",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "singular_ibm.gltf",
+          json(
+            [](GLTFTestWriter& w)
+            {
+              std::vector<float> zero(32, 0.0f);
+              zero[15] = zero[31] = 1;
+              Replace(w.Skins,
+                "\"inverseBindMatrices\": 4",
+                "\"inverseBindMatrices\": " + std::to_string(w.Add(zero, GLTF_FLOAT, "MAT4")));
+            }));
+      },
+      "inverse bind matrix 0 of skin 0 is singular" },
+    { "NaN in keyframes",
+      [&](const std::string& d) {
+        return WriteCharacter(
+          d + "nan_key.gltf", edited([&](Character& c) { c.Rotations[5] = nan; }));
+      },
+      "animation 0 ('wave') channel 0 (rotation of node 1 ('b')): key 1 has a NaN or infinite "
+      "value" },
+    { "NaN key time",
+      [&](const std::string& d) {
+        return WriteCharacter(d + "nan_time.gltf", edited([&](Character& c) { c.Times[1] = nan; }));
+      },
+      "key 1 has a non-finite time" },
+    { "key times not increasing",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "times_down.gltf",
+          edited(
+            [](Character& c) {
+              c.Times = { 1, 0.5f };
+            }));
+      },
+      "key times are not strictly increasing at key 1" },
+    { "a clip with no channels",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "no_channels.gltf",
+          json([](GLTFTestWriter& w)
+            { w.Animations += ", {\"name\": \"empty\", \"channels\": [], \"samplers\": []}"; }));
+      },
+      "animation 1 ('empty') has no channels" },
+    { "sampler that does not exist",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "bad_sampler.gltf",
+          json(
+            [](GLTFTestWriter& w) { Replace(w.Animations, "\"sampler\": 0", "\"sampler\": 3"); }));
+      },
+      "channel 0 uses sampler 3, which does not exist (1 samplers)" },
+    { "fewer outputs than key times",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "few_outputs.gltf",
+          edited(
+            [](Character& c) {
+              c.Times = { 0, 1, 2 };
+            }));
+      },
+      "has 3 key times but 2 output values (expected 3)" },
+    { "node hierarchy cycle",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "cycle.gltf",
+          json(
+            [](GLTFTestWriter& w)
+            {
+              Replace(w.Nodes, "\"translation\": [0, 1, 0]", "\"children\": [0]");
+              w.SceneNodes = "2";
+            }));
+      },
+      "the node hierarchy has a cycle" },
+    { "index beyond the vertices",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "bad_index.gltf",
+          edited(
+            [](Character& c) {
+              c.Indices = { 0, 1, 7 };
+            }));
+      },
+      "index 2 is 7 but the primitive has 3 vertices" },
+    { "NaN weight",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(
+          d + "nan_weight.gltf", edited([&](Character& c) { c.Weights[9] = nan; }));
+      },
+      "vertex 2 has weight nan in WEIGHTS_0" },
+    { "JOINTS_1 without WEIGHTS_1",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "lonely_joints.gltf",
+          json([](GLTFTestWriter& w)
+            { Replace(w.Meshes, "\"JOINTS_0\": 1", "\"JOINTS_0\": 1, \"JOINTS_1\": 1"); }));
+      },
+      "has JOINTS_1 without WEIGHTS_1" },
+    { "float joint indices",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "float_joints.gltf",
+          json([](GLTFTestWriter& w) { Replace(w.Meshes, "\"JOINTS_0\": 1", "\"JOINTS_0\": 2"); }));
+      },
+      "JOINTS_0 must be UNSIGNED_BYTE or UNSIGNED_SHORT, not FLOAT" },
+    { "mesh that does not exist",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "bad_mesh.gltf",
+          json([](GLTFTestWriter& w) { Replace(w.Nodes, "\"mesh\": 0", "\"mesh\": 7"); }));
+      },
+      "node 2 ('m') uses mesh 7, which does not exist (the file has 1 meshes)" },
+  };
+
+  int failures = 0;
+  vtkNew<vtkGLTFCharacterReader> reader;
+  vtkNew<ErrorObserver> errors;
+  errors->Observe(reader);
+  for (const Case& c : cases)
+  {
+    errors->Clear();
+    const std::string path = c.Make(dir);
+    reader->SetFileName(path.c_str());
+    const int ok = reader->Update(1, nullptr) && reader->Update(0, nullptr);
+    const bool pass = !ok && errors->HasError(c.Expected);
+    if (!pass)
+    {
+      std::cerr << "case '" << c.Name << "' failed: ok=" << ok << ", expected an error with '"
+                << c.Expected << "', got: " << errors->Errors << "\n";
+      ++failures;
+    }
+    else
+    {
+      // Report the message: the tests double as a catalogue of the reader's errors.
+      const std::string& e = errors->Errors;
+      const std::size_t at = e.find("): ");
+      const std::size_t start = at == std::string::npos ? 0 : at + 3;
+      std::cout << c.Name << ": " << e.substr(start, e.find('\n', start) - start) << "\n";
+    }
+  }
+
+  // Selection errors on a good file, then the good file reads.
+  const std::string good = WriteCharacter(dir + "good.gltf", Character());
+  reader->SetFileName(good.c_str());
+  errors->Clear();
+  reader->SetActiveClipName("nope");
+  ARMATURE_CHECK(
+    !reader->Update(1, nullptr) && errors->HasError("has no clip named 'nope' (clips: 'wave')"));
+  errors->Clear();
+  reader->SetActiveClip(5);
+  ARMATURE_CHECK(!reader->Update(1, nullptr) && errors->HasError("ActiveClip is 5 but"));
+  errors->Clear();
+  reader->SetActiveClip(0);
+  ARMATURE_CHECK(reader->Update(1, nullptr) && reader->Update(0, nullptr));
+  ARMATURE_CHECK(errors->Errors.empty());
+  ARMATURE_CHECK(reader->GetSkeletonOutput()->GetNumberOfPoints() == 2);
+  ARMATURE_CHECK(reader->GetMeshOutput()->GetNumberOfBlocks() == 1);
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
