@@ -1,6 +1,7 @@
 #include "ArmatureCommands.h"
 
 #include "ArmatureCLIUtilities.h"
+#include "ArmatureGLTFCommands.h"
 
 #include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
@@ -300,6 +301,10 @@ int Info(int argc, char** argv)
   const std::string file = args.Positional[0];
   const bool json = args.Has("--json");
   const std::string ext = Extension(file);
+  if (IsGLTFFile(file))
+  {
+    return GLTFInfo(file, json);
+  }
   if (ext == ".vtp" && IsSkeletonFile(file))
   {
     return SkeletonInfo(file, json);
@@ -308,7 +313,7 @@ int Info(int argc, char** argv)
   {
     return MeshInfo(file, json);
   }
-  return Fail("info", "unsupported file type '" + ext + "' (expected .vtp or .vtu)");
+  return Fail("info", "unsupported file type '" + ext + "' (expected .vtp, .vtu, .gltf or .glb)");
 }
 
 int Skin(int argc, char** argv)

@@ -32,6 +32,8 @@ int Info(int argc, char** argv);
 int Skin(int argc, char** argv);
 /// `render [FILE...] -o OUT.png`: off-screen pictures, frames and movies (ArmatureRender.cxx).
 int Render(int argc, char** argv);
+/// `pose FILE ...`: dispatches by the input's extension (ArmaturePose.cxx).
+int Pose(int argc, char** argv);
 
 /// Prints "armature <command>: error: message" to stderr; returns 1.
 int Fail(const std::string& command, const std::string& message);

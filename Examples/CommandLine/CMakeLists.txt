@@ -3,10 +3,12 @@ add_executable(armature
   armature.cxx
   ArmatureCommands.cxx
   ArmatureCLIUtilities.cxx
+  ArmatureGLTFInfo.cxx
+  ArmaturePose.cxx
   )
 target_link_libraries(armature PRIVATE
   Armature::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::IOXML)
 install(TARGETS armature RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # `armature render`: off-screen pictures, frames and movies through Armature::Rendering.

@@ -13,9 +13,15 @@ void Usage(std::ostream& os)
         "commands:\n"
         "  info FILE [--json]\n"
         "      joints, hierarchy, clips and time range of a skeleton (.vtp), or the influence\n"
-        "      statistics of a skinned mesh (.vtp, .vtu)\n"
+        "      statistics of a skinned mesh (.vtp, .vtu); for a glTF character (.gltf, .glb):\n"
+        "      skins, joints, clips and their time ranges, morph targets and morph-target\n"
+        "      weight channels\n"
         "  skin MESH.vtp|.vtu SKELETON.vtp -o OUT.vtp|.vtu [--time T] [--no-normalize]\n"
         "      skins the mesh with the skeleton (posed at time T of its stored clip)\n"
+        "  pose FILE.gltf|.glb [--time T] [--clip K|NAME] [-o OUT.vtp|.vtm] [--skeleton-out S.vtp]\n"
+        "      the character at time T of a clip (default: the first; --clip none: bind pose):\n"
+        "      the skinned mesh (.vtp: primitives appended, .vtm: one block each) and/or the\n"
+        "      posed skeleton\n"
         "  render [FILE | MESH SKELETON.vtp] -o OUT.png [--time T | --frames DIR [--fps N]]\n"
         "         [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels] [--weights JOINT |\n"
         "         --dominant] [--clip K|NAME]\n"
@@ -46,6 +52,10 @@ int main(int argc, char** argv)
   if (command == "skin")
   {
     return armature::cli::Skin(argc - 2, argv + 2);
+  }
+  if (command == "pose")
+  {
+    return armature::cli::Pose(argc - 2, argv + 2);
   }
   if (command == "render")
   {

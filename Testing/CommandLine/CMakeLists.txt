@@ -4,3 +4,9 @@ target_link_libraries(TestArmatureCLI PRIVATE
   Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 add_test(NAME Armature.CLI.SkinAndInfo
   COMMAND TestArmatureCLI $<TARGET_FILE:armature> "${CMAKE_CURRENT_BINARY_DIR}/cli-temp")
+add_executable(TestArmatureGLTFCLI TestArmatureGLTFCLI.cxx)
+target_link_libraries(TestArmatureGLTFCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML)
+add_test(NAME Armature.CLI.GLTF
+  COMMAND TestArmatureGLTFCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-gltf-temp")

@@ -1,0 +1,308 @@
+// `armature info FILE.gltf|.glb [--json]`: what vtkGLTFCharacterReader makes of a glTF
+// character: the skeleton (hierarchy, skin joints and the non-joint ancestors kept with them),
+// the skins, the primitives of the skinned meshes, the clips with their time ranges, and the
+// morph targets and morph-target weight channels, which are reported but not applied.
+#include "ArmatureGLTFCommands.h"
+
+#include "ArmatureCLIUtilities.h"
+#include "ArmatureCommands.h"
+
+#include "vtkGLTFCharacterReader.h"
+
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <charconv>
+#include <iostream>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace armature
+{
+namespace cli
+{
+
+namespace
+{
+
+// Shortest text that reads back as the same double.
+std::string Number(double v)
+{
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, r.ptr);
+}
+
+std::string JsonString(const std::string& s)
+{
+  static const char hex[] = "0123456789abcdef";
+  std::string out = "\"";
+  for (const char c : s)
+  {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\')
+    {
+      out += '\\';
+      out += c;
+    }
+    else if (u < 0x20)
+    {
+      out += "\\u00";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    }
+    else
+    {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+struct Joint
+{
+  std::string Name;
+  int Parent = -1;
+  int Node = -1;
+  bool InSkin = false;
+  std::vector<int> Children;
+};
+
+} // namespace
+
+bool IsGLTFFile(const std::string& path)
+{
+  const std::string ext = Extension(path);
+  return ext == ".gltf" || ext == ".glb";
+}
+
+int GLTFInfo(const std::string& file, bool json)
+{
+  ErrorCapture errors;
+  vtkNew<vtkGLTFCharacterReader> reader;
+  errors.Watch(reader);
+  errors.Watch(reader->GetExecutive());
+  reader->SetFileName(file.c_str());
+  reader->SetActiveClip(-1); // the rest pose is enough to list the joints
+  if (!reader->Update(1, nullptr) || errors.Failed())
+  {
+    return Fail("info", errors.Message("cannot read glTF file " + file));
+  }
+  vtkPolyData* skeleton = reader->GetSkeletonOutput();
+  auto* names =
+    vtkStringArray::SafeDownCast(skeleton->GetPointData()->GetAbstractArray("JointName"));
+  vtkDataArray* parents = skeleton->GetPointData()->GetArray("JointParent");
+  vtkDataArray* nodes = skeleton->GetPointData()->GetArray("GLTFNode");
+  const int n = static_cast<int>(skeleton->GetNumberOfPoints());
+  std::vector<Joint> joints(static_cast<std::size_t>(n));
+  std::vector<int> roots;
+  for (int j = 0; j < n; ++j)
+  {
+    Joint& joint = joints[static_cast<std::size_t>(j)];
+    joint.Name = names->GetValue(j);
+    joint.Parent = static_cast<int>(parents->GetComponent(j, 0));
+    joint.Node = nodes ? static_cast<int>(nodes->GetComponent(j, 0)) : -1;
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    const int p = joints[static_cast<std::size_t>(j)].Parent;
+    (p < 0 ? roots : joints[static_cast<std::size_t>(p)].Children).push_back(j);
+  }
+  const int skins = reader->GetNumberOfSkins();
+  std::vector<std::vector<int>> skinJoints(static_cast<std::size_t>(skins));
+  for (int s = 0; s < skins; ++s)
+  {
+    vtkNew<vtkIdList> ids;
+    reader->GetSkinJoints(s, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      const int j = static_cast<int>(ids->GetId(k));
+      skinJoints[static_cast<std::size_t>(s)].push_back(j);
+      if (j >= 0 && j < n)
+      {
+        joints[static_cast<std::size_t>(j)].InSkin = true;
+      }
+    }
+  }
+  const std::vector<ClipSummary> clipKeys = SummarizeClips(skeleton->GetFieldData());
+  const int clips = reader->GetNumberOfClips();
+  const int animations = reader->GetNumberOfAnimations();
+  std::vector<int> clipOfAnimation(static_cast<std::size_t>(animations), -1);
+  for (int c = 0; c < clips; ++c)
+  {
+    const int a = reader->GetClipAnimationIndex(c);
+    if (a >= 0 && a < animations)
+    {
+      clipOfAnimation[static_cast<std::size_t>(a)] = c;
+    }
+  }
+  const int primitives = reader->GetNumberOfPrimitives();
+  int morphTargets = 0;
+  for (int p = 0; p < primitives; ++p)
+  {
+    morphTargets += reader->GetPrimitiveNumberOfMorphTargets(p);
+  }
+
+  if (json)
+  {
+    std::cout << "{\"type\": \"gltf\", \"file\": " << JsonString(file) << ", \"joints\": [";
+    for (int j = 0; j < n; ++j)
+    {
+      const Joint& joint = joints[static_cast<std::size_t>(j)];
+      std::cout << (j ? ", " : "") << "{\"index\": " << j
+                << ", \"name\": " << JsonString(joint.Name) << ", \"parent\": " << joint.Parent
+                << ", \"node\": " << joint.Node
+                << ", \"skin_joint\": " << (joint.InSkin ? "true" : "false") << "}";
+    }
+    std::cout << "], \"roots\": [";
+    for (std::size_t r = 0; r < roots.size(); ++r)
+    {
+      std::cout << (r ? ", " : "") << roots[r];
+    }
+    std::cout << "], \"skins\": [";
+    for (int s = 0; s < skins; ++s)
+    {
+      std::cout << (s ? ", " : "") << "{\"name\": " << JsonString(reader->GetSkinName(s))
+                << ", \"joints\": [";
+      const auto& sj = skinJoints[static_cast<std::size_t>(s)];
+      for (std::size_t k = 0; k < sj.size(); ++k)
+      {
+        std::cout << (k ? ", " : "") << sj[k];
+      }
+      std::cout << "]}";
+    }
+    std::cout << "], \"primitives\": [";
+    for (int p = 0; p < primitives; ++p)
+    {
+      std::cout << (p ? ", " : "") << "{\"name\": " << JsonString(reader->GetPrimitiveName(p))
+                << ", \"points\": " << reader->GetPrimitiveNumberOfPoints(p)
+                << ", \"influence_sets\": " << reader->GetPrimitiveNumberOfInfluenceSets(p)
+                << ", \"morph_targets\": " << reader->GetPrimitiveNumberOfMorphTargets(p) << "}";
+    }
+    std::cout << "], \"clips\": [";
+    for (int c = 0; c < clips; ++c)
+    {
+      double range[2];
+      reader->GetClipTimeRange(c, range);
+      const long long keys =
+        c < static_cast<int>(clipKeys.size()) ? clipKeys[static_cast<std::size_t>(c)].Keys : 0;
+      std::cout << (c ? ", " : "") << "{\"name\": " << JsonString(reader->GetClipName(c))
+                << ", \"animation\": " << reader->GetClipAnimationIndex(c)
+                << ", \"channels\": " << reader->GetClipNumberOfChannels(c)
+                << ", \"keys\": " << keys << ", \"time_range\": [" << Number(range[0]) << ", "
+                << Number(range[1])
+                << "], \"morph_weight_channels\": " << reader->GetClipNumberOfMorphWeightChannels(c)
+                << "}";
+    }
+    std::cout << "], \"animations\": [";
+    for (int a = 0; a < animations; ++a)
+    {
+      const int clip = clipOfAnimation[static_cast<std::size_t>(a)];
+      std::cout << (a ? ", " : "") << "{\"name\": " << JsonString(reader->GetAnimationName(a))
+                << ", \"clip\": " << (clip < 0 ? std::string("null") : std::to_string(clip))
+                << ", \"morph_weight_channels\": "
+                << reader->GetAnimationNumberOfMorphWeightChannels(a) << "}";
+    }
+    std::cout << "], \"morph_targets\": " << morphTargets
+              << ", \"unskinned_mesh_nodes\": " << reader->GetNumberOfUnskinnedMeshNodes() << "}\n";
+    return 0;
+  }
+
+  std::cout << file << ": glTF character, " << n << " joints (" << roots.size()
+            << (roots.size() == 1 ? " root" : " roots") << "), " << skins
+            << (skins == 1 ? " skin, " : " skins, ") << primitives
+            << (primitives == 1 ? " primitive, " : " primitives, ") << clips
+            << (clips == 1 ? " clip" : " clips") << "\n";
+  std::cout << "joints (* not used by a skin: an ancestor that the skin joints depend on):\n";
+  std::vector<std::pair<int, int>> stack;
+  for (auto r = roots.rbegin(); r != roots.rend(); ++r)
+  {
+    stack.emplace_back(*r, 0);
+  }
+  while (!stack.empty())
+  {
+    const auto [j, depth] = stack.back();
+    stack.pop_back();
+    const Joint& joint = joints[static_cast<std::size_t>(j)];
+    std::cout << "  " << std::string(2 * static_cast<std::size_t>(std::min(depth, 40)), ' ') << "["
+              << j << "] " << joint.Name << (skins > 0 && !joint.InSkin ? " *" : "") << " (node "
+              << joint.Node << ")\n";
+    for (auto c = joint.Children.rbegin(); c != joint.Children.rend(); ++c)
+    {
+      stack.emplace_back(*c, depth + 1);
+    }
+  }
+  for (int s = 0; s < skins; ++s)
+  {
+    const std::string name = reader->GetSkinName(s);
+    std::cout << "skin " << s << (name.empty() ? "" : " '" + name + "'") << ": "
+              << skinJoints[static_cast<std::size_t>(s)].size() << " joints\n";
+  }
+  for (int p = 0; p < primitives; ++p)
+  {
+    std::cout << "primitive " << p << " '" << reader->GetPrimitiveName(p)
+              << "': " << reader->GetPrimitiveNumberOfPoints(p) << " points, "
+              << reader->GetPrimitiveNumberOfInfluenceSets(p)
+              << " influence set(s) (JOINTS_n/WEIGHTS_n)";
+    if (reader->GetPrimitiveNumberOfMorphTargets(p) > 0)
+    {
+      std::cout << ", " << reader->GetPrimitiveNumberOfMorphTargets(p)
+                << " morph targets (not applied)";
+    }
+    std::cout << "\n";
+  }
+  if (primitives == 0)
+  {
+    std::cout << "no skinned mesh (a bare skeleton)\n";
+  }
+  if (reader->GetNumberOfUnskinnedMeshNodes() > 0)
+  {
+    std::cout << reader->GetNumberOfUnskinnedMeshNodes()
+              << " mesh node(s) without a skin (not read)\n";
+  }
+  if (clips == 0)
+  {
+    std::cout << "clips: none (bind pose)\n";
+  }
+  for (int c = 0; c < clips; ++c)
+  {
+    double range[2];
+    reader->GetClipTimeRange(c, range);
+    const long long keys =
+      c < static_cast<int>(clipKeys.size()) ? clipKeys[static_cast<std::size_t>(c)].Keys : 0;
+    std::cout << "clip " << c << " '" << reader->GetClipName(c) << "' (animation "
+              << reader->GetClipAnimationIndex(c) << "): " << reader->GetClipNumberOfChannels(c)
+              << " channels, " << keys << " keys, time " << Number(range[0]) << " to "
+              << Number(range[1]);
+    if (reader->GetClipNumberOfMorphWeightChannels(c) > 0)
+    {
+      std::cout << ", " << reader->GetClipNumberOfMorphWeightChannels(c)
+                << " morph-target weight channel(s) (not applied)";
+    }
+    std::cout << "\n";
+  }
+  for (int a = 0; a < animations; ++a)
+  {
+    if (clipOfAnimation[static_cast<std::size_t>(a)] < 0)
+    {
+      std::cout << "animation " << a << " '" << reader->GetAnimationName(a)
+                << "': " << reader->GetAnimationNumberOfMorphWeightChannels(a)
+                << " morph-target weight channel(s), no joint channels: not a clip\n";
+    }
+  }
+  if (morphTargets > 0)
+  {
+    std::cout << "morph targets: " << morphTargets << " (not applied)\n";
+  }
+  return 0;
+}
+
+} // namespace cli
+} // namespace armature

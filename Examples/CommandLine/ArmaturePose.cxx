@@ -1,0 +1,284 @@
+// `armature pose FILE ...`: the character (skinned mesh and/or skeleton) of a file at one time.
+// Pose dispatches by the file's extension; each format has its own implementation (glTF here).
+#include "ArmatureCommands.h"
+#include "ArmatureGLTFCommands.h"
+
+#include "ArmatureCLIUtilities.h"
+
+#include "vtkGLTFCharacterReader.h"
+#include "vtkSkinningFilter.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkExecutive.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+
+namespace armature
+{
+namespace cli
+{
+
+namespace
+{
+
+/// The input of `pose`: the first argument with the extension of an input format that is not
+/// the value of an output option. (Formats have options of their own, so the input cannot be
+/// told by its position alone.)
+std::string InputFile(int argc, char** argv, bool (*isInput)(const std::string&))
+{
+  for (int i = 0; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "-o" || a == "--skeleton-out")
+    {
+      ++i;
+    }
+    else if (isInput(a))
+    {
+      return a;
+    }
+  }
+  return std::string();
+}
+
+bool IsInputFile(const std::string& path)
+{
+  return IsGLTFFile(path);
+}
+
+const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "--skeleton-out" };
+
+int GLTFUsage(const std::string& error)
+{
+  std::cerr << "usage: armature " << GLTFPoseUsage() << "\n";
+  if (!error.empty())
+  {
+    std::cerr << "armature pose: error: " << error << "\n";
+  }
+  return 2;
+}
+
+bool IsInteger(const std::string& s)
+{
+  std::size_t i = !s.empty() && s[0] == '-' ? 1 : 0;
+  if (i == s.size() || s.size() > 9)
+  {
+    return false;
+  }
+  for (; i < s.size(); ++i)
+  {
+    if (!std::isdigit(static_cast<unsigned char>(s[i])))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The primitives of a skinned multiblock appended into one polydata, in block order.
+vtkSmartPointer<vtkPolyData> AppendBlocks(vtkMultiBlockDataSet* blocks)
+{
+  vtkNew<vtkAppendPolyData> append;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(blocks->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+    {
+      append->AddInputData(pd);
+    }
+  }
+  append->Update();
+  vtkSmartPointer<vtkPolyData> out = append->GetOutput();
+  return out;
+}
+
+} // namespace
+
+const char* GLTFPoseUsage()
+{
+  return "pose FILE.gltf|.glb [--time T] [--clip K|NAME] [-o OUT.vtp|.vtm] [--skeleton-out S.vtp] "
+         "[--no-normalize]";
+}
+
+int GLTFPose(int argc, char** argv)
+{
+  Arguments args;
+  std::string error = args.Parse(argc, argv, GLTFValueOptions, { "--no-normalize" });
+  if (!error.empty())
+  {
+    return GLTFUsage(error);
+  }
+  if (args.Positional.size() != 1)
+  {
+    return GLTFUsage("expected one input file");
+  }
+  if (!args.Has("-o") && !args.Has("--skeleton-out"))
+  {
+    return GLTFUsage("nothing to write: give -o OUT.vtp|.vtm and/or --skeleton-out S.vtp");
+  }
+  const std::string file = args.Positional[0];
+  const std::string out = args.Get("-o");
+  const std::string skeletonOut = args.Get("--skeleton-out");
+  if (args.Has("-o") && Extension(out) != ".vtp" && Extension(out) != ".vtm")
+  {
+    return Fail("pose",
+      "unsupported output file type '" + Extension(out) + "' for -o (expected .vtp or .vtm)");
+  }
+  if (args.Has("--skeleton-out") && Extension(skeletonOut) != ".vtp")
+  {
+    return Fail("pose",
+      "unsupported output file type '" + Extension(skeletonOut) +
+        "' for --skeleton-out (expected .vtp)");
+  }
+  double time = 0.0;
+  const bool timed = args.Has("--time");
+  if (timed && !args.GetNumber("--time", time, error))
+  {
+    return Fail("pose", error);
+  }
+
+  ErrorCapture errors;
+  vtkNew<vtkGLTFCharacterReader> reader;
+  errors.Watch(reader);
+  errors.Watch(reader->GetExecutive());
+  reader->SetFileName(file.c_str());
+  reader->SetNormalizeWeights(!args.Has("--no-normalize"));
+  reader->SetActiveClip(-1); // read the file without choosing a clip yet
+  reader->UpdateInformation();
+  if (errors.Failed())
+  {
+    return Fail("pose", errors.Message("cannot read glTF file " + file));
+  }
+
+  // --clip: an index (-1: none, the bind pose), a name, or "none".
+  if (args.Has("--clip"))
+  {
+    const std::string clip = args.Get("--clip");
+    if (IsInteger(clip))
+    {
+      const int k = std::stoi(clip);
+      if (k < -1 || k >= reader->GetNumberOfClips())
+      {
+        return Fail("pose",
+          "--clip " + clip + ": " + file + " has " + std::to_string(reader->GetNumberOfClips()) +
+            " clip(s)");
+      }
+      reader->SetActiveClip(k);
+    }
+    else if (clip == "none" && reader->FindClip("none") < 0)
+    {
+      reader->SetActiveClip(-1);
+    }
+    else
+    {
+      reader->SetActiveClipName(clip.c_str());
+    }
+  }
+  else
+  {
+    reader->SetActiveClip(0); // the first clip, or the bind pose without clips
+  }
+  reader->UpdateInformation();
+  if (errors.Failed())
+  {
+    return Fail("pose", errors.Message("cannot select the clip"));
+  }
+  if (!timed)
+  {
+    // Without --time: the start of the clip.
+    vtkInformation* info = reader->GetOutputInformation(1);
+    if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()))
+    {
+      time = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[0];
+    }
+  }
+
+  if (args.Has("-o"))
+  {
+    if (reader->GetNumberOfPrimitives() == 0)
+    {
+      return Fail("pose",
+        file +
+          " has no skinned mesh (a bare skeleton): leave out -o and write "
+          "the posed skeleton with --skeleton-out");
+    }
+    vtkNew<vtkSkinningFilter> skinning;
+    errors.Watch(skinning);
+    errors.Watch(skinning->GetExecutive());
+    skinning->SetInputConnection(0, reader->GetOutputPort(0));
+    skinning->SetSkeletonConnection(reader->GetOutputPort(1));
+    skinning->SetNormalizeWeights(!args.Has("--no-normalize"));
+    if (!skinning->UpdateTimeStep(time) || errors.Failed())
+    {
+      return Fail("pose", errors.Message("skinning failed"));
+    }
+    auto* blocks = vtkMultiBlockDataSet::SafeDownCast(skinning->GetOutputDataObject(0));
+    vtkSmartPointer<vtkDataObject> result = blocks;
+    if (Extension(out) == ".vtp")
+    {
+      result = AppendBlocks(blocks);
+    }
+    if (!WriteDataObject(result, out, error))
+    {
+      return Fail("pose", error);
+    }
+  }
+
+  if (args.Has("--skeleton-out"))
+  {
+    // Port 1 at the same time (already there when the mesh was skinned).
+    vtkNew<vtkInformationVector> requests;
+    requests->SetNumberOfInformationObjects(reader->GetNumberOfOutputPorts());
+    requests->GetInformationObject(1)->Set(
+      vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), time);
+    if (!reader->Update(1, requests) || errors.Failed())
+    {
+      return Fail("pose", errors.Message("cannot pose the skeleton"));
+    }
+    if (!WriteDataObject(reader->GetSkeletonOutput(), skeletonOut, error))
+    {
+      return Fail("pose", error);
+    }
+  }
+  return 0;
+}
+
+int Pose(int argc, char** argv)
+{
+  // Dispatch by the input's extension. Each format parses its own options.
+  const std::string file = InputFile(argc, argv, IsInputFile);
+  if (IsGLTFFile(file))
+  {
+    return GLTFPose(argc, argv);
+  }
+  // No input of a known type: name the argument that looks like the input, if any.
+  for (int i = 0; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (std::find(GLTFValueOptions.begin(), GLTFValueOptions.end(), a) != GLTFValueOptions.end())
+    {
+      ++i;
+    }
+    else if (!a.empty() && a[0] != '-')
+    {
+      return Fail("pose",
+        "unsupported file type '" + Extension(a) + "' for " + a +
+          " (expected .gltf or .glb)");
+    }
+  }
+  std::cerr << "usage: armature " << GLTFPoseUsage() << "\n";
+  return 2;
+}
+
+} // namespace cli
+} // namespace armature
