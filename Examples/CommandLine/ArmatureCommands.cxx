@@ -1,5 +1,6 @@
 #include "ArmatureCommands.h"
 
+#include "ArmatureBVHCommands.h"
 #include "ArmatureCLIUtilities.h"
 #include "ArmatureGLTFCommands.h"
 
@@ -301,6 +302,10 @@ int Info(int argc, char** argv)
   const std::string file = args.Positional[0];
   const bool json = args.Has("--json");
   const std::string ext = Extension(file);
+  if (IsBVHFile(file))
+  {
+    return BVHInfo(file, json);
+  }
   if (IsGLTFFile(file))
   {
     return GLTFInfo(file, json);
@@ -313,7 +318,7 @@ int Info(int argc, char** argv)
   {
     return MeshInfo(file, json);
   }
-  return Fail("info", "unsupported file type '" + ext + "' (expected .vtp, .vtu, .gltf or .glb)");
+  return Fail("info", "unsupported file type '" + ext + "' (expected .vtp, .vtu, .bvh, .gltf or .glb)");
 }
 
 int Skin(int argc, char** argv)

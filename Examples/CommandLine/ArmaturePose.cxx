@@ -1,5 +1,6 @@
 // `armature pose FILE ...`: the character (skinned mesh and/or skeleton) of a file at one time.
 // Pose dispatches by the file's extension; each format has its own implementation (glTF here).
+#include "ArmatureBVHCommands.h"
 #include "ArmatureCommands.h"
 #include "ArmatureGLTFCommands.h"
 
@@ -52,7 +53,7 @@ std::string InputFile(int argc, char** argv, bool (*isInput)(const std::string&)
 
 bool IsInputFile(const std::string& path)
 {
-  return IsGLTFFile(path);
+  return IsGLTFFile(path) || IsBVHFile(path);
 }
 
 const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "--skeleton-out" };
@@ -261,6 +262,10 @@ int Pose(int argc, char** argv)
   {
     return GLTFPose(argc, argv);
   }
+  if (IsBVHFile(file))
+  {
+    return BVHPose(argc, argv);
+  }
   // No input of a known type: name the argument that looks like the input, if any.
   for (int i = 0; i < argc; ++i)
   {
@@ -273,7 +278,7 @@ int Pose(int argc, char** argv)
     {
       return Fail("pose",
         "unsupported file type '" + Extension(a) + "' for " + a +
-          " (expected .gltf or .glb)");
+          " (expected .gltf, .glb or .bvh)");
     }
   }
   std::cerr << "usage: armature " << GLTFPoseUsage() << "\n";

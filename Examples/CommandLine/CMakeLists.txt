@@ -2,6 +2,7 @@
 add_executable(armature
   armature.cxx
   ArmatureCommands.cxx
+  ArmatureBVHCommands.cxx
   ArmatureCLIUtilities.cxx
   ArmatureGLTFInfo.cxx
   ArmaturePose.cxx

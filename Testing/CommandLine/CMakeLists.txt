@@ -10,3 +10,9 @@ target_link_libraries(TestArmatureGLTFCLI PRIVATE
 add_test(NAME Armature.CLI.GLTF
   COMMAND TestArmatureGLTFCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-gltf-temp")
+add_executable(TestArmatureBVHCLI TestArmatureBVHCLI.cxx)
+target_link_libraries(TestArmatureBVHCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.BVH
+  COMMAND TestArmatureBVHCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data/walk.bvh"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-bvh-temp")

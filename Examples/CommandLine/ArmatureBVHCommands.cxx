@@ -1,0 +1,266 @@
+#include "ArmatureBVHCommands.h"
+
+#include "ArmatureCLIUtilities.h"
+#include "ArmatureCommands.h"
+
+#include "vtkBVHReader.h"
+
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <charconv>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+namespace armature
+{
+namespace cli
+{
+
+namespace
+{
+
+// Shortest text that reads back as the same double.
+std::string Number(double v)
+{
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v + 0.0); // no "-0"
+  return std::string(buffer, r.ptr);
+}
+
+void PrintJsonString(std::ostream& os, const std::string& s)
+{
+  static const char hex[] = "0123456789abcdef";
+  os << '"';
+  for (const char c : s)
+  {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\')
+    {
+      os << '\\' << c;
+    }
+    else if (u < 0x20)
+    {
+      os << "\\u00" << hex[u >> 4] << hex[u & 15];
+    }
+    else
+    {
+      os << c;
+    }
+  }
+  os << '"';
+}
+
+std::vector<std::string> Split(const std::string& s)
+{
+  std::vector<std::string> words;
+  std::istringstream in(s);
+  std::string w;
+  while (in >> w)
+  {
+    words.push_back(w);
+  }
+  return words;
+}
+
+// Reads the take's information; false with the tool's message on failure.
+bool ReadTake(vtkBVHReader* reader, const std::string& command, int& code)
+{
+  ErrorCapture errors;
+  errors.Watch(reader);
+  reader->UpdateInformation();
+  if (errors.Failed() || reader->GetNumberOfJoints() == 0)
+  {
+    code = Fail(
+      command, errors.Message("cannot read BVH file '" + std::string(reader->GetFileName()) + "'"));
+    return false;
+  }
+  return true;
+}
+
+} // namespace
+
+bool IsBVHFile(const std::string& path)
+{
+  return Extension(path) == ".bvh";
+}
+
+const char* BVHPoseUsage()
+{
+  return "armature pose FILE.bvh --skeleton-out S.vtp [--time T] [--scale S] [--up y|z] "
+         "[--nearest]";
+}
+
+int BVHInfo(const std::string& file, bool json)
+{
+  vtkNew<vtkBVHReader> reader;
+  reader->SetFileName(file.c_str());
+  int code = 1;
+  if (!ReadTake(reader, "info", code))
+  {
+    return code;
+  }
+  const int n = reader->GetNumberOfJoints();
+  std::vector<int> depth(static_cast<std::size_t>(n), 0);
+  std::vector<int> roots;
+  int endSites = 0;
+  for (int j = 0; j < n; ++j)
+  {
+    const int p = reader->GetJointParent(j);
+    depth[j] = p < 0 ? 0 : depth[p] + 1; // parents precede children
+    if (p < 0)
+    {
+      roots.push_back(j);
+    }
+    endSites += reader->GetJointIsEndSite(j) ? 1 : 0;
+  }
+  const double frameTime = reader->GetFrameTime();
+  const double duration = reader->GetDuration();
+
+  if (json)
+  {
+    std::cout << "{\"type\": \"bvh\", \"file\": ";
+    PrintJsonString(std::cout, file);
+    std::cout << ", \"joints\": [";
+    for (int j = 0; j < n; ++j)
+    {
+      double o[3];
+      reader->GetJointOffset(j, o);
+      std::cout << (j ? ", " : "") << "{\"index\": " << j << ", \"name\": ";
+      PrintJsonString(std::cout, reader->GetJointName(j));
+      std::cout << ", \"parent\": " << reader->GetJointParent(j)
+                << ", \"end_site\": " << (reader->GetJointIsEndSite(j) ? "true" : "false")
+                << ", \"offset\": [" << Number(o[0]) << ", " << Number(o[1]) << ", " << Number(o[2])
+                << "], \"channels\": [";
+      const std::vector<std::string> channels = Split(reader->GetJointChannels(j));
+      for (std::size_t c = 0; c < channels.size(); ++c)
+      {
+        std::cout << (c ? ", " : "") << "\"" << channels[c] << "\"";
+      }
+      std::cout << "]}";
+    }
+    std::cout << "], \"roots\": [";
+    for (std::size_t r = 0; r < roots.size(); ++r)
+    {
+      std::cout << (r ? ", " : "") << roots[r];
+    }
+    std::cout << "], \"end_sites\": " << endSites
+              << ", \"channels\": " << reader->GetNumberOfChannels()
+              << ", \"frames\": " << reader->GetNumberOfFrames()
+              << ", \"frame_time\": " << Number(frameTime)
+              << ", \"frames_per_second\": " << Number(1.0 / frameTime)
+              << ", \"duration\": " << Number(duration) << ", \"time_range\": [0, "
+              << Number(duration) << "]}\n";
+    return 0;
+  }
+
+  std::cout << file << ": BVH take, " << n << " joints (" << n - endSites << " with channels, "
+            << endSites << " End Sites), " << roots.size()
+            << (roots.size() == 1 ? " root, " : " roots, ") << reader->GetNumberOfChannels()
+            << " channels\n";
+  std::cout << "frames: " << reader->GetNumberOfFrames() << ", frame time " << Number(frameTime)
+            << " s (" << 1.0 / frameTime << " fps), duration " << Number(duration) << " s\n";
+  for (int j = 0; j < n; ++j)
+  {
+    double o[3];
+    reader->GetJointOffset(j, o);
+    std::cout << "  " << std::string(2 * static_cast<std::size_t>(std::min(depth[j], 40)), ' ')
+              << "[" << j << "] " << reader->GetJointName(j) << "  offset (" << Number(o[0]) << ", "
+              << Number(o[1]) << ", " << Number(o[2]) << ")  ";
+    if (reader->GetJointIsEndSite(j))
+    {
+      std::cout << "End Site\n";
+    }
+    else
+    {
+      std::cout << reader->GetJointChannels(j) << "\n";
+    }
+  }
+  std::cout << "time range: 0 to " << Number(duration) << "\n";
+  return 0;
+}
+
+int BVHPose(int argc, char** argv)
+{
+  Arguments args;
+  const std::string usageError =
+    args.Parse(argc, argv, { "--time", "--skeleton-out", "--scale", "--up" }, { "--nearest" });
+  if (!usageError.empty() || args.Positional.size() != 1 || !args.Has("--skeleton-out") ||
+    !IsBVHFile(args.Positional[0]))
+  {
+    std::cerr << "usage: " << BVHPoseUsage() << "\n";
+    if (!usageError.empty())
+    {
+      std::cerr << "armature pose: error: " << usageError << "\n";
+    }
+    else if (!args.Has("--skeleton-out"))
+    {
+      std::cerr << "armature pose: error: --skeleton-out is required\n";
+    }
+    return 2;
+  }
+  std::string error;
+  double time = 0.0;
+  if (args.Has("--time") && !args.GetNumber("--time", time, error))
+  {
+    return Fail("pose", error);
+  }
+  double scale = 1.0;
+  if (args.Has("--scale") && !args.GetNumber("--scale", scale, error))
+  {
+    return Fail("pose", error);
+  }
+  if (!(scale > 0.0))
+  {
+    return Fail("pose", "--scale must be positive, got " + args.Get("--scale"));
+  }
+  std::string up = args.Get("--up", "y");
+  std::transform(up.begin(),
+    up.end(),
+    up.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (up != "y" && up != "z")
+  {
+    return Fail("pose", "--up expects y or z, got '" + args.Get("--up") + "'");
+  }
+  const std::string out = args.Get("--skeleton-out");
+  if (Extension(out) != ".vtp")
+  {
+    return Fail("pose", "--skeleton-out must name a .vtp file, got '" + out + "'");
+  }
+
+  vtkNew<vtkBVHReader> reader;
+  reader->SetFileName(args.Positional[0].c_str());
+  reader->SetScale(scale);
+  reader->SetUpAxis(up == "z" ? vtkBVHReader::Z_UP : vtkBVHReader::Y_UP);
+  reader->SetNearestFrame(args.Has("--nearest"));
+  int code = 1;
+  if (!ReadTake(reader, "pose", code))
+  {
+    return code;
+  }
+  const double duration = reader->GetDuration();
+  if (time < 0.0 || time > duration)
+  {
+    std::cerr << "armature pose: warning: time " << Number(time) << " is outside the take (0 to "
+              << Number(duration) << " s); the nearest end is used\n";
+  }
+  ErrorCapture errors;
+  errors.Watch(reader);
+  if (!reader->UpdateTimeStep(time) || errors.Failed())
+  {
+    return Fail("pose", errors.Message("cannot pose " + args.Positional[0]));
+  }
+  if (!WriteDataObject(reader->GetOutput(), out, error))
+  {
+    return Fail("pose", error);
+  }
+  return 0;
+}
+
+} // namespace cli
+} // namespace armature
