@@ -1,21 +1,27 @@
 set(classes
   vtkBVHReader
+  vtkCCDInverseKinematics
+  vtkFABRIKInverseKinematics
   vtkForwardKinematics
   vtkGLTFCharacterReader
+  vtkInverseKinematicsBase
   vtkKeyframeAnimation
   vtkSkeletonBuilder
   vtkSkeletonReader
   vtkSkeletonRetarget
   vtkSkinningFilter
+  vtkTwoBoneInverseKinematics
   )
 
 set(private_headers
   ArmatureGLTFAccessor.h
+  ArmatureIKIO.h
   ArmatureSkeletonIO.h
   )
 
 set(sources
   ArmatureGLTFAccessor.cxx
+  ArmatureIKIO.cxx
   ArmatureSkeletonIO.cxx
   $<TARGET_OBJECTS:ArmatureCore>
   )

@@ -34,6 +34,8 @@ int Skin(int argc, char** argv);
 int Render(int argc, char** argv);
 /// `pose FILE ...`: dispatches by the input's extension (ArmaturePose.cxx).
 int Pose(int argc, char** argv);
+/// `ik SKELETON.vtp|CHARACTER.gltf ...`: CCD, FABRIK or two-bone IK (ArmatureIK.cxx).
+int IK(int argc, char** argv);
 
 /// Prints "armature <command>: error: message" to stderr; returns 1.
 int Fail(const std::string& command, const std::string& message);

@@ -6,6 +6,7 @@ add_executable(armature
   ArmatureCLIUtilities.cxx
   ArmatureGLTFInfo.cxx
   ArmaturePose.cxx
+  ArmatureIK.cxx
   )
 target_link_libraries(armature PRIVATE
   Armature::Filters

@@ -34,6 +34,16 @@ void Usage(std::ostream& os)
         "      --weights colours the mesh by one joint's weight, --dominant by its dominant\n"
         "      joint; --frames writes every frame (DIR/frame_NNNN.png), --movie an Ogg Theora\n"
         "      movie\n"
+        "  ik SKELETON.vtp|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME |\n"
+        "     --chain-length N] [--solver ccd|fabrik|two-bone] [--iterations N] [--tolerance E]\n"
+        "     [--pole X,Y,Z] [--max-step DEG] [--no-limits] [--time T] -o OUT.vtp\n"
+        "     [--mesh-out MESH.vtp|.vtm]\n"
+        "      moves the effector joint onto the target (world space) by rotating its chain (from\n"
+        "      --root, default: up to the skeleton's root; two-bone: --root is the upper joint,\n"
+        "      default the effector's grandparent, --pole a point the middle joint bends toward);\n"
+        "      --tolerance is an absolute distance (default 1e-3); joint limit arrays are honoured\n"
+        "      unless --no-limits. On a glTF character at time T (default: the clip's start), the\n"
+        "      skinned mesh too (--mesh-out). Prints the distance and whether it was reached\n"
         "\n"
         "Errors go to stderr with exit code 1 (2 for usage errors).\n";
 }
@@ -63,6 +73,10 @@ int main(int argc, char** argv)
   if (command == "render")
   {
     return armature::cli::Render(argc - 2, argv + 2);
+  }
+  if (command == "ik")
+  {
+    return armature::cli::IK(argc - 2, argv + 2);
   }
   std::cerr << "armature: unknown command '" << command << "'\n\n";
   Usage(std::cerr);

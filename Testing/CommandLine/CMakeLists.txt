@@ -16,3 +16,9 @@ target_link_libraries(TestArmatureBVHCLI PRIVATE
 add_test(NAME Armature.CLI.BVH
   COMMAND TestArmatureBVHCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data/walk.bvh"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-bvh-temp")
+add_executable(TestArmatureIKCLI TestArmatureIKCLI.cxx)
+target_link_libraries(TestArmatureIKCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.IK
+  COMMAND TestArmatureIKCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-ik-temp")

@@ -13,6 +13,9 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestSkeletonRetarget.cxx
+  TestInverseKinematicsFilters.cxx
+  TestInverseKinematicsBadInput.cxx
+  TestInverseKinematicsAnimatedTarget.cxx
   )
 vtk_test_cxx_executable(vtkArmatureFiltersCxxTests tests)
 target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE

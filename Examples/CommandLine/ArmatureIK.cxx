@@ -1,0 +1,384 @@
+// `armature ik`: inverse kinematics on a skeleton (.vtp) or a glTF character (.gltf, .glb) at
+// one time, with the CCD, FABRIK or two-bone filter; writes the solved skeleton and, for a
+// character, the skinned mesh.
+#include "ArmatureCommands.h"
+#include "ArmatureGLTFCommands.h"
+
+#include "ArmatureCLIUtilities.h"
+
+#include "vtkCCDInverseKinematics.h"
+#include "vtkFABRIKInverseKinematics.h"
+#include "vtkGLTFCharacterReader.h"
+#include "vtkSkeletonReader.h"
+#include "vtkSkinningFilter.h"
+#include "vtkTwoBoneInverseKinematics.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkExecutive.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <cmath>
+#include <iostream>
+#include <locale>
+#include <sstream>
+
+namespace armature
+{
+namespace cli
+{
+
+namespace
+{
+
+const char* IKUsageText =
+  "ik SKELETON.vtp|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME | "
+  "--chain-length N] [--solver ccd|fabrik|two-bone] [--iterations N] [--tolerance E] "
+  "[--pole X,Y,Z] [--max-step DEGREES] [--no-limits] [--time T] [-o OUT.vtp] "
+  "[--mesh-out MESH.vtp|.vtm]";
+
+int IKUsage(const std::string& error)
+{
+  std::cerr << "usage: armature " << IKUsageText << "\n";
+  if (!error.empty())
+  {
+    std::cerr << "armature ik: error: " << error << "\n";
+  }
+  return 2;
+}
+
+/// "X,Y,Z": three finite numbers (C locale).
+bool ParsePoint(const std::string& text, double p[3])
+{
+  std::istringstream is(text);
+  is.imbue(std::locale::classic());
+  char comma1 = 0, comma2 = 0;
+  is >> p[0] >> comma1 >> p[1] >> comma2 >> p[2];
+  if (!is || comma1 != ',' || comma2 != ',' || !std::isfinite(p[0]) || !std::isfinite(p[1]) ||
+    !std::isfinite(p[2]))
+  {
+    return false;
+  }
+  is >> std::ws;
+  return is.eof();
+}
+
+/// A non-negative integer of at most 9 digits.
+bool ParseCount(const std::string& text, int& value)
+{
+  if (text.empty() || text.size() > 9)
+  {
+    return false;
+  }
+  for (const char c : text)
+  {
+    if (c < '0' || c > '9')
+    {
+      return false;
+    }
+  }
+  value = std::stoi(text);
+  return true;
+}
+
+/// The primitives of a skinned multiblock appended into one polydata, in block order.
+vtkSmartPointer<vtkPolyData> Append(vtkMultiBlockDataSet* blocks)
+{
+  vtkNew<vtkAppendPolyData> append;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(blocks->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+    {
+      append->AddInputData(pd);
+    }
+  }
+  append->Update();
+  vtkSmartPointer<vtkPolyData> out = append->GetOutput();
+  return out;
+}
+
+} // namespace
+
+int IK(int argc, char** argv)
+{
+  Arguments args;
+  std::string error = args.Parse(argc,
+    argv,
+    { "-o",
+      "--effector",
+      "--target",
+      "--root",
+      "--chain-length",
+      "--solver",
+      "--iterations",
+      "--tolerance",
+      "--pole",
+      "--max-step",
+      "--time",
+      "--mesh-out" },
+    { "--no-limits" });
+  if (!error.empty())
+  {
+    return IKUsage(error);
+  }
+  if (args.Positional.size() != 1)
+  {
+    return IKUsage("expected one input file (a skeleton .vtp or a glTF character)");
+  }
+  if (!args.Has("--effector") || !args.Has("--target"))
+  {
+    return IKUsage("--effector and --target are required");
+  }
+  const std::string file = args.Positional[0];
+  const bool gltf = IsGLTFFile(file);
+  if (!gltf && Extension(file) != ".vtp")
+  {
+    return Fail("ik",
+      "unsupported file type '" + Extension(file) + "' for " + file +
+        " (expected a skeleton .vtp, .gltf or .glb)");
+  }
+  if (!args.Has("-o") && !(gltf && args.Has("--mesh-out")))
+  {
+    return IKUsage(gltf ? "nothing to write: give -o OUT.vtp and/or --mesh-out MESH.vtp|.vtm"
+                        : "-o OUT.vtp is required");
+  }
+  if (args.Has("--mesh-out") && !gltf)
+  {
+    return IKUsage("--mesh-out needs a glTF character (.gltf, .glb): a skeleton .vtp has no mesh");
+  }
+  const std::string out = args.Get("-o");
+  const std::string meshOut = args.Get("--mesh-out");
+  if (args.Has("-o") && Extension(out) != ".vtp")
+  {
+    return Fail(
+      "ik", "unsupported output file type '" + Extension(out) + "' for -o (expected .vtp)");
+  }
+  if (args.Has("--mesh-out") && Extension(meshOut) != ".vtp" && Extension(meshOut) != ".vtm")
+  {
+    return Fail("ik",
+      "unsupported output file type '" + Extension(meshOut) +
+        "' for --mesh-out (expected .vtp or .vtm)");
+  }
+  const std::string solverName = args.Get("--solver", "ccd");
+  if (solverName != "ccd" && solverName != "fabrik" && solverName != "two-bone")
+  {
+    return IKUsage("--solver must be ccd, fabrik or two-bone, not '" + solverName + "'");
+  }
+  const bool twoBone = solverName == "two-bone";
+  double target[3];
+  if (!ParsePoint(args.Get("--target"), target))
+  {
+    return IKUsage(
+      "--target expects X,Y,Z (three finite numbers), got '" + args.Get("--target") + "'");
+  }
+  double pole[3] = { 0, 0, 0 };
+  if (args.Has("--pole"))
+  {
+    if (!twoBone)
+    {
+      return IKUsage("--pole applies to --solver two-bone only");
+    }
+    if (!ParsePoint(args.Get("--pole"), pole))
+    {
+      return IKUsage(
+        "--pole expects X,Y,Z (three finite numbers), got '" + args.Get("--pole") + "'");
+    }
+  }
+  int iterations = -1;
+  if (args.Has("--iterations"))
+  {
+    if (twoBone)
+    {
+      return IKUsage("--iterations does not apply to --solver two-bone (one analytic step)");
+    }
+    if (!ParseCount(args.Get("--iterations"), iterations))
+    {
+      return IKUsage(
+        "--iterations expects a non-negative integer, got '" + args.Get("--iterations") + "'");
+    }
+  }
+  int chainLength = 0;
+  if (args.Has("--chain-length"))
+  {
+    if (twoBone)
+    {
+      return IKUsage(
+        "--chain-length does not apply to --solver two-bone (use --root for the upper joint)");
+    }
+    if (args.Has("--root"))
+    {
+      return IKUsage("give --root or --chain-length, not both");
+    }
+    if (!ParseCount(args.Get("--chain-length"), chainLength) || chainLength == 0)
+    {
+      return IKUsage(
+        "--chain-length expects a positive integer, got '" + args.Get("--chain-length") + "'");
+    }
+  }
+  double tolerance = 1e-3;
+  if (args.Has("--tolerance") &&
+    (!args.GetNumber("--tolerance", tolerance, error) || tolerance < 0))
+  {
+    return IKUsage(error.empty() ? "--tolerance must be >= 0" : error);
+  }
+  double maxStep = 0;
+  if (args.Has("--max-step"))
+  {
+    if (twoBone)
+    {
+      return IKUsage("--max-step does not apply to --solver two-bone");
+    }
+    if (!args.GetNumber("--max-step", maxStep, error) || maxStep < 0 || maxStep > 180)
+    {
+      return IKUsage(error.empty() ? "--max-step must be in [0, 180] degrees" : error);
+    }
+  }
+  double time = 0.0;
+  const bool timed = args.Has("--time");
+  if (timed && !args.GetNumber("--time", time, error))
+  {
+    return Fail("ik", error);
+  }
+  const std::string effector = args.Get("--effector");
+  const std::string root = args.Get("--root");
+
+  // The solver.
+  vtkSmartPointer<vtkInverseKinematicsBase> ik;
+  if (solverName == "ccd")
+  {
+    auto ccd = vtkSmartPointer<vtkCCDInverseKinematics>::New();
+    ccd->SetEffector(effector.c_str());
+    ccd->SetRoot(root.empty() ? nullptr : root.c_str());
+    ccd->SetChainLength(chainLength);
+    if (iterations >= 0)
+    {
+      ccd->SetMaximumIterations(iterations);
+    }
+    ccd->SetMaximumStepAngle(maxStep);
+    ik = ccd;
+  }
+  else if (solverName == "fabrik")
+  {
+    auto fabrik = vtkSmartPointer<vtkFABRIKInverseKinematics>::New();
+    fabrik->SetEffector(effector.c_str());
+    fabrik->SetRoot(root.empty() ? nullptr : root.c_str());
+    fabrik->SetChainLength(chainLength);
+    if (iterations >= 0)
+    {
+      fabrik->SetMaximumIterations(iterations);
+    }
+    fabrik->SetMaximumStepAngle(maxStep);
+    ik = fabrik;
+  }
+  else
+  {
+    auto limb = vtkSmartPointer<vtkTwoBoneInverseKinematics>::New();
+    limb->SetEndJoint(effector.c_str());
+    limb->SetUpperJoint(root.empty() ? nullptr : root.c_str());
+    limb->SetUsePole(args.Has("--pole"));
+    limb->SetPole(pole);
+    ik = limb;
+  }
+  ik->SetTarget(target);
+  ik->SetTolerance(tolerance);
+  ik->SetUseJointLimits(!args.Has("--no-limits"));
+
+  ErrorCapture errors;
+  errors.Watch(ik);
+  errors.Watch(ik->GetExecutive());
+  vtkNew<vtkSkeletonReader> skeletonReader;
+  vtkNew<vtkGLTFCharacterReader> characterReader;
+  vtkNew<vtkSkinningFilter> skinning;
+  if (gltf)
+  {
+    errors.Watch(characterReader);
+    errors.Watch(characterReader->GetExecutive());
+    characterReader->SetFileName(file.c_str());
+    characterReader->UpdateInformation();
+    if (errors.Failed())
+    {
+      return Fail("ik", errors.Message("cannot read glTF file " + file));
+    }
+    if (!timed)
+    {
+      // Without --time: the start of the first clip (the bind pose without clips).
+      vtkInformation* info = characterReader->GetOutputInformation(1);
+      if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()))
+      {
+        time = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[0];
+      }
+    }
+    ik->SetInputConnection(characterReader->GetOutputPort(1));
+  }
+  else
+  {
+    errors.Watch(skeletonReader);
+    errors.Watch(skeletonReader->GetExecutive());
+    skeletonReader->SetFileName(file.c_str());
+    ik->SetInputConnection(skeletonReader->GetOutputPort());
+  }
+
+  if (args.Has("--mesh-out"))
+  {
+    if (characterReader->GetNumberOfPrimitives() == 0)
+    {
+      return Fail("ik", file + " has no skinned mesh (a bare skeleton): leave out --mesh-out");
+    }
+    errors.Watch(skinning);
+    errors.Watch(skinning->GetExecutive());
+    skinning->SetInputConnection(0, characterReader->GetOutputPort(0));
+    skinning->SetSkeletonConnection(ik->GetOutputPort());
+    if (!skinning->UpdateTimeStep(time) || errors.Failed())
+    {
+      return Fail("ik", errors.Message("inverse kinematics or skinning failed"));
+    }
+  }
+  else
+  {
+    const int ok = (gltf || timed) ? ik->UpdateTimeStep(time) : ik->Update(0, nullptr);
+    if (!ok || errors.Failed())
+    {
+      return Fail("ik", errors.Message("inverse kinematics failed"));
+    }
+  }
+
+  if (args.Has("-o") && !WriteDataObject(ik->GetOutput(), out, error))
+  {
+    return Fail("ik", error);
+  }
+  if (args.Has("--mesh-out"))
+  {
+    auto* blocks = vtkMultiBlockDataSet::SafeDownCast(skinning->GetOutputDataObject(0));
+    vtkSmartPointer<vtkDataObject> mesh = blocks;
+    if (Extension(meshOut) == ".vtp")
+    {
+      mesh = Append(blocks);
+    }
+    if (!WriteDataObject(mesh, meshOut, error))
+    {
+      return Fail("ik", error);
+    }
+  }
+  std::ostringstream summary;
+  summary.imbue(std::locale::classic());
+  summary << "armature ik: " << solverName << ", " << effector << ": distance " << ik->GetDistance()
+          << " after " << ik->GetIterations()
+          << (ik->GetIterations() == 1 ? " iteration" : " iterations") << ", "
+          << (ik->GetReached() ? "reached" : "not reached") << " (tolerance " << tolerance << ")";
+  if (gltf || timed)
+  {
+    summary << " at time " << time;
+  }
+  std::cout << summary.str() << "\n";
+  return 0;
+}
+
+} // namespace cli
+} // namespace armature

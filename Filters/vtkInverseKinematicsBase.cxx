@@ -1,0 +1,260 @@
+#include "vtkInverseKinematicsBase.h"
+
+#include "ArmatureIKIO.h"
+#include "ArmatureSkeletonIO.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkInverseKinematicsBase::vtkInverseKinematicsBase()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkInverseKinematicsBase::~vtkInverseKinematicsBase() = default;
+
+void vtkInverseKinematicsBase::SetTargetConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkInverseKinematicsBase::SetTargetData(vtkDataObject* target)
+{
+  this->SetInputData(1, target);
+}
+
+int vtkInverseKinematicsBase::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkInverseKinematicsBase::RequestInformation(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  // The executive copies time from port 0 only; the target port may animate too. Publish the
+  // union of the ports' time steps and the hull of their ranges. A port with a range but no
+  // steps (continuous time) makes the output continuous as well (no TIME_STEPS).
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Remove(SDDP::TIME_STEPS());
+  outInfo->Remove(SDDP::TIME_RANGE());
+  std::vector<double> steps;
+  bool continuous = false;
+  bool timed = false;
+  double range[2] = { 0.0, 0.0 };
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkInformation* in = inputVector[port]->GetInformationObject(0);
+    if (!in)
+    {
+      continue;
+    }
+    double r[2] = { 0.0, 0.0 };
+    bool has = false;
+    if (in->Has(SDDP::TIME_STEPS()) && in->Length(SDDP::TIME_STEPS()) > 0)
+    {
+      const double* s = in->Get(SDDP::TIME_STEPS());
+      const int n = in->Length(SDDP::TIME_STEPS());
+      steps.insert(steps.end(), s, s + n);
+      r[0] = *std::min_element(s, s + n);
+      r[1] = *std::max_element(s, s + n);
+      has = true;
+    }
+    else if (in->Has(SDDP::TIME_RANGE()))
+    {
+      continuous = true;
+    }
+    if (in->Has(SDDP::TIME_RANGE()) && in->Length(SDDP::TIME_RANGE()) == 2)
+    {
+      in->Get(SDDP::TIME_RANGE(), r);
+      has = true;
+    }
+    if (has)
+    {
+      range[0] = timed ? std::min(range[0], r[0]) : r[0];
+      range[1] = timed ? std::max(range[1], r[1]) : r[1];
+      timed = true;
+    }
+  }
+  if (!timed)
+  {
+    return 1;
+  }
+  std::sort(steps.begin(), steps.end());
+  steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
+  if (!continuous && !steps.empty())
+  {
+    outInfo->Set(SDDP::TIME_STEPS(), steps.data(), static_cast<int>(steps.size()));
+  }
+  outInfo->Set(SDDP::TIME_RANGE(), range, 2);
+  return 1;
+}
+
+int vtkInverseKinematicsBase::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkInformation* in = inputVector[port]->GetInformationObject(0);
+    if (!in)
+    {
+      continue;
+    }
+    // The same time on both ports: the pose and the target of one time step.
+    if (outInfo->Has(SDDP::UPDATE_TIME_STEP()))
+    {
+      in->Set(SDDP::UPDATE_TIME_STEP(), outInfo->Get(SDDP::UPDATE_TIME_STEP()));
+    }
+    else
+    {
+      in->Remove(SDDP::UPDATE_TIME_STEP());
+    }
+    // Every piece needs the whole skeleton and the whole target.
+    in->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+    in->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+    in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  return 1;
+}
+
+int vtkInverseKinematicsBase::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->Iterations = 0;
+  this->Distance = 0.0;
+  this->Reached = false;
+  output->Initialize();
+
+  vtkProblem problem;
+  std::string error = armature::vtk::ReadSkeleton(input, problem.Skeleton);
+  if (!error.empty())
+  {
+    vtkErrorMacro("invalid skeleton: " << error);
+    return 0;
+  }
+  if (this->UseJointLimits)
+  {
+    error = armature::vtk::ReadJointLimits(input, problem.Skeleton, problem.Limits);
+    if (!error.empty())
+    {
+      vtkErrorMacro("invalid joint limits: " << error);
+      return 0;
+    }
+  }
+  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+  {
+    problem.Targets = vtkPointSet::GetData(inputVector[1]);
+    if (!problem.Targets)
+    {
+      vtkErrorMacro("the target (port 1) must be a vtkPointSet");
+      return 0;
+    }
+  }
+
+  if (!this->Solve(problem))
+  {
+    vtkErrorMacro(<< problem.Error);
+    return 0;
+  }
+  error = problem.Skeleton.UpdatePose();
+  if (!error.empty())
+  {
+    vtkErrorMacro("the solved pose is invalid: " << error);
+    return 0;
+  }
+
+  // Distances on the output's own PoseWorld: what a consumer of the output measures.
+  const std::size_t goals = problem.Effectors.size();
+  vtkNew<vtkDoubleArray> distances;
+  distances->SetName("IKDistance");
+  distances->SetNumberOfTuples(static_cast<vtkIdType>(goals));
+  vtkNew<vtkIntArray> reached;
+  reached->SetName("IKReached");
+  reached->SetNumberOfTuples(static_cast<vtkIdType>(goals));
+  bool all = goals > 0;
+  double worst = 0.0;
+  for (std::size_t g = 0; g < goals; ++g)
+  {
+    const armature::Vec3 p(
+      problem.Skeleton.PoseWorld[static_cast<std::size_t>(problem.Effectors[g])][3]);
+    const double d = glm::length(p - problem.GoalTargets[g]);
+    const bool ok = d <= this->Tolerance;
+    distances->SetValue(static_cast<vtkIdType>(g), d);
+    reached->SetValue(static_cast<vtkIdType>(g), ok ? 1 : 0);
+    all = all && ok;
+    worst = std::max(worst, d);
+  }
+  vtkNew<vtkIntArray> iterations;
+  iterations->SetName("IKIterations");
+  iterations->InsertNextValue(problem.Iterations);
+
+  output->ShallowCopy(input);
+  armature::vtk::WriteSkeleton(problem.Skeleton, output);
+  vtkFieldData* fd = output->GetFieldData();
+  for (const char* name : { "IKIterations", "IKDistance", "IKReached" })
+  {
+    fd->RemoveArray(name);
+  }
+  fd->AddArray(iterations);
+  fd->AddArray(distances);
+  fd->AddArray(reached);
+
+  this->Iterations = problem.Iterations;
+  this->Distance = worst;
+  this->Reached = all;
+
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* data = output->GetInformation();
+  if (outInfo->Has(SDDP::UPDATE_TIME_STEP()) &&
+    (outInfo->Has(SDDP::TIME_STEPS()) || outInfo->Has(SDDP::TIME_RANGE())))
+  {
+    data->Set(vtkDataObject::DATA_TIME_STEP(), outInfo->Get(SDDP::UPDATE_TIME_STEP()));
+  }
+  else if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    data->Set(vtkDataObject::DATA_TIME_STEP(),
+      input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+  }
+  return 1;
+}
+
+void vtkInverseKinematicsBase::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Target: (" << this->Target[0] << ", " << this->Target[1] << ", "
+     << this->Target[2] << ")\n";
+  os << indent << "TargetPointId: " << this->TargetPointId << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "UseJointLimits: " << (this->UseJointLimits ? "On" : "Off") << "\n";
+  os << indent << "Iterations: " << this->Iterations << "\n";
+  os << indent << "Distance: " << this->Distance << "\n";
+  os << indent << "Reached: " << (this->Reached ? "true" : "false") << "\n";
+}
