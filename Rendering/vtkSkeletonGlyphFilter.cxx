@@ -206,6 +206,35 @@ void RingFrame(const Vec3& axis, const double* poseWorld, Vec3& u, Vec3& v)
 }
 } // namespace
 
+void vtkSkeletonGlyphFilter::SetHiddenJoints(vtkIdList* joints)
+{
+  std::vector<vtkIdType> hidden;
+  for (vtkIdType i = 0; joints && i < joints->GetNumberOfIds(); ++i)
+  {
+    hidden.push_back(joints->GetId(i));
+  }
+  std::sort(hidden.begin(), hidden.end());
+  hidden.erase(std::unique(hidden.begin(), hidden.end()), hidden.end());
+  if (hidden != this->HiddenJoints)
+  {
+    this->HiddenJoints = hidden;
+    this->Modified();
+  }
+}
+
+void vtkSkeletonGlyphFilter::GetHiddenJoints(vtkIdList* joints)
+{
+  if (!joints)
+  {
+    return;
+  }
+  joints->Reset();
+  for (vtkIdType j : this->HiddenJoints)
+  {
+    joints->InsertNextId(j);
+  }
+}
+
 int vtkSkeletonGlyphFilter::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
@@ -363,11 +392,24 @@ int vtkSkeletonGlyphFilter::RequestData(vtkInformation*,
     }
   }
 
+  std::vector<char> hidden(joints, 0);
+  for (vtkIdType j : this->HiddenJoints)
+  {
+    if (j >= 0 && j < numberOfJoints)
+    {
+      hidden[j] = 1;
+    }
+  }
+
   GlyphMesh mesh;
   if (this->GenerateBones)
   {
     for (const Bone& b : bones)
     {
+      if (hidden[b.Joint])
+      {
+        continue;
+      }
       if (this->BoneShape == TAPERED)
       {
         AddTaperedBone(mesh, b, this->BoneWidth, this->ThetaResolution);
@@ -391,6 +433,10 @@ int vtkSkeletonGlyphFilter::RequestData(vtkInformation*,
     const vtkIdType n = unit->GetNumberOfPoints();
     for (int j = 0; j < joints; ++j)
     {
+      if (hidden[j])
+      {
+        continue;
+      }
       const double radius = this->JointRadius * ownLength[j];
       const vtkIdType offset = static_cast<vtkIdType>(mesh.Points.size());
       for (vtkIdType i = 0; i < n; ++i)
@@ -471,4 +517,10 @@ void vtkSkeletonGlyphFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ThetaResolution: " << this->ThetaResolution << "\n";
   os << indent << "PhiResolution: " << this->PhiResolution << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "HiddenJoints:";
+  for (vtkIdType j : this->HiddenJoints)
+  {
+    os << " " << j;
+  }
+  os << "\n";
 }

@@ -34,6 +34,10 @@
 #include "vtkArmatureRenderingModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <vector> // For the hidden joints
+
+class vtkIdList;
+
 class VTKARMATURERENDERING_EXPORT vtkSkeletonGlyphFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -97,6 +101,16 @@ public:
 
   ///@{
   /**
+   * Joints (point ids) drawn without their sphere and the bones they own, e.g. the non-joint
+   * ancestors ("Armature", "Z_UP") that a glTF skeleton keeps for their transforms but that no
+   * vertex follows. Empty by default. The list is copied.
+   */
+  void SetHiddenJoints(vtkIdList* joints);
+  void GetHiddenJoints(vtkIdList* joints);
+  ///@}
+
+  ///@{
+  /**
    * Length of a leaf bone as a fraction of the leaf joint's incoming bone. Default 0.5.
    */
   vtkSetClampMacro(LeafBoneLength, double, 0.0, VTK_DOUBLE_MAX);
@@ -139,6 +153,7 @@ protected:
   int ThetaResolution = 16;
   int PhiResolution = 12;
   int OutputPointsPrecision = DEFAULT_PRECISION;
+  std::vector<vtkIdType> HiddenJoints;
 
 private:
   vtkSkeletonGlyphFilter(const vtkSkeletonGlyphFilter&) = delete;

@@ -3,6 +3,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -13,6 +14,7 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -325,24 +327,52 @@ void vtkSkinWeightColoring::GetJointColor(int joint, double rgb[3])
 
 void vtkSkinWeightColoring::BuildJointLookupTable(vtkLookupTable* table,
   int numberOfJoints,
-  vtkStringArray* jointNames)
+  vtkStringArray* jointNames,
+  vtkIdList* shownJoints)
 {
   if (!table)
   {
     return;
   }
-  const int n = std::max(numberOfJoints, 1);
+  std::vector<int> joints;
+  if (shownJoints)
+  {
+    for (vtkIdType i = 0; i < shownJoints->GetNumberOfIds(); ++i)
+    {
+      const vtkIdType j = shownJoints->GetId(i);
+      if (j >= 0 && j < numberOfJoints)
+      {
+        joints.push_back(static_cast<int>(j));
+      }
+    }
+    std::sort(joints.begin(), joints.end());
+    joints.erase(std::unique(joints.begin(), joints.end()), joints.end());
+  }
+  else
+  {
+    for (int j = 0; j < numberOfJoints; ++j)
+    {
+      joints.push_back(j);
+    }
+  }
+  if (joints.empty())
+  {
+    joints.push_back(0); // a table needs one entry
+  }
+  const int n = static_cast<int>(joints.size());
   table->ResetAnnotations();
   table->SetIndexedLookup(true);
   table->SetNumberOfTableValues(n);
-  table->SetTableRange(0, n - 1);
+  table->SetTableRange(joints.front(), joints.back());
   table->SetNanColor(0.5, 0.5, 0.5, 1.0);
-  for (int j = 0; j < n; ++j)
+  for (int k = 0; k < n; ++k)
   {
+    const int j = joints[k];
     double rgb[3];
     vtkSkinWeightColoring::GetJointColor(j, rgb);
-    table->SetTableValue(j, rgb[0], rgb[1], rgb[2], 1.0);
-    std::string label = (jointNames && j < jointNames->GetNumberOfValues())
+    // With indexed lookup, the k-th annotated value takes the k-th table colour.
+    table->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
+    const std::string label = (jointNames && j < jointNames->GetNumberOfValues())
       ? jointNames->GetValue(j)
       : "joint " + std::to_string(j);
     table->SetAnnotation(vtkVariant(j), label);

@@ -30,6 +30,7 @@
 #include "vtkArmatureRenderingModule.h" // For export macro
 #include "vtkPassInputTypeAlgorithm.h"
 
+class vtkIdList;
 class vtkLookupTable;
 class vtkStringArray;
 
@@ -102,11 +103,14 @@ public:
 
   /**
    * A categorical table with one distinct colour per joint (indexed lookup over 0 ...
-   * numberOfJoints - 1, annotated with the names when given, grey for -1: no weight).
+   * numberOfJoints - 1, annotated with the names when given, grey for -1: no weight). When
+   * `shownJoints` is given, only those joints are in the table (and so in a scalar bar's
+   * legend); they keep the colours they have in the full table.
    */
   static void BuildJointLookupTable(vtkLookupTable* table,
     int numberOfJoints,
-    vtkStringArray* jointNames = nullptr);
+    vtkStringArray* jointNames = nullptr,
+    vtkIdList* shownJoints = nullptr);
 
   /**
    * The colour of joint `joint` in the categorical table: 20 colours chosen to be far apart,

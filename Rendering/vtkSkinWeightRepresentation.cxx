@@ -4,16 +4,25 @@
 
 #include "vtkActor.h"
 #include "vtkAlgorithmOutput.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkCompositePolyDataMapper.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkIdList.h"
 #include "vtkLookupTable.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkScalarBarActor.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTextProperty.h"
+
+#include <algorithm>
+#include <vector>
 
 vtkStandardNewMacro(vtkSkinWeightRepresentation);
 
@@ -171,6 +180,45 @@ void vtkSkinWeightRepresentation::UpdateColors()
   }
   const int mode = this->Coloring->GetMode();
   const int joints = this->Coloring->GetNumberOfJoints();
+  vtkNew<vtkIdList> dominant;
+  if (mode == vtkSkinWeightColoring::DOMINANT_JOINT)
+  {
+    std::vector<char> seen(static_cast<std::size_t>(std::max(joints, 0)), 0);
+    auto collect = [&](vtkDataObject* block)
+    {
+      auto* ds = vtkDataSet::SafeDownCast(block);
+      vtkDataArray* a = ds ? ds->GetPointData()->GetArray("DominantJoint") : nullptr;
+      for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+      {
+        const int j = static_cast<int>(a->GetComponent(i, 0));
+        if (j >= 0 && j < joints)
+        {
+          seen[static_cast<std::size_t>(j)] = 1;
+        }
+      }
+    };
+    vtkDataObject* out = this->Coloring->GetOutputDataObject(0);
+    if (auto* composite = vtkCompositeDataSet::SafeDownCast(out))
+    {
+      vtkSmartPointer<vtkCompositeDataIterator> it;
+      it.TakeReference(composite->NewIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      {
+        collect(it->GetCurrentDataObject());
+      }
+    }
+    else
+    {
+      collect(out);
+    }
+    for (int j = 0; j < joints; ++j)
+    {
+      if (seen[static_cast<std::size_t>(j)])
+      {
+        dominant->InsertNextId(j);
+      }
+    }
+  }
   std::string title;
   if (mode == vtkSkinWeightColoring::JOINT_WEIGHT)
   {
@@ -188,8 +236,10 @@ void vtkSkinWeightRepresentation::UpdateColors()
   {
     title = "joint";
   }
+  const std::vector<vtkIdType> shown(
+    dominant->GetPointer(0), dominant->GetPointer(0) + dominant->GetNumberOfIds());
   if (this->ColorsBuildTime > this->GetMTime() && this->ColorsJointCount == joints &&
-    this->ColorsMode == mode && this->ColorsTitle == title)
+    this->ColorsMode == mode && this->ColorsTitle == title && this->ColorsShown == shown)
   {
     return;
   }
@@ -206,7 +256,8 @@ void vtkSkinWeightRepresentation::UpdateColors()
   }
   else
   {
-    vtkSkinWeightColoring::BuildJointLookupTable(this->Colors, joints, names);
+    // The legend lists the joints that dominate some vertex, not every node of the skeleton.
+    vtkSkinWeightColoring::BuildJointLookupTable(this->Colors, joints, names, dominant);
     this->Mapper->SelectColorArray("DominantJoint");
     // VTK maps indexed tables per vertex (no texture lookup), so a triangle between two
     // joints' regions blends their two colours; with per-joint regions that reads well.
@@ -219,6 +270,7 @@ void vtkSkinWeightRepresentation::UpdateColors()
   this->ColorsJointCount = joints;
   this->ColorsMode = mode;
   this->ColorsTitle = title;
+  this->ColorsShown = shown;
   this->ColorsBuildTime.Modified();
 }
 

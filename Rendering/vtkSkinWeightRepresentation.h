@@ -27,6 +27,7 @@
 #include "vtkTimeStamp.h" // For the colour build time
 
 #include <string> // For the scalar bar title
+#include <vector> // For the joints in the legend
 
 class vtkActor;
 class vtkAlgorithmOutput;
@@ -126,6 +127,7 @@ protected:
   int ColorsJointCount = -1;
   int ColorsMode = -1;
   std::string ColorsTitle;
+  std::vector<vtkIdType> ColorsShown;
 
 private:
   vtkSkinWeightRepresentation(const vtkSkinWeightRepresentation&) = delete;

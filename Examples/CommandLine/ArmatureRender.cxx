@@ -2,6 +2,7 @@
 // time of its clip or for every frame (PNG files, or an Ogg Theora movie where VTK has one).
 #include "ArmatureCLIUtilities.h"
 #include "ArmatureCommands.h"
+#include "ArmatureExampleUtilities.h"
 #include "ArmatureSeedArm.h"
 
 #include "vtkSkeletonAnimationPlayer.h"
@@ -11,10 +12,7 @@
 #include "vtkSkinWeightColoring.h"
 #include "vtkSkinWeightRepresentation.h"
 #include "vtkSkinningFilter.h"
-#if __has_include("vtkGLTFCharacterReader.h")
 #include "vtkGLTFCharacterReader.h"
-#define ARMATURE_RENDER_GLTF 1
-#endif
 
 #include "vtkActor.h"
 #include "vtkBoundingBox.h"
@@ -67,6 +65,7 @@ struct Scene
   vtkSmartPointer<vtkAlgorithm> SkeletonSource;
   int SkeletonPort = 0;
   double LeafBoneLength = 0.5;
+  vtkSmartPointer<vtkGLTFCharacterReader> Reader; ///< glTF input: hide the non-skin nodes
   std::vector<vtkSmartPointer<vtkObject>> Keep; ///< upstream objects kept alive
 };
 
@@ -135,7 +134,6 @@ std::string LoadScene(const std::vector<std::string>& files,
   const std::string ext = Extension(file);
   if (ext == ".gltf" || ext == ".glb")
   {
-#ifdef ARMATURE_RENDER_GLTF
     if (files.size() > 1)
     {
       return "a glTF character is one file (it holds its mesh and skeleton)";
@@ -167,10 +165,8 @@ std::string LoadScene(const std::vector<std::string>& files,
     scene.MeshSource = skinning;
     scene.SkeletonSource = reader;
     scene.SkeletonPort = 1;
+    scene.Reader = reader;
     return std::string();
-#else
-    return "this build has no glTF character reader";
-#endif
   }
   if (ext != ".vtp" && ext != ".vtu")
   {
@@ -381,6 +377,15 @@ int Render(int argc, char** argv)
     skeleton->SetInputConnection(scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
     skeleton->GetGlyphFilter()->SetLeafBoneLength(scene.LeafBoneLength);
     skeleton->SetLabelVisibility(args.Has("--labels"));
+    if (scene.Reader)
+    {
+      scene.Reader->UpdateInformation();
+      if (errors.Failed())
+      {
+        return Fail("render", errors.Message("cannot read the input"));
+      }
+      example::HideNonSkinJoints(scene.Reader, skeleton->GetGlyphFilter());
+    }
     errors.Watch(skeleton->GetGlyphFilter());
     renderer->AddViewProp(skeleton);
     bounded.push_back(skeleton->GetGlyphFilter());
@@ -445,15 +450,12 @@ int Render(int argc, char** argv)
   }
   double bounds[6];
   box.GetBounds(bounds);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetPosition(0, 0, 1);
-  camera->SetViewUp(0, 1, 0);
-  camera->Azimuth(25);
-  camera->Elevation(12);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCamera(bounds);
-  camera->Zoom(1.15);
+  example::FrameCharacter(renderer, bounds, 0.95);
+  if (weights)
+  {
+    // The legend takes the right of the picture: draw the character left of centre.
+    renderer->GetActiveCamera()->SetWindowCenter(0.25, 0.0);
+  }
 
   // Long renders report progress on stderr, every tenth of the frames.
   struct Progress

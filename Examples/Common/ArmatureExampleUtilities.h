@@ -4,11 +4,16 @@
 #ifndef ArmatureExampleUtilities_h
 #define ArmatureExampleUtilities_h
 
+#include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonAnimationPlayer.h"
+#include "vtkSkeletonGlyphFilter.h"
 
+#include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkIdList.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -20,6 +25,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace armature
 {
@@ -28,24 +34,29 @@ namespace example
 
 struct ExampleOptions
 {
+  std::string File;         ///< the optional positional argument (examples that read a file)
   std::string OutDirectory; ///< empty: interactive window
   double FrameRate = 12.0;
   int Width = 800;
   int Height = 400;
 };
 
-/// Parses the options shared by the examples. Prints the usage and returns false on error
+/// Parses the options shared by the examples (and one optional file when `fileArgument`
+/// names it for the usage text). Prints the usage and returns false on error
 /// or --help (`exitCode` says which).
 inline bool ParseExampleOptions(int argc,
   char** argv,
   const char* name,
   const char* what,
   ExampleOptions& options,
-  int& exitCode)
+  int& exitCode,
+  const char* fileArgument = nullptr)
 {
+  const bool takesFile = fileArgument != nullptr;
   auto usage = [&](std::ostream& os)
   {
-    os << "usage: " << name << " [--out DIR] [--fps N] [--size WxH]\n"
+    os << "usage: " << name << (takesFile ? std::string(" [") + fileArgument + "]" : std::string())
+       << " [--out DIR] [--fps N] [--size WxH]\n"
        << what << "\n"
        << "  --out DIR   write every frame as DIR/" << name
        << "_NNNN.png off screen (no window)\n"
@@ -74,6 +85,10 @@ inline bool ParseExampleOptions(int argc,
     else if (a == "--size" && hasValue &&
       std::sscanf(argv[++i], "%dx%d", &options.Width, &options.Height) == 2)
     {
+    }
+    else if (takesFile && options.File.empty() && !a.empty() && a[0] != '-')
+    {
+      options.File = a;
     }
     else
     {
@@ -137,6 +152,51 @@ inline int RunExample(const char* name,
   player->Play(); // loops the clip in real time while the view stays interactive
   interactor->Start();
   return 0;
+}
+
+/// Hides the joints of a glTF skeleton that no skin uses (the "Armature", "Z_UP"... nodes the
+/// reader keeps for their transforms), so no bone is drawn from the scene origin to the hips.
+inline void HideNonSkinJoints(vtkGLTFCharacterReader* reader, vtkSkeletonGlyphFilter* glyphs)
+{
+  reader->Update(1);
+  const vtkIdType joints = reader->GetSkeletonOutput()->GetNumberOfPoints();
+  std::vector<char> used(static_cast<std::size_t>(joints), 0);
+  vtkNew<vtkIdList> skinJoints;
+  for (int s = 0; s < reader->GetNumberOfSkins(); ++s)
+  {
+    reader->GetSkinJoints(s, skinJoints);
+    for (vtkIdType i = 0; i < skinJoints->GetNumberOfIds(); ++i)
+    {
+      if (skinJoints->GetId(i) >= 0 && skinJoints->GetId(i) < joints)
+      {
+        used[static_cast<std::size_t>(skinJoints->GetId(i))] = 1;
+      }
+    }
+  }
+  vtkNew<vtkIdList> hidden;
+  for (vtkIdType j = 0; j < joints; ++j)
+  {
+    if (!used[static_cast<std::size_t>(j)])
+    {
+      hidden->InsertNextId(j);
+    }
+  }
+  glyphs->SetHiddenJoints(hidden);
+}
+
+/// Points the camera at `bounds` from the front (+z, y up: the way glTF characters face), a
+/// little from the right and above, as animation tools open a scene.
+inline void FrameCharacter(vtkRenderer* renderer, const double bounds[6], double zoom = 0.95)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(0, 0, 1);
+  camera->SetViewUp(0, 1, 0);
+  camera->Azimuth(25);
+  camera->Elevation(12);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCamera(bounds);
+  camera->Zoom(zoom);
 }
 
 } // namespace example

@@ -8,6 +8,7 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkeletonAnimationPlayer.cxx,NO_VALID
   TestSeedArmPoses.cxx
   TestSkinWeightDisplay.cxx
+  TestRiggedFigureSkeleton.cxx
   TestInverseKinematicsCharacter.cxx
   )
 vtk_test_cxx_executable(vtkArmatureRenderingCxxTests tests RENDERING_FACTORY)

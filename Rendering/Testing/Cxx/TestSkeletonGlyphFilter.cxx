@@ -184,6 +184,23 @@ int TestSkeletonGlyphFilter(int, char*[])
   ARMATURE_CHECK_NEAR(
     glyphs->GetOutput()->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 1.0, 0);
 
+  // Hidden joints draw neither their sphere nor the bones they own.
+  vtkNew<vtkIdList> hide;
+  hide->InsertNextId(0);
+  hide->InsertNextId(0);
+  glyphs->SetInputConnection(arm->GetOutputPort());
+  glyphs->SetHiddenJoints(hide);
+  glyphs->Update();
+  out = glyphs->GetOutput();
+  ARMATURE_CHECK(CountPart(out, vtkSkeletonGlyphFilter::BONE, 0) == 0);
+  ARMATURE_CHECK(CountPart(out, vtkSkeletonGlyphFilter::JOINT, 0) == 0);
+  ARMATURE_CHECK(CountPart(out, vtkSkeletonGlyphFilter::BONE) == 2 * 8);
+  ARMATURE_CHECK(CountPart(out, vtkSkeletonGlyphFilter::JOINT) == 2 * sphere);
+  vtkNew<vtkIdList> got;
+  glyphs->GetHiddenJoints(got);
+  ARMATURE_CHECK(got->GetNumberOfIds() == 1 && got->GetId(0) == 0);
+  glyphs->SetHiddenJoints(nullptr);
+
   // Bad input: a parent out of range is an error that names the joint.
   vtkNew<vtkPolyData> bad;
   bad->DeepCopy(arm->GetOutput());

@@ -6,6 +6,7 @@
 #include "../../../Examples/Common/ArmatureSeedArm.h"
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
+#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkLookupTable.h"
 #include "vtkSkinningFilter.h"
@@ -212,6 +213,20 @@ int TestSkinWeightColoring(int, char*[])
   ARMATURE_CHECK_NEAR(rgb[0], expected[0], 1.0 / 255);
   ARMATURE_CHECK_NEAR(rgb[1], expected[1], 1.0 / 255);
   ARMATURE_CHECK_NEAR(rgb[2], expected[2], 1.0 / 255);
+  // A legend of some joints only: those keep their colours, the others fall to the grey.
+  vtkNew<vtkIdList> shown;
+  shown->InsertNextId(2);
+  shown->InsertNextId(0);
+  shown->InsertNextId(7); // beyond the joint count: ignored
+  vtkSkinWeightColoring::BuildJointLookupTable(jointTable, 3, names, shown);
+  ARMATURE_CHECK(jointTable->GetNumberOfAnnotatedValues() == 2);
+  ARMATURE_CHECK(jointTable->GetAnnotation(1) == "hand");
+  jointTable->GetColor(2, rgb);
+  ARMATURE_CHECK_NEAR(rgb[0], expected[0], 1.0 / 255);
+  ARMATURE_CHECK_NEAR(rgb[1], expected[1], 1.0 / 255);
+  jointTable->GetColor(1, rgb);
+  ARMATURE_CHECK_NEAR(rgb[0], 0.5, 1.0 / 255);
+
   // The palette's 20 colours are far apart (and from the no-weight grey); beyond it the
   // golden-angle hues still never repeat.
   auto closest = [](int count)
