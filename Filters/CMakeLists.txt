@@ -10,6 +10,8 @@ set(classes
   vtkSkeletonReader
   vtkSkeletonRetarget
   vtkSkinningFilter
+  vtkSkinWeights
+  vtkSkinWeightTools
   vtkTwoBoneInverseKinematics
   )
 
@@ -17,12 +19,14 @@ set(private_headers
   ArmatureGLTFAccessor.h
   ArmatureIKIO.h
   ArmatureSkeletonIO.h
+  ArmatureSkinWeightsIO.h
   )
 
 set(sources
   ArmatureGLTFAccessor.cxx
   ArmatureIKIO.cxx
   ArmatureSkeletonIO.cxx
+  ArmatureSkinWeightsIO.cxx
   $<TARGET_OBJECTS:ArmatureCore>
   )
 
@@ -32,4 +36,7 @@ vtk_module_add_module(Armature::Filters
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(Armature::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(Armature::Filters PRIVATE glm::glm)
+# The core's skin weights use OpenMesh (connectivity) and Eigen (header-only), privately.
+vtk_module_find_package(PACKAGE OpenMesh)
+vtk_module_link(Armature::Filters PRIVATE OpenMeshCore)
 vtk_module_definitions(Armature::Filters PRIVATE GLM_ENABLE_EXPERIMENTAL)

@@ -1,6 +1,7 @@
 #include "vtkSkinningFilter.h"
 
 #include "ArmatureSkeletonIO.h"
+#include "DualQuaternionSkinningJob.h"
 #include "SkinningJob.h"
 
 #include "vtkCellData.h"
@@ -132,9 +133,39 @@ struct vtkSkinningFilter::vtkInternals
 
   armature::Skeleton Skeleton;
 
+  // Method DUAL_QUATERNION: the palette, built once per execution (per time step).
+  armature::DualQuaternionPalette DualQuaternionPalette;
+  std::vector<armature::Vec3> BindPositions;
+  bool RunDualQuaternion(
+    vtkSkinningFilter* self, const armature::SkinningJob& linear, vtkIdType n);
+
   bool Skin(vtkSkinningFilter* self, vtkPointSet* input, vtkPointSet* output, Block& cache,
     const std::string& where);
 };
+
+// Method DUAL_QUATERNION: the same arrays as the linear job, skinned by the dual-quaternion
+// kernel with the palette built in RequestData.
+bool vtkSkinningFilter::vtkInternals::RunDualQuaternion(
+  vtkSkinningFilter* self, const armature::SkinningJob& linear, vtkIdType n)
+{
+  armature::DualQuaternionSkinningJob job;
+  job.NumberOfVertices = linear.NumberOfVertices;
+  job.Palette = &this->DualQuaternionPalette;
+  job.Influences = linear.Influences;
+  job.Points = linear.Points;
+  job.Normals = linear.Normals;
+  job.Tangents = linear.Tangents;
+  const std::string error = job.Validate();
+  if (!error.empty())
+  {
+    vtkErrorWithObjectMacro(self, << "dual-quaternion skinning: " << error);
+    return false;
+  }
+  vtkSMPTools::For(0, n, 2048, [&job](vtkIdType b, vtkIdType e) {
+    job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+  });
+  return true;
+}
 
 vtkSkinningFilter::vtkSkinningFilter()
   : Internals(new vtkInternals)
@@ -388,9 +419,19 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
     vtkErrorWithObjectMacro(self, << where << error);
     return false;
   }
-  vtkSMPTools::For(0, n, 2048, [&job](vtkIdType begin, vtkIdType end) {
-    job.Run(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
-  });
+  if (self->GetMethod() == vtkSkinningFilter::DUAL_QUATERNION)
+  {
+    if (!this->RunDualQuaternion(self, job, n))
+    {
+      return false;
+    }
+  }
+  else
+  {
+    vtkSMPTools::For(0, n, 2048, [&job](vtkIdType begin, vtkIdType end) {
+      job.Run(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+    });
+  }
 
   vtkNew<vtkPoints> points;
   points->SetData(outPoints);
@@ -431,6 +472,17 @@ int vtkSkinningFilter::RequestData(
   {
     vtkErrorMacro("invalid skeleton: " << error);
     return 0;
+  }
+  if (this->Method == DUAL_QUATERNION)
+  {
+    armature::BindPositions(this->Internals->Skeleton.InverseBind, this->Internals->BindPositions);
+    const std::string dqError = this->Internals->DualQuaternionPalette.Build(
+      this->Internals->Skeleton.Skinning, this->Internals->BindPositions);
+    if (!dqError.empty())
+    {
+      vtkErrorMacro("invalid skeleton for dual-quaternion skinning: " << dqError);
+      return 0;
+    }
   }
 
   bool ok = true;
@@ -488,5 +540,6 @@ void vtkSkinningFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NormalizeWeights: " << (this->NormalizeWeights ? "On" : "Off") << "\n";
+  os << indent << "Method: " << this->GetMethodAsString() << "\n";
   os << indent << "NumberOfZeroWeightVertices: " << this->NumberOfZeroWeightVertices << "\n";
 }

@@ -1,6 +1,6 @@
 /**
  * @class   vtkSkinningFilter
- * @brief   Linear blend skinning of a mesh by a skeleton, per time step.
+ * @brief   Linear blend or dual-quaternion skinning of a mesh by a skeleton, per time step.
  *
  * Port 0: the mesh, any vtkPointSet (polydata, unstructured grid...) or a composite dataset of
  * them (skinned block by block), in bind pose, with point arrays JOINTS_0 (integer, joint
@@ -68,6 +68,34 @@ public:
    */
   vtkGetMacro(NumberOfZeroWeightVertices, vtkIdType);
 
+  enum Methods
+  {
+    LINEAR = 0,
+    DUAL_QUATERNION = 1
+  };
+
+  ///@{
+  /**
+   * LINEAR (default): linear blend skinning, as above. DUAL_QUATERNION: dual-quaternion
+   * skinning (Kavan et al. 2008): the joints' rigid parts are blended as unit dual quaternions
+   * in the hemisphere of each vertex's first influence, so twisting and bending joints keep
+   * their volume; normals are rotated by the blended rotation. Joints with scale or shear use
+   * Kavan's two-phase fallback: each skinning matrix is split as S = [R|t] K (R the rotation
+   * nearest to S, K the residual stretch about the joint's bind position), the K are blended
+   * linearly, then the dual quaternions are applied. Single-joint vertices get exactly their
+   * joint's matrix (as with LINEAR). A dual-quaternion blend is normalised by construction, so
+   * NormalizeWeights applies to LINEAR only.
+   */
+  vtkSetClampMacro(Method, int, LINEAR, DUAL_QUATERNION);
+  vtkGetMacro(Method, int);
+  void SetMethodToLinear() { this->SetMethod(LINEAR); }
+  void SetMethodToDualQuaternion() { this->SetMethod(DUAL_QUATERNION); }
+  const char* GetMethodAsString() const
+  {
+    return this->Method == DUAL_QUATERNION ? "DualQuaternion" : "Linear";
+  }
+  ///@}
+
 protected:
   vtkSkinningFilter();
   ~vtkSkinningFilter() override;
@@ -79,6 +107,7 @@ protected:
 
   bool NormalizeWeights = true;
   vtkIdType NumberOfZeroWeightVertices = 0;
+  int Method = LINEAR;
 
 private:
   vtkSkinningFilter(const vtkSkinningFilter&) = delete;

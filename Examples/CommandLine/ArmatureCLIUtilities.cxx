@@ -10,6 +10,7 @@
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
+#include "vtkSkinningFilter.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLDataSetWriter.h"
@@ -315,6 +316,22 @@ InfluenceStatistics ComputeInfluenceStatistics(vtkPointSet* mesh)
     st.ZeroWeight = std::count(sums.begin(), sums.end(), 0.0);
   }
   return st;
+}
+
+bool ParseSkinningMethod(const std::string& value, int& method, std::string& error)
+{
+  if (value.empty() || value == "linear")
+  {
+    method = vtkSkinningFilter::LINEAR;
+    return true;
+  }
+  if (value == "dualquat")
+  {
+    method = vtkSkinningFilter::DUAL_QUATERNION;
+    return true;
+  }
+  error = "--method must be linear or dualquat, not '" + value + "'";
+  return false;
 }
 
 } // namespace cli

@@ -79,6 +79,10 @@ struct InfluenceStatistics
 
 InfluenceStatistics ComputeInfluenceStatistics(vtkPointSet* mesh);
 
+/// The value of a --method option ("linear", the default when empty, or "dualquat") as a
+/// vtkSkinningFilter method (LINEAR, DUAL_QUATERNION). False with a message for anything else.
+bool ParseSkinningMethod(const std::string& value, int& method, std::string& error);
+
 } // namespace cli
 } // namespace armature
 

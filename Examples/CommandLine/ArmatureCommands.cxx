@@ -324,11 +324,17 @@ int Info(int argc, char** argv)
 int Skin(int argc, char** argv)
 {
   Arguments args;
-  std::string error = args.Parse(argc, argv, { "-o", "--time" }, { "--no-normalize" });
+  std::string error =
+    args.Parse(argc, argv, { "-o", "--time", "--method" }, { "--no-normalize" });
+  int method = vtkSkinningFilter::LINEAR;
+  if (error.empty())
+  {
+    ParseSkinningMethod(args.Get("--method"), method, error);
+  }
   if (!error.empty() || args.Positional.size() != 2 || !args.Has("-o"))
   {
     std::cerr << "usage: armature skin MESH.vtp|.vtu SKELETON.vtp -o OUT.vtp|.vtu [--time T] "
-                 "[--no-normalize]\n";
+                 "[--no-normalize] [--method linear|dualquat]\n";
     if (!error.empty())
     {
       std::cerr << "armature skin: error: " << error << "\n";
@@ -361,6 +367,7 @@ int Skin(int argc, char** argv)
   skinning->SetInputData(0, mesh);
   skinning->SetSkeletonConnection(skeleton->GetOutputPort());
   skinning->SetNormalizeWeights(!args.Has("--no-normalize"));
+  skinning->SetMethod(method);
   const int ok = timed ? skinning->UpdateTimeStep(time) : skinning->Update(0, nullptr);
   if (!ok || errors.Failed())
   {

@@ -56,7 +56,8 @@ bool IsInputFile(const std::string& path)
   return IsGLTFFile(path) || IsBVHFile(path);
 }
 
-const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "--skeleton-out" };
+const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "--skeleton-out",
+  "--method" };
 
 int GLTFUsage(const std::string& error)
 {
@@ -108,13 +109,18 @@ vtkSmartPointer<vtkPolyData> AppendBlocks(vtkMultiBlockDataSet* blocks)
 const char* GLTFPoseUsage()
 {
   return "pose FILE.gltf|.glb [--time T] [--clip K|NAME] [-o OUT.vtp|.vtm] [--skeleton-out S.vtp] "
-         "[--no-normalize]";
+         "[--no-normalize] [--method linear|dualquat]";
 }
 
 int GLTFPose(int argc, char** argv)
 {
   Arguments args;
   std::string error = args.Parse(argc, argv, GLTFValueOptions, { "--no-normalize" });
+  int method = vtkSkinningFilter::LINEAR;
+  if (error.empty())
+  {
+    ParseSkinningMethod(args.Get("--method"), method, error);
+  }
   if (!error.empty())
   {
     return GLTFUsage(error);
@@ -219,6 +225,7 @@ int GLTFPose(int argc, char** argv)
     skinning->SetInputConnection(0, reader->GetOutputPort(0));
     skinning->SetSkeletonConnection(reader->GetOutputPort(1));
     skinning->SetNormalizeWeights(!args.Has("--no-normalize"));
+    skinning->SetMethod(method);
     if (!skinning->UpdateTimeStep(time) || errors.Failed())
     {
       return Fail("pose", errors.Message("skinning failed"));

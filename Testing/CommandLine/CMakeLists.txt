@@ -4,6 +4,12 @@ target_link_libraries(TestArmatureCLI PRIVATE
   Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 add_test(NAME Armature.CLI.SkinAndInfo
   COMMAND TestArmatureCLI $<TARGET_FILE:armature> "${CMAKE_CURRENT_BINARY_DIR}/cli-temp")
+add_executable(TestArmatureSkinMethodCLI TestArmatureSkinMethodCLI.cxx)
+target_link_libraries(TestArmatureSkinMethodCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.SkinMethod
+  COMMAND TestArmatureSkinMethodCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-method-temp")
 add_executable(TestArmatureGLTFCLI TestArmatureGLTFCLI.cxx)
 target_link_libraries(TestArmatureGLTFCLI PRIVATE
   Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML)

@@ -5,6 +5,8 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestKeyframeAnimation.cxx
   TestSkinningFilter.cxx
   TestSkinningBadInput.cxx
+  TestSkinningDualQuaternion.cxx
+  TestSkinWeightsFilter.cxx
   TestSkeletonBadInput.cxx
   TestGLTFCharacterReader.cxx
   TestGLTFInterpolation.cxx

@@ -988,6 +988,60 @@ int TestChainSelection()
   return EXIT_SUCCESS;
 }
 
+int TestSofteningAndDamping()
+{
+  vtkSmartPointer<vtkPolyData> arm = SeedArm();
+  const Pose before = Read(arm);
+  // Softness s: a target beyond d_a = (1 - s) L stops at d_a + s L (1 - exp(-(l_g - d_a) / (s L)))
+  // from the shoulder, in the target's direction.
+  const double L = 7, s = 0.2, da = (1 - s) * L;
+  for (double lg : { 3.0, 5.0, 6.0, 6.9, 9.0 })
+  {
+    const V3 dir{ 0.6, 0.0, 0.8 };
+    const V3 t{ dir[0] * lg, dir[1] * lg, dir[2] * lg };
+    vtkNew<vtkTwoBoneInverseKinematics> ik;
+    ik->SetEndJoint("hand");
+    ik->SetSoftness(s);
+    ik->SetTarget(t[0], t[1], t[2]);
+    vtkSmartPointer<vtkPolyData> out = Solve(ik, arm);
+    ARMATURE_CHECK(out);
+    const double expected = lg <= da ? lg : da + s * L * (1 - std::exp(-(lg - da) / (s * L)));
+    const V3 hand = Read(out).At(2);
+    ARMATURE_CHECK_NEAR(Norm(hand), expected, 1e-9);
+    ARMATURE_CHECK_NEAR(Dot(hand, dir), expected, 1e-9);
+    ARMATURE_CHECK(FieldValue(out, "IKReached") == (lg <= da ? 1 : 0));
+  }
+  // Damping: with MaximumStepAngle 5 degrees and one iteration, no joint turns by more.
+  for (Kind kind : { CCD, FABRIK })
+  {
+    vtkSmartPointer<vtkInverseKinematicsBase> ik = MakeIK(kind, "hand", "upper_arm", 1);
+    if (kind == CCD)
+    {
+      vtkCCDInverseKinematics::SafeDownCast(ik)->SetMaximumStepAngle(5);
+    }
+    else
+    {
+      vtkFABRIKInverseKinematics::SafeDownCast(ik)->SetMaximumStepAngle(5);
+    }
+    ik->SetTarget(-2, 5, 1);
+    vtkSmartPointer<vtkPolyData> out = Solve(ik, arm);
+    ARMATURE_CHECK(out);
+    const Pose p = Read(out);
+    double largest = 0;
+    for (int j : { 0, 1 })
+    {
+      const M16 turn = Relative(before.Local[j], p.Local[j]);
+      const double angle =
+        std::acos(std::max(-1.0, std::min(1.0, (turn[0] + turn[5] + turn[10] - 1) / 2)));
+      ARMATURE_CHECK(angle <= 5 * Pi / 180 + 1e-9);
+      largest = std::max(largest, angle);
+    }
+    ARMATURE_CHECK(largest > 4 * Pi / 180); // it did turn
+    ARMATURE_CHECK(FieldValue(out, "IKReached") == 0);
+  }
+  return EXIT_SUCCESS;
+}
+
 } // namespace
 
 int TestInverseKinematicsFilters(int, char*[])
@@ -999,7 +1053,8 @@ int TestInverseKinematicsFilters(int, char*[])
     TestUnreachableStretches,
     TestBoneLengthsAndDegenerate,
     TestSeveralGoals,
-    TestChainSelection };
+    TestChainSelection,
+    TestSofteningAndDamping };
   const char* names[] = { "SeedArm",
     "TwoBoneClosedForm",
     "ReachedIsHonest",
@@ -1007,7 +1062,8 @@ int TestInverseKinematicsFilters(int, char*[])
     "UnreachableStretches",
     "BoneLengthsAndDegenerate",
     "SeveralGoals",
-    "ChainSelection" };
+    "ChainSelection",
+    "SofteningAndDamping" };
   int failed = 0;
   for (std::size_t i = 0; i < sizeof(tests) / sizeof(tests[0]); ++i)
   {

@@ -9,6 +9,8 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSeedArmPoses.cxx
   TestSkinWeightDisplay.cxx
   TestRiggedFigureSkeleton.cxx
+  TestSkinningDualQuaternionTwist.cxx
+  TestSkinWeightsSeedArm.cxx
   TestInverseKinematicsCharacter.cxx
   )
 vtk_test_cxx_executable(vtkArmatureRenderingCxxTests tests RENDERING_FACTORY)
