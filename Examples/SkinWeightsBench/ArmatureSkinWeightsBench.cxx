@@ -241,7 +241,6 @@ int main(int argc, char* argv[])
     double PaletteMicroseconds;
   };
   std::vector<KernelRow> rows;
-  const char* lbsKernel = "";
   const int kernelRuns = std::max(5, repeats * 3);
   for (bool scaled : { false, true })
   {
@@ -257,7 +256,6 @@ int main(int argc, char* argv[])
     lbs.Influences = Span<const InfluenceSet>(&set, 1);
     lbs.Points = ps;
     lbs.Normals = ns;
-    lbsKernel = SkinningKernelName(lbs.SelectedKernel());
     double best = 1e300;
     for (int r = 0; r < kernelRuns; ++r)
     {
@@ -339,9 +337,8 @@ int main(int argc, char* argv[])
     report.Solves,
     phases[3]);
   std::printf("  nearest bone  %8.3f s\n", nearestBest);
-  std::printf(
-    "skinning kernels, one thread, 4 influences, float points + normals (%s LBS kernel):\n",
-    lbsKernel);
+  std::printf("skinning kernels, one thread, 4 influences, float points + normals (SkinningJob "
+              "picks its LBS kernel; ARMATURE_SKINNING_KERNEL may force one):\n");
   for (const KernelRow& r : rows)
   {
     std::printf("  %-32s %8.1f M vertices/s", r.Name, r.VerticesPerSecond / 1e6);

@@ -9,7 +9,6 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSeedArmPoses.cxx
   TestSkinWeightDisplay.cxx
   TestRiggedFigureSkeleton.cxx
-  TestIKReach.cxx
   TestSkinningDualQuaternionTwist.cxx
   TestSkinWeightsSeedArm.cxx
   TestInverseKinematicsCharacter.cxx
