@@ -9,9 +9,10 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSeedArmPoses.cxx
   TestSkinWeightDisplay.cxx
   TestRiggedFigureSkeleton.cxx
+  TestIKReach.cxx
+  TestInverseKinematicsCharacter.cxx
   TestSkinningDualQuaternionTwist.cxx
   TestSkinWeightsSeedArm.cxx
-  TestInverseKinematicsCharacter.cxx
   )
 vtk_test_cxx_executable(vtkArmatureRenderingCxxTests tests RENDERING_FACTORY)
 target_compile_definitions(vtkArmatureRenderingCxxTests PRIVATE
