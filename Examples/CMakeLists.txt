@@ -1,6 +1,5 @@
 add_subdirectory(CommandLine)
 add_subdirectory(SeedArmData)
-add_subdirectory(Benchmark)
 add_subdirectory(BVHPlayback)
 add_subdirectory(BVHRetarget)
 add_subdirectory(ArmSkinning)
