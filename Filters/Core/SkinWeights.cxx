@@ -172,7 +172,8 @@ public:
       {
         for (int i = 0; i < node.Count; ++i)
         {
-          const std::size_t f = this->Order[static_cast<std::size_t>(node.First + i)];
+          const std::size_t f =
+            this->Order[static_cast<std::size_t>(node.First) + static_cast<std::size_t>(i)];
           const std::int64_t* t = &this->Triangles[3 * f];
           if (t[0] == skip || t[1] == skip || t[2] == skip)
           {
@@ -771,7 +772,7 @@ std::string SkinWeightsJob::Validate() const
 
 std::string SkinWeightsJob::Run(VertexWeights& out, SkinWeightsReport* report) const
 {
-  const std::string error = this->Validate();
+  std::string error = this->Validate();
   if (!error.empty())
   {
     return error;
