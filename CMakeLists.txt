@@ -12,7 +12,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(BUILD_SHARED_LIBS "Build shared libraries (required by the Python wrapping)" ON)
-option(ARMATURE_WRAP_PYTHON "Wrap the modules for Python" OFF)
 option(ARMATURE_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARMATURE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 include(CTest)
@@ -33,8 +32,14 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersGeneral FiltersGeometry FiltersSources FiltersHybrid IOGeometry IOXML IOLegacy
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingLabel RenderingFreeType
   InteractionStyle IOImage IOMovie TestingCore TestingRendering
-  OPTIONAL_COMPONENTS Python IOOggTheora)
+  OPTIONAL_COMPONENTS Python IOOggTheora ParallelCore ParallelMPI FiltersParallel IOParallelXML)
 find_package(glm REQUIRED)
+# Python wrapping: on by default when VTK was wrapped (Debian: python3-vtk9).
+set(_armature_wrap_python_default OFF)
+if(VTK_Python_FOUND AND TARGET VTK::WrappingPythonCore)
+  set(_armature_wrap_python_default ON)
+endif()
+option(ARMATURE_WRAP_PYTHON "Wrap the modules for Python" ${_armature_wrap_python_default})
 
 # The VTK-free math core: plain C++17 + GLM. Compiled once as an object library and
 # linked into the Filters module, the unit tests, the benchmark and the fuzzers.
@@ -57,6 +62,13 @@ vtk_module_build(
   SOVERSION           "0"
   TEST_DIRECTORY_NAME "Testing"
   TEST_DATA_TARGET    ArmatureData)
+
+# Python package `armature`, CMake package (find_package(Armature)), ParaView plugin.
+if(ARMATURE_WRAP_PYTHON)
+  include(cmake/ArmaturePython.cmake)
+endif()
+include(cmake/ArmaturePackage.cmake)
+include(cmake/ArmatureParaView.cmake)
 
 add_subdirectory(Examples)
 if(BUILD_TESTING)

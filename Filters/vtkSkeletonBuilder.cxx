@@ -173,6 +173,14 @@ int vtkSkeletonBuilder::FindJoint(const char* name) const
   return -1;
 }
 
+int vtkSkeletonBuilder::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Skeletons are small: every piece gets the whole skeleton (so every MPI rank has it).
+  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
 int vtkSkeletonBuilder::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {

@@ -8,7 +8,8 @@
  * or translation + rotation + scale. Joints may be added in any order; parents are resolved
  * when the output is built. Optionally a pose (PoseLocal = M_ip M_il) and given inverse bind
  * matrices may be set per joint. The output carries every array of the data contract,
- * including PoseWorld and Skinning.
+ * including PoseWorld and Skinning. Every piece requested gets the whole skeleton
+ * (CAN_HANDLE_PIECE_REQUEST), so each MPI rank has it.
  *
  * @code
  * vtkNew<vtkSkeletonBuilder> arm;
@@ -88,6 +89,7 @@ protected:
   vtkSkeletonBuilder();
   ~vtkSkeletonBuilder() override;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:

@@ -99,6 +99,8 @@ int vtkSkeletonReader::RequestInformation(
   }
 
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // Skeletons are small: every piece gets the whole skeleton (so every MPI rank has it).
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   if (this->ActiveClip > 0 && this->ActiveClip >= static_cast<int>(in.Clips.size()))

@@ -19,6 +19,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -139,12 +140,49 @@ struct vtkSkinningFilter::vtkInternals
   bool RunDualQuaternion(
     vtkSkinningFilter* self, const armature::SkinningJob& linear, vtkIdType n);
 
+  // Progress over all blocks of one execution, and whether AbortExecute stopped it.
+  vtkIdType PointsTotal = 0;
+  vtkIdType PointsDone = 0;
+  bool Aborted = false;
+
+  template <typename Job>
+  bool Run(vtkSkinningFilter* self, const Job& job, vtkIdType n);
   bool Skin(vtkSkinningFilter* self, vtkPointSet* input, vtkPointSet* output, Block& cache,
     const std::string& where);
 };
 
+// Runs a kernel (SkinningJob, DualQuaternionSkinningJob) in a few serial chunks, each one
+// parallel (vtkSMPTools), reporting progress after each chunk and stopping before the next one
+// when AbortExecute is set (progress events are only fired from this thread). Returns false
+// when aborted.
+template <typename Job>
+bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self, const Job& job, vtkIdType n)
+{
+  const vtkIdType chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 16384));
+  for (vtkIdType c = 0; c < chunks; ++c)
+  {
+    if (self->GetAbortExecute())
+    {
+      this->Aborted = true;
+      return false;
+    }
+    const vtkIdType begin = n * c / chunks;
+    const vtkIdType end = n * (c + 1) / chunks;
+    vtkSMPTools::For(begin, end, 2048, [&job](vtkIdType b, vtkIdType e) {
+      job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+    });
+    this->PointsDone += end - begin;
+    if (this->PointsTotal > 0)
+    {
+      self->UpdateProgress(static_cast<double>(this->PointsDone) / this->PointsTotal);
+    }
+  }
+  this->Aborted = self->GetAbortExecute() != 0;
+  return !this->Aborted;
+}
+
 // Method DUAL_QUATERNION: the same arrays as the linear job, skinned by the dual-quaternion
-// kernel with the palette built in RequestData.
+// kernel with the palette built in RequestData; chunked like Run for progress and abort.
 bool vtkSkinningFilter::vtkInternals::RunDualQuaternion(
   vtkSkinningFilter* self, const armature::SkinningJob& linear, vtkIdType n)
 {
@@ -161,10 +199,7 @@ bool vtkSkinningFilter::vtkInternals::RunDualQuaternion(
     vtkErrorWithObjectMacro(self, << "dual-quaternion skinning: " << error);
     return false;
   }
-  vtkSMPTools::For(0, n, 2048, [&job](vtkIdType b, vtkIdType e) {
-    job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
-  });
-  return true;
+  return this->Run(self, job, n);
 }
 
 vtkSkinningFilter::vtkSkinningFilter()
@@ -419,18 +454,12 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
     vtkErrorWithObjectMacro(self, << where << error);
     return false;
   }
-  if (self->GetMethod() == vtkSkinningFilter::DUAL_QUATERNION)
+  const bool ran = self->GetMethod() == vtkSkinningFilter::DUAL_QUATERNION
+    ? this->RunDualQuaternion(self, job, n)
+    : this->Run(self, job, n);
+  if (!ran)
   {
-    if (!this->RunDualQuaternion(self, job, n))
-    {
-      return false;
-    }
-  }
-  else
-  {
-    vtkSMPTools::For(0, n, 2048, [&job](vtkIdType begin, vtkIdType end) {
-      job.Run(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
-    });
+    return false; // AbortExecute: RequestData empties the output
   }
 
   vtkNew<vtkPoints> points;
@@ -485,6 +514,27 @@ int vtkSkinningFilter::RequestData(
     }
   }
 
+  // Progress counts skinned points over all blocks.
+  this->Internals->PointsDone = 0;
+  this->Internals->PointsTotal = 0;
+  this->Internals->Aborted = false;
+  if (auto* inSet = vtkPointSet::SafeDownCast(input))
+  {
+    this->Internals->PointsTotal = inSet->GetNumberOfPoints();
+  }
+  else if (auto* inComposite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it =
+      vtkSmartPointer<vtkCompositeDataIterator>::Take(inComposite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* blockSet = vtkPointSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        this->Internals->PointsTotal += blockSet->GetNumberOfPoints();
+      }
+    }
+  }
+
   bool ok = true;
   if (auto* inSet = vtkPointSet::SafeDownCast(input))
   {
@@ -516,6 +566,11 @@ int vtkSkinningFilter::RequestData(
   {
     vtkErrorMacro("the mesh must be a vtkPointSet or a composite dataset of them");
     return 0;
+  }
+  if (this->Internals->Aborted)
+  {
+    output->Initialize(); // stopped by AbortExecute: no half-skinned mesh
+    return 1;
   }
   if (!ok)
   {

@@ -28,6 +28,11 @@
  * The kernel runs with vtkSMPTools on raw float/double points; validation of the weights runs
  * once per change of the influence arrays, and output arrays are reused across time steps
  * when nothing else holds them.
+ *
+ * Large meshes are skinned in up to 10 consecutive chunks of vertices (each one parallel):
+ * ProgressEvent reports the share of points done (over all blocks) after each chunk, and
+ * AbortExecute, checked before each chunk, stops the execution with an empty output (not an
+ * error; the next update runs again).
  */
 #ifndef vtkSkinningFilter_h
 #define vtkSkinningFilter_h

@@ -4,3 +4,13 @@ add_subdirectory(CommandLine)
 if(ARMATURE_BUILD_FUZZERS)
   add_subdirectory(Fuzz)
 endif()
+# Integration: Python package, pieces and MPI, find_package(Armature) from an install,
+# ParaView plugin.
+if(ARMATURE_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif()
+add_subdirectory(Parallel)
+add_subdirectory(Downstream)
+if(ARMATURE_BUILD_PARAVIEW_PLUGIN)
+  add_subdirectory(ParaView)
+endif()

@@ -1,23 +1,64 @@
 #!/usr/bin/env bash
 # Installs Armature's build and test dependencies from Debian 12's packages (as root, or with
 # sudo). Safe to re-run: apt-get skips what is already installed.
+#
+#   --paraview (or ARMATURE_WITH_PARAVIEW=1): also the ParaView 5.11 SDK (paraview-dev, about
+#   100 MB to download, 1 GB installed) for the plugin, and ParaView's Python package for its
+#   pvbatch tests. That package, python3-paraview, conflicts with python3-vtk9 (both ship
+#   /usr/lib/python3/dist-packages/vtkmodules; installing it removes python3-vtk9 and
+#   libvtk9-dev), so it is not installed: its files are unpacked into
+#   /opt/armature/python3-paraview, which only the plugin tests put on PYTHONPATH.
 set -euo pipefail
+with_paraview="${ARMATURE_WITH_PARAVIEW:-0}"
+for arg in "$@"; do
+  case "$arg" in
+    --paraview) with_paraview=1 ;;
+    *) echo "usage: $0 [--paraview]" >&2; exit 2 ;;
+  esac
+done
 packages=(
   cmake g++ make pkg-config
   libvtk9-dev python3-vtk9 libglm-dev libopenmesh-dev libeigen3-dev
   libgtest-dev libbenchmark-dev
+  openmpi-bin
   xvfb xauth libgl1-mesa-dri
 )
+if [ "$with_paraview" = 1 ]; then
+  packages+=(paraview-dev)
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+
+# ParaView's Python package next to python3-vtk9: unpacked, not installed (see above).
+unpack_paraview_python() {
+  local dest=/opt/armature/python3-paraview version tmp
+  version="$(dpkg-query -W -f='${Version}' paraview)"
+  if [ -f "$dest/usr/lib/python3/dist-packages/paraview/simple.py" ] &&
+     [ "$(cat "$dest/VERSION" 2>/dev/null)" = "$version" ]; then
+    return
+  fi
+  echo "install-dependencies: unpacking python3-paraview $version into $dest"
+  tmp="$(mktemp -d)"
+  chmod 755 "$tmp"
+  (cd "$tmp" && { apt-get download -q "python3-paraview=$version" ||
+    { $SUDO apt-get update -q && apt-get download -q "python3-paraview=$version"; }; })
+  $SUDO rm -rf "$dest"
+  $SUDO mkdir -p "$dest"
+  $SUDO dpkg-deb -x "$tmp"/python3-paraview_*.deb "$dest"
+  echo "$version" | $SUDO tee "$dest/VERSION" > /dev/null
+  rm -rf "$tmp"
+}
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-dependencies: everything is installed"
-  exit 0
+else
+  echo "install-dependencies: installing ${missing[*]}"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "install-dependencies: installing ${missing[*]}"
-$SUDO apt-get update -q
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+if [ "$with_paraview" = 1 ]; then
+  unpack_paraview_python
+fi

@@ -1,0 +1,487 @@
+<!--
+  Server-manager XML of the Armature ParaView plugin: the readers, animation, IK and skinning
+  filters of the Armature::Filters module (the same sources as the VTK build), under the
+  "Armature" menu.
+  Repeatable properties (Joints, RotationKeys) are flat lists, one joint or key per group of
+  elements, pushed with a clean command first.
+-->
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+
+    <SourceProxy name="ArmatureSkeletonReader" class="vtkSkeletonReader"
+                 label="Armature Skeleton Reader">
+      <Documentation short_help="Reads an Armature skeleton (.vtp) and plays its stored clip."
+                     long_help="Reads a skeleton saved as .vtp in the Armature data contract.">
+        The clip stored in the file's field data (chosen by ActiveClip) poses the skeleton at
+        the animation time; its key times are the reader's time steps.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+                            animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The skeleton .vtp file.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ActiveClip" command="SetActiveClip" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="-1"/>
+        <Documentation>Index of the stored clip that plays (-1: none, the stored pose).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>The clip's key times.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeRange" information_only="1">
+        <TimeRangeInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureBVHReader" class="vtkBVHReader" label="Armature BVH Reader">
+      <Documentation short_help="Reads a BVH motion capture take as an animated skeleton."
+                     long_help="Reads a Biovision Hierarchy (.bvh) take.">
+        One joint per BVH joint and End Site; frame k is at time k * FrameTime. Between frames
+        the pose is interpolated (slerp) unless NearestFrame is on.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+                            animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .bvh file.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>Factor on offsets and positions (0.01: centimetres to metres).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UpAxis" command="SetUpAxis" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Y up (keep)"/>
+          <Entry value="2" text="Z up (convert to Y up)"/>
+        </EnumerationDomain>
+        <Documentation>Which axis is up in the file.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NearestFrame" command="SetNearestFrame" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Show the nearest frame instead of interpolating between frames.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="StoreClip" command="SetStoreClip" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Store the take as a clip in the output's field data.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeRange" information_only="1">
+        <TimeRangeInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="bvh" file_description="BVH motion capture (Armature)"/>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureGLTFCharacterReader" class="vtkGLTFCharacterReader"
+                 label="Armature glTF Character Reader">
+      <Documentation short_help="Reads a skinned glTF 2.0 character: mesh and skeleton."
+                     long_help="Reads a skinned glTF 2.0 character (.gltf, .glb).">
+        Output 0 is the bind-pose mesh (one block per primitive, with JOINTS_n / WEIGHTS_n),
+        output 1 the skeleton posed by the active clip at the animation time. Connect both to
+        Armature Skinning.
+      </Documentation>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Skeleton" index="1"/>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+                            animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+      </StringVectorProperty>
+      <IntVectorProperty name="ActiveClip" command="SetActiveClip" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="-1"/>
+        <Documentation>Index of the clip that plays (-1: bind pose).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NormalizeWeights" command="SetNormalizeWeights"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeRange" information_only="1">
+        <TimeRangeInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="gltf glb" file_description="glTF character (Armature)"/>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureSkeletonBuilder" class="vtkSkeletonBuilder"
+                 label="Armature Skeleton Builder">
+      <Documentation short_help="A skeleton from a list of joints."
+                     long_help="Builds a skeleton from joints given by name.">
+        Joints: one group of five elements per joint, (name, parent name or empty for a root,
+        to-parent translation x, y, z), in any order.
+      </Documentation>
+      <StringVectorProperty name="Joints" command="AddJoint" clean_command="RemoveAllJoints"
+                            repeat_command="1" number_of_elements_per_command="5"
+                            element_types="2 2 1 1 1" number_of_elements="0">
+        <Documentation>(name, parent, tx, ty, tz) per joint; parent "" for a root.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+
+    <SourceProxy name="ArmatureKeyframeAnimation" class="vtkKeyframeAnimation"
+                 label="Armature Keyframe Animation">
+      <Documentation short_help="Poses a skeleton at the animation time from keyframes."
+                     long_help="Poses a skeleton from rotation keys, or plays a stored clip.">
+        With RotationKeys, this filter's own clip (slerp between keys) poses the skeleton;
+        without, the clip number ActiveClip stored in the input plays.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="RotationKeys" command="AddRotationKey"
+                            clean_command="RemoveAllChannels" repeat_command="1"
+                            number_of_elements_per_command="6" element_types="2 1 1 1 1 1"
+                            number_of_elements="0">
+        <Documentation>(joint name, time, angle in degrees, axis x, y, z) per key, in
+          increasing time per joint.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ClipName" command="SetClipName" number_of_elements="1"
+                            default_values="clip">
+        <Documentation>Name of this filter's clip, stored in the output.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ActiveClip" command="SetActiveClip" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="-1"/>
+        <Documentation>Without keys: which clip stored in the input plays (-1: none).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureForwardKinematics" class="vtkForwardKinematics"
+                 label="Armature Forward Kinematics">
+      <Documentation short_help="Recomputes a skeleton's world pose from its local pose."/>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureSkinning" class="vtkSkinningFilter" label="Armature Skinning">
+      <Documentation short_help="Linear blend skinning of a mesh by a skeleton."
+                     long_help="Skins a mesh (JOINTS_n / WEIGHTS_n point arrays) by a skeleton.">
+        The mesh follows the skeleton's pose at the animation time; the time steps are the
+        skeleton's. In parallel each rank skins its piece of the mesh with the whole skeleton.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+          <DataType value="vtkCompositeDataSet"/>
+        </DataTypeDomain>
+        <Documentation>The mesh in bind pose.</Documentation>
+      </InputProperty>
+      <InputProperty name="Skeleton" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton (Armature data contract).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NormalizeWeights" command="SetNormalizeWeights"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Divide each vertex's blend by its weight sum.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+
+    <SourceProxy name="ArmatureTwoBoneIK" class="vtkTwoBoneInverseKinematics"
+                 label="Armature Two Bone IK">
+      <Documentation short_help="Analytic two-bone IK: a limb's end joint reaches a target."
+                     long_help="Analytic two-bone inverse kinematics (shoulder-elbow-wrist).">
+        EndJoint reaches the target exactly when it can; MiddleJoint and UpperJoint default to
+        its parent and grandparent. A pole point chooses the bend plane.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton; its pose at the animation time is the starting pose.</Documentation>
+      </InputProperty>
+      <InputProperty name="TargetInput" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: a point set whose point TargetPointId is the target (it may
+          move over time); without it the target is TargetPosition.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TargetPosition" command="SetTarget" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>The target (world space) when TargetInput is not connected.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetPointId" command="SetTargetPointId"
+                            number_of_elements="1" default_values="0">
+        <Documentation>Which point of TargetInput is the target.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
+                            default_values="0.001">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Distance at which a goal counts as reached.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseJointLimits" command="SetUseJointLimits"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Honour the skeleton's joint limit arrays.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="EndJoint" command="SetEndJoint" number_of_elements="1"
+                            default_values="">
+        <Documentation>The effector (name), e.g. "hand".</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MiddleJoint" command="SetMiddleJoint" number_of_elements="1"
+                            default_values="">
+        <Documentation>Empty: the end joint's parent.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="UpperJoint" command="SetUpperJoint" number_of_elements="1"
+                            default_values="">
+        <Documentation>Empty: the middle joint's parent.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="UsePole" command="SetUsePole" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Pole" command="SetPole" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>World point the middle joint bends toward (with UsePole).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Softness" command="SetSoftness" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Eases the approach to full extension (0: off).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureCCDIK" class="vtkCCDInverseKinematics" label="Armature CCD IK">
+      <Documentation short_help="Cyclic coordinate descent IK, one or several goals."/>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton; its pose at the animation time is the starting pose.</Documentation>
+      </InputProperty>
+      <InputProperty name="TargetInput" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: a point set whose point TargetPointId is the target (it may
+          move over time); without it the target is TargetPosition.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TargetPosition" command="SetTarget" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>The target (world space) when TargetInput is not connected.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetPointId" command="SetTargetPointId"
+                            number_of_elements="1" default_values="0">
+        <Documentation>Which point of TargetInput is the target.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
+                            default_values="0.001">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Distance at which a goal counts as reached.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseJointLimits" command="SetUseJointLimits"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Honour the skeleton's joint limit arrays.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Effector" command="SetEffector" number_of_elements="1"
+                            default_values="">
+        <Documentation>The single goal's effector joint (name).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="Root" command="SetRoot" number_of_elements="1"
+                            default_values="">
+        <Documentation>The chain's topmost joint (name); empty: ChainLength decides.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ChainLength" command="SetChainLength" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Joints the chain rotates when Root is empty (0: up to the root).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Goals" command="AddGoal" clean_command="RemoveAllGoals"
+                            repeat_command="1" number_of_elements_per_command="5"
+                            element_types="2 2 1 1 1" number_of_elements="0">
+        <Documentation>More goals: (effector, chain root or "", target x, y, z) each.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
+                         number_of_elements="1" default_values="200">
+        <IntRangeDomain name="range" min="0"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumStepAngle" command="SetMaximumStepAngle"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Damping: degrees a joint turns per iteration at most (0: unlimited).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AnalyticFinish" command="SetAnalyticFinish"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Solve the two joints nearest each effector analytically.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureFABRIKIK" class="vtkFABRIKInverseKinematics"
+                 label="Armature FABRIK IK">
+      <Documentation short_help="FABRIK IK, one or several goals."/>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton; its pose at the animation time is the starting pose.</Documentation>
+      </InputProperty>
+      <InputProperty name="TargetInput" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: a point set whose point TargetPointId is the target (it may
+          move over time); without it the target is TargetPosition.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TargetPosition" command="SetTarget" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>The target (world space) when TargetInput is not connected.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetPointId" command="SetTargetPointId"
+                            number_of_elements="1" default_values="0">
+        <Documentation>Which point of TargetInput is the target.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
+                            default_values="0.001">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Distance at which a goal counts as reached.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseJointLimits" command="SetUseJointLimits"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Honour the skeleton's joint limit arrays.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Effector" command="SetEffector" number_of_elements="1"
+                            default_values="">
+        <Documentation>The single goal's effector joint (name).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="Root" command="SetRoot" number_of_elements="1"
+                            default_values="">
+        <Documentation>The chain's topmost joint (name); empty: ChainLength decides.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ChainLength" command="SetChainLength" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Joints the chain rotates when Root is empty (0: up to the root).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Goals" command="AddGoal" clean_command="RemoveAllGoals"
+                            repeat_command="1" number_of_elements_per_command="5"
+                            element_types="2 2 1 1 1" number_of_elements="0">
+        <Documentation>More goals: (effector, chain root or "", target x, y, z) each.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
+                         number_of_elements="1" default_values="200">
+        <IntRangeDomain name="range" min="0"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumStepAngle" command="SetMaximumStepAngle"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Damping: degrees a joint turns per iteration at most (0: unlimited).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

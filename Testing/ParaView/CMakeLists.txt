@@ -1,0 +1,52 @@
+# Tests of the ParaView plugin with pvbatch (headless, offscreen), serially and under
+# mpiexec -n 2. pvbatch needs ParaView's Python package (paraview.simple), which is
+# python3-paraview on Debian: that package cannot be installed next to python3-vtk9 (it
+# conflicts with it), so scripts/install-dependencies.sh --paraview unpacks its files into
+# /opt/armature/python3-paraview instead (nothing else on the system changes), and the tests
+# put that folder first on pvbatch's PYTHONPATH.
+get_filename_component(_armature_pv_prefix "${ARMATURE_PARAVIEW_DIR}/../../../.." ABSOLUTE)
+find_program(ARMATURE_PVBATCH NAMES pvbatch
+  HINTS "${_armature_pv_prefix}/bin"
+  DOC "ParaView's pvbatch, to test the plugin")
+find_path(ARMATURE_PARAVIEW_PYTHONPATH NAMES paraview/simple.py
+  PATHS
+    "/opt/armature/python3-paraview/usr/lib/python3/dist-packages"
+    "${_armature_pv_prefix}/lib/python3/dist-packages"
+    "${_armature_pv_prefix}/${CMAKE_INSTALL_LIBDIR}/paraview-${ARMATURE_PARAVIEW_VERSION}/site-packages"
+  NO_DEFAULT_PATH
+  DOC "Folder holding ParaView's Python package `paraview` (pvbatch's PYTHONPATH)")
+if(NOT ARMATURE_PVBATCH OR NOT ARMATURE_PARAVIEW_PYTHONPATH)
+  message(STATUS "Armature: no pvbatch or no ParaView Python package "
+    "(scripts/install-dependencies.sh --paraview): ParaView plugin tests skipped")
+  return()
+endif()
+
+set(_armature_pv_env "PYTHONPATH=${ARMATURE_PARAVIEW_PYTHONPATH}")
+set(_armature_pv_script "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureParaView.py")
+# The IK proxies must work whenever the IK filters are part of Filters/.
+set(_armature_pv_ik "")
+if(EXISTS "${PROJECT_SOURCE_DIR}/Filters/vtkTwoBoneInverseKinematics.h")
+  set(_armature_pv_ik "--require-ik")
+endif()
+
+add_test(NAME Armature.ParaView.Plugin
+  COMMAND "${ARMATURE_PVBATCH}" --force-offscreen-rendering "${_armature_pv_script}"
+          "${ARMATURE_PARAVIEW_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/serial-temp"
+          "${PROJECT_SOURCE_DIR}/Testing/Data/walk.bvh" ${_armature_pv_ik})
+set_tests_properties(Armature.ParaView.Plugin PROPERTIES
+  ENVIRONMENT "${_armature_pv_env}"
+  PASS_REGULAR_EXPRESSION "armature paraview: all checks passed"
+  TIMEOUT 300)
+
+if(ARMATURE_MPIEXEC_PREFIX)
+  add_test(NAME Armature.ParaView.PluginMPI
+    COMMAND ${ARMATURE_MPIEXEC_PREFIX} -n 2
+            "${ARMATURE_PVBATCH}" --force-offscreen-rendering "${_armature_pv_script}"
+            "${ARMATURE_PARAVIEW_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/mpi-temp" --mpi
+            ${_armature_pv_ik})
+  set_tests_properties(Armature.ParaView.PluginMPI PROPERTIES
+    ENVIRONMENT "${_armature_pv_env}"
+    PASS_REGULAR_EXPRESSION "armature paraview: all checks passed \\(2 ranks\\)"
+    PROCESSORS 2
+    TIMEOUT 300)
+endif()

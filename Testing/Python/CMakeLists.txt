@@ -1,0 +1,25 @@
+# Python tests of the wrapped `armature` package, run by the interpreter VTK was wrapped for
+# (Debian's /usr/bin/python3 with python3-vtk9) with the build tree's package folder on
+# PYTHONPATH. (vtk_add_test_python needs a vtkpython target Debian does not export.)
+set(_armature_pythonpath "${CMAKE_BINARY_DIR}/${ARMATURE_PYTHON_DESTINATION}")
+
+# The pipeline includes IK whenever the IK filters are part of Filters/.
+set(_armature_python_ik "")
+if(EXISTS "${PROJECT_SOURCE_DIR}/Filters/vtkTwoBoneInverseKinematics.h")
+  set(_armature_python_ik "--require-ik")
+endif()
+add_test(NAME Armature.Python.Pipeline
+  COMMAND "${ARMATURE_PYTHON_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestArmaturePipeline.py"
+          "${CMAKE_CURRENT_BINARY_DIR}/pipeline-temp" ${_armature_python_ik})
+add_test(NAME Armature.Python.Example
+  COMMAND "${ARMATURE_PYTHON_EXECUTABLE}"
+          "${PROJECT_SOURCE_DIR}/Examples/Python/skin_arm.py"
+          --out "${CMAKE_CURRENT_BINARY_DIR}/example-temp")
+set_tests_properties(Armature.Python.Pipeline Armature.Python.Example PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${_armature_pythonpath}"
+  TIMEOUT 120)
+# The example prints the hand's tip at each time; the last one is the elbow at 90 degrees
+# and the wrist at -45, so the hand (1 long) points at 45 degrees from (4, 3): (4.7071, 3.7071).
+set_tests_properties(Armature.Python.Example PROPERTIES
+  PASS_REGULAR_EXPRESSION "t=2\\.00 tip=\\(4\\.7071, 3\\.7071, 0\\.0000\\)")
