@@ -255,6 +255,8 @@ int vtkBVHReader::RequestInformation(vtkInformation*,
 {
   vtkInternals& in = *this->Internals;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // Skeletons are small: every piece gets the whole skeleton (so every MPI rank has it).
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   // On failure no stale skeleton stays in the output.

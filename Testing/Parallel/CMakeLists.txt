@@ -11,7 +11,8 @@ add_executable(TestSkinningPieces TestSkinningPieces.cxx)
 target_link_libraries(TestSkinningPieces PRIVATE
   Armature::Filters VTK::FiltersParallel VTK::IOParallelXML VTK::IOXML VTK::CommonExecutionModel)
 add_test(NAME Armature.Parallel.Pieces
-  COMMAND TestSkinningPieces "${CMAKE_CURRENT_BINARY_DIR}/pieces-temp")
+  COMMAND TestSkinningPieces "${CMAKE_CURRENT_BINARY_DIR}/pieces-temp"
+          "${PROJECT_SOURCE_DIR}/Testing/Data/walk.bvh")
 set_tests_properties(Armature.Parallel.Pieces PROPERTIES TIMEOUT 120)
 
 find_program(ARMATURE_MPIEXEC NAMES mpiexec mpirun DOC "MPI launcher for the MPI tests")

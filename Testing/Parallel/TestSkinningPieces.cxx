@@ -1,10 +1,11 @@
 // Pieces without MPI: the mesh port of vtkSkinningFilter follows the requested piece, the
 // skeleton port always gets the whole skeleton, and the skeleton sources (vtkSkeletonBuilder,
-// vtkSkeletonReader) output the whole skeleton for any piece. The skinned pieces of a
+// vtkSkeletonReader, vtkBVHReader) output the whole skeleton for any piece. The skinned pieces of a
 // partitioned file (vtkXMLPPolyDataReader) equal the serial result bit for bit.
-// usage: TestSkinningPieces TEMP_DIR
+// usage: TestSkinningPieces TEMP_DIR [BVH_FILE]
 #include "ArmatureParallelTestData.h"
 
+#include "vtkBVHReader.h"
 #include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
 
@@ -83,6 +84,19 @@ int main(int argc, char* argv[])
       Check(std::memcmp(a, b, sizeof a) == 0,
         "vtkSkeletonReader piece 2/3: joint " + std::to_string(j) + " posed as in the whole");
     }
+  }
+
+  // The BVH reader too (walk.bvh: 1 root, joints and End Sites).
+  if (argc > 2)
+  {
+    vtkNew<vtkBVHReader> bvh;
+    bvh->SetFileName(argv[2]);
+    bvh->UpdatePiece(1, 2, 0);
+    Check(bvh->GetNumberOfJoints() > 1 &&
+        bvh->GetOutput()->GetNumberOfPoints() == bvh->GetNumberOfJoints(),
+      "vtkBVHReader piece 1/2 has every joint (" +
+        std::to_string(bvh->GetOutput()->GetNumberOfPoints()) + " of " +
+        std::to_string(bvh->GetNumberOfJoints()) + ")");
   }
 
   // The mesh, as a partitioned file of 3 pieces.
