@@ -170,6 +170,13 @@ void vtkSkeletonAnimationPlayer::SetPropTime(vtkProp* prop, double time)
     {
       if (vtkInformation* info = MapperInputInformation(mapper))
       {
+        // A pipeline that has never run creates its output data objects on its first update
+        // and resets the output information then, UPDATE_TIME_STEP included: run that first
+        // pass now (it is a no-op afterwards), so the request set below survives.
+        if (vtkAlgorithm* producer = mapper->GetInputAlgorithm(0, 0))
+        {
+          producer->UpdateInformation();
+        }
         info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), time);
       }
     });

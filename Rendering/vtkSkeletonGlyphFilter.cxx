@@ -15,6 +15,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
+#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -23,6 +24,11 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkSkeletonGlyphFilter);
+
+vtkSkeletonGlyphFilter::vtkSkeletonGlyphFilter()
+{
+  this->SetNumberOfOutputPorts(2);
+}
 
 namespace
 {
@@ -240,7 +246,8 @@ int vtkSkeletonGlyphFilter::RequestData(vtkInformation*,
   vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* jointsOutput = vtkPolyData::GetData(outputVector, 1);
   if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
   {
     return 1;
@@ -500,6 +507,37 @@ int vtkSkeletonGlyphFilter::RequestData(vtkInformation*,
   output->GetPointData()->SetNormals(normals);
   output->GetCellData()->AddArray(jointId);
   output->GetCellData()->AddArray(part);
+
+  // Port 1: the drawn joints as vertices, with their names, for labels.
+  vtkNew<vtkPoints> jointPoints;
+  jointPoints->SetDataType(points->GetDataType());
+  vtkNew<vtkCellArray> jointVerts;
+  vtkNew<vtkIntArray> jointIds;
+  jointIds->SetName("JointId");
+  auto* names = vtkStringArray::SafeDownCast(input->GetPointData()->GetAbstractArray("JointName"));
+  vtkNew<vtkStringArray> jointNames;
+  jointNames->SetName("JointName");
+  for (int j = 0; j < joints; ++j)
+  {
+    if (hidden[j])
+    {
+      continue;
+    }
+    const vtkIdType id = jointPoints->InsertNextPoint(position[j].data());
+    jointVerts->InsertNextCell(1, &id);
+    jointIds->InsertNextValue(j);
+    if (names && names->GetNumberOfValues() == numberOfJoints)
+    {
+      jointNames->InsertNextValue(names->GetValue(j));
+    }
+  }
+  jointsOutput->SetPoints(jointPoints);
+  jointsOutput->SetVerts(jointVerts);
+  jointsOutput->GetPointData()->AddArray(jointIds);
+  if (jointNames->GetNumberOfValues() == jointPoints->GetNumberOfPoints())
+  {
+    jointsOutput->GetPointData()->AddArray(jointNames);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -18,6 +18,9 @@
  * - one sphere per joint, of radius JointRadius times the length of the joint's own bone
  *   (its longest outgoing bone, else its incoming bone).
  *
+ * Output port 1: one vertex per drawn joint at its position, with the JointName (when the
+ * skeleton has it) and "JointId" point arrays: what joint-name labels are placed from.
+ *
  * Sizes are relative to bone lengths so that a skeleton in centimetres and one in metres look
  * the same. Cell data: "JointId" (int, the joint a glyph belongs to: a bone belongs to the
  * joint it rotates with, i.e. its parent end, which is also the joint whose skinning weights
@@ -138,7 +141,7 @@ public:
   ///@}
 
 protected:
-  vtkSkeletonGlyphFilter() = default;
+  vtkSkeletonGlyphFilter();
   ~vtkSkeletonGlyphFilter() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

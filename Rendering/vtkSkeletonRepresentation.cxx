@@ -34,6 +34,9 @@ vtkSkeletonRepresentation::vtkSkeletonRepresentation()
   property->SetSpecular(0.3);
   property->SetSpecularPower(20);
 
+  // Labels come from the glyph filter's second output: the drawn joints only (no label for a
+  // hidden node), at the same time step as the glyphs.
+  this->LabelMapper->SetInputConnection(this->GlyphFilter->GetOutputPort(1));
   this->LabelMapper->SetLabelModeToLabelFieldData();
   this->LabelMapper->SetFieldDataName("JointName");
   vtkTextProperty* text = this->LabelMapper->GetLabelTextProperty();
@@ -56,14 +59,12 @@ vtkSkeletonRepresentation::~vtkSkeletonRepresentation() = default;
 void vtkSkeletonRepresentation::SetInputConnection(vtkAlgorithmOutput* skeleton)
 {
   this->GlyphFilter->SetInputConnection(skeleton);
-  this->LabelMapper->SetInputConnection(skeleton);
   this->Modified();
 }
 
 void vtkSkeletonRepresentation::SetInputData(vtkPolyData* skeleton)
 {
   this->GlyphFilter->SetInputData(skeleton);
-  this->LabelMapper->SetInputData(skeleton);
   this->Modified();
 }
 

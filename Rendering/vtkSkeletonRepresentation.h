@@ -4,8 +4,9 @@
  *
  * Add it to a renderer like an actor and connect it to a skeleton (the Armature data contract,
  * e.g. the output of vtkKeyframeAnimation, vtkForwardKinematics or a character reader's
- * skeleton port). Internally a vtkSkeletonGlyphFilter feeds one vtkActor (bones and joints) and
- * a vtkLabeledDataMapper feeds a vtkActor2D (the JointName of each joint, off by default).
+ * skeleton port). Internally a vtkSkeletonGlyphFilter feeds one vtkActor (bones and joints)
+ * and, from its joint output, a vtkLabeledDataMapper and a vtkActor2D (the JointName of each
+ * drawn joint, off by default).
  * Because both are ordinary pipeline consumers, the skeleton follows the pipeline's time:
  * vtkSkeletonAnimationPlayer (or UpdateTimeStep on the glyph filter) moves it.
  *

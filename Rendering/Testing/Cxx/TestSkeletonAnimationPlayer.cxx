@@ -11,6 +11,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkLabeledDataMapper.h"
 #include "vtkPNGReader.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -130,6 +131,37 @@ int TestSkeletonAnimationPlayer(int argc, char* argv[])
   ARMATURE_CHECK(moved > 1.0);
   ARMATURE_CHECK(back >= 0 && back < 0.01);
   ARMATURE_CHECK(player->WriteImage((out + "/still.png").c_str()));
+
+  // Joint-name labels render at the posed joints (the label mapper follows the time too).
+  scene.Bones->SetLabelVisibility(true);
+  player->SetAnimationTime(0.5);
+  ARMATURE_CHECK(scene.Bones->GetLabelVisibility());
+  vtkDataSet* labelled = scene.Bones->GetLabelMapper()->GetInput();
+  ARMATURE_CHECK(labelled && labelled->GetNumberOfPoints() == 3);
+  ARMATURE_CHECK_NEAR(labelled->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 0.5, 0);
+  ARMATURE_CHECK(player->WriteImage((out + "/labels.png").c_str()));
+  scene.Bones->SetLabelVisibility(false);
+
+  // A pipeline that has never run: the time set before the first render must survive the
+  // first update (which resets the output information of a new pipeline).
+  {
+    ArmScene fresh(true);
+    vtkNew<vtkRenderWindow> freshWindow;
+    freshWindow->SetOffScreenRendering(1);
+    freshWindow->SetSize(64, 64);
+    vtkNew<vtkRenderer> freshRenderer;
+    freshWindow->AddRenderer(freshRenderer);
+    freshRenderer->AddViewProp(fresh.Bones); // the skeleton alone: no skin pulls the clip
+    vtkSkeletonAnimationPlayer::SetRendererTime(freshRenderer, 1.0);
+    freshWindow->Render();
+    vtkDataObject* freshGlyphs = fresh.Bones->GetGlyphFilter()->GetOutputDataObject(0);
+    ARMATURE_CHECK_NEAR(
+      freshGlyphs->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 1.0, 0);
+    ARMATURE_CHECK_NEAR(fresh.Animation->GetOutputDataObject(0)->GetInformation()->Get(
+                          vtkDataObject::DATA_TIME_STEP()),
+      1.0,
+      0);
+  }
 
   // Nothing animated: a single frame at 0.
   vtkNew<vtkRenderWindow> stillWindow;

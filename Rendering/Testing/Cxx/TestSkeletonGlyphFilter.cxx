@@ -196,6 +196,13 @@ int TestSkeletonGlyphFilter(int, char*[])
   ARMATURE_CHECK(CountPart(out, vtkSkeletonGlyphFilter::JOINT, 0) == 0);
   ARMATURE_CHECK(CountPart(out, vtkSkeletonGlyphFilter::BONE) == 2 * 8);
   ARMATURE_CHECK(CountPart(out, vtkSkeletonGlyphFilter::JOINT) == 2 * sphere);
+  // Port 1, the joints for labels: the drawn ones only, with their names.
+  vtkPolyData* labelPoints = glyphs->GetOutput(1);
+  ARMATURE_CHECK(labelPoints->GetNumberOfPoints() == 2 && labelPoints->GetNumberOfVerts() == 2);
+  auto* labelNames =
+    vtkStringArray::SafeDownCast(labelPoints->GetPointData()->GetAbstractArray("JointName"));
+  ARMATURE_CHECK(labelNames && labelNames->GetValue(0) == "forearm");
+  ARMATURE_CHECK(labelPoints->GetPointData()->GetArray("JointId")->GetComponent(1, 0) == 2);
   vtkNew<vtkIdList> got;
   glyphs->GetHiddenJoints(got);
   ARMATURE_CHECK(got->GetNumberOfIds() == 1 && got->GetId(0) == 0);
