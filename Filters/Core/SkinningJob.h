@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace armature
 {
@@ -49,6 +50,28 @@ struct VertexStream
   int Components = 3;
 };
 
+/// The implementations behind SkinningJob::Run. All compute the blend and the transforms in
+/// double precision with the same semantics; the SIMD ones agree with Reference to a few ulps
+/// (they fuse multiply-adds, so they round differently, not less accurately).
+enum class SkinningKernel : std::uint8_t
+{
+  Auto,      ///< the fastest kernel that supports the job on this CPU (the default)
+  Reference, ///< the generic chunked path, portable C++: any mix of types and component counts
+  AVX2,      ///< AVX2 + FMA, 4 vertices per step, runtime-dispatched; fast-path jobs only
+  AVX512     ///< AVX-512 (F, DQ, VL, BW), 8 vertices per step, runtime-dispatched; fast-path jobs
+};
+
+/// The palette laid out for the SIMD kernels (16 doubles per joint from a 64-byte boundary,
+/// then an all-zero joint), built once per pose by SkinningJob::PreparePalette. A job without
+/// one builds a copy in every Run call: correct, but a cost proportional to #J per call.
+struct PreparedPalette
+{
+  std::vector<double> Storage;
+  const double* Data = nullptr;             ///< into Storage; null: not built
+  const Affine34<double>* Source = nullptr; ///< the palette it was built from
+  std::size_t NumberOfJoints = 0;
+};
+
 /// Skins positions, normals and tangents of #V vertices.
 ///
 /// Positions are transformed by the blended matrix B = sum w_i S_i (S = palette), normals by
@@ -63,6 +86,15 @@ struct VertexStream
 /// weights are skipped, so their joint index is never read. Indices are range-checked in Run
 /// as well (a bad index is skipped), so stale data can never read out of bounds; call
 /// CheckInfluences first to report them.
+///
+/// Kernels: on CPUs with AVX2 or AVX-512 (detected at run time; the build needs no -march
+/// flag) Run skins the common layout, "fast-path jobs", with a SIMD kernel in one pass: every
+/// influence set has 4 components, all sets share one joint type (8-, 16- or 32-bit integers)
+/// and one weight type, at most 4 sets, normals and tangents (if any) of the points' type, a
+/// palette of fewer than 2^24 joints. Anything else, and any job on other CPUs, runs the
+/// generic Reference path. `Kernel` forces one (tests, benchmarks); the environment variable
+/// ARMATURE_SKINNING_KERNEL (reference, avx2, avx512) does the same for jobs left on Auto. A
+/// forced kernel that the CPU or the job does not support falls back as Auto would.
 struct SkinningJob
 {
   std::size_t NumberOfVertices = 0;
@@ -72,9 +104,21 @@ struct SkinningJob
   VertexStream Normals;                     ///< optional (In == nullptr: none)
   VertexStream Tangents;                    ///< optional
   bool NormalizeWeights = true;
+  SkinningKernel Kernel = SkinningKernel::Auto; ///< see above
+  /// Optional, from PreparePalette on this Palette after its last change (a stale one whose
+  /// source or size differs from Palette's is ignored, not used).
+  const PreparedPalette* Prepared = nullptr;
 
   /// "" when the job is well formed (non-null arrays, supported types and components).
   std::string Validate() const;
+
+  /// The kernel Run uses for this job on this CPU (never Auto).
+  SkinningKernel SelectedKernel() const;
+
+  /// Lays Palette out for the selected kernel into `out` (allocating only when #J grows) and
+  /// points Prepared at it; does nothing for the Reference kernel. Call once per pose, before
+  /// the parallel Run calls.
+  void PreparePalette(PreparedPalette& out);
 
   /// Skins vertices [begin, end). Thread-safe for disjoint ranges. Returns the number of
   /// vertices in the range whose weights are all zero.
@@ -93,6 +137,12 @@ struct InfluenceReport
 /// non-zero weights in [0, numberOfJoints). The error names the vertex, the set, the value.
 InfluenceReport CheckInfluences(Span<const InfluenceSet> sets, std::size_t numberOfVertices,
   std::size_t numberOfJoints);
+
+/// Whether this CPU (and build) can run `kernel`. Auto and Reference always can.
+bool IsSkinningKernelAvailable(SkinningKernel kernel);
+
+/// "auto", "reference", "avx2", "avx512".
+const char* SkinningKernelName(SkinningKernel kernel);
 
 /// Bytes per element of a ScalarType.
 std::size_t ScalarSize(ScalarType t);

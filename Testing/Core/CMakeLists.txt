@@ -6,6 +6,7 @@ add_executable(ArmatureCoreTests
   TestSkeletonHierarchy.cxx
   TestForwardKinematics.cxx
   TestSkinningJob.cxx
+  TestSkinningFastPath.cxx
   TestDualQuaternionSkinning.cxx
   TestSkinWeights.cxx
   TestKeyframeTrack.cxx
