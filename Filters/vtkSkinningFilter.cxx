@@ -5,6 +5,7 @@
 #include "SkinningJob.h"
 
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
@@ -133,6 +134,9 @@ struct vtkSkinningFilter::vtkInternals
   std::map<unsigned int, Block> Blocks;
 
   armature::Skeleton Skeleton;
+  // Method LINEAR: the palette in the SIMD kernel's layout, laid out once per block and step
+  // rather than in every parallel task.
+  armature::PreparedPalette LinearPalette;
 
   // Method DUAL_QUATERNION: the palette, built once per execution (per time step).
   armature::DualQuaternionPalette DualQuaternionPalette;
@@ -158,7 +162,11 @@ struct vtkSkinningFilter::vtkInternals
 template <typename Job>
 bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self, const Job& job, vtkIdType n)
 {
-  const vtkIdType chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 16384));
+  // Each chunk is a separate parallel loop (a barrier and a worker wake-up, ~10% of a 1M-vertex
+  // step for 10 chunks), so split only when someone listens to progress.
+  const vtkIdType chunks = self->HasObserver(vtkCommand::ProgressEvent)
+    ? std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 16384))
+    : 1;
   for (vtkIdType c = 0; c < chunks; ++c)
   {
     if (self->GetAbortExecute())
@@ -454,9 +462,16 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
     vtkErrorWithObjectMacro(self, << where << error);
     return false;
   }
-  const bool ran = self->GetMethod() == vtkSkinningFilter::DUAL_QUATERNION
-    ? this->RunDualQuaternion(self, job, n)
-    : this->Run(self, job, n);
+  bool ran = false;
+  if (self->GetMethod() == vtkSkinningFilter::DUAL_QUATERNION)
+  {
+    ran = this->RunDualQuaternion(self, job, n);
+  }
+  else
+  {
+    job.PreparePalette(this->LinearPalette);
+    ran = this->Run(self, job, n);
+  }
   if (!ran)
   {
     return false; // AbortExecute: RequestData empties the output
