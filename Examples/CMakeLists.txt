@@ -1,5 +1,6 @@
 add_subdirectory(CommandLine)
 add_subdirectory(SeedArmData)
+add_subdirectory(Benchmark)
 add_subdirectory(BVHPlayback)
 add_subdirectory(BVHRetarget)
 add_subdirectory(ArmSkinning)

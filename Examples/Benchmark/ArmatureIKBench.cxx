@@ -11,7 +11,9 @@
 // the pose reset between repeats is timed separately and subtracted; per trial the fastest of 3
 // timed batches counts, as the machine may be shared).
 //
-// Usage: ArmatureIKBench [--quick] [--json] [--trials N] [--seed S]
+// Exit code 1 when a goal is missed (--ignore-timing: a convergence goal; the smoke test's mode,
+// as speed on a shared or sanitized build is not a test result).
+// Usage: armature-ik-bench [--quick] [--json] [--ignore-timing] [--trials N] [--seed S]
 #include "CCDSolver.h"
 #include "FABRIKSolver.h"
 #include "InverseKinematics.h"
@@ -168,7 +170,7 @@ double Seconds(Clock::duration d)
 
 int main(int argc, char** argv)
 {
-  bool quick = false, json = false;
+  bool quick = false, json = false, ignoreTiming = false;
   int trials = 2000;
   unsigned seed = 20240601u;
   for (int i = 1; i < argc; ++i)
@@ -181,6 +183,10 @@ int main(int argc, char** argv)
     {
       json = true;
     }
+    else if (!std::strcmp(argv[i], "--ignore-timing"))
+    {
+      ignoreTiming = true;
+    }
     else if (!std::strcmp(argv[i], "--trials") && i + 1 < argc)
     {
       trials = std::max(1, std::atoi(argv[++i]));
@@ -191,7 +197,7 @@ int main(int argc, char** argv)
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--quick] [--json] [--trials N] [--seed S]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--json] [--ignore-timing] [--trials N] [--seed S]\n", argv[0]);
       return 2;
     }
   }
@@ -270,6 +276,7 @@ int main(int argc, char** argv)
     std::string What;
     bool Met;
     std::string Measured;
+    bool Timed = false; // a speed goal: noise on a shared machine, ignored by --ignore-timing
   };
   std::vector<Goal> goals;
   char buf[256];
@@ -286,7 +293,7 @@ int main(int argc, char** argv)
     if (!std::strcmp(r.Solver, "CCD") && r.Bones == 10)
     {
       std::snprintf(buf, sizeof buf, "%.3f us", r.Microseconds);
-      goals.push_back({ "CCD 10 bones: < 10 us per solve", r.Microseconds < 10.0, buf });
+      goals.push_back({ "CCD 10 bones: < 10 us per solve", r.Microseconds < 10.0, buf, true });
     }
     if (!std::strcmp(r.Solver, "FABRIK"))
     {
@@ -299,7 +306,7 @@ int main(int argc, char** argv)
     if (!std::strcmp(r.Solver, "FABRIK") && r.Bones == 10)
     {
       std::snprintf(buf, sizeof buf, "%.3f us", r.Microseconds);
-      goals.push_back({ "FABRIK 10 bones: < 2 us per solve", r.Microseconds < 2.0, buf });
+      goals.push_back({ "FABRIK 10 bones: < 2 us per solve", r.Microseconds < 2.0, buf, true });
     }
   }
 
@@ -367,7 +374,7 @@ int main(int argc, char** argv)
   bool all = true;
   for (const Goal& g : goals)
   {
-    all = all && g.Met;
+    all = all && (g.Met || (g.Timed && ignoreTiming));
   }
   return all ? 0 : 1;
 }

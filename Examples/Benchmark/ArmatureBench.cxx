@@ -1,0 +1,724 @@
+// Skinning and forward-kinematics benchmark (GitHub issue 6).
+//
+// On generated meshes (a tube of rings bent by a chain of 64 joints, float points and normals,
+// glTF-style uint16 JOINTS_n / float WEIGHTS_n with 4 or 8 influences):
+//  - ours: vtkSkinningFilter::UpdateTimeStep with an animated skeleton (vtkSkeletonBuilder ->
+//    vtkKeyframeAnimation), a new time each step, vertices per second of the best step;
+//  - ours dqs: the same pipeline with Method DUAL_QUATERNION (JSON "dqs" rows, with the linear
+//    figure beside it);
+//  - kernel: the bare SkinningJob over the same arrays with vtkSMPTools, as the filter runs it;
+//  - vtk: vtkWeightedTransformFilter on the same mesh set up as VTK's glTF reader does (one
+//    vtkTransform per joint, a "joints_0" unsigned short TransformIndexArray and a "weights_0"
+//    float WeightArray with 4 or 8 components, active normals), best of a few updates;
+//  - memcpy: the memory traffic of a plain memcpy of 256 MB (bytes read + bytes written per
+//    second, best of 5), divided by the bytes one vertex reads and writes (72 for 4 influences:
+//    24 in + 24 out for points and normals, 8 for the indices, 16 for the weights).
+// Then forward kinematics (LocalToWorldJob + SkinningPaletteJob) of random 100- and 1000-joint
+// skeletons (median of many runs), and the cost of one time step through the pipeline on 1M
+// vertices against the bare kernel, measured interleaved step by step.
+//
+// Usage: armature-bench [--quick] [--json] [--vertices N]
+//   --quick       100k and 1M vertices only, fewer repeats (well under a minute)
+//   --json        one JSON object on stdout instead of the tables
+//   --vertices N  one mesh size N for the skinning rows and the pipeline (smoke tests)
+#include "ForwardKinematicsJob.h"
+#include "Skeleton.h"
+#include "SkinningJob.h"
+
+#include "vtkFloatArray.h"
+#include "vtkKeyframeAnimation.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSkeletonBuilder.h"
+#include "vtkSkinningFilter.h"
+#include "vtkSmartPointer.h"
+#include "vtkTransform.h"
+#include "vtkUnsignedShortArray.h"
+#include "vtkWeightedTransformFilter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double Min(const std::vector<double>& v)
+{
+  return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+}
+
+// ---------------------------------------------------------------------------------------------
+// memcpy
+
+struct MemcpyResult
+{
+  double TrafficBytesPerSecond = 0; ///< read + written
+  double TwoThreadTrafficBytesPerSecond = 0;
+};
+
+MemcpyResult MeasureMemcpy(int repeats)
+{
+  const std::size_t bytes = std::size_t(256) << 20;
+  std::unique_ptr<char[]> src(new char[bytes]);
+  std::unique_ptr<char[]> dst(new char[bytes]);
+  std::memset(src.get(), 1, bytes);
+  std::memset(dst.get(), 2, bytes);
+  MemcpyResult r;
+  double best = 1e30;
+  for (int i = 0; i < repeats; ++i)
+  {
+    const auto t0 = Clock::now();
+    std::memcpy(dst.get(), src.get(), bytes);
+    const auto t1 = Clock::now();
+    best = std::min(best, Seconds(t0, t1));
+  }
+  r.TrafficBytesPerSecond = 2.0 * static_cast<double>(bytes) / best;
+  // For context only: two halves copied by the SMP backend at once.
+  best = 1e30;
+  for (int i = 0; i < repeats; ++i)
+  {
+    const auto t0 = Clock::now();
+    vtkSMPTools::For(0, 2, 1, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType h = b; h < e; ++h)
+      {
+        std::memcpy(dst.get() + h * (bytes / 2), src.get() + h * (bytes / 2), bytes / 2);
+      }
+    });
+    const auto t1 = Clock::now();
+    best = std::min(best, Seconds(t0, t1));
+  }
+  r.TwoThreadTrafficBytesPerSecond = 2.0 * static_cast<double>(bytes) / best;
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The generated character: a tube along z bent by a chain of joints one unit apart.
+
+constexpr int ChainJoints = 64;
+constexpr int RingVertices = 256;
+
+struct Influence
+{
+  std::uint16_t Joint[8];
+  float Weight[8];
+};
+
+// Joint weights of a vertex at height t: the k nearest joints along the chain, smooth falloff,
+// normalised; joints past the ends get weight 0 and index 0.
+Influence Weigh(double t, int k)
+{
+  Influence r{};
+  const int first = static_cast<int>(std::floor(t)) - (k / 2 - 1);
+  double sum = 0;
+  double w[8];
+  for (int i = 0; i < k; ++i)
+  {
+    const int j = first + i;
+    const double d = std::abs(t - j) / (k / 2.0);
+    w[i] = (j < 0 || j >= ChainJoints || d >= 1) ? 0.0 : (1 - d) * (1 - d);
+    sum += w[i];
+  }
+  for (int i = 0; i < k; ++i)
+  {
+    const int j = first + i;
+    r.Joint[i] = static_cast<std::uint16_t>(w[i] > 0 ? j : 0);
+    r.Weight[i] = static_cast<float>(w[i] / sum);
+  }
+  return r;
+}
+
+struct Mesh
+{
+  vtkIdType Vertices = 0;
+  int Influences = 4;
+  vtkSmartPointer<vtkPolyData> Ours; ///< points, Normals, JOINTS_0/WEIGHTS_0 (and _1)
+  vtkSmartPointer<vtkPolyData> Vtk;  ///< the same points and normals, joints_0/weights_0
+};
+
+Mesh MakeMesh(vtkIdType n, int k)
+{
+  Mesh m;
+  m.Vertices = n;
+  m.Influences = k;
+  vtkNew<vtkFloatArray> points;
+  points->SetNumberOfComponents(3);
+  points->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(n);
+  const int sets = k / 4;
+  vtkSmartPointer<vtkUnsignedShortArray> joints[2];
+  vtkSmartPointer<vtkFloatArray> weights[2];
+  for (int s = 0; s < sets; ++s)
+  {
+    joints[s] = vtkSmartPointer<vtkUnsignedShortArray>::New();
+    joints[s]->SetName(("JOINTS_" + std::to_string(s)).c_str());
+    joints[s]->SetNumberOfComponents(4);
+    joints[s]->SetNumberOfTuples(n);
+    weights[s] = vtkSmartPointer<vtkFloatArray>::New();
+    weights[s]->SetName(("WEIGHTS_" + std::to_string(s)).c_str());
+    weights[s]->SetNumberOfComponents(4);
+    weights[s]->SetNumberOfTuples(n);
+  }
+  vtkNew<vtkUnsignedShortArray> vtkJoints;
+  vtkNew<vtkFloatArray> vtkWeights;
+  if (sets > 1)
+  {
+    vtkJoints->SetNumberOfComponents(k);
+    vtkJoints->SetNumberOfTuples(n);
+    vtkWeights->SetNumberOfComponents(k);
+    vtkWeights->SetNumberOfTuples(n);
+  }
+  const vtkIdType rings = (n + RingVertices - 1) / RingVertices;
+  float* p = points->GetPointer(0);
+  float* q = normals->GetPointer(0);
+  vtkSMPTools::For(0, n, 4096, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      const double a = 2 * 3.14159265358979 * static_cast<double>(v % RingVertices) / RingVertices;
+      const double t = (static_cast<double>(v / RingVertices) + 0.5) / static_cast<double>(rings) *
+        (ChainJoints - 1);
+      p[3 * v] = static_cast<float>(std::cos(a));
+      p[3 * v + 1] = static_cast<float>(std::sin(a));
+      p[3 * v + 2] = static_cast<float>(t);
+      q[3 * v] = static_cast<float>(std::cos(a));
+      q[3 * v + 1] = static_cast<float>(std::sin(a));
+      q[3 * v + 2] = 0.0f;
+      const Influence inf = Weigh(t, k);
+      for (int s = 0; s < sets; ++s)
+      {
+        std::uint16_t* j = joints[s]->GetPointer(4 * v);
+        float* w = weights[s]->GetPointer(4 * v);
+        for (int c = 0; c < 4; ++c)
+        {
+          // Set 0 takes the nearest 4 joints, set 1 the outer ones (glTF orders freely).
+          const int i = sets == 1 ? c : (s == 0 ? 2 + c : (c < 2 ? c : 4 + c));
+          j[c] = inf.Joint[i];
+          w[c] = inf.Weight[i];
+        }
+        if (sets > 1)
+        {
+          std::copy(j, j + 4, vtkJoints->GetPointer(k * v + 4 * s));
+          std::copy(w, w + 4, vtkWeights->GetPointer(k * v + 4 * s));
+        }
+      }
+    }
+  });
+  vtkNew<vtkPoints> pts;
+  pts->SetData(points);
+  m.Ours = vtkSmartPointer<vtkPolyData>::New();
+  m.Ours->SetPoints(pts);
+  m.Ours->GetPointData()->SetNormals(normals);
+  for (int s = 0; s < sets; ++s)
+  {
+    m.Ours->GetPointData()->AddArray(joints[s]);
+    m.Ours->GetPointData()->AddArray(weights[s]);
+  }
+  // VTK's input: the same point and normal arrays; with 4 influences the same index and
+  // weight memory under the names the glTF reader uses.
+  m.Vtk = vtkSmartPointer<vtkPolyData>::New();
+  m.Vtk->SetPoints(pts);
+  m.Vtk->GetPointData()->SetNormals(normals);
+  if (sets == 1)
+  {
+    vtkJoints->SetNumberOfComponents(4);
+    vtkJoints->SetArray(joints[0]->GetPointer(0), 4 * n, 1);
+    vtkWeights->SetNumberOfComponents(4);
+    vtkWeights->SetArray(weights[0]->GetPointer(0), 4 * n, 1);
+  }
+  vtkJoints->SetName("joints_0");
+  vtkWeights->SetName("weights_0");
+  m.Vtk->GetPointData()->AddArray(vtkJoints);
+  m.Vtk->GetPointData()->AddArray(vtkWeights);
+  return m;
+}
+
+// The chain as a builder (rest pose) and its animation: every joint bends about x and y.
+vtkSmartPointer<vtkSkeletonBuilder> MakeChain()
+{
+  auto b = vtkSmartPointer<vtkSkeletonBuilder>::New();
+  for (int j = 0; j < ChainJoints; ++j)
+  {
+    const std::string name = "j" + std::to_string(j);
+    const std::string parent = "j" + std::to_string(j - 1);
+    b->AddJoint(name.c_str(), j == 0 ? nullptr : parent.c_str(), 0, 0, j == 0 ? 0.0 : 1.0);
+  }
+  return b;
+}
+
+vtkSmartPointer<vtkKeyframeAnimation> MakeAnimation()
+{
+  auto a = vtkSmartPointer<vtkKeyframeAnimation>::New();
+  for (int j = 0; j < ChainJoints; ++j)
+  {
+    const std::string name = "j" + std::to_string(j);
+    const double s = std::sin(0.3 * j);
+    a->AddRotationKey(name.c_str(), 0.0, 0.0, 1, 0, 0);
+    a->AddRotationKey(name.c_str(), 0.5, 6.0 * s, 1, 0.3, 0);
+    a->AddRotationKey(name.c_str(), 1.0, -4.0, 0.2, 1, 0);
+  }
+  return a;
+}
+
+// The chain posed at `phase` in the core (for the bare kernel and VTK's transforms).
+armature::Skeleton PosedChain(double phase)
+{
+  armature::Skeleton s;
+  for (int j = 0; j < ChainJoints; ++j)
+  {
+    s.Names.push_back("j" + std::to_string(j));
+    s.Parents.push_back(j - 1);
+    armature::Mat4 rest(1.0);
+    rest[3][2] = j == 0 ? 0.0 : 1.0;
+    s.RestLocal.push_back(rest);
+    const double angle = 0.1 * std::sin(phase + 0.3 * j);
+    armature::Mat4 r(1.0);
+    r[1][1] = std::cos(angle);
+    r[1][2] = std::sin(angle);
+    r[2][1] = -std::sin(angle);
+    r[2][2] = std::cos(angle);
+    s.PoseLocal.push_back(rest * r);
+  }
+  const std::string e = s.Finalize();
+  if (!e.empty())
+  {
+    std::fprintf(stderr, "skeleton: %s\n", e.c_str());
+    std::exit(1);
+  }
+  return s;
+}
+
+// The bare kernel over the mesh's arrays, split by vtkSMPTools as the filter splits it.
+struct BareKernel
+{
+  std::vector<armature::InfluenceSet> Sets;
+  std::vector<float> PointsOut, NormalsOut;
+  armature::Skeleton Pose; // owns the palette the job spans
+  armature::PreparedPalette Prepared;
+  armature::SkinningJob Job;
+
+  BareKernel(const Mesh& m, armature::Skeleton pose)
+    : Pose(std::move(pose))
+  {
+    vtkPointData* pd = m.Ours->GetPointData();
+    for (int set = 0; set < m.Influences / 4; ++set)
+    {
+      vtkDataArray* j = pd->GetArray(("JOINTS_" + std::to_string(set)).c_str());
+      vtkDataArray* w = pd->GetArray(("WEIGHTS_" + std::to_string(set)).c_str());
+      Sets.push_back({ j->GetVoidPointer(0), armature::ScalarType::UInt16, w->GetVoidPointer(0),
+        armature::ScalarType::Float32, 4 });
+    }
+    PointsOut.assign(3 * static_cast<std::size_t>(m.Vertices), 0.0f);
+    NormalsOut.assign(3 * static_cast<std::size_t>(m.Vertices), 0.0f);
+    Job.NumberOfVertices = static_cast<std::size_t>(m.Vertices);
+    Job.Palette = Pose.Palette;
+    Job.Influences = Sets;
+    Job.Points = { m.Ours->GetPoints()->GetData()->GetVoidPointer(0), PointsOut.data(),
+      armature::ScalarType::Float32, 3 };
+    Job.Normals = { pd->GetNormals()->GetVoidPointer(0), NormalsOut.data(),
+      armature::ScalarType::Float32, 3 };
+    Job.PreparePalette(Prepared); // as the filter does once per time step
+  }
+
+  double Run() const
+  {
+    const auto t0 = Clock::now();
+    const armature::SkinningJob& job = this->Job;
+    vtkSMPTools::For(0, static_cast<vtkIdType>(job.NumberOfVertices), 2048,
+      [&job](vtkIdType b, vtkIdType e) {
+        job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+      });
+    return Seconds(t0, Clock::now());
+  }
+};
+
+struct Pipeline
+{
+  vtkSmartPointer<vtkSkeletonBuilder> Chain = MakeChain();
+  vtkSmartPointer<vtkKeyframeAnimation> Animation = MakeAnimation();
+  vtkNew<vtkSkinningFilter> Skinning;
+  int Step = 0;
+
+  explicit Pipeline(vtkPolyData* mesh, int method = vtkSkinningFilter::LINEAR)
+  {
+    this->Skinning->SetMethod(method);
+    this->Animation->SetInputConnection(this->Chain->GetOutputPort());
+    this->Skinning->SetInputData(mesh);
+    this->Skinning->SetSkeletonConnection(this->Animation->GetOutputPort());
+    this->Skinning->UpdateTimeStep(0.0); // validation of the influences, first allocation
+    auto* out = vtkPointSet::SafeDownCast(this->Skinning->GetOutputDataObject(0));
+    if (!out || out->GetNumberOfPoints() != mesh->GetNumberOfPoints())
+    {
+      std::fprintf(stderr, "armature-bench: the skinning filter failed\n");
+      std::exit(1);
+    }
+  }
+
+  // One new time step; seconds.
+  double Update()
+  {
+    const double t = 0.013 + 0.987 * std::fmod(0.0731 * ++this->Step, 1.0);
+    const auto t0 = Clock::now();
+    this->Skinning->UpdateTimeStep(t);
+    return Seconds(t0, Clock::now());
+  }
+};
+
+struct LbsRow
+{
+  vtkIdType Vertices = 0;
+  int Influences = 0;
+  double Ours = 0, Kernel = 0, Vtk = 0, Memcpy = 0; // M vertices / s
+  double DualQuaternion = 0; // ours with Method DUAL_QUATERNION, M vertices / s
+  double VtkDifference = 0;                        // max |ours - vtk| over the points
+};
+
+double BytesPerVertex(int influences)
+{
+  // points + normals in and out (float), uint16 indices and float weights.
+  return 4.0 * 3 * 4 + influences * (2.0 + 4.0);
+}
+
+LbsRow MeasureLbs(vtkIdType n, int k, int steps, int vtkRuns, const MemcpyResult& memcpyRate)
+{
+  LbsRow row;
+  row.Vertices = n;
+  row.Influences = k;
+  row.Memcpy = memcpyRate.TrafficBytesPerSecond / BytesPerVertex(k) / 1e6;
+  const Mesh mesh = MakeMesh(n, k);
+  const armature::Skeleton pose = PosedChain(0.7);
+
+  // Ours through the pipeline, and the bare kernel, interleaved.
+  Pipeline pipeline(mesh.Ours);
+  BareKernel kernel(mesh, pose);
+  kernel.Run();
+  std::vector<double> ours, bare;
+  for (int i = 0; i < steps; ++i)
+  {
+    ours.push_back(pipeline.Update());
+    bare.push_back(kernel.Run());
+  }
+  row.Ours = static_cast<double>(n) / Min(ours) / 1e6;
+  row.Kernel = static_cast<double>(n) / Min(bare) / 1e6;
+
+  // Dual-quaternion skinning through the same pipeline (issue 10).
+  {
+    Pipeline dqs(mesh.Ours, vtkSkinningFilter::DUAL_QUATERNION);
+    std::vector<double> times;
+    for (int i = 0; i < steps; ++i)
+    {
+      times.push_back(dqs.Update());
+    }
+    row.DualQuaternion = static_cast<double>(n) / Min(times) / 1e6;
+  }
+
+  // VTK, with the same pose as the bare kernel.
+  vtkNew<vtkWeightedTransformFilter> vtk;
+  vtk->SetInputData(mesh.Vtk);
+  vtk->SetNumberOfTransforms(ChainJoints);
+  std::vector<vtkSmartPointer<vtkTransform>> transforms;
+  for (int j = 0; j < ChainJoints; ++j)
+  {
+    auto t = vtkSmartPointer<vtkTransform>::New();
+    double m[16];
+    armature::ToRowMajor(pose.Skinning[j], m);
+    t->SetMatrix(m);
+    vtk->SetTransform(t, j);
+    transforms.push_back(t);
+  }
+  vtk->SetTransformIndexArray("joints_0");
+  vtk->SetWeightArray("weights_0");
+  std::vector<double> times;
+  for (int i = 0; i < vtkRuns; ++i)
+  {
+    vtk->Modified();
+    const auto t0 = Clock::now();
+    vtk->Update();
+    times.push_back(Seconds(t0, Clock::now()));
+  }
+  row.Vtk = static_cast<double>(n) / Min(times) / 1e6;
+  vtkPoints* vtkOut = vtk->GetOutput()->GetPoints();
+  if (!vtkOut || vtkOut->GetNumberOfPoints() != n)
+  {
+    std::fprintf(stderr, "armature-bench: vtkWeightedTransformFilter failed\n");
+    std::exit(1);
+  }
+  for (vtkIdType v = 0; v < n; v += std::max<vtkIdType>(1, n / 10000))
+  {
+    double a[3];
+    vtkOut->GetPoint(v, a);
+    for (int c = 0; c < 3; ++c)
+    {
+      row.VtkDifference =
+        std::max(row.VtkDifference, std::abs(a[c] - static_cast<double>(kernel.PointsOut[3 * v + c])));
+    }
+  }
+  return row;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Forward kinematics
+
+struct FkRow
+{
+  int Joints = 0;
+  double Median = 0, Best = 0; // microseconds
+};
+
+FkRow MeasureFk(int joints, int runs, std::mt19937& rng)
+{
+  armature::Skeleton s;
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto randomTrs = [&]() {
+    const armature::Vec3 axis = glm::normalize(armature::Vec3(u(rng), u(rng), u(rng)) + 1e-9);
+    const armature::Quat q = glm::angleAxis(3.0 * u(rng), axis);
+    return armature::ComposeTRS(armature::Vec3(u(rng), u(rng), u(rng)), q,
+      armature::Vec3(1 + 0.2 * u(rng), 1 + 0.2 * u(rng), 1 + 0.2 * u(rng)));
+  };
+  // Random forest with a few roots; joints in shuffled order (parents need not come first).
+  std::vector<int> perm(joints);
+  for (int j = 0; j < joints; ++j)
+  {
+    perm[j] = j;
+  }
+  std::shuffle(perm.begin(), perm.end(), rng);
+  s.Names.resize(joints);
+  s.Parents.resize(joints);
+  s.RestLocal.resize(joints);
+  s.PoseLocal.resize(joints);
+  for (int t = 0; t < joints; ++t)
+  {
+    const int j = perm[t];
+    s.Names[j] = "joint_" + std::to_string(t);
+    s.Parents[j] = t < 3 ? -1 : perm[std::uniform_int_distribution<int>(0, t - 1)(rng)];
+    s.RestLocal[j] = randomTrs();
+    s.PoseLocal[j] = randomTrs();
+  }
+  if (!s.Finalize().empty())
+  {
+    std::fprintf(stderr, "FK skeleton failed\n");
+    std::exit(1);
+  }
+  const armature::LocalToWorldJob fk{ s.Parents, s.Order, s.PoseLocal, s.PoseWorld };
+  const armature::SkinningPaletteJob palette{ s.PoseWorld, s.InverseBind, s.Skinning, s.Palette };
+  std::vector<double> times;
+  for (int i = 0; i < runs; ++i)
+  {
+    const auto t0 = Clock::now();
+    fk.Run();
+    palette.Run();
+    times.push_back(Seconds(t0, Clock::now()) * 1e6);
+  }
+  FkRow row;
+  row.Joints = joints;
+  row.Median = Median(times);
+  row.Best = Min(times);
+  return row;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pipeline overhead
+
+struct PipelineRow
+{
+  vtkIdType Vertices = 0;
+  double KernelBest = 0, UpdateBest = 0, KernelMedian = 0, UpdateMedian = 0; // ms
+  bool ArraysReused = false;
+};
+
+PipelineRow MeasurePipeline(vtkIdType n, int steps)
+{
+  PipelineRow row;
+  row.Vertices = n;
+  const Mesh mesh = MakeMesh(n, 4);
+  Pipeline pipeline(mesh.Ours);
+  BareKernel kernel(mesh, PosedChain(0.3));
+  kernel.Run();
+  pipeline.Update();
+  auto outputPoints = [&pipeline]() {
+    return vtkPointSet::SafeDownCast(pipeline.Skinning->GetOutputDataObject(0))
+      ->GetPoints()
+      ->GetData()
+      ->GetVoidPointer(0);
+  };
+  void* points = outputPoints();
+  std::vector<double> update, bare;
+  for (int i = 0; i < steps; ++i)
+  {
+    update.push_back(pipeline.Update() * 1e3);
+    bare.push_back(kernel.Run() * 1e3);
+  }
+  row.ArraysReused = points == outputPoints();
+  row.KernelBest = Min(bare);
+  row.UpdateBest = Min(update);
+  row.KernelMedian = Median(bare);
+  row.UpdateMedian = Median(update);
+  return row;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  bool quick = false, json = false;
+  vtkIdType only = 0;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--quick")
+    {
+      quick = true;
+    }
+    else if (a == "--json")
+    {
+      json = true;
+    }
+    else if (a == "--vertices" && i + 1 < argc)
+    {
+      only = std::atoll(argv[++i]);
+      if (only < 16)
+      {
+        std::fprintf(stderr, "--vertices needs at least 16\n");
+        return 2;
+      }
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: %s [--quick] [--json] [--vertices N]\n", argv[0]);
+      return a == "--help" || a == "-h" ? 0 : 2;
+    }
+  }
+
+  std::vector<vtkIdType> sizes = { 100000, 1000000, 4000000 };
+  if (quick)
+  {
+    sizes = { 100000, 1000000 };
+  }
+  if (only)
+  {
+    sizes = { only };
+  }
+  const int steps = quick || only ? 5 : 15;
+  const int vtkRuns = quick || only ? 1 : 3;
+  const vtkIdType pipelineVertices = only ? only : 1000000;
+  const int pipelineSteps = quick || only ? 20 : 100;
+  const int fkRuns = quick || only ? 200 : 2000;
+
+  const MemcpyResult memcpyRate = MeasureMemcpy(5);
+  if (!json)
+  {
+    const Mesh probe = MakeMesh(1024, 4);
+    const armature::Skeleton s = PosedChain(0);
+    const BareKernel k(probe, s);
+    std::printf("armature-bench: %d threads (vtkSMPTools %s), skinning kernel: %s\n",
+      vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(),
+      armature::SkinningKernelName(k.Job.SelectedKernel()));
+    std::printf("memcpy of 256 MB: %.1f GB/s copied = %.1f GB/s of traffic (two threads: %.1f GB/s "
+                "of traffic)\n\n",
+      memcpyRate.TrafficBytesPerSecond / 2e9, memcpyRate.TrafficBytesPerSecond / 1e9,
+      memcpyRate.TwoThreadTrafficBytesPerSecond / 1e9);
+    std::printf("Linear blend skinning, float points + normals, %d joints (M vertices/s, best step)\n",
+      ChainJoints);
+    std::printf("%10s %3s %10s %10s %10s %10s %8s %9s %12s %10s\n", "vertices", "k", "ours", "kernel",
+      "vtk", "memcpy", "ours/vtk", "ours/mem", "|ours-vtk|", "ours dqs");
+    std::fflush(stdout);
+  }
+
+  std::vector<LbsRow> lbs;
+  for (vtkIdType n : sizes)
+  {
+    for (int k : { 4, 8 })
+    {
+      lbs.push_back(MeasureLbs(n, k, steps, vtkRuns, memcpyRate));
+      const LbsRow& r = lbs.back();
+      if (!json)
+      {
+        std::printf("%10lld %3d %10.1f %10.1f %10.2f %10.1f %7.0fx %9.2f %12.2g %10.1f\n",
+          static_cast<long long>(r.Vertices), r.Influences, r.Ours, r.Kernel, r.Vtk, r.Memcpy,
+          r.Ours / r.Vtk, r.Ours / r.Memcpy, r.VtkDifference, r.DualQuaternion);
+        std::fflush(stdout);
+      }
+    }
+  }
+  std::mt19937 rng(6);
+  std::vector<FkRow> fk;
+  for (int joints : { 100, 1000 })
+  {
+    fk.push_back(MeasureFk(joints, fkRuns, rng));
+  }
+  const PipelineRow pipeline = MeasurePipeline(pipelineVertices, pipelineSteps);
+
+  if (json)
+  {
+    std::printf("{\"lbs\": [");
+    for (std::size_t i = 0; i < lbs.size(); ++i)
+    {
+      const LbsRow& r = lbs[i];
+      std::printf("%s{\"vertices\": %lld, \"influences\": %d, \"ours_mvps\": %.2f, "
+                  "\"vtk_mvps\": %.3f, \"memcpy_mvps\": %.2f, \"kernel_mvps\": %.2f}",
+        i ? ", " : "", static_cast<long long>(r.Vertices), r.Influences, r.Ours, r.Vtk, r.Memcpy,
+        r.Kernel);
+    }
+    std::printf("], \"dqs\": [");
+    for (std::size_t i = 0; i < lbs.size(); ++i)
+    {
+      const LbsRow& r = lbs[i];
+      std::printf("%s{\"vertices\": %lld, \"influences\": %d, \"ours_mvps\": %.2f, "
+                  "\"lbs_mvps\": %.2f}",
+        i ? ", " : "", static_cast<long long>(r.Vertices), r.Influences, r.DualQuaternion, r.Ours);
+    }
+    std::printf("], \"fk\": [");
+    for (std::size_t i = 0; i < fk.size(); ++i)
+    {
+      std::printf("%s{\"joints\": %d, \"microseconds\": %.3f}", i ? ", " : "", fk[i].Joints,
+        fk[i].Median);
+    }
+    std::printf("], \"pipeline\": {\"vertices\": %lld, \"kernel_ms\": %.3f, \"update_ms\": %.3f}",
+      static_cast<long long>(pipeline.Vertices), pipeline.KernelBest, pipeline.UpdateBest);
+    std::printf(", \"memcpy_gbps\": %.2f}\n", memcpyRate.TrafficBytesPerSecond / 1e9);
+    return 0;
+  }
+  std::printf("\nForward kinematics (LocalToWorldJob + SkinningPaletteJob), random forests\n");
+  std::printf("%10s %14s %14s\n", "joints", "median (us)", "best (us)");
+  for (const FkRow& r : fk)
+  {
+    std::printf("%10d %14.2f %14.2f\n", r.Joints, r.Median, r.Best);
+  }
+  std::printf("\nOne time step through the pipeline (UpdateTimeStep: keyframes, FK, skinning) vs the "
+              "bare kernel, %lld vertices, 4 influences, %d steps interleaved\n",
+    static_cast<long long>(pipeline.Vertices), pipelineSteps);
+  std::printf("%10s %12s %12s %8s\n", "", "best (ms)", "median (ms)", "");
+  std::printf("%10s %12.3f %12.3f\n", "kernel", pipeline.KernelBest, pipeline.KernelMedian);
+  std::printf("%10s %12.3f %12.3f\n", "update", pipeline.UpdateBest, pipeline.UpdateMedian);
+  std::printf("%10s %12.2f %12.2f   (output arrays reused across steps: %s)\n", "ratio",
+    pipeline.UpdateBest / pipeline.KernelBest, pipeline.UpdateMedian / pipeline.KernelMedian,
+    pipeline.ArraysReused ? "yes" : "NO");
+  return 0;
+}
