@@ -7,6 +7,7 @@
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
+#include "vtkCellArray.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -206,5 +207,36 @@ int TestSkinningFilter(int, char*[])
   norm->GetPolyDataOutput()->GetPoint(0, a); // rigid on the upper arm, weight 2: scaled by 2
   skin->GetPolyDataOutput()->GetPoint(0, b);
   ARMATURE_CHECK_NEAR(a[0], 2 * b[0], 1e-12);
+
+  // --- Per time step: the output point and normal arrays are reused (no fresh allocation per
+  // frame) yet hold the new pose, and the topology is the input's, shared.
+  vtkSmartPointer<vtkPolyData> stepMesh = ArmMesh();
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType v = 0; v < stepMesh->GetNumberOfPoints(); ++v)
+  {
+    verts->InsertNextCell(1, &v);
+  }
+  stepMesh->SetVerts(verts);
+  vtkNew<vtkSkinningFilter> steps;
+  steps->SetInputData(stepMesh);
+  steps->SetSkeletonConnection(anim->GetOutputPort());
+  steps->UpdateTimeStep(1.0);
+  vtkDataArray* points1 = steps->GetPolyDataOutput()->GetPoints()->GetData();
+  vtkDataArray* normals1 = steps->GetPolyDataOutput()->GetPointData()->GetNormals();
+  double p1[3];
+  points1->GetTuple(6, p1);
+  steps->UpdateTimeStep(2.0);
+  vtkPolyData* out2 = steps->GetPolyDataOutput();
+  ARMATURE_CHECK(out2->GetPoints()->GetData() == points1);
+  ARMATURE_CHECK(out2->GetPointData()->GetNormals() == normals1);
+  ARMATURE_CHECK(out2->GetVerts() == stepMesh->GetVerts());
+  double p2[3];
+  out2->GetPoint(6, p2);
+  ARMATURE_CHECK(std::abs(p2[0] - p1[0]) + std::abs(p2[1] - p1[1]) > 1e-3); // a new pose
+  skin->UpdateTimeStep(2.0);
+  double expected[3];
+  skin->GetPolyDataOutput()->GetPoint(6, expected);
+  ARMATURE_CHECK_NEAR(p2[0], expected[0], 1e-12);
+  ARMATURE_CHECK_NEAR(p2[1], expected[1], 1e-12);
   return EXIT_SUCCESS;
 }
