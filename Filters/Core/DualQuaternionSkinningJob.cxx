@@ -1,5 +1,7 @@
 #include "DualQuaternionSkinningJob.h"
 
+#include "ArmatureSkinningSimd.h"
+
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 
@@ -432,6 +434,253 @@ void ApplyTangents(const VertexStream& s, std::size_t first, std::size_t count, 
   }
 }
 
+// --- The AVX2 kernel (rigid palettes, fast-path layout) -----------------------------------
+//
+// Four vertices per step, one per lane, in double precision like the reference:
+//  1. Prepare: per set, the indices and weights are loaded and checked as in SkinningJob's
+//     kernel (rejected influences: weight +0 and the all-zero joint #J); per vertex the first
+//     kept influence (its rotation picks the hemisphere), whether all kept influences are on one
+//     joint (then the joint's own matrix is used, exactly as linear blending), or none is.
+//  2. Blend, per vertex: the real parts' dot products with the first one, four at a time
+//     (hadd), give the signs; the signed weights are broadcast from memory and the real and
+//     dual parts accumulate by fused multiply-adds, in set order.
+//  3. The blended dual quaternions are transposed to one vector per component across the 4
+//     vertices, normalised and turned into 3x4 matrices; single-joint lanes take their joint's
+//     matrix, unweighted lanes the identity.
+//  4. The linear kernel's Apply transforms positions, normals (cofactor) and tangents.
+#if ARMATURE_SKINNING_X86
+
+namespace dqavx2
+{
+
+using namespace ::armature::simd::avx2;
+using simd::FastConstants;
+using simd::FastPointers;
+using simd::MaxFastSets;
+
+// Byte offset of joint j in the DualQuaternionSimdJoint array.
+constexpr int JointShift = 8;
+static_assert(sizeof(DualQuaternionSimdJoint) == (1 << JointShift), "256 bytes per joint");
+
+struct Prepared
+{
+  alignas(32) std::uint32_t Offsets[MaxFastSets][16]; ///< bytes in the SIMD palette
+  alignas(32) double Weights[MaxFastSets][16];        ///< rejected influences: +0
+  std::uint32_t First[4];                             ///< first kept influence (or joint #J)
+  int Single = 0;                                     ///< bit v: all kept on one joint
+  int None = 0;                                       ///< bit v: no kept influence
+};
+
+template <class J, class W, class T>
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
+  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+{
+  const std::size_t numberOfSets = c.NumberOfSets;
+  const __m128i bias = _mm_set1_epi32(static_cast<int>(0x80000000u));
+  const __m128i limit = _mm_set1_epi32(static_cast<int>(c.NumberOfJoints ^ 0x80000000u));
+  const __m128i zeroJoint = _mm_set1_epi32(static_cast<int>(c.NumberOfJoints));
+  int kept[4] = { 0, 0, 0, 0 }; // bit 4 s + k: influence k of set s is kept
+  for (std::size_t s = 0; s < numberOfSets; ++s)
+  {
+    for (int v = 0; v < 4; ++v)
+    {
+      const __m128i j = Joints4(p.Joints[s] + 4 * v);
+      __m128i valid = _mm_cmpgt_epi32(limit, _mm_xor_si128(j, bias)); // unsigned j < #J
+      _mm256_store_pd(out.Weights[s] + 4 * v, MaskedWeights4(p.Weights[s] + 4 * v, valid));
+      _mm_store_si128(reinterpret_cast<__m128i*>(out.Offsets[s] + 4 * v),
+        _mm_slli_epi32(_mm_blendv_epi8(zeroJoint, j, valid), JointShift));
+      kept[v] |= _mm_movemask_ps(_mm_castsi128_ps(valid)) << (4 * s);
+    }
+  }
+  out.Single = out.None = 0;
+  for (int v = 0; v < 4; ++v)
+  {
+    if (!kept[v])
+    {
+      out.First[v] = c.NumberOfJoints << JointShift;
+      out.None |= 1 << v;
+      continue;
+    }
+    const int i = __builtin_ctz(static_cast<unsigned>(kept[v]));
+    const std::uint32_t first = out.Offsets[i >> 2][4 * v + (i & 3)];
+    out.First[v] = first;
+    const __m128i f = _mm_set1_epi32(static_cast<int>(first));
+    int same = 0;
+    for (std::size_t s = 0; s < numberOfSets; ++s)
+    {
+      const __m128i o = _mm_load_si128(reinterpret_cast<const __m128i*>(out.Offsets[s] + 4 * v));
+      same |= _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(o, f))) << (4 * s);
+    }
+    out.Single |= (kept[v] & ~same) == 0 ? 1 << v : 0;
+  }
+}
+
+// All-ones lanes where bit v of `bits` is set.
+ARMATURE_TARGET_AVX2 inline __m256d LaneMask(int bits)
+{
+  const __m256i select = _mm256_setr_epi64x(1, 2, 4, 8);
+  return _mm256_castsi256_pd(
+    _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), select), select));
+}
+
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Blend(
+  const FastConstants& c, const Prepared& in, __m256d b[12])
+{
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d signBit = _mm256_set1_pd(-0.0);
+  __m256d q[4], e[4]; // per vertex: blended real and dual parts (x, y, z, w)
+  alignas(32) double signedWeights[4];
+  for (int v = 0; v < 4; ++v)
+  {
+    const __m256d r0 = _mm256_load_pd(reinterpret_cast<const double*>(c.Palette + in.First[v]));
+    __m256d real = zero, dual = zero;
+    for (std::size_t s = 0; s < c.NumberOfSets; ++s)
+    {
+      const double* m[4];
+      __m256d r[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        m[k] = reinterpret_cast<const double*>(c.Palette + in.Offsets[s][4 * v + k]);
+        r[k] = _mm256_load_pd(m[k]);
+      }
+      // <r0, r_k> for k = 0..3 in one vector: (p0 + p1) + (p2 + p3) per product.
+      const __m256d h01 = _mm256_hadd_pd(_mm256_mul_pd(r0, r[0]), _mm256_mul_pd(r0, r[1]));
+      const __m256d h23 = _mm256_hadd_pd(_mm256_mul_pd(r0, r[2]), _mm256_mul_pd(r0, r[3]));
+      const __m256d dots = _mm256_add_pd(
+        _mm256_permute2f128_pd(h01, h23, 0x20), _mm256_permute2f128_pd(h01, h23, 0x31));
+      // dot < 0: the other hemisphere, weight negated (NaN and -0 keep the sign, as the
+      // reference's `dot < 0.0 ? -w : w`).
+      const __m256d flip = _mm256_and_pd(_mm256_cmp_pd(dots, zero, _CMP_LT_OQ), signBit);
+      _mm256_store_pd(signedWeights, _mm256_xor_pd(_mm256_load_pd(in.Weights[s] + 4 * v), flip));
+      for (int k = 0; k < 4; ++k)
+      {
+        const __m256d w = _mm256_broadcast_sd(signedWeights + k);
+        real = _mm256_fmadd_pd(w, r[k], real);
+        dual = _mm256_fmadd_pd(w, _mm256_load_pd(m[k] + 4), dual);
+      }
+    }
+    q[v] = real;
+    e[v] = dual;
+  }
+  Transpose4(q[0], q[1], q[2], q[3]);
+  Transpose4(e[0], e[1], e[2], e[3]);
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d two = _mm256_set1_pd(2.0);
+  const __m256d n2 = _mm256_fmadd_pd(q[3], q[3],
+    _mm256_fmadd_pd(q[2], q[2], _mm256_fmadd_pd(q[1], q[1], _mm256_mul_pd(q[0], q[0]))));
+  // Unweighted lanes have n2 = 0; they are replaced by the identity below.
+  const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_blendv_pd(n2, one, LaneMask(in.None))));
+  const __m256d x = _mm256_mul_pd(q[0], inv), y = _mm256_mul_pd(q[1], inv),
+                z = _mm256_mul_pd(q[2], inv), w = _mm256_mul_pd(q[3], inv);
+  const __m256d ex = _mm256_mul_pd(e[0], inv), ey = _mm256_mul_pd(e[1], inv),
+                ez = _mm256_mul_pd(e[2], inv), ew = _mm256_mul_pd(e[3], inv);
+  const __m256d xx = _mm256_mul_pd(x, x), yy = _mm256_mul_pd(y, y), zz = _mm256_mul_pd(z, z);
+  const __m256d xy = _mm256_mul_pd(x, y), xz = _mm256_mul_pd(x, z), yz = _mm256_mul_pd(y, z);
+  const __m256d wx = _mm256_mul_pd(w, x), wy = _mm256_mul_pd(w, y), wz = _mm256_mul_pd(w, z);
+  b[0] = _mm256_fnmadd_pd(two, _mm256_add_pd(yy, zz), one);
+  b[1] = _mm256_mul_pd(two, _mm256_sub_pd(xy, wz));
+  b[2] = _mm256_mul_pd(two, _mm256_add_pd(xz, wy));
+  b[4] = _mm256_mul_pd(two, _mm256_add_pd(xy, wz));
+  b[5] = _mm256_fnmadd_pd(two, _mm256_add_pd(xx, zz), one);
+  b[6] = _mm256_mul_pd(two, _mm256_sub_pd(yz, wx));
+  b[8] = _mm256_mul_pd(two, _mm256_sub_pd(xz, wy));
+  b[9] = _mm256_mul_pd(two, _mm256_add_pd(yz, wx));
+  b[10] = _mm256_fnmadd_pd(two, _mm256_add_pd(xx, yy), one);
+  // t = 2 (w e_v - e_w q_v + q_v x e_v), as the reference.
+  b[3] = _mm256_mul_pd(two,
+    _mm256_add_pd(_mm256_fmsub_pd(w, ex, _mm256_mul_pd(ew, x)),
+      _mm256_fmsub_pd(y, ez, _mm256_mul_pd(z, ey))));
+  b[7] = _mm256_mul_pd(two,
+    _mm256_add_pd(_mm256_fmsub_pd(w, ey, _mm256_mul_pd(ew, y)),
+      _mm256_fmsub_pd(z, ex, _mm256_mul_pd(x, ez))));
+  b[11] = _mm256_mul_pd(two,
+    _mm256_add_pd(_mm256_fmsub_pd(w, ez, _mm256_mul_pd(ew, z)),
+      _mm256_fmsub_pd(x, ey, _mm256_mul_pd(y, ex))));
+  if (in.Single)
+  {
+    // The joint's matrix itself (rows at doubles 8, 12, 16 of its SIMD joint).
+    const __m256d single = LaneMask(in.Single);
+    for (int row = 0; row < 3; ++row)
+    {
+      __m256d m[4];
+      for (int v = 0; v < 4; ++v)
+      {
+        m[v] = _mm256_load_pd(
+          reinterpret_cast<const double*>(c.Palette + in.First[v]) + 8 + 4 * row);
+      }
+      Transpose4(m[0], m[1], m[2], m[3]);
+      for (int col = 0; col < 4; ++col)
+      {
+        b[4 * row + col] = _mm256_blendv_pd(b[4 * row + col], m[col], single);
+      }
+    }
+  }
+  if (in.None)
+  {
+    const __m256d unweighted = LaneMask(in.None);
+    for (int i = 0; i < 12; ++i)
+    {
+      b[i] = _mm256_blendv_pd(b[i], (i == 0 || i == 5 || i == 10) ? one : zero, unweighted);
+    }
+  }
+}
+
+template <class J, class W, class T>
+struct GroupFunction
+{
+  ARMATURE_TARGET_AVX2 std::size_t operator()(
+    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  {
+    Prepared prepared;
+    Prepare(c, p, prepared);
+    __m256d b[12];
+    Blend(c, prepared, b);
+    Apply(c, p, b);
+    return Count(prepared.None);
+  }
+};
+
+template <class J, class W, class T>
+ARMATURE_TARGET_AVX2 std::size_t Run(
+  const DualQuaternionSkinningJob& job, std::size_t begin, std::size_t end)
+{
+  FastConstants c;
+  c.Palette = reinterpret_cast<const char*>(job.Palette->Simd.data());
+  c.NumberOfJoints = static_cast<std::uint32_t>(job.Palette->Joints.size());
+  c.NumberOfSets = job.Influences.size();
+  c.TangentComponents = job.Tangents.Components;
+  const FastPointers<J, W, T> base = simd::MakeFastPointers<J, W, T>(job);
+  const GroupFunction<J, W, T> group;
+  const int tc = c.TangentComponents;
+  std::size_t zero = 0;
+  std::size_t v = begin;
+  const std::size_t head = std::min(end, (begin + 3) & ~std::size_t(3));
+  if (v < head)
+  {
+    zero += simd::SkinPartial<4>(c, base.At(v, c.NumberOfSets, tc), head - v, group);
+    v = head;
+  }
+  for (; v + 4 <= end; v += 4)
+  {
+    const FastPointers<J, W, T> p = base.At(v, c.NumberOfSets, tc);
+    Prepared prepared;
+    Prepare(c, p, prepared);
+    __m256d b[12];
+    Blend(c, prepared, b);
+    Apply(c, p, b);
+    zero += Count(prepared.None);
+  }
+  if (v < end)
+  {
+    zero += simd::SkinPartial<4>(c, base.At(v, c.NumberOfSets, tc), end - v, group);
+  }
+  return zero;
+}
+
+} // namespace dqavx2
+
+#endif // ARMATURE_SKINNING_X86
+
 std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
 {
   if (!s.Out)
@@ -516,6 +765,20 @@ std::string DualQuaternionPalette::Build(Span<const Mat4> skinning, Span<const V
     out.Dual[2] = d.z;
     out.Dual[3] = d.w;
   }
+  // The SIMD layout: Real, Dual, Matrix rows, zero padding; then the all-zero joint #J.
+  this->Simd.resize(skinning.size() + 1);
+  for (std::size_t j = 0; j <= skinning.size(); ++j)
+  {
+    double* d = this->Simd[j].Data;
+    std::fill(d, d + 32, 0.0);
+    if (j < skinning.size())
+    {
+      const DualQuaternionJoint& joint = this->Joints[j];
+      std::copy(joint.Real, joint.Real + 4, d);
+      std::copy(joint.Dual, joint.Dual + 4, d + 4);
+      std::copy(joint.Matrix.m, joint.Matrix.m + 12, d + 8);
+    }
+  }
   return std::string();
 }
 
@@ -574,8 +837,31 @@ std::string DualQuaternionSkinningJob::Validate() const
   return std::string();
 }
 
+SkinningKernel DualQuaternionSkinningJob::SelectedKernel() const
+{
+  const SkinningKernel requested =
+    this->Kernel == SkinningKernel::Auto ? simd::EnvironmentKernel() : this->Kernel;
+  const DualQuaternionPalette* palette = this->Palette;
+  if (requested == SkinningKernel::Reference || !palette || !palette->AllRigid ||
+    palette->Simd.size() != palette->Joints.size() + 1 ||
+    !simd::FastLayoutEligible(*this, palette->Joints.size()) ||
+    !IsSkinningKernelAvailable(SkinningKernel::AVX2))
+  {
+    return SkinningKernel::Reference;
+  }
+  return SkinningKernel::AVX2;
+}
+
 std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) const
 {
+#if ARMATURE_SKINNING_X86
+  if (begin < end && this->SelectedKernel() == SkinningKernel::AVX2)
+  {
+    return simd::WithFastTypes(*this, [&](auto j, auto w, auto t) {
+      return dqavx2::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
+    });
+  }
+#endif
   const DualQuaternionJoint* palette = this->Palette->Joints.data();
   const std::size_t numberOfJoints = this->Palette->Joints.size();
   const bool stretch = !this->Palette->AllRigid;

@@ -36,11 +36,20 @@ struct DualQuaternionJoint
   bool Rigid = true;
 };
 
+/// One joint in the SIMD kernel's layout: Real, Dual, then Matrix's rows; a cache line apart.
+struct alignas(64) DualQuaternionSimdJoint
+{
+  double Data[32];
+};
+
 /// The per-pose DQS palette.
 struct DualQuaternionPalette
 {
   std::vector<DualQuaternionJoint> Joints; ///< #J
   bool AllRigid = true;                    ///< every joint rigid: the stretch phase is skipped
+  /// #J + 1, built with Joints for the SIMD kernel (the last one all zero: rejected
+  /// influences read it with weight +0, so they add exactly nothing).
+  std::vector<DualQuaternionSimdJoint> Simd;
 
   /// skinning: #J skinning matrices S_j (finite, affine; singular allowed: a bone scaled to
   /// zero); pivots: #J bind positions c_j (the origin of M_jd), or empty for the origin.
@@ -76,6 +85,13 @@ void BindPositions(Span<const Mat4> inverseBind, std::vector<Vec3>& out);
 /// Influences with zero weight are skipped and bad joint indices are skipped, as in
 /// SkinningJob (call CheckInfluences first to report them).
 ///
+/// Kernels: palettes whose joints are all rigid, in SkinningJob's fast-path layout (4-component
+/// sets of 8/16/32-bit indices, one weight type, normals and tangents of the points' type),
+/// run an AVX2 + FMA kernel (4 vertices per step) on CPUs that have it, detected at run time;
+/// anything else runs the reference path. They agree to a few ulps (fused multiply-adds and
+/// the order of the quaternion dot products differ). `Kernel` or ARMATURE_SKINNING_KERNEL
+/// forces one as for SkinningJob (a request for AVX512 runs AVX2: there is no AVX-512 DQS).
+///
 /// Accuracy: computed in double precision and rounded once when stored. For rigid skeletons
 /// the result is the exact DQS; for joints with scale or shear it is the two-phase
 /// approximation above (exact for single-joint vertices and for blends of joints with equal
@@ -88,9 +104,13 @@ struct DualQuaternionSkinningJob
   VertexStream Points;                            ///< required
   VertexStream Normals;                           ///< optional (In == nullptr: none)
   VertexStream Tangents;                          ///< optional
+  SkinningKernel Kernel = SkinningKernel::Auto;   ///< see above
 
   /// "" when the job is well formed (non-null arrays, supported types and components).
   std::string Validate() const;
+
+  /// The kernel Run uses for this job on this CPU: Reference or AVX2.
+  SkinningKernel SelectedKernel() const;
 
   /// Skins vertices [begin, end). Thread-safe for disjoint ranges. Returns the number of
   /// vertices in the range whose weights are all zero.

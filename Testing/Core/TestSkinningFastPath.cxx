@@ -1,4 +1,5 @@
-// The SIMD skinning kernels (AVX2, AVX-512) against the generic Reference path.
+// The SIMD skinning kernels (linear: AVX2, AVX-512; dual quaternions: AVX2) against the
+// generic Reference paths.
 //
 // Every kernel is forced in turn through SkinningJob::Kernel (a kernel this CPU lacks is
 // skipped and named in the output); SelectedKernel() must then report it, so a job that
@@ -10,8 +11,11 @@
 // Agreement: float results within 1 ulp of the output vector's magnitude (the kernels compute
 // in double and round once; only FMA rounding differs), double results within 64 ulps of the
 // magnitude of the terms (the cofactor and the blend cancel), zero-weight counts equal.
+#include "DualQuaternionSkinningJob.h"
 #include "Skeleton.h"
 #include "SkinningJob.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "../Common/ArmatureTestReference.h"
 
@@ -696,4 +700,172 @@ TEST(SkinningFastPath, PreparedPaletteGivesTheSameBitsAndAStaleOneIsIgnored)
   PreparedPalette unused;
   r.PreparePalette(unused);
   EXPECT_EQ(r.Prepared, nullptr);
+}
+
+// --- Dual-quaternion skinning: the AVX2 kernel against the reference path -------------------
+
+namespace
+{
+
+// Rigid skinning matrices: random rotations (any angle, so many pairs of joints lie in
+// opposite hemispheres) and translations.
+std::vector<Mat4> RandomRigid(std::mt19937& rng, int joints)
+{
+  std::uniform_real_distribution<double> u(-1, 1), angle(-3.14159, 3.14159), t(-3, 3);
+  std::vector<Mat4> m;
+  for (int j = 0; j < joints; ++j)
+  {
+    glm::dvec3 axis(u(rng), u(rng), u(rng));
+    axis = glm::length(axis) > 1e-3 ? glm::normalize(axis) : glm::dvec3(0, 0, 1);
+    Mat4 r = glm::rotate(Mat4(1.0), angle(rng), axis);
+    r[3] = glm::dvec4(t(rng), t(rng), t(rng), 1.0);
+    m.push_back(r);
+  }
+  return m;
+}
+
+template <class J, class W, class T>
+void CompareDualQuaternionKernels(unsigned seed, int sets, bool normals, bool tangents,
+  int tangentComponents)
+{
+  SCOPED_TRACE(::testing::Message() << "DQS seed " << seed << " J " << sizeof(J) << " W "
+                                    << sizeof(W) << " T " << sizeof(T) << " sets " << sets);
+  std::mt19937 rng(seed);
+  const int joints = 20 + static_cast<int>(seed % 40);
+  DualQuaternionPalette palette;
+  ASSERT_EQ(palette.Build(RandomRigid(rng, joints), {}), "");
+  ASSERT_TRUE(palette.AllRigid);
+  Mesh<J, W, T> mesh(rng, 1003, sets, joints, tangentComponents);
+  // Every 7th vertex on a single joint (all sets), which must give that joint's matrix.
+  for (std::size_t v = 0; v < mesh.Vertices; v += 7)
+  {
+    for (int s = 0; s < sets; ++s)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        mesh.Joints[s][4 * v + k] = static_cast<J>(v % joints);
+      }
+    }
+  }
+  auto makeJob = [&](Output<T>& out, SkinningKernel kernel) {
+    out.Points.assign(mesh.Points.size(), T(-7));
+    out.Normals.assign(mesh.Normals.size(), T(-7));
+    out.Tangents.assign(mesh.Tangents.size(), T(-7));
+    DualQuaternionSkinningJob job;
+    job.NumberOfVertices = mesh.Vertices;
+    job.Palette = &palette;
+    job.Influences = mesh.InfluenceSets;
+    job.Points = { mesh.Points.data(), out.Points.data(), TypeOf<T>(), 3 };
+    if (normals)
+    {
+      job.Normals = { mesh.Normals.data(), out.Normals.data(), TypeOf<T>(), 3 };
+    }
+    if (tangents)
+    {
+      job.Tangents = { mesh.Tangents.data(), out.Tangents.data(), TypeOf<T>(), tangentComponents };
+    }
+    job.Kernel = kernel;
+    return job;
+  };
+  Output<T> ref, fast;
+  const DualQuaternionSkinningJob refJob = makeJob(ref, SkinningKernel::Reference);
+  ASSERT_EQ(refJob.Validate(), "");
+  ASSERT_EQ(refJob.SelectedKernel(), SkinningKernel::Reference);
+  ref.Zero = refJob.Run(0, mesh.Vertices);
+  EXPECT_GT(ref.Zero, 0u);
+  const DualQuaternionSkinningJob job = makeJob(fast, SkinningKernel::AVX2);
+  ASSERT_EQ(job.SelectedKernel(), SkinningKernel::AVX2) << "the fast path was not taken";
+  const std::size_t cuts[] = { 0, 1, 6, 7, 250, 613, 614, 1001, mesh.Vertices };
+  for (std::size_t i = 0; i + 1 < sizeof(cuts) / sizeof(cuts[0]); ++i)
+  {
+    fast.Zero += job.Run(cuts[i], cuts[i + 1]);
+  }
+  EXPECT_EQ(fast.Zero, ref.Zero);
+  std::size_t where = 0;
+  // Points: terms up to |t| + |p|, about 10 here.
+  EXPECT_LE(WorstDifference(fast.Points, ref.Points, 3, 16.0, &where), 1.0) << "point " << where;
+  if (normals)
+  {
+    EXPECT_LE(WorstDifference(fast.Normals, ref.Normals, 3, 1.0, &where), 1.0) << "normal " << where;
+  }
+  if (tangents)
+  {
+    EXPECT_LE(WorstDifference(fast.Tangents, ref.Tangents, tangentComponents, 1.0, &where), 1.0)
+      << "tangent " << where;
+  }
+  // Single-joint vertices are skinned by the joint's matrix: exactly linear blending.
+  for (std::size_t v = 0; v < mesh.Vertices; v += 7)
+  {
+    bool weighted = false;
+    for (int s = 0; s < sets; ++s)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        weighted = weighted || mesh.Weights[s][4 * v + k] != W(0);
+      }
+    }
+    const double* m = palette.Joints[v % joints].Matrix.m;
+    for (int r = 0; weighted && r < 3; ++r)
+    {
+      const double expected = m[4 * r] * double(mesh.Points[3 * v]) +
+        m[4 * r + 1] * double(mesh.Points[3 * v + 1]) + m[4 * r + 2] * double(mesh.Points[3 * v + 2]) +
+        m[4 * r + 3];
+      EXPECT_NEAR(double(fast.Points[3 * v + r]), expected,
+        4 * std::numeric_limits<T>::epsilon() * std::max(1.0, std::abs(expected)))
+        << "single-joint vertex " << v;
+    }
+  }
+}
+
+} // namespace
+
+TEST(SkinningFastPath, DualQuaternionKernelMatchesTheReference)
+{
+  if (!IsSkinningKernelAvailable(SkinningKernel::AVX2))
+  {
+    GTEST_SKIP() << "no AVX2 on this CPU";
+  }
+  CompareDualQuaternionKernels<std::uint16_t, float, float>(70, 1, true, false, 3);
+  CompareDualQuaternionKernels<std::uint8_t, float, float>(71, 2, true, true, 4);
+  CompareDualQuaternionKernels<std::int32_t, double, float>(72, 1, false, true, 3);
+  CompareDualQuaternionKernels<std::uint16_t, float, double>(73, 3, true, true, 4);
+  CompareDualQuaternionKernels<std::int16_t, double, double>(74, 4, true, false, 3);
+  CompareDualQuaternionKernels<std::uint32_t, float, float>(75, 2, true, true, 3);
+}
+
+TEST(SkinningFastPath, DualQuaternionKernelSelection)
+{
+  std::mt19937 rng(8);
+  DualQuaternionPalette rigid, stretched;
+  ASSERT_EQ(rigid.Build(RandomRigid(rng, 6), {}), "");
+  std::vector<Mat4> scaled = RandomRigid(rng, 6);
+  scaled[2] = scaled[2] * glm::scale(Mat4(1.0), glm::dvec3(1.5, 1.0, 1.0));
+  ASSERT_EQ(stretched.Build(scaled, {}), "");
+  ASSERT_FALSE(stretched.AllRigid);
+  const Mesh<std::uint16_t, float, float> mesh(rng, 8, 1, 6, 3);
+  std::vector<float> out(mesh.Points.size());
+  DualQuaternionSkinningJob job;
+  job.NumberOfVertices = mesh.Vertices;
+  job.Palette = &rigid;
+  job.Influences = mesh.InfluenceSets;
+  job.Points = { mesh.Points.data(), out.data(), ScalarType::Float32, 3 };
+  const SkinningKernel fast =
+    IsSkinningKernelAvailable(SkinningKernel::AVX2) ? SkinningKernel::AVX2 : SkinningKernel::Reference;
+  const char* env = std::getenv("ARMATURE_SKINNING_KERNEL");
+  if (!env || !*env)
+  {
+    EXPECT_EQ(job.SelectedKernel(), fast);
+  }
+  job.Kernel = SkinningKernel::AVX512; // no AVX-512 DQS kernel: the AVX2 one
+  EXPECT_EQ(job.SelectedKernel(), fast);
+  job.Kernel = SkinningKernel::Reference;
+  EXPECT_EQ(job.SelectedKernel(), SkinningKernel::Reference);
+  job.Kernel = SkinningKernel::AVX2;
+  job.Palette = &stretched; // scale/shear: the two-phase reference path
+  EXPECT_EQ(job.SelectedKernel(), SkinningKernel::Reference);
+  std::vector<InfluenceSet> three = mesh.InfluenceSets;
+  three[0].Components = 3;
+  job.Palette = &rigid;
+  job.Influences = three;
+  EXPECT_EQ(job.SelectedKernel(), SkinningKernel::Reference) << "3 components";
 }

@@ -24,12 +24,13 @@ vtk_test_cxx_executable(vtkArmatureFiltersCxxTests tests)
 target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE
   ARMATURE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 
-# The same filter-level oracles (seed numbers, vtkGLTFReader's skinning, more than 4
-# influences) on each skinning kernel forced in turn: the SIMD kernels are chosen at run time,
+# The same filter-level oracles (seed numbers, dual quaternions, vtkGLTFReader's skinning,
+# more than 4 influences) on each skinning kernel forced in turn: the SIMD kernels are chosen at run time,
 # so without these a CPU's default would be the only path tested here. A kernel this CPU lacks
 # falls back as Auto does (the core tests check that it is reported).
 foreach(kernel reference avx2 avx512)
-  foreach(test TestSkinningFilter TestGLTFCharacterReader TestGLTFMoreInfluences)
+  foreach(test TestSkinningFilter TestSkinningDualQuaternion TestGLTFCharacterReader
+    TestGLTFMoreInfluences)
     add_test(NAME Armature::FiltersCxx-${test}-${kernel}
       COMMAND vtkArmatureFiltersCxxTests ${test} -T "${CMAKE_BINARY_DIR}/Testing/Temporary"
       WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")

@@ -1,0 +1,571 @@
+// Private to Filters/Core: the pieces the SIMD skinning kernels share (SkinningJob's linear
+// blend, DualQuaternionSkinningJob's dual quaternions): the "fast-path" layout test, typed
+// pointers, the zero-padded partial groups at the ends of a range, and the AVX2 helpers that
+// deinterleave, transform and store vertex streams. Not installed, no VTK, no GLM.
+#ifndef ArmatureSkinningSimd_h
+#define ArmatureSkinningSimd_h
+
+#include "SkinningJob.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
+#define ARMATURE_SKINNING_X86 1
+#include <immintrin.h>
+#else
+#define ARMATURE_SKINNING_X86 0
+#endif
+
+namespace armature
+{
+namespace simd
+{
+
+inline bool IsInteger(ScalarType t)
+{
+  return t != ScalarType::Float32 && t != ScalarType::Float64;
+}
+
+inline bool IsReal(ScalarType t)
+{
+  return t == ScalarType::Float32 || t == ScalarType::Float64;
+}
+
+// Calls f(T{}) with the C++ type of t.
+template <class F>
+inline void WithType(ScalarType t, F&& f)
+{
+  switch (t)
+  {
+    case ScalarType::Int8:
+      f(std::int8_t{});
+      break;
+    case ScalarType::UInt8:
+      f(std::uint8_t{});
+      break;
+    case ScalarType::Int16:
+      f(std::int16_t{});
+      break;
+    case ScalarType::UInt16:
+      f(std::uint16_t{});
+      break;
+    case ScalarType::Int32:
+      f(std::int32_t{});
+      break;
+    case ScalarType::UInt32:
+      f(std::uint32_t{});
+      break;
+    case ScalarType::Int64:
+      f(std::int64_t{});
+      break;
+    case ScalarType::UInt64:
+      f(std::uint64_t{});
+      break;
+    case ScalarType::Float32:
+      f(float{});
+      break;
+    case ScalarType::Float64:
+      f(double{});
+      break;
+  }
+}
+
+template <class F>
+inline void WithRealType(ScalarType t, F&& f)
+{
+  if (t == ScalarType::Float32)
+  {
+    f(float{});
+  }
+  else
+  {
+    f(double{});
+  }
+}
+
+constexpr std::size_t MaxFastSets = 4;
+constexpr std::size_t MaxFastJoints = std::size_t(1) << 24;
+
+inline bool IsFastJointType(ScalarType t)
+{
+  switch (t)
+  {
+    case ScalarType::Int8:
+    case ScalarType::UInt8:
+    case ScalarType::Int16:
+    case ScalarType::UInt16:
+    case ScalarType::Int32:
+    case ScalarType::UInt32:
+      return true;
+    default:
+      return false;
+  }
+}
+// The layout the SIMD kernels handle (see SkinningJob.h, "fast-path jobs"), for any job type
+// with SkinningJob's Influences / Points / Normals / Tangents members.
+template <class Job>
+bool FastLayoutEligible(const Job& job, std::size_t numberOfJoints)
+{
+  const std::size_t numberOfSets = job.Influences.size();
+  if (numberOfSets == 0 || numberOfSets > MaxFastSets || numberOfJoints == 0 ||
+    numberOfJoints >= MaxFastJoints)
+  {
+    return false;
+  }
+  const InfluenceSet& first = job.Influences[0];
+  if (!IsFastJointType(first.JointType) || !IsReal(first.WeightType))
+  {
+    return false;
+  }
+  for (const InfluenceSet& set : job.Influences)
+  {
+    if (set.Components != 4 || set.JointType != first.JointType ||
+      set.WeightType != first.WeightType || !set.Joints || !set.Weights)
+    {
+      return false;
+    }
+  }
+  const VertexStream& p = job.Points;
+  if (!p.In || !p.Out || !IsReal(p.Type) || p.Components != 3)
+  {
+    return false;
+  }
+  if (job.Normals.In &&
+    (!job.Normals.Out || job.Normals.Type != p.Type || job.Normals.Components != 3))
+  {
+    return false;
+  }
+  if (job.Tangents.In &&
+    (!job.Tangents.Out || job.Tangents.Type != p.Type ||
+      (job.Tangents.Components != 3 && job.Tangents.Components != 4)))
+  {
+    return false;
+  }
+  return true;
+}
+
+// Calls f(J{}, W{}, T{}) for a fast-path job.
+template <class Job, class F>
+std::size_t WithFastTypes(const Job& job, F&& f)
+{
+  std::size_t result = 0;
+  const InfluenceSet& set = job.Influences[0];
+  WithType(set.JointType, [&](auto j) {
+    using J = decltype(j);
+    if constexpr (std::is_integral<J>::value && sizeof(J) <= 4)
+    {
+      WithRealType(set.WeightType, [&](auto w) {
+        WithRealType(job.Points.Type, [&](auto t) { result = f(j, w, t); });
+      });
+    }
+  });
+  return result;
+}
+
+// Typed pointers of a fast-path job, offset to one vertex.
+template <class J, class W, class T>
+struct FastPointers
+{
+  const J* Joints[MaxFastSets] = {};
+  const W* Weights[MaxFastSets] = {};
+  const T* PointsIn = nullptr;
+  T* PointsOut = nullptr;
+  const T* NormalsIn = nullptr; ///< null: no normals
+  T* NormalsOut = nullptr;
+  const T* TangentsIn = nullptr; ///< null: no tangents
+  T* TangentsOut = nullptr;
+
+  FastPointers At(std::size_t v, std::size_t numberOfSets, int tangentComponents) const
+  {
+    FastPointers r = *this;
+    for (std::size_t s = 0; s < numberOfSets; ++s)
+    {
+      r.Joints[s] += 4 * v;
+      r.Weights[s] += 4 * v;
+    }
+    r.PointsIn += 3 * v;
+    r.PointsOut += 3 * v;
+    if (r.NormalsIn)
+    {
+      r.NormalsIn += 3 * v;
+      r.NormalsOut += 3 * v;
+    }
+    if (r.TangentsIn)
+    {
+      r.TangentsIn += tangentComponents * v;
+      r.TangentsOut += tangentComponents * v;
+    }
+    return r;
+  }
+};
+
+template <class J, class W, class T, class Job>
+FastPointers<J, W, T> MakeFastPointers(const Job& job)
+{
+  FastPointers<J, W, T> p;
+  for (std::size_t s = 0; s < job.Influences.size(); ++s)
+  {
+    p.Joints[s] = static_cast<const J*>(job.Influences[s].Joints);
+    p.Weights[s] = static_cast<const W*>(job.Influences[s].Weights);
+  }
+  p.PointsIn = static_cast<const T*>(job.Points.In);
+  p.PointsOut = static_cast<T*>(job.Points.Out);
+  if (job.Normals.In)
+  {
+    p.NormalsIn = static_cast<const T*>(job.Normals.In);
+    p.NormalsOut = static_cast<T*>(job.Normals.Out);
+  }
+  if (job.Tangents.In)
+  {
+    p.TangentsIn = static_cast<const T*>(job.Tangents.In);
+    p.TangentsOut = static_cast<T*>(job.Tangents.Out);
+  }
+  return p;
+}
+
+// Per-job constants of the SIMD kernels.
+struct FastConstants
+{
+  const char* Palette = nullptr; ///< the padded palette (PaddedPalette), as bytes
+  std::uint32_t NumberOfJoints = 0;
+  std::size_t NumberOfSets = 0;
+  bool Normalize = true;
+  int TangentComponents = 3;
+};
+
+// Skins `count` (< group) vertices at p through zero-padded copies with Group's code; the
+// padding vertices have no weight, so they are removed from the zero-weight count.
+template <std::size_t N, class Group, class J, class W, class T>
+std::size_t SkinPartial(const FastConstants& c, const FastPointers<J, W, T>& p, std::size_t count,
+  Group&& group)
+{
+  J joints[MaxFastSets][4 * N] = {};
+  W weights[MaxFastSets][4 * N] = {};
+  T pointsIn[3 * N] = {}, pointsOut[3 * N];
+  T normalsIn[3 * N] = {}, normalsOut[3 * N];
+  T tangentsIn[4 * N] = {}, tangentsOut[4 * N];
+  const std::size_t tc = static_cast<std::size_t>(c.TangentComponents);
+  FastPointers<J, W, T> l;
+  for (std::size_t s = 0; s < c.NumberOfSets; ++s)
+  {
+    std::copy(p.Joints[s], p.Joints[s] + 4 * count, joints[s]);
+    std::copy(p.Weights[s], p.Weights[s] + 4 * count, weights[s]);
+    l.Joints[s] = joints[s];
+    l.Weights[s] = weights[s];
+  }
+  std::copy(p.PointsIn, p.PointsIn + 3 * count, pointsIn);
+  l.PointsIn = pointsIn;
+  l.PointsOut = pointsOut;
+  if (p.NormalsIn)
+  {
+    std::copy(p.NormalsIn, p.NormalsIn + 3 * count, normalsIn);
+    l.NormalsIn = normalsIn;
+    l.NormalsOut = normalsOut;
+  }
+  if (p.TangentsIn)
+  {
+    std::copy(p.TangentsIn, p.TangentsIn + tc * count, tangentsIn);
+    l.TangentsIn = tangentsIn;
+    l.TangentsOut = tangentsOut;
+  }
+  const std::size_t zero = group(c, l) - (N - count);
+  std::copy(pointsOut, pointsOut + 3 * count, p.PointsOut);
+  if (p.NormalsIn)
+  {
+    std::copy(normalsOut, normalsOut + 3 * count, p.NormalsOut);
+  }
+  if (p.TangentsIn)
+  {
+    std::copy(tangentsOut, tangentsOut + tc * count, p.TangentsOut);
+  }
+  return zero;
+}
+
+/// The kernel that ARMATURE_SKINNING_KERNEL names (Auto when unset or unknown); read once.
+SkinningKernel EnvironmentKernel();
+
+#if ARMATURE_SKINNING_X86
+
+/// Whether the CPU has AVX2 and FMA (read once).
+bool CpuHasAvx2();
+
+#define ARMATURE_TARGET_AVX2 __attribute__((target("avx2,fma")))
+
+namespace avx2
+{
+
+ARMATURE_TARGET_AVX2 inline void Transpose4(__m256d& r0, __m256d& r1, __m256d& r2, __m256d& r3)
+{
+  const __m256d t0 = _mm256_unpacklo_pd(r0, r1); // a0 b0 a2 b2
+  const __m256d t1 = _mm256_unpackhi_pd(r0, r1); // a1 b1 a3 b3
+  const __m256d t2 = _mm256_unpacklo_pd(r2, r3); // c0 d0 c2 d2
+  const __m256d t3 = _mm256_unpackhi_pd(r2, r3); // c1 d1 c3 d3
+  r0 = _mm256_permute2f128_pd(t0, t2, 0x20);     // a0 b0 c0 d0
+  r1 = _mm256_permute2f128_pd(t1, t3, 0x20);     // a1 b1 c1 d1
+  r2 = _mm256_permute2f128_pd(t0, t2, 0x31);     // a2 b2 c2 d2
+  r3 = _mm256_permute2f128_pd(t1, t3, 0x31);     // a3 b3 c3 d3
+}
+
+// The 4 joint indices of one vertex as int32 (unsigned 32-bit ones keep their bits).
+ARMATURE_TARGET_AVX2 inline __m128i Joints4(const std::uint8_t* j)
+{
+  std::int32_t x;
+  std::memcpy(&x, j, 4);
+  return _mm_cvtepu8_epi32(_mm_cvtsi32_si128(x));
+}
+ARMATURE_TARGET_AVX2 inline __m128i Joints4(const std::int8_t* j)
+{
+  std::int32_t x;
+  std::memcpy(&x, j, 4);
+  return _mm_cvtepi8_epi32(_mm_cvtsi32_si128(x));
+}
+ARMATURE_TARGET_AVX2 inline __m128i Joints4(const std::uint16_t* j)
+{
+  return _mm_cvtepu16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(j)));
+}
+ARMATURE_TARGET_AVX2 inline __m128i Joints4(const std::int16_t* j)
+{
+  return _mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(j)));
+}
+ARMATURE_TARGET_AVX2 inline __m128i Joints4(const std::int32_t* j)
+{
+  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(j));
+}
+ARMATURE_TARGET_AVX2 inline __m128i Joints4(const std::uint32_t* j)
+{
+  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(j));
+}
+
+// One vertex's 4 weights in double with the rejected influences zeroed; `valid` (in: the
+// joint-range mask, out: the influence mask) has one 32-bit lane per influence.
+ARMATURE_TARGET_AVX2 inline __m256d MaskedWeights4(const float* w, __m128i& valid)
+{
+  const __m128 wf = _mm_loadu_ps(w);
+  // cmpneq is unordered: a NaN weight is kept, as the reference keeps it.
+  valid = _mm_and_si128(valid, _mm_castps_si128(_mm_cmpneq_ps(wf, _mm_setzero_ps())));
+  return _mm256_and_pd(_mm256_cvtps_pd(wf), _mm256_castsi256_pd(_mm256_cvtepi32_epi64(valid)));
+}
+ARMATURE_TARGET_AVX2 inline __m256d MaskedWeights4(const double* w, __m128i& valid)
+{
+  const __m256d wd = _mm256_loadu_pd(w);
+  const __m256d nonZero = _mm256_cmp_pd(wd, _mm256_setzero_pd(), _CMP_NEQ_UQ);
+  const __m256d valid64 =
+    _mm256_and_pd(nonZero, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(valid)));
+  valid = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+    _mm256_castpd_si256(valid64), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+  return _mm256_and_pd(wd, valid64);
+}
+
+ARMATURE_TARGET_AVX2 inline void Store(float* p, __m128 v)
+{
+  _mm_storeu_ps(p, v);
+}
+
+ARMATURE_TARGET_AVX2 inline void Store(double* p, __m256d v)
+{
+  _mm256_storeu_pd(p, v);
+}
+
+// 4 interleaved xyz vectors to x, y, z across the vertices, and back.
+ARMATURE_TARGET_AVX2 inline void Load3(const float* p, __m256d& x, __m256d& y, __m256d& z)
+{
+  const __m128 a = _mm_loadu_ps(p);     // x0 y0 z0 x1
+  const __m128 b = _mm_loadu_ps(p + 4); // y1 z1 x2 y2
+  const __m128 c = _mm_loadu_ps(p + 8); // z2 x3 y3 z3
+  const __m128 bc = _mm_shuffle_ps(b, c, _MM_SHUFFLE(0, 1, 0, 2));          // b2 . c1 .
+  const __m128 xf = _mm_shuffle_ps(a, bc, _MM_SHUFFLE(2, 0, 3, 0));         // a0 a3 b2 c1
+  const __m128 ab = _mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 0, 1));          // a1 . b0 .
+  const __m128 bc2 = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3));         // b3 . c2 .
+  const __m128 yf = _mm_shuffle_ps(ab, bc2, _MM_SHUFFLE(2, 0, 2, 0));       // a1 b0 b3 c2
+  const __m128 ab2 = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));         // a2 . b1 .
+  const __m128 cc = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));          // c0 . c3 .
+  const __m128 zf = _mm_shuffle_ps(ab2, cc, _MM_SHUFFLE(2, 0, 2, 0));       // a2 b1 c0 c3
+  x = _mm256_cvtps_pd(xf);
+  y = _mm256_cvtps_pd(yf);
+  z = _mm256_cvtps_pd(zf);
+}
+
+ARMATURE_TARGET_AVX2 inline void Store3(float* p, __m256d x, __m256d y, __m256d z)
+{
+  const __m128 xf = _mm256_cvtpd_ps(x);
+  const __m128 yf = _mm256_cvtpd_ps(y);
+  const __m128 zf = _mm256_cvtpd_ps(z);
+  const __m128 xy0 = _mm_unpacklo_ps(xf, yf);                               // x0 y0 x1 y1
+  const __m128 zx0 = _mm_shuffle_ps(zf, xf, _MM_SHUFFLE(1, 1, 0, 0));       // z0 . x1 .
+  const __m128 a = _mm_shuffle_ps(xy0, zx0, _MM_SHUFFLE(2, 0, 1, 0));       // x0 y0 z0 x1
+  const __m128 yz1 = _mm_shuffle_ps(yf, zf, _MM_SHUFFLE(1, 1, 1, 1));       // y1 . z1 .
+  const __m128 xy2 = _mm_unpackhi_ps(xf, yf);                               // x2 y2 x3 y3
+  const __m128 b = _mm_shuffle_ps(yz1, xy2, _MM_SHUFFLE(1, 0, 2, 0));       // y1 z1 x2 y2
+  const __m128 zx2 = _mm_shuffle_ps(zf, xf, _MM_SHUFFLE(3, 3, 2, 2));       // z2 . x3 .
+  const __m128 yz3 = _mm_shuffle_ps(yf, zf, _MM_SHUFFLE(3, 3, 3, 3));       // y3 . z3 .
+  const __m128 c = _mm_shuffle_ps(zx2, yz3, _MM_SHUFFLE(2, 0, 2, 0));       // z2 x3 y3 z3
+  Store(p, a);
+  Store(p + 4, b);
+  Store(p + 8, c);
+}
+
+ARMATURE_TARGET_AVX2 inline void Load3(const double* p, __m256d& x, __m256d& y, __m256d& z)
+{
+  const __m256d a = _mm256_loadu_pd(p);     // x0 y0 z0 x1
+  const __m256d b = _mm256_loadu_pd(p + 4); // y1 z1 x2 y2
+  const __m256d c = _mm256_loadu_pd(p + 8); // z2 x3 y3 z3
+  const __m256d l1 = _mm256_permute2f128_pd(a, b, 0x30); // x0 y0 x2 y2
+  const __m256d l2 = _mm256_permute2f128_pd(a, c, 0x21); // z0 x1 z2 x3
+  const __m256d l3 = _mm256_permute2f128_pd(b, c, 0x30); // y1 z1 y3 z3
+  x = _mm256_shuffle_pd(l1, l2, 0xA);
+  y = _mm256_shuffle_pd(l1, l3, 0x5);
+  z = _mm256_shuffle_pd(l2, l3, 0xA);
+}
+
+ARMATURE_TARGET_AVX2 inline void Store3(double* p, __m256d x, __m256d y, __m256d z)
+{
+  const __m256d l1 = _mm256_shuffle_pd(x, y, 0x0); // x0 y0 x2 y2
+  const __m256d l2 = _mm256_shuffle_pd(z, x, 0xA); // z0 x1 z2 x3
+  const __m256d l3 = _mm256_shuffle_pd(y, z, 0xF); // y1 z1 y3 z3
+  Store(p, _mm256_permute2f128_pd(l1, l2, 0x20));     // x0 y0 z0 x1
+  Store(p + 4, _mm256_permute2f128_pd(l3, l1, 0x30)); // y1 z1 x2 y2
+  Store(p + 8, _mm256_permute2f128_pd(l2, l3, 0x31)); // z2 x3 y3 z3
+}
+
+// 4 xyzw vectors (tangents): w is carried as raw bits and stored back unchanged.
+ARMATURE_TARGET_AVX2 inline void Load4(
+  const float* p, __m256d& x, __m256d& y, __m256d& z, __m256d& w)
+{
+  __m128 r0 = _mm_loadu_ps(p), r1 = _mm_loadu_ps(p + 4), r2 = _mm_loadu_ps(p + 8),
+         r3 = _mm_loadu_ps(p + 12);
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  x = _mm256_cvtps_pd(r0);
+  y = _mm256_cvtps_pd(r1);
+  z = _mm256_cvtps_pd(r2);
+  w = _mm256_castps_pd(_mm256_castps128_ps256(r3));
+}
+
+ARMATURE_TARGET_AVX2 inline void Store4(
+  float* p, __m256d x, __m256d y, __m256d z, __m256d w)
+{
+  __m128 r0 = _mm256_cvtpd_ps(x), r1 = _mm256_cvtpd_ps(y), r2 = _mm256_cvtpd_ps(z),
+         r3 = _mm256_castps256_ps128(_mm256_castpd_ps(w));
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  Store(p, r0);
+  Store(p + 4, r1);
+  Store(p + 8, r2);
+  Store(p + 12, r3);
+}
+
+ARMATURE_TARGET_AVX2 inline void Load4(
+  const double* p, __m256d& x, __m256d& y, __m256d& z, __m256d& w)
+{
+  x = _mm256_loadu_pd(p);
+  y = _mm256_loadu_pd(p + 4);
+  z = _mm256_loadu_pd(p + 8);
+  w = _mm256_loadu_pd(p + 12);
+  Transpose4(x, y, z, w);
+}
+
+ARMATURE_TARGET_AVX2 inline void Store4(
+  double* p, __m256d x, __m256d y, __m256d z, __m256d w)
+{
+  Transpose4(x, y, z, w);
+  Store(p, x);
+  Store(p + 4, y);
+  Store(p + 8, z);
+  Store(p + 12, w);
+}
+
+ARMATURE_TARGET_AVX2 inline void Normalize(__m256d& x, __m256d& y, __m256d& z)
+{
+  const __m256d len2 = _mm256_fmadd_pd(z, z, _mm256_fmadd_pd(y, y, _mm256_mul_pd(x, x)));
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d inv = _mm256_blendv_pd(one, _mm256_div_pd(one, _mm256_sqrt_pd(len2)),
+    _mm256_cmp_pd(len2, _mm256_setzero_pd(), _CMP_GT_OQ));
+  x = _mm256_mul_pd(x, inv);
+  y = _mm256_mul_pd(y, inv);
+  z = _mm256_mul_pd(z, inv);
+}
+
+// Transforms the points, normals and tangents of the 4 vertices at p by their blends b.
+template <class J, class W, class T>
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(
+  const FastConstants& c, const FastPointers<J, W, T>& p, const __m256d b[12])
+{
+  const __m256d zero = _mm256_setzero_pd();
+  __m256d x, y, z;
+  Load3(p.PointsIn, x, y, z);
+  {
+    const __m256d px = _mm256_add_pd(
+      _mm256_fmadd_pd(b[2], z, _mm256_fmadd_pd(b[1], y, _mm256_mul_pd(b[0], x))), b[3]);
+    const __m256d py = _mm256_add_pd(
+      _mm256_fmadd_pd(b[6], z, _mm256_fmadd_pd(b[5], y, _mm256_mul_pd(b[4], x))), b[7]);
+    const __m256d pz = _mm256_add_pd(
+      _mm256_fmadd_pd(b[10], z, _mm256_fmadd_pd(b[9], y, _mm256_mul_pd(b[8], x))), b[11]);
+    Store3(p.PointsOut, px, py, pz);
+  }
+  if (p.NormalsIn)
+  {
+    Load3(p.NormalsIn, x, y, z);
+    // Cofactor columns c1 x c2, c2 x c0, c0 x c1 of the linear part (columns c_i = b[i], b[4+i],
+    // b[8+i]).
+    const __m256d ax = _mm256_fmsub_pd(b[5], b[10], _mm256_mul_pd(b[9], b[6]));
+    const __m256d ay = _mm256_fmsub_pd(b[9], b[2], _mm256_mul_pd(b[1], b[10]));
+    const __m256d az = _mm256_fmsub_pd(b[1], b[6], _mm256_mul_pd(b[5], b[2]));
+    const __m256d bx = _mm256_fmsub_pd(b[6], b[8], _mm256_mul_pd(b[10], b[4]));
+    const __m256d by = _mm256_fmsub_pd(b[10], b[0], _mm256_mul_pd(b[2], b[8]));
+    const __m256d bz = _mm256_fmsub_pd(b[2], b[4], _mm256_mul_pd(b[6], b[0]));
+    const __m256d cx = _mm256_fmsub_pd(b[4], b[9], _mm256_mul_pd(b[8], b[5]));
+    const __m256d cy = _mm256_fmsub_pd(b[8], b[1], _mm256_mul_pd(b[0], b[9]));
+    const __m256d cz = _mm256_fmsub_pd(b[0], b[5], _mm256_mul_pd(b[4], b[1]));
+    const __m256d det =
+      _mm256_fmadd_pd(b[8], az, _mm256_fmadd_pd(b[4], ay, _mm256_mul_pd(b[0], ax)));
+    const __m256d flip =
+      _mm256_and_pd(_mm256_cmp_pd(det, zero, _CMP_LT_OQ), _mm256_set1_pd(-0.0));
+    __m256d nx = _mm256_xor_pd(
+      _mm256_fmadd_pd(cx, z, _mm256_fmadd_pd(bx, y, _mm256_mul_pd(ax, x))), flip);
+    __m256d ny = _mm256_xor_pd(
+      _mm256_fmadd_pd(cy, z, _mm256_fmadd_pd(by, y, _mm256_mul_pd(ay, x))), flip);
+    __m256d nz = _mm256_xor_pd(
+      _mm256_fmadd_pd(cz, z, _mm256_fmadd_pd(bz, y, _mm256_mul_pd(az, x))), flip);
+    Normalize(nx, ny, nz);
+    Store3(p.NormalsOut, nx, ny, nz);
+  }
+  if (p.TangentsIn)
+  {
+    __m256d w = zero;
+    if (c.TangentComponents == 4)
+    {
+      Load4(p.TangentsIn, x, y, z, w);
+    }
+    else
+    {
+      Load3(p.TangentsIn, x, y, z);
+    }
+    __m256d tx = _mm256_fmadd_pd(b[2], z, _mm256_fmadd_pd(b[1], y, _mm256_mul_pd(b[0], x)));
+    __m256d ty = _mm256_fmadd_pd(b[6], z, _mm256_fmadd_pd(b[5], y, _mm256_mul_pd(b[4], x)));
+    __m256d tz = _mm256_fmadd_pd(b[10], z, _mm256_fmadd_pd(b[9], y, _mm256_mul_pd(b[8], x)));
+    Normalize(tx, ty, tz);
+    if (c.TangentComponents == 4)
+    {
+      Store4(p.TangentsOut, tx, ty, tz, w);
+    }
+    else
+    {
+      Store3(p.TangentsOut, tx, ty, tz);
+    }
+  }
+}
+
+inline std::size_t Count(int bits)
+{
+  return static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(bits)));
+}
+
+} // namespace avx2
+
+#endif // ARMATURE_SKINNING_X86
+
+} // namespace simd
+} // namespace armature
+
+#endif
