@@ -27,6 +27,21 @@ inline Vec3 Direction(const Vec3& v, const Vec3& fallback)
   }
   return Vec3(1.0, 0.0, 0.0);
 }
+
+/// Signed angle of the hinge rotation that takes a to b about the unit axis (their
+/// projections onto the plane perpendicular to it).
+double HingeAngle(const Vec3& axis, const Vec3& a, const Vec3& b)
+{
+  const Vec3 ap = a - glm::dot(a, axis) * axis;
+  const Vec3 bp = b - glm::dot(b, axis) * axis;
+  return std::atan2(glm::dot(axis, glm::cross(ap, bp)), glm::dot(ap, bp));
+}
+
+/// How far the hinge angle lies outside [lo, hi] (0 inside).
+double Outside(double angle, double lo, double hi)
+{
+  return std::max({ 0.0, lo - angle, angle - hi });
+}
 } // namespace
 
 void FABRIKSolver::Reserve(int numJoints, int maxGoals)
@@ -136,6 +151,7 @@ const char* FABRIKSolver::Build()
         nd.TargetCount = 0;
         nd.TargetSum = Vec3(0.0);
         nd.Limit = nullptr;
+        nd.ConeOnBone = false;
         nd.Anchor = false;
         nd.Local = pose[j];
       }
@@ -252,6 +268,14 @@ const char* FABRIKSolver::Build()
       }
       nd.Rest = rest.R;
       nd.HingeAxis = rest.R * glm::normalize(nd.Limit->Axis);
+      if (nd.Limit->Kind == JointLimit::Cone && nd.ChildCount == 1)
+      {
+        // The cone bounds this bone's direction when its axis is the bone at rest.
+        const Node& child = this->Nodes[this->Children[nd.ChildBegin]];
+        const Vec3 bone = rest.R * (rest.S * Vec3(child.Local[3]));
+        const double length = glm::length(bone);
+        nd.ConeOnBone = length > 0.0 && glm::dot(bone, nd.HingeAxis) > (1.0 - 1e-9) * length;
+      }
       // Start inside the limits, whatever the incoming pose.
       nd.X.R = ApplyLimit(*nd.Limit, nd.Rest, nd.X.R);
       nd.Local = ComposeTRS(nd.X.T, nd.X.R, nd.X.S);
@@ -326,7 +350,8 @@ void FABRIKSolver::Rigidify(bool damp)
     Mat4 scratch;
     const Mat4& frame = this->ParentFrame(nd, scratch);
     const Vec3 origin = TransformPoint(frame, Vec3(nd.Local[3]));
-    if (nd.ChildCount == 1 && !nd.Limit && !clampStep)
+    if (nd.ChildCount == 1 && !nd.Limit && !clampStep &&
+      !this->DrivesHinge(nodes[this->Children[nd.ChildBegin]]))
     {
       // The common case, kept short (it is a dependency chain down the tree): the target
       // direction in the parent frame only needs the adjugate of the frame, and the
@@ -364,6 +389,10 @@ void FABRIKSolver::Rigidify(bool damp)
         q = (nd.Limit && nd.Limit->Kind == JointLimit::Hinge)
           ? HingeRotation(nd.HingeAxis, from, to)
           : MinimalRotation(from, to);
+        if (!(nd.Limit && nd.Limit->Kind == JointLimit::Hinge) && this->DrivesHinge(child))
+        {
+          q = this->AlignBendPlane(nd, child, linear, inv, to, q);
+        }
       }
       else
       {
@@ -403,6 +432,91 @@ void FABRIKSolver::Rigidify(bool damp)
   }
 }
 
+// The unit bone direction nearest to `direction` that `joint`'s cone limit allows (the cone
+// about its rest axis, placed by its current parent frame). Orientational constraints in the
+// passes (Aristidou and Lasenby, section 5): without them the passes solve positions the
+// limits later undo, and the solver stalls at the cone's edge.
+Vec3 FABRIKSolver::IntoCone(const Node& joint, const Vec3& direction) const
+{
+  Mat4 scratch;
+  const Vec3 axis = Direction(glm::dmat3(this->ParentFrame(joint, scratch)) * joint.HingeAxis, direction);
+  const double half = joint.Limit->ConeHalfAngle;
+  const double c = glm::dot(direction, axis);
+  if (c >= std::cos(half))
+  {
+    return direction;
+  }
+  Vec3 side = direction - c * axis;
+  const double n = glm::length(side);
+  // Straight against the axis: any side will do.
+  side = n > 1e-12 ? side / n : Direction(glm::cross(axis, Vec3(0.0, 0.0, 1.0)), glm::cross(axis, Vec3(1.0, 0.0, 0.0)));
+  return std::cos(half) * axis + std::sin(half) * side;
+}
+
+// Whether `child` is a hinge-limited chain joint with one chain child: its parent must then
+// also twist to put the hinge's plane through the solved positions (see AlignBendPlane).
+bool FABRIKSolver::DrivesHinge(const Node& child) const
+{
+  return child.Limit && child.Limit->Kind == JointLimit::Hinge && child.ChildCount == 1;
+}
+
+// The rotation q (in the parent frame of the joint above the hinge `child`; `linear` its
+// R * S, `inv` the inverse of its parent frame's linear part, `to` its solved bone direction)
+// takes its bone onto the solved direction by the smallest rotation, which never twists the
+// bone: a hinge below it could then only bend in its starting plane, and FABRIK's positions
+// (solved freely) would be out of its reach. So q is followed by the twist about `to` that
+// brings the hinge axis perpendicular to the solved bend plane (bone, child bone), with the
+// sign that keeps the hinge angle it then needs, and the joint's own cone and twist, inside
+// (or nearest) their limits.
+Quat FABRIKSolver::AlignBendPlane(const Node& joint, const Node& child, const glm::dmat3& linear,
+  const glm::dmat3& inv, const Vec3& to, Quat q) const
+{
+  const Node& grandchild = this->Nodes[this->Children[child.ChildBegin]];
+  const Vec3 next = inv * (grandchild.P - child.P); // solved direction of the child's bone
+  const Vec3 d = Direction(to, to);
+  Vec3 normal = glm::cross(d, next);
+  const double n = glm::length(normal);
+  if (!(n > 1e-9 * glm::length(next)))
+  {
+    return q; // straight: every plane contains it
+  }
+  normal /= n;
+  const Vec3 axis = Direction(q * (linear * child.HingeAxis), Vec3(0.0));
+  // The child bone's current direction, carried by q; the child's current hinge angle.
+  const glm::dmat3 childLinear(child.Local);
+  const Vec3 bone = q * (linear * (childLinear * Vec3(grandchild.Local[3])));
+  const Quat relative = glm::inverse(child.Rest) * child.X.R;
+  const double angle = TwistAngle(relative, glm::normalize(child.Limit->Axis));
+  Quat best = q;
+  double bestCost = 0.0;
+  bool found = false;
+  for (const double sign : { 1.0, -1.0 })
+  {
+    const Quat twist = HingeRotation(d, axis, sign * normal);
+    const Vec3 a = twist * axis;
+    double needed = angle + HingeAngle(a, twist * bone, next);
+    needed = std::remainder(needed, 2.0 * 3.14159265358979323846);
+    double cost = Outside(needed, child.Limit->MinAngle, child.Limit->MaxAngle);
+    if (joint.Limit && joint.Limit->Kind == JointLimit::Cone)
+    {
+      // What the joint's own cone and twist limits would take back.
+      const Quat rel = glm::inverse(joint.Rest) * glm::normalize(twist * q * joint.X.R);
+      const Vec3 coneAxis = glm::normalize(joint.Limit->Axis);
+      cost += Outside(TwistAngle(rel, coneAxis), joint.Limit->TwistMin, joint.Limit->TwistMax) +
+        std::max(0.0, SwingAngle(rel, coneAxis) - joint.Limit->ConeHalfAngle);
+    }
+    // Ties (both inside): the smaller twist.
+    const double tieBreak = 1e-3 * (1.0 - std::abs(twist.w));
+    if (!found || cost + tieBreak < bestCost)
+    {
+      best = twist * q;
+      bestCost = cost + tieBreak;
+      found = true;
+    }
+  }
+  return glm::normalize(best);
+}
+
 // Forward pass alone: every active node placed at its bone length from its parent toward
 // B. Restores the bone lengths of any set of B positions.
 void FABRIKSolver::Forward()
@@ -414,8 +528,10 @@ void FABRIKSolver::Forward()
     Node& nd = nodes[topo[t]];
     if (nd.Active)
     {
-      const Vec3& base = nodes[nd.Parent].P;
-      nd.P = base + nd.Length * Direction(nd.B - base, nd.P - base);
+      const Node& parent = nodes[nd.Parent];
+      const Vec3& base = parent.P;
+      const Vec3 direction = Direction(nd.B - base, nd.P - base);
+      nd.P = base + nd.Length * (parent.ConeOnBone ? this->IntoCone(parent, direction) : direction);
     }
   }
 }

@@ -13,8 +13,9 @@
 // Back to rotations: each chain joint, parents first, turns by the smallest rotation
 // taking its bone's current direction to the solved one (a best-fitting rotation,
 // Mueller et al. 2016, when it drives several branches; about its hinge axis when
-// hinge-limited), then its limit is applied; forward kinematics of the result gives the
-// reported distance. An unlimited joint's new local matrix is [Q * A | T] with A = R * S
+// hinge-limited; with a twist about its bone that puts a hinge-limited child's plane through
+// the solved positions), then its limit is applied; forward kinematics of the result gives the
+// reported distance. In the passes a cone-limited joint's bone stays inside its cone. An unlimited joint's new local matrix is [Q * A | T] with A = R * S
 // its old linear part and Q that rotation in the parent frame, i.e. T * (Q R) * S without
 // a decomposition round trip; limited joints go through DecomposeTRS / ComposeTRS.
 //
@@ -88,7 +89,8 @@ private:
     ik_detail::TRS X; // limited joints: Local decomposed
     const JointLimit* Limit;
     Quat Rest;
-    Vec3 HingeAxis; // in the parent frame
+    Vec3 HingeAxis; // limit axis at rest, in the parent frame
+    bool ConeOnBone; // cone limit about this joint's (single) bone: the passes keep the bone in it
     Vec3 P;         // position (world)
     Vec3 B;         // backward-pass position
     Vec3 Acc;       // backward-pass accumulation
@@ -102,9 +104,13 @@ private:
   const Mat4& ParentFrame(const Node& n, Mat4& scratch) const;
   void Passes();
   void Forward();
+  Vec3 IntoCone(const Node& joint, const Vec3& direction) const;
   bool Unfold();
   bool Accelerate(bool haveStep);
   void Rigidify(bool damp);
+  bool DrivesHinge(const Node& child) const;
+  Quat AlignBendPlane(const Node& joint, const Node& child, const glm::dmat3& linear,
+    const glm::dmat3& inv, const Vec3& to, Quat q) const;
   double GoalDistance() const;
 
   std::vector<Node> Nodes;

@@ -513,9 +513,9 @@ int TestReachedIsHonest()
   return EXIT_SUCCESS;
 }
 
-/// Limit arrays on the seed arm: upper_arm a cone about x (half-angle 60, twist -30..30),
-/// forearm a hinge about z (0..120 degrees).
-void AddArmLimits(vtkPolyData* s, double hingeMin = 0, double hingeMax = 120)
+/// Limit arrays on the seed arm: upper_arm a cone about x (half-angle 60, twist -30..30;
+/// none with freeShoulder), forearm a hinge about z (0..120 degrees).
+void AddArmLimits(vtkPolyData* s, double hingeMin = 0, double hingeMax = 120, bool freeShoulder = false)
 {
   vtkNew<vtkIntArray> type;
   type->SetName("LimitType");
@@ -525,7 +525,7 @@ void AddArmLimits(vtkPolyData* s, double hingeMin = 0, double hingeMax = 120)
   vtkNew<vtkDoubleArray> angles;
   angles->SetName("LimitAngles");
   angles->SetNumberOfComponents(3);
-  const int types[4] = { 2, 1, 0, 0 };
+  const int types[4] = { freeShoulder ? 0 : 2, 1, 0, 0 };
   const double axes[4][3] = { { 1, 0, 0 }, { 0, 0, 2 }, { 1, 0, 0 }, { 1, 0, 0 } };
   const double limits[4][3] = {
     { 60, -30, 30 }, { hingeMin, hingeMax, 0 }, { 0, 0, 0 }, { 0, 0, 0 }
@@ -541,14 +541,16 @@ void AddArmLimits(vtkPolyData* s, double hingeMin = 0, double hingeMax = 120)
   s->GetPointData()->AddArray(angles);
 }
 
-int TestLimitsNeverViolated()
+// freeShoulder: only the elbow's hinge is limited (the targets stay those of poses within the
+// cone, so they remain reachable).
+int LimitsNeverViolated(bool freeShoulder)
 {
   std::mt19937 rng(3);
   const double eps = 1e-7;
   for (Kind kind : { CCD, FABRIK, TWO_BONE })
   {
     vtkSmartPointer<vtkPolyData> arm = SeedArm();
-    AddArmLimits(arm);
+    AddArmLimits(arm, 0, 120, freeShoulder);
     const int trials = 80;
     int feasible = 0;
     for (int trial = 0; trial < trials; ++trial)
@@ -598,7 +600,7 @@ int TestLimitsNeverViolated()
         std::acos(std::max(-1.0, std::min(1.0, Linear(shoulder, { 1, 0, 0 })[0])));
       const std::array<double, 4> q = ToQuaternion(shoulder);
       const double twist = 2 * std::atan2(q[1], q[0]);
-      if (swing > 60 * Pi / 180 + eps || std::abs(twist) > 30 * Pi / 180 + eps)
+      if (!freeShoulder && (swing > 60 * Pi / 180 + eps || std::abs(twist) > 30 * Pi / 180 + eps))
       {
         std::cerr << KindName(kind) << ": shoulder swing " << swing * 180 / Pi << ", twist "
                   << twist * 180 / Pi << " degrees\n";
@@ -612,12 +614,15 @@ int TestLimitsNeverViolated()
         feasible += dist <= 1e-4;
       }
     }
-    // Targets that a pose within the limits reaches: CCD meets most of them. (Two-bone clamps
-    // after its analytic step; FABRIK solves positions and then clamps rotations, so a hinge
-    // elbow under a free shoulder stays in its starting bend plane: printed, not asserted.)
-    std::cout << KindName(kind) << " with limits: " << feasible << "/" << trials / 2
-              << " feasible targets reached\n";
-    if (kind == CCD && feasible < trials / 2 / 2)
+    // Targets that a pose within the limits reaches. CCD meets most of them; FABRIK twists
+    // the shoulder so that the elbow's hinge plane holds its solved positions, and meets most
+    // under a free shoulder, fewer under the cone's +-30 degree twist (its passes place the
+    // elbow without knowing that limit). Two-bone clamps after its analytic step: printed only.
+    // (Floors a little under this seed's counts, 30/30 for CCD, 32/18 for FABRIK.)
+    std::cout << KindName(kind) << (freeShoulder ? " with a hinge elbow: " : " with limits: ")
+              << feasible << "/" << trials / 2 << " feasible targets reached\n";
+    const int floor = kind == CCD ? trials / 2 / 2 : kind == FABRIK ? (freeShoulder ? 28 : 15) : 0;
+    if (feasible < floor)
     {
       std::cerr << KindName(kind) << ": only " << feasible << " feasible targets reached\n";
       return EXIT_FAILURE;
@@ -1040,6 +1045,13 @@ int TestSofteningAndDamping()
     ARMATURE_CHECK(FieldValue(out, "IKReached") == 0);
   }
   return EXIT_SUCCESS;
+}
+
+int TestLimitsNeverViolated()
+{
+  return LimitsNeverViolated(false) == EXIT_SUCCESS && LimitsNeverViolated(true) == EXIT_SUCCESS
+    ? EXIT_SUCCESS
+    : EXIT_FAILURE;
 }
 
 } // namespace
