@@ -4,6 +4,14 @@ set(classes
   vtkSkeletonRepresentation
   vtkSkinWeightColoring
   vtkSkinWeightRepresentation
+  vtkSkinnedPolyDataMapper
   )
 vtk_module_add_module(Armature::Rendering
   CLASSES ${classes})
+# vtkSkinnedPolyDataMapper reads the skeleton and builds its palette with the Filters module's
+# private bridge and core (GLM stays private: no wrapped header includes them).
+vtk_module_include(Armature::Rendering PRIVATE
+  "${PROJECT_SOURCE_DIR}/Filters"
+  "${PROJECT_SOURCE_DIR}/Filters/Core")
+vtk_module_link(Armature::Rendering PRIVATE glm::glm)
+vtk_module_definitions(Armature::Rendering PRIVATE GLM_ENABLE_EXPERIMENTAL)

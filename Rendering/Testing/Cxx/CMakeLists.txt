@@ -13,6 +13,10 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestInverseKinematicsCharacter.cxx
   TestSkinningDualQuaternionTwist.cxx
   TestSkinWeightsSeedArm.cxx
+  TestSkinnedPolyDataMapper.cxx
+  TestSkinnedPolyDataMapperManyJoints.cxx
+  TestSkinnedPolyDataMapperRiggedFigure.cxx
+  TestSkinnedPolyDataMapperErrors.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkArmatureRenderingCxxTests tests RENDERING_FACTORY)
 target_compile_definitions(vtkArmatureRenderingCxxTests PRIVATE
