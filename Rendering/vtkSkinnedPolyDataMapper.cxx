@@ -887,11 +887,10 @@ void vtkSkinnedPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 bool vtkSkinnedPolyDataMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
-  if (cellBO.ShaderSourceTime < this->Internals->ShaderKeyTime)
-  {
-    return true;
-  }
-  return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+  // The superclass first, always: it also records the light complexity the shaders are built
+  // for (skipping it would build unlit shaders).
+  const bool superclass = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+  return superclass || cellBO.ShaderSourceTime < this->Internals->ShaderKeyTime;
 }
 
 void vtkSkinnedPolyDataMapper::ReplaceShaderValues(
