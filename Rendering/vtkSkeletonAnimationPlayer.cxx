@@ -253,6 +253,15 @@ bool vtkSkeletonAnimationPlayer::UpdateTimeInformation()
               }
               gather(info);
             }
+            // Further ports (vtkSkinnedPolyDataMapper's skeleton) may carry the time too.
+            for (int port = 1; port < mapper->GetNumberOfInputPorts(); ++port)
+            {
+              if (mapper->GetNumberOfInputConnections(port) > 0)
+              {
+                mapper->GetInputAlgorithm(port, 0)->UpdateInformation();
+                gather(mapper->GetInputInformation(port, 0));
+              }
+            }
           });
       });
   }

@@ -11,7 +11,8 @@
  *
  * The clip's time comes from TimeSource when set (any algorithm whose first output publishes
  * TIME_STEPS or TIME_RANGE: a skeleton reader, vtkKeyframeAnimation, vtkSkinningFilter...),
- * otherwise from the union of what the mappers' inputs publish. Frames are either uniform
+ * otherwise from the union of what the mappers' inputs publish (every input port: the skeleton
+ * port of vtkSkinnedPolyDataMapper included). Frames are either uniform
  * samples at FrameRate over the time range (FRAME_RATE, the default: what a movie needs) or the
  * published TIME_STEPS themselves (TIME_STEPS: the keys of the clip).
  *

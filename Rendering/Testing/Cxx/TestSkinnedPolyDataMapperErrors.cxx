@@ -3,10 +3,14 @@
 // the background colour). Cases: no skeleton connected, a mesh without weights, WEIGHTS_0
 // without JOINTS_0, a joint index out of range, a NaN weight, more than 8 influences (a third
 // set; a set of 5 components), an invalid skeleton (a cycle), a palette forced into uniforms
-// that does not fit. Then a valid mesh with an all-zero-weight vertex draws, warns and counts it.
+// that does not fit. Then a valid mesh with an all-zero-weight vertex draws, warns and counts it,
+// and vtkSkeletonAnimationPlayer finds a clip's time through the mapper's skeleton port.
 #include "ArmatureGPUSkinningTest.h"
 
+#include "../../../Examples/Common/ArmatureSeedArm.h"
 #include "../../../Examples/Common/ArmatureSyntheticCharacter.h"
+
+#include "vtkSkeletonAnimationPlayer.h"
 
 #include "vtkSkinnedPolyDataMapper.h"
 
@@ -258,6 +262,36 @@ int TestSkinnedPolyDataMapperErrors(int, char*[])
       messages.Warnings.find("all-zero weights") == std::string::npos)
     {
       std::printf("FAIL: a valid mesh with an unweighted vertex\n");
+      ++failures;
+    }
+  }
+
+  // A window with only a GPU-skinned arm: the player finds the clip's time through the mapper's
+  // skeleton port (the mesh port has no time).
+  {
+    vtkSmartPointer<vtkSkeletonBuilder> arm = armature::example::MakeArmSkeleton();
+    vtkSmartPointer<vtkKeyframeAnimation> wave =
+      armature::example::MakeArmAnimation(arm->GetOutputPort());
+    vtkNew<vtkSkinnedPolyDataMapper> mapper;
+    mapper->SetInputData(armature::example::MakeArmMesh(true));
+    mapper->SetSkeletonConnection(wave->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    vtkNew<vtkRenderWindow> armWindow;
+    armWindow->SetSize(64, 48);
+    vtkNew<vtkRenderer> armRenderer;
+    armRenderer->AddActor(actor);
+    armWindow->AddRenderer(armRenderer);
+    vtkNew<vtkSkeletonAnimationPlayer> player;
+    player->SetRenderWindow(armWindow);
+    const bool animated = player->UpdateTimeInformation();
+    double range[2];
+    player->GetTimeRange(range);
+    std::printf("player through the skeleton port: animated %d, range [%g, %g]\n", animated,
+      range[0], range[1]);
+    if (!animated || range[0] != 0.0 || range[1] != 2.0)
+    {
+      std::printf("FAIL: the player did not find the clip through the skeleton port\n");
       ++failures;
     }
   }
