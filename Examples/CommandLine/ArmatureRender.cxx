@@ -11,6 +11,7 @@
 #include "vtkSkeletonRepresentation.h"
 #include "vtkSkinWeightColoring.h"
 #include "vtkSkinWeightRepresentation.h"
+#include "vtkSkinnedPolyDataMapper.h"
 #include "vtkSkinningFilter.h"
 #include "vtkGLTFCharacterReader.h"
 
@@ -19,6 +20,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkCompositeDataGeometryFilter.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCompositePolyDataMapper2.h"
@@ -54,7 +56,8 @@ namespace
 const char* const RenderUsage =
   "usage: armature render [FILE | MESH.vtp|.vtu SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
   "                       [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels]\n"
-  "                       [--weights JOINT | --dominant] [--clip K|NAME] -o OUT.png\n";
+  "                       [--weights JOINT | --dominant] [--clip K|NAME]\n"
+  "                       [--method linear|dualquat] [--gpu] -o OUT.png\n";
 
 /// What is drawn: a mesh (skinned, or none) and a skeleton, and where time comes from.
 struct Scene
@@ -62,6 +65,9 @@ struct Scene
   std::string Description;
   vtkSmartPointer<vtkAlgorithm> TimeSource;
   vtkSmartPointer<vtkAlgorithm> MeshSource; ///< output 0: the skinned mesh, or null
+  vtkSmartPointer<vtkSkinningFilter> Skinning; ///< the CPU skinning (MeshSource), or null
+  vtkSmartPointer<vtkAlgorithm> BindMesh;     ///< the mesh before skinning, or null
+  int BindMeshPort = 0;
   vtkSmartPointer<vtkAlgorithm> SkeletonSource;
   int SkeletonPort = 0;
   double LeafBoneLength = 0.5;
@@ -104,6 +110,8 @@ void SeedArm(Scene& scene)
   scene.Description = "the seed arm";
   scene.TimeSource = animation;
   scene.MeshSource = skinning;
+  scene.Skinning = skinning;
+  scene.BindMesh = skinning->GetInputAlgorithm(0, 0);
   scene.SkeletonSource = animation;
   scene.LeafBoneLength = example::ArmLeafBoneLength;
   scene.Keep.push_back(skeleton);
@@ -163,6 +171,8 @@ std::string LoadScene(const std::vector<std::string>& files,
     scene.Description = vtksys::SystemTools::GetFilenameName(file);
     scene.TimeSource = skinning;
     scene.MeshSource = skinning;
+    scene.Skinning = skinning;
+    scene.BindMesh = reader;
     scene.SkeletonSource = reader;
     scene.SkeletonPort = 1;
     scene.Reader = reader;
@@ -212,6 +222,8 @@ std::string LoadScene(const std::vector<std::string>& files,
   scene.Description = vtksys::SystemTools::GetFilenameName(file);
   scene.TimeSource = skinning;
   scene.MeshSource = skinning;
+  scene.Skinning = skinning;
+  scene.BindMesh = skinning->GetInputAlgorithm(0, 0);
   scene.SkeletonSource = skeletonReader;
   return std::string();
 }
@@ -253,8 +265,9 @@ int Render(int argc, char** argv)
   Arguments args;
   std::string error = args.Parse(argc,
     argv,
-    { "-o", "--time", "--frames", "--fps", "--movie", "--size", "--weights", "--clip" },
-    { "--skeleton", "--labels", "--dominant" });
+    { "-o", "--time", "--frames", "--fps", "--movie", "--size", "--weights", "--clip",
+      "--method" },
+    { "--skeleton", "--labels", "--dominant", "--gpu" });
   const bool anyOutput = args.Has("-o") || args.Has("--frames") || args.Has("--movie");
   if (error.empty() && args.Positional.size() > 2)
   {
@@ -271,6 +284,15 @@ int Render(int argc, char** argv)
   if (error.empty() && args.Has("--weights") && args.Has("--dominant"))
   {
     error = "--weights and --dominant are exclusive";
+  }
+  if (error.empty() && args.Has("--gpu") && (args.Has("--weights") || args.Has("--dominant")))
+  {
+    error = "--gpu draws the skin itself; --weights and --dominant colour the CPU-skinned mesh";
+  }
+  int method = vtkSkinningFilter::LINEAR;
+  if (error.empty() && args.Has("--method"))
+  {
+    ParseSkinningMethod(args.Get("--method"), method, error);
   }
   int width = 800, height = 600;
   if (error.empty() && args.Has("--size") && !ParseSize(args.Get("--size"), width, height))
@@ -311,6 +333,15 @@ int Render(int argc, char** argv)
   {
     return Fail("render", "--weights and --dominant need a skinned mesh, not a skeleton alone");
   }
+  const bool gpu = args.Has("--gpu");
+  if (gpu && !scene.MeshSource)
+  {
+    return Fail("render", "--gpu skins a mesh: give a character or a mesh with its skeleton");
+  }
+  if (scene.Skinning)
+  {
+    scene.Skinning->SetMethod(method); // every vtkSkinningFilter of the scene
+  }
   const bool drawSkeleton = args.Has("--skeleton") || args.Has("--labels") || !scene.MeshSource;
 
   vtkNew<vtkRenderWindow> window;
@@ -331,6 +362,12 @@ int Render(int argc, char** argv)
   vtkNew<vtkDataSetSurfaceFilter> surface;
   vtkNew<vtkCompositePolyDataMapper2> meshMapper;
   vtkNew<vtkActor> mesh;
+  // --gpu: the bind-pose surface (blocks merged into one polydata, the influence arrays kept)
+  // drawn by vtkSkinnedPolyDataMapper with the scene's skeleton.
+  vtkNew<vtkCompositeDataGeometryFilter> bindBlocks;
+  vtkNew<vtkDataSetSurfaceFilter> bindSurface;
+  vtkNew<vtkSkinnedPolyDataMapper> gpuMapper;
+  vtkNew<vtkPolyData> bindMesh;
   const double meshOpacity = drawSkeleton ? (weights ? 0.55 : 0.35) : 1.0;
   if (scene.MeshSource && weights)
   {
@@ -359,6 +396,33 @@ int Render(int argc, char** argv)
     meshMapper->SetInputConnection(surface->GetOutputPort());
     meshMapper->ScalarVisibilityOff();
     mesh->SetMapper(meshMapper);
+    if (gpu)
+    {
+      vtkAlgorithmOutput* bind = scene.BindMesh->GetOutputPort(scene.BindMeshPort);
+      if (scene.Reader)
+      {
+        bindBlocks->SetInputConnection(bind);
+        bind = bindBlocks->GetOutputPort();
+      }
+      bindSurface->SetInputConnection(bind);
+      // The bind pose does not change with time: hand the mapper a copy, so the reader's
+      // re-execution at every time step does not re-upload the mesh.
+      bindSurface->Update();
+      if (errors.Failed())
+      {
+        return Fail("render", errors.Message("cannot read the input"));
+      }
+      bindMesh->DeepCopy(bindSurface->GetOutput());
+      gpuMapper->SetInputData(bindMesh);
+      gpuMapper->SetSkeletonConnection(scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
+      gpuMapper->SetMethod(method == vtkSkinningFilter::DUAL_QUATERNION
+          ? vtkSkinnedPolyDataMapper::DUAL_QUATERNION
+          : vtkSkinnedPolyDataMapper::LINEAR);
+      gpuMapper->ScalarVisibilityOff();
+      errors.Watch(gpuMapper);
+      mesh->SetMapper(gpuMapper);
+      scene.Description += ", skinned on the GPU";
+    }
     vtkProperty* p = mesh->GetProperty();
     p->SetColor(0.85, 0.78, 0.72);
     p->SetSpecular(0.25);
@@ -415,6 +479,7 @@ int Render(int argc, char** argv)
   const bool allFrames = args.Has("--frames") || args.Has("--movie");
 
   // One camera for every frame: the bounds over the times shown (sampled when there are many),
+  // from the CPU-skinned mesh also with --gpu (exact, so both draw with the same camera),
   // seen from the front (+z, y up, as glTF characters face) a little from the side and above.
   vtkBoundingBox box;
   const int frames = player->GetNumberOfFrames();

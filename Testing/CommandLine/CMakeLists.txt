@@ -28,3 +28,10 @@ target_link_libraries(TestArmatureIKCLI PRIVATE
 add_test(NAME Armature.CLI.IK
   COMMAND TestArmatureIKCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-ik-temp")
+# `armature render --method` and `--gpu`: pictures compared with vtkImageDifference (needs a
+# display: ctest under xvfb-run).
+add_executable(TestArmatureRenderCLI TestArmatureRenderCLI.cxx)
+target_link_libraries(TestArmatureRenderCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::IOXML)
+add_test(NAME Armature.CLI.RenderGPUAndMethod
+  COMMAND TestArmatureRenderCLI $<TARGET_FILE:armature> "${CMAKE_CURRENT_BINARY_DIR}/cli-render-temp")
