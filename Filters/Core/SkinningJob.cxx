@@ -39,7 +39,6 @@ using simd::FastPointers;
 using simd::IsInteger;
 using simd::IsReal;
 using simd::MakeFastPointers;
-using simd::MaxFastJoints;
 using simd::MaxFastSets;
 using simd::SkinPartial;
 using simd::WithFastTypes;
@@ -328,8 +327,9 @@ const double* LayOutPalette(Span<const Affine34<double>> palette, std::vector<do
 {
   const std::size_t n = palette.size();
   storage.resize(16 * (n + 1) + 8);
-  double* out = reinterpret_cast<double*>(
-    (reinterpret_cast<std::uintptr_t>(storage.data()) + 63) & ~std::uintptr_t(63));
+  // Skip to the first 64-byte boundary (doubles are 8-byte aligned: at most 7 of them).
+  const std::size_t misalignment = reinterpret_cast<std::uintptr_t>(storage.data()) % 64;
+  double* out = storage.data() + (64 - misalignment) % 64 / sizeof(double);
   for (std::size_t j = 0; j < n; ++j)
   {
     std::copy(palette[j].m, palette[j].m + 12, out + 16 * j);
