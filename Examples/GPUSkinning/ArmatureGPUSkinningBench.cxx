@@ -1,0 +1,230 @@
+// armature-gpu-skinning-bench: frames per second playing a large character, skinned on the CPU
+// (vtkSkinningFilter -> vtkPolyDataMapper: skin, then upload the skinned points and normals
+// every frame) versus in the vertex shader (vtkSkinnedPolyDataMapper: the bind pose uploaded
+// once, only the joint palette per frame), off screen, in one process and one window size.
+//
+//   armature-gpu-skinning-bench [--vertices N] [--joints J] [--frames F] [--size WxH]
+//                               [--method linear|dualquat] [--quick]
+//
+// The character is the synthetic tentacle (Examples/Common/ArmatureSyntheticCharacter.h): J
+// joints (default 200) playing a travelling wave, about N vertices (default 1M) with 4
+// influences each. Every frame sets a new time through vtkSkeletonAnimationPlayer (so the
+// skeleton is re-posed and, on the CPU path, the mesh re-skinned), renders and waits for the
+// frame to complete; the first frame (uploads, shader compilation) is timed apart. A third run
+// draws the bind pose with a plain vtkPolyDataMapper (no skinning at all): the renderer's own
+// bound. Prints the OpenGL renderer and one line per run:
+// "<path>: F frames in S s = X fps (first frame Y ms)".
+#include "ArmatureSyntheticCharacter.h"
+
+#include "vtkSkeletonAnimationPlayer.h"
+#include "vtkSkinnedPolyDataMapper.h"
+#include "vtkSkinningFilter.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTimerLog.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace
+{
+
+int Usage(const char* error)
+{
+  std::cerr << "usage: armature-gpu-skinning-bench [--vertices N] [--joints J] [--frames F] "
+               "[--size WxH] [--method linear|dualquat] [--quick]\n";
+  if (error)
+  {
+    std::cerr << "armature-gpu-skinning-bench: error: " << error << "\n";
+  }
+  return 2;
+}
+
+// The OpenGL renderer line of the window's capabilities report.
+std::string Renderer(vtkRenderWindow* window)
+{
+  std::istringstream report(window->ReportCapabilities());
+  std::string line;
+  while (std::getline(report, line))
+  {
+    if (line.find("OpenGL renderer string") != std::string::npos)
+    {
+      return line.substr(line.find(':') + 1);
+    }
+  }
+  return " unknown";
+}
+
+struct Timing
+{
+  double First = 0; // s
+  double Rest = 0;  // s, frames 2..F
+};
+
+Timing Play(vtkRenderWindow* window, vtkRenderer* renderer, int frames, double period)
+{
+  Timing t;
+  for (int f = 0; f < frames; ++f)
+  {
+    const double start = vtkTimerLog::GetUniversalTime();
+    vtkSkeletonAnimationPlayer::SetRendererTime(renderer, period * f / frames);
+    window->Render();
+    window->WaitForCompletion();
+    const double seconds = vtkTimerLog::GetUniversalTime() - start;
+    (f == 0 ? t.First : t.Rest) += seconds;
+  }
+  return t;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  double vertices = 1.0e6;
+  int joints = 200, frames = 30, width = 800, height = 600;
+  bool dualQuaternion = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const bool value = i + 1 < argc;
+    if (a == "--quick")
+    {
+      vertices = 2.0e4;
+      joints = 50;
+      frames = 4;
+      width = 200;
+      height = 150;
+    }
+    else if (a == "--vertices" && value)
+    {
+      vertices = std::atof(argv[++i]);
+    }
+    else if (a == "--joints" && value)
+    {
+      joints = std::atoi(argv[++i]);
+    }
+    else if (a == "--frames" && value)
+    {
+      frames = std::atoi(argv[++i]);
+    }
+    else if (a == "--size" && value)
+    {
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2)
+      {
+        return Usage("--size expects WxH");
+      }
+    }
+    else if (a == "--method" && value)
+    {
+      const std::string m = argv[++i];
+      if (m != "linear" && m != "dualquat")
+      {
+        return Usage(("--method must be linear or dualquat, not '" + m + "'").c_str());
+      }
+      dualQuaternion = m == "dualquat";
+    }
+    else
+    {
+      return Usage(("unknown argument '" + a + "'").c_str());
+    }
+  }
+  if (!(vertices >= 1000) || joints < 2 || joints > 60000 || frames < 2 || width < 16 ||
+    height < 16)
+  {
+    return Usage("need --vertices >= 1000, --joints in [2, 60000], --frames >= 2");
+  }
+
+  // About `vertices` vertices: 64 sides, rings spread over the joints.
+  armature::example::TentacleShape shape;
+  shape.Joints = joints;
+  shape.JointLength = 0.5;
+  shape.Radius = 0.4;
+  shape.Sides = 64;
+  shape.RingsPerJoint = std::max(1, static_cast<int>(std::lround(vertices / (64.0 * joints))));
+  shape.Influences = 4;
+  const double period = 2.0;
+  vtkSmartPointer<vtkSkeletonBuilder> skeleton = armature::example::MakeTentacleSkeleton(shape);
+  vtkSmartPointer<vtkKeyframeAnimation> clip =
+    armature::example::MakeTentacleWave(skeleton->GetOutputPort(), shape, 4.0, period, 60.0);
+  vtkSmartPointer<vtkPolyData> mesh = armature::example::MakeTentacleMesh(shape);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.18, 0.2, 0.24);
+  window->AddRenderer(renderer);
+
+  vtkNew<vtkSkinningFilter> skinning;
+  skinning->SetInputData(mesh);
+  skinning->SetSkeletonConnection(clip->GetOutputPort());
+  skinning->SetMethod(dualQuaternion ? vtkSkinningFilter::DUAL_QUATERNION : vtkSkinningFilter::LINEAR);
+  vtkNew<vtkPolyDataMapper> cpuMapper;
+  cpuMapper->SetInputConnection(skinning->GetOutputPort());
+  cpuMapper->ScalarVisibilityOff();
+  vtkNew<vtkSkinnedPolyDataMapper> gpuMapper;
+  gpuMapper->SetInputData(mesh);
+  gpuMapper->SetSkeletonConnection(clip->GetOutputPort());
+  gpuMapper->SetMethod(dualQuaternion ? vtkSkinnedPolyDataMapper::DUAL_QUATERNION
+                                      : vtkSkinnedPolyDataMapper::LINEAR);
+  gpuMapper->ScalarVisibilityOff();
+  vtkNew<vtkPolyDataMapper> staticMapper; // the bind pose, no skinning: the renderer's bound
+  staticMapper->SetInputData(mesh);
+  staticMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> cpu, gpu, still;
+  cpu->SetMapper(cpuMapper);
+  gpu->SetMapper(gpuMapper);
+  still->SetMapper(staticMapper);
+  cpu->GetProperty()->SetColor(0.55, 0.75, 0.95);
+  gpu->SetProperty(cpu->GetProperty());
+  still->SetProperty(cpu->GetProperty());
+  renderer->AddActor(cpu);
+  renderer->AddActor(gpu);
+  renderer->AddActor(still);
+
+  // One camera for both: the mesh's extent over the clip (x along the chain, the wave in y).
+  const double length = shape.Joints * shape.JointLength;
+  renderer->GetActiveCamera()->SetFocalPoint(0.5 * length, 0, 0);
+  renderer->GetActiveCamera()->SetPosition(0.5 * length, 0, 1.1 * length);
+  renderer->ResetCameraClippingRange(-0.2 * length, 1.2 * length, -0.8 * length, 0.8 * length,
+    -0.8 * length, 0.8 * length);
+
+  std::cout << "character: " << mesh->GetNumberOfPoints() << " vertices, "
+            << mesh->GetNumberOfPolys() << " triangles, " << shape.Joints << " joints, "
+            << shape.Influences << " influences, " << (dualQuaternion ? "dual quaternions" : "linear")
+            << "; " << frames << " frames at " << width << "x" << height << "\n";
+  gpu->SetVisibility(0);
+  still->SetVisibility(0);
+  window->Render();
+  std::cout << "renderer:" << Renderer(window) << "\n";
+  const char* names[3] = { "CPU vtkSkinningFilter", "GPU vtkSkinnedPolyDataMapper",
+    "static bind pose, no skinning (the renderer's bound)" };
+  for (int path = 0; path < 3; ++path)
+  {
+    cpu->SetVisibility(path == 0);
+    gpu->SetVisibility(path == 1);
+    still->SetVisibility(path == 2);
+    const Timing t = Play(window, renderer, frames, period);
+    const double fps = (frames - 1) / t.Rest;
+    std::printf("%s: %d frames in %.3f s = %.2f fps (first frame %.0f ms)\n", names[path],
+      frames - 1, t.Rest, fps, 1000.0 * t.First);
+    if (path == 1 && gpuMapper->GetNumberOfJoints() != shape.Joints)
+    {
+      std::cerr << "armature-gpu-skinning-bench: error: the GPU mapper did not draw\n";
+      return 1;
+    }
+  }
+  return 0;
+}
