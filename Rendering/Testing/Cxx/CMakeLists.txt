@@ -17,6 +17,7 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkinnedPolyDataMapperManyJoints.cxx
   TestSkinnedPolyDataMapperRiggedFigure.cxx
   TestSkinnedPolyDataMapperErrors.cxx,NO_VALID
+  TestSkinnedPolyDataMapperOptions.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkArmatureRenderingCxxTests tests RENDERING_FACTORY)
 target_compile_definitions(vtkArmatureRenderingCxxTests PRIVATE
