@@ -1,7 +1,7 @@
 // Private to Filters/Core: the pieces the SIMD skinning kernels share (SkinningJob's linear
 // blend, DualQuaternionSkinningJob's dual quaternions): the "fast-path" layout test, typed
 // pointers, the zero-padded partial groups at the ends of a range, and the AVX2 helpers that
-// deinterleave, transform and store vertex streams. Not installed, no VTK, no GLM.
+// deinterleave, transform and store vertex streams, and their AVX-512 counterparts. Not installed, no VTK, no GLM.
 #ifndef ArmatureSkinningSimd_h
 #define ArmatureSkinningSimd_h
 
@@ -562,6 +562,335 @@ inline std::size_t Count(int bits)
 }
 
 } // namespace avx2
+
+/// Whether the CPU has AVX-512 F, DQ, VL, BW and FMA (read once).
+bool CpuHasAvx512();
+
+#define ARMATURE_TARGET_AVX512                                                                     \
+  __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")))
+
+namespace avx512
+{
+
+// 16 joint indices (4 vertices) as 32-bit lanes (unsigned 32-bit ones keep their bits).
+ARMATURE_TARGET_AVX512 inline __m512i Joints16(const std::uint8_t* j)
+{
+  return _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(j)));
+}
+ARMATURE_TARGET_AVX512 inline __m512i Joints16(const std::int8_t* j)
+{
+  return _mm512_cvtepi8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(j)));
+}
+ARMATURE_TARGET_AVX512 inline __m512i Joints16(const std::uint16_t* j)
+{
+  return _mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(j)));
+}
+ARMATURE_TARGET_AVX512 inline __m512i Joints16(const std::int16_t* j)
+{
+  return _mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(j)));
+}
+ARMATURE_TARGET_AVX512 inline __m512i Joints16(const std::int32_t* j)
+{
+  return _mm512_loadu_si512(j);
+}
+ARMATURE_TARGET_AVX512 inline __m512i Joints16(const std::uint32_t* j)
+{
+  return _mm512_loadu_si512(j);
+}
+
+// 16 weights (4 vertices) in double, 2 vertices per vector; returns the non-zero mask
+// (unordered: a NaN weight is kept, as the reference keeps it).
+ARMATURE_TARGET_AVX512 inline __mmask16 Weights16(const float* w, __m512d& lo, __m512d& hi)
+{
+  const __m512 f = _mm512_loadu_ps(w);
+  lo = _mm512_cvtps_pd(_mm512_castps512_ps256(f));
+  hi = _mm512_cvtps_pd(_mm512_extractf32x8_ps(f, 1));
+  return _mm512_cmp_ps_mask(f, _mm512_setzero_ps(), _CMP_NEQ_UQ);
+}
+ARMATURE_TARGET_AVX512 inline __mmask16 Weights16(const double* w, __m512d& lo, __m512d& hi)
+{
+  lo = _mm512_loadu_pd(w);
+  hi = _mm512_loadu_pd(w + 8);
+  const unsigned a = _mm512_cmp_pd_mask(lo, _mm512_setzero_pd(), _CMP_NEQ_UQ);
+  const unsigned b = _mm512_cmp_pd_mask(hi, _mm512_setzero_pd(), _CMP_NEQ_UQ);
+  return static_cast<__mmask16>(a | (b << 8));
+}
+
+ARMATURE_TARGET_AVX512 inline void Store(float* p, __m512 v)
+{
+  _mm512_storeu_ps(p, v);
+}
+ARMATURE_TARGET_AVX512 inline void Store(float* p, __m256 v)
+{
+  _mm256_storeu_ps(p, v);
+}
+ARMATURE_TARGET_AVX512 inline void Store(double* p, __m512d v)
+{
+  _mm512_storeu_pd(p, v);
+}
+
+// 8 interleaved xyz vectors to x, y, z across the vertices (double), and back.
+ARMATURE_TARGET_AVX512 inline void Load3(const float* p, __m512d& x, __m512d& y, __m512d& z)
+{
+  const __m512 a = _mm512_loadu_ps(p);                            // floats 0..15
+  const __m512 b = _mm512_castps256_ps512(_mm256_loadu_ps(p + 16)); // floats 16..23
+  const __m512i ix = _mm512_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21, 0, 0, 0, 0, 0, 0, 0, 0);
+  const __m512i iy = _mm512_setr_epi32(1, 4, 7, 10, 13, 16, 19, 22, 0, 0, 0, 0, 0, 0, 0, 0);
+  const __m512i iz = _mm512_setr_epi32(2, 5, 8, 11, 14, 17, 20, 23, 0, 0, 0, 0, 0, 0, 0, 0);
+  x = _mm512_cvtps_pd(_mm512_castps512_ps256(_mm512_permutex2var_ps(a, ix, b)));
+  y = _mm512_cvtps_pd(_mm512_castps512_ps256(_mm512_permutex2var_ps(a, iy, b)));
+  z = _mm512_cvtps_pd(_mm512_castps512_ps256(_mm512_permutex2var_ps(a, iz, b)));
+}
+
+ARMATURE_TARGET_AVX512 inline void Store3(float* p, __m512d x, __m512d y, __m512d z)
+{
+  const __m512 xy =
+    _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtpd_ps(x)), _mm512_cvtpd_ps(y), 1);
+  const __m512 zz = _mm512_castps256_ps512(_mm512_cvtpd_ps(z));
+  // x_v at v, y_v at 8 + v, z_v at 16 + v.
+  const __m512i i0 = _mm512_setr_epi32(0, 8, 16, 1, 9, 17, 2, 10, 18, 3, 11, 19, 4, 12, 20, 5);
+  const __m512i i1 = _mm512_setr_epi32(13, 21, 6, 14, 22, 7, 15, 23, 0, 0, 0, 0, 0, 0, 0, 0);
+  Store(p, _mm512_permutex2var_ps(xy, i0, zz));
+  Store(p + 16, _mm512_castps512_ps256(_mm512_permutex2var_ps(xy, i1, zz)));
+}
+
+ARMATURE_TARGET_AVX512 inline void Load3(const double* p, __m512d& x, __m512d& y, __m512d& z)
+{
+  const __m512d a = _mm512_loadu_pd(p);
+  const __m512d b = _mm512_loadu_pd(p + 8);
+  const __m512d c = _mm512_loadu_pd(p + 16);
+  x = _mm512_mask_permutexvar_pd(
+    _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), b), 0xC0,
+    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 2, 5), c);
+  y = _mm512_mask_permutexvar_pd(
+    _mm512_permutex2var_pd(a, _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), b), 0xE0,
+    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 3, 6), c);
+  z = _mm512_mask_permutexvar_pd(
+    _mm512_permutex2var_pd(a, _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), b), 0xE0,
+    _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 4, 7), c);
+}
+
+ARMATURE_TARGET_AVX512 inline void Store3(double* p, __m512d x, __m512d y, __m512d z)
+{
+  // x_v at v, y_v at 8 + v of (x, y); then z where it belongs.
+  const __m512d a = _mm512_mask_permutexvar_pd(
+    _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), y), 0x24,
+    _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0), z);
+  const __m512d b = _mm512_mask_permutexvar_pd(
+    _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), y), 0x49,
+    _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0), z);
+  const __m512d c = _mm512_mask_permutexvar_pd(
+    _mm512_permutex2var_pd(x, _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), y), 0x92,
+    _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7), z);
+  Store(p, a);
+  Store(p + 8, b);
+  Store(p + 16, c);
+}
+
+// 8 xyzw vectors (tangents): w is carried as raw bits and stored back unchanged.
+ARMATURE_TARGET_AVX512 inline void Load4(
+  const float* p, __m512d& x, __m512d& y, __m512d& z, __m512d& w)
+{
+  const __m512 a = _mm512_loadu_ps(p);
+  const __m512 b = _mm512_loadu_ps(p + 16);
+  const __m512i i = _mm512_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28, 0, 0, 0, 0, 0, 0, 0, 0);
+  const __m512i one = _mm512_set1_epi32(1);
+  const __m512 xf = _mm512_permutex2var_ps(a, i, b);
+  const __m512 yf = _mm512_permutex2var_ps(a, _mm512_add_epi32(i, one), b);
+  const __m512 zf = _mm512_permutex2var_ps(a, _mm512_add_epi32(i, _mm512_add_epi32(one, one)), b);
+  const __m512 wf = _mm512_permutex2var_ps(a, _mm512_add_epi32(i, _mm512_set1_epi32(3)), b);
+  x = _mm512_cvtps_pd(_mm512_castps512_ps256(xf));
+  y = _mm512_cvtps_pd(_mm512_castps512_ps256(yf));
+  z = _mm512_cvtps_pd(_mm512_castps512_ps256(zf));
+  w = _mm512_castps_pd(wf); // the low 8 floats
+}
+
+ARMATURE_TARGET_AVX512 inline void Store4(
+  float* p, __m512d x, __m512d y, __m512d z, __m512d w)
+{
+  const __m512 xy =
+    _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtpd_ps(x)), _mm512_cvtpd_ps(y), 1);
+  const __m512 zw = _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtpd_ps(z)),
+    _mm512_castps512_ps256(_mm512_castpd_ps(w)), 1);
+  // x_v at v, y_v at 8 + v of xy; z_v at 16 + v, w_v at 24 + v of zw.
+  const __m512i i0 = _mm512_setr_epi32(0, 8, 16, 24, 1, 9, 17, 25, 2, 10, 18, 26, 3, 11, 19, 27);
+  const __m512i i1 = _mm512_add_epi32(i0, _mm512_set1_epi32(4));
+  Store(p, _mm512_permutex2var_ps(xy, i0, zw));
+  Store(p + 16, _mm512_permutex2var_ps(xy, i1, zw));
+}
+
+ARMATURE_TARGET_AVX512 inline __m512d Gather4(
+  __m512d a, __m512d b, __m512d c, __m512d d, int component)
+{
+  // Component `component` of the 8 xyzw vectors a (vertices 0, 1), b (2, 3), c, d.
+  const __m512i i = _mm512_add_epi64(
+    _mm512_setr_epi64(0, 4, 8, 12, 0, 4, 8, 12), _mm512_set1_epi64(component));
+  return _mm512_mask_blend_pd(0xF0, _mm512_permutex2var_pd(a, i, b), _mm512_permutex2var_pd(c, i, d));
+}
+
+ARMATURE_TARGET_AVX512 inline void Load4(
+  const double* p, __m512d& x, __m512d& y, __m512d& z, __m512d& w)
+{
+  const __m512d a = _mm512_loadu_pd(p), b = _mm512_loadu_pd(p + 8), c = _mm512_loadu_pd(p + 16),
+                d = _mm512_loadu_pd(p + 24);
+  x = Gather4(a, b, c, d, 0);
+  y = Gather4(a, b, c, d, 1);
+  z = Gather4(a, b, c, d, 2);
+  w = Gather4(a, b, c, d, 3);
+}
+
+ARMATURE_TARGET_AVX512 inline void Store4(
+  double* p, __m512d x, __m512d y, __m512d z, __m512d w)
+{
+  // Output vector q holds vertices 2q, 2q+1: (x y z w x y z w).
+  for (int q = 0; q < 4; ++q)
+  {
+    const __m512i ixy = _mm512_add_epi64(
+      _mm512_setr_epi64(0, 8, 0, 0, 1, 9, 0, 0), _mm512_set1_epi64(2 * q));
+    const __m512i izw = _mm512_add_epi64(
+      _mm512_setr_epi64(0, 0, 0, 8, 0, 0, 1, 9), _mm512_set1_epi64(2 * q));
+    const __m512d v = _mm512_mask_blend_pd(0xCC, _mm512_permutex2var_pd(x, ixy, y),
+      _mm512_permutex2var_pd(z, izw, w));
+    Store(p + 8 * q, v);
+  }
+}
+
+ARMATURE_TARGET_AVX512 inline void Normalize(__m512d& x, __m512d& y, __m512d& z)
+{
+  const __m512d len2 = _mm512_fmadd_pd(z, z, _mm512_fmadd_pd(y, y, _mm512_mul_pd(x, x)));
+  const __m512d one = _mm512_set1_pd(1.0);
+  const __mmask8 positive = _mm512_cmp_pd_mask(len2, _mm512_setzero_pd(), _CMP_GT_OQ);
+  const __m512d inv = _mm512_mask_div_pd(one, positive, one, _mm512_sqrt_pd(len2));
+  x = _mm512_mul_pd(x, inv);
+  y = _mm512_mul_pd(y, inv);
+  z = _mm512_mul_pd(z, inv);
+}
+
+// In-register 8x8 transpose: r[v] holds entries 0..7 of vertex v; afterwards r[e] holds entry
+// e of the 8 vertices.
+ARMATURE_TARGET_AVX512 inline void Transpose8(__m512d r[8])
+{
+  __m512d u[8], s[8];
+  for (int i = 0; i < 4; ++i)
+  {
+    u[2 * i] = _mm512_unpacklo_pd(r[2 * i], r[2 * i + 1]);     // e0 e2 e4 e6 of v, v+1
+    u[2 * i + 1] = _mm512_unpackhi_pd(r[2 * i], r[2 * i + 1]); // e1 e3 e5 e7
+  }
+  // s[0] = (01:e0, 01:e4, 23:e0, 23:e4), s[1] = (01:e2, 01:e6, 23:e2, 23:e6), s[2], s[3] for
+  // e1/e5, e3/e7; s[4..7] the same for vertices 4..7.
+  for (int h = 0; h < 2; ++h)
+  {
+    s[4 * h] = _mm512_shuffle_f64x2(u[4 * h], u[4 * h + 2], 0x88);
+    s[4 * h + 1] = _mm512_shuffle_f64x2(u[4 * h], u[4 * h + 2], 0xDD);
+    s[4 * h + 2] = _mm512_shuffle_f64x2(u[4 * h + 1], u[4 * h + 3], 0x88);
+    s[4 * h + 3] = _mm512_shuffle_f64x2(u[4 * h + 1], u[4 * h + 3], 0xDD);
+  }
+  r[0] = _mm512_shuffle_f64x2(s[0], s[4], 0x88);
+  r[4] = _mm512_shuffle_f64x2(s[0], s[4], 0xDD);
+  r[2] = _mm512_shuffle_f64x2(s[1], s[5], 0x88);
+  r[6] = _mm512_shuffle_f64x2(s[1], s[5], 0xDD);
+  r[1] = _mm512_shuffle_f64x2(s[2], s[6], 0x88);
+  r[5] = _mm512_shuffle_f64x2(s[2], s[6], 0xDD);
+  r[3] = _mm512_shuffle_f64x2(s[3], s[7], 0x88);
+  r[7] = _mm512_shuffle_f64x2(s[3], s[7], 0xDD);
+}
+
+// r[v] (4 entries of vertex v, v = 0..7) to out[e] (entry e of the 8 vertices, e = 0..3).
+ARMATURE_TARGET_AVX512 inline void Transpose8x4(const __m256d r[8], __m512d out[4])
+{
+  __m512d lo[2], hi[2];
+  for (int h = 0; h < 2; ++h)
+  {
+    // (v, v+1) pairs 4h..4h+3: e0 e2 pairs and e1 e3 pairs, two pairs of vertices per vector.
+    const __m256d l0 = _mm256_unpacklo_pd(r[4 * h], r[4 * h + 1]);     // a0 b0 a2 b2
+    const __m256d h0 = _mm256_unpackhi_pd(r[4 * h], r[4 * h + 1]);     // a1 b1 a3 b3
+    const __m256d l1 = _mm256_unpacklo_pd(r[4 * h + 2], r[4 * h + 3]); // c0 d0 c2 d2
+    const __m256d h1 = _mm256_unpackhi_pd(r[4 * h + 2], r[4 * h + 3]); // c1 d1 c3 d3
+    lo[h] = _mm512_insertf64x4(_mm512_castpd256_pd512(l0), l1, 1); // ab:e0 ab:e2 cd:e0 cd:e2
+    hi[h] = _mm512_insertf64x4(_mm512_castpd256_pd512(h0), h1, 1); // ab:e1 ab:e3 cd:e1 cd:e3
+  }
+  out[0] = _mm512_shuffle_f64x2(lo[0], lo[1], 0x88);
+  out[2] = _mm512_shuffle_f64x2(lo[0], lo[1], 0xDD);
+  out[1] = _mm512_shuffle_f64x2(hi[0], hi[1], 0x88);
+  out[3] = _mm512_shuffle_f64x2(hi[0], hi[1], 0xDD);
+}
+
+// Transforms the points, normals and tangents of the 8 vertices at p by their blends b.
+template <class J, class W, class T>
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(
+  const FastConstants& c, const FastPointers<J, W, T>& p, const __m512d b[12])
+{
+  const __m512d zero = _mm512_setzero_pd();
+  __m512d x, y, z;
+  Load3(p.PointsIn, x, y, z);
+  {
+    const __m512d px = _mm512_add_pd(
+      _mm512_fmadd_pd(b[2], z, _mm512_fmadd_pd(b[1], y, _mm512_mul_pd(b[0], x))), b[3]);
+    const __m512d py = _mm512_add_pd(
+      _mm512_fmadd_pd(b[6], z, _mm512_fmadd_pd(b[5], y, _mm512_mul_pd(b[4], x))), b[7]);
+    const __m512d pz = _mm512_add_pd(
+      _mm512_fmadd_pd(b[10], z, _mm512_fmadd_pd(b[9], y, _mm512_mul_pd(b[8], x))), b[11]);
+    Store3(p.PointsOut, px, py, pz);
+  }
+  if (p.NormalsIn)
+  {
+    Load3(p.NormalsIn, x, y, z);
+    // Cofactor columns c1 x c2, c2 x c0, c0 x c1 of the linear part (columns c_i = b[i], b[4+i],
+    // b[8+i]).
+    const __m512d ax = _mm512_fmsub_pd(b[5], b[10], _mm512_mul_pd(b[9], b[6]));
+    const __m512d ay = _mm512_fmsub_pd(b[9], b[2], _mm512_mul_pd(b[1], b[10]));
+    const __m512d az = _mm512_fmsub_pd(b[1], b[6], _mm512_mul_pd(b[5], b[2]));
+    const __m512d bx = _mm512_fmsub_pd(b[6], b[8], _mm512_mul_pd(b[10], b[4]));
+    const __m512d by = _mm512_fmsub_pd(b[10], b[0], _mm512_mul_pd(b[2], b[8]));
+    const __m512d bz = _mm512_fmsub_pd(b[2], b[4], _mm512_mul_pd(b[6], b[0]));
+    const __m512d cx = _mm512_fmsub_pd(b[4], b[9], _mm512_mul_pd(b[8], b[5]));
+    const __m512d cy = _mm512_fmsub_pd(b[8], b[1], _mm512_mul_pd(b[0], b[9]));
+    const __m512d cz = _mm512_fmsub_pd(b[0], b[5], _mm512_mul_pd(b[4], b[1]));
+    const __m512d det =
+      _mm512_fmadd_pd(b[8], az, _mm512_fmadd_pd(b[4], ay, _mm512_mul_pd(b[0], ax)));
+    const __mmask8 flip = _mm512_cmp_pd_mask(det, zero, _CMP_LT_OQ);
+    const __m512d sign = _mm512_set1_pd(-0.0);
+    __m512d nx = _mm512_fmadd_pd(cx, z, _mm512_fmadd_pd(bx, y, _mm512_mul_pd(ax, x)));
+    __m512d ny = _mm512_fmadd_pd(cy, z, _mm512_fmadd_pd(by, y, _mm512_mul_pd(ay, x)));
+    __m512d nz = _mm512_fmadd_pd(cz, z, _mm512_fmadd_pd(bz, y, _mm512_mul_pd(az, x)));
+    nx = _mm512_mask_xor_pd(nx, flip, nx, sign);
+    ny = _mm512_mask_xor_pd(ny, flip, ny, sign);
+    nz = _mm512_mask_xor_pd(nz, flip, nz, sign);
+    Normalize(nx, ny, nz);
+    Store3(p.NormalsOut, nx, ny, nz);
+  }
+  if (p.TangentsIn)
+  {
+    __m512d w = zero;
+    if (c.TangentComponents == 4)
+    {
+      Load4(p.TangentsIn, x, y, z, w);
+    }
+    else
+    {
+      Load3(p.TangentsIn, x, y, z);
+    }
+    __m512d tx = _mm512_fmadd_pd(b[2], z, _mm512_fmadd_pd(b[1], y, _mm512_mul_pd(b[0], x)));
+    __m512d ty = _mm512_fmadd_pd(b[6], z, _mm512_fmadd_pd(b[5], y, _mm512_mul_pd(b[4], x)));
+    __m512d tz = _mm512_fmadd_pd(b[10], z, _mm512_fmadd_pd(b[9], y, _mm512_mul_pd(b[8], x)));
+    Normalize(tx, ty, tz);
+    if (c.TangentComponents == 4)
+    {
+      Store4(p.TangentsOut, tx, ty, tz, w);
+    }
+    else
+    {
+      Store3(p.TangentsOut, tx, ty, tz);
+    }
+  }
+}
+
+inline std::size_t Count(__mmask8 m)
+{
+  return static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(m)));
+}
+
+} // namespace avx512
 
 #endif // ARMATURE_SKINNING_X86
 

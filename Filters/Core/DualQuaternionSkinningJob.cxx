@@ -434,7 +434,7 @@ void ApplyTangents(const VertexStream& s, std::size_t first, std::size_t count, 
   }
 }
 
-// --- The AVX2 kernel (rigid palettes, fast-path layout) -----------------------------------
+// --- The AVX2 kernel (rigid palettes, fast-path layout) -------------------------------------
 //
 // Four vertices per step, one per lane, in double precision like the reference:
 //  1. Prepare: per set, the indices and weights are loaded and checked as in SkinningJob's
@@ -679,6 +679,231 @@ ARMATURE_TARGET_AVX2 std::size_t Run(
 
 } // namespace dqavx2
 
+// --- The AVX-512 kernel: the same steps, 8 vertices per step ----------------------------------
+// Each vertex's real and dual parts accumulate as one 8-double vector (one fused multiply-add
+// per influence); the 8 vertices' blends are then transposed in registers.
+namespace dqavx512
+{
+
+using namespace ::armature::simd::avx512;
+using dqavx2::JointShift;
+using simd::FastConstants;
+using simd::FastPointers;
+using simd::MaxFastSets;
+
+struct Prepared
+{
+  alignas(64) std::uint32_t Offsets[MaxFastSets][32]; ///< bytes in the SIMD palette
+  alignas(64) double Weights[MaxFastSets][32];        ///< rejected influences: +0
+  std::uint32_t First[8];                             ///< first kept influence (or joint #J)
+  __mmask8 Single = 0;                                ///< bit v: all kept on one joint
+  __mmask8 None = 0;                                  ///< bit v: no kept influence
+};
+
+template <class J, class W, class T>
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
+  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+{
+  const std::size_t numberOfSets = c.NumberOfSets;
+  const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
+  unsigned kept[8] = {}; // bit 4 s + k: influence k of set s is kept
+  for (std::size_t s = 0; s < numberOfSets; ++s)
+  {
+    for (int h = 0; h < 2; ++h) // vertices 4h .. 4h + 3
+    {
+      const __m512i j = Joints16(p.Joints[s] + 16 * h);
+      __m512d lo, hi;
+      const __mmask16 nonZero = Weights16(p.Weights[s] + 16 * h, lo, hi);
+      const __mmask16 keep = _mm512_mask_cmplt_epu32_mask(nonZero, j, limit);
+      _mm512_store_pd(out.Weights[s] + 16 * h, _mm512_maskz_mov_pd(static_cast<__mmask8>(keep), lo));
+      _mm512_store_pd(
+        out.Weights[s] + 16 * h + 8, _mm512_maskz_mov_pd(static_cast<__mmask8>(keep >> 8), hi));
+      _mm512_store_si512(out.Offsets[s] + 16 * h,
+        _mm512_slli_epi32(_mm512_mask_mov_epi32(limit, keep, j), JointShift));
+      for (int v = 0; v < 4; ++v)
+      {
+        kept[4 * h + v] |= ((static_cast<unsigned>(keep) >> (4 * v)) & 0xFu) << (4 * s);
+      }
+    }
+  }
+  unsigned single = 0, none = 0;
+  for (int v = 0; v < 8; ++v)
+  {
+    if (!kept[v])
+    {
+      out.First[v] = c.NumberOfJoints << JointShift;
+      none |= 1u << v;
+      continue;
+    }
+    const int i = __builtin_ctz(kept[v]);
+    const std::uint32_t first = out.Offsets[i >> 2][4 * v + (i & 3)];
+    out.First[v] = first;
+    const __m128i f = _mm_set1_epi32(static_cast<int>(first));
+    unsigned same = 0;
+    for (std::size_t s = 0; s < numberOfSets; ++s)
+    {
+      const __m128i o = _mm_load_si128(reinterpret_cast<const __m128i*>(out.Offsets[s] + 4 * v));
+      same |= static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(o, f))))
+        << (4 * s);
+    }
+    single |= (kept[v] & ~same) == 0 ? 1u << v : 0u;
+  }
+  out.Single = static_cast<__mmask8>(single);
+  out.None = static_cast<__mmask8>(none);
+}
+
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Blend(
+  const FastConstants& c, const Prepared& in, __m512d b[12])
+{
+  const __m256d zero4 = _mm256_setzero_pd();
+  const __m256d signBit = _mm256_set1_pd(-0.0);
+  __m512d qe[8]; // per vertex: blended real (lanes 0-3) and dual (4-7) parts
+  alignas(32) double signedWeights[4];
+  for (int v = 0; v < 8; ++v)
+  {
+    const __m256d r0 = _mm256_load_pd(reinterpret_cast<const double*>(c.Palette + in.First[v]));
+    __m512d acc = _mm512_setzero_pd();
+    for (std::size_t s = 0; s < c.NumberOfSets; ++s)
+    {
+      __m512d m[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        m[k] = _mm512_load_pd(reinterpret_cast<const double*>(c.Palette + in.Offsets[s][4 * v + k]));
+      }
+      // <r0, r_k> for k = 0..3, as in the AVX2 kernel.
+      const __m256d h01 = _mm256_hadd_pd(_mm256_mul_pd(r0, _mm512_castpd512_pd256(m[0])),
+        _mm256_mul_pd(r0, _mm512_castpd512_pd256(m[1])));
+      const __m256d h23 = _mm256_hadd_pd(_mm256_mul_pd(r0, _mm512_castpd512_pd256(m[2])),
+        _mm256_mul_pd(r0, _mm512_castpd512_pd256(m[3])));
+      const __m256d dots = _mm256_add_pd(
+        _mm256_permute2f128_pd(h01, h23, 0x20), _mm256_permute2f128_pd(h01, h23, 0x31));
+      const __m256d flip = _mm256_and_pd(_mm256_cmp_pd(dots, zero4, _CMP_LT_OQ), signBit);
+      _mm256_store_pd(signedWeights, _mm256_xor_pd(_mm256_load_pd(in.Weights[s] + 4 * v), flip));
+      for (int k = 0; k < 4; ++k)
+      {
+        acc = _mm512_fmadd_pd(_mm512_set1_pd(signedWeights[k]), m[k], acc);
+      }
+    }
+    qe[v] = acc;
+  }
+  Transpose8(qe); // qe[e]: component e (x y z w of the real part, then of the dual) of 8 vertices
+  const __m512d one = _mm512_set1_pd(1.0);
+  const __m512d two = _mm512_set1_pd(2.0);
+  const __m512d n2 = _mm512_fmadd_pd(qe[3], qe[3],
+    _mm512_fmadd_pd(qe[2], qe[2], _mm512_fmadd_pd(qe[1], qe[1], _mm512_mul_pd(qe[0], qe[0]))));
+  const __m512d inv = _mm512_div_pd(one, _mm512_sqrt_pd(_mm512_mask_mov_pd(n2, in.None, one)));
+  const __m512d x = _mm512_mul_pd(qe[0], inv), y = _mm512_mul_pd(qe[1], inv),
+                z = _mm512_mul_pd(qe[2], inv), w = _mm512_mul_pd(qe[3], inv);
+  const __m512d ex = _mm512_mul_pd(qe[4], inv), ey = _mm512_mul_pd(qe[5], inv),
+                ez = _mm512_mul_pd(qe[6], inv), ew = _mm512_mul_pd(qe[7], inv);
+  const __m512d xx = _mm512_mul_pd(x, x), yy = _mm512_mul_pd(y, y), zz = _mm512_mul_pd(z, z);
+  const __m512d xy = _mm512_mul_pd(x, y), xz = _mm512_mul_pd(x, z), yz = _mm512_mul_pd(y, z);
+  const __m512d wx = _mm512_mul_pd(w, x), wy = _mm512_mul_pd(w, y), wz = _mm512_mul_pd(w, z);
+  b[0] = _mm512_fnmadd_pd(two, _mm512_add_pd(yy, zz), one);
+  b[1] = _mm512_mul_pd(two, _mm512_sub_pd(xy, wz));
+  b[2] = _mm512_mul_pd(two, _mm512_add_pd(xz, wy));
+  b[4] = _mm512_mul_pd(two, _mm512_add_pd(xy, wz));
+  b[5] = _mm512_fnmadd_pd(two, _mm512_add_pd(xx, zz), one);
+  b[6] = _mm512_mul_pd(two, _mm512_sub_pd(yz, wx));
+  b[8] = _mm512_mul_pd(two, _mm512_sub_pd(xz, wy));
+  b[9] = _mm512_mul_pd(two, _mm512_add_pd(yz, wx));
+  b[10] = _mm512_fnmadd_pd(two, _mm512_add_pd(xx, yy), one);
+  b[3] = _mm512_mul_pd(two,
+    _mm512_add_pd(_mm512_fmsub_pd(w, ex, _mm512_mul_pd(ew, x)),
+      _mm512_fmsub_pd(y, ez, _mm512_mul_pd(z, ey))));
+  b[7] = _mm512_mul_pd(two,
+    _mm512_add_pd(_mm512_fmsub_pd(w, ey, _mm512_mul_pd(ew, y)),
+      _mm512_fmsub_pd(z, ex, _mm512_mul_pd(x, ez))));
+  b[11] = _mm512_mul_pd(two,
+    _mm512_add_pd(_mm512_fmsub_pd(w, ez, _mm512_mul_pd(ew, z)),
+      _mm512_fmsub_pd(x, ey, _mm512_mul_pd(y, ex))));
+  if (in.Single)
+  {
+    // The joints' matrices: rows 0-1 at doubles 8..15 of the SIMD joint, row 2 at 16..19.
+    __m512d r01[8];
+    __m256d r2[8];
+    for (int v = 0; v < 8; ++v)
+    {
+      const double* m = reinterpret_cast<const double*>(c.Palette + in.First[v]);
+      r01[v] = _mm512_load_pd(m + 8);
+      r2[v] = _mm256_load_pd(m + 16);
+    }
+    Transpose8(r01);
+    __m512d row2[4];
+    Transpose8x4(r2, row2);
+    for (int e = 0; e < 8; ++e)
+    {
+      b[e] = _mm512_mask_mov_pd(b[e], in.Single, r01[e]);
+    }
+    for (int e = 0; e < 4; ++e)
+    {
+      b[8 + e] = _mm512_mask_mov_pd(b[8 + e], in.Single, row2[e]);
+    }
+  }
+  if (in.None)
+  {
+    const __m512d zero = _mm512_setzero_pd();
+    for (int i = 0; i < 12; ++i)
+    {
+      b[i] = _mm512_mask_mov_pd(b[i], in.None, (i == 0 || i == 5 || i == 10) ? one : zero);
+    }
+  }
+}
+
+template <class J, class W, class T>
+struct GroupFunction
+{
+  ARMATURE_TARGET_AVX512 std::size_t operator()(
+    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  {
+    Prepared prepared;
+    Prepare(c, p, prepared);
+    __m512d b[12];
+    Blend(c, prepared, b);
+    Apply(c, p, b);
+    return Count(prepared.None);
+  }
+};
+
+template <class J, class W, class T>
+ARMATURE_TARGET_AVX512 std::size_t Run(
+  const DualQuaternionSkinningJob& job, std::size_t begin, std::size_t end)
+{
+  FastConstants c;
+  c.Palette = reinterpret_cast<const char*>(job.Palette->Simd.data());
+  c.NumberOfJoints = static_cast<std::uint32_t>(job.Palette->Joints.size());
+  c.NumberOfSets = job.Influences.size();
+  c.TangentComponents = job.Tangents.Components;
+  const FastPointers<J, W, T> base = simd::MakeFastPointers<J, W, T>(job);
+  const GroupFunction<J, W, T> group;
+  const int tc = c.TangentComponents;
+  std::size_t zero = 0;
+  std::size_t v = begin;
+  const std::size_t head = std::min(end, (begin + 7) & ~std::size_t(7));
+  if (v < head)
+  {
+    zero += simd::SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), head - v, group);
+    v = head;
+  }
+  for (; v + 8 <= end; v += 8)
+  {
+    const FastPointers<J, W, T> p = base.At(v, c.NumberOfSets, tc);
+    Prepared prepared;
+    Prepare(c, p, prepared);
+    __m512d b[12];
+    Blend(c, prepared, b);
+    Apply(c, p, b);
+    zero += Count(prepared.None);
+  }
+  if (v < end)
+  {
+    zero += simd::SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), end - v, group);
+  }
+  return zero;
+}
+
+} // namespace dqavx512
+
 #endif // ARMATURE_SKINNING_X86
 
 std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
@@ -844,18 +1069,36 @@ SkinningKernel DualQuaternionSkinningJob::SelectedKernel() const
   const DualQuaternionPalette* palette = this->Palette;
   if (requested == SkinningKernel::Reference || !palette || !palette->AllRigid ||
     palette->Simd.size() != palette->Joints.size() + 1 ||
-    !simd::FastLayoutEligible(*this, palette->Joints.size()) ||
-    !IsSkinningKernelAvailable(SkinningKernel::AVX2))
+    !simd::FastLayoutEligible(*this, palette->Joints.size()))
   {
     return SkinningKernel::Reference;
   }
-  return SkinningKernel::AVX2;
+  // A forced kernel the CPU lacks falls back as Auto would.
+  if (requested != SkinningKernel::Auto && IsSkinningKernelAvailable(requested))
+  {
+    return requested;
+  }
+  for (SkinningKernel k : { SkinningKernel::AVX512, SkinningKernel::AVX2 })
+  {
+    if (IsSkinningKernelAvailable(k))
+    {
+      return k;
+    }
+  }
+  return SkinningKernel::Reference;
 }
 
 std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) const
 {
 #if ARMATURE_SKINNING_X86
-  if (begin < end && this->SelectedKernel() == SkinningKernel::AVX2)
+  const SkinningKernel kernel = begin < end ? this->SelectedKernel() : SkinningKernel::Reference;
+  if (kernel == SkinningKernel::AVX512)
+  {
+    return simd::WithFastTypes(*this, [&](auto j, auto w, auto t) {
+      return dqavx512::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
+    });
+  }
+  if (kernel == SkinningKernel::AVX2)
   {
     return simd::WithFastTypes(*this, [&](auto j, auto w, auto t) {
       return dqavx2::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);

@@ -87,10 +87,10 @@ void BindPositions(Span<const Mat4> inverseBind, std::vector<Vec3>& out);
 ///
 /// Kernels: palettes whose joints are all rigid, in SkinningJob's fast-path layout (4-component
 /// sets of 8/16/32-bit indices, one weight type, normals and tangents of the points' type),
-/// run an AVX2 + FMA kernel (4 vertices per step) on CPUs that have it, detected at run time;
-/// anything else runs the reference path. They agree to a few ulps (fused multiply-adds and
-/// the order of the quaternion dot products differ). `Kernel` or ARMATURE_SKINNING_KERNEL
-/// forces one as for SkinningJob (a request for AVX512 runs AVX2: there is no AVX-512 DQS).
+/// run an AVX-512 (8 vertices per step) or AVX2 + FMA (4) kernel on CPUs that have them,
+/// detected at run time; anything else runs the reference path. They agree to a few ulps
+/// (fused multiply-adds and the order of the quaternion dot products differ). `Kernel` or
+/// ARMATURE_SKINNING_KERNEL forces one as for SkinningJob.
 ///
 /// Accuracy: computed in double precision and rounded once when stored. For rigid skeletons
 /// the result is the exact DQS; for joints with scale or shear it is the two-phase
@@ -109,7 +109,7 @@ struct DualQuaternionSkinningJob
   /// "" when the job is well formed (non-null arrays, supported types and components).
   std::string Validate() const;
 
-  /// The kernel Run uses for this job on this CPU: Reference or AVX2.
+  /// The kernel Run uses for this job on this CPU (never Auto).
   SkinningKernel SelectedKernel() const;
 
   /// Skins vertices [begin, end). Thread-safe for disjoint ranges. Returns the number of

@@ -1,4 +1,4 @@
-// The SIMD skinning kernels (linear: AVX2, AVX-512; dual quaternions: AVX2) against the
+// The SIMD skinning kernels (AVX2, AVX-512; linear and dual quaternions) against the
 // generic Reference paths.
 //
 // Every kernel is forced in turn through SkinningJob::Kernel (a kernel this CPU lacks is
@@ -725,10 +725,10 @@ std::vector<Mat4> RandomRigid(std::mt19937& rng, int joints)
 }
 
 template <class J, class W, class T>
-void CompareDualQuaternionKernels(unsigned seed, int sets, bool normals, bool tangents,
-  int tangentComponents)
+void CompareDualQuaternionKernels(SkinningKernel kernel, unsigned seed, int sets, bool normals,
+  bool tangents, int tangentComponents)
 {
-  SCOPED_TRACE(::testing::Message() << "DQS seed " << seed << " J " << sizeof(J) << " W "
+  SCOPED_TRACE(::testing::Message() << "DQS " << SkinningKernelName(kernel) << " seed " << seed << " J " << sizeof(J) << " W "
                                     << sizeof(W) << " T " << sizeof(T) << " sets " << sets);
   std::mt19937 rng(seed);
   const int joints = 20 + static_cast<int>(seed % 40);
@@ -773,8 +773,8 @@ void CompareDualQuaternionKernels(unsigned seed, int sets, bool normals, bool ta
   ASSERT_EQ(refJob.SelectedKernel(), SkinningKernel::Reference);
   ref.Zero = refJob.Run(0, mesh.Vertices);
   EXPECT_GT(ref.Zero, 0u);
-  const DualQuaternionSkinningJob job = makeJob(fast, SkinningKernel::AVX2);
-  ASSERT_EQ(job.SelectedKernel(), SkinningKernel::AVX2) << "the fast path was not taken";
+  const DualQuaternionSkinningJob job = makeJob(fast, kernel);
+  ASSERT_EQ(job.SelectedKernel(), kernel) << "the fast path was not taken";
   const std::size_t cuts[] = { 0, 1, 6, 7, 250, 613, 614, 1001, mesh.Vertices };
   for (std::size_t i = 0; i + 1 < sizeof(cuts) / sizeof(cuts[0]); ++i)
   {
@@ -819,18 +819,23 @@ void CompareDualQuaternionKernels(unsigned seed, int sets, bool normals, bool ta
 
 } // namespace
 
-TEST(SkinningFastPath, DualQuaternionKernelMatchesTheReference)
+TEST(SkinningFastPath, DualQuaternionKernelsMatchTheReference)
 {
-  if (!IsSkinningKernelAvailable(SkinningKernel::AVX2))
+  for (SkinningKernel k : FastKernels)
   {
-    GTEST_SKIP() << "no AVX2 on this CPU";
+    if (!IsSkinningKernelAvailable(k))
+    {
+      std::cout << "[          ] DQS " << SkinningKernelName(k) << ": not available on this CPU\n";
+      continue;
+    }
+    CompareDualQuaternionKernels<std::uint16_t, float, float>(k, 70, 1, true, false, 3);
+    CompareDualQuaternionKernels<std::uint8_t, float, float>(k, 71, 2, true, true, 4);
+    CompareDualQuaternionKernels<std::int32_t, double, float>(k, 72, 1, false, true, 3);
+    CompareDualQuaternionKernels<std::uint16_t, float, double>(k, 73, 3, true, true, 4);
+    CompareDualQuaternionKernels<std::int16_t, double, double>(k, 74, 4, true, false, 3);
+    CompareDualQuaternionKernels<std::uint32_t, float, float>(k, 75, 2, true, true, 3);
+    CompareDualQuaternionKernels<std::int8_t, float, double>(k, 76, 1, true, true, 4);
   }
-  CompareDualQuaternionKernels<std::uint16_t, float, float>(70, 1, true, false, 3);
-  CompareDualQuaternionKernels<std::uint8_t, float, float>(71, 2, true, true, 4);
-  CompareDualQuaternionKernels<std::int32_t, double, float>(72, 1, false, true, 3);
-  CompareDualQuaternionKernels<std::uint16_t, float, double>(73, 3, true, true, 4);
-  CompareDualQuaternionKernels<std::int16_t, double, double>(74, 4, true, false, 3);
-  CompareDualQuaternionKernels<std::uint32_t, float, float>(75, 2, true, true, 3);
 }
 
 TEST(SkinningFastPath, DualQuaternionKernelSelection)
@@ -849,15 +854,21 @@ TEST(SkinningFastPath, DualQuaternionKernelSelection)
   job.Palette = &rigid;
   job.Influences = mesh.InfluenceSets;
   job.Points = { mesh.Points.data(), out.data(), ScalarType::Float32, 3 };
-  const SkinningKernel fast =
-    IsSkinningKernelAvailable(SkinningKernel::AVX2) ? SkinningKernel::AVX2 : SkinningKernel::Reference;
+  SkinningKernel best = SkinningKernel::Reference;
+  for (SkinningKernel k : FastKernels)
+  {
+    best = IsSkinningKernelAvailable(k) ? k : best;
+  }
   const char* env = std::getenv("ARMATURE_SKINNING_KERNEL");
   if (!env || !*env)
   {
-    EXPECT_EQ(job.SelectedKernel(), fast);
+    EXPECT_EQ(job.SelectedKernel(), best);
   }
-  job.Kernel = SkinningKernel::AVX512; // no AVX-512 DQS kernel: the AVX2 one
-  EXPECT_EQ(job.SelectedKernel(), fast);
+  for (SkinningKernel k : FastKernels) // forced; one the CPU lacks falls back as Auto would
+  {
+    job.Kernel = k;
+    EXPECT_EQ(job.SelectedKernel(), IsSkinningKernelAvailable(k) ? k : best);
+  }
   job.Kernel = SkinningKernel::Reference;
   EXPECT_EQ(job.SelectedKernel(), SkinningKernel::Reference);
   job.Kernel = SkinningKernel::AVX2;
