@@ -625,7 +625,7 @@ int main(int argc, char* argv[])
   {
     sizes = { only };
   }
-  const int steps = quick || only ? 5 : 15;
+  const int steps = quick || only ? 10 : 20; // best step of these: robust to a noisy machine
   const int vtkRuns = quick || only ? 1 : 3;
   const vtkIdType pipelineVertices = only ? only : 1000000;
   const int pipelineSteps = quick || only ? 20 : 100;
