@@ -28,6 +28,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -171,6 +173,9 @@ struct vtkSkinnedPolyDataMapper::vtkInternals
   int Components[2] = { 0, 0 };
   std::vector<Box> JointBoxes; // bind-pose vertices each joint influences
   Box RestBox;                 // vertices without weights
+  // Bind-pose boxes of the vertices each pair of joints shares ((a << 32) | b, a < b), for the
+  // dual-quaternion bounds.
+  std::vector<std::pair<std::uint64_t, Box>> PairBoxes;
   double MinWeightSum = 1.0, MaxWeightSum = 1.0;
   int MappedSets = 0; // JOINTS_s/WEIGHTS_s mapped to vertex attributes
 
@@ -306,12 +311,17 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
   this->RestBox = Box();
   this->MinWeightSum = VTK_DOUBLE_MAX;
   this->MaxWeightSum = 0.0;
+  std::unordered_map<std::uint64_t, Box> pairs;
+  std::uint64_t lastKey = ~std::uint64_t(0);
+  Box* lastBox = nullptr;
   std::vector<double> joints(8), weights(8);
+  std::array<std::uint32_t, 8> distinct{};
   for (vtkIdType v = 0; v < n; ++v)
   {
     double p[3];
     mesh->GetPoint(v, p);
     double sum = 0.0;
+    int count = 0;
     for (std::size_t s = 0; s < sets.size(); ++s)
     {
       arrays[2 * s]->GetTuple(v, joints.data());
@@ -320,9 +330,29 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
       {
         if (weights[k] != 0.0)
         {
-          this->JointBoxes[static_cast<std::size_t>(joints[k])].Add(p);
+          const auto j = static_cast<std::uint32_t>(joints[k]);
+          this->JointBoxes[j].Add(p);
           sum += weights[k];
+          if (std::find(distinct.begin(), distinct.begin() + count, j) == distinct.begin() + count)
+          {
+            distinct[count++] = j;
+          }
         }
+      }
+    }
+    for (int a = 0; a < count; ++a)
+    {
+      for (int b = a + 1; b < count; ++b)
+      {
+        const std::uint32_t lo = std::min(distinct[a], distinct[b]);
+        const std::uint32_t hi = std::max(distinct[a], distinct[b]);
+        const std::uint64_t key = (static_cast<std::uint64_t>(lo) << 32) | hi;
+        if (key != lastKey)
+        {
+          lastKey = key;
+          lastBox = &pairs[key]; // unordered_map: references stay valid
+        }
+        lastBox->Add(p);
       }
     }
     if (sum == 0.0)
@@ -339,6 +369,7 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
   {
     this->MinWeightSum = this->MaxWeightSum = 1.0;
   }
+  this->PairBoxes.assign(pairs.begin(), pairs.end());
   this->NumberOfSets = static_cast<int>(sets.size());
   this->Components[0] = sets[0].Components;
   this->Components[1] = sets.size() > 1 ? sets[1].Components : 0;
@@ -399,8 +430,48 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::BuildPalette(int method)
 void vtkSkinnedPolyDataMapper::vtkInternals::SkinnedBounds(
   int method, bool normalize, double bounds[6]) const
 {
+  const std::size_t joints = std::min(this->JointBoxes.size(), this->Skeleton.size());
+  // Dual quaternions: a vertex of two rigid joints a, b moves along the screw motion between
+  // its images S_a v and S_b v, which stays within half their distance of the segment joining
+  // them. That distance is convex in v, so its largest value over the shared vertices' box is
+  // at a corner: pad both joints' moved boxes by half of it. With more influences this is an
+  // estimate; joints with scale or shear also get their moved box's half-diagonal.
+  std::vector<double> pad;
+  if (method == vtkSkinnedPolyDataMapper::DUAL_QUATERNION)
+  {
+    pad.assign(joints, 0.0);
+    for (const auto& pair : this->PairBoxes)
+    {
+      const std::size_t a = static_cast<std::size_t>(pair.first >> 32);
+      const std::size_t b = static_cast<std::size_t>(pair.first & 0xffffffffu);
+      if (a >= joints || b >= joints)
+      {
+        continue;
+      }
+      const double* ma = this->Skeleton.Palette[a].m;
+      const double* mb = this->Skeleton.Palette[b].m;
+      const Box& box = pair.second;
+      double chord = 0.0;
+      for (int c = 0; c < 8; ++c)
+      {
+        const double p[3] = { (c & 1) ? box.Max[0] : box.Min[0], (c & 2) ? box.Max[1] : box.Min[1],
+          (c & 4) ? box.Max[2] : box.Min[2] };
+        double d2 = 0.0;
+        for (int row = 0; row < 3; ++row)
+        {
+          const double d = (ma[4 * row] - mb[4 * row]) * p[0] +
+            (ma[4 * row + 1] - mb[4 * row + 1]) * p[1] + (ma[4 * row + 2] - mb[4 * row + 2]) * p[2] +
+            (ma[4 * row + 3] - mb[4 * row + 3]);
+          d2 += d * d;
+        }
+        chord = std::max(chord, std::sqrt(d2));
+      }
+      pad[a] = std::max(pad[a], 0.5 * chord);
+      pad[b] = std::max(pad[b], 0.5 * chord);
+    }
+  }
   Box hull;
-  for (std::size_t j = 0; j < this->JointBoxes.size() && j < this->Skeleton.size(); ++j)
+  for (std::size_t j = 0; j < joints; ++j)
   {
     const Box& bind = this->JointBoxes[j];
     if (bind.Empty())
@@ -410,11 +481,15 @@ void vtkSkinnedPolyDataMapper::vtkInternals::SkinnedBounds(
     Box moved = bind.Moved(this->Skeleton.Palette[j].m);
     if (method == vtkSkinnedPolyDataMapper::DUAL_QUATERNION)
     {
-      const double pad = moved.HalfDiagonal();
+      double p = pad[j];
+      if (j < this->DualQuaternions.Joints.size() && !this->DualQuaternions.Joints[j].Rigid)
+      {
+        p = std::max(p, moved.HalfDiagonal());
+      }
       for (int i = 0; i < 3; ++i)
       {
-        moved.Min[i] -= pad;
-        moved.Max[i] += pad;
+        moved.Min[i] -= p;
+        moved.Max[i] += p;
       }
     }
     hull.Add(moved);

@@ -34,9 +34,13 @@
  * its skinning matrix and the boxes are merged (plus the rest positions of unweighted vertices).
  * For LINEAR with normalised weights every skinned vertex is a convex combination of its
  * joints' images, so the box contains the mesh; without normalisation the box is scaled by the
- * extreme weight sums. DUAL_QUATERNION rotates about a blended centre instead of averaging, so
- * each joint's moved box is padded by its half-diagonal (an estimate, checked against the CPU
- * result in the tests, not a proven bound).
+ * extreme weight sums. DUAL_QUATERNION moves a vertex along the screw motion between its
+ * joints' images instead of averaging them: each joint's moved box is padded by half the
+ * largest distance between its image and another joint's image of the vertices they share
+ * (taken at the corners of their shared bind-pose box), which contains that motion for
+ * vertices of two rigid joints; with more influences, and for joints with scale or shear
+ * (padded by their moved box's half-diagonal as well), it is an estimate, checked against the
+ * CPU result in the tests.
  *
  * Bad input is an error naming the array, the vertex or the joint, and nothing is drawn: no
  * skeleton connected, an invalid skeleton, missing or mismatched JOINTS_n/WEIGHTS_n, joint

@@ -4,7 +4,8 @@
 // mapper's bounds contain the CPU mesh (the un-normalised blend shrinks it toward the origin);
 // with it on (both), they agree again and the picture differs from the un-normalised one beyond
 // the threshold. Switching the GPU mapper between methods and palette storages at run time
-// rebuilds its shaders (each image equals the CPU filter's with the same settings).
+// rebuilds its shaders (each image equals the CPU filter's with the same settings). The
+// dual-quaternion bounds of a rigid and of a stretched pose contain the CPU mesh.
 #include "ArmatureGPUSkinningTest.h"
 
 #include "../../../Examples/Common/ArmatureSyntheticCharacter.h"
@@ -129,6 +130,28 @@ int TestSkinnedPolyDataMapperOptions(int, char*[])
   {
     std::printf("FAIL: storage %d\n", gpuMapper->GetPaletteStorageInUse());
     ok = false;
+  }
+  // Dual-quaternion bounds of rigid and of stretched poses (4 influences per vertex) contain
+  // the CPU filter's mesh.
+  skinning->SetMethodToDualQuaternion();
+  gpuMapper->SetMethodToDualQuaternion();
+  for (int stretched = 0; stretched < 2; ++stretched)
+  {
+    armature::example::PoseTentacle(skeleton, shape, 9.0, 4.0, stretched ? 5 : 0, 1.3);
+    window->Render();
+    skinning->Update();
+    gpuMapper->GetBounds(gpuBounds);
+    skinning->GetPolyDataOutput()->GetBounds(cpuBounds);
+    std::printf("dual quaternions, %s: GPU bounds [%g %g] [%g %g] [%g %g], CPU mesh [%g %g] "
+                "[%g %g] [%g %g]\n",
+      stretched ? "stretched" : "rigid", gpuBounds[0], gpuBounds[1], gpuBounds[2], gpuBounds[3],
+      gpuBounds[4], gpuBounds[5], cpuBounds[0], cpuBounds[1], cpuBounds[2], cpuBounds[3],
+      cpuBounds[4], cpuBounds[5]);
+    if (!armature_test::Contains(gpuBounds, cpuBounds, 1e-4))
+    {
+      std::printf("FAIL: the dual-quaternion bounds miss part of the mesh\n");
+      ok = false;
+    }
   }
   if (errors.Errors != 0)
   {
