@@ -904,6 +904,20 @@ void vtkSkinnedPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     this->ReportError(message.str());
     return;
   }
+  if (storage == TEXTURE_BUFFER)
+  {
+    GLint texels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+    if (texels > 0 && in.NumberOfVectors() > static_cast<std::size_t>(texels))
+    {
+      std::ostringstream message;
+      message << "the palette of " << joints << " joints needs " << in.NumberOfVectors()
+              << " texels, more than the " << texels << " of this OpenGL's texture buffers";
+      in.PaletteValid = false;
+      this->ReportError(message.str());
+      return;
+    }
+  }
   in.Storage = storage;
   std::ostringstream key;
   key << this->Method << ' ' << storage << ' '
