@@ -1050,6 +1050,12 @@ void vtkSkinnedPolyDataMapper::SetMapperShaderParameters(
   }
 }
 
+void vtkSkinnedPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  ++this->NumberOfMeshUploads;
+  this->Superclass::BuildBufferObjects(ren, act);
+}
+
 void vtkSkinnedPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -1063,4 +1069,5 @@ void vtkSkinnedPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PaletteStorageInUse: " << storage(this->PaletteStorageInUse) << "\n";
   os << indent << "NumberOfJoints: " << this->GetNumberOfJoints() << "\n";
   os << indent << "NumberOfZeroWeightVertices: " << this->NumberOfZeroWeightVertices << "\n";
+  os << indent << "NumberOfMeshUploads: " << this->NumberOfMeshUploads << "\n";
 }

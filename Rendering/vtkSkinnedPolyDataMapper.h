@@ -150,6 +150,13 @@ public:
   vtkGetMacro(NumberOfZeroWeightVertices, vtkIdType);
 
   /**
+   * How many times the mesh (points, normals, influences) was uploaded to vertex buffers:
+   * once, and again only when the mesh, the actor or a setting of the mapper changes (VTK
+   * rebuilds its buffers on any Modified), however often the pose does.
+   */
+  vtkGetMacro(NumberOfMeshUploads, int);
+
+  /**
    * Joints of the skeleton last used (0 before the first render or bounds request).
    */
   vtkIdType GetNumberOfJoints() const;
@@ -180,6 +187,7 @@ protected:
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(
     vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
 
   int Method = LINEAR;
   bool NormalizeWeights = true;
@@ -187,6 +195,7 @@ protected:
   int MaximumUniformJoints = 256;
   int PaletteStorageInUse = AUTOMATIC;
   vtkIdType NumberOfZeroWeightVertices = 0;
+  int NumberOfMeshUploads = 0;
 
 private:
   vtkSkinnedPolyDataMapper(const vtkSkinnedPolyDataMapper&) = delete;

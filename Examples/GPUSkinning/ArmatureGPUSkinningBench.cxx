@@ -225,6 +225,12 @@ int main(int argc, char* argv[])
       std::cerr << "armature-gpu-skinning-bench: error: the GPU mapper did not draw\n";
       return 1;
     }
+    if (path == 1 && gpuMapper->GetNumberOfMeshUploads() != 1)
+    {
+      std::cerr << "armature-gpu-skinning-bench: error: the GPU mapper uploaded the mesh "
+                << gpuMapper->GetNumberOfMeshUploads() << " times (expected once)\n";
+      return 1;
+    }
   }
   return 0;
 }

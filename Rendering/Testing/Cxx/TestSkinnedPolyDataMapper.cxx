@@ -4,8 +4,8 @@
 // bottom row. Asserts, rendered in the same window: the GPU image equals the CPU image within
 // the regression threshold; it differs from the bind pose, and the bottom row from linear
 // blending, beyond it (the checks can fail); the palette went to uniforms; the mapper's bounds
-// follow the pose and contain the CPU-skinned mesh; no errors. Then the regression baseline of
-// the GPU image.
+// follow the pose and contain the CPU-skinned mesh; the mesh is uploaded once whatever the
+// pose; no errors. Then the regression baseline of the GPU image.
 #include "ArmatureGPUSkinningTest.h"
 #include "ArmatureRenderingTestScenes.h"
 
@@ -128,6 +128,17 @@ int TestSkinnedPolyDataMapper(int argc, char* argv[])
   for (std::size_t k = 0; k < renderers.size(); ++k)
   {
     vtkSkeletonAnimationPlayer::SetRendererTime(renderers[k], times[k % 3]);
+  }
+  // Every pose change above (three times, the bind pose and back) re-uploaded the palette
+  // only: the mesh went to the vertex buffers once per mapper.
+  for (std::size_t k = 0; k < mappers.size(); ++k)
+  {
+    if (mappers[k]->GetNumberOfMeshUploads() != 1)
+    {
+      std::printf("FAIL: viewport %zu: the mesh was uploaded %d times\n", k,
+        mappers[k]->GetNumberOfMeshUploads());
+      ok = false;
+    }
   }
   // The method matters: the bottom row blended linearly is another picture (so a GPU path that
   // ignored the method would fail the comparison above).
