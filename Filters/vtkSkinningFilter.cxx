@@ -392,6 +392,7 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
 
   // Check the influences once per change of the arrays, not per time step.
   std::vector<std::pair<vtkDataArray*, vtkMTimeType>> key;
+  key.reserve(setArrays.size());
   for (vtkDataArray* a : setArrays)
   {
     key.emplace_back(a, a->GetMTime());

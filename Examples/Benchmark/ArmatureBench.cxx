@@ -203,7 +203,8 @@ Mesh MakeMesh(vtkIdType n, int k)
     for (vtkIdType v = begin; v < end; ++v)
     {
       const double a = 2 * 3.14159265358979 * static_cast<double>(v % RingVertices) / RingVertices;
-      const double t = (static_cast<double>(v / RingVertices) + 0.5) / static_cast<double>(rings) *
+      const vtkIdType ring = v / RingVertices;
+      const double t = (static_cast<double>(ring) + 0.5) / static_cast<double>(rings) *
         (ChainJoints - 1);
       p[3 * v] = static_cast<float>(std::cos(a));
       p[3 * v + 1] = static_cast<float>(std::sin(a));
@@ -432,6 +433,7 @@ LbsRow MeasureLbs(vtkIdType n, int k, int steps, int vtkRuns, const MemcpyResult
   {
     Pipeline dqs(mesh.Ours, vtkSkinningFilter::DUAL_QUATERNION);
     std::vector<double> times;
+    times.reserve(static_cast<std::size_t>(steps));
     for (int i = 0; i < steps; ++i)
     {
       times.push_back(dqs.Update());
