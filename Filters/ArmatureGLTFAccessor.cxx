@@ -1,8 +1,13 @@
 #include "ArmatureGLTFAccessor.h"
 
+#include "vtk_jsoncpp.h" // VTK::IOGeometry's JSON library, also behind vtkGLTFDocumentLoader
+
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 
 namespace armature
 {
@@ -194,7 +199,9 @@ std::string ViewBytes(const Loader::Model& model,
   return std::string();
 }
 
-/// Decodes `count` elements starting `offset` bytes into bufferView `view`.
+/// Decodes `count` elements starting `offset` bytes into bufferView `view` into `out`
+/// (resized to count x layout values once the range is known to lie inside the view, so a
+/// huge declared count costs no allocation).
 std::string ReadElements(const Loader::Model& model,
   int view,
   std::uint64_t offset,
@@ -204,7 +211,7 @@ std::string ReadElements(const Loader::Model& model,
   Loader::ComponentType type,
   bool normalized,
   const std::string& user,
-  double* out)
+  std::vector<double>& out)
 {
   const char* data = nullptr;
   std::size_t length = 0;
@@ -224,13 +231,16 @@ std::string ReadElements(const Loader::Model& model,
       " bytes but bufferView " + std::to_string(view) + " has a byteStride of " +
       std::to_string(stride);
   }
-  const std::uint64_t end = offset + (count - 1) * stride + layout.ElementBytes;
+  // count < 2^31 and stride, offset < 2^32: no overflow in 64 bits.
+  const std::uint64_t end =
+    count == 0 ? offset : offset + (count - 1) * stride + layout.ElementBytes;
   if (count == 0 || end > length)
   {
     return user + " reads bytes " + std::to_string(offset) + " to " + std::to_string(end) +
       " of bufferView " + std::to_string(view) + ", which has " + std::to_string(length) + " bytes";
   }
   const std::size_t size = ComponentSize(type);
+  out.assign(static_cast<std::size_t>(count) * layout.Columns * layout.Rows, 0.0);
   std::size_t k = 0;
   for (std::uint64_t i = 0; i < count; ++i)
   {
@@ -278,7 +288,6 @@ std::string ReadAccessor(const Loader::Model& model, int index, AccessorValues& 
   out.Type = a.Type;
   out.ComponentType = a.ComponentTypeValue;
   out.Normalized = a.Normalized;
-  out.Values.assign(out.Count * static_cast<std::size_t>(components), 0.0);
 
   if (a.BufferView >= 0)
   {
@@ -291,12 +300,26 @@ std::string ReadAccessor(const Loader::Model& model, int index, AccessorValues& 
       a.ComponentTypeValue,
       a.Normalized,
       label,
-      out.Values.data());
+      out.Values);
     if (!e.empty())
     {
       out = AccessorValues();
       return e;
     }
+  }
+  else
+  {
+    // No data in the file bounds this one: cap it (256 MB of values).
+    const std::uint64_t values =
+      static_cast<std::uint64_t>(a.Count) * static_cast<std::uint64_t>(components);
+    if (values > MaximumValuesWithoutBufferView)
+    {
+      out = AccessorValues();
+      return label + " has no bufferView and " + std::to_string(a.Count) +
+        " elements, more than the reader accepts (" +
+        std::to_string(MaximumValuesWithoutBufferView) + " values)";
+    }
+    out.Values.assign(static_cast<std::size_t>(values), 0.0);
   }
   // Without a bufferView the accessor is zeros, possibly overridden by sparse values.
   if (a.IsSparse)
@@ -318,8 +341,8 @@ std::string ReadAccessor(const Loader::Model& model, int index, AccessorValues& 
         " (expected UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT)";
     }
     const std::size_t count = static_cast<std::size_t>(s.Count);
-    std::vector<double> indices(count);
-    std::vector<double> values(count * static_cast<std::size_t>(components));
+    std::vector<double> indices;
+    std::vector<double> values;
     Layout scalar;
     scalar.ColumnBytes = scalar.ElementBytes = ComponentSize(it);
     // Sparse indices and values are tightly packed whatever the bufferView's stride.
@@ -332,7 +355,7 @@ std::string ReadAccessor(const Loader::Model& model, int index, AccessorValues& 
       it,
       false,
       sparse + " indices",
-      indices.data());
+      indices);
     if (e.empty())
     {
       e = ReadElements(model,
@@ -344,7 +367,7 @@ std::string ReadAccessor(const Loader::Model& model, int index, AccessorValues& 
         a.ComponentTypeValue,
         a.Normalized,
         sparse + " values",
-        values.data());
+        values);
     }
     for (std::size_t i = 0; e.empty() && i < count; ++i)
     {
@@ -365,6 +388,157 @@ std::string ReadAccessor(const Loader::Model& model, int index, AccessorValues& 
     {
       out = AccessorValues();
       return e;
+    }
+  }
+  return std::string();
+}
+
+namespace
+{
+
+bool ParseJson(const std::string& text, Json::Value& root)
+{
+  Json::CharReaderBuilder builder;
+  std::string errors;
+  std::istringstream in(text);
+  return Json::parseFromStream(builder, in, &root, &errors);
+}
+
+/// "" when `value` is absent, or an array of `count` numbers; else what it is.
+std::string FixedNumbers(const Json::Value& object, const char* key, Json::ArrayIndex count)
+{
+  const Json::Value& value = object[key];
+  if (value.isNull())
+  {
+    return std::string();
+  }
+  std::ostringstream problem;
+  problem << key << " must be an array of " << count << " numbers, ";
+  if (!value.isArray())
+  {
+    problem << "it is not an array";
+    return problem.str();
+  }
+  if (value.size() != count)
+  {
+    problem << "it has " << value.size() << " values";
+    return problem.str();
+  }
+  for (Json::ArrayIndex i = 0; i < count; ++i)
+  {
+    if (!value[i].isNumeric())
+    {
+      problem << "value " << i << " is not a number";
+      return problem.str();
+    }
+  }
+  return std::string();
+}
+
+} // namespace
+
+std::string CheckDocumentForLoader(const std::string& file, bool glb)
+{
+  std::ifstream in(file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (glb)
+  {
+    // Header (magic, version, length), then the first chunk: length, type "JSON", data.
+    auto u32 = [&text](std::size_t at)
+    {
+      std::uint32_t v = 0;
+      for (int k = 3; k >= 0; --k)
+      {
+        v = (v << 8) | static_cast<unsigned char>(text[at + static_cast<std::size_t>(k)]);
+      }
+      return v;
+    };
+    if (text.size() < 20 || u32(16) != 0x4E4F534Au || u32(12) > text.size() - 20)
+    {
+      return std::string();
+    }
+    text = text.substr(20, u32(12));
+  }
+  Json::Value root;
+  if (!ParseJson(text, root) || !root.isObject())
+  {
+    return std::string(); // the loader reports a document that is not a JSON object
+  }
+  const Json::Value& nodes = root["nodes"];
+  if (!nodes.isArray())
+  {
+    return std::string();
+  }
+  for (Json::ArrayIndex i = 0; i < nodes.size(); ++i)
+  {
+    const Json::Value& node = nodes[i];
+    if (!node.isObject())
+    {
+      continue;
+    }
+    std::string problem = FixedNumbers(node, "matrix", 16);
+    for (const auto& trs : { std::make_pair("translation", 3u), std::make_pair("rotation", 4u),
+           std::make_pair("scale", 3u) })
+    {
+      if (problem.empty())
+      {
+        problem = FixedNumbers(node, trs.first, trs.second);
+      }
+    }
+    if (!problem.empty())
+    {
+      std::ostringstream what;
+      what << "node " << i;
+      const Json::Value& name = node["name"];
+      if (name.isString())
+      {
+        what << " ('" << name.asString() << "')";
+      }
+      what << ": " << problem;
+      return what.str();
+    }
+  }
+  return std::string();
+}
+
+std::string CheckEmbeddedBufferLengths(const Loader::Model& model)
+{
+  Json::Value buffers;
+  if (!ParseJson(model.BufferMetaData, buffers) || !buffers.isArray())
+  {
+    return std::string();
+  }
+  for (Json::ArrayIndex i = 0; i < buffers.size(); ++i)
+  {
+    const Json::Value& buffer = buffers[i];
+    if (!buffer.isObject())
+    {
+      continue;
+    }
+    const Json::Value& uri = buffer["uri"];
+    const Json::Value& length = buffer["byteLength"];
+    if (!uri.isString() || !length.isNumeric())
+    {
+      continue;
+    }
+    const std::string text = uri.asString();
+    if (text.compare(0, 5, "data:") != 0)
+    {
+      continue; // an external file: the loader compares its size with byteLength first
+    }
+    // The loader decodes what follows the last comma.
+    const std::size_t comma = text.rfind(',');
+    const std::size_t base64 = comma == std::string::npos ? text.size() - 5 : text.size() - comma - 1;
+    const double capacity = 3.0 * static_cast<double>((base64 + 3) / 4);
+    const double declared = length.asDouble();
+    if (!(declared >= 1) || declared > capacity)
+    {
+      std::ostringstream what;
+      what.precision(17);
+      what << "buffer " << i << " declares a byteLength of " << declared
+           << (declared >= 1 ? "" : " (at least 1 is required)")
+           << " but its data URI holds at most " << capacity << " bytes";
+      return what.str();
     }
   }
   return std::string();

@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <string>
 #include <utility>
@@ -569,7 +570,16 @@ private:
     points->SetNumberOfPoints(static_cast<vtkIdType>(nv));
     for (std::size_t v = 0; v < nv; ++v)
     {
-      points->SetPoint(static_cast<vtkIdType>(v), &pos.Values[3 * v]);
+      const double* p = &pos.Values[3 * v];
+      // Finite as stored in the float points too (a double beyond FLT_MAX would become inf).
+      for (int c = 0; c < 3; ++c)
+      {
+        if (!std::isfinite(static_cast<float>(p[c])))
+        {
+          return label + " POSITION of vertex " + std::to_string(v) + " is NaN or infinite";
+        }
+      }
+      points->SetPoint(static_cast<vtkIdType>(v), p);
     }
     pd->SetPoints(points);
     std::string e = this->BuildCells(prim, nv, label, pd);
@@ -1027,9 +1037,48 @@ bool vtkGLTFCharacterReader::Load()
     vtkErrorMacro("cannot read glTF file '" << file << "': " << what);
     return false;
   };
-  if (!loader->LoadModelMetaDataFromFile(file) || !messages->Errors.empty())
+  // VTK's loader reads the JSON with jsoncpp, whose accessors throw on a value of the wrong
+  // type (a document that is an array, "nodes" an object, a count given as a string...):
+  // every loader call is guarded, and an exception is a read error.
+  std::string thrown;
+  auto guarded = [&thrown](auto&& call) -> bool
   {
-    return fail(messages->Errors.empty() ? "not a valid glTF 2.0 document" : messages->Joined());
+    try
+    {
+      return call();
+    }
+    catch (const std::exception& e)
+    {
+      thrown = e.what();
+    }
+    catch (...)
+    {
+      thrown = "unknown exception";
+    }
+    return false;
+  };
+  auto notGLTF = [&thrown]()
+  { return "not a valid glTF 2.0 document (" + thrown + ")"; };
+  std::string documentError;
+  if (!guarded(
+        [&]
+        {
+          documentError = armature::gltf::CheckDocumentForLoader(file, ext == ".glb");
+          return true;
+        }))
+  {
+    return fail(notGLTF());
+  }
+  if (!documentError.empty())
+  {
+    return fail(documentError);
+  }
+  if (!guarded([&] { return loader->LoadModelMetaDataFromFile(file); }) ||
+    !messages->Errors.empty())
+  {
+    return fail(!thrown.empty()     ? notGLTF()
+        : messages->Errors.empty() ? "not a valid glTF 2.0 document"
+                                   : messages->Joined());
   }
   std::shared_ptr<Loader::Model> model = loader->GetInternalModel();
   if (!model)
@@ -1048,11 +1097,31 @@ bool vtkGLTFCharacterReader::Load()
   skins.swap(model->Skins);
   images.swap(model->Images);
   std::vector<char> glb;
-  if (ext == ".glb" && !loader->LoadFileBuffer(file, glb))
+  if (ext == ".glb" && !guarded([&] { return loader->LoadFileBuffer(file, glb); }))
   {
-    return fail(messages->Errors.empty() ? "no binary chunk" : messages->Joined());
+    return fail(!thrown.empty()     ? notGLTF()
+        : messages->Errors.empty() ? "no binary chunk"
+                                   : messages->Joined());
   }
-  const bool loaded = loader->LoadModelData(glb);
+  std::string bufferError;
+  if (!guarded(
+        [&]
+        {
+          bufferError = armature::gltf::CheckEmbeddedBufferLengths(*model);
+          return true;
+        }))
+  {
+    return fail(notGLTF());
+  }
+  if (!bufferError.empty())
+  {
+    return fail(bufferError);
+  }
+  const bool loaded = guarded([&] { return loader->LoadModelData(glb); });
+  if (!thrown.empty())
+  {
+    return fail(notGLTF());
+  }
   if (!glb.empty() && model->Buffers.size() >= 2 && model->Buffers[1].empty())
   {
     // VTK 9.1 stores the GLB chunk as buffer 0 and then appends an empty copy of the JSON's

@@ -1,9 +1,8 @@
-# Unit tests of the VTK-free core (GoogleTest), command-line tests and fuzzers.
+# Unit tests of the VTK-free core (GoogleTest), command-line tests, and the fuzz targets
+# (libFuzzer executables with ARMATURE_BUILD_FUZZERS, corpus replay tests otherwise).
 add_subdirectory(Core)
 add_subdirectory(CommandLine)
-if(ARMATURE_BUILD_FUZZERS)
-  add_subdirectory(Fuzz)
-endif()
+add_subdirectory(Fuzz)
 # Integration: Python package, pieces and MPI, find_package(Armature) from an install,
 # ParaView plugin.
 if(ARMATURE_WRAP_PYTHON)

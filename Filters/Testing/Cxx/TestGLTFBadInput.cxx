@@ -145,6 +145,54 @@ int TestGLTFBadInput(int argc, char* argv[])
         return d + "garbage.gltf";
       },
       "cannot read glTF file" },
+    { "empty .gltf",
+      [](const std::string& d)
+      {
+        GLTFTestWriter::WriteFile(d + "empty.gltf", "");
+        return d + "empty.gltf";
+      },
+      "empty.gltf': * Line 1, Column 1 Syntax error" },
+    { "empty .glb",
+      [](const std::string& d)
+      {
+        GLTFTestWriter::WriteFile(d + "empty.glb", "");
+        return d + "empty.glb";
+      },
+      "empty.glb': Invalid binary glTF file" },
+    { "binary garbage",
+      [](const std::string& d)
+      {
+        std::string bytes;
+        for (int i = 0; i < 4096; ++i)
+        {
+          bytes += static_cast<char>((i * 131 + 7) % 256);
+        }
+        GLTFTestWriter::WriteFile(d + "binary.gltf", bytes);
+        return d + "binary.gltf";
+      },
+      "binary.gltf': * Line 1, Column 1 Syntax error" },
+    { "binary garbage after a GLB magic",
+      [](const std::string& d)
+      {
+        std::string bytes = "glTF";
+        for (int i = 0; i < 4096; ++i)
+        {
+          bytes += static_cast<char>((i * 251 + 3) % 256);
+        }
+        GLTFTestWriter::WriteFile(d + "binary.glb", bytes);
+        return d + "binary.glb";
+      },
+      "binary.glb': Invalid binary glTF file" },
+    { "huge buffer byteLength",
+      [&](const std::string& d)
+      {
+        // An embedded buffer declaring 2 GB: nothing that size may be allocated.
+        GLTFTestWriter w = Character().Writer();
+        GLTFTestWriter::WriteFile(
+          d + "huge_buffer.gltf", w.Json(GLTFTestWriter::DataUri(w.Bin), 2147483647LL));
+        return d + "huge_buffer.gltf";
+      },
+      "buffer 0 declares a byteLength of 2147483647 but its data URI holds at most" },
     { "truncated .gltf",
       [](const std::string& d)
       { return Truncate(WriteCharacter(d + "truncated.gltf", Character()), 0.6); },
@@ -325,6 +373,78 @@ int TestGLTFBadInput(int argc, char* argv[])
           json([](GLTFTestWriter& w) { Replace(w.Meshes, "\"JOINTS_0\": 1", "\"JOINTS_0\": 2"); }));
       },
       "JOINTS_0 must be UNSIGNED_BYTE or UNSIGNED_SHORT, not FLOAT" },
+    { "NaN position",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(
+          d + "nan_position.gltf", edited([&](Character& c) { c.Positions[4] = nan; }));
+      },
+      "mesh 0 primitive 0 POSITION of vertex 1 is NaN or infinite" },
+    { "huge accessor count (fails before allocating)",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "huge_count.gltf",
+          json([](GLTFTestWriter& w)
+            { Replace(w.Accessors[0], "\"count\": 3", "\"count\": 2147483647"); }));
+      },
+      "accessor 0 reads bytes 0 to 25769803764 of bufferView 0, which has 36 bytes" },
+    { "huge accessor without a bufferView",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "huge_zeros.gltf",
+          json(
+            [](GLTFTestWriter& w)
+            {
+              Replace(w.Accessors[0],
+                "\"bufferView\": 0, \"componentType\": 5126, \"count\": 3",
+                "\"componentType\": 5126, \"count\": 2000000000");
+            }));
+      },
+      "accessor 0 has no bufferView and 2000000000 elements, more than the reader accepts" },
+    { "node matrix of 12 numbers (VTK's loader would read TRS vectors it never filled)",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "short_matrix.gltf",
+          json(
+            [](GLTFTestWriter& w)
+            {
+              Replace(w.Nodes, "{\"name\": \"a\", ",
+                "{\"name\": \"a\", \"matrix\": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0], ");
+            }));
+      },
+      "node 0 ('a'): matrix must be an array of 16 numbers, it has 12 values" },
+    { "node translation of 2 numbers",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "short_translation.gltf",
+          json([](GLTFTestWriter& w)
+            { Replace(w.Nodes, "\"translation\": [0, 1, 0]", "\"translation\": [0, 1]"); }));
+      },
+      "node 1 ('b'): translation must be an array of 3 numbers, it has 2 values" },
+    { "node rotation with a string",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "string_rotation.gltf",
+          json([](GLTFTestWriter& w)
+            { Replace(w.Nodes, "\"translation\": [0, 1, 0]", "\"rotation\": [0, 0, \"0\", 1]"); }));
+      },
+      "node 1 ('b'): rotation must be an array of 4 numbers, value 2 is not a number" },
+    { "a JSON array instead of an object (jsoncpp throws inside VTK's loader)",
+      [](const std::string& d)
+      {
+        GLTFTestWriter::WriteFile(d + "array.gltf", "[]");
+        return d + "array.gltf";
+      },
+      "array.gltf': not a valid glTF 2.0 document (in Json::Value::" },
+    { "type confusion inside the document (nodes an object, a count a string)",
+      [](const std::string& d)
+      {
+        GLTFTestWriter::WriteFile(d + "confused.gltf",
+          "{\"asset\": {\"version\": \"2.0\"}, \"nodes\": {\"name\": \"x\"}, "
+          "\"accessors\": [{\"count\": \"three\", \"componentType\": 5126, \"type\": \"VEC3\"}]}");
+        return d + "confused.gltf";
+      },
+      "confused.gltf': not a valid glTF 2.0 document (in Json::Value::" },
     { "mesh that does not exist",
       [&](const std::string& d)
       {
