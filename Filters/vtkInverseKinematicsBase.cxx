@@ -42,7 +42,9 @@ int vtkInverseKinematicsBase::FillInputPortInformation(int port, vtkInformation*
   }
   else
   {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    // Any data object: RequestData rejects one that is not a vtkPointSet with an error naming
+    // it, and an empty output (the executive's own type check would keep the last output).
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
   return 1;
@@ -172,9 +174,11 @@ int vtkInverseKinematicsBase::RequestData(vtkInformation*,
   if (inputVector[1]->GetNumberOfInformationObjects() > 0)
   {
     problem.Targets = vtkPointSet::GetData(inputVector[1]);
-    if (!problem.Targets)
+    vtkDataObject* target = vtkDataObject::GetData(inputVector[1]);
+    if (!problem.Targets && target)
     {
-      vtkErrorMacro("the target (port 1) must be a vtkPointSet");
+      vtkErrorMacro("the target (port 1) is a " << target->GetClassName()
+                                                << ", but a vtkPointSet is required");
       return 0;
     }
   }

@@ -11,6 +11,7 @@
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -192,6 +193,12 @@ int TestInverseKinematicsBadInput(int, char*[])
     failures += ExpectError(ik, arm, "target point 1 is not finite", label);
     ik->SetTargetPointId(0);
     failures += ExpectSuccess(ik, arm, label);
+    // A target that is not a point set: an error naming it, and an empty output.
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(1, 1, 1);
+    ik->SetTargetData(image);
+    failures +=
+      ExpectError(ik, arm, "the target (port 1) is a vtkImageData, but a vtkPointSet is required", label);
     ik->SetTargetData(nullptr);
 
     // Added goals: numbered in the message; from port 1 without a connection.

@@ -22,6 +22,7 @@ int TestSkeletonBadInput(int, char*[])
     const char* Name;
     std::function<void(vtkPolyData*)> Break;
     const char* Expected;
+    const char* AlsoExpected = nullptr; // a second substring of the same message
   };
   auto parents = [](vtkPolyData* s) { return s->GetPointData()->GetArray("JointParent"); };
   const Case cases[] = {
@@ -45,20 +46,27 @@ int TestSkeletonBadInput(int, char*[])
     { "InverseBind singular", [](vtkPolyData* s) {
         vtkNew<vtkDoubleArray> a; a->SetName("InverseBind"); a->SetNumberOfComponents(16);
         a->SetNumberOfTuples(s->GetNumberOfPoints()); a->Fill(0);
-        s->GetPointData()->AddArray(a); }, "InverseBind of joint 0" },
+        // Affine (bottom row 0 0 0 1) with a zero 3x3 part: singular, not projective.
+        for (vtkIdType j = 0; j < a->GetNumberOfTuples(); ++j) { a->SetComponent(j, 15, 1); }
+        s->GetPointData()->AddArray(a); }, "InverseBind of joint 0", "is singular" },
     { "NaN RestLocal", [](vtkPolyData* s) { s->GetPointData()->GetArray("RestLocal")->SetComponent(5, 3, std::nan("")); },
-      "RestLocal of joint 5" },
+      "RestLocal of joint 5", "has a NaN or infinite entry" },
     { "infinite PoseLocal", [](vtkPolyData* s) { s->GetPointData()->GetArray("PoseLocal")->SetComponent(1, 0, INFINITY); },
-      "PoseLocal of joint 1" },
+      "PoseLocal of joint 1", "has a NaN or infinite entry" },
     { "projective RestLocal", [](vtkPolyData* s) { s->GetPointData()->GetArray("RestLocal")->SetComponent(2, 12, 0.5); },
-      "not affine" },
+      "is not affine (bottom row 0.5 0 0 1, expected 0 0 0 1)" },
     { "self parent", [&](vtkPolyData* s) { parents(s)->SetComponent(4, 0, 4); }, "joint 4 is its own parent" },
     { "dangling parent", [&](vtkPolyData* s) { parents(s)->SetComponent(3, 0, 42); }, "dangling parent index 42" },
     { "cycle", [&](vtkPolyData* s) {
         // Make the root's parent one of its descendants.
         for (vtkIdType j = 0; j < 8; ++j) { if (parents(s)->GetComponent(j, 0) < 0) {
           for (vtkIdType k = 0; k < 8; ++k) { if (parents(s)->GetComponent(k, 0) == j) { parents(s)->SetComponent(j, 0, k); break; } } } } },
-      "cycle" },
+      "the hierarchy has a cycle through joint" },
+    { "world overflow", [](vtkPolyData* s) {
+        // Finite locals whose composition is not: every joint 1.7e308 along x of its parent.
+        vtkDataArray* pose = s->GetPointData()->GetArray("PoseLocal");
+        for (vtkIdType j = 0; j < pose->GetNumberOfTuples(); ++j) { pose->SetComponent(j, 3, 1.7e308); } },
+      "PoseWorld of joint", "overflows (the chain's scales are too large)" },
     { "duplicate names", [](vtkPolyData* s) {
         vtkStringArray::SafeDownCast(s->GetPointData()->GetAbstractArray("JointName"))->SetValue(6, "joint_0"); },
       "duplicate joint name 'joint_0'" },
@@ -80,7 +88,7 @@ int TestSkeletonBadInput(int, char*[])
     errors->Observe(fk);
     fk->SetInputData(skeleton);
     const int ok = fk->Update(0, nullptr);
-    bool pass = !ok && errors->HasError(c.Expected);
+    bool pass = !ok && errors->HasError(c.Expected) && (!c.AlsoExpected || errors->HasError(c.AlsoExpected));
     pass = pass && skeleton->GetPointData()->GetNumberOfArrays() == before->GetPointData()->GetNumberOfArrays() &&
       !skeleton->GetPointData()->GetArray("PoseWorld");
     if (!pass)

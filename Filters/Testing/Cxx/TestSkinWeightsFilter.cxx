@@ -499,6 +499,74 @@ int TestSkinWeightsFilter(int, char*[])
   badTools->Modified();
   badTools->Update();
   ARMATURE_CHECK(errors->HasError("JOINTS_0 but no WEIGHTS_0"));
+  // A negative joint index under a non-zero weight.
+  errors->Clear();
+  vtkSmartPointer<vtkPolyData> badIndex = vtkSmartPointer<vtkPolyData>::New();
+  badIndex->DeepCopy(heat);
+  badIndex->GetPointData()->GetArray("WEIGHTS_0")->SetComponent(5, 0, 1.0);
+  vtkNew<vtkIntArray> negativeJoints;
+  negativeJoints->DeepCopy(badIndex->GetPointData()->GetArray("JOINTS_0"));
+  negativeJoints->SetName("JOINTS_0");
+  negativeJoints->SetComponent(5, 0, -3);
+  badIndex->GetPointData()->AddArray(negativeJoints);
+  badTools->SetInputData(badIndex);
+  badTools->Update();
+  ARMATURE_CHECK(errors->HasError("vertex 5 references joint -3 (JOINTS_0 component 0)"));
+  ARMATURE_CHECK(badTools->GetOutput()->GetNumberOfPoints() == 0);
+  // The setters clamp, but a NaN passes a clamp: the jobs reject it.
+  errors->Clear();
+  badTools->SetInputData(heat);
+  badTools->SetSmoothingIterations(2);
+  badTools->SetSmoothingFactor(std::nan(""));
+  badTools->Update();
+  ARMATURE_CHECK(errors->HasError("the smoothing factor must be in (0, 1]"));
+  ARMATURE_CHECK(badTools->GetOutput()->GetNumberOfPoints() == 0);
+  errors->Clear();
+  vtkNew<vtkSkinWeights> badWeights;
+  errors->Observe(badWeights);
+  badWeights->SetInputData(tube);
+  badWeights->SetSkeletonConnection(arm->GetOutputPort());
+  badWeights->SetMethodToNearestBone();
+  badWeights->SetFalloff(std::nan(""));
+  badWeights->Update();
+  ARMATURE_CHECK(errors->HasError("Falloff must be positive and finite"));
+  ARMATURE_CHECK(badWeights->GetOutput()->GetNumberOfPoints() == 0);
+  errors->Clear();
+  badWeights->SetMethodToBoneHeat();
+  badWeights->SetHeatConstant(std::nan(""));
+  badWeights->Update();
+  ARMATURE_CHECK(errors->HasError("HeatConstant must be positive and finite"));
+  // A NaN mesh point.
+  errors->Clear();
+  vtkSmartPointer<vtkPolyData> nanPoint = vtkSmartPointer<vtkPolyData>::New();
+  nanPoint->DeepCopy(tube);
+  nanPoint->GetPoints()->SetPoint(3, std::nan(""), 0, 0);
+  badWeights->SetHeatConstant(1.0);
+  badWeights->SetInputData(nanPoint);
+  badWeights->Update();
+  ARMATURE_CHECK(errors->HasError("point 3 is not finite"));
+  ARMATURE_CHECK(badWeights->GetOutput()->GetNumberOfPoints() == 0);
+  // Degenerate triangles (a repeated vertex, three collinear points): a warning with the
+  // count, and the rest of the mesh is weighted.
+  errors->Clear();
+  vtkSmartPointer<vtkPolyData> degenerate = vtkSmartPointer<vtkPolyData>::New();
+  degenerate->DeepCopy(tube);
+  {
+    const vtkIdType repeated[3] = { 0, 0, 1 };
+    degenerate->GetPolys()->InsertNextCell(3, repeated);
+    const vtkIdType collinear[3] = { 0, Sides, 2 * Sides }; // three rings along one line
+    degenerate->GetPolys()->InsertNextCell(3, collinear);
+  }
+  badWeights->SetInputData(degenerate);
+  badWeights->Update();
+  std::cout << "degenerate triangles: " << errors->Warnings;
+  ARMATURE_CHECK(errors->Errors.empty());
+  ARMATURE_CHECK(errors->Warnings.find(
+                   "triangles are degenerate or non-manifold and were left out of the weight "
+                   "solve") != std::string::npos);
+  ARMATURE_CHECK(badWeights->GetNumberOfRejectedTriangles() >= 2);
+  ARMATURE_CHECK(badWeights->GetOutput()->GetNumberOfPoints() == tube->GetNumberOfPoints());
+  ARMATURE_CHECK(badWeights->GetOutput()->GetPointData()->GetArray("WEIGHTS_0") != nullptr);
   errors->Delete();
   return EXIT_SUCCESS;
 }

@@ -1,5 +1,6 @@
 // Bad meshes and skeletons given to vtkSkinningFilter: each is a clear error naming the
-// problem (or a documented warning with a defined result), never a crash, never a modified input.
+// problem (or a documented warning with a defined result), never a crash, never a modified input,
+// with linear blend and with dual-quaternion skinning alike.
 #include "vtkSkinningFilter.h"
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
@@ -83,47 +84,51 @@ int TestSkinningBadInput(int, char*[])
   };
 
   int failures = 0;
-  for (const Case& c : cases)
+  for (const int method : { vtkSkinningFilter::LINEAR, vtkSkinningFilter::DUAL_QUATERNION })
   {
-    vtkSmartPointer<vtkPolyData> mesh = MakeMesh(rng, 50, 6, 2, true);
-    vtkSmartPointer<vtkPolyData> skeleton = MakeSkeleton(f);
-    c.Break(mesh, skeleton);
-    // Snapshot to prove the input is not modified.
-    vtkNew<vtkPolyData> before;
-    before->DeepCopy(mesh);
+    for (const Case& c : cases)
+    {
+      vtkSmartPointer<vtkPolyData> mesh = MakeMesh(rng, 50, 6, 2, true);
+      vtkSmartPointer<vtkPolyData> skeleton = MakeSkeleton(f);
+      c.Break(mesh, skeleton);
+      // Snapshot to prove the input is not modified.
+      vtkNew<vtkPolyData> before;
+      before->DeepCopy(mesh);
 
-    vtkNew<vtkSkinningFilter> skin;
-    vtkNew<ErrorObserver> errors;
-    errors->Observe(skin);
-    skin->SetInputData(mesh);
-    skin->SetSkeletonData(skeleton);
-    const int ok = skin->Update(0, nullptr);
-    bool pass;
-    if (c.Expected)
-    {
-      pass = !ok && errors->HasError(c.Expected);
-    }
-    else
-    {
-      pass = ok && errors->Errors.empty() && errors->Warnings.find("1 vertices have all-zero weights") != std::string::npos;
-      double p[3], q[3];
-      mesh->GetPoint(3, p);
-      skin->GetPolyDataOutput()->GetPoint(3, q);
-      pass = pass && p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
-      pass = pass && skin->GetNumberOfZeroWeightVertices() == 1;
-    }
-    for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
-    {
-      double p[3], q[3];
-      mesh->GetPoint(v, p);
-      before->GetPoint(v, q);
-      pass = pass && p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
-    }
-    if (!pass)
-    {
-      std::cerr << "case '" << c.Name << "' failed: ok=" << ok << " errors: " << errors->Errors
-                << " warnings: " << errors->Warnings << "\n";
-      ++failures;
+      vtkNew<vtkSkinningFilter> skin;
+      vtkNew<ErrorObserver> errors;
+      errors->Observe(skin);
+      skin->SetMethod(method);
+      skin->SetInputData(mesh);
+      skin->SetSkeletonData(skeleton);
+      const int ok = skin->Update(0, nullptr);
+      bool pass;
+      if (c.Expected)
+      {
+        pass = !ok && errors->HasError(c.Expected);
+      }
+      else
+      {
+        pass = ok && errors->Errors.empty() && errors->Warnings.find("1 vertices have all-zero weights") != std::string::npos;
+        double p[3], q[3];
+        mesh->GetPoint(3, p);
+        skin->GetPolyDataOutput()->GetPoint(3, q);
+        pass = pass && p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+        pass = pass && skin->GetNumberOfZeroWeightVertices() == 1;
+      }
+      for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+      {
+        double p[3], q[3];
+        mesh->GetPoint(v, p);
+        before->GetPoint(v, q);
+        pass = pass && p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+      }
+      if (!pass)
+      {
+        std::cerr << "case '" << c.Name << "' (" << skin->GetMethodAsString() << ") failed: ok=" << ok << " errors: " << errors->Errors
+                  << " warnings: " << errors->Warnings << "\n";
+        ++failures;
+      }
     }
   }
 
