@@ -23,3 +23,9 @@ set_tests_properties(Armature.Python.Pipeline Armature.Python.Example PROPERTIES
 # and the wrist at -45, so the hand (1 long) points at 45 degrees from (4, 3): (4.7071, 3.7071).
 set_tests_properties(Armature.Python.Example PROPERTIES
   PASS_REGULAR_EXPRESSION "t=2\\.00 tip=\\(4\\.7071, 3\\.7071, 0\\.0000\\)")
+# vtkSkinnedPolyDataMapper from Python against vtkSkinningFilter (needs a display: xvfb-run).
+add_test(NAME Armature.Python.GPUSkinning
+  COMMAND "${ARMATURE_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureGPUSkinning.py")
+set_tests_properties(Armature.Python.GPUSkinning PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${_armature_pythonpath}"
+  TIMEOUT 120)
