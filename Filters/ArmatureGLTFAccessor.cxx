@@ -291,7 +291,7 @@ std::string ReadAccessor(const Loader::Model& model, int index, AccessorValues& 
 
   if (a.BufferView >= 0)
   {
-    const std::string e = ReadElements(model,
+    std::string e = ReadElements(model,
       a.BufferView,
       static_cast<std::uint64_t>(a.ByteOffset),
       out.Count,
@@ -529,7 +529,8 @@ std::string CheckEmbeddedBufferLengths(const Loader::Model& model)
     // The loader decodes what follows the last comma.
     const std::size_t comma = text.rfind(',');
     const std::size_t base64 = comma == std::string::npos ? text.size() - 5 : text.size() - comma - 1;
-    const double capacity = 3.0 * static_cast<double>((base64 + 3) / 4);
+    const std::size_t groups = (base64 + 3) / 4; // 4 base64 characters hold 3 bytes
+    const double capacity = 3.0 * static_cast<double>(groups);
     const double declared = length.asDouble();
     if (!(declared >= 1) || declared > capacity)
     {

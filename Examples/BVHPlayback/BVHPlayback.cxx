@@ -66,11 +66,8 @@ int main(int argc, char* argv[])
   {
     const std::string a = argv[i];
     const bool hasValue = i + 1 < argc;
-    if (a == "--scale" && hasValue && Number(argv[i + 1], scale) && scale > 0)
-    {
-      ++i;
-    }
-    else if (a == "--fps" && hasValue && Number(argv[i + 1], fps) && fps > 0)
+    if ((a == "--scale" && hasValue && Number(argv[i + 1], scale) && scale > 0) ||
+      (a == "--fps" && hasValue && Number(argv[i + 1], fps) && fps > 0))
     {
       ++i;
     }

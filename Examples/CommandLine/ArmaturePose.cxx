@@ -38,7 +38,7 @@ std::string InputFile(int argc, char** argv, bool (*isInput)(const std::string&)
 {
   for (int i = 0; i < argc; ++i)
   {
-    const std::string a = argv[i];
+    std::string a = argv[i];
     if (a == "-o" || a == "--skeleton-out")
     {
       ++i;

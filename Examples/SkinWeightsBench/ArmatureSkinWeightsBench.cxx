@@ -246,6 +246,7 @@ int main(int argc, char* argv[])
   {
     const std::vector<Mat4> skinning = PoseChain(bones, scaled);
     std::vector<Affine34<double>> palette;
+    palette.reserve(skinning.size());
     for (const Mat4& m : skinning)
     {
       palette.push_back(ToAffine34<double>(m));
@@ -266,6 +267,7 @@ int main(int argc, char* argv[])
     rows.push_back({ scaled ? "linear (scaled joints)" : "linear", nv / best, 0.0 });
 
     std::vector<Vec3> pivots;
+    pivots.reserve(static_cast<std::size_t>(bones));
     for (int j = 0; j < bones; ++j)
     {
       pivots.emplace_back(j, 0, 0);
