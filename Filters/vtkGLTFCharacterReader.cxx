@@ -221,7 +221,7 @@ private:
     {
       nodes[i].Name = m.Nodes[i].Name;
       nodes[i].Children = m.Nodes[i].Children;
-      const std::string e = this->NodeLocal(static_cast<int>(i), nodes[i].Local);
+      std::string e = this->NodeLocal(static_cast<int>(i), nodes[i].Local);
       if (!e.empty())
       {
         return e;
@@ -360,7 +360,7 @@ private:
         PrimitiveInfo info;
         info.Name = (mesh.Name.empty() ? "mesh" + std::to_string(node.Mesh) : mesh.Name) + "/" +
           std::to_string(p);
-        const std::string e = this->BuildPrimitive(mesh.Primitives[p],
+        std::string e = this->BuildPrimitive(mesh.Primitives[p],
           node.Skin,
           "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) + " primitive " +
             std::to_string(p),
@@ -896,7 +896,7 @@ private:
       clip.Name = info.Name;
       for (std::size_t c = 0; c < animation.Channels.size(); ++c)
       {
-        const std::string e = this->BuildChannel(
+        std::string e = this->BuildChannel(
           animation, c, label + " channel " + std::to_string(c), clip, info.MorphChannels);
         if (!e.empty())
         {

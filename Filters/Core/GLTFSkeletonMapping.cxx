@@ -67,14 +67,14 @@ private:
 
 } // namespace
 
-Mat4 FromGLTFMatrix(const double* m)
+Mat4 FromGLTFMatrix(const double* columnMajor)
 {
   Mat4 r;
   for (int c = 0; c < 4; ++c)
   {
     for (int row = 0; row < 4; ++row)
     {
-      r[c][row] = m[4 * c + row];
+      r[c][row] = columnMajor[4 * c + row];
     }
   }
   return r;
