@@ -59,7 +59,7 @@ bool vtkKeyframeAnimation::AddKey(int channel, double time, const double* value)
   if (channel < 0 || channel >= static_cast<int>(channels.size()) || !value ||
     channels[channel].Mode == armature::Interpolation::CubicSpline)
   {
-    vtkErrorMacro("AddKey: no STEP or LINEAR channel " << channel);
+    vtkErrorMacro("AddKey: no STEP or LINEAR channel " << std::to_string(channel));
     return false;
   }
   auto& ch = channels[channel];
@@ -76,7 +76,7 @@ bool vtkKeyframeAnimation::AddCubicKey(
   if (channel < 0 || channel >= static_cast<int>(channels.size()) || !inTangent || !value ||
     !outTangent || channels[channel].Mode != armature::Interpolation::CubicSpline)
   {
-    vtkErrorMacro("AddCubicKey: no CUBICSPLINE channel " << channel);
+    vtkErrorMacro("AddCubicKey: no CUBICSPLINE channel " << std::to_string(channel));
     return false;
   }
   auto& ch = channels[channel];

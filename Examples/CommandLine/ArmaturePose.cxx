@@ -196,6 +196,8 @@ int GLTFPose(int argc, char** argv)
     reader->SetActiveClip(0); // the first clip, or the bind pose without clips
   }
   reader->UpdateInformation();
+  // The observer records the errors of this second pass (the clip chosen above).
+  // cppcheck-suppress identicalConditionAfterEarlyExit
   if (errors.Failed())
   {
     return Fail("pose", errors.Message("cannot select the clip"));
