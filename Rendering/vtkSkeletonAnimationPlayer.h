@@ -54,7 +54,7 @@ public:
   /**
    * The window whose props are animated.
    */
-  void SetRenderWindow(vtkRenderWindow* window);
+  void SetRenderWindow(vtkRenderWindow*);
   vtkGetObjectMacro(RenderWindow, vtkRenderWindow);
   ///@}
 
@@ -62,7 +62,7 @@ public:
   /**
    * Where the clip's TIME_STEPS / TIME_RANGE are read (output port 0). Optional.
    */
-  void SetTimeSource(vtkAlgorithm* source);
+  void SetTimeSource(vtkAlgorithm*);
   vtkGetObjectMacro(TimeSource, vtkAlgorithm);
   ///@}
 

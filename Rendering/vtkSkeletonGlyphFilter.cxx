@@ -138,11 +138,14 @@ void AddOctahedron(GlyphMesh& mesh, const Bone& b, double width)
   {
     const double u = (k == 0) ? width : (k == 2) ? -width : 0;
     const double v = (k == 1) ? width : (k == 3) ? -width : 0;
+    // cppcheck-suppress containerOutOfBounds ; k < 4 indexes a C array of 4, not the std::array
     ring[k] = BonePoint(b, 0.1, u, v);
   }
   for (int k = 0; k < 4; ++k)
   {
+    // cppcheck-suppress containerOutOfBounds
     mesh.AddFacet(head, ring[(k + 1) % 4], ring[k], b);
+    // cppcheck-suppress containerOutOfBounds
     mesh.AddFacet(tail, ring[k], ring[(k + 1) % 4], b);
   }
 }

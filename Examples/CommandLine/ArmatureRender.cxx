@@ -39,6 +39,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -562,7 +563,7 @@ int Render(int argc, char** argv)
     const std::string movie = args.Get("--movie");
     vtkNew<vtkOggTheoraWriter> writer;
     writer->SetFileName(movie.c_str());
-    writer->SetRate(std::max(1, static_cast<int>(fps + 0.5)));
+    writer->SetRate(std::max(1, static_cast<int>(std::lround(fps))));
     writer->SetQuality(2);
     errors.Watch(writer);
     if (!player->WriteMovie(writer) || errors.Failed())
