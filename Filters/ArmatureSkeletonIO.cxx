@@ -2,6 +2,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -383,6 +384,63 @@ void WriteClips(const std::vector<AnimationClip>& clips, vtkFieldData* fd)
   fd->AddArray(offsets);
   fd->AddArray(times);
   fd->AddArray(values);
+}
+
+bool ToScalarType(int vtkType, ScalarType& out)
+{
+  switch (vtkType)
+  {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+      out = ScalarType::Int8;
+      return true;
+    case VTK_UNSIGNED_CHAR:
+      out = ScalarType::UInt8;
+      return true;
+    case VTK_SHORT:
+      out = ScalarType::Int16;
+      return true;
+    case VTK_UNSIGNED_SHORT:
+      out = ScalarType::UInt16;
+      return true;
+    case VTK_INT:
+      out = ScalarType::Int32;
+      return true;
+    case VTK_UNSIGNED_INT:
+      out = ScalarType::UInt32;
+      return true;
+    case VTK_LONG:
+    case VTK_LONG_LONG:
+    case VTK_ID_TYPE:
+      out = sizeof(long) == 8 || vtkType != VTK_LONG ? ScalarType::Int64 : ScalarType::Int32;
+      return true;
+    case VTK_UNSIGNED_LONG:
+    case VTK_UNSIGNED_LONG_LONG:
+      out = sizeof(unsigned long) == 8 || vtkType != VTK_UNSIGNED_LONG ? ScalarType::UInt64
+                                                                        : ScalarType::UInt32;
+      return true;
+    case VTK_FLOAT:
+      out = ScalarType::Float32;
+      return true;
+    case VTK_DOUBLE:
+      out = ScalarType::Float64;
+      return true;
+    default:
+      return false;
+  }
+}
+
+vtkDataArray* Contiguous(vtkDataArray* a, std::vector<vtkSmartPointer<vtkDataArray>>& keep)
+{
+  if (a->HasStandardMemoryLayout())
+  {
+    return a;
+  }
+  vtkSmartPointer<vtkDataArray> copy =
+    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(a->GetDataType()));
+  copy->DeepCopy(a);
+  keep.push_back(copy);
+  return copy;
 }
 
 } // namespace vtk

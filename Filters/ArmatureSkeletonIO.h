@@ -5,6 +5,9 @@
 
 #include "AnimationClip.h"
 #include "Skeleton.h"
+#include "SkinningJob.h"
+
+#include "vtkSmartPointer.h"
 
 #include <string>
 #include <vector>
@@ -42,6 +45,13 @@ std::string PoseFromClip(const AnimationClip& clip, double time, Skeleton& skele
 
 /// True for arrays of an integer element type (char ... unsigned long long, vtkIdType).
 bool IsIntegerArray(vtkDataArray* array);
+
+/// The core's element type of a VTK data type; false for types the core does not take.
+bool ToScalarType(int vtkType, ScalarType& out);
+
+/// `a` itself when it is contiguous (array-of-structures), else a plain copy of it, made once
+/// and kept alive in `keep`: the core's jobs read raw interleaved memory.
+vtkDataArray* Contiguous(vtkDataArray* a, std::vector<vtkSmartPointer<vtkDataArray>>& keep);
 
 /// Removes the clip arrays from `fd`.
 void RemoveClips(vtkFieldData* fd);

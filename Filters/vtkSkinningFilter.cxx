@@ -31,65 +31,8 @@ vtkStandardNewMacro(vtkSkinningFilter);
 namespace
 {
 
-bool ToScalarType(int vtkType, armature::ScalarType& out)
-{
-  using armature::ScalarType;
-  switch (vtkType)
-  {
-    case VTK_CHAR:
-    case VTK_SIGNED_CHAR:
-      out = ScalarType::Int8;
-      return true;
-    case VTK_UNSIGNED_CHAR:
-      out = ScalarType::UInt8;
-      return true;
-    case VTK_SHORT:
-      out = ScalarType::Int16;
-      return true;
-    case VTK_UNSIGNED_SHORT:
-      out = ScalarType::UInt16;
-      return true;
-    case VTK_INT:
-      out = ScalarType::Int32;
-      return true;
-    case VTK_UNSIGNED_INT:
-      out = ScalarType::UInt32;
-      return true;
-    case VTK_LONG:
-    case VTK_LONG_LONG:
-    case VTK_ID_TYPE:
-      out = sizeof(long) == 8 || vtkType != VTK_LONG ? ScalarType::Int64 : ScalarType::Int32;
-      return true;
-    case VTK_UNSIGNED_LONG:
-    case VTK_UNSIGNED_LONG_LONG:
-      out = sizeof(unsigned long) == 8 || vtkType != VTK_UNSIGNED_LONG ? ScalarType::UInt64
-                                                                        : ScalarType::UInt32;
-      return true;
-    case VTK_FLOAT:
-      out = ScalarType::Float32;
-      return true;
-    case VTK_DOUBLE:
-      out = ScalarType::Float64;
-      return true;
-    default:
-      return false;
-  }
-}
-
-// Arrays handed to the core must be contiguous (array-of-structures). Anything else (an SOA
-// or implicit array) is copied once into a plain array of the same element type.
-vtkDataArray* Contiguous(vtkDataArray* a, std::vector<vtkSmartPointer<vtkDataArray>>& keep)
-{
-  if (a->HasStandardMemoryLayout())
-  {
-    return a;
-  }
-  vtkSmartPointer<vtkDataArray> copy =
-    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(a->GetDataType()));
-  copy->DeepCopy(a);
-  keep.push_back(copy);
-  return copy;
-}
+using armature::vtk::Contiguous;
+using armature::vtk::ToScalarType;
 
 // An output array of `like`'s type and shape, reused from the previous execution when no one
 // else holds it (the pipeline released it from the old output).
