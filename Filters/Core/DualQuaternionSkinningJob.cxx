@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 namespace armature
 {
@@ -150,60 +151,10 @@ Affine34<double> Identity34()
 
 // --- The kernel ------------------------------------------------------------------------------
 
-template <class F>
-void WithJointType(ScalarType t, F&& f)
-{
-  switch (t)
-  {
-    case ScalarType::Int8:
-      f(std::int8_t{});
-      break;
-    case ScalarType::UInt8:
-      f(std::uint8_t{});
-      break;
-    case ScalarType::Int16:
-      f(std::int16_t{});
-      break;
-    case ScalarType::UInt16:
-      f(std::uint16_t{});
-      break;
-    case ScalarType::Int32:
-      f(std::int32_t{});
-      break;
-    case ScalarType::UInt32:
-      f(std::uint32_t{});
-      break;
-    case ScalarType::Int64:
-      f(std::int64_t{});
-      break;
-    default:
-      f(std::uint64_t{});
-      break;
-  }
-}
-
-template <class F>
-void WithRealType(ScalarType t, F&& f)
-{
-  if (t == ScalarType::Float32)
-  {
-    f(float{});
-  }
-  else
-  {
-    f(double{});
-  }
-}
-
-bool IsInteger(ScalarType t)
-{
-  return t != ScalarType::Float32 && t != ScalarType::Float64;
-}
-
-bool IsReal(ScalarType t)
-{
-  return t == ScalarType::Float32 || t == ScalarType::Float64;
-}
+using simd::IsInteger;
+using simd::IsReal;
+using simd::WithRealType;
+using simd::WithType;
 
 // As in SkinningJob: influences accumulate chunk by chunk into a small buffer that stays in
 // L1, the per-vertex blend is then turned into a 3x4 matrix, and the streams go through it.
@@ -1133,16 +1084,19 @@ std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) c
     }
     for (const InfluenceSet& set : this->Influences)
     {
-      WithJointType(set.JointType,
+      WithType(set.JointType,
         [&](auto j)
         {
           using J = decltype(j);
-          WithRealType(set.WeightType,
-            [&](auto w)
-            {
-              using W = decltype(w);
-              Accumulate<J, W>(set, first, count, palette, numberOfJoints, stretch, chunk);
-            });
+          if constexpr (std::is_integral<J>::value) // Validate admits integer indices only
+          {
+            WithRealType(set.WeightType,
+              [&](auto w)
+              {
+                using W = decltype(w);
+                Accumulate<J, W>(set, first, count, palette, numberOfJoints, stretch, chunk);
+              });
+          }
         });
     }
     zero += FinishBlend(count, palette, stretch, chunk);
