@@ -65,3 +65,9 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/ArmatureConfig.cmake.insta
 install(FILES "${CMAKE_BINARY_DIR}/${ARMATURE_CMAKE_DESTINATION}/ArmatureConfigVersion.cmake"
   DESTINATION "${ARMATURE_CMAKE_DESTINATION}"
   COMPONENT   development)
+
+# The licence travels with the libraries (runtime component: every install has it).
+set(ARMATURE_DOC_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/armature")
+install(FILES "${PROJECT_SOURCE_DIR}/LICENSE"
+  DESTINATION "${ARMATURE_DOC_DESTINATION}"
+  COMPONENT   runtime)

@@ -23,6 +23,7 @@ add_test(NAME Armature.Downstream.FindPackage
     "-DPYTHON_DESTINATION=${ARMATURE_PYTHON_DESTINATION}"
     "-DCMAKE_DESTINATION=${CMAKE_INSTALL_LIBDIR}/cmake/Armature"
     "-DHEADERS_DESTINATION=${CMAKE_INSTALL_INCLUDEDIR}/armature"
+    "-DDOC_DESTINATION=${ARMATURE_DOC_DESTINATION}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDownstream.cmake")
 set_tests_properties(Armature.Downstream.FindPackage PROPERTIES
   TIMEOUT 600

@@ -1,5 +1,6 @@
 # cmake -P driver of Armature.Downstream.FindPackage (see CMakeLists.txt for the arguments).
-foreach(var ARMATURE_BUILD_DIR PROJECT_DIR WORK_DIR CMAKE_DESTINATION HEADERS_DESTINATION)
+foreach(var ARMATURE_BUILD_DIR PROJECT_DIR WORK_DIR CMAKE_DESTINATION HEADERS_DESTINATION
+    DOC_DESTINATION)
   if(NOT ${var})
     message(FATAL_ERROR "downstream: ${var} not given")
   endif()
@@ -33,7 +34,8 @@ foreach(file
     "${CMAKE_DESTINATION}/Armature-targets.cmake"
     "${CMAKE_DESTINATION}/Armature-vtk-module-properties.cmake"
     "${HEADERS_DESTINATION}/vtkSkinningFilter.h"
-    "${HEADERS_DESTINATION}/vtkArmatureFiltersModule.h")
+    "${HEADERS_DESTINATION}/vtkArmatureFiltersModule.h"
+    "${DOC_DESTINATION}/LICENSE")
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "downstream: the install lacks ${file}")
   endif()
