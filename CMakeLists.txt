@@ -41,8 +41,17 @@ if(VTK_Python_FOUND AND TARGET VTK::WrappingPythonCore)
 endif()
 option(ARMATURE_WRAP_PYTHON "Wrap the modules for Python" ${_armature_wrap_python_default})
 
+# Symbols are hidden unless marked: a library exports its vtk*.h classes (the module's
+# VTKARMATURE*_EXPORT) and the few bridge functions other modules and programs call (marked
+# VTKARMATUREFILTERS_EXPORT in Filters/Armature*IO.h). The core exports nothing: a module or
+# program that calls the core itself compiles in $<TARGET_OBJECTS:ArmatureCore> (or links
+# ArmatureCore) and keeps its own hidden copy. Testing/Exports checks the count.
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
 # The VTK-free math core: plain C++17 + GLM. Compiled once as an object library and
-# linked into the Filters module, the unit tests, the benchmark and the fuzzers.
+# linked into the Filters and Rendering modules, the unit tests, the benchmarks and the fuzzers.
 add_subdirectory(Filters/Core)
 
 vtk_module_scan(

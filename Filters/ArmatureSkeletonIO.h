@@ -1,5 +1,7 @@
 // Private bridge between the skeleton data contract (vtkPolyData arrays) and the core.
-// Not wrapped: it exposes core types.
+// Not wrapped: it exposes core types. Functions that code outside the Filters library calls
+// (Armature::Rendering, the tests) are exported on purpose (VTKARMATUREFILTERS_EXPORT); the
+// others stay hidden inside the library.
 #ifndef ArmatureSkeletonIO_h
 #define ArmatureSkeletonIO_h
 
@@ -7,6 +9,7 @@
 #include "Skeleton.h"
 #include "SkinningJob.h"
 
+#include "vtkArmatureFiltersModule.h" // for export macro
 #include "vtkSmartPointer.h"
 
 #include <string>
@@ -24,7 +27,7 @@ namespace vtk
 /// Reads JointName, JointParent, RestLocal and the optional InverseBind and PoseLocal point
 /// arrays into `out` and finalizes it (validation, derived inverse binds, FK). Returns "" or a
 /// message naming the array, the joint and the problem.
-std::string ReadSkeleton(vtkPolyData* skeleton, Skeleton& out);
+VTKARMATUREFILTERS_EXPORT std::string ReadSkeleton(vtkPolyData* skeleton, Skeleton& out);
 
 /// Writes the skeleton into `out` following the data contract: one point per joint at its
 /// PoseWorld origin, one line (parent, child) per non-root joint, and the point arrays
@@ -44,14 +47,15 @@ void WriteClips(const std::vector<AnimationClip>& clips, vtkFieldData* fd);
 std::string PoseFromClip(const AnimationClip& clip, double time, Skeleton& skeleton);
 
 /// True for arrays of an integer element type (char ... unsigned long long, vtkIdType).
-bool IsIntegerArray(vtkDataArray* array);
+VTKARMATUREFILTERS_EXPORT bool IsIntegerArray(vtkDataArray* array);
 
 /// The core's element type of a VTK data type; false for types the core does not take.
-bool ToScalarType(int vtkType, ScalarType& out);
+VTKARMATUREFILTERS_EXPORT bool ToScalarType(int vtkType, ScalarType& out);
 
 /// `a` itself when it is contiguous (array-of-structures), else a plain copy of it, made once
 /// and kept alive in `keep`: the core's jobs read raw interleaved memory.
-vtkDataArray* Contiguous(vtkDataArray* a, std::vector<vtkSmartPointer<vtkDataArray>>& keep);
+VTKARMATUREFILTERS_EXPORT vtkDataArray* Contiguous(
+  vtkDataArray* a, std::vector<vtkSmartPointer<vtkDataArray>>& keep);
 
 /// Removes the clip arrays from `fd`.
 void RemoveClips(vtkFieldData* fd);

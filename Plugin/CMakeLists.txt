@@ -17,6 +17,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 option(BUILD_SHARED_LIBS "Build shared libraries (plugins must be shared)" ON)
 set(BUILD_TESTING OFF) # the module's tests belong to the VTK build
+# Hidden by default, as in the VTK build (see the top-level CMakeLists.txt): the module
+# exports its classes and marked bridge functions only.
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
 include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/ArmatureDebianParaView.cmake")
 # Components: a server-side plugin needs no Qt (Debian's SDK otherwise demands qtbase5-dev).

@@ -6,12 +6,18 @@ set(classes
   vtkSkinWeightRepresentation
   vtkSkinnedPolyDataMapper
   )
+# vtkSkinnedPolyDataMapper reads the skeleton with the Filters module's exported bridge
+# (Filters/ArmatureSkeletonIO.h) and builds its palette with the core, which the Filters
+# library keeps hidden: the core's objects are compiled in here too, as in Filters (GLM stays
+# private: no wrapped header includes it).
 vtk_module_add_module(Armature::Rendering
-  CLASSES ${classes})
-# vtkSkinnedPolyDataMapper reads the skeleton and builds its palette with the Filters module's
-# private bridge and core (GLM stays private: no wrapped header includes them).
+  CLASSES ${classes}
+  SOURCES $<TARGET_OBJECTS:ArmatureCore>)
 vtk_module_include(Armature::Rendering PRIVATE
   "${PROJECT_SOURCE_DIR}/Filters"
   "${PROJECT_SOURCE_DIR}/Filters/Core")
 vtk_module_link(Armature::Rendering PRIVATE glm::glm)
+# The core's skin weight objects call OpenMesh (see Filters/CMakeLists.txt).
+vtk_module_find_package(PACKAGE OpenMesh)
+vtk_module_link(Armature::Rendering PRIVATE OpenMeshCore)
 vtk_module_definitions(Armature::Rendering PRIVATE GLM_ENABLE_EXPERIMENTAL)

@@ -3,6 +3,8 @@
 add_subdirectory(Core)
 add_subdirectory(CommandLine)
 add_subdirectory(Fuzz)
+# What the shared libraries export (hidden visibility).
+add_subdirectory(Exports)
 # Integration: Python package, pieces and MPI, find_package(Armature) from an install,
 # ParaView plugin.
 if(ARMATURE_WRAP_PYTHON)
