@@ -6,6 +6,7 @@ set(classes
   vtkGLTFCharacterReader
   vtkInverseKinematicsBase
   vtkKeyframeAnimation
+  vtkSkeletonBlend
   vtkSkeletonBuilder
   vtkSkeletonReader
   vtkSkeletonRetarget
@@ -20,6 +21,7 @@ set(private_headers
   ArmatureIKIO.h
   ArmatureSkeletonIO.h
   ArmatureSkinWeightsIO.h
+  ArmatureTimeIO.h
   )
 
 set(sources
@@ -27,6 +29,7 @@ set(sources
   ArmatureIKIO.cxx
   ArmatureSkeletonIO.cxx
   ArmatureSkinWeightsIO.cxx
+  ArmatureTimeIO.cxx
   $<TARGET_OBJECTS:ArmatureCore>
   )
 

@@ -17,6 +17,7 @@ add_library(ArmatureCore OBJECT
   TwoBoneSolver.cxx
   CCDSolver.cxx
   FABRIKSolver.cxx
+  BlendingJob.cxx
   )
 set_target_properties(ArmatureCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ArmatureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

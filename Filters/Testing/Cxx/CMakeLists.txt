@@ -19,6 +19,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestInverseKinematicsFilters.cxx
   TestInverseKinematicsBadInput.cxx
   TestInverseKinematicsAnimatedTarget.cxx
+  TestSkeletonBlend.cxx
   )
 vtk_test_cxx_executable(vtkArmatureFiltersCxxTests tests)
 target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE

@@ -1,0 +1,25 @@
+// Private bridge: the time a filter with several timed inputs publishes. Not wrapped.
+#ifndef ArmatureTimeIO_h
+#define ArmatureTimeIO_h
+
+#include <vector>
+
+class vtkInformation;
+
+namespace armature
+{
+namespace vtk
+{
+
+/// Publishes on `out` (TIME_STEPS, TIME_RANGE) the union of the time steps of `inputs` (null
+/// entries skipped) and of `extraSteps`, and the hull of their ranges. An input with a range but
+/// no steps (continuous time) makes the output continuous: no TIME_STEPS, only the range.
+/// Nothing timed at all: both keys are removed. The executive copies time from port 0 only, so
+/// every filter whose other inputs (or own keys) animate publishes the union itself.
+void PublishTimeUnion(const std::vector<vtkInformation*>& inputs,
+  const std::vector<double>& extraSteps, vtkInformation* out);
+
+} // namespace vtk
+} // namespace armature
+
+#endif
