@@ -6,6 +6,7 @@ set(classes
   vtkGLTFCharacterReader
   vtkInverseKinematicsBase
   vtkKeyframeAnimation
+  vtkRootMotion
   vtkSkeletonBlend
   vtkSkeletonBuilder
   vtkSkeletonReader

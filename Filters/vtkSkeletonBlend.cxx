@@ -183,6 +183,14 @@ void vtkSkeletonBlend::RemoveAllLayerWeightKeys(int layer)
   }
 }
 
+void vtkSkeletonBlend::RemoveAllLayerWeightKeys()
+{
+  for (std::size_t i = 0; i < this->Internals->Layers.size(); ++i)
+  {
+    this->RemoveAllLayerWeightKeys(static_cast<int>(i));
+  }
+}
+
 int vtkSkeletonBlend::GetNumberOfLayerWeightKeys(int layer) const
 {
   const LayerSettings* s = this->Internals->Find(layer);
@@ -240,6 +248,14 @@ void vtkSkeletonBlend::RemoveAllLayerMasks(int layer)
   {
     this->Internals->Layers[static_cast<std::size_t>(layer)].Masks.clear();
     this->Modified();
+  }
+}
+
+void vtkSkeletonBlend::RemoveAllLayerMasks()
+{
+  for (std::size_t i = 0; i < this->Internals->Layers.size(); ++i)
+  {
+    this->RemoveAllLayerMasks(static_cast<int>(i));
   }
 }
 

@@ -70,6 +70,7 @@ public:
    */
   void AddLayerWeightKey(int layer, double time, double weight);
   void RemoveAllLayerWeightKeys(int layer);
+  void RemoveAllLayerWeightKeys(); // every layer's
   int GetNumberOfLayerWeightKeys(int layer) const;
   ///@}
 
@@ -96,6 +97,7 @@ public:
    */
   void SetLayerMask(int layer, const char* joint, double value, bool includeDescendants);
   void RemoveAllLayerMasks(int layer);
+  void RemoveAllLayerMasks(); // every layer's
   ///@}
 
 protected:

@@ -18,6 +18,7 @@ add_library(ArmatureCore OBJECT
   CCDSolver.cxx
   FABRIKSolver.cxx
   BlendingJob.cxx
+  RootMotion.cxx
   )
 set_target_properties(ArmatureCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ArmatureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

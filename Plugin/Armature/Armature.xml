@@ -180,6 +180,119 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="ArmatureSkeletonBlend" class="vtkSkeletonBlend"
+                 label="Armature Skeleton Blend">
+      <Documentation short_help="Blends posed skeletons (animation layers) into one pose."
+                     long_help="Normal and additive layers with weights, crossfade keys and masks.">
+        One skeleton per layer (select several inputs), all with the same joints. Normal layers
+        blend by weight; additive layers add their difference from their own rest pose. A layer's
+        weight follows its weight keys (piecewise linear in time) when it has any.
+      </Documentation>
+      <InputProperty name="Input" command="AddInputConnection" clean_command="RemoveAllInputs"
+                     multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The layers' skeletons, in layer order.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="LayerWeights" command="SetLayerWeight" repeat_command="1"
+                            use_index="1" number_of_elements_per_command="1"
+                            number_of_elements="0">
+        <Documentation>The constant weight of each layer (default 1), in layer order.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LayerModes" command="SetLayerMode" repeat_command="1"
+                         use_index="1" number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>Per layer: 0 normal (default), 1 additive.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="LayerWeightKeys" command="AddLayerWeightKey"
+                            clean_command="RemoveAllLayerWeightKeys" repeat_command="1"
+                            number_of_elements_per_command="3" element_types="0 1 1"
+                            number_of_elements="0">
+        <Documentation>(layer, time, weight) per key: a crossfade.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LayerMasks" command="SetLayerMask"
+                            clean_command="RemoveAllLayerMasks" repeat_command="1"
+                            number_of_elements_per_command="4" element_types="0 2 1 0"
+                            number_of_elements="0">
+        <Documentation>(layer, joint name, value 0..1, include descendants 0/1) per entry.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureRootMotion" class="vtkRootMotion" label="Armature Root Motion">
+      <Documentation short_help="Splits a clip's root motion into a path and an in-place skeleton."
+                     long_help="Extracts the root's ground travel (and heading) or applies a path.">
+        Extract: output 0 is the skeleton with its clip in place, output 1 the root's ground path
+        (a polyline with Time and, with ExtractYaw, Yaw point arrays). Apply: the path on the
+        second input moves the clip's root along it.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton with its clips.</Documentation>
+      </InputProperty>
+      <InputProperty name="Path" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Apply mode: the path (Time point array, optionally Yaw).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Extract"/>
+          <Entry value="1" text="Apply"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <StringVectorProperty name="RootJoint" command="SetRootJoint" number_of_elements="1"
+                            default_values="">
+        <Documentation>The travelling joint; empty: the first joint without a parent.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="UpAxis" command="SetUpAxis" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="X"/>
+          <Entry value="1" text="Y"/>
+          <Entry value="2" text="Z"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="ExtractYaw" command="SetExtractYaw" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="ActiveClip" command="SetActiveClip" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+      </IntVectorProperty>
+      <OutputPort name="Skeleton" index="0"/>
+      <OutputPort name="Path" index="1"/>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="ArmatureForwardKinematics" class="vtkForwardKinematics"
                  label="Armature Forward Kinematics">
       <Documentation short_help="Recomputes a skeleton's world pose from its local pose."/>

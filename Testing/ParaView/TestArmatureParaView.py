@@ -12,7 +12,10 @@ Loads the plugin and checks, against the closed form of a bending three-joint ar
   - ArmatureTwoBoneIK (EndJoint "hand", TargetPosition) between the animation and the
     skinning: what any exact two-bone solution gives (--require-ik: the IK proxies must
     exist, given by ctest when Filters/ has the IK filters);
-  - serially, ArmatureBVHReader on BVH_FILE: its time steps are the take's frames.
+  - serially, ArmatureSkeletonBlend crossfading the animation into a held pose
+    (LayerWeightKeys): its time steps and the elbow's blended angle;
+  - serially, ArmatureBVHReader on BVH_FILE: its time steps are the take's frames, and
+    ArmatureRootMotion's path (port 1) has a point per frame on the ground.
 With --mpi (2 ranks) the tube is a partitioned file (.pvtp, 2 pieces): each rank skins its
 piece, the pieces gathered on rank 0 equal the closed form, and both ranks contributed.
 """
@@ -241,6 +244,24 @@ def main():
             check(dist(centre(7.0), target) < 1e-5, "IK t=%g: the wrist ring reaches the target %s"
                   % (t, centre(7.0)))
 
+    # Animation layers: the clip crossfading into a second one (the elbow held at 30 degrees)
+    # over [0.5, 1.5]; at t = 1 both weigh 0.5, so the elbow is at the midpoint of its angles.
+    # (Serially: fetched from every rank, the whole skeleton would come twice.)
+    if not MPI and check("ArmatureSkeletonBlend" in globals(),
+                         "the plugin defines ArmatureSkeletonBlend"):
+        held = ArmatureKeyframeAnimation(Input=arm,  # noqa: F821
+                                         RotationKeys=["forearm", "0", "30", "0", "0", "1"])
+        blend = ArmatureSkeletonBlend(Input=[clip, held],  # noqa: F821
+                                      LayerWeightKeys=["0", "0.5", "1", "0", "1.5", "0",
+                                                       "1", "0.5", "0", "1", "1.5", "1"])
+        blend.UpdatePipelineInformation()
+        check(list(blend.TimestepValues) == [0.0, 0.5, 1.5, 2.0],
+              "the blend's time steps: %s" % list(blend.TimestepValues))
+        pose = fetch_at(blend, 1.0).GetPointData().GetArray("PoseLocal")
+        m = [pose.GetComponent(1, k) for k in range(16)]
+        angle = math.degrees(math.atan2(m[4], m[0]))
+        check(abs(angle - (45.0 + 30.0) / 2) < 1e-9, "blend t=1: elbow at %g degrees" % angle)
+
     if MPI:
         # Both ranks skinned a piece: the gathered points carry process ids 0 and 1.
         ranks = ProcessIdScalars(Input=skin)
@@ -257,6 +278,16 @@ def main():
               "BVH time steps: %d for %d frames" % (len(bvh.TimestepValues), frames))
         bvh.UpdatePipeline(0.0)
         check(bvh.GetDataInformation().GetNumberOfPoints() > 1, "the BVH skeleton has joints")
+        # Root motion: the hips' ground path has a point per frame, on the ground (y = 0).
+        split = ArmatureRootMotion(Input=bvh, ExtractYaw=1)  # noqa: F821
+        split.UpdatePipeline(0.0)
+        path = servermanager.Fetch(split, idx=1)
+        check(path.GetNumberOfPoints() == frames,
+              "root motion path: %d points for %d frames" % (path.GetNumberOfPoints(), frames))
+        check(path.GetPointData().GetArray("Time") is not None and
+              path.GetPointData().GetArray("Yaw") is not None, "the path has Time and Yaw")
+        check(max(abs(path.GetPoint(i)[1]) for i in range(path.GetNumberOfPoints())) == 0.0,
+              "the path lies on the ground")
 
     if FAILURES:
         print("%d check(s) failed" % len(FAILURES))

@@ -16,7 +16,9 @@ add_test(NAME Armature.Python.Example
   COMMAND "${ARMATURE_PYTHON_EXECUTABLE}"
           "${PROJECT_SOURCE_DIR}/Examples/Python/skin_arm.py"
           --out "${CMAKE_CURRENT_BINARY_DIR}/example-temp")
-set_tests_properties(Armature.Python.Pipeline Armature.Python.Example PROPERTIES
+add_test(NAME Armature.Python.Blend
+  COMMAND "${ARMATURE_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureBlend.py")
+set_tests_properties(Armature.Python.Pipeline Armature.Python.Example Armature.Python.Blend PROPERTIES
   ENVIRONMENT "PYTHONPATH=${_armature_pythonpath}"
   TIMEOUT 120)
 # The example prints the hand's tip at each time; the last one is the elbow at 90 degrees

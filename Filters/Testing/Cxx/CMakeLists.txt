@@ -20,6 +20,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestInverseKinematicsBadInput.cxx
   TestInverseKinematicsAnimatedTarget.cxx
   TestSkeletonBlend.cxx
+  TestRootMotionFilter.cxx
   )
 vtk_test_cxx_executable(vtkArmatureFiltersCxxTests tests)
 target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE

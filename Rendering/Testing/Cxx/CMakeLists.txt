@@ -3,6 +3,8 @@
 vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   NO_DATA
   TestBVHSkeleton.cxx
+  TestSkeletonBlendLayers.cxx
+  TestRootMotionPath.cxx
   TestSkeletonGlyphFilter.cxx,NO_VALID
   TestSkinWeightColoring.cxx,NO_VALID
   TestSkeletonAnimationPlayer.cxx,NO_VALID
