@@ -1,5 +1,7 @@
 #include "RootMotion.h"
 
+#include "JointLimits.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,28 +35,23 @@ void Sample(const AnimationClip& clip, int channel, double t, const double* fall
   SampleTrack(clip.Channels[static_cast<std::size_t>(channel)].View(), t, out);
 }
 
-// The rotation about `axis` that q contains (its twist), as an angle in radians.
-double TwistAngle(const double q[4], int axis)
+Vec3 Axis(int axis)
 {
-  return 2.0 * std::atan2(q[axis], q[3]);
+  Vec3 a(0.0);
+  a[axis] = 1.0;
+  return a;
 }
 
-// (x, y, z, w) of the rotation by `angle` about coordinate axis `axis`.
-void AxisRotation(int axis, double angle, double out[4])
+// The heading of an (x, y, z, w) rotation: its twist about the up axis.
+double Yaw(const double q[4], int up)
 {
-  out[0] = out[1] = out[2] = 0.0;
-  out[axis] = std::sin(angle / 2);
-  out[3] = std::cos(angle / 2);
+  return TwistAngle(QuatFromXYZW(q), Axis(up));
 }
 
-// a * b for (x, y, z, w) quaternions.
-void Multiply(const double a[4], const double b[4], double out[4])
+// Writes turn * q for (x, y, z, w) quaternions, in place; turn is `angle` about the up axis.
+void Turn(double angle, int up, double* q)
 {
-  const double r[4] = { a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
-    a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-    a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
-    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2] };
-  std::copy(r, r + 4, out);
+  QuatToXYZW(glm::angleAxis(angle, Axis(up)) * QuatFromXYZW(q), q);
 }
 
 std::vector<double> UnionTimes(const std::vector<double>& a, const std::vector<double>& b)
@@ -158,7 +155,7 @@ std::string ExtractRootMotion(const AnimationClip& clip, const Mat4& restLocal,
     {
       double q[4];
       Sample(clip, rc, t, restRv, 4, q);
-      double yaw = TwistAngle(q, up);
+      double yaw = Yaw(q, up);
       if (!result.Yaw.empty())
       {
         // Unwrapped: the nearest of yaw + 2 pi k to the previous value.
@@ -205,12 +202,10 @@ std::string ExtractRootMotion(const AnimationClip& clip, const Mat4& restLocal,
     for (std::size_t k = 0; k < c.Times.size(); ++k)
     {
       double* key = c.Values.data() + k * stride;
-      const double yaw = TwistAngle(key + valueOffset, up);
-      double turn[4];
-      AxisRotation(up, result.Yaw.front() - yaw, turn);
+      const double yaw = Yaw(key + valueOffset, up);
       for (std::size_t part = 0; part < stride / 4; ++part)
       {
-        Multiply(turn, key + 4 * part, key + 4 * part);
+        Turn(result.Yaw.front() - yaw, up, key + 4 * part);
       }
     }
   }
@@ -292,9 +287,7 @@ std::string ApplyRootMotion(const AnimationClip& inPlace, const Mat4& restLocal,
       Vec3 p;
       double yaw;
       SamplePath(path, t, p, yaw);
-      double turn[4];
-      AxisRotation(up, yaw - startYaw, turn);
-      Multiply(turn, q, q);
+      Turn(yaw - startYaw, up, q);
       rotation.Values.insert(rotation.Values.end(), q, q + 4);
     }
   }
