@@ -19,6 +19,7 @@ add_library(ArmatureCore OBJECT
   FABRIKSolver.cxx
   BlendingJob.cxx
   RootMotion.cxx
+  AimSolver.cxx
   )
 set_target_properties(ArmatureCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ArmatureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
