@@ -60,6 +60,10 @@ struct vtkInverseKinematicsBase::vtkProblem
   // Filled by Solve.
   std::vector<int> Effectors;              // per goal
   std::vector<armature::Vec3> GoalTargets; // per goal, world space
+  // Per goal, or empty: an aim goal's axis in the effector's frame; its distance is then how
+  // far the axis's ray from the effector passes from the target (the whole distance when the
+  // target is behind).
+  std::vector<armature::Vec3> GoalAxes;
   int Iterations = 0;
   std::string Error;
 

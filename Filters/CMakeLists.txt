@@ -1,4 +1,5 @@
 set(classes
+  vtkAimInverseKinematics
   vtkBVHReader
   vtkCCDInverseKinematics
   vtkFABRIKInverseKinematics

@@ -2,6 +2,7 @@
 
 #include "ArmatureIKIO.h"
 #include "ArmatureSkeletonIO.h"
+#include "ArmatureTimeIO.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -54,62 +55,10 @@ int vtkInverseKinematicsBase::RequestInformation(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  // The executive copies time from port 0 only; the target port may animate too. Publish the
-  // union of the ports' time steps and the hull of their ranges. A port with a range but no
-  // steps (continuous time) makes the output continuous as well (no TIME_STEPS).
-  using SDDP = vtkStreamingDemandDrivenPipeline;
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Remove(SDDP::TIME_STEPS());
-  outInfo->Remove(SDDP::TIME_RANGE());
-  std::vector<double> steps;
-  bool continuous = false;
-  bool timed = false;
-  double range[2] = { 0.0, 0.0 };
-  for (int port = 0; port < 2; ++port)
-  {
-    vtkInformation* in = inputVector[port]->GetInformationObject(0);
-    if (!in)
-    {
-      continue;
-    }
-    double r[2] = { 0.0, 0.0 };
-    bool has = false;
-    if (in->Has(SDDP::TIME_STEPS()) && in->Length(SDDP::TIME_STEPS()) > 0)
-    {
-      const double* s = in->Get(SDDP::TIME_STEPS());
-      const int n = in->Length(SDDP::TIME_STEPS());
-      steps.insert(steps.end(), s, s + n);
-      r[0] = *std::min_element(s, s + n);
-      r[1] = *std::max_element(s, s + n);
-      has = true;
-    }
-    else if (in->Has(SDDP::TIME_RANGE()))
-    {
-      continuous = true;
-    }
-    if (in->Has(SDDP::TIME_RANGE()) && in->Length(SDDP::TIME_RANGE()) == 2)
-    {
-      in->Get(SDDP::TIME_RANGE(), r);
-      has = true;
-    }
-    if (has)
-    {
-      range[0] = timed ? std::min(range[0], r[0]) : r[0];
-      range[1] = timed ? std::max(range[1], r[1]) : r[1];
-      timed = true;
-    }
-  }
-  if (!timed)
-  {
-    return 1;
-  }
-  std::sort(steps.begin(), steps.end());
-  steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
-  if (!continuous && !steps.empty())
-  {
-    outInfo->Set(SDDP::TIME_STEPS(), steps.data(), static_cast<int>(steps.size()));
-  }
-  outInfo->Set(SDDP::TIME_RANGE(), range, 2);
+  // The executive copies time from port 0 only; the target port may animate too.
+  armature::vtk::PublishTimeUnion(
+    { inputVector[0]->GetInformationObject(0), inputVector[1]->GetInformationObject(0) }, {},
+    outputVector->GetInformationObject(0));
   return 1;
 }
 
@@ -209,7 +158,16 @@ int vtkInverseKinematicsBase::RequestData(vtkInformation*,
   {
     const armature::Vec3 p(
       problem.Skeleton.PoseWorld[static_cast<std::size_t>(problem.Effectors[g])][3]);
-    const double d = glm::length(p - problem.GoalTargets[g]);
+    const armature::Vec3 toTarget = problem.GoalTargets[g] - p;
+    double d = glm::length(toTarget);
+    if (!problem.GoalAxes.empty())
+    {
+      const armature::Mat4& world =
+        problem.Skeleton.PoseWorld[static_cast<std::size_t>(problem.Effectors[g])];
+      const armature::Vec3 axis = glm::normalize(glm::dmat3(world) * problem.GoalAxes[g]);
+      const double along = glm::dot(toTarget, axis);
+      d = along >= 0.0 ? glm::length(toTarget - along * axis) : d;
+    }
     const bool ok = d <= this->Tolerance;
     distances->SetValue(static_cast<vtkIdType>(g), d);
     reached->SetValue(static_cast<vtkIdType>(g), ok ? 1 : 0);

@@ -1,5 +1,6 @@
 #include "AimSolver.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace armature
@@ -129,7 +130,11 @@ bool AimSolver::Run()
   const std::size_t aimed = static_cast<std::size_t>(this->Joint);
   {
     const Mat4 w = World(s, this->Joint);
-    if (glm::length(this->Target - Vec3(w[3])) <= 1e-12 * (1.0 + glm::length(this->Target)))
+    // Relative to the coordinates' size: within the rounding of float input (a target point
+    // in a vtkFloatArray) is "at" the joint.
+    const Vec3 origin(w[3]);
+    const double size = 1.0 + std::max(glm::length(this->Target), glm::length(origin));
+    if (glm::length(this->Target - origin) <= 1e-6 * size)
     {
       this->Result.Degenerate = true;
       this->Result.Angle = 0.0;

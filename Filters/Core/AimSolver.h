@@ -51,7 +51,8 @@ public:
     /// Angle between the joint's world forward and the direction to the target after the
     /// solve (radians, by forward kinematics of the matrices written).
     double Angle = 0.0;
-    /// The target sits at the joint's origin: nothing to aim at, the pose is unchanged.
+    /// The target sits at the joint's origin (within 1e-6 of the coordinates' size): nothing
+    /// to aim at, the pose is unchanged.
     bool Degenerate = false;
   };
   AimResult Result;

@@ -433,6 +433,92 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="ArmatureAimIK" class="vtkAimInverseKinematics"
+                 label="Armature Aim IK">
+      <Documentation short_help="Aim IK: a joint's forward axis points at a target."
+                     long_help="Turns a joint (or a chain ending at it) to look at a target.">
+        AimJoint turns so that its ForwardAxis points at the target exactly; a pole orients its
+        UpAxis; ChainLength spreads the turn over ancestors; Weight blends from the input pose.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton; its pose at the animation time is the starting pose.</Documentation>
+      </InputProperty>
+      <InputProperty name="TargetInput" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: a point set whose point TargetPointId is the target (it may
+          move over time); without it the target is TargetPosition.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TargetPosition" command="SetTarget" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>The target (world space) when TargetInput is not connected.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetPointId" command="SetTargetPointId"
+                            number_of_elements="1" default_values="0">
+        <Documentation>Which point of TargetInput is the target.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
+                            default_values="0.001">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>How far the aim line may miss the target to count as reached.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseJointLimits" command="SetUseJointLimits"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Honour the skeleton's joint limit arrays.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="AimJoint" command="SetAimJoint" number_of_elements="1"
+                            default_values="">
+        <Documentation>The joint that turns (name), e.g. "head".</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="ForwardAxis" command="SetForwardAxis" number_of_elements="3"
+                            default_values="0 0 1">
+        <Documentation>The axis, in the joint's frame, that points at the target.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="UpAxis" command="SetUpAxis" number_of_elements="3"
+                            default_values="0 1 0">
+        <Documentation>The axis, in the joint's frame, that the pole orients.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UsePole" command="SetUsePole" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Pole" command="SetPole" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>World point the up axis turns toward (with UsePole).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Weight" command="SetWeight" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ChainLength" command="SetChainLength" number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>The joints that share the turn (the aimed joint and its ancestors).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="ArmatureCCDIK" class="vtkCCDInverseKinematics" label="Armature CCD IK">
       <Documentation short_help="Cyclic coordinate descent IK, one or several goals."/>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">

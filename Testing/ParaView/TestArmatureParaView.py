@@ -12,6 +12,7 @@ Loads the plugin and checks, against the closed form of a bending three-joint ar
   - ArmatureTwoBoneIK (EndJoint "hand", TargetPosition) between the animation and the
     skinning: what any exact two-bone solution gives (--require-ik: the IK proxies must
     exist, given by ctest when Filters/ has the IK filters);
+  - serially, ArmatureAimIK: the hand's axis points at a target (IKDistance);
   - serially, ArmatureSkeletonBlend crossfading the animation into a held pose
     (LayerWeightKeys): its time steps and the elbow's blended angle;
   - serially, ArmatureBVHReader on BVH_FILE: its time steps are the take's frames, and
@@ -243,6 +244,14 @@ def main():
             check(dist(centre(5.5), mid) < 1e-5, "IK t=%g: forearm ring at %s" % (t, centre(5.5)))
             check(dist(centre(7.0), target) < 1e-5, "IK t=%g: the wrist ring reaches the target %s"
                   % (t, centre(7.0)))
+
+    # Aim IK: the hand's x axis (along the bone) points at a target; IKDistance ~ 0.
+    if not MPI and check("ArmatureAimIK" in globals(), "the plugin defines ArmatureAimIK"):
+        aim = ArmatureAimIK(Input=clip, AimJoint="hand", ForwardAxis=[1, 0, 0],  # noqa: F821
+                            TargetPosition=[2.0, 6.0, 1.0])
+        aimed = fetch_at(aim, 1.0)
+        miss = aimed.GetFieldData().GetArray("IKDistance").GetValue(0)
+        check(miss < 1e-9, "aim IK: the hand's axis misses the target by %g" % miss)
 
     # Animation layers: the clip crossfading into a second one (the elbow held at 30 degrees)
     # over [0.5, 1.5]; at t = 1 both weigh 0.5, so the elbow is at the midpoint of its angles.

@@ -21,6 +21,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestInverseKinematicsAnimatedTarget.cxx
   TestSkeletonBlend.cxx
   TestRootMotionFilter.cxx
+  TestAimInverseKinematics.cxx
   )
 vtk_test_cxx_executable(vtkArmatureFiltersCxxTests tests)
 target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE
