@@ -1,6 +1,8 @@
 #include "BlendingJob.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace armature
 {
@@ -8,15 +10,39 @@ namespace armature
 namespace
 {
 
-bool Finite(const Vec3& v)
-{
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+static_assert(sizeof(JointTransform) == 10 * sizeof(double), "JointTransform is 10 doubles");
 
+// Whether all ten numbers are finite: the exponent bits of an infinity or NaN are all ones.
+// Integer tests without branches, so the loops over whole poses vectorise.
 bool Finite(const JointTransform& t)
 {
-  return Finite(t.Translation) && Finite(t.Scale) && std::isfinite(t.Rotation.x) &&
-    std::isfinite(t.Rotation.y) && std::isfinite(t.Rotation.z) && std::isfinite(t.Rotation.w);
+  constexpr std::uint64_t exponent = 0x7FF0000000000000ULL;
+  std::uint64_t bits[10];
+  std::memcpy(bits, &t, sizeof(bits));
+  std::uint64_t bad = 0;
+  for (const std::uint64_t b : bits)
+  {
+    bad |= static_cast<std::uint64_t>((b & exponent) == exponent);
+  }
+  return bad == 0;
+}
+
+// The first joint whose transform is not finite, or `joints` when all are.
+std::size_t FirstNonFinite(Span<const JointTransform> poses, std::size_t joints)
+{
+  bool all = true;
+  for (std::size_t j = 0; j < joints; ++j)
+  {
+    all &= Finite(poses[j]);
+  }
+  for (std::size_t j = 0; !all && j < joints; ++j)
+  {
+    if (!Finite(poses[j]))
+    {
+      return j;
+    }
+  }
+  return joints;
 }
 
 double Dot(const Quat& a, const Quat& b)
@@ -38,57 +64,64 @@ std::string BlendingJob::Validate() const
   {
     return "the weight threshold must be finite and non-negative";
   }
-  for (std::size_t j = 0; j < joints; ++j)
+  const std::size_t badRest = FirstNonFinite(this->Rest, joints);
+  if (badRest < joints)
   {
-    if (!Finite(this->Rest[j]))
-    {
-      return "the rest pose of joint " + std::to_string(j) + " is not finite";
-    }
+    return "the rest pose of joint " + std::to_string(badRest) + " is not finite";
   }
   for (std::size_t i = 0; i < this->Layers.size(); ++i)
   {
     const BlendLayer& layer = this->Layers[i];
-    const std::string name = "layer " + std::to_string(i);
+    // Built only for a message: Validate runs in every Run and must not allocate.
+    auto name = [i] { return "layer " + std::to_string(i); };
     if (layer.Pose.size() != joints)
     {
-      return name + " has " + std::to_string(layer.Pose.size()) + " joints, the blend has " +
+      return name() + " has " + std::to_string(layer.Pose.size()) + " joints, the blend has " +
         std::to_string(joints);
     }
     if (!std::isfinite(layer.Weight) || layer.Weight < 0.0)
     {
-      return name + " has the weight " + std::to_string(layer.Weight) +
+      return name() + " has the weight " + std::to_string(layer.Weight) +
         " (weights must be finite and non-negative)";
     }
     if (!layer.Mask.empty() && layer.Mask.size() != joints)
     {
-      return name + "'s mask has " + std::to_string(layer.Mask.size()) + " values for " +
+      return name() + "'s mask has " + std::to_string(layer.Mask.size()) + " values for " +
         std::to_string(joints) + " joints";
     }
-    for (std::size_t j = 0; j < layer.Mask.size(); ++j)
+    // One pass without branches (NaN fails both comparisons), then the culprit if any.
+    bool inRange = true;
+    for (const double m : layer.Mask)
+    {
+      inRange &= (m >= 0.0) & (m <= 1.0);
+    }
+    for (std::size_t j = 0; !inRange && j < layer.Mask.size(); ++j)
     {
       if (!(layer.Mask[j] >= 0.0 && layer.Mask[j] <= 1.0))
       {
-        return name + "'s mask value of joint " + std::to_string(j) + " is " +
+        return name() + "'s mask value of joint " + std::to_string(j) + " is " +
           std::to_string(layer.Mask[j]) + " (must be in [0, 1])";
       }
     }
     if (layer.Additive && layer.Rest.size() != joints)
     {
-      return name + " is additive but its rest pose has " + std::to_string(layer.Rest.size()) +
+      return name() + " is additive but its rest pose has " + std::to_string(layer.Rest.size()) +
         " joints for " + std::to_string(joints);
     }
-    for (std::size_t j = 0; j < joints; ++j)
+    const std::size_t badPose = FirstNonFinite(layer.Pose, joints);
+    if (badPose < joints)
     {
-      if (!Finite(layer.Pose[j]))
-      {
-        return name + ": the pose of joint " + std::to_string(j) + " is not finite";
-      }
-      if (layer.Additive)
+      return name() + ": the pose of joint " + std::to_string(badPose) + " is not finite";
+    }
+    if (layer.Additive)
+    {
+      const std::size_t badLayerRest = FirstNonFinite(layer.Rest, joints);
+      for (std::size_t j = 0; j < joints; ++j)
       {
         const JointTransform& r = layer.Rest[j];
-        if (!Finite(r) || r.Scale.x == 0.0 || r.Scale.y == 0.0 || r.Scale.z == 0.0)
+        if (j == badLayerRest || r.Scale.x == 0.0 || r.Scale.y == 0.0 || r.Scale.z == 0.0)
         {
-          return name + ": the rest pose of joint " + std::to_string(j) +
+          return name() + ": the rest pose of joint " + std::to_string(j) +
             " is not finite or has a zero scale (an additive layer divides by it)";
         }
       }
