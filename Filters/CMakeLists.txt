@@ -1,4 +1,5 @@
 set(classes
+  vtkAimInverseKinematics
   vtkBVHReader
   vtkCCDInverseKinematics
   vtkFABRIKInverseKinematics
@@ -6,6 +7,8 @@ set(classes
   vtkGLTFCharacterReader
   vtkInverseKinematicsBase
   vtkKeyframeAnimation
+  vtkRootMotion
+  vtkSkeletonBlend
   vtkSkeletonBuilder
   vtkSkeletonReader
   vtkSkeletonRetarget
@@ -20,6 +23,7 @@ set(private_headers
   ArmatureIKIO.h
   ArmatureSkeletonIO.h
   ArmatureSkinWeightsIO.h
+  ArmatureTimeIO.h
   )
 
 set(sources
@@ -27,6 +31,7 @@ set(sources
   ArmatureIKIO.cxx
   ArmatureSkeletonIO.cxx
   ArmatureSkinWeightsIO.cxx
+  ArmatureTimeIO.cxx
   $<TARGET_OBJECTS:ArmatureCore>
   )
 

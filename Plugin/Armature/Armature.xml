@@ -180,6 +180,119 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="ArmatureSkeletonBlend" class="vtkSkeletonBlend"
+                 label="Armature Skeleton Blend">
+      <Documentation short_help="Blends posed skeletons (animation layers) into one pose."
+                     long_help="Normal and additive layers with weights, crossfade keys and masks.">
+        One skeleton per layer (select several inputs), all with the same joints. Normal layers
+        blend by weight; additive layers add their difference from their own rest pose. A layer's
+        weight follows its weight keys (piecewise linear in time) when it has any.
+      </Documentation>
+      <InputProperty name="Input" command="AddInputConnection" clean_command="RemoveAllInputs"
+                     multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The layers' skeletons, in layer order.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="LayerWeights" command="SetLayerWeight" repeat_command="1"
+                            use_index="1" number_of_elements_per_command="1"
+                            number_of_elements="0">
+        <Documentation>The constant weight of each layer (default 1), in layer order.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LayerModes" command="SetLayerMode" repeat_command="1"
+                         use_index="1" number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>Per layer: 0 normal (default), 1 additive.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="LayerWeightKeys" command="AddLayerWeightKey"
+                            clean_command="RemoveAllLayerWeightKeys" repeat_command="1"
+                            number_of_elements_per_command="3" element_types="0 1 1"
+                            number_of_elements="0">
+        <Documentation>(layer, time, weight) per key: a crossfade.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LayerMasks" command="SetLayerMask"
+                            clean_command="RemoveAllLayerMasks" repeat_command="1"
+                            number_of_elements_per_command="4" element_types="0 2 1 0"
+                            number_of_elements="0">
+        <Documentation>(layer, joint name, value 0..1, include descendants 0/1) per entry.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureRootMotion" class="vtkRootMotion" label="Armature Root Motion">
+      <Documentation short_help="Splits a clip's root motion into a path and an in-place skeleton."
+                     long_help="Extracts the root's ground travel (and heading) or applies a path.">
+        Extract: output 0 is the skeleton with its clip in place, output 1 the root's ground path
+        (a polyline with Time and, with ExtractYaw, Yaw point arrays). Apply: the path on the
+        second input moves the clip's root along it.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton with its clips.</Documentation>
+      </InputProperty>
+      <InputProperty name="Path" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Apply mode: the path (Time point array, optionally Yaw).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Extract"/>
+          <Entry value="1" text="Apply"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <StringVectorProperty name="RootJoint" command="SetRootJoint" number_of_elements="1"
+                            default_values="">
+        <Documentation>The travelling joint; empty: the first joint without a parent.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="UpAxis" command="SetUpAxis" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="X"/>
+          <Entry value="1" text="Y"/>
+          <Entry value="2" text="Z"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="ExtractYaw" command="SetExtractYaw" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="ActiveClip" command="SetActiveClip" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+      </IntVectorProperty>
+      <OutputPort name="Skeleton" index="0"/>
+      <OutputPort name="Path" index="1"/>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="ArmatureForwardKinematics" class="vtkForwardKinematics"
                  label="Armature Forward Kinematics">
       <Documentation short_help="Recomputes a skeleton's world pose from its local pose."/>
@@ -312,6 +425,92 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Eases the approach to full extension (0: off).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureAimIK" class="vtkAimInverseKinematics"
+                 label="Armature Aim IK">
+      <Documentation short_help="Aim IK: a joint's forward axis points at a target."
+                     long_help="Turns a joint (or a chain ending at it) to look at a target.">
+        AimJoint turns so that its ForwardAxis points at the target exactly; a pole orients its
+        UpAxis; ChainLength spreads the turn over ancestors; Weight blends from the input pose.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton; its pose at the animation time is the starting pose.</Documentation>
+      </InputProperty>
+      <InputProperty name="TargetInput" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: a point set whose point TargetPointId is the target (it may
+          move over time); without it the target is TargetPosition.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TargetPosition" command="SetTarget" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>The target (world space) when TargetInput is not connected.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetPointId" command="SetTargetPointId"
+                            number_of_elements="1" default_values="0">
+        <Documentation>Which point of TargetInput is the target.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
+                            default_values="0.001">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>How far the aim line may miss the target to count as reached.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseJointLimits" command="SetUseJointLimits"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Honour the skeleton's joint limit arrays.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="AimJoint" command="SetAimJoint" number_of_elements="1"
+                            default_values="">
+        <Documentation>The joint that turns (name), e.g. "head".</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="ForwardAxis" command="SetForwardAxis" number_of_elements="3"
+                            default_values="0 0 1">
+        <Documentation>The axis, in the joint's frame, that points at the target.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="UpAxis" command="SetUpAxis" number_of_elements="3"
+                            default_values="0 1 0">
+        <Documentation>The axis, in the joint's frame, that the pole orients.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UsePole" command="SetUsePole" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Pole" command="SetPole" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>World point the up axis turns toward (with UsePole).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Weight" command="SetWeight" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ChainLength" command="SetChainLength" number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>The joints that share the turn (the aimed joint and its ancestors).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
         <TimeStepsInformationHelper/>
       </DoubleVectorProperty>
