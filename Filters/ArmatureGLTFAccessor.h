@@ -51,24 +51,6 @@ constexpr std::size_t MaximumValuesWithoutBufferView = std::size_t(1) << 25;
 /// declared count fails fast.
 std::string ReadAccessor(const vtkGLTFDocumentLoader::Model& model, int index, AccessorValues& out);
 
-/// Checks the parts of the JSON document of `file` (a .gltf, or the JSON chunk of a .glb) that
-/// VTK 9.1's vtkGLTFDocumentLoader::LoadModelMetaDataFromFile trusts, before it runs: a node
-/// "matrix" that is not 16 numbers (the loader then composes a transform from TRS vectors it
-/// never filled, a wild read), and node "translation", "rotation", "scale" of the wrong size
-/// (which it replaces by defaults with a mere warning). Returns "" or what is wrong ("node 0
-/// ('root'): matrix must be an array of 16 numbers, it has 12 values"). A document that does
-/// not parse, or a GLB container it cannot find the JSON chunk of, passes: the loader reports
-/// those.
-std::string CheckDocumentForLoader(const std::string& file, bool glb);
-
-/// Checks the declared byteLength of every embedded buffer (a data URI) in the loader's buffer
-/// metadata (`model.BufferMetaData`, the JSON "buffers" array) against the bytes its base64
-/// text can hold, before LoadModelData: VTK 9.1 allocates an embedded buffer at its declared
-/// byteLength before decoding it, so a 2 GB byteLength over a few bytes of base64 would
-/// allocate 2 GB. Returns "" or what is wrong ("buffer 0 declares a byteLength of 2147483647
-/// but its data URI holds at most 336 bytes"). Malformed metadata passes: the loader reports it.
-std::string CheckEmbeddedBufferLengths(const vtkGLTFDocumentLoader::Model& model);
-
 /// "SCALAR", "VEC3", ... and "FLOAT", "UNSIGNED_SHORT", ... for messages.
 const char* TypeName(vtkGLTFDocumentLoader::AccessorType type);
 const char* ComponentTypeName(vtkGLTFDocumentLoader::ComponentType type);

@@ -17,6 +17,8 @@ set(classes
 
 set(private_headers
   ArmatureGLTFAccessor.h
+  ArmatureGLTFDocument.h
+  ArmatureGLTFLoader.h
   ArmatureIKIO.h
   ArmatureSkeletonIO.h
   ArmatureSkinWeightsIO.h
@@ -24,6 +26,11 @@ set(private_headers
 
 set(sources
   ArmatureGLTFAccessor.cxx
+  ArmatureGLTFDocument.cxx
+  ArmatureGLTFDocumentClips.cxx
+  ArmatureGLTFDocumentMeshes.cxx
+  ArmatureGLTFDocumentSkeleton.cxx
+  ArmatureGLTFLoader.cxx
   ArmatureIKIO.cxx
   ArmatureSkeletonIO.cxx
   ArmatureSkinWeightsIO.cxx

@@ -49,14 +49,19 @@ if(ARMATURE_BUILD_FUZZERS)
   target_link_libraries(ArmatureCoreFuzz PUBLIC
     $<TARGET_PROPERTY:ArmatureCore,LINK_LIBRARIES>)
 
-  # The glTF reader path of the Filters module (the reader, its accessor decoding and the
-  # skeleton I/O), instrumented likewise over ArmatureCoreFuzz, in place of the module's
-  # library. VTK's own vtkGLTFDocumentLoader is Debian's, uninstrumented: a wild access
-  # inside it shows as a SEGV, not as an ASan report.
+  # The glTF reader path of the Filters module (the reader, its loader workarounds, document
+  # builder and accessor decoding, and the skeleton I/O), instrumented likewise over
+  # ArmatureCoreFuzz, in place of the module's library. VTK's own vtkGLTFDocumentLoader is
+  # Debian's, uninstrumented: a wild access inside it shows as a SEGV, not as an ASan report.
   set(_armature_filters "${PROJECT_SOURCE_DIR}/Filters")
   add_library(ArmatureGLTFReaderFuzz OBJECT
     "${_armature_filters}/vtkGLTFCharacterReader.cxx"
     "${_armature_filters}/ArmatureGLTFAccessor.cxx"
+    "${_armature_filters}/ArmatureGLTFDocument.cxx"
+    "${_armature_filters}/ArmatureGLTFDocumentClips.cxx"
+    "${_armature_filters}/ArmatureGLTFDocumentMeshes.cxx"
+    "${_armature_filters}/ArmatureGLTFDocumentSkeleton.cxx"
+    "${_armature_filters}/ArmatureGLTFLoader.cxx"
     "${_armature_filters}/ArmatureSkeletonIO.cxx")
   target_compile_options(ArmatureGLTFReaderFuzz PRIVATE ${_armature_fuzz_instrument})
   target_include_directories(ArmatureGLTFReaderFuzz PUBLIC

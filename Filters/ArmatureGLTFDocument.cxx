@@ -1,0 +1,53 @@
+#include "ArmatureGLTFDocument.h"
+
+#include "ArmatureSkeletonIO.h"
+
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+
+namespace armature
+{
+namespace gltf
+{
+
+std::string Quoted(const std::string& name)
+{
+  return name.empty() ? std::string() : " ('" + name + "')";
+}
+
+std::string NodeLabel(const vtkGLTFDocumentLoader::Model& model, int node)
+{
+  return "node " + std::to_string(node) + Quoted(model.Nodes[static_cast<std::size_t>(node)].Name);
+}
+
+std::string BuildDocument(
+  const vtkGLTFDocumentLoader::Model& model, bool normalizeWeights, Document& doc)
+{
+  std::string e = BuildSkeleton(model, doc);
+  if (e.empty())
+  {
+    e = BuildMeshes(model, normalizeWeights, doc);
+  }
+  if (e.empty())
+  {
+    e = BuildClips(model, doc);
+  }
+  if (!e.empty())
+  {
+    return e;
+  }
+  armature::vtk::WriteSkeleton(doc.Rest, doc.Skeleton);
+  vtkNew<vtkIntArray> node;
+  node->SetName("GLTFNode");
+  node->SetNumberOfTuples(static_cast<vtkIdType>(doc.Rest.size()));
+  for (std::size_t j = 0; j < doc.Rest.size(); ++j)
+  {
+    node->SetValue(static_cast<vtkIdType>(j), doc.Mapping.JointNode[j]);
+  }
+  doc.Skeleton->GetPointData()->AddArray(node);
+  armature::vtk::WriteClips(doc.Clips, doc.Skeleton->GetFieldData());
+  return std::string();
+}
+
+} // namespace gltf
+} // namespace armature

@@ -1,0 +1,106 @@
+// Private helper of vtkGLTFCharacterReader: builds what the reader outputs (the skeleton, the
+// mesh blocks and the clips) from a glTF model whose buffers ArmatureGLTFLoader has loaded.
+// Not wrapped: it exposes core types.
+//
+// The build runs in stages, one file each, every stage reading what the previous ones built:
+//   ArmatureGLTFDocumentSkeleton.cxx  nodes and skins -> the skeleton (GLTFSkeletonMapping)
+//   ArmatureGLTFDocumentMeshes.cxx    mesh nodes of the default scene -> one vtkPolyData block
+//                                     per primitive, influences mapped onto the skeleton
+//   ArmatureGLTFDocumentClips.cxx     animations -> clips of the skeleton's joints
+// and BuildDocument (ArmatureGLTFDocument.cxx) writes the skeleton and its clips into the
+// data contract once every stage has succeeded. Every accessor goes through ReadAccessor
+// (ArmatureGLTFAccessor.h), so each stage checks decoded values, never raw bytes.
+#ifndef ArmatureGLTFDocument_h
+#define ArmatureGLTFDocument_h
+
+#include "AnimationClip.h"
+#include "GLTFSkeletonMapping.h"
+#include "Skeleton.h"
+
+#include "vtkArmatureFiltersModule.h" // For export macro
+#include "vtkGLTFDocumentLoader.h"    // For vtkGLTFDocumentLoader::Model
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+namespace armature
+{
+namespace gltf
+{
+
+/// One block of the mesh output.
+struct PrimitiveInfo
+{
+  std::string Name; ///< the block name, "<mesh name>/<primitive index>"
+  vtkIdType Points = 0;
+  int Sets = 0;         ///< JOINTS_n / WEIGHTS_n pairs
+  int MorphTargets = 0; ///< counted, not applied
+};
+
+/// One animation of the file, a clip or not.
+struct AnimationInfo
+{
+  std::string Name;
+  int MorphChannels = 0;
+};
+
+/// What a clip came from.
+struct ClipInfo
+{
+  int Animation = 0; ///< index of its animation in the file
+  int MorphChannels = 0;
+};
+
+struct SkinInfo
+{
+  std::string Name;
+  std::vector<int> Joints; ///< the skeleton joint of each skin joint, in skin order
+};
+
+/// Everything read from one file; built completely before it replaces the reader's cached
+/// document, so a failed read leaves nothing half-loaded.
+struct Document
+{
+  vtkNew<vtkMultiBlockDataSet> Mesh;
+  vtkNew<vtkPolyData> Skeleton; ///< the rest pose, GLTFNode array and the clips in field data
+  armature::Skeleton Rest;
+  GLTFSkeletonMapping Mapping; ///< nodes and skins onto the joints of Rest
+  std::vector<AnimationClip> Clips;
+  std::vector<ClipInfo> ClipInfos; ///< one per clip
+  std::vector<AnimationInfo> Animations;
+  std::vector<SkinInfo> Skins;
+  std::vector<PrimitiveInfo> Primitives; ///< one per block of Mesh
+  int UnskinnedMeshNodes = 0;            ///< mesh nodes left out of Mesh
+  std::vector<std::string> Warnings;     ///< for the reader to report, one line each
+};
+
+/// Builds `doc` (a fresh Document) from `model`, whose Buffers are loaded. With
+/// normalizeWeights, each vertex's weights (over all its sets) are divided by their sum when
+/// it is not 0 or 1. Returns "" or the first problem, naming the node, skin, mesh primitive
+/// or animation channel ("skin 0 ('rig') has 1 inverse bind matrices for 2 joints"); after a
+/// failure `doc` is partly built and must be discarded.
+VTKARMATUREFILTERS_EXPORT std::string BuildDocument(
+  const vtkGLTFDocumentLoader::Model& model, bool normalizeWeights, Document& doc);
+
+/// The stages of BuildDocument, in their order; each returns "" or what is wrong.
+/// Rest, Mapping and Skins from the nodes and skins.
+std::string BuildSkeleton(const vtkGLTFDocumentLoader::Model& model, Document& doc);
+/// Mesh, Primitives, UnskinnedMeshNodes (and warnings), after BuildSkeleton.
+std::string BuildMeshes(
+  const vtkGLTFDocumentLoader::Model& model, bool normalizeWeights, Document& doc);
+/// Clips, ClipInfos and Animations, after BuildSkeleton.
+std::string BuildClips(const vtkGLTFDocumentLoader::Model& model, Document& doc);
+
+/// " ('name')", or "" for an empty name: how messages name glTF objects.
+std::string Quoted(const std::string& name);
+/// "node 3 ('hand')" for messages; `node` is a valid node index.
+std::string NodeLabel(const vtkGLTFDocumentLoader::Model& model, int node);
+
+} // namespace gltf
+} // namespace armature
+
+#endif

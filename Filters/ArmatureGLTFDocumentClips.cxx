@@ -1,0 +1,197 @@
+#include "ArmatureGLTFDocument.h"
+
+#include "ArmatureGLTFAccessor.h"
+#include "KeyframeTrack.h"
+
+#include <utility>
+
+namespace armature
+{
+namespace gltf
+{
+
+namespace
+{
+
+using Loader = vtkGLTFDocumentLoader;
+
+/// Clips, ClipInfos and Animations of a Document: one clip per animation that moves a joint of
+/// the skeleton, one channel per animated property of each joint.
+class ClipBuilder
+{
+public:
+  ClipBuilder(const Loader::Model& model, Document& doc)
+    : Model(model)
+    , Doc(doc)
+  {
+  }
+
+  std::string Build()
+  {
+    const Loader::Model& m = this->Model;
+    for (std::size_t a = 0; a < m.Animations.size(); ++a)
+    {
+      const Loader::Animation& animation = m.Animations[a];
+      const std::string label = "animation " + std::to_string(a) + Quoted(animation.Name);
+      AnimationInfo info;
+      info.Name = animation.Name.empty() ? "animation" + std::to_string(a) : animation.Name;
+      if (animation.Channels.empty())
+      {
+        return label + " has no channels";
+      }
+      armature::AnimationClip clip;
+      clip.Name = info.Name;
+      for (std::size_t c = 0; c < animation.Channels.size(); ++c)
+      {
+        std::string e = this->BuildChannel(
+          animation, c, label + " channel " + std::to_string(c), clip, info.MorphChannels);
+        if (!e.empty())
+        {
+          return e;
+        }
+      }
+      this->Doc.Animations.push_back(info);
+      if (clip.Channels.empty())
+      {
+        continue; // morph weights only, or nodes outside the skeleton: nothing to pose
+      }
+      armature::ClipSampler check;
+      const std::string e = check.Prepare(clip, this->Doc.Rest.RestLocal);
+      if (!e.empty())
+      {
+        return label + ": " + e;
+      }
+      this->Doc.Clips.push_back(std::move(clip));
+      this->Doc.ClipInfos.push_back({ static_cast<int>(a), info.MorphChannels });
+    }
+    return std::string();
+  }
+
+private:
+  std::string BuildChannel(const Loader::Animation& animation,
+    std::size_t c,
+    const std::string& label,
+    armature::AnimationClip& clip,
+    int& morphChannels)
+  {
+    const Loader::Model& m = this->Model;
+    const Loader::Animation::Channel& ch = animation.Channels[c];
+    if (ch.Sampler < 0 || ch.Sampler >= static_cast<int>(animation.Samplers.size()))
+    {
+      return label + " uses sampler " + std::to_string(ch.Sampler) + ", which does not exist (" +
+        std::to_string(animation.Samplers.size()) + " samplers)";
+    }
+    if (ch.TargetPath == Loader::Animation::Channel::PathType::WEIGHTS)
+    {
+      ++morphChannels; // morph targets are not applied (yet)
+      return std::string();
+    }
+    if (ch.TargetNode < 0)
+    {
+      return std::string(); // glTF: a channel without a target node is ignored
+    }
+    if (ch.TargetNode >= static_cast<int>(m.Nodes.size()))
+    {
+      return label + " targets node " + std::to_string(ch.TargetNode) +
+        ", which does not exist (the file has " + std::to_string(m.Nodes.size()) + " nodes)";
+    }
+    const std::vector<int>& targets =
+      this->Doc.Mapping.NodeJoints[static_cast<std::size_t>(ch.TargetNode)];
+    if (targets.empty())
+    {
+      return std::string(); // a node outside the skeleton cannot move the character
+    }
+    armature::AnimationChannel channel;
+    const char* pathName = "rotation";
+    int components = 4;
+    switch (ch.TargetPath)
+    {
+      case Loader::Animation::Channel::PathType::TRANSLATION:
+        channel.Path = armature::TrackPath::Translation;
+        pathName = "translation";
+        components = 3;
+        break;
+      case Loader::Animation::Channel::PathType::SCALE:
+        channel.Path = armature::TrackPath::Scale;
+        pathName = "scale";
+        components = 3;
+        break;
+      default:
+        channel.Path = armature::TrackPath::Rotation;
+        break;
+    }
+    const Loader::Animation::Sampler& sampler =
+      animation.Samplers[static_cast<std::size_t>(ch.Sampler)];
+    switch (sampler.Interpolation)
+    {
+      case Loader::Animation::Sampler::InterpolationMode::STEP:
+        channel.Mode = armature::Interpolation::Step;
+        break;
+      case Loader::Animation::Sampler::InterpolationMode::CUBICSPLINE:
+        channel.Mode = armature::Interpolation::CubicSpline;
+        break;
+      default:
+        channel.Mode = armature::Interpolation::Linear;
+        break;
+    }
+    const std::string what =
+      label + " (" + pathName + " of " + NodeLabel(this->Model, ch.TargetNode) + ")";
+    AccessorValues input;
+    AccessorValues output;
+    std::string e = ReadAccessor(m, static_cast<int>(sampler.Input), input);
+    if (!e.empty())
+    {
+      return what + " input: " + e;
+    }
+    e = ReadAccessor(m, static_cast<int>(sampler.Output), output);
+    if (!e.empty())
+    {
+      return what + " output: " + e;
+    }
+    if (input.Type != Loader::AccessorType::SCALAR || input.IsInteger())
+    {
+      return what + " input must be FLOAT SCALAR key times";
+    }
+    if (output.Components != components || output.Type == Loader::AccessorType::MAT2)
+    {
+      return what + " output must be VEC" + std::to_string(components) + ", not " +
+        TypeName(output.Type);
+    }
+    const std::size_t perKey = channel.Mode == armature::Interpolation::CubicSpline ? 3 : 1;
+    if (output.Count != perKey * input.Count)
+    {
+      return what + " has " + std::to_string(input.Count) + " key times but " +
+        std::to_string(output.Count) + " output values (expected " +
+        std::to_string(perKey * input.Count) + ")";
+    }
+    channel.Times = input.Values;
+    channel.Values = output.Values;
+    // Rotation keys are kept as stored: SampleTrack slerps them and normalises the result,
+    // which is what VTK's reader does too. (Normalising the keys first would differ by up to
+    // the keys' deviation from unit length, 2e-4 in SimpleSkin.gltf.)
+    e = armature::ValidateTrack(channel.View());
+    if (!e.empty())
+    {
+      return what + ": " + e;
+    }
+    for (const int joint : targets)
+    {
+      channel.Joint = joint;
+      clip.Channels.push_back(channel);
+    }
+    return std::string();
+  }
+
+  const Loader::Model& Model;
+  Document& Doc;
+};
+
+} // namespace
+
+std::string BuildClips(const vtkGLTFDocumentLoader::Model& model, Document& doc)
+{
+  return ClipBuilder(model, doc).Build();
+}
+
+} // namespace gltf
+} // namespace armature
