@@ -13,6 +13,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFInterpolation.cxx
   TestGLTFMoreInfluences.cxx
   TestGLTFBadInput.cxx
+  TestGLTFDocument.cxx
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestSkeletonRetarget.cxx
@@ -23,6 +24,13 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
 vtk_test_cxx_executable(vtkArmatureFiltersCxxTests tests)
 target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE
   ARMATURE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
+# TestGLTFDocument reaches the glTF reader's document builder, a private header over core
+# types (the core's headers and GLM; nothing of the core is linked twice).
+target_include_directories(vtkArmatureFiltersCxxTests PRIVATE
+  $<TARGET_PROPERTY:ArmatureCore,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE
+  $<TARGET_PROPERTY:ArmatureCore,INTERFACE_COMPILE_DEFINITIONS>)
+target_link_libraries(vtkArmatureFiltersCxxTests PRIVATE glm::glm)
 
 # The same filter-level oracles (seed numbers, dual quaternions, vtkGLTFReader's skinning,
 # more than 4 influences) on each skinning kernel forced in turn: the SIMD kernels are chosen at run time,
