@@ -5,6 +5,7 @@ add_library(ArmatureCore OBJECT
   Skeleton.cxx
   ForwardKinematicsJob.cxx
   SkinningJob.cxx
+  SkinningJobCommon.cxx
   DualQuaternionSkinningJob.cxx
   SkinWeights.cxx
   SkinWeightTools.cxx

@@ -1,6 +1,7 @@
 #include "DualQuaternionSkinningJob.h"
 
 #include "ArmatureSkinningSimd.h"
+#include "SkinningJobCommon.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
@@ -151,8 +152,6 @@ Affine34<double> Identity34()
 
 // --- The kernel ------------------------------------------------------------------------------
 
-using simd::IsInteger;
-using simd::IsReal;
 using simd::WithRealType;
 using simd::WithType;
 
@@ -857,24 +856,6 @@ ARMATURE_TARGET_AVX512 std::size_t Run(
 
 #endif // ARMATURE_SKINNING_X86
 
-std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
-{
-  if (!s.Out)
-  {
-    return std::string(what) + " has no output array";
-  }
-  if (!IsReal(s.Type))
-  {
-    return std::string(what) + " must be float or double";
-  }
-  if (s.Components != 3 && !(tangent && s.Components == 4))
-  {
-    return std::string(what) +
-      (tangent ? " must have 3 or 4 components" : " must have 3 components");
-  }
-  return std::string();
-}
-
 } // namespace
 
 std::string DualQuaternionPalette::Build(Span<const Mat4> skinning, Span<const Vec3> pivots)
@@ -969,74 +950,21 @@ void BindPositions(Span<const Mat4> inverseBind, std::vector<Vec3>& out)
 
 std::string DualQuaternionSkinningJob::Validate() const
 {
-  if (!this->Points.In)
+  std::string e = skinning::ValidateVertexInputs(
+    this->NumberOfVertices, this->Influences, this->Points, this->Normals, this->Tangents);
+  if (e.empty() && (!this->Palette || this->Palette->Joints.empty()))
   {
-    return "no points to skin";
+    e = "the palette is empty";
   }
-  std::string e = CheckStream(this->Points, "points", false);
-  if (e.empty() && this->Normals.In)
-  {
-    e = CheckStream(this->Normals, "normals", false);
-  }
-  if (e.empty() && this->Tangents.In)
-  {
-    e = CheckStream(this->Tangents, "tangents", true);
-  }
-  if (!e.empty())
-  {
-    return e;
-  }
-  if (!this->Palette || this->Palette->Joints.empty())
-  {
-    return "the palette is empty";
-  }
-  for (std::size_t s = 0; s < this->Influences.size(); ++s)
-  {
-    const InfluenceSet& set = this->Influences[s];
-    if ((!set.Joints || !set.Weights) && this->NumberOfVertices > 0)
-    {
-      return "influence set " + std::to_string(s) + " has no joint or weight array";
-    }
-    if (!IsInteger(set.JointType))
-    {
-      return "joint indices of influence set " + std::to_string(s) + " must be integers";
-    }
-    if (!IsReal(set.WeightType))
-    {
-      return "weights of influence set " + std::to_string(s) + " must be float or double";
-    }
-    if (set.Components < 1)
-    {
-      return "influence set " + std::to_string(s) + " has no components";
-    }
-  }
-  return std::string();
+  return e;
 }
 
 SkinningKernel DualQuaternionSkinningJob::SelectedKernel() const
 {
-  const SkinningKernel requested =
-    this->Kernel == SkinningKernel::Auto ? simd::EnvironmentKernel() : this->Kernel;
   const DualQuaternionPalette* palette = this->Palette;
-  if (requested == SkinningKernel::Reference || !palette || !palette->AllRigid ||
-    palette->Simd.size() != palette->Joints.size() + 1 ||
-    !simd::FastLayoutEligible(*this, palette->Joints.size()))
-  {
-    return SkinningKernel::Reference;
-  }
-  // A forced kernel the CPU lacks falls back as Auto would.
-  if (requested != SkinningKernel::Auto && IsSkinningKernelAvailable(requested))
-  {
-    return requested;
-  }
-  for (SkinningKernel k : { SkinningKernel::AVX512, SkinningKernel::AVX2 })
-  {
-    if (IsSkinningKernelAvailable(k))
-    {
-      return k;
-    }
-  }
-  return SkinningKernel::Reference;
+  return skinning::SelectKernel(this->Kernel,
+    palette && palette->AllRigid && palette->Simd.size() == palette->Joints.size() + 1 &&
+      simd::FastLayoutEligible(*this, palette->Joints.size()));
 }
 
 std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) const

@@ -1,10 +1,10 @@
 #include "SkinningJob.h"
 
 #include "ArmatureSkinningSimd.h"
+#include "SkinningJobCommon.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <type_traits>
@@ -36,8 +36,6 @@ namespace
 
 using simd::FastConstants;
 using simd::FastPointers;
-using simd::IsInteger;
-using simd::IsReal;
 using simd::MakeFastPointers;
 using simd::MaxFastSets;
 using simd::SkinPartial;
@@ -268,23 +266,6 @@ std::size_t RunTyped(const SkinningJob& job, const Affine34<Real>* palette, std:
   return zero;
 }
 
-std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
-{
-  if (!s.Out)
-  {
-    return std::string(what) + " has no output array";
-  }
-  if (!IsReal(s.Type))
-  {
-    return std::string(what) + " must be float or double";
-  }
-  if (s.Components != 3 && !(tangent && s.Components == 4))
-  {
-    return std::string(what) + (tangent ? " must have 3 or 4 components" : " must have 3 components");
-  }
-  return std::string();
-}
-
 // ---------------------------------------------------------------------------------------------
 // SIMD kernels for the common layout (see the header's "fast-path jobs"): one pass over the
 // vertices, without the chunk buffer and without per-vertex type switches; everything in
@@ -297,9 +278,9 @@ std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
 //     palette's all-zero joint #J, so they add exactly nothing and their index is never used
 //     to read. The byte offsets and weights (in double) go to a small buffer: the blend reads
 //     each weight as a broadcast memory operand (load unit) instead of shuffling it out of a
-//     vector (the shuffle unit is the busy one; that alone was a third of the time), and
-//     preparing a group ahead keeps those loads from waiting on the stores. The weight sums are
-//     formed as the reference forms them: ((w0 + w1) + w2) + w3 per set, sets in order.
+//     vector (the shuffle unit is the busy one), and preparing a group ahead keeps those loads
+//     from waiting on the stores. The weight sums are formed as the reference forms them:
+//     ((w0 + w1) + w2) + w3 per set, sets in order.
 //  2. Blend: per vertex, the 3 rows of each influence's joint (128-byte stride, 64-byte
 //     aligned: no load splits a cache line) are accumulated with one FMA per row (AVX-512:
 //     rows 0-1 as one 8-double vector and row 2) -- the palette stays in L1.
@@ -309,10 +290,9 @@ std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
 //  4. Apply: positions, normals (cofactor with the det sign, renormalised by an exact square
 //     root and division) and tangents (w copied) are deinterleaved with shuffles, transformed
 //     across the group's vertices, rounded once, reinterleaved and stored.
-// Non-temporal stores were measured and left out: on this kind of machine they were slower
-// than plain stores even for 96 MB of output. Partial groups at the ends of a range go through
-// small zero-padded copies with the same code, so a vertex's result never depends on how the
-// vertex range was split.
+// Outputs use plain stores: non-temporal ones do not pay off here, even for outputs much
+// larger than the caches. Partial groups at the ends of a range go through small zero-padded
+// copies with the same code, so a vertex's result never depends on how the range was split.
 
 bool FastEligible(const SkinningJob& job)
 {
@@ -751,111 +731,20 @@ ARMATURE_TARGET_AVX512 std::size_t Run(const SkinningJob& job, std::size_t begin
 
 } // namespace
 
-namespace simd
-{
-
-SkinningKernel EnvironmentKernel()
-{
-  static const SkinningKernel kernel = [] {
-    const char* e = std::getenv("ARMATURE_SKINNING_KERNEL");
-    const std::string name = e ? e : "";
-    for (SkinningKernel k :
-      { SkinningKernel::Reference, SkinningKernel::AVX2, SkinningKernel::AVX512 })
-    {
-      if (name == SkinningKernelName(k))
-      {
-        return k;
-      }
-    }
-    return SkinningKernel::Auto;
-  }();
-  return kernel;
-}
-
-#if ARMATURE_SKINNING_X86
-bool CpuHasAvx2()
-{
-  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return has;
-}
-
-bool CpuHasAvx512()
-{
-  static const bool has = __builtin_cpu_supports("avx512f") &&
-    __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
-    __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("fma");
-  return has;
-}
-#endif
-
-} // namespace simd
-
 std::string SkinningJob::Validate() const
 {
-  if (!this->Points.In)
+  std::string e = skinning::ValidateVertexInputs(
+    this->NumberOfVertices, this->Influences, this->Points, this->Normals, this->Tangents);
+  if (e.empty() && this->Palette.empty())
   {
-    return "no points to skin";
+    e = "the palette is empty";
   }
-  std::string e = CheckStream(this->Points, "points", false);
-  if (e.empty() && this->Normals.In)
-  {
-    e = CheckStream(this->Normals, "normals", false);
-  }
-  if (e.empty() && this->Tangents.In)
-  {
-    e = CheckStream(this->Tangents, "tangents", true);
-  }
-  if (!e.empty())
-  {
-    return e;
-  }
-  if (this->Palette.empty())
-  {
-    return "the palette is empty";
-  }
-  for (std::size_t s = 0; s < this->Influences.size(); ++s)
-  {
-    const InfluenceSet& set = this->Influences[s];
-    if ((!set.Joints || !set.Weights) && this->NumberOfVertices > 0)
-    {
-      return "influence set " + std::to_string(s) + " has no joint or weight array";
-    }
-    if (!IsInteger(set.JointType))
-    {
-      return "joint indices of influence set " + std::to_string(s) + " must be integers";
-    }
-    if (!IsReal(set.WeightType))
-    {
-      return "weights of influence set " + std::to_string(s) + " must be float or double";
-    }
-    if (set.Components < 1)
-    {
-      return "influence set " + std::to_string(s) + " has no components";
-    }
-  }
-  return std::string();
+  return e;
 }
 
 SkinningKernel SkinningJob::SelectedKernel() const
 {
-  const SkinningKernel requested =
-    this->Kernel == SkinningKernel::Auto ? simd::EnvironmentKernel() : this->Kernel;
-  if (requested == SkinningKernel::Reference || !FastEligible(*this))
-  {
-    return SkinningKernel::Reference;
-  }
-  if (requested != SkinningKernel::Auto && IsSkinningKernelAvailable(requested))
-  {
-    return requested;
-  }
-  for (SkinningKernel k : { SkinningKernel::AVX512, SkinningKernel::AVX2 })
-  {
-    if (IsSkinningKernelAvailable(k))
-    {
-      return k;
-    }
-  }
-  return SkinningKernel::Reference;
+  return skinning::SelectKernel(this->Kernel, FastEligible(*this));
 }
 
 void SkinningJob::PreparePalette(PreparedPalette& out)
@@ -891,39 +780,6 @@ std::size_t SkinningJob::Run(std::size_t begin, std::size_t end) const
 #endif
     default:
       return RunTyped<double>(*this, this->Palette.data(), begin, end);
-  }
-}
-
-bool IsSkinningKernelAvailable(SkinningKernel kernel)
-{
-  switch (kernel)
-  {
-    case SkinningKernel::Auto:
-    case SkinningKernel::Reference:
-      return true;
-#if ARMATURE_SKINNING_X86
-    case SkinningKernel::AVX2:
-      return simd::CpuHasAvx2();
-    case SkinningKernel::AVX512:
-      return simd::CpuHasAvx512();
-#endif
-    default:
-      return false;
-  }
-}
-
-const char* SkinningKernelName(SkinningKernel kernel)
-{
-  switch (kernel)
-  {
-    case SkinningKernel::Reference:
-      return "reference";
-    case SkinningKernel::AVX2:
-      return "avx2";
-    case SkinningKernel::AVX512:
-      return "avx512";
-    default:
-      return "auto";
   }
 }
 

@@ -1,0 +1,173 @@
+#include "SkinningJobCommon.h"
+
+#include "ArmatureSkinningSimd.h"
+
+#include <cstdlib>
+
+namespace armature
+{
+
+namespace simd
+{
+
+SkinningKernel EnvironmentKernel()
+{
+  static const SkinningKernel kernel = [] {
+    const char* e = std::getenv("ARMATURE_SKINNING_KERNEL");
+    const std::string name = e ? e : "";
+    for (SkinningKernel k :
+      { SkinningKernel::Reference, SkinningKernel::AVX2, SkinningKernel::AVX512 })
+    {
+      if (name == SkinningKernelName(k))
+      {
+        return k;
+      }
+    }
+    return SkinningKernel::Auto;
+  }();
+  return kernel;
+}
+
+#if ARMATURE_SKINNING_X86
+bool CpuHasAvx2()
+{
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return has;
+}
+
+bool CpuHasAvx512()
+{
+  static const bool has = __builtin_cpu_supports("avx512f") &&
+    __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+    __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("fma");
+  return has;
+}
+#endif
+
+} // namespace simd
+
+namespace skinning
+{
+
+std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
+{
+  if (!s.Out)
+  {
+    return std::string(what) + " has no output array";
+  }
+  if (!simd::IsReal(s.Type))
+  {
+    return std::string(what) + " must be float or double";
+  }
+  if (s.Components != 3 && !(tangent && s.Components == 4))
+  {
+    return std::string(what) +
+      (tangent ? " must have 3 or 4 components" : " must have 3 components");
+  }
+  return std::string();
+}
+
+std::string ValidateVertexInputs(std::size_t numberOfVertices, Span<const InfluenceSet> influences,
+  const VertexStream& points, const VertexStream& normals, const VertexStream& tangents)
+{
+  if (!points.In)
+  {
+    return "no points to skin";
+  }
+  std::string e = CheckStream(points, "points", false);
+  if (e.empty() && normals.In)
+  {
+    e = CheckStream(normals, "normals", false);
+  }
+  if (e.empty() && tangents.In)
+  {
+    e = CheckStream(tangents, "tangents", true);
+  }
+  if (!e.empty())
+  {
+    return e;
+  }
+  for (std::size_t s = 0; s < influences.size(); ++s)
+  {
+    const InfluenceSet& set = influences[s];
+    if ((!set.Joints || !set.Weights) && numberOfVertices > 0)
+    {
+      return "influence set " + std::to_string(s) + " has no joint or weight array";
+    }
+    if (!simd::IsInteger(set.JointType))
+    {
+      return "joint indices of influence set " + std::to_string(s) + " must be integers";
+    }
+    if (!simd::IsReal(set.WeightType))
+    {
+      return "weights of influence set " + std::to_string(s) + " must be float or double";
+    }
+    if (set.Components < 1)
+    {
+      return "influence set " + std::to_string(s) + " has no components";
+    }
+  }
+  return std::string();
+}
+
+SkinningKernel SelectKernel(SkinningKernel requested, bool fastEligible)
+{
+  if (requested == SkinningKernel::Auto)
+  {
+    requested = simd::EnvironmentKernel();
+  }
+  if (requested == SkinningKernel::Reference || !fastEligible)
+  {
+    return SkinningKernel::Reference;
+  }
+  // A forced kernel the CPU lacks falls back as Auto would.
+  if (requested != SkinningKernel::Auto && IsSkinningKernelAvailable(requested))
+  {
+    return requested;
+  }
+  for (SkinningKernel k : { SkinningKernel::AVX512, SkinningKernel::AVX2 })
+  {
+    if (IsSkinningKernelAvailable(k))
+    {
+      return k;
+    }
+  }
+  return SkinningKernel::Reference;
+}
+
+} // namespace skinning
+
+bool IsSkinningKernelAvailable(SkinningKernel kernel)
+{
+  switch (kernel)
+  {
+    case SkinningKernel::Auto:
+    case SkinningKernel::Reference:
+      return true;
+#if ARMATURE_SKINNING_X86
+    case SkinningKernel::AVX2:
+      return simd::CpuHasAvx2();
+    case SkinningKernel::AVX512:
+      return simd::CpuHasAvx512();
+#endif
+    default:
+      return false;
+  }
+}
+
+const char* SkinningKernelName(SkinningKernel kernel)
+{
+  switch (kernel)
+  {
+    case SkinningKernel::Reference:
+      return "reference";
+    case SkinningKernel::AVX2:
+      return "avx2";
+    case SkinningKernel::AVX512:
+      return "avx512";
+    default:
+      return "auto";
+  }
+}
+
+} // namespace armature

@@ -1,0 +1,34 @@
+// Private to Filters/Core: the rules SkinningJob and DualQuaternionSkinningJob share -- the
+// validation of their vertex streams and influence sets, and the choice of kernel. Not
+// installed, no VTK, no GLM.
+#ifndef SkinningJobCommon_h
+#define SkinningJobCommon_h
+
+#include "SkinningJob.h"
+
+#include <string>
+
+namespace armature
+{
+namespace skinning
+{
+
+/// "" when a stream is usable (an output array, a real type, 3 components or, for tangents,
+/// 3 or 4), else the reason, naming `what`.
+std::string CheckStream(const VertexStream& s, const char* what, bool tangent);
+
+/// The checks both jobs make of their streams and influence sets: points required, normals
+/// and tangents optional (In == nullptr: none), every set with arrays, integer joints, real
+/// weights and at least one component. "" or the first reason.
+std::string ValidateVertexInputs(std::size_t numberOfVertices, Span<const InfluenceSet> influences,
+  const VertexStream& points, const VertexStream& normals, const VertexStream& tangents);
+
+/// The kernel a job runs: `requested` (Auto: the environment's choice) when the CPU has it,
+/// else the fastest the CPU has; Reference when the job is not a fast-path job
+/// (`fastEligible` false) or Reference is asked for.
+SkinningKernel SelectKernel(SkinningKernel requested, bool fastEligible);
+
+} // namespace skinning
+} // namespace armature
+
+#endif
