@@ -55,10 +55,12 @@ vtkDataArray* OutputArray(
 armature::VertexStream Stream(vtkDataArray* in, vtkDataArray* out)
 {
   armature::VertexStream s;
-  s.In = in->GetVoidPointer(0);
-  s.Out = out->GetVoidPointer(0);
   s.Components = in->GetNumberOfComponents();
   ToScalarType(in->GetDataType(), s.Type);
+  s.In = armature::RawBytes(
+    in->GetVoidPointer(0), static_cast<std::size_t>(in->GetNumberOfValues()), s.Type);
+  s.Out = armature::RawBytes(
+    out->GetVoidPointer(0), static_cast<std::size_t>(out->GetNumberOfValues()), s.Type);
   return s;
 }
 
@@ -306,8 +308,10 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
     j = Contiguous(j, keep);
     w = Contiguous(w, keep);
     set.Components = j->GetNumberOfComponents();
-    set.Joints = j->GetVoidPointer(0);
-    set.Weights = w->GetVoidPointer(0);
+    set.Joints = armature::RawBytes(
+      j->GetVoidPointer(0), static_cast<std::size_t>(j->GetNumberOfValues()), set.JointType);
+    set.Weights = armature::RawBytes(
+      w->GetVoidPointer(0), static_cast<std::size_t>(w->GetNumberOfValues()), set.WeightType);
     sets.push_back(set);
     setArrays.push_back(j);
     setArrays.push_back(w);

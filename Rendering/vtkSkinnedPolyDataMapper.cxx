@@ -198,8 +198,10 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
     j = Contiguous(j, keep);
     w = Contiguous(w, keep);
     set.Components = j->GetNumberOfComponents();
-    set.Joints = j->GetVoidPointer(0);
-    set.Weights = w->GetVoidPointer(0);
+    set.Joints = armature::RawBytes(
+      j->GetVoidPointer(0), static_cast<std::size_t>(j->GetNumberOfValues()), set.JointType);
+    set.Weights = armature::RawBytes(
+      w->GetVoidPointer(0), static_cast<std::size_t>(w->GetNumberOfValues()), set.WeightType);
     sets.push_back(set);
     arrays.push_back(j);
     arrays.push_back(w);

@@ -333,19 +333,36 @@ struct BareKernel
     {
       vtkDataArray* j = pd->GetArray(("JOINTS_" + std::to_string(set)).c_str());
       vtkDataArray* w = pd->GetArray(("WEIGHTS_" + std::to_string(set)).c_str());
-      Sets.push_back({ j->GetVoidPointer(0), armature::ScalarType::UInt16, w->GetVoidPointer(0),
-        armature::ScalarType::Float32, 4 });
+      armature::InfluenceSet s;
+      s.JointType = armature::ScalarType::UInt16;
+      s.WeightType = armature::ScalarType::Float32;
+      s.Components = 4;
+      s.Joints = armature::RawBytes(
+        j->GetVoidPointer(0), static_cast<std::size_t>(j->GetNumberOfValues()), s.JointType);
+      s.Weights = armature::RawBytes(
+        w->GetVoidPointer(0), static_cast<std::size_t>(w->GetNumberOfValues()), s.WeightType);
+      Sets.push_back(s);
     }
     PointsOut.assign(3 * static_cast<std::size_t>(m.Vertices), 0.0f);
     NormalsOut.assign(3 * static_cast<std::size_t>(m.Vertices), 0.0f);
     Job.NumberOfVertices = static_cast<std::size_t>(m.Vertices);
     Job.Palette = Pose.Palette;
     Job.Influences = Sets;
-    Job.Points = { m.Ours->GetPoints()->GetData()->GetVoidPointer(0), PointsOut.data(),
-      armature::ScalarType::Float32, 3 };
-    Job.Normals = { pd->GetNormals()->GetVoidPointer(0), NormalsOut.data(),
-      armature::ScalarType::Float32, 3 };
-    Job.PreparePalette(Prepared); // as the filter does once per time step
+    const std::size_t values = 3 * static_cast<std::size_t>(m.Vertices);
+    Job.Points.In = armature::RawBytes(
+      m.Ours->GetPoints()->GetData()->GetVoidPointer(0), values, armature::ScalarType::Float32);
+    Job.Points.Out = armature::AsWritableBytes(armature::Span<float>(PointsOut));
+    Job.Normals.In =
+      armature::RawBytes(pd->GetNormals()->GetVoidPointer(0), values, armature::ScalarType::Float32);
+    Job.Normals.Out = armature::AsWritableBytes(armature::Span<float>(NormalsOut));
+    // As the filter does once per time step: validate, then lay out the palette.
+    const std::string error = Job.Validate();
+    if (!error.empty())
+    {
+      std::fprintf(stderr, "skinning job: %s\n", error.c_str());
+      std::exit(1);
+    }
+    Job.PreparePalette(Prepared);
   }
 
   double Run() const
@@ -534,8 +551,11 @@ FkRow MeasureFk(int joints, int runs, std::mt19937& rng)
   for (int i = 0; i < runs; ++i)
   {
     const auto t0 = Clock::now();
-    fk.Run();
-    palette.Run();
+    if (!fk.Run() || !palette.Run())
+    {
+      std::fprintf(stderr, "FK jobs failed: %s%s\n", fk.Validate().c_str(), palette.Validate().c_str());
+      std::exit(1);
+    }
     times.push_back(Seconds(t0, Clock::now()) * 1e6);
   }
   FkRow row;

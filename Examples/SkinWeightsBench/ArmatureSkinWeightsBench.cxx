@@ -231,9 +231,9 @@ int main(int argc, char* argv[])
         static_cast<float>(weights.Weights[4 * v + static_cast<std::size_t>(k)]);
     }
   }
-  InfluenceSet set{ joints.data(), ScalarType::UInt16, w4.data(), ScalarType::Float32, 4 };
-  const VertexStream ps{ points.data(), outP.data(), ScalarType::Float32, 3 };
-  const VertexStream ns{ normals.data(), outN.data(), ScalarType::Float32, 3 };
+  InfluenceSet set = MakeInfluenceSet(joints, w4, 4);
+  const VertexStream ps = MakeVertexStream(points, outP, 3);
+  const VertexStream ns = MakeVertexStream(normals, outN, 3);
   struct KernelRow
   {
     const char* Name;

@@ -86,6 +86,18 @@ inline void WithRealType(ScalarType t, F&& f)
   }
 }
 
+// The elements of a raw array (its type checked by Validate).
+template <class T>
+inline const T* Typed(ConstBytes b)
+{
+  return reinterpret_cast<const T*>(b.data());
+}
+template <class T>
+inline T* Typed(MutableBytes b)
+{
+  return reinterpret_cast<T*>(b.data());
+}
+
 constexpr std::size_t MaxFastSets = 4;
 constexpr std::size_t MaxFastJoints = std::size_t(1) << 24;
 
@@ -123,23 +135,23 @@ bool FastLayoutEligible(const Job& job, std::size_t numberOfJoints)
   for (const InfluenceSet& set : job.Influences)
   {
     if (set.Components != 4 || set.JointType != first.JointType ||
-      set.WeightType != first.WeightType || !set.Joints || !set.Weights)
+      set.WeightType != first.WeightType || !set.Joints.data() || !set.Weights.data())
     {
       return false;
     }
   }
   const VertexStream& p = job.Points;
-  if (!p.In || !p.Out || !IsReal(p.Type) || p.Components != 3)
+  if (!p.In.data() || !p.Out.data() || !IsReal(p.Type) || p.Components != 3)
   {
     return false;
   }
-  if (job.Normals.In &&
-    (!job.Normals.Out || job.Normals.Type != p.Type || job.Normals.Components != 3))
+  if (job.Normals.Present() &&
+    (!job.Normals.Out.data() || job.Normals.Type != p.Type || job.Normals.Components != 3))
   {
     return false;
   }
-  if (job.Tangents.In &&
-    (!job.Tangents.Out || job.Tangents.Type != p.Type ||
+  if (job.Tangents.Present() &&
+    (!job.Tangents.Out.data() || job.Tangents.Type != p.Type ||
       (job.Tangents.Components != 3 && job.Tangents.Components != 4)))
   {
     return false;
@@ -208,20 +220,20 @@ FastPointers<J, W, T> MakeFastPointers(const Job& job)
   FastPointers<J, W, T> p;
   for (std::size_t s = 0; s < job.Influences.size(); ++s)
   {
-    p.Joints[s] = static_cast<const J*>(job.Influences[s].Joints);
-    p.Weights[s] = static_cast<const W*>(job.Influences[s].Weights);
+    p.Joints[s] = Typed<J>(job.Influences[s].Joints);
+    p.Weights[s] = Typed<W>(job.Influences[s].Weights);
   }
-  p.PointsIn = static_cast<const T*>(job.Points.In);
-  p.PointsOut = static_cast<T*>(job.Points.Out);
-  if (job.Normals.In)
+  p.PointsIn = Typed<T>(job.Points.In);
+  p.PointsOut = Typed<T>(job.Points.Out);
+  if (job.Normals.Present())
   {
-    p.NormalsIn = static_cast<const T*>(job.Normals.In);
-    p.NormalsOut = static_cast<T*>(job.Normals.Out);
+    p.NormalsIn = Typed<T>(job.Normals.In);
+    p.NormalsOut = Typed<T>(job.Normals.Out);
   }
-  if (job.Tangents.In)
+  if (job.Tangents.Present())
   {
-    p.TangentsIn = static_cast<const T*>(job.Tangents.In);
-    p.TangentsOut = static_cast<T*>(job.Tangents.Out);
+    p.TangentsIn = Typed<T>(job.Tangents.In);
+    p.TangentsOut = Typed<T>(job.Tangents.Out);
   }
   return p;
 }

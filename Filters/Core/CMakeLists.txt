@@ -1,5 +1,6 @@
 # VTK-free math core: plain C++17 + GLM. Each job or function has its own file pair.
 add_library(ArmatureCore OBJECT
+  ArmatureJob.cxx
   ArmatureMath.cxx
   SkeletonHierarchy.cxx
   Skeleton.cxx

@@ -7,6 +7,7 @@
 #include <glm/mat3x3.hpp>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -182,8 +183,8 @@ void Accumulate(const InfluenceSet& set,
   Chunk& chunk)
 {
   const int c = set.Components;
-  const J* joints = static_cast<const J*>(set.Joints) + first * c;
-  const W* weights = static_cast<const W*>(set.Weights) + first * c;
+  const J* joints = simd::Typed<J>(set.Joints) + first * c;
+  const W* weights = simd::Typed<W>(set.Weights) + first * c;
   for (std::size_t v = 0; v < count; ++v)
   {
     double* real = chunk.Real[v];
@@ -302,8 +303,8 @@ std::size_t FinishBlend(std::size_t count,
 template <class T>
 void ApplyPoints(const VertexStream& s, std::size_t first, std::size_t count, const Chunk& chunk)
 {
-  const T* in = static_cast<const T*>(s.In) + 3 * first;
-  T* out = static_cast<T*>(s.Out) + 3 * first;
+  const T* in = simd::Typed<T>(s.In) + 3 * first;
+  T* out = simd::Typed<T>(s.Out) + 3 * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     const double* b = chunk.Blend[v].m;
@@ -331,8 +332,8 @@ inline void Normalize3(double& x, double& y, double& z)
 template <class T>
 void ApplyNormals(const VertexStream& s, std::size_t first, std::size_t count, const Chunk& chunk)
 {
-  const T* in = static_cast<const T*>(s.In) + 3 * first;
-  T* out = static_cast<T*>(s.Out) + 3 * first;
+  const T* in = simd::Typed<T>(s.In) + 3 * first;
+  T* out = simd::Typed<T>(s.Out) + 3 * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     const double* b = chunk.Blend[v].m;
@@ -362,8 +363,8 @@ template <class T>
 void ApplyTangents(const VertexStream& s, std::size_t first, std::size_t count, const Chunk& chunk)
 {
   const int c = s.Components;
-  const T* in = static_cast<const T*>(s.In) + c * first;
-  T* out = static_cast<T*>(s.Out) + c * first;
+  const T* in = simd::Typed<T>(s.In) + c * first;
+  T* out = simd::Typed<T>(s.Out) + c * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     const double* b = chunk.Blend[v].m;
@@ -967,10 +968,31 @@ SkinningKernel DualQuaternionSkinningJob::SelectedKernel() const
       simd::FastLayoutEligible(*this, palette->Joints.size()));
 }
 
+bool DualQuaternionSkinningJob::Run(std::size_t* zeroWeightVertices) const
+{
+  if (!this->Validate().empty())
+  {
+    return false;
+  }
+  const std::size_t zero = this->Run(0, this->NumberOfVertices);
+  if (zeroWeightVertices)
+  {
+    *zeroWeightVertices = zero;
+  }
+  return true;
+}
+
 std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) const
 {
+  assert(this->Validate().empty() &&
+    "DualQuaternionSkinningJob::Run(begin, end) requires a valid job");
+  end = std::min(end, this->NumberOfVertices);
+  if (begin >= end)
+  {
+    return 0;
+  }
 #if ARMATURE_SKINNING_X86
-  const SkinningKernel kernel = begin < end ? this->SelectedKernel() : SkinningKernel::Reference;
+  const SkinningKernel kernel = this->SelectedKernel();
   if (kernel == SkinningKernel::AVX512)
   {
     return simd::WithFastTypes(*this, [&](auto j, auto w, auto t) {
@@ -1030,12 +1052,12 @@ std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) c
     zero += FinishBlend(count, palette, stretch, chunk);
     WithRealType(this->Points.Type,
       [&](auto t) { ApplyPoints<decltype(t)>(this->Points, first, count, chunk); });
-    if (this->Normals.In)
+    if (this->Normals.Present())
     {
       WithRealType(this->Normals.Type,
         [&](auto t) { ApplyNormals<decltype(t)>(this->Normals, first, count, chunk); });
     }
-    if (this->Tangents.In)
+    if (this->Tangents.Present())
     {
       WithRealType(this->Tangents.Type,
         [&](auto t) { ApplyTangents<decltype(t)>(this->Tangents, first, count, chunk); });

@@ -102,19 +102,25 @@ struct DualQuaternionSkinningJob
   const DualQuaternionPalette* Palette = nullptr; ///< built for the current pose
   Span<const InfluenceSet> Influences;            ///< #S sets
   VertexStream Points;                            ///< required
-  VertexStream Normals;                           ///< optional (In == nullptr: none)
+  VertexStream Normals;                           ///< optional (absent: In empty and null)
   VertexStream Tangents;                          ///< optional
   SkinningKernel Kernel = SkinningKernel::Auto;   ///< see above
 
-  /// "" when the job is well formed (non-null arrays, supported types and components).
+  /// "" when the job is well formed (supported types and components, every array's size
+  /// covering #V vertices, a built palette), else the reason (see ArmatureJob.h).
   std::string Validate() const;
 
   /// The kernel Run uses for this job on this CPU (never Auto).
   SkinningKernel SelectedKernel() const;
 
-  /// Skins vertices [begin, end). Thread-safe for disjoint ranges. Returns the number of
-  /// vertices in the range whose weights are all zero.
+  /// Skins vertices [begin, end) clamped to [0, #V). Thread-safe for disjoint ranges.
+  /// Returns the number of vertices in the range whose weights are all zero. Requires
+  /// Validate() == "" (asserted in debug builds; see ArmatureJob.h).
   std::size_t Run(std::size_t begin, std::size_t end) const;
+
+  /// Validates, then skins all #V vertices on this thread. False (nothing written) when
+  /// Validate() reports an error; else the zero-weight count goes to zeroWeightVertices.
+  bool Run(std::size_t* zeroWeightVertices = nullptr) const;
 };
 
 } // namespace armature

@@ -1,6 +1,7 @@
 #include "ForwardKinematicsJob.h"
 
 #include <cstring>
+#include <string>
 
 #if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
 #define ARMATURE_FK_X86 1
@@ -160,53 +161,96 @@ void RunPalette(const SkinningPaletteJob& job)
 std::string LocalToWorldJob::Validate() const
 {
   const std::size_t n = this->Parents.size();
-  if (this->Order.size() != n || this->Local.size() != n || this->World.size() != n)
+  std::string e = CheckSpan(this->Order, n, "Order");
+  if (e.empty())
   {
-    return "Parents, Order, Local and World must have one entry per joint";
+    e = CheckSpan(this->Local, n, "Local");
+  }
+  if (e.empty())
+  {
+    e = CheckSpan(this->World, n, "World");
+  }
+  if (e.empty() && !this->Parents.data() && n > 0)
+  {
+    e = "Parents is null but has a size of " + std::to_string(n);
+  }
+  if (!e.empty())
+  {
+    return e + " (one entry per joint, " + std::to_string(n) + " parents)";
   }
   if (this->World.data() == this->Local.data() && n > 0)
   {
     return "World must not alias Local";
   }
+  // Run indexes World by Order and by Parents: both must stay in range.
+  const auto joints = static_cast<long long>(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (this->Order[i] < 0 || this->Order[i] >= joints)
+    {
+      return "Order[" + std::to_string(i) + "] = " + std::to_string(this->Order[i]) +
+        " is not a joint index";
+    }
+    if (this->Parents[i] < -1 || this->Parents[i] >= joints)
+    {
+      return "Parents[" + std::to_string(i) + "] = " + std::to_string(this->Parents[i]) +
+        " is neither -1 nor a joint index";
+    }
+  }
   return std::string();
 }
 
-void LocalToWorldJob::Run() const
+bool LocalToWorldJob::Run() const
 {
+  if (!this->Validate().empty())
+  {
+    return false;
+  }
 #if ARMATURE_FK_X86
   if (UseAvx())
   {
     RunLocalToWorld<AvxKernel>(*this);
-    return;
+    return true;
   }
 #endif
   RunLocalToWorld<GenericKernel>(*this);
+  return true;
 }
 
 std::string SkinningPaletteJob::Validate() const
 {
   const std::size_t n = this->World.size();
-  if (this->InverseBind.size() != n || this->Palette.size() != n)
+  std::string e = CheckSpan(this->InverseBind, n, "InverseBind");
+  if (e.empty())
   {
-    return "World, InverseBind and Palette must have one entry per joint";
+    e = CheckSpan(this->Palette, n, "Palette");
   }
-  if (!this->Skinning.empty() && this->Skinning.size() != n)
+  if (e.empty() && !this->Skinning.empty())
   {
-    return "Skinning must be empty or have one entry per joint";
+    e = CheckSpan(this->Skinning, n, "Skinning (when not empty)");
   }
-  return std::string();
+  if (e.empty() && !this->World.data() && n > 0)
+  {
+    e = "World is null but has a size of " + std::to_string(n);
+  }
+  return e.empty() ? e : e + " (one entry per joint, " + std::to_string(n) + " in World)";
 }
 
-void SkinningPaletteJob::Run() const
+bool SkinningPaletteJob::Run() const
 {
+  if (!this->Validate().empty())
+  {
+    return false;
+  }
 #if ARMATURE_FK_X86
   if (UseAvx())
   {
     RunPalette<AvxKernel>(*this);
-    return;
+    return true;
   }
 #endif
   RunPalette<GenericKernel>(*this);
+  return true;
 }
 
 } // namespace armature

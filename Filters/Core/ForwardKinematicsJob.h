@@ -2,6 +2,7 @@
 #ifndef ForwardKinematicsJob_h
 #define ForwardKinematicsJob_h
 
+#include "ArmatureJob.h"
 #include "ArmatureMath.h"
 #include "ArmatureSpan.h"
 
@@ -26,10 +27,11 @@ struct LocalToWorldJob
   Span<const Mat4> Local;
   Span<Mat4> World;
 
-  /// "" when the spans are consistent, else the reason.
+  /// "" when the spans have one entry per joint, every Order and Parents entry is in range
+  /// and World does not alias Local, else the reason (see ArmatureJob.h).
   std::string Validate() const;
-  /// Requires Validate() == "".
-  void Run() const;
+  /// Validates, then computes World. False (nothing written) when Validate() reports an error.
+  bool Run() const;
 };
 
 /// Skinning[j] = World[j] * InverseBind[j] (the seed's M_ia M_id^-1), also converted to the
@@ -44,8 +46,11 @@ struct SkinningPaletteJob
   Span<Mat4> Skinning;
   Span<Affine34<double>> Palette;
 
+  /// "" when the spans have one entry per joint (Skinning: or none), else the reason.
   std::string Validate() const;
-  void Run() const;
+  /// Validates, then computes Skinning and Palette. False (nothing written) when Validate()
+  /// reports an error.
+  bool Run() const;
 };
 
 /// Multiplies two affine matrices (bottom rows (0,0,0,1)) with 36 multiplies instead of 64.

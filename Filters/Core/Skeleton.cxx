@@ -68,8 +68,11 @@ std::string Skeleton::Finalize()
   if (this->InverseBind.empty())
   {
     // M_id = M_(p)d M_ip top-down, then inverted.
-    LocalToWorldJob rest{ this->Parents, this->Order, this->RestLocal, this->PoseWorld };
-    rest.Run();
+    const LocalToWorldJob rest{ this->Parents, this->Order, this->RestLocal, this->PoseWorld };
+    if (!rest.Run())
+    {
+      return "the rest pose: " + rest.Validate();
+    }
     this->InverseBind.resize(n);
     for (std::size_t j = 0; j < n; ++j)
     {
@@ -116,8 +119,11 @@ std::string Skeleton::UpdatePose()
       return "PoseLocal of " + JointLabel(*this, j) + " " + CheckTransform(this->PoseLocal[j]);
     }
   }
-  LocalToWorldJob fk{ this->Parents, this->Order, this->PoseLocal, this->PoseWorld };
-  fk.Run();
+  const LocalToWorldJob fk{ this->Parents, this->Order, this->PoseLocal, this->PoseWorld };
+  if (!fk.Run())
+  {
+    return "the pose: " + fk.Validate();
+  }
   for (std::size_t j = 0; j < n; ++j)
   {
     // Finite locals can still overflow when composed down a long chain of large scales.
@@ -126,9 +132,9 @@ std::string Skeleton::UpdatePose()
       return "PoseWorld of " + JointLabel(*this, j) + " overflows (the chain's scales are too large)";
     }
   }
-  SkinningPaletteJob palette{ this->PoseWorld, this->InverseBind, this->Skinning, this->Palette };
-  palette.Run();
-  return std::string();
+  const SkinningPaletteJob palette{ this->PoseWorld, this->InverseBind, this->Skinning,
+    this->Palette };
+  return palette.Run() ? std::string() : "the skinning palette: " + palette.Validate();
 }
 
 int Skeleton::Find(const std::string& name) const

@@ -4,6 +4,7 @@
 #include "SkinningJobCommon.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -11,25 +12,6 @@
 
 namespace armature
 {
-
-std::size_t ScalarSize(ScalarType t)
-{
-  switch (t)
-  {
-    case ScalarType::Int8:
-    case ScalarType::UInt8:
-      return 1;
-    case ScalarType::Int16:
-    case ScalarType::UInt16:
-      return 2;
-    case ScalarType::Int32:
-    case ScalarType::UInt32:
-    case ScalarType::Float32:
-      return 4;
-    default:
-      return 8;
-  }
-}
 
 namespace
 {
@@ -60,8 +42,8 @@ void Accumulate(const InfluenceSet& set, std::size_t first, std::size_t count,
   const Affine34<Real>* palette, std::size_t numberOfJoints, Chunk<Real>& chunk)
 {
   const int c = set.Components;
-  const J* joints = static_cast<const J*>(set.Joints) + first * c;
-  const W* weights = static_cast<const W*>(set.Weights) + first * c;
+  const J* joints = simd::Typed<J>(set.Joints) + first * c;
+  const W* weights = simd::Typed<W>(set.Weights) + first * c;
   for (std::size_t v = 0; v < count; ++v)
   {
     Real* b = chunk.Blend[v].m;
@@ -187,8 +169,8 @@ inline void SkinTangent(const Real* b, const T* in, T* out, int c)
 template <class T, class Real>
 void ApplyPoints(const VertexStream& s, std::size_t first, std::size_t count, const Chunk<Real>& chunk)
 {
-  const T* in = static_cast<const T*>(s.In) + 3 * first;
-  T* out = static_cast<T*>(s.Out) + 3 * first;
+  const T* in = simd::Typed<T>(s.In) + 3 * first;
+  T* out = simd::Typed<T>(s.Out) + 3 * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     SkinPoint(chunk.Blend[v].m, in + 3 * v, out + 3 * v);
@@ -198,8 +180,8 @@ void ApplyPoints(const VertexStream& s, std::size_t first, std::size_t count, co
 template <class T, class Real>
 void ApplyNormals(const VertexStream& s, std::size_t first, std::size_t count, const Chunk<Real>& chunk)
 {
-  const T* in = static_cast<const T*>(s.In) + 3 * first;
-  T* out = static_cast<T*>(s.Out) + 3 * first;
+  const T* in = simd::Typed<T>(s.In) + 3 * first;
+  T* out = simd::Typed<T>(s.Out) + 3 * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     SkinNormal(chunk.Blend[v].m, in + 3 * v, out + 3 * v);
@@ -210,8 +192,8 @@ template <class T, class Real>
 void ApplyTangents(const VertexStream& s, std::size_t first, std::size_t count, const Chunk<Real>& chunk)
 {
   const int c = s.Components;
-  const T* in = static_cast<const T*>(s.In) + c * first;
-  T* out = static_cast<T*>(s.Out) + c * first;
+  const T* in = simd::Typed<T>(s.In) + c * first;
+  T* out = simd::Typed<T>(s.Out) + c * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     SkinTangent(chunk.Blend[v].m, in + c * v, out + c * v, c);
@@ -250,13 +232,13 @@ std::size_t RunTyped(const SkinningJob& job, const Affine34<Real>* palette, std:
     WithRealType(job.Points.Type, [&](auto t) {
       ApplyPoints<decltype(t), Real>(job.Points, first, count, chunk);
     });
-    if (job.Normals.In)
+    if (job.Normals.Present())
     {
       WithRealType(job.Normals.Type, [&](auto t) {
         ApplyNormals<decltype(t), Real>(job.Normals, first, count, chunk);
       });
     }
-    if (job.Tangents.In)
+    if (job.Tangents.Present())
     {
       WithRealType(job.Tangents.Type, [&](auto t) {
         ApplyTangents<decltype(t), Real>(job.Tangents, first, count, chunk);
@@ -739,6 +721,10 @@ std::string SkinningJob::Validate() const
   {
     e = "the palette is empty";
   }
+  if (e.empty() && !this->Palette.data())
+  {
+    e = "the palette is null but has " + std::to_string(this->Palette.size()) + " joints";
+  }
   return e;
 }
 
@@ -760,8 +746,24 @@ void SkinningJob::PreparePalette(PreparedPalette& out)
   this->Prepared = &out;
 }
 
+bool SkinningJob::Run(std::size_t* zeroWeightVertices) const
+{
+  if (!this->Validate().empty())
+  {
+    return false;
+  }
+  const std::size_t zero = this->Run(0, this->NumberOfVertices);
+  if (zeroWeightVertices)
+  {
+    *zeroWeightVertices = zero;
+  }
+  return true;
+}
+
 std::size_t SkinningJob::Run(std::size_t begin, std::size_t end) const
 {
+  assert(this->Validate().empty() && "SkinningJob::Run(begin, end) requires a valid job");
+  end = std::min(end, this->NumberOfVertices);
   if (begin >= end)
   {
     return 0;
@@ -787,6 +789,14 @@ InfluenceReport CheckInfluences(
   Span<const InfluenceSet> sets, std::size_t numberOfVertices, std::size_t numberOfJoints)
 {
   InfluenceReport report;
+  for (std::size_t s = 0; s < sets.size() && report.Error.empty(); ++s)
+  {
+    report.Error = skinning::CheckInfluenceSet(sets[s], s, numberOfVertices);
+  }
+  if (!report.Error.empty())
+  {
+    return report;
+  }
   std::vector<double> sums(numberOfVertices, 0.0);
   for (std::size_t s = 0; s < sets.size() && report.Error.empty(); ++s)
   {
@@ -796,8 +806,8 @@ InfluenceReport CheckInfluences(
       using J = decltype(jt);
       WithRealType(set.WeightType, [&](auto wt) {
         using W = decltype(wt);
-        const J* joints = static_cast<const J*>(set.Joints);
-        const W* weights = static_cast<const W*>(set.Weights);
+        const J* joints = simd::Typed<J>(set.Joints);
+        const W* weights = simd::Typed<W>(set.Weights);
         for (std::size_t v = 0; v < numberOfVertices; ++v)
         {
           for (int k = 0; k < c; ++k)

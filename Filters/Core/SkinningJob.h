@@ -2,53 +2,92 @@
 #ifndef SkinningJob_h
 #define SkinningJob_h
 
+#include "ArmatureJob.h"
 #include "ArmatureMath.h"
 #include "ArmatureSpan.h"
 
 #include <cstdint>
+#include <iterator>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace armature
 {
 
-/// Element type of a raw array handed to the core.
-enum class ScalarType : std::uint8_t
-{
-  Int8,
-  UInt8,
-  Int16,
-  UInt16,
-  Int32,
-  UInt32,
-  Int64,
-  UInt64,
-  Float32,
-  Float64
-};
-
 /// One set of influences (glTF JOINTS_n / WEIGHTS_n): Components joint indices and as many
 /// weights per vertex, interleaved and tightly packed (#V by Components each).
-/// Joints: any integer type; weights: Float32 or Float64.
+/// Joints: any integer type; weights: Float32 or Float64. Each array's size is in bytes and
+/// must cover #V x Components elements (Validate checks it). Filled from vtkDataArrays j, w:
+///   set.JointType / WeightType = the arrays' types, set.Components = their component count,
+///   set.Joints = RawBytes(j->GetVoidPointer(0), j->GetNumberOfValues(), set.JointType),
+///   set.Weights = RawBytes(w->GetVoidPointer(0), w->GetNumberOfValues(), set.WeightType).
 struct InfluenceSet
 {
-  const void* Joints = nullptr;
+  ConstBytes Joints;
   ScalarType JointType = ScalarType::UInt16;
-  const void* Weights = nullptr;
+  ConstBytes Weights;
   ScalarType WeightType = ScalarType::Float32;
   int Components = 4;
 };
 
 /// An interleaved per-vertex vector array (#V by Components) read from In and written to Out
-/// (In == Out allowed). Float32 or Float64. Components: 3 (points, normals) or 3/4 for
-/// tangents (w, the handedness, is copied).
+/// (In == Out allowed), each covering #V x Components elements. Float32 or Float64.
+/// Components: 3 (points, normals) or 3/4 for tangents (w, the handedness, is copied). An
+/// optional stream is absent when In is empty and null.
 struct VertexStream
 {
-  const void* In = nullptr;
-  void* Out = nullptr;
+  ConstBytes In;
+  MutableBytes Out;
   ScalarType Type = ScalarType::Float32;
   int Components = 3;
+
+  bool Present() const { return this->In.data() != nullptr || !this->In.empty(); }
 };
+
+/// An influence set over typed arrays (std::vector, std::array, C arrays) of #V x components
+/// joint indices and weights; the types follow the element types.
+template <class JointArray, class WeightArray>
+InfluenceSet MakeInfluenceSet(const JointArray& joints, const WeightArray& weights, int components)
+{
+  using J = std::remove_cv_t<std::remove_reference_t<decltype(*std::data(joints))>>;
+  using W = std::remove_cv_t<std::remove_reference_t<decltype(*std::data(weights))>>;
+  InfluenceSet set;
+  set.JointType = ScalarTypeOf<J>();
+  set.WeightType = ScalarTypeOf<W>();
+  set.Joints = AsBytes(Span<const J>(std::data(joints), std::size(joints)));
+  set.Weights = AsBytes(Span<const W>(std::data(weights), std::size(weights)));
+  set.Components = components;
+  return set;
+}
+
+/// A vertex stream of #V x components elements at in and out (which may be equal).
+template <class T>
+VertexStream MakeVertexStream(const T* in, T* out, std::size_t numberOfVertices, int components)
+{
+  const std::size_t n = numberOfVertices * static_cast<std::size_t>(components);
+  VertexStream s;
+  s.Type = ScalarTypeOf<T>();
+  s.In = AsBytes(Span<const T>(in, in ? n : 0));
+  s.Out = AsWritableBytes(Span<T>(out, out ? n : 0));
+  s.Components = components;
+  return s;
+}
+
+/// A vertex stream over typed arrays (in and out may be the same array).
+template <class InArray, class OutArray>
+VertexStream MakeVertexStream(const InArray& in, OutArray& out, int components)
+{
+  using T = std::remove_cv_t<std::remove_reference_t<decltype(*std::data(in))>>;
+  using U = std::remove_reference_t<decltype(*std::data(out))>;
+  static_assert(std::is_same<T, U>::value, "in and out hold the same, writable, type");
+  VertexStream s;
+  s.Type = ScalarTypeOf<T>();
+  s.In = AsBytes(Span<const T>(std::data(in), std::size(in)));
+  s.Out = AsWritableBytes(Span<U>(std::data(out), std::size(out)));
+  s.Components = components;
+  return s;
+}
 
 /// The implementations behind SkinningJob::Run. All compute the blend and the transforms in
 /// double precision with the same semantics; the SIMD ones agree with Reference to a few ulps
@@ -101,7 +140,7 @@ struct SkinningJob
   Span<const Affine34<double>> Palette;     ///< #J
   Span<const InfluenceSet> Influences;      ///< #S sets
   VertexStream Points;                      ///< required
-  VertexStream Normals;                     ///< optional (In == nullptr: none)
+  VertexStream Normals;                     ///< optional (absent: In empty and null)
   VertexStream Tangents;                    ///< optional
   bool NormalizeWeights = true;
   SkinningKernel Kernel = SkinningKernel::Auto; ///< see above
@@ -109,7 +148,8 @@ struct SkinningJob
   /// source or size differs from Palette's is ignored, not used).
   const PreparedPalette* Prepared = nullptr;
 
-  /// "" when the job is well formed (non-null arrays, supported types and components).
+  /// "" when the job is well formed (supported types and components, every array's size
+  /// covering #V vertices, a non-empty palette), else the reason (see ArmatureJob.h).
   std::string Validate() const;
 
   /// The kernel Run uses for this job on this CPU (never Auto).
@@ -120,9 +160,14 @@ struct SkinningJob
   /// the parallel Run calls.
   void PreparePalette(PreparedPalette& out);
 
-  /// Skins vertices [begin, end). Thread-safe for disjoint ranges. Returns the number of
-  /// vertices in the range whose weights are all zero.
+  /// Skins vertices [begin, end) clamped to [0, #V). Thread-safe for disjoint ranges.
+  /// Returns the number of vertices in the range whose weights are all zero. Requires
+  /// Validate() == "" (asserted in debug builds; see ArmatureJob.h).
   std::size_t Run(std::size_t begin, std::size_t end) const;
+
+  /// Validates, then skins all #V vertices on this thread. False (nothing written) when
+  /// Validate() reports an error; else the zero-weight count goes to zeroWeightVertices.
+  bool Run(std::size_t* zeroWeightVertices = nullptr) const;
 };
 
 /// Result of CheckInfluences.
@@ -143,9 +188,6 @@ bool IsSkinningKernelAvailable(SkinningKernel kernel);
 
 /// "auto", "reference", "avx2", "avx512".
 const char* SkinningKernelName(SkinningKernel kernel);
-
-/// Bytes per element of a ScalarType.
-std::size_t ScalarSize(ScalarType t);
 
 } // namespace armature
 

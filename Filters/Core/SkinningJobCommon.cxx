@@ -51,7 +51,7 @@ namespace skinning
 
 std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
 {
-  if (!s.Out)
+  if (!s.Out.data())
   {
     return std::string(what) + " has no output array";
   }
@@ -67,44 +67,83 @@ std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
   return std::string();
 }
 
+std::string CheckStreamSize(const VertexStream& s, const char* what, std::size_t numberOfVertices)
+{
+  std::string e = CheckRawArray(
+    s.In, numberOfVertices, s.Components, s.Type, std::string("the input ") + what);
+  if (e.empty())
+  {
+    e = CheckRawArray(
+      s.Out, numberOfVertices, s.Components, s.Type, std::string("the output ") + what);
+  }
+  return e;
+}
+
+std::string CheckInfluenceSet(const InfluenceSet& set, std::size_t index, std::size_t numberOfVertices)
+{
+  const std::string s = std::to_string(index);
+  if (!simd::IsInteger(set.JointType))
+  {
+    return "joint indices of influence set " + s + " must be integers";
+  }
+  if (!simd::IsReal(set.WeightType))
+  {
+    return "weights of influence set " + s + " must be float or double";
+  }
+  if (set.Components < 1)
+  {
+    return "influence set " + s + " has no components";
+  }
+  std::string e = CheckRawArray(set.Joints, numberOfVertices, set.Components, set.JointType,
+    "the joint indices of influence set " + s);
+  if (e.empty())
+  {
+    e = CheckRawArray(set.Weights, numberOfVertices, set.Components, set.WeightType,
+      "the weights of influence set " + s);
+  }
+  return e;
+}
+
 std::string ValidateVertexInputs(std::size_t numberOfVertices, Span<const InfluenceSet> influences,
   const VertexStream& points, const VertexStream& normals, const VertexStream& tangents)
 {
-  if (!points.In)
+  if (!points.Present())
   {
     return "no points to skin";
   }
-  std::string e = CheckStream(points, "points", false);
-  if (e.empty() && normals.In)
+  if (!influences.data() && !influences.empty())
   {
-    e = CheckStream(normals, "normals", false);
+    return "the influence sets are null but " + std::to_string(influences.size()) + " are given";
   }
-  if (e.empty() && tangents.In)
+  const struct
   {
-    e = CheckStream(tangents, "tangents", true);
-  }
-  if (!e.empty())
+    const VertexStream& Stream;
+    const char* What;
+    bool Tangent;
+  } streams[] = { { points, "points", false }, { normals, "normals", false },
+    { tangents, "tangents", true } };
+  for (const auto& s : streams)
   {
-    return e;
+    if (!s.Stream.Present())
+    {
+      continue;
+    }
+    std::string e = CheckStream(s.Stream, s.What, s.Tangent);
+    if (e.empty())
+    {
+      e = CheckStreamSize(s.Stream, s.What, numberOfVertices);
+    }
+    if (!e.empty())
+    {
+      return e;
+    }
   }
   for (std::size_t s = 0; s < influences.size(); ++s)
   {
-    const InfluenceSet& set = influences[s];
-    if ((!set.Joints || !set.Weights) && numberOfVertices > 0)
+    std::string e = CheckInfluenceSet(influences[s], s, numberOfVertices);
+    if (!e.empty())
     {
-      return "influence set " + std::to_string(s) + " has no joint or weight array";
-    }
-    if (!simd::IsInteger(set.JointType))
-    {
-      return "joint indices of influence set " + std::to_string(s) + " must be integers";
-    }
-    if (!simd::IsReal(set.WeightType))
-    {
-      return "weights of influence set " + std::to_string(s) + " must be float or double";
-    }
-    if (set.Components < 1)
-    {
-      return "influence set " + std::to_string(s) + " has no components";
+      return e;
     }
   }
   return std::string();

@@ -17,9 +17,17 @@ namespace skinning
 /// 3 or 4), else the reason, naming `what`.
 std::string CheckStream(const VertexStream& s, const char* what, bool tangent);
 
+/// "" when influence set `index` is usable for #V vertices: integer joints, real weights,
+/// at least one component, both arrays covering #V x Components elements.
+std::string CheckInfluenceSet(const InfluenceSet& set, std::size_t index, std::size_t numberOfVertices);
+
+/// "" when a stream is usable for #V vertices (see CheckStream; In and Out covering #V x
+/// Components elements).
+std::string CheckStreamSize(const VertexStream& s, const char* what, std::size_t numberOfVertices);
+
 /// The checks both jobs make of their streams and influence sets: points required, normals
-/// and tangents optional (In == nullptr: none), every set with arrays, integer joints, real
-/// weights and at least one component. "" or the first reason.
+/// and tangents optional (absent: In empty and null), each as CheckStream and CheckStreamSize,
+/// every set as CheckInfluenceSet. "" or the first reason.
 std::string ValidateVertexInputs(std::size_t numberOfVertices, Span<const InfluenceSet> influences,
   const VertexStream& points, const VertexStream& normals, const VertexStream& tangents);
 

@@ -5,6 +5,7 @@ add_executable(ArmatureCoreTests
   TestMath.cxx
   TestSkeletonHierarchy.cxx
   TestForwardKinematics.cxx
+  TestJobContract.cxx
   TestSkinningJob.cxx
   TestSkinningFastPath.cxx
   TestDualQuaternionSkinning.cxx

@@ -186,9 +186,9 @@ SkinResult SkinCylinder(const Cylinder& c, const Skeleton& s, bool dualQuaternio
   SkinResult out;
   out.Points.resize(c.Points.size());
   out.Normals.resize(c.Normals.size());
-  InfluenceSet set{ c.Joints.data(), ScalarType::UInt16, c.Weights.data(), ScalarType::Float32, 4 };
-  VertexStream points{ c.Points.data(), out.Points.data(), ScalarType::Float64, 3 };
-  VertexStream normals{ c.Normals.data(), out.Normals.data(), ScalarType::Float64, 3 };
+  InfluenceSet set = MakeInfluenceSet(c.Joints, c.Weights, 4);
+  VertexStream points = MakeVertexStream(c.Points, out.Points, 3);
+  VertexStream normals = MakeVertexStream(c.Normals, out.Normals, 3);
   if (dualQuaternion)
   {
     std::vector<Vec3> pivots;
@@ -387,13 +387,13 @@ TEST(DualQuaternionSkinning, EqualsLinearBlendOnSingleJointVertices)
         joints[4 * v + 3] = 999; // zero weight: never read
       }
     }
-    InfluenceSet set{ joints.data(), ScalarType::Int32, weights.data(), ScalarType::Float64, 4 };
+    InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
     SkinningJob lbs;
     lbs.NumberOfVertices = nv;
     lbs.Palette = s.Palette;
     lbs.Influences = Span<const InfluenceSet>(&set, 1);
-    lbs.Points = { points.data(), lbsP.data(), ScalarType::Float64, 3 };
-    lbs.Normals = { normals.data(), lbsN.data(), ScalarType::Float64, 3 };
+    lbs.Points = MakeVertexStream(points, lbsP, 3);
+    lbs.Normals = MakeVertexStream(normals, lbsN, 3);
     ASSERT_EQ(lbs.Validate(), "");
     lbs.Run(0, nv);
 
@@ -406,8 +406,8 @@ TEST(DualQuaternionSkinning, EqualsLinearBlendOnSingleJointVertices)
     dqs.NumberOfVertices = nv;
     dqs.Palette = &palette;
     dqs.Influences = Span<const InfluenceSet>(&set, 1);
-    dqs.Points = { points.data(), dqsP.data(), ScalarType::Float64, 3 };
-    dqs.Normals = { normals.data(), dqsN.data(), ScalarType::Float64, 3 };
+    dqs.Points = MakeVertexStream(points, dqsP, 3);
+    dqs.Normals = MakeVertexStream(normals, dqsN, 3);
     ASSERT_EQ(dqs.Validate(), "");
     EXPECT_EQ(dqs.Run(0, nv), 0u);
     for (std::size_t i = 0; i < 3 * nv; ++i)
@@ -448,12 +448,12 @@ TEST(DualQuaternionSkinning, RigidBlendsMatchAnIndependentImplementation)
     joints[i] = static_cast<std::uint8_t>(pick(rng));
     weights[i] = static_cast<float>(w(rng));
   }
-  InfluenceSet set{ joints.data(), ScalarType::UInt8, weights.data(), ScalarType::Float32, 4 };
+  InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
   DualQuaternionSkinningJob job;
   job.NumberOfVertices = nv;
   job.Palette = &palette;
   job.Influences = Span<const InfluenceSet>(&set, 1);
-  job.Points = { points.data(), out.data(), ScalarType::Float32, 3 };
+  job.Points = MakeVertexStream(points, out, 3);
   ASSERT_EQ(job.Validate(), "");
   job.Run(0, nv);
   double worst = 0;
@@ -541,12 +541,12 @@ TEST(DualQuaternionSkinning, ScaleAndShearUseTheTwoPhaseFallback)
     joints[i] = static_cast<std::uint16_t>(pick(rng));
     weights[i] = w(rng);
   }
-  InfluenceSet set{ joints.data(), ScalarType::UInt16, weights.data(), ScalarType::Float64, 4 };
+  InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
   DualQuaternionSkinningJob job;
   job.NumberOfVertices = nv;
   job.Palette = &palette;
   job.Influences = Span<const InfluenceSet>(&set, 1);
-  job.Points = { points.data(), out.data(), ScalarType::Float64, 3 };
+  job.Points = MakeVertexStream(points, out, 3);
   ASSERT_EQ(job.Validate(), "");
   job.Run(0, nv);
   for (std::size_t v = 0; v < nv; ++v)
@@ -629,15 +629,15 @@ TEST(DualQuaternionSkinning, PaletteReproducesMirroredAndSingularJoints)
   const float weights[4] = { 0.5f, 0.5f, 0, 0 };
   const std::uint8_t joints2[4] = { 1, 1, 0, 0 };
   const float weights2[4] = { 0.3f, 0.7f, 0, 0 };
-  InfluenceSet sets[2] = { { joints, ScalarType::UInt8, weights, ScalarType::Float32, 4 },
-    { joints2, ScalarType::UInt8, weights2, ScalarType::Float32, 4 } };
+  InfluenceSet sets[2] = { MakeInfluenceSet(joints, weights, 4),
+    MakeInfluenceSet(joints2, weights2, 4) };
   for (int v = 0; v < 2; ++v)
   {
     DualQuaternionSkinningJob job;
     job.NumberOfVertices = 1;
     job.Palette = &palette;
     job.Influences = Span<const InfluenceSet>(&sets[v], 1);
-    job.Points = { points + 3 * v, out + 3 * v, ScalarType::Float64, 3 };
+    job.Points = MakeVertexStream(points + 3 * v, out + 3 * v, 1, 3);
     ASSERT_EQ(job.Validate(), "");
     job.Run(0, 1);
   }
@@ -661,7 +661,7 @@ TEST(DualQuaternionSkinning, BlendsInTheHemisphereOfTheFirstInfluence)
   const double point[3] = { 1, 0, 0 };
   const std::uint16_t joints[2] = { 0, 1 };
   const double weights[2] = { 0.5, 0.5 };
-  InfluenceSet set{ joints, ScalarType::UInt16, weights, ScalarType::Float64, 2 };
+  InfluenceSet set = MakeInfluenceSet(joints, weights, 2);
   // q and -q are the same transform: whichever signs the palette stores, the blend must take
   // the short way. Try all four sign combinations.
   for (int signs = 0; signs < 4; ++signs)
@@ -683,7 +683,7 @@ TEST(DualQuaternionSkinning, BlendsInTheHemisphereOfTheFirstInfluence)
     job.NumberOfVertices = 1;
     job.Palette = &flipped;
     job.Influences = Span<const InfluenceSet>(&set, 1);
-    job.Points = { point, out, ScalarType::Float64, 3 };
+    job.Points = MakeVertexStream(point, out, 3);
     ASSERT_EQ(job.Validate(), "");
     job.Run(0, 1);
     EXPECT_NEAR(out[0], -1.0, 1e-12) << signs;
@@ -704,13 +704,13 @@ TEST(DualQuaternionSkinning, ZeroWeightsBadIndicesTangentsAndValidation)
   float tout[12];
   const std::int16_t joints[6] = { 0, 1, 5, 0, 1, -3 };
   const float weights[6] = { 0, 0, 1, 0.5f, 0.5f, 1 }; // vertex 0: zero; 1: 5 out of range
-  InfluenceSet set{ joints, ScalarType::Int16, weights, ScalarType::Float32, 2 };
+  InfluenceSet set = MakeInfluenceSet(joints, weights, 2);
   DualQuaternionSkinningJob job;
   job.NumberOfVertices = 3;
   job.Palette = &palette;
   job.Influences = Span<const InfluenceSet>(&set, 1);
-  job.Points = { points, out, ScalarType::Float32, 3 };
-  job.Tangents = { tangents, tout, ScalarType::Float32, 4 };
+  job.Points = MakeVertexStream(points, out, 3);
+  job.Tangents = MakeVertexStream(tangents, tout, 4);
   ASSERT_EQ(job.Validate(), "");
   EXPECT_EQ(job.Run(0, 3), 1u); // vertex 0 has no weight; vertex 1's bad index is skipped
   EXPECT_EQ(out[0], 1.0f);

@@ -137,7 +137,7 @@ struct Mesh
           Weights[s][4 * v + c] = weight;
         }
       }
-      InfluenceSets.push_back({ Joints[s].data(), TypeOf<J>(), Weights[s].data(), TypeOf<W>(), 4 });
+      InfluenceSets.push_back(MakeInfluenceSet(Joints[s], Weights[s], 4));
     }
     Points.resize(3 * vertices);
     Normals.resize(3 * vertices);
@@ -176,14 +176,14 @@ SkinningJob MakeJob(const Mesh<J, W, T>& m, const std::vector<Affine34<double>>&
   job.NumberOfVertices = m.Vertices;
   job.Palette = palette;
   job.Influences = m.InfluenceSets;
-  job.Points = { m.Points.data(), out.Points.data(), TypeOf<T>(), 3 };
+  job.Points = MakeVertexStream(m.Points, out.Points, 3);
   if (normals)
   {
-    job.Normals = { m.Normals.data(), out.Normals.data(), TypeOf<T>(), 3 };
+    job.Normals = MakeVertexStream(m.Normals, out.Normals, 3);
   }
   if (tangents)
   {
-    job.Tangents = { m.Tangents.data(), out.Tangents.data(), TypeOf<T>(), m.TangentComponents };
+    job.Tangents = MakeVertexStream(m.Tangents, out.Tangents, m.TangentComponents);
   }
   return job;
 }
@@ -406,20 +406,20 @@ TEST(SkinningFastPath, AutoPicksTheFastestAndOtherLayoutsUseTheReference)
   EXPECT_EQ(other.SelectedKernel(), SkinningKernel::Reference) << "3 components";
   std::vector<std::int64_t> wide(mesh.Joints[0].begin(), mesh.Joints[0].end());
   sets = mesh.InfluenceSets;
-  sets[0].Joints = wide.data();
+  sets[0].Joints = AsBytes(Span<const std::int64_t>(wide));
   sets[0].JointType = ScalarType::Int64;
   other.Influences = sets;
   EXPECT_EQ(other.SelectedKernel(), SkinningKernel::Reference) << "64-bit indices";
   sets = { mesh.InfluenceSets[0], mesh.InfluenceSets[0] };
   std::vector<double> doubleWeights(mesh.Weights[0].begin(), mesh.Weights[0].end());
-  sets[1].Weights = doubleWeights.data();
+  sets[1].Weights = AsBytes(Span<const double>(doubleWeights));
   sets[1].WeightType = ScalarType::Float64;
   other.Influences = sets;
   EXPECT_EQ(other.SelectedKernel(), SkinningKernel::Reference) << "mixed weight types";
   std::vector<double> doubleNormals(mesh.Normals.begin(), mesh.Normals.end());
   std::vector<double> doubleNormalsOut(doubleNormals.size());
   other = job;
-  other.Normals = { doubleNormals.data(), doubleNormalsOut.data(), ScalarType::Float64, 3 };
+  other.Normals = MakeVertexStream(doubleNormals, doubleNormalsOut, 3);
   EXPECT_EQ(other.SelectedKernel(), SkinningKernel::Reference) << "normals of another type";
   other = job;
   other.Kernel = SkinningKernel::Reference;
@@ -470,8 +470,8 @@ TEST(SkinningFastPath, FloatAccuracyAgainstTheIndependentReference)
       }
     }
     const InfluenceSet sets[2] = {
-      { joints[0].data(), ScalarType::UInt16, weights[0].data(), ScalarType::Float32, 4 },
-      { joints[1].data(), ScalarType::UInt16, weights[1].data(), ScalarType::Float32, 4 }
+      MakeInfluenceSet(joints[0], weights[0], 4),
+      MakeInfluenceSet(joints[1], weights[1], 4)
     };
     for (SkinningKernel kernel :
       { SkinningKernel::Reference, SkinningKernel::AVX2, SkinningKernel::AVX512 })
@@ -484,7 +484,7 @@ TEST(SkinningFastPath, FloatAccuracyAgainstTheIndependentReference)
       job.NumberOfVertices = nv;
       job.Palette = s.Palette;
       job.Influences = Span<const InfluenceSet>(sets, 2);
-      job.Points = { points.data(), out.data(), ScalarType::Float32, 3 };
+      job.Points = MakeVertexStream(points, out, 3);
       job.Kernel = kernel;
       ASSERT_EQ(job.SelectedKernel(), kernel);
       job.Run(0, nv);
@@ -552,7 +552,7 @@ TEST(SkinningFastPath, JointsOfRejectedInfluencesAreNeverUsed)
       normals[3 * v + c] = u(rng);
     }
   }
-  const InfluenceSet set{ joints.data(), ScalarType::UInt8, weights.data(), ScalarType::Float32, 4 };
+  const InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
   auto run = [&](SkinningKernel kernel, std::vector<float>& p, std::vector<float>& q) {
     p.assign(3 * n, 0);
     q.assign(3 * n, 0);
@@ -560,8 +560,8 @@ TEST(SkinningFastPath, JointsOfRejectedInfluencesAreNeverUsed)
     job.NumberOfVertices = n;
     job.Palette = palette;
     job.Influences = Span<const InfluenceSet>(&set, 1);
-    job.Points = { points.data(), p.data(), ScalarType::Float32, 3 };
-    job.Normals = { normals.data(), q.data(), ScalarType::Float32, 3 };
+    job.Points = MakeVertexStream(points, p, 3);
+    job.Normals = MakeVertexStream(normals, q, 3);
     job.Kernel = kernel;
     EXPECT_EQ(job.SelectedKernel(), kernel);
     return job.Run(0, n);
@@ -610,14 +610,14 @@ TEST(SkinningFastPath, InPlaceAndUnalignedOutputs)
     points[i] = u(rng);
     normals[i] = u(rng);
   }
-  const InfluenceSet set{ joints.data(), ScalarType::UInt16, weights.data(), ScalarType::Float32, 4 };
+  const InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
   auto run = [&](SkinningKernel kernel, float* p, float* q, const float* pin, const float* qin) {
     SkinningJob job;
     job.NumberOfVertices = n;
     job.Palette = palette;
     job.Influences = Span<const InfluenceSet>(&set, 1);
-    job.Points = { pin, p, ScalarType::Float32, 3 };
-    job.Normals = { qin, q, ScalarType::Float32, 3 };
+    job.Points = MakeVertexStream(pin, p, n, 3);
+    job.Normals = MakeVertexStream(qin, q, n, 3);
     job.Kernel = kernel;
     EXPECT_EQ(job.SelectedKernel(), kernel);
     // Two uneven "threads".
@@ -755,14 +755,14 @@ void CompareDualQuaternionKernels(SkinningKernel kernel, unsigned seed, int sets
     job.NumberOfVertices = mesh.Vertices;
     job.Palette = &palette;
     job.Influences = mesh.InfluenceSets;
-    job.Points = { mesh.Points.data(), out.Points.data(), TypeOf<T>(), 3 };
+    job.Points = MakeVertexStream(mesh.Points, out.Points, 3);
     if (normals)
     {
-      job.Normals = { mesh.Normals.data(), out.Normals.data(), TypeOf<T>(), 3 };
+      job.Normals = MakeVertexStream(mesh.Normals, out.Normals, 3);
     }
     if (tangents)
     {
-      job.Tangents = { mesh.Tangents.data(), out.Tangents.data(), TypeOf<T>(), tangentComponents };
+      job.Tangents = MakeVertexStream(mesh.Tangents, out.Tangents, tangentComponents);
     }
     job.Kernel = kernel;
     return job;
@@ -853,7 +853,7 @@ TEST(SkinningFastPath, DualQuaternionKernelSelection)
   job.NumberOfVertices = mesh.Vertices;
   job.Palette = &rigid;
   job.Influences = mesh.InfluenceSets;
-  job.Points = { mesh.Points.data(), out.data(), ScalarType::Float32, 3 };
+  job.Points = MakeVertexStream(mesh.Points, out, 3);
   SkinningKernel best = SkinningKernel::Reference;
   for (SkinningKernel k : FastKernels)
   {

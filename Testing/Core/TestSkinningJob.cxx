@@ -60,20 +60,14 @@ void CheckRandom(unsigned seed, double tolerance)
       weights1[perSet * v + k] = (k == 3 && v % 5 == 0) ? 0.0 : w(rng); // some zero weights
     }
   }
-  InfluenceSet sets[2];
-  ScalarType jt = sizeof(JointT) == 1 ? ScalarType::UInt8
-    : sizeof(JointT) == 2            ? ScalarType::UInt16
-                                     : ScalarType::Int32;
-  sets[0] = { joints[0].data(), jt, weights0.data(), ScalarType::Float32, perSet };
-  sets[1] = { joints[1].data(), jt, weights1.data(), ScalarType::Float64, perSet };
+  const InfluenceSet sets[2] = { MakeInfluenceSet(joints[0], weights0, perSet),
+    MakeInfluenceSet(joints[1], weights1, perSet) };
 
   SkinningJob job;
   job.NumberOfVertices = nv;
   job.Palette = s.Palette;
   job.Influences = Span<const InfluenceSet>(sets, 2);
-  job.Points.In = points.data();
-  job.Points.Out = out.data();
-  job.Points.Type = sizeof(Real) == 4 ? ScalarType::Float32 : ScalarType::Float64;
+  job.Points = MakeVertexStream(points, out, 3);
   ASSERT_EQ(job.Validate(), "");
   const InfluenceReport report = CheckInfluences(job.Influences, nv, 40);
   ASSERT_EQ(report.Error, "");
@@ -140,12 +134,12 @@ TEST(Skinning, SeedArmWeightsTable)
   const double weights[12] = { 0.7, 0.3, 0, 0, 0.5, 0.5, 0, 0, 0.3, 0.7, 0, 0 };
   const std::uint8_t joints[12] = { 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0 };
   double out[9];
-  InfluenceSet set{ joints, ScalarType::UInt8, weights, ScalarType::Float64, 4 };
+  InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
   SkinningJob job;
   job.NumberOfVertices = 3;
   job.Palette = s.Palette;
   job.Influences = Span<const InfluenceSet>(&set, 1);
-  job.Points = { points, out, ScalarType::Float64, 3 };
+  job.Points = MakeVertexStream(points, out, 3);
   ASSERT_EQ(job.Validate(), "");
   job.Run(0, 3);
   for (int v = 0; v < 3; ++v)
@@ -181,14 +175,14 @@ TEST(Skinning, NormalsInverseTransposeAndTangents)
   double to[4];
   const std::uint16_t joints[4] = { 0, 0, 0, 0 };
   const float weights[4] = { 2, 0, 0, 0 }; // normalised to 1
-  InfluenceSet set{ joints, ScalarType::UInt16, weights, ScalarType::Float32, 4 };
+  InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
   SkinningJob job;
   job.NumberOfVertices = 1;
   job.Palette = s.Palette;
   job.Influences = Span<const InfluenceSet>(&set, 1);
-  job.Points = { p, po, ScalarType::Float64, 3 };
-  job.Normals = { n, no, ScalarType::Float64, 3 };
-  job.Tangents = { t, to, ScalarType::Float64, 4 };
+  job.Points = MakeVertexStream(p, po, 3);
+  job.Normals = MakeVertexStream(n, no, 3);
+  job.Tangents = MakeVertexStream(t, to, 4);
   ASSERT_EQ(job.Validate(), "");
   job.Run(0, 1);
 
@@ -221,13 +215,13 @@ TEST(Skinning, MirroredJointKeepsNormalsOutward)
   float po[3], no[3];
   const std::uint8_t joints[1] = { 0 };
   const float weights[1] = { 1 };
-  InfluenceSet set{ joints, ScalarType::UInt8, weights, ScalarType::Float32, 1 };
+  InfluenceSet set = MakeInfluenceSet(joints, weights, 1);
   SkinningJob job;
   job.NumberOfVertices = 1;
   job.Palette = s.Palette;
   job.Influences = Span<const InfluenceSet>(&set, 1);
-  job.Points = { p, po, ScalarType::Float32, 3 };
-  job.Normals = { n, no, ScalarType::Float32, 3 };
+  job.Points = MakeVertexStream(p, po, 3);
+  job.Normals = MakeVertexStream(n, no, 3);
   job.Run(0, 1);
   EXPECT_EQ(po[0], -1.0f);
   EXPECT_EQ(no[0], -1.0f); // the mirrored point's outward normal
@@ -247,7 +241,7 @@ TEST(Skinning, ZeroWeightsKeepRestAndAreCounted)
   // Vertex 0 all zero (with an out-of-range index that must never be read), vertex 1 weighted.
   const std::int32_t joints[4] = { 99, -4, 0, 0 };
   const double weights[4] = { 0, 0, 0.25, 0 };
-  InfluenceSet set{ joints, ScalarType::Int32, weights, ScalarType::Float64, 2 };
+  InfluenceSet set = MakeInfluenceSet(joints, weights, 2);
   const InfluenceReport report = CheckInfluences(Span<const InfluenceSet>(&set, 1), 2, 1);
   EXPECT_EQ(report.Error, "");
   EXPECT_EQ(report.ZeroWeightVertices, 1u);
@@ -256,7 +250,7 @@ TEST(Skinning, ZeroWeightsKeepRestAndAreCounted)
   job.NumberOfVertices = 2;
   job.Palette = s.Palette;
   job.Influences = Span<const InfluenceSet>(&set, 1);
-  job.Points = { p, po, ScalarType::Float64, 3 };
+  job.Points = MakeVertexStream(p, po, 3);
   EXPECT_EQ(job.Run(0, 2), 1u);
   EXPECT_EQ(po[0], 1.0);
   EXPECT_EQ(po[3], 6.0); // weight 0.25 normalised to 1
@@ -271,24 +265,24 @@ TEST(Skinning, CheckInfluencesErrors)
 {
   const std::uint16_t joints[4] = { 0, 7, 0, 0 };
   const float weights[4] = { 0.5f, 0.5f, 0, 0 };
-  InfluenceSet set{ joints, ScalarType::UInt16, weights, ScalarType::Float32, 4 };
+  InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
   InfluenceReport r = CheckInfluences(Span<const InfluenceSet>(&set, 1), 1, 3);
   EXPECT_NE(r.Error.find("vertex 0 references joint index 7"), std::string::npos) << r.Error;
 
   const float negative[4] = { 1.5f, -0.5f, 0, 0 };
   const std::uint16_t ok[4] = { 0, 1, 0, 0 };
-  set = { ok, ScalarType::UInt16, negative, ScalarType::Float32, 4 };
+  set = MakeInfluenceSet(ok, negative, 4);
   r = CheckInfluences(Span<const InfluenceSet>(&set, 1), 1, 3);
   EXPECT_NE(r.Error.find("weight -0.5"), std::string::npos) << r.Error;
 
   const float nan[4] = { std::nanf(""), 0, 0, 0 };
-  set = { ok, ScalarType::UInt16, nan, ScalarType::Float32, 4 };
+  set = MakeInfluenceSet(ok, nan, 4);
   r = CheckInfluences(Span<const InfluenceSet>(&set, 1), 1, 3);
   EXPECT_NE(r.Error.find("finite"), std::string::npos) << r.Error;
 
   const std::int8_t negativeIndex[1] = { -1 };
   const double one[1] = { 1 };
-  set = { negativeIndex, ScalarType::Int8, one, ScalarType::Float64, 1 };
+  set = MakeInfluenceSet(negativeIndex, one, 1);
   r = CheckInfluences(Span<const InfluenceSet>(&set, 1), 1, 3);
   EXPECT_NE(r.Error.find("joint index -1"), std::string::npos) << r.Error;
 }
@@ -298,10 +292,11 @@ TEST(Skinning, ValidateRejectsMalformedJobs)
   SkinningJob job;
   EXPECT_NE(job.Validate(), "");
   double p[3] = { 0, 0, 0 }, o[3];
-  job.Points = { p, o, ScalarType::Int32, 3 };
+  job.Points = MakeVertexStream(p, o, 3);
+  job.Points.Type = ScalarType::Int32;
   std::vector<Affine34<double>> palette(1);
   job.Palette = palette;
   EXPECT_NE(job.Validate().find("float or double"), std::string::npos);
-  job.Points = { p, o, ScalarType::Float64, 3 };
+  job.Points = MakeVertexStream(p, o, 3);
   EXPECT_EQ(job.Validate(), "");
 }

@@ -146,8 +146,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     w32[i] = static_cast<float>(in.Real());
     w64[i] = in.Real();
   }
-  InfluenceSet sets[2] = { { j8.data(), ScalarType::UInt8, w32.data(), ScalarType::Float32, components },
-    { j16.data(), ScalarType::Int16, w64.data(), ScalarType::Float64, components } };
+  // A fuzzed byte may shorten the first set's weights: Validate must catch the short array.
+  if (in.Byte() % 8 == 0 && !w32.empty())
+  {
+    w32.pop_back();
+  }
+  InfluenceSet sets[2] = { MakeInfluenceSet(j8, w32, components), MakeInfluenceSet(j16, w64, components) };
   const int setCount = 1 + in.Byte() % 2;
   std::vector<float> points(3 * vertices), out(3 * vertices), normals(3 * vertices), outNormals(3 * vertices);
   for (std::size_t i = 0; i < 3 * vertices; ++i)
@@ -159,16 +163,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   job.NumberOfVertices = vertices;
   job.Palette = s.Palette;
   job.Influences = Span<const InfluenceSet>(sets, setCount);
-  job.Points = { points.data(), out.data(), ScalarType::Float32, 3 };
-  job.Normals = { normals.data(), outNormals.data(), ScalarType::Float32, 3 };
+  job.Points = MakeVertexStream(points, out, 3);
+  job.Normals = MakeVertexStream(normals, outNormals, 3);
   job.NormalizeWeights = in.Byte() & 1;
-  if (!job.Validate().empty())
-  {
-    return 0;
-  }
-  // Run even when the influences are invalid: the kernel must stay in bounds regardless.
+  // Run even when the influences are invalid: the kernel must stay in bounds regardless (the
+  // validating Run refuses only malformed jobs, and then must write nothing).
   const InfluenceReport report = CheckInfluences(job.Influences, vertices, s.size());
-  job.Run(0, vertices);
+  const bool ran = job.Run();
+  if (ran != job.Validate().empty())
+  {
+    std::abort();
+  }
   (void)report;
   return 0;
 }
