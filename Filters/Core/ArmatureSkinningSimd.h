@@ -159,30 +159,102 @@ bool FastLayoutEligible(const Job& job, std::size_t numberOfJoints)
   return true;
 }
 
-// Calls f(J{}, W{}, T{}) for a fast-path job.
+// Calls f(J{}, W{}) with the joint and weight types of a fast-path job; returns its result.
+// The kernels instantiate only their influence-preparing step for these 12 pairs; the blend
+// and the streams (the bulk of the code) depend on the streams' type alone.
 template <class Job, class F>
-std::size_t WithFastTypes(const Job& job, F&& f)
+auto WithInfluenceTypes(const Job& job, F&& f) -> decltype(f(std::uint8_t{}, float{}))
 {
-  std::size_t result = 0;
+  decltype(f(std::uint8_t{}, float{})) result{};
   const InfluenceSet& set = job.Influences[0];
   WithType(set.JointType, [&](auto j) {
     using J = decltype(j);
     if constexpr (std::is_integral<J>::value && sizeof(J) <= 4)
     {
-      WithRealType(set.WeightType, [&](auto w) {
-        WithRealType(job.Points.Type, [&](auto t) { result = f(j, w, t); });
-      });
+      WithRealType(set.WeightType, [&](auto w) { result = f(j, w); });
     }
   });
   return result;
 }
 
-// Typed pointers of a fast-path job, offset to one vertex.
-template <class J, class W, class T>
-struct FastPointers
+// The influence arrays of a fast-path job, untyped: what the kernels pass to the
+// influence-preparing step chosen for their types.
+struct InfluenceArrays
+{
+  const void* Joints[MaxFastSets] = {};
+  const void* Weights[MaxFastSets] = {};
+};
+
+template <class Job>
+InfluenceArrays MakeInfluenceArrays(const Job& job)
+{
+  InfluenceArrays a;
+  for (std::size_t s = 0; s < job.Influences.size(); ++s)
+  {
+    a.Joints[s] = job.Influences[s].Joints.data();
+    a.Weights[s] = job.Influences[s].Weights.data();
+  }
+  return a;
+}
+
+// Typed influence pointers, offset to one vertex.
+template <class J, class W>
+struct InfluencePointers
 {
   const J* Joints[MaxFastSets] = {};
   const W* Weights[MaxFastSets] = {};
+
+  static InfluencePointers From(const InfluenceArrays& a, std::size_t v, std::size_t numberOfSets)
+  {
+    InfluencePointers r;
+    for (std::size_t s = 0; s < numberOfSets; ++s)
+    {
+      r.Joints[s] = static_cast<const J*>(a.Joints[s]) + 4 * v;
+      r.Weights[s] = static_cast<const W*>(a.Weights[s]) + 4 * v;
+    }
+    return r;
+  }
+
+  InfluencePointers At(std::size_t v, std::size_t numberOfSets) const
+  {
+    InfluencePointers r = *this;
+    for (std::size_t s = 0; s < numberOfSets; ++s)
+    {
+      r.Joints[s] += 4 * v;
+      r.Weights[s] += 4 * v;
+    }
+    return r;
+  }
+};
+
+// Zero-padded copies of the influences of `count` (< N) vertices: a whole group for the
+// kernels, whose padding vertices have no weight.
+template <std::size_t N, class J, class W>
+struct PaddedInfluences
+{
+  J Joints[MaxFastSets][4 * N] = {};
+  W Weights[MaxFastSets][4 * N] = {};
+
+  InfluencePointers<J, W> Copy(
+    const InfluencePointers<J, W>& p, std::size_t numberOfSets, std::size_t count)
+  {
+    InfluencePointers<J, W> r;
+    for (std::size_t s = 0; s < numberOfSets; ++s)
+    {
+      std::copy(p.Joints[s], p.Joints[s] + 4 * count, this->Joints[s]);
+      std::copy(p.Weights[s], p.Weights[s] + 4 * count, this->Weights[s]);
+      r.Joints[s] = this->Joints[s];
+      r.Weights[s] = this->Weights[s];
+    }
+    return r;
+  }
+};
+
+// Typed stream pointers of a fast-path job (all streams of the points' type T), offset to one
+// vertex.
+template <class T>
+struct StreamPointers
+{
   const T* PointsIn = nullptr;
   T* PointsOut = nullptr;
   const T* NormalsIn = nullptr; ///< null: no normals
@@ -190,14 +262,9 @@ struct FastPointers
   const T* TangentsIn = nullptr; ///< null: no tangents
   T* TangentsOut = nullptr;
 
-  FastPointers At(std::size_t v, std::size_t numberOfSets, int tangentComponents) const
+  StreamPointers At(std::size_t v, int tangentComponents) const
   {
-    FastPointers r = *this;
-    for (std::size_t s = 0; s < numberOfSets; ++s)
-    {
-      r.Joints[s] += 4 * v;
-      r.Weights[s] += 4 * v;
-    }
+    StreamPointers r = *this;
     r.PointsIn += 3 * v;
     r.PointsOut += 3 * v;
     if (r.NormalsIn)
@@ -214,15 +281,10 @@ struct FastPointers
   }
 };
 
-template <class J, class W, class T, class Job>
-FastPointers<J, W, T> MakeFastPointers(const Job& job)
+template <class T, class Job>
+StreamPointers<T> MakeStreamPointers(const Job& job)
 {
-  FastPointers<J, W, T> p;
-  for (std::size_t s = 0; s < job.Influences.size(); ++s)
-  {
-    p.Joints[s] = Typed<J>(job.Influences[s].Joints);
-    p.Weights[s] = Typed<W>(job.Influences[s].Weights);
-  }
+  StreamPointers<T> p;
   p.PointsIn = Typed<T>(job.Points.In);
   p.PointsOut = Typed<T>(job.Points.Out);
   if (job.Normals.Present())
@@ -248,53 +310,16 @@ struct FastConstants
   int TangentComponents = 3;
 };
 
-// Skins `count` (< group) vertices at p through zero-padded copies with Group's code; the
-// padding vertices have no weight, so they are removed from the zero-weight count.
-template <std::size_t N, class Group, class J, class W, class T>
-std::size_t SkinPartial(const FastConstants& c, const FastPointers<J, W, T>& p, std::size_t count,
-  Group&& group)
-{
-  J joints[MaxFastSets][4 * N] = {};
-  W weights[MaxFastSets][4 * N] = {};
-  T pointsIn[3 * N] = {}, pointsOut[3 * N];
-  T normalsIn[3 * N] = {}, normalsOut[3 * N];
-  T tangentsIn[4 * N] = {}, tangentsOut[4 * N];
-  const std::size_t tc = static_cast<std::size_t>(c.TangentComponents);
-  FastPointers<J, W, T> l;
-  for (std::size_t s = 0; s < c.NumberOfSets; ++s)
-  {
-    std::copy(p.Joints[s], p.Joints[s] + 4 * count, joints[s]);
-    std::copy(p.Weights[s], p.Weights[s] + 4 * count, weights[s]);
-    l.Joints[s] = joints[s];
-    l.Weights[s] = weights[s];
-  }
-  std::copy(p.PointsIn, p.PointsIn + 3 * count, pointsIn);
-  l.PointsIn = pointsIn;
-  l.PointsOut = pointsOut;
-  if (p.NormalsIn)
-  {
-    std::copy(p.NormalsIn, p.NormalsIn + 3 * count, normalsIn);
-    l.NormalsIn = normalsIn;
-    l.NormalsOut = normalsOut;
-  }
-  if (p.TangentsIn)
-  {
-    std::copy(p.TangentsIn, p.TangentsIn + tc * count, tangentsIn);
-    l.TangentsIn = tangentsIn;
-    l.TangentsOut = tangentsOut;
-  }
-  const std::size_t zero = group(c, l) - (N - count);
-  std::copy(pointsOut, pointsOut + 3 * count, p.PointsOut);
-  if (p.NormalsIn)
-  {
-    std::copy(normalsOut, normalsOut + 3 * count, p.NormalsOut);
-  }
-  if (p.TangentsIn)
-  {
-    std::copy(tangentsOut, tangentsOut + tc * count, p.TangentsOut);
-  }
-  return zero;
-}
+// The kernels prepare the influences of this many vertices at a time (a whole number of
+// groups of 4 or 8) into a small buffer that stays in L1, through a function chosen once per
+// Run for the influence types, then blend and apply the block group by group.
+constexpr std::size_t BlockVertices = 32;
+
+// Prepares the influences of vertices [first, first + count) (count <= BlockVertices) into
+// ceil(count / group size) prepared groups, the last one zero-padded when partial.
+template <class Prepared>
+using PrepareBlockFunction = void (*)(const FastConstants& c, const InfluenceArrays& arrays,
+  std::size_t first, std::size_t count, Prepared* out);
 
 /// The kernel that ARMATURE_SKINNING_KERNEL names (Auto when unset or unknown); read once.
 SkinningKernel EnvironmentKernel();
@@ -499,9 +524,9 @@ ARMATURE_TARGET_AVX2 inline void Normalize(__m256d& x, __m256d& y, __m256d& z)
 }
 
 // Transforms the points, normals and tangents of the 4 vertices at p by their blends b.
-template <class J, class W, class T>
+template <class T>
 ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(
-  const FastConstants& c, const FastPointers<J, W, T>& p, const __m256d b[12])
+  const FastConstants& c, const StreamPointers<T>& p, const __m256d b[12])
 {
   const __m256d zero = _mm256_setzero_pd();
   __m256d x, y, z;
@@ -572,6 +597,12 @@ inline std::size_t Count(int bits)
 {
   return static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(bits)));
 }
+
+constexpr std::size_t GroupSize = 4;
+using Vector = __m256d;
+#define ARMATURE_DRIVER_TARGET ARMATURE_TARGET_AVX2
+#include "ArmatureSkinningDriver.h"
+#undef ARMATURE_DRIVER_TARGET
 
 } // namespace avx2
 
@@ -828,9 +859,9 @@ ARMATURE_TARGET_AVX512 inline void Transpose8x4(const __m256d r[8], __m512d out[
 }
 
 // Transforms the points, normals and tangents of the 8 vertices at p by their blends b.
-template <class J, class W, class T>
+template <class T>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(
-  const FastConstants& c, const FastPointers<J, W, T>& p, const __m512d b[12])
+  const FastConstants& c, const StreamPointers<T>& p, const __m512d b[12])
 {
   const __m512d zero = _mm512_setzero_pd();
   __m512d x, y, z;
@@ -901,6 +932,12 @@ inline std::size_t Count(__mmask8 m)
 {
   return static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(m)));
 }
+
+constexpr std::size_t GroupSize = 8;
+using Vector = __m512d;
+#define ARMATURE_DRIVER_TARGET ARMATURE_TARGET_AVX512
+#include "ArmatureSkinningDriver.h"
+#undef ARMATURE_DRIVER_TARGET
 
 } // namespace avx512
 

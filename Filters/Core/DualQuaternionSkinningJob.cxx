@@ -406,14 +406,14 @@ namespace dqavx2
 
 using namespace ::armature::simd::avx2;
 using simd::FastConstants;
-using simd::FastPointers;
+using simd::InfluencePointers;
 using simd::MaxFastSets;
 
 // Byte offset of joint j in the DualQuaternionSimdJoint array.
 constexpr int JointShift = 8;
 static_assert(sizeof(DualQuaternionSimdJoint) == (1 << JointShift), "256 bytes per joint");
 
-struct Prepared
+struct PreparedGroup
 {
   alignas(32) std::uint32_t Offsets[MaxFastSets][16]; ///< bytes in the SIMD palette
   alignas(32) double Weights[MaxFastSets][16];        ///< rejected influences: +0
@@ -422,9 +422,9 @@ struct Prepared
   int None = 0;                                       ///< bit v: no kept influence
 };
 
-template <class J, class W, class T>
+template <class J, class W>
 ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
 {
   const std::size_t numberOfSets = c.NumberOfSets;
   const __m128i bias = _mm_set1_epi32(static_cast<int>(0x80000000u));
@@ -474,8 +474,8 @@ ARMATURE_TARGET_AVX2 inline __m256d LaneMask(int bits)
     _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), select), select));
 }
 
-ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Blend(
-  const FastConstants& c, const Prepared& in, __m256d b[12])
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(
+  const FastConstants& c, const PreparedGroup& in, __m256d b[12])
 {
   const __m256d zero = _mm256_setzero_pd();
   const __m256d signBit = _mm256_set1_pd(-0.0);
@@ -576,57 +576,30 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Blend(
   }
 }
 
-template <class J, class W, class T>
-struct GroupFunction
+// The dual-quaternion blend for the shared block loop (ArmatureSkinningDriver.h).
+struct DualQuaternionKernel
 {
-  ARMATURE_TARGET_AVX2 std::size_t operator()(
-    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  using Prepared = PreparedGroup;
+  static constexpr bool SpecialisesSets = false;
+
+  template <class J, class W>
+  ARMATURE_TARGET_AVX2 static void PrepareGroups(
+    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
   {
-    Prepared prepared;
-    Prepare(c, p, prepared);
-    __m256d b[12];
-    Blend(c, prepared, b);
-    Apply(c, p, b);
-    return Count(prepared.None);
+    for (std::size_t g = 0; g < groups; ++g)
+    {
+      Prepare(c, p.At(4 * g, c.NumberOfSets), out[g]);
+    }
+  }
+
+  template <std::size_t>
+  ARMATURE_TARGET_AVX2 static int Blend(
+    const FastConstants& c, const Prepared& in, __m256d b[12])
+  {
+    BlendGroup(c, in, b);
+    return in.None;
   }
 };
-
-template <class J, class W, class T>
-ARMATURE_TARGET_AVX2 std::size_t Run(
-  const DualQuaternionSkinningJob& job, std::size_t begin, std::size_t end)
-{
-  FastConstants c;
-  c.Palette = reinterpret_cast<const char*>(job.Palette->Simd.data());
-  c.NumberOfJoints = static_cast<std::uint32_t>(job.Palette->Joints.size());
-  c.NumberOfSets = job.Influences.size();
-  c.TangentComponents = job.Tangents.Components;
-  const FastPointers<J, W, T> base = simd::MakeFastPointers<J, W, T>(job);
-  const GroupFunction<J, W, T> group;
-  const int tc = c.TangentComponents;
-  std::size_t zero = 0;
-  std::size_t v = begin;
-  const std::size_t head = std::min(end, (begin + 3) & ~std::size_t(3));
-  if (v < head)
-  {
-    zero += simd::SkinPartial<4>(c, base.At(v, c.NumberOfSets, tc), head - v, group);
-    v = head;
-  }
-  for (; v + 4 <= end; v += 4)
-  {
-    const FastPointers<J, W, T> p = base.At(v, c.NumberOfSets, tc);
-    Prepared prepared;
-    Prepare(c, p, prepared);
-    __m256d b[12];
-    Blend(c, prepared, b);
-    Apply(c, p, b);
-    zero += Count(prepared.None);
-  }
-  if (v < end)
-  {
-    zero += simd::SkinPartial<4>(c, base.At(v, c.NumberOfSets, tc), end - v, group);
-  }
-  return zero;
-}
 
 } // namespace dqavx2
 
@@ -639,10 +612,10 @@ namespace dqavx512
 using namespace ::armature::simd::avx512;
 using dqavx2::JointShift;
 using simd::FastConstants;
-using simd::FastPointers;
+using simd::InfluencePointers;
 using simd::MaxFastSets;
 
-struct Prepared
+struct PreparedGroup
 {
   alignas(64) std::uint32_t Offsets[MaxFastSets][32]; ///< bytes in the SIMD palette
   alignas(64) double Weights[MaxFastSets][32];        ///< rejected influences: +0
@@ -651,9 +624,9 @@ struct Prepared
   __mmask8 None = 0;                                  ///< bit v: no kept influence
 };
 
-template <class J, class W, class T>
+template <class J, class W>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
 {
   const std::size_t numberOfSets = c.NumberOfSets;
   const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
@@ -703,8 +676,8 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
   out.None = static_cast<__mmask8>(none);
 }
 
-ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Blend(
-  const FastConstants& c, const Prepared& in, __m512d b[12])
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(
+  const FastConstants& c, const PreparedGroup& in, __m512d b[12])
 {
   const __m256d zero4 = _mm256_setzero_pd();
   const __m256d signBit = _mm256_set1_pd(-0.0);
@@ -801,57 +774,30 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Blend(
   }
 }
 
-template <class J, class W, class T>
-struct GroupFunction
+// The dual-quaternion blend for the shared block loop (ArmatureSkinningDriver.h).
+struct DualQuaternionKernel
 {
-  ARMATURE_TARGET_AVX512 std::size_t operator()(
-    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  using Prepared = PreparedGroup;
+  static constexpr bool SpecialisesSets = false;
+
+  template <class J, class W>
+  ARMATURE_TARGET_AVX512 static void PrepareGroups(
+    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
   {
-    Prepared prepared;
-    Prepare(c, p, prepared);
-    __m512d b[12];
-    Blend(c, prepared, b);
-    Apply(c, p, b);
-    return Count(prepared.None);
+    for (std::size_t g = 0; g < groups; ++g)
+    {
+      Prepare(c, p.At(8 * g, c.NumberOfSets), out[g]);
+    }
+  }
+
+  template <std::size_t>
+  ARMATURE_TARGET_AVX512 static __mmask8 Blend(
+    const FastConstants& c, const Prepared& in, __m512d b[12])
+  {
+    BlendGroup(c, in, b);
+    return in.None;
   }
 };
-
-template <class J, class W, class T>
-ARMATURE_TARGET_AVX512 std::size_t Run(
-  const DualQuaternionSkinningJob& job, std::size_t begin, std::size_t end)
-{
-  FastConstants c;
-  c.Palette = reinterpret_cast<const char*>(job.Palette->Simd.data());
-  c.NumberOfJoints = static_cast<std::uint32_t>(job.Palette->Joints.size());
-  c.NumberOfSets = job.Influences.size();
-  c.TangentComponents = job.Tangents.Components;
-  const FastPointers<J, W, T> base = simd::MakeFastPointers<J, W, T>(job);
-  const GroupFunction<J, W, T> group;
-  const int tc = c.TangentComponents;
-  std::size_t zero = 0;
-  std::size_t v = begin;
-  const std::size_t head = std::min(end, (begin + 7) & ~std::size_t(7));
-  if (v < head)
-  {
-    zero += simd::SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), head - v, group);
-    v = head;
-  }
-  for (; v + 8 <= end; v += 8)
-  {
-    const FastPointers<J, W, T> p = base.At(v, c.NumberOfSets, tc);
-    Prepared prepared;
-    Prepare(c, p, prepared);
-    __m512d b[12];
-    Blend(c, prepared, b);
-    Apply(c, p, b);
-    zero += Count(prepared.None);
-  }
-  if (v < end)
-  {
-    zero += simd::SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), end - v, group);
-  }
-  return zero;
-}
 
 } // namespace dqavx512
 
@@ -993,17 +939,16 @@ std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) c
   }
 #if ARMATURE_SKINNING_X86
   const SkinningKernel kernel = this->SelectedKernel();
-  if (kernel == SkinningKernel::AVX512)
+  if (kernel == SkinningKernel::AVX512 || kernel == SkinningKernel::AVX2)
   {
-    return simd::WithFastTypes(*this, [&](auto j, auto w, auto t) {
-      return dqavx512::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
-    });
-  }
-  if (kernel == SkinningKernel::AVX2)
-  {
-    return simd::WithFastTypes(*this, [&](auto j, auto w, auto t) {
-      return dqavx2::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
-    });
+    simd::FastConstants c;
+    c.Palette = reinterpret_cast<const char*>(this->Palette->Simd.data());
+    c.NumberOfJoints = static_cast<std::uint32_t>(this->Palette->Joints.size());
+    c.NumberOfSets = this->Influences.size();
+    c.TangentComponents = this->Tangents.Components;
+    return kernel == SkinningKernel::AVX512
+      ? simd::avx512::RunKernel<dqavx512::DualQuaternionKernel>(*this, c, begin, end)
+      : simd::avx2::RunKernel<dqavx2::DualQuaternionKernel>(*this, c, begin, end);
   }
 #endif
   const DualQuaternionJoint* palette = this->Palette->Joints.data();

@@ -17,11 +17,8 @@ namespace
 {
 
 using simd::FastConstants;
-using simd::FastPointers;
-using simd::MakeFastPointers;
+using simd::InfluencePointers;
 using simd::MaxFastSets;
-using simd::SkinPartial;
-using simd::WithFastTypes;
 using simd::WithRealType;
 using simd::WithType;
 
@@ -254,13 +251,14 @@ std::size_t RunTyped(const SkinningJob& job, const Affine34<Real>* palette, std:
 // double precision like the reference, with fused multiply-adds.
 //
 // Vertices go in groups of 4 (AVX2) or 8 (AVX-512) vectors lanes, one vertex per lane. Per group:
-//  1. Prepare (done one group ahead): per set, the 16 or 32 joint indices and weights are loaded
+//  1. Prepare (a block of 32 vertices ahead of the blend, by the one function that depends on
+//     the joint and weight types): per set, the 16 or 32 joint indices and weights are loaded
 //     as vectors; an influence is kept when its weight is non-zero (NaN kept, as the reference
 //     keeps it) and its index < #J (unsigned); rejected ones get weight +0 and the padded
 //     palette's all-zero joint #J, so they add exactly nothing and their index is never used
 //     to read. The byte offsets and weights (in double) go to a small buffer: the blend reads
 //     each weight as a broadcast memory operand (load unit) instead of shuffling it out of a
-//     vector (the shuffle unit is the busy one), and preparing a group ahead keeps those loads
+//     vector (the shuffle unit is the busy one), and preparing a block ahead keeps those loads
 //     from waiting on the stores. The weight sums are formed as the reference forms them:
 //     ((w0 + w1) + w2) + w3 per set, sets in order.
 //  2. Blend: per vertex, the 3 rows of each influence's joint (128-byte stride, 64-byte
@@ -332,18 +330,18 @@ namespace avx2
 {
 using namespace ::armature::simd::avx2;
 
-// The influences of a group, read and checked one group ahead of its blend (as in the
-// AVX-512 kernel: the blend broadcasts the weights from memory in the load unit).
-struct Prepared
+// The influences of a group, read and checked a block ahead of its blend (as in the AVX-512
+// kernel: the blend broadcasts the weights from memory in the load unit).
+struct PreparedGroup
 {
   alignas(32) std::uint32_t Offsets[MaxFastSets][16]; ///< bytes in the padded palette
   alignas(32) double Weights[MaxFastSets][16];        ///< rejected influences: +0
   __m256d Total;                                     ///< weight sums of the 4 vertices
 };
 
-template <std::size_t Sets, class J, class W, class T>
+template <std::size_t Sets, class J, class W>
 ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m128i bias = _mm_set1_epi32(static_cast<int>(0x80000000u));
@@ -376,8 +374,8 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
 // Blends the 4 vertices prepared in `in` into b (entry e of their blended, normalised 3x4
 // matrices). Returns the zero-sum mask (bit v: vertex v keeps its rest position).
 template <std::size_t Sets>
-ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline int Blend(
-  const FastConstants& c, const Prepared& in, __m256d b[12])
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline int BlendGroup(
+  const FastConstants& c, const PreparedGroup& in, __m256d b[12])
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m256d zero = _mm256_setzero_pd();
@@ -432,82 +430,45 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline int Blend(
   return zeroBits;
 }
 
-// One group of 4 (the partial groups at the ends of a range).
-template <class J, class W, class T>
-struct GroupFunction
+// The linear blend for the shared block loop (ArmatureSkinningDriver.h).
+struct LinearKernel
 {
-  ARMATURE_TARGET_AVX2 std::size_t operator()(
-    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  using Prepared = PreparedGroup;
+  static constexpr bool SpecialisesSets = true;
+
+  template <class J, class W>
+  ARMATURE_TARGET_AVX2 static void PrepareGroups(
+    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
   {
-    Prepared prepared;
-    Prepare<0>(c, p, prepared);
-    __m256d b[12];
-    const int zero = Blend<0>(c, prepared, b);
-    Apply(c, p, b);
-    return Count(zero);
+    switch (c.NumberOfSets)
+    {
+      case 1:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<1>(c, p.At(4 * g, 1), out[g]);
+        }
+        break;
+      case 2:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<2>(c, p.At(4 * g, 2), out[g]);
+        }
+        break;
+      default:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<0>(c, p.At(4 * g, c.NumberOfSets), out[g]);
+        }
+    }
+  }
+
+  template <std::size_t Sets>
+  ARMATURE_TARGET_AVX2 static int Blend(
+    const FastConstants& c, const Prepared& in, __m256d b[12])
+  {
+    return BlendGroup<Sets>(c, in, b);
   }
 };
-
-// Whole groups [v, end), end - v a multiple of 4, each prepared one group ahead.
-template <std::size_t Sets, class J, class W, class T>
-ARMATURE_TARGET_AVX2 std::size_t RunGroups(const FastConstants& c,
-  const FastPointers<J, W, T>& base, std::size_t v, std::size_t end)
-{
-  const int tc = c.TangentComponents;
-  const std::size_t sets = Sets ? Sets : c.NumberOfSets;
-  std::size_t zero = 0;
-  Prepared prepared[2];
-  if (v < end)
-  {
-    Prepare<Sets>(c, base.At(v, sets, tc), prepared[0]);
-  }
-  for (int i = 0; v < end; v += 4, i ^= 1)
-  {
-    if (v + 4 < end)
-    {
-      Prepare<Sets>(c, base.At(v + 4, sets, tc), prepared[i ^ 1]);
-    }
-    __m256d b[12];
-    zero += Count(Blend<Sets>(c, prepared[i], b));
-    Apply(c, base.At(v, sets, tc), b);
-  }
-  return zero;
-}
-
-template <class J, class W, class T>
-ARMATURE_TARGET_AVX2 std::size_t Run(const SkinningJob& job, std::size_t begin, std::size_t end)
-{
-  const FastConstants c = MakeFastConstants(job);
-  const FastPointers<J, W, T> base = MakeFastPointers<J, W, T>(job);
-  std::size_t zero = 0;
-  std::size_t v = begin;
-  const std::size_t head = std::min(end, (begin + 3) & ~std::size_t(3));
-  if (v < head)
-  {
-    zero += SkinPartial<4>(
-      c, base.At(v, c.NumberOfSets, c.TangentComponents), head - v, GroupFunction<J, W, T>());
-    v = head;
-  }
-  const std::size_t tail = v + (end - v) / 4 * 4;
-  switch (c.NumberOfSets)
-  {
-    case 1:
-      zero += RunGroups<1>(c, base, v, tail);
-      break;
-    case 2:
-      zero += RunGroups<2>(c, base, v, tail);
-      break;
-    default:
-      zero += RunGroups<0>(c, base, v, tail);
-  }
-  v = tail;
-  if (v < end)
-  {
-    zero += SkinPartial<4>(
-      c, base.At(v, c.NumberOfSets, c.TangentComponents), end - v, GroupFunction<J, W, T>());
-  }
-  return zero;
-}
 
 } // namespace avx2
 
@@ -516,20 +477,20 @@ namespace avx512
 {
 using namespace ::armature::simd::avx512;
 
-// The influences of a group, read and checked one group ahead of its blend: the offsets and
+// The influences of a group, read and checked a block ahead of its blend: the offsets and
 // weights go through memory (the blend broadcasts each weight straight from it in the load
 // unit, and extracting them from vectors would load the shuffle unit, the scarce one), and
-// preparing the next group while this one blends keeps those loads from waiting on the stores.
-struct Prepared
+// preparing a block ahead of its blend keeps those loads from waiting on the stores.
+struct PreparedGroup
 {
   alignas(64) std::uint32_t Offsets[MaxFastSets][32]; ///< bytes in the padded palette
   alignas(64) double Weights[MaxFastSets][32];        ///< rejected influences: +0
   __m512d Total;                                     ///< weight sums of the 8 vertices
 };
 
-template <std::size_t Sets, class J, class W, class T>
+template <std::size_t Sets, class J, class W>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
@@ -575,8 +536,8 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
 // are all zero (their b is the identity). Sets: the number of influence sets when known at
 // compile time (1, 2), else 0 (c.NumberOfSets).
 template <std::size_t Sets>
-ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 Blend(
-  const FastConstants& c, const Prepared& in, __m512d b[12])
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 BlendGroup(
+  const FastConstants& c, const PreparedGroup& in, __m512d b[12])
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m512d zero = _mm512_setzero_pd();
@@ -630,81 +591,45 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 Blend(
   return zeroSum;
 }
 
-// One group of 8 (the partial groups at the ends of a range).
-template <class J, class W, class T>
-struct GroupFunction
+// The linear blend for the shared block loop (ArmatureSkinningDriver.h).
+struct LinearKernel
 {
-  ARMATURE_TARGET_AVX512 std::size_t operator()(
-    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  using Prepared = PreparedGroup;
+  static constexpr bool SpecialisesSets = true;
+
+  template <class J, class W>
+  ARMATURE_TARGET_AVX512 static void PrepareGroups(
+    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
   {
-    Prepared prepared;
-    Prepare<0>(c, p, prepared);
-    __m512d b[12];
-    const __mmask8 zero = Blend<0>(c, prepared, b);
-    Apply(c, p, b);
-    return Count(zero);
+    switch (c.NumberOfSets)
+    {
+      case 1:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<1>(c, p.At(8 * g, 1), out[g]);
+        }
+        break;
+      case 2:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<2>(c, p.At(8 * g, 2), out[g]);
+        }
+        break;
+      default:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<0>(c, p.At(8 * g, c.NumberOfSets), out[g]);
+        }
+    }
+  }
+
+  template <std::size_t Sets>
+  ARMATURE_TARGET_AVX512 static __mmask8 Blend(
+    const FastConstants& c, const Prepared& in, __m512d b[12])
+  {
+    return BlendGroup<Sets>(c, in, b);
   }
 };
-
-// Whole groups [v, end), end - v a multiple of 8.
-template <std::size_t Sets, class J, class W, class T>
-ARMATURE_TARGET_AVX512 std::size_t RunGroups(const FastConstants& c,
-  const FastPointers<J, W, T>& base, std::size_t v, std::size_t end)
-{
-  const int tc = c.TangentComponents;
-  const std::size_t sets = Sets ? Sets : c.NumberOfSets;
-  std::size_t zero = 0;
-  Prepared prepared[2];
-  if (v < end)
-  {
-    Prepare<Sets>(c, base.At(v, sets, tc), prepared[0]);
-  }
-  for (int i = 0; v < end; v += 8, i ^= 1)
-  {
-    if (v + 8 < end)
-    {
-      Prepare<Sets>(c, base.At(v + 8, sets, tc), prepared[i ^ 1]);
-    }
-    __m512d b[12];
-    zero += Count(Blend<Sets>(c, prepared[i], b));
-    Apply(c, base.At(v, sets, tc), b);
-  }
-  return zero;
-}
-
-template <class J, class W, class T>
-ARMATURE_TARGET_AVX512 std::size_t Run(const SkinningJob& job, std::size_t begin, std::size_t end)
-{
-  const FastConstants c = MakeFastConstants(job);
-  const FastPointers<J, W, T> base = MakeFastPointers<J, W, T>(job);
-  const int tc = c.TangentComponents;
-  std::size_t zero = 0;
-  std::size_t v = begin;
-  const std::size_t head = std::min(end, (begin + 7) & ~std::size_t(7));
-  if (v < head)
-  {
-    zero += SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), head - v, GroupFunction<J, W, T>());
-    v = head;
-  }
-  const std::size_t tail = v + (end - v) / 8 * 8;
-  switch (c.NumberOfSets)
-  {
-    case 1:
-      zero += RunGroups<1>(c, base, v, tail);
-      break;
-    case 2:
-      zero += RunGroups<2>(c, base, v, tail);
-      break;
-    default:
-      zero += RunGroups<0>(c, base, v, tail);
-  }
-  v = tail;
-  if (v < end)
-  {
-    zero += SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), end - v, GroupFunction<J, W, T>());
-  }
-  return zero;
-}
 
 } // namespace avx512
 
@@ -772,13 +697,11 @@ std::size_t SkinningJob::Run(std::size_t begin, std::size_t end) const
   {
 #if ARMATURE_SKINNING_X86
     case SkinningKernel::AVX2:
-      return WithFastTypes(*this, [&](auto j, auto w, auto t) {
-        return avx2::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
-      });
+      return simd::avx2::RunKernel<avx2::LinearKernel>(
+        *this, MakeFastConstants(*this), begin, end);
     case SkinningKernel::AVX512:
-      return WithFastTypes(*this, [&](auto j, auto w, auto t) {
-        return avx512::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
-      });
+      return simd::avx512::RunKernel<avx512::LinearKernel>(
+        *this, MakeFastConstants(*this), begin, end);
 #endif
     default:
       return RunTyped<double>(*this, this->Palette.data(), begin, end);

@@ -1,0 +1,144 @@
+// Private to Filters/Core: the block loop the SIMD skinning kernels share, included by
+// ArmatureSkinningSimd.h once per instruction set, inside namespace simd::avx2 and
+// simd::avx512, which define GroupSize (vertices per group), Vector (a register of GroupSize
+// doubles), Count, Apply and ARMATURE_DRIVER_TARGET. No include guard on purpose.
+//
+// A Kernel (the linear and the dual-quaternion blends) provides
+//   Prepared                          the prepared influences of one group;
+//   PrepareGroups<J, W>(c, p, n, out) prepares n whole groups of vertices from p;
+//   Blend<Sets>(c, prepared, b)       blends one group into the 12 entries b of its 3x4
+//                                     matrices; returns the mask of unweighted vertices;
+//   SpecialisesSets                   whether Blend gains from Sets known at compile time
+//                                     (1, 2; else 0: c.NumberOfSets).
+
+// Prepares the influences of vertices [first, first + count), count <= BlockVertices.
+template <class Kernel, class J, class W>
+ARMATURE_DRIVER_TARGET void PrepareBlock(const FastConstants& c, const InfluenceArrays& arrays,
+  std::size_t first, std::size_t count, typename Kernel::Prepared* out)
+{
+  const std::size_t sets = c.NumberOfSets;
+  const InfluencePointers<J, W> p = InfluencePointers<J, W>::From(arrays, first, sets);
+  const std::size_t full = count / GroupSize;
+  Kernel::template PrepareGroups<J, W>(c, p, full, out);
+  const std::size_t rest = count - full * GroupSize;
+  if (rest)
+  {
+    PaddedInfluences<GroupSize, J, W> padded;
+    Kernel::template PrepareGroups<J, W>(
+      c, padded.Copy(p.At(full * GroupSize, sets), sets, rest), 1, out + full);
+  }
+}
+
+// The influence-preparing step for the joint and weight types of a fast-path job.
+template <class Kernel, class Job>
+PrepareBlockFunction<typename Kernel::Prepared> SelectPrepareBlock(const Job& job)
+{
+  return WithInfluenceTypes(job, [](auto j, auto w) {
+    return PrepareBlockFunction<typename Kernel::Prepared>(
+      &PrepareBlock<Kernel, decltype(j), decltype(w)>);
+  });
+}
+
+// Applies the blends b to `count` (< GroupSize) vertices at p through zero-padded copies of
+// their streams, so that they go through the same code as whole groups.
+template <class T>
+ARMATURE_DRIVER_TARGET void ApplyPartial(
+  const FastConstants& c, const StreamPointers<T>& p, std::size_t count, const Vector b[12])
+{
+  T pointsIn[3 * GroupSize] = {}, pointsOut[3 * GroupSize];
+  T normalsIn[3 * GroupSize] = {}, normalsOut[3 * GroupSize];
+  T tangentsIn[4 * GroupSize] = {}, tangentsOut[4 * GroupSize];
+  const std::size_t tc = static_cast<std::size_t>(c.TangentComponents);
+  StreamPointers<T> l;
+  std::copy(p.PointsIn, p.PointsIn + 3 * count, pointsIn);
+  l.PointsIn = pointsIn;
+  l.PointsOut = pointsOut;
+  if (p.NormalsIn)
+  {
+    std::copy(p.NormalsIn, p.NormalsIn + 3 * count, normalsIn);
+    l.NormalsIn = normalsIn;
+    l.NormalsOut = normalsOut;
+  }
+  if (p.TangentsIn)
+  {
+    std::copy(p.TangentsIn, p.TangentsIn + tc * count, tangentsIn);
+    l.TangentsIn = tangentsIn;
+    l.TangentsOut = tangentsOut;
+  }
+  Apply(c, l, b);
+  std::copy(pointsOut, pointsOut + 3 * count, p.PointsOut);
+  if (p.NormalsIn)
+  {
+    std::copy(normalsOut, normalsOut + 3 * count, p.NormalsOut);
+  }
+  if (p.TangentsIn)
+  {
+    std::copy(tangentsOut, tangentsOut + tc * count, p.TangentsOut);
+  }
+}
+
+// Skins vertices [begin, end) block by block. Sets: the number of influence sets when known
+// at compile time (1, 2), else 0. Returns the number of unweighted vertices.
+template <class Kernel, std::size_t Sets, class T>
+ARMATURE_DRIVER_TARGET std::size_t RunBlocks(const FastConstants& c,
+  PrepareBlockFunction<typename Kernel::Prepared> prepare, const InfluenceArrays& arrays,
+  const StreamPointers<T>& streams, std::size_t begin, std::size_t end)
+{
+  static_assert(BlockVertices % GroupSize == 0, "whole groups per block");
+  const int tc = c.TangentComponents;
+  typename Kernel::Prepared prepared[BlockVertices / GroupSize];
+  std::size_t zero = 0;
+  for (std::size_t first = begin; first < end; first += BlockVertices)
+  {
+    const std::size_t count = std::min(BlockVertices, end - first);
+    prepare(c, arrays, first, count, prepared);
+    const std::size_t full = count / GroupSize;
+    for (std::size_t g = 0; g < full; ++g)
+    {
+      Vector b[12];
+      zero += Count(Kernel::template Blend<Sets>(c, prepared[g], b));
+      Apply(c, streams.At(first + g * GroupSize, tc), b);
+    }
+    const std::size_t rest = count - full * GroupSize;
+    if (rest)
+    {
+      Vector b[12];
+      // The padding vertices have no weight: they are not counted.
+      zero += Count(Kernel::template Blend<Sets>(c, prepared[full], b)) - (GroupSize - rest);
+      ApplyPartial(c, streams.At(first + full * GroupSize, tc), rest, b);
+    }
+  }
+  return zero;
+}
+
+// Skins vertices [begin, end) of a fast-path job with Kernel; the streams' type and the
+// number of sets are dispatched here, the influence types by SelectPrepareBlock.
+template <class Kernel, class Job>
+std::size_t RunKernel(
+  const Job& job, const FastConstants& c, std::size_t begin, std::size_t end)
+{
+  const PrepareBlockFunction<typename Kernel::Prepared> prepare =
+    SelectPrepareBlock<Kernel>(job);
+  const InfluenceArrays arrays = MakeInfluenceArrays(job);
+  std::size_t zero = 0;
+  WithRealType(job.Points.Type, [&](auto t) {
+    using T = decltype(t);
+    const StreamPointers<T> streams = MakeStreamPointers<T>(job);
+    if constexpr (Kernel::SpecialisesSets)
+    {
+      switch (c.NumberOfSets)
+      {
+        case 1:
+          zero = RunBlocks<Kernel, 1>(c, prepare, arrays, streams, begin, end);
+          return;
+        case 2:
+          zero = RunBlocks<Kernel, 2>(c, prepare, arrays, streams, begin, end);
+          return;
+        default:
+          break;
+      }
+    }
+    zero = RunBlocks<Kernel, 0>(c, prepare, arrays, streams, begin, end);
+  });
+  return zero;
+}
