@@ -1,5 +1,6 @@
 #include "ForwardKinematicsJob.h"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -182,16 +183,26 @@ std::string LocalToWorldJob::Validate() const
   {
     return "World must not alias Local";
   }
-  // Run indexes World by Order and by Parents: both must stay in range.
-  const auto joints = static_cast<long long>(n);
+  // Run indexes World by Order and by Parents: both must stay in range. A branch-free pass
+  // (it vectorises) keeps this cheap next to Run's matrix products; the reason is looked
+  // for only when it finds one.
+  // Any int index is below a count past INT_MAX.
+  const auto joints = static_cast<unsigned>(std::min<std::size_t>(n, 0x80000000u));
+  unsigned bad = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
-    if (this->Order[i] < 0 || this->Order[i] >= joints)
+    bad |= static_cast<unsigned>(static_cast<unsigned>(this->Order[i]) >= joints);
+    bad |= static_cast<unsigned>(static_cast<unsigned>(this->Parents[i]) + 1u > joints);
+  }
+  for (std::size_t i = 0; bad && i < n; ++i)
+  {
+    if (this->Order[i] < 0 || static_cast<unsigned>(this->Order[i]) >= joints)
     {
       return "Order[" + std::to_string(i) + "] = " + std::to_string(this->Order[i]) +
         " is not a joint index";
     }
-    if (this->Parents[i] < -1 || this->Parents[i] >= joints)
+    if (this->Parents[i] < -1 ||
+      (this->Parents[i] >= 0 && static_cast<unsigned>(this->Parents[i]) >= joints))
     {
       return "Parents[" + std::to_string(i) + "] = " + std::to_string(this->Parents[i]) +
         " is neither -1 nor a joint index";
