@@ -916,16 +916,7 @@ SkinningKernel DualQuaternionSkinningJob::SelectedKernel() const
 
 bool DualQuaternionSkinningJob::Run(std::size_t* zeroWeightVertices) const
 {
-  if (!this->Validate().empty())
-  {
-    return false;
-  }
-  const std::size_t zero = this->Run(0, this->NumberOfVertices);
-  if (zeroWeightVertices)
-  {
-    *zeroWeightVertices = zero;
-  }
-  return true;
+  return skinning::RunValidated(*this, zeroWeightVertices);
 }
 
 std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) const

@@ -36,6 +36,23 @@ std::string ValidateVertexInputs(std::size_t numberOfVertices, Span<const Influe
 /// (`fastEligible` false) or Reference is asked for.
 SkinningKernel SelectKernel(SkinningKernel requested, bool fastEligible);
 
+/// The validating Run of both jobs: false when job.Validate() reports an error, else all #V
+/// vertices skinned on this thread and the zero-weight count stored (when asked for).
+template <class Job>
+bool RunValidated(const Job& job, std::size_t* zeroWeightVertices)
+{
+  if (!job.Validate().empty())
+  {
+    return false;
+  }
+  const std::size_t zero = job.Run(0, job.NumberOfVertices);
+  if (zeroWeightVertices)
+  {
+    *zeroWeightVertices = zero;
+  }
+  return true;
+}
+
 } // namespace skinning
 } // namespace armature
 
