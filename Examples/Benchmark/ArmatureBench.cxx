@@ -21,7 +21,8 @@
 //   --quick       100k and 1M vertices only, fewer repeats (well under a minute)
 //   --json        one JSON object on stdout instead of the tables
 //   --vertices N  one mesh size N for the skinning rows and the pipeline (smoke tests)
-#include "ForwardKinematicsJob.h"
+#include "LocalToWorldJob.h"
+#include "SkinningPaletteJob.h"
 #include "Skeleton.h"
 #include "SkinningJob.h"
 

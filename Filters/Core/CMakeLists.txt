@@ -4,7 +4,8 @@ add_library(ArmatureCore OBJECT
   ArmatureMath.cxx
   SkeletonHierarchy.cxx
   Skeleton.cxx
-  ForwardKinematicsJob.cxx
+  LocalToWorldJob.cxx
+  SkinningPaletteJob.cxx
   SkinningJob.cxx
   SkinningJobCommon.cxx
   DualQuaternionSkinningJob.cxx

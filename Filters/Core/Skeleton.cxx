@@ -1,7 +1,8 @@
 #include "Skeleton.h"
 
-#include "ForwardKinematicsJob.h"
+#include "LocalToWorldJob.h"
 #include "SkeletonHierarchy.h"
+#include "SkinningPaletteJob.h"
 
 #include <unordered_set>
 

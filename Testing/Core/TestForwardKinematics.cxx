@@ -1,6 +1,6 @@
 // The seed chapter's worked numbers: to-parent concatenation, top-down inverse bind,
 // M_ia = M_(i-1)a M_ip M_il, and a random forest against the independent reference.
-#include "ForwardKinematicsJob.h"
+#include "LocalToWorldJob.h"
 #include "Skeleton.h"
 
 #include "../Common/ArmatureTestReference.h"

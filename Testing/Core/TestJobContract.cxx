@@ -1,8 +1,9 @@
 // The job contract (ArmatureJob.h): Validate catches every malformed span before Run reads it,
 // the validating Run refuses such jobs without writing, and Run(begin, end) stays in range.
 #include "DualQuaternionSkinningJob.h"
-#include "ForwardKinematicsJob.h"
+#include "LocalToWorldJob.h"
 #include "SkinningJob.h"
+#include "SkinningPaletteJob.h"
 
 #include <gtest/gtest.h>
 

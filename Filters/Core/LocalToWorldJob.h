@@ -1,6 +1,6 @@
 // Forward kinematics: local-to-parent transforms to character-space (world) transforms.
-#ifndef ForwardKinematicsJob_h
-#define ForwardKinematicsJob_h
+#ifndef LocalToWorldJob_h
+#define LocalToWorldJob_h
 
 #include "ArmatureJob.h"
 #include "ArmatureMath.h"
@@ -31,25 +31,6 @@ struct LocalToWorldJob
   /// and World does not alias Local, else the reason (see ArmatureJob.h).
   std::string Validate() const;
   /// Validates, then computes World. False (nothing written) when Validate() reports an error.
-  bool Run() const;
-};
-
-/// Skinning[j] = World[j] * InverseBind[j] (the seed's M_ia M_id^-1), also converted to the
-/// compact 3x4 palette used by SkinningJob.
-///
-/// Inputs:  World, InverseBind  #J
-/// Outputs: Skinning (#J 4x4; may be empty), Palette (#J 3x4)
-struct SkinningPaletteJob
-{
-  Span<const Mat4> World;
-  Span<const Mat4> InverseBind;
-  Span<Mat4> Skinning;
-  Span<Affine34<double>> Palette;
-
-  /// "" when the spans have one entry per joint (Skinning: or none), else the reason.
-  std::string Validate() const;
-  /// Validates, then computes Skinning and Palette. False (nothing written) when Validate()
-  /// reports an error.
   bool Run() const;
 };
 
