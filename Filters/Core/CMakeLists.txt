@@ -1,10 +1,13 @@
 # VTK-free math core: plain C++17 + GLM. Each job or function has its own file pair.
 add_library(ArmatureCore OBJECT
+  ArmatureJob.cxx
   ArmatureMath.cxx
   SkeletonHierarchy.cxx
   Skeleton.cxx
-  ForwardKinematicsJob.cxx
+  LocalToWorldJob.cxx
+  SkinningPaletteJob.cxx
   SkinningJob.cxx
+  SkinningJobCommon.cxx
   DualQuaternionSkinningJob.cxx
   SkinWeights.cxx
   SkinWeightTools.cxx

@@ -1,11 +1,13 @@
 #include "DualQuaternionSkinningJob.h"
 
 #include "ArmatureSkinningSimd.h"
+#include "SkinningJobCommon.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -151,8 +153,6 @@ Affine34<double> Identity34()
 
 // --- The kernel ------------------------------------------------------------------------------
 
-using simd::IsInteger;
-using simd::IsReal;
 using simd::WithRealType;
 using simd::WithType;
 
@@ -183,8 +183,8 @@ void Accumulate(const InfluenceSet& set,
   Chunk& chunk)
 {
   const int c = set.Components;
-  const J* joints = static_cast<const J*>(set.Joints) + first * c;
-  const W* weights = static_cast<const W*>(set.Weights) + first * c;
+  const J* joints = simd::Typed<J>(set.Joints) + first * c;
+  const W* weights = simd::Typed<W>(set.Weights) + first * c;
   for (std::size_t v = 0; v < count; ++v)
   {
     double* real = chunk.Real[v];
@@ -303,8 +303,8 @@ std::size_t FinishBlend(std::size_t count,
 template <class T>
 void ApplyPoints(const VertexStream& s, std::size_t first, std::size_t count, const Chunk& chunk)
 {
-  const T* in = static_cast<const T*>(s.In) + 3 * first;
-  T* out = static_cast<T*>(s.Out) + 3 * first;
+  const T* in = simd::Typed<T>(s.In) + 3 * first;
+  T* out = simd::Typed<T>(s.Out) + 3 * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     const double* b = chunk.Blend[v].m;
@@ -332,8 +332,8 @@ inline void Normalize3(double& x, double& y, double& z)
 template <class T>
 void ApplyNormals(const VertexStream& s, std::size_t first, std::size_t count, const Chunk& chunk)
 {
-  const T* in = static_cast<const T*>(s.In) + 3 * first;
-  T* out = static_cast<T*>(s.Out) + 3 * first;
+  const T* in = simd::Typed<T>(s.In) + 3 * first;
+  T* out = simd::Typed<T>(s.Out) + 3 * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     const double* b = chunk.Blend[v].m;
@@ -363,8 +363,8 @@ template <class T>
 void ApplyTangents(const VertexStream& s, std::size_t first, std::size_t count, const Chunk& chunk)
 {
   const int c = s.Components;
-  const T* in = static_cast<const T*>(s.In) + c * first;
-  T* out = static_cast<T*>(s.Out) + c * first;
+  const T* in = simd::Typed<T>(s.In) + c * first;
+  T* out = simd::Typed<T>(s.Out) + c * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     const double* b = chunk.Blend[v].m;
@@ -406,14 +406,14 @@ namespace dqavx2
 
 using namespace ::armature::simd::avx2;
 using simd::FastConstants;
-using simd::FastPointers;
+using simd::InfluencePointers;
 using simd::MaxFastSets;
 
 // Byte offset of joint j in the DualQuaternionSimdJoint array.
 constexpr int JointShift = 8;
 static_assert(sizeof(DualQuaternionSimdJoint) == (1 << JointShift), "256 bytes per joint");
 
-struct Prepared
+struct PreparedGroup
 {
   alignas(32) std::uint32_t Offsets[MaxFastSets][16]; ///< bytes in the SIMD palette
   alignas(32) double Weights[MaxFastSets][16];        ///< rejected influences: +0
@@ -422,9 +422,9 @@ struct Prepared
   int None = 0;                                       ///< bit v: no kept influence
 };
 
-template <class J, class W, class T>
+template <class J, class W>
 ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
 {
   const std::size_t numberOfSets = c.NumberOfSets;
   const __m128i bias = _mm_set1_epi32(static_cast<int>(0x80000000u));
@@ -474,8 +474,8 @@ ARMATURE_TARGET_AVX2 inline __m256d LaneMask(int bits)
     _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), select), select));
 }
 
-ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Blend(
-  const FastConstants& c, const Prepared& in, __m256d b[12])
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(
+  const FastConstants& c, const PreparedGroup& in, __m256d b[12])
 {
   const __m256d zero = _mm256_setzero_pd();
   const __m256d signBit = _mm256_set1_pd(-0.0);
@@ -576,57 +576,30 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Blend(
   }
 }
 
-template <class J, class W, class T>
-struct GroupFunction
+// The dual-quaternion blend for the shared block loop (ArmatureSkinningDriver.h).
+struct DualQuaternionKernel
 {
-  ARMATURE_TARGET_AVX2 std::size_t operator()(
-    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  using Prepared = PreparedGroup;
+  static constexpr bool SpecialisesSets = false;
+
+  template <class J, class W>
+  ARMATURE_TARGET_AVX2 static void PrepareGroups(
+    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
   {
-    Prepared prepared;
-    Prepare(c, p, prepared);
-    __m256d b[12];
-    Blend(c, prepared, b);
-    Apply(c, p, b);
-    return Count(prepared.None);
+    for (std::size_t g = 0; g < groups; ++g)
+    {
+      Prepare(c, p.At(4 * g, c.NumberOfSets), out[g]);
+    }
+  }
+
+  template <std::size_t>
+  ARMATURE_TARGET_AVX2 static int Blend(
+    const FastConstants& c, const Prepared& in, __m256d b[12])
+  {
+    BlendGroup(c, in, b);
+    return in.None;
   }
 };
-
-template <class J, class W, class T>
-ARMATURE_TARGET_AVX2 std::size_t Run(
-  const DualQuaternionSkinningJob& job, std::size_t begin, std::size_t end)
-{
-  FastConstants c;
-  c.Palette = reinterpret_cast<const char*>(job.Palette->Simd.data());
-  c.NumberOfJoints = static_cast<std::uint32_t>(job.Palette->Joints.size());
-  c.NumberOfSets = job.Influences.size();
-  c.TangentComponents = job.Tangents.Components;
-  const FastPointers<J, W, T> base = simd::MakeFastPointers<J, W, T>(job);
-  const GroupFunction<J, W, T> group;
-  const int tc = c.TangentComponents;
-  std::size_t zero = 0;
-  std::size_t v = begin;
-  const std::size_t head = std::min(end, (begin + 3) & ~std::size_t(3));
-  if (v < head)
-  {
-    zero += simd::SkinPartial<4>(c, base.At(v, c.NumberOfSets, tc), head - v, group);
-    v = head;
-  }
-  for (; v + 4 <= end; v += 4)
-  {
-    const FastPointers<J, W, T> p = base.At(v, c.NumberOfSets, tc);
-    Prepared prepared;
-    Prepare(c, p, prepared);
-    __m256d b[12];
-    Blend(c, prepared, b);
-    Apply(c, p, b);
-    zero += Count(prepared.None);
-  }
-  if (v < end)
-  {
-    zero += simd::SkinPartial<4>(c, base.At(v, c.NumberOfSets, tc), end - v, group);
-  }
-  return zero;
-}
 
 } // namespace dqavx2
 
@@ -639,10 +612,10 @@ namespace dqavx512
 using namespace ::armature::simd::avx512;
 using dqavx2::JointShift;
 using simd::FastConstants;
-using simd::FastPointers;
+using simd::InfluencePointers;
 using simd::MaxFastSets;
 
-struct Prepared
+struct PreparedGroup
 {
   alignas(64) std::uint32_t Offsets[MaxFastSets][32]; ///< bytes in the SIMD palette
   alignas(64) double Weights[MaxFastSets][32];        ///< rejected influences: +0
@@ -651,9 +624,9 @@ struct Prepared
   __mmask8 None = 0;                                  ///< bit v: no kept influence
 };
 
-template <class J, class W, class T>
+template <class J, class W>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
 {
   const std::size_t numberOfSets = c.NumberOfSets;
   const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
@@ -703,8 +676,8 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
   out.None = static_cast<__mmask8>(none);
 }
 
-ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Blend(
-  const FastConstants& c, const Prepared& in, __m512d b[12])
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(
+  const FastConstants& c, const PreparedGroup& in, __m512d b[12])
 {
   const __m256d zero4 = _mm256_setzero_pd();
   const __m256d signBit = _mm256_set1_pd(-0.0);
@@ -801,79 +774,34 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Blend(
   }
 }
 
-template <class J, class W, class T>
-struct GroupFunction
+// The dual-quaternion blend for the shared block loop (ArmatureSkinningDriver.h).
+struct DualQuaternionKernel
 {
-  ARMATURE_TARGET_AVX512 std::size_t operator()(
-    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  using Prepared = PreparedGroup;
+  static constexpr bool SpecialisesSets = false;
+
+  template <class J, class W>
+  ARMATURE_TARGET_AVX512 static void PrepareGroups(
+    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
   {
-    Prepared prepared;
-    Prepare(c, p, prepared);
-    __m512d b[12];
-    Blend(c, prepared, b);
-    Apply(c, p, b);
-    return Count(prepared.None);
+    for (std::size_t g = 0; g < groups; ++g)
+    {
+      Prepare(c, p.At(8 * g, c.NumberOfSets), out[g]);
+    }
+  }
+
+  template <std::size_t>
+  ARMATURE_TARGET_AVX512 static __mmask8 Blend(
+    const FastConstants& c, const Prepared& in, __m512d b[12])
+  {
+    BlendGroup(c, in, b);
+    return in.None;
   }
 };
-
-template <class J, class W, class T>
-ARMATURE_TARGET_AVX512 std::size_t Run(
-  const DualQuaternionSkinningJob& job, std::size_t begin, std::size_t end)
-{
-  FastConstants c;
-  c.Palette = reinterpret_cast<const char*>(job.Palette->Simd.data());
-  c.NumberOfJoints = static_cast<std::uint32_t>(job.Palette->Joints.size());
-  c.NumberOfSets = job.Influences.size();
-  c.TangentComponents = job.Tangents.Components;
-  const FastPointers<J, W, T> base = simd::MakeFastPointers<J, W, T>(job);
-  const GroupFunction<J, W, T> group;
-  const int tc = c.TangentComponents;
-  std::size_t zero = 0;
-  std::size_t v = begin;
-  const std::size_t head = std::min(end, (begin + 7) & ~std::size_t(7));
-  if (v < head)
-  {
-    zero += simd::SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), head - v, group);
-    v = head;
-  }
-  for (; v + 8 <= end; v += 8)
-  {
-    const FastPointers<J, W, T> p = base.At(v, c.NumberOfSets, tc);
-    Prepared prepared;
-    Prepare(c, p, prepared);
-    __m512d b[12];
-    Blend(c, prepared, b);
-    Apply(c, p, b);
-    zero += Count(prepared.None);
-  }
-  if (v < end)
-  {
-    zero += simd::SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), end - v, group);
-  }
-  return zero;
-}
 
 } // namespace dqavx512
 
 #endif // ARMATURE_SKINNING_X86
-
-std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
-{
-  if (!s.Out)
-  {
-    return std::string(what) + " has no output array";
-  }
-  if (!IsReal(s.Type))
-  {
-    return std::string(what) + " must be float or double";
-  }
-  if (s.Components != 3 && !(tangent && s.Components == 4))
-  {
-    return std::string(what) +
-      (tangent ? " must have 3 or 4 components" : " must have 3 components");
-  }
-  return std::string();
-}
 
 } // namespace
 
@@ -969,91 +897,49 @@ void BindPositions(Span<const Mat4> inverseBind, std::vector<Vec3>& out)
 
 std::string DualQuaternionSkinningJob::Validate() const
 {
-  if (!this->Points.In)
+  std::string e = skinning::ValidateVertexInputs(
+    this->NumberOfVertices, this->Influences, this->Points, this->Normals, this->Tangents);
+  if (e.empty() && (!this->Palette || this->Palette->Joints.empty()))
   {
-    return "no points to skin";
+    e = "the palette is empty";
   }
-  std::string e = CheckStream(this->Points, "points", false);
-  if (e.empty() && this->Normals.In)
-  {
-    e = CheckStream(this->Normals, "normals", false);
-  }
-  if (e.empty() && this->Tangents.In)
-  {
-    e = CheckStream(this->Tangents, "tangents", true);
-  }
-  if (!e.empty())
-  {
-    return e;
-  }
-  if (!this->Palette || this->Palette->Joints.empty())
-  {
-    return "the palette is empty";
-  }
-  for (std::size_t s = 0; s < this->Influences.size(); ++s)
-  {
-    const InfluenceSet& set = this->Influences[s];
-    if ((!set.Joints || !set.Weights) && this->NumberOfVertices > 0)
-    {
-      return "influence set " + std::to_string(s) + " has no joint or weight array";
-    }
-    if (!IsInteger(set.JointType))
-    {
-      return "joint indices of influence set " + std::to_string(s) + " must be integers";
-    }
-    if (!IsReal(set.WeightType))
-    {
-      return "weights of influence set " + std::to_string(s) + " must be float or double";
-    }
-    if (set.Components < 1)
-    {
-      return "influence set " + std::to_string(s) + " has no components";
-    }
-  }
-  return std::string();
+  return e;
 }
 
 SkinningKernel DualQuaternionSkinningJob::SelectedKernel() const
 {
-  const SkinningKernel requested =
-    this->Kernel == SkinningKernel::Auto ? simd::EnvironmentKernel() : this->Kernel;
   const DualQuaternionPalette* palette = this->Palette;
-  if (requested == SkinningKernel::Reference || !palette || !palette->AllRigid ||
-    palette->Simd.size() != palette->Joints.size() + 1 ||
-    !simd::FastLayoutEligible(*this, palette->Joints.size()))
-  {
-    return SkinningKernel::Reference;
-  }
-  // A forced kernel the CPU lacks falls back as Auto would.
-  if (requested != SkinningKernel::Auto && IsSkinningKernelAvailable(requested))
-  {
-    return requested;
-  }
-  for (SkinningKernel k : { SkinningKernel::AVX512, SkinningKernel::AVX2 })
-  {
-    if (IsSkinningKernelAvailable(k))
-    {
-      return k;
-    }
-  }
-  return SkinningKernel::Reference;
+  return skinning::SelectKernel(this->Kernel,
+    palette && palette->AllRigid && palette->Simd.size() == palette->Joints.size() + 1 &&
+      simd::FastLayoutEligible(*this, palette->Joints.size()));
+}
+
+bool DualQuaternionSkinningJob::Run(std::size_t* zeroWeightVertices) const
+{
+  return skinning::RunValidated(*this, zeroWeightVertices);
 }
 
 std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) const
 {
-#if ARMATURE_SKINNING_X86
-  const SkinningKernel kernel = begin < end ? this->SelectedKernel() : SkinningKernel::Reference;
-  if (kernel == SkinningKernel::AVX512)
+  assert(this->Validate().empty() &&
+    "DualQuaternionSkinningJob::Run(begin, end) requires a valid job");
+  end = std::min(end, this->NumberOfVertices);
+  if (begin >= end)
   {
-    return simd::WithFastTypes(*this, [&](auto j, auto w, auto t) {
-      return dqavx512::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
-    });
+    return 0;
   }
-  if (kernel == SkinningKernel::AVX2)
+#if ARMATURE_SKINNING_X86
+  const SkinningKernel kernel = this->SelectedKernel();
+  if (kernel == SkinningKernel::AVX512 || kernel == SkinningKernel::AVX2)
   {
-    return simd::WithFastTypes(*this, [&](auto j, auto w, auto t) {
-      return dqavx2::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
-    });
+    simd::FastConstants c;
+    c.Palette = reinterpret_cast<const char*>(this->Palette->Simd.data());
+    c.NumberOfJoints = static_cast<std::uint32_t>(this->Palette->Joints.size());
+    c.NumberOfSets = this->Influences.size();
+    c.TangentComponents = this->Tangents.Components;
+    return kernel == SkinningKernel::AVX512
+      ? simd::avx512::RunKernel<dqavx512::DualQuaternionKernel>(*this, c, begin, end)
+      : simd::avx2::RunKernel<dqavx2::DualQuaternionKernel>(*this, c, begin, end);
   }
 #endif
   const DualQuaternionJoint* palette = this->Palette->Joints.data();
@@ -1102,12 +988,12 @@ std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) c
     zero += FinishBlend(count, palette, stretch, chunk);
     WithRealType(this->Points.Type,
       [&](auto t) { ApplyPoints<decltype(t)>(this->Points, first, count, chunk); });
-    if (this->Normals.In)
+    if (this->Normals.Present())
     {
       WithRealType(this->Normals.Type,
         [&](auto t) { ApplyNormals<decltype(t)>(this->Normals, first, count, chunk); });
     }
-    if (this->Tangents.In)
+    if (this->Tangents.Present())
     {
       WithRealType(this->Tangents.Type,
         [&](auto t) { ApplyTangents<decltype(t)>(this->Tangents, first, count, chunk); });

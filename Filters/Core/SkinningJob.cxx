@@ -1,10 +1,11 @@
 #include "SkinningJob.h"
 
 #include "ArmatureSkinningSimd.h"
+#include "SkinningJobCommon.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <type_traits>
@@ -12,36 +13,12 @@
 namespace armature
 {
 
-std::size_t ScalarSize(ScalarType t)
-{
-  switch (t)
-  {
-    case ScalarType::Int8:
-    case ScalarType::UInt8:
-      return 1;
-    case ScalarType::Int16:
-    case ScalarType::UInt16:
-      return 2;
-    case ScalarType::Int32:
-    case ScalarType::UInt32:
-    case ScalarType::Float32:
-      return 4;
-    default:
-      return 8;
-  }
-}
-
 namespace
 {
 
 using simd::FastConstants;
-using simd::FastPointers;
-using simd::IsInteger;
-using simd::IsReal;
-using simd::MakeFastPointers;
+using simd::InfluencePointers;
 using simd::MaxFastSets;
-using simd::SkinPartial;
-using simd::WithFastTypes;
 using simd::WithRealType;
 using simd::WithType;
 
@@ -62,8 +39,8 @@ void Accumulate(const InfluenceSet& set, std::size_t first, std::size_t count,
   const Affine34<Real>* palette, std::size_t numberOfJoints, Chunk<Real>& chunk)
 {
   const int c = set.Components;
-  const J* joints = static_cast<const J*>(set.Joints) + first * c;
-  const W* weights = static_cast<const W*>(set.Weights) + first * c;
+  const J* joints = simd::Typed<J>(set.Joints) + first * c;
+  const W* weights = simd::Typed<W>(set.Weights) + first * c;
   for (std::size_t v = 0; v < count; ++v)
   {
     Real* b = chunk.Blend[v].m;
@@ -189,8 +166,8 @@ inline void SkinTangent(const Real* b, const T* in, T* out, int c)
 template <class T, class Real>
 void ApplyPoints(const VertexStream& s, std::size_t first, std::size_t count, const Chunk<Real>& chunk)
 {
-  const T* in = static_cast<const T*>(s.In) + 3 * first;
-  T* out = static_cast<T*>(s.Out) + 3 * first;
+  const T* in = simd::Typed<T>(s.In) + 3 * first;
+  T* out = simd::Typed<T>(s.Out) + 3 * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     SkinPoint(chunk.Blend[v].m, in + 3 * v, out + 3 * v);
@@ -200,8 +177,8 @@ void ApplyPoints(const VertexStream& s, std::size_t first, std::size_t count, co
 template <class T, class Real>
 void ApplyNormals(const VertexStream& s, std::size_t first, std::size_t count, const Chunk<Real>& chunk)
 {
-  const T* in = static_cast<const T*>(s.In) + 3 * first;
-  T* out = static_cast<T*>(s.Out) + 3 * first;
+  const T* in = simd::Typed<T>(s.In) + 3 * first;
+  T* out = simd::Typed<T>(s.Out) + 3 * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     SkinNormal(chunk.Blend[v].m, in + 3 * v, out + 3 * v);
@@ -212,8 +189,8 @@ template <class T, class Real>
 void ApplyTangents(const VertexStream& s, std::size_t first, std::size_t count, const Chunk<Real>& chunk)
 {
   const int c = s.Components;
-  const T* in = static_cast<const T*>(s.In) + c * first;
-  T* out = static_cast<T*>(s.Out) + c * first;
+  const T* in = simd::Typed<T>(s.In) + c * first;
+  T* out = simd::Typed<T>(s.Out) + c * first;
   for (std::size_t v = 0; v < count; ++v)
   {
     SkinTangent(chunk.Blend[v].m, in + c * v, out + c * v, c);
@@ -252,13 +229,13 @@ std::size_t RunTyped(const SkinningJob& job, const Affine34<Real>* palette, std:
     WithRealType(job.Points.Type, [&](auto t) {
       ApplyPoints<decltype(t), Real>(job.Points, first, count, chunk);
     });
-    if (job.Normals.In)
+    if (job.Normals.Present())
     {
       WithRealType(job.Normals.Type, [&](auto t) {
         ApplyNormals<decltype(t), Real>(job.Normals, first, count, chunk);
       });
     }
-    if (job.Tangents.In)
+    if (job.Tangents.Present())
     {
       WithRealType(job.Tangents.Type, [&](auto t) {
         ApplyTangents<decltype(t), Real>(job.Tangents, first, count, chunk);
@@ -268,38 +245,22 @@ std::size_t RunTyped(const SkinningJob& job, const Affine34<Real>* palette, std:
   return zero;
 }
 
-std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
-{
-  if (!s.Out)
-  {
-    return std::string(what) + " has no output array";
-  }
-  if (!IsReal(s.Type))
-  {
-    return std::string(what) + " must be float or double";
-  }
-  if (s.Components != 3 && !(tangent && s.Components == 4))
-  {
-    return std::string(what) + (tangent ? " must have 3 or 4 components" : " must have 3 components");
-  }
-  return std::string();
-}
-
 // ---------------------------------------------------------------------------------------------
 // SIMD kernels for the common layout (see the header's "fast-path jobs"): one pass over the
 // vertices, without the chunk buffer and without per-vertex type switches; everything in
 // double precision like the reference, with fused multiply-adds.
 //
 // Vertices go in groups of 4 (AVX2) or 8 (AVX-512) vectors lanes, one vertex per lane. Per group:
-//  1. Prepare (done one group ahead): per set, the 16 or 32 joint indices and weights are loaded
+//  1. Prepare (a block of 32 vertices ahead of the blend, by the one function that depends on
+//     the joint and weight types): per set, the 16 or 32 joint indices and weights are loaded
 //     as vectors; an influence is kept when its weight is non-zero (NaN kept, as the reference
 //     keeps it) and its index < #J (unsigned); rejected ones get weight +0 and the padded
 //     palette's all-zero joint #J, so they add exactly nothing and their index is never used
 //     to read. The byte offsets and weights (in double) go to a small buffer: the blend reads
 //     each weight as a broadcast memory operand (load unit) instead of shuffling it out of a
-//     vector (the shuffle unit is the busy one; that alone was a third of the time), and
-//     preparing a group ahead keeps those loads from waiting on the stores. The weight sums are
-//     formed as the reference forms them: ((w0 + w1) + w2) + w3 per set, sets in order.
+//     vector (the shuffle unit is the busy one), and preparing a block ahead keeps those loads
+//     from waiting on the stores. The weight sums are formed as the reference forms them:
+//     ((w0 + w1) + w2) + w3 per set, sets in order.
 //  2. Blend: per vertex, the 3 rows of each influence's joint (128-byte stride, 64-byte
 //     aligned: no load splits a cache line) are accumulated with one FMA per row (AVX-512:
 //     rows 0-1 as one 8-double vector and row 2) -- the palette stays in L1.
@@ -309,10 +270,9 @@ std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
 //  4. Apply: positions, normals (cofactor with the det sign, renormalised by an exact square
 //     root and division) and tangents (w copied) are deinterleaved with shuffles, transformed
 //     across the group's vertices, rounded once, reinterleaved and stored.
-// Non-temporal stores were measured and left out: on this kind of machine they were slower
-// than plain stores even for 96 MB of output. Partial groups at the ends of a range go through
-// small zero-padded copies with the same code, so a vertex's result never depends on how the
-// vertex range was split.
+// Outputs use plain stores: non-temporal ones do not pay off here, even for outputs much
+// larger than the caches. Partial groups at the ends of a range go through small zero-padded
+// copies with the same code, so a vertex's result never depends on how the range was split.
 
 bool FastEligible(const SkinningJob& job)
 {
@@ -370,18 +330,18 @@ namespace avx2
 {
 using namespace ::armature::simd::avx2;
 
-// The influences of a group, read and checked one group ahead of its blend (as in the
-// AVX-512 kernel: the blend broadcasts the weights from memory in the load unit).
-struct Prepared
+// The influences of a group, read and checked a block ahead of its blend (as in the AVX-512
+// kernel: the blend broadcasts the weights from memory in the load unit).
+struct PreparedGroup
 {
   alignas(32) std::uint32_t Offsets[MaxFastSets][16]; ///< bytes in the padded palette
   alignas(32) double Weights[MaxFastSets][16];        ///< rejected influences: +0
   __m256d Total;                                     ///< weight sums of the 4 vertices
 };
 
-template <std::size_t Sets, class J, class W, class T>
+template <std::size_t Sets, class J, class W>
 ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m128i bias = _mm_set1_epi32(static_cast<int>(0x80000000u));
@@ -414,8 +374,8 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
 // Blends the 4 vertices prepared in `in` into b (entry e of their blended, normalised 3x4
 // matrices). Returns the zero-sum mask (bit v: vertex v keeps its rest position).
 template <std::size_t Sets>
-ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline int Blend(
-  const FastConstants& c, const Prepared& in, __m256d b[12])
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline int BlendGroup(
+  const FastConstants& c, const PreparedGroup& in, __m256d b[12])
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m256d zero = _mm256_setzero_pd();
@@ -470,82 +430,45 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline int Blend(
   return zeroBits;
 }
 
-// One group of 4 (the partial groups at the ends of a range).
-template <class J, class W, class T>
-struct GroupFunction
+// The linear blend for the shared block loop (ArmatureSkinningDriver.h).
+struct LinearKernel
 {
-  ARMATURE_TARGET_AVX2 std::size_t operator()(
-    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  using Prepared = PreparedGroup;
+  static constexpr bool SpecialisesSets = true;
+
+  template <class J, class W>
+  ARMATURE_TARGET_AVX2 static void PrepareGroups(
+    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
   {
-    Prepared prepared;
-    Prepare<0>(c, p, prepared);
-    __m256d b[12];
-    const int zero = Blend<0>(c, prepared, b);
-    Apply(c, p, b);
-    return Count(zero);
+    switch (c.NumberOfSets)
+    {
+      case 1:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<1>(c, p.At(4 * g, 1), out[g]);
+        }
+        break;
+      case 2:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<2>(c, p.At(4 * g, 2), out[g]);
+        }
+        break;
+      default:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<0>(c, p.At(4 * g, c.NumberOfSets), out[g]);
+        }
+    }
+  }
+
+  template <std::size_t Sets>
+  ARMATURE_TARGET_AVX2 static int Blend(
+    const FastConstants& c, const Prepared& in, __m256d b[12])
+  {
+    return BlendGroup<Sets>(c, in, b);
   }
 };
-
-// Whole groups [v, end), end - v a multiple of 4, each prepared one group ahead.
-template <std::size_t Sets, class J, class W, class T>
-ARMATURE_TARGET_AVX2 std::size_t RunGroups(const FastConstants& c,
-  const FastPointers<J, W, T>& base, std::size_t v, std::size_t end)
-{
-  const int tc = c.TangentComponents;
-  const std::size_t sets = Sets ? Sets : c.NumberOfSets;
-  std::size_t zero = 0;
-  Prepared prepared[2];
-  if (v < end)
-  {
-    Prepare<Sets>(c, base.At(v, sets, tc), prepared[0]);
-  }
-  for (int i = 0; v < end; v += 4, i ^= 1)
-  {
-    if (v + 4 < end)
-    {
-      Prepare<Sets>(c, base.At(v + 4, sets, tc), prepared[i ^ 1]);
-    }
-    __m256d b[12];
-    zero += Count(Blend<Sets>(c, prepared[i], b));
-    Apply(c, base.At(v, sets, tc), b);
-  }
-  return zero;
-}
-
-template <class J, class W, class T>
-ARMATURE_TARGET_AVX2 std::size_t Run(const SkinningJob& job, std::size_t begin, std::size_t end)
-{
-  const FastConstants c = MakeFastConstants(job);
-  const FastPointers<J, W, T> base = MakeFastPointers<J, W, T>(job);
-  std::size_t zero = 0;
-  std::size_t v = begin;
-  const std::size_t head = std::min(end, (begin + 3) & ~std::size_t(3));
-  if (v < head)
-  {
-    zero += SkinPartial<4>(
-      c, base.At(v, c.NumberOfSets, c.TangentComponents), head - v, GroupFunction<J, W, T>());
-    v = head;
-  }
-  const std::size_t tail = v + (end - v) / 4 * 4;
-  switch (c.NumberOfSets)
-  {
-    case 1:
-      zero += RunGroups<1>(c, base, v, tail);
-      break;
-    case 2:
-      zero += RunGroups<2>(c, base, v, tail);
-      break;
-    default:
-      zero += RunGroups<0>(c, base, v, tail);
-  }
-  v = tail;
-  if (v < end)
-  {
-    zero += SkinPartial<4>(
-      c, base.At(v, c.NumberOfSets, c.TangentComponents), end - v, GroupFunction<J, W, T>());
-  }
-  return zero;
-}
 
 } // namespace avx2
 
@@ -554,20 +477,20 @@ namespace avx512
 {
 using namespace ::armature::simd::avx512;
 
-// The influences of a group, read and checked one group ahead of its blend: the offsets and
+// The influences of a group, read and checked a block ahead of its blend: the offsets and
 // weights go through memory (the blend broadcasts each weight straight from it in the load
 // unit, and extracting them from vectors would load the shuffle unit, the scarce one), and
-// preparing the next group while this one blends keeps those loads from waiting on the stores.
-struct Prepared
+// preparing a block ahead of its blend keeps those loads from waiting on the stores.
+struct PreparedGroup
 {
   alignas(64) std::uint32_t Offsets[MaxFastSets][32]; ///< bytes in the padded palette
   alignas(64) double Weights[MaxFastSets][32];        ///< rejected influences: +0
   __m512d Total;                                     ///< weight sums of the 8 vertices
 };
 
-template <std::size_t Sets, class J, class W, class T>
+template <std::size_t Sets, class J, class W>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const FastPointers<J, W, T>& p, Prepared& out)
+  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
@@ -613,8 +536,8 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
 // are all zero (their b is the identity). Sets: the number of influence sets when known at
 // compile time (1, 2), else 0 (c.NumberOfSets).
 template <std::size_t Sets>
-ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 Blend(
-  const FastConstants& c, const Prepared& in, __m512d b[12])
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 BlendGroup(
+  const FastConstants& c, const PreparedGroup& in, __m512d b[12])
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m512d zero = _mm512_setzero_pd();
@@ -668,81 +591,45 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 Blend(
   return zeroSum;
 }
 
-// One group of 8 (the partial groups at the ends of a range).
-template <class J, class W, class T>
-struct GroupFunction
+// The linear blend for the shared block loop (ArmatureSkinningDriver.h).
+struct LinearKernel
 {
-  ARMATURE_TARGET_AVX512 std::size_t operator()(
-    const FastConstants& c, const FastPointers<J, W, T>& p) const
+  using Prepared = PreparedGroup;
+  static constexpr bool SpecialisesSets = true;
+
+  template <class J, class W>
+  ARMATURE_TARGET_AVX512 static void PrepareGroups(
+    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
   {
-    Prepared prepared;
-    Prepare<0>(c, p, prepared);
-    __m512d b[12];
-    const __mmask8 zero = Blend<0>(c, prepared, b);
-    Apply(c, p, b);
-    return Count(zero);
+    switch (c.NumberOfSets)
+    {
+      case 1:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<1>(c, p.At(8 * g, 1), out[g]);
+        }
+        break;
+      case 2:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<2>(c, p.At(8 * g, 2), out[g]);
+        }
+        break;
+      default:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<0>(c, p.At(8 * g, c.NumberOfSets), out[g]);
+        }
+    }
+  }
+
+  template <std::size_t Sets>
+  ARMATURE_TARGET_AVX512 static __mmask8 Blend(
+    const FastConstants& c, const Prepared& in, __m512d b[12])
+  {
+    return BlendGroup<Sets>(c, in, b);
   }
 };
-
-// Whole groups [v, end), end - v a multiple of 8.
-template <std::size_t Sets, class J, class W, class T>
-ARMATURE_TARGET_AVX512 std::size_t RunGroups(const FastConstants& c,
-  const FastPointers<J, W, T>& base, std::size_t v, std::size_t end)
-{
-  const int tc = c.TangentComponents;
-  const std::size_t sets = Sets ? Sets : c.NumberOfSets;
-  std::size_t zero = 0;
-  Prepared prepared[2];
-  if (v < end)
-  {
-    Prepare<Sets>(c, base.At(v, sets, tc), prepared[0]);
-  }
-  for (int i = 0; v < end; v += 8, i ^= 1)
-  {
-    if (v + 8 < end)
-    {
-      Prepare<Sets>(c, base.At(v + 8, sets, tc), prepared[i ^ 1]);
-    }
-    __m512d b[12];
-    zero += Count(Blend<Sets>(c, prepared[i], b));
-    Apply(c, base.At(v, sets, tc), b);
-  }
-  return zero;
-}
-
-template <class J, class W, class T>
-ARMATURE_TARGET_AVX512 std::size_t Run(const SkinningJob& job, std::size_t begin, std::size_t end)
-{
-  const FastConstants c = MakeFastConstants(job);
-  const FastPointers<J, W, T> base = MakeFastPointers<J, W, T>(job);
-  const int tc = c.TangentComponents;
-  std::size_t zero = 0;
-  std::size_t v = begin;
-  const std::size_t head = std::min(end, (begin + 7) & ~std::size_t(7));
-  if (v < head)
-  {
-    zero += SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), head - v, GroupFunction<J, W, T>());
-    v = head;
-  }
-  const std::size_t tail = v + (end - v) / 8 * 8;
-  switch (c.NumberOfSets)
-  {
-    case 1:
-      zero += RunGroups<1>(c, base, v, tail);
-      break;
-    case 2:
-      zero += RunGroups<2>(c, base, v, tail);
-      break;
-    default:
-      zero += RunGroups<0>(c, base, v, tail);
-  }
-  v = tail;
-  if (v < end)
-  {
-    zero += SkinPartial<8>(c, base.At(v, c.NumberOfSets, tc), end - v, GroupFunction<J, W, T>());
-  }
-  return zero;
-}
 
 } // namespace avx512
 
@@ -751,111 +638,24 @@ ARMATURE_TARGET_AVX512 std::size_t Run(const SkinningJob& job, std::size_t begin
 
 } // namespace
 
-namespace simd
-{
-
-SkinningKernel EnvironmentKernel()
-{
-  static const SkinningKernel kernel = [] {
-    const char* e = std::getenv("ARMATURE_SKINNING_KERNEL");
-    const std::string name = e ? e : "";
-    for (SkinningKernel k :
-      { SkinningKernel::Reference, SkinningKernel::AVX2, SkinningKernel::AVX512 })
-    {
-      if (name == SkinningKernelName(k))
-      {
-        return k;
-      }
-    }
-    return SkinningKernel::Auto;
-  }();
-  return kernel;
-}
-
-#if ARMATURE_SKINNING_X86
-bool CpuHasAvx2()
-{
-  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return has;
-}
-
-bool CpuHasAvx512()
-{
-  static const bool has = __builtin_cpu_supports("avx512f") &&
-    __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
-    __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("fma");
-  return has;
-}
-#endif
-
-} // namespace simd
-
 std::string SkinningJob::Validate() const
 {
-  if (!this->Points.In)
+  std::string e = skinning::ValidateVertexInputs(
+    this->NumberOfVertices, this->Influences, this->Points, this->Normals, this->Tangents);
+  if (e.empty() && this->Palette.empty())
   {
-    return "no points to skin";
+    e = "the palette is empty";
   }
-  std::string e = CheckStream(this->Points, "points", false);
-  if (e.empty() && this->Normals.In)
+  if (e.empty() && !this->Palette.data())
   {
-    e = CheckStream(this->Normals, "normals", false);
+    e = "the palette is null but has " + std::to_string(this->Palette.size()) + " joints";
   }
-  if (e.empty() && this->Tangents.In)
-  {
-    e = CheckStream(this->Tangents, "tangents", true);
-  }
-  if (!e.empty())
-  {
-    return e;
-  }
-  if (this->Palette.empty())
-  {
-    return "the palette is empty";
-  }
-  for (std::size_t s = 0; s < this->Influences.size(); ++s)
-  {
-    const InfluenceSet& set = this->Influences[s];
-    if ((!set.Joints || !set.Weights) && this->NumberOfVertices > 0)
-    {
-      return "influence set " + std::to_string(s) + " has no joint or weight array";
-    }
-    if (!IsInteger(set.JointType))
-    {
-      return "joint indices of influence set " + std::to_string(s) + " must be integers";
-    }
-    if (!IsReal(set.WeightType))
-    {
-      return "weights of influence set " + std::to_string(s) + " must be float or double";
-    }
-    if (set.Components < 1)
-    {
-      return "influence set " + std::to_string(s) + " has no components";
-    }
-  }
-  return std::string();
+  return e;
 }
 
 SkinningKernel SkinningJob::SelectedKernel() const
 {
-  const SkinningKernel requested =
-    this->Kernel == SkinningKernel::Auto ? simd::EnvironmentKernel() : this->Kernel;
-  if (requested == SkinningKernel::Reference || !FastEligible(*this))
-  {
-    return SkinningKernel::Reference;
-  }
-  if (requested != SkinningKernel::Auto && IsSkinningKernelAvailable(requested))
-  {
-    return requested;
-  }
-  for (SkinningKernel k : { SkinningKernel::AVX512, SkinningKernel::AVX2 })
-  {
-    if (IsSkinningKernelAvailable(k))
-    {
-      return k;
-    }
-  }
-  return SkinningKernel::Reference;
+  return skinning::SelectKernel(this->Kernel, FastEligible(*this));
 }
 
 void SkinningJob::PreparePalette(PreparedPalette& out)
@@ -871,8 +671,15 @@ void SkinningJob::PreparePalette(PreparedPalette& out)
   this->Prepared = &out;
 }
 
+bool SkinningJob::Run(std::size_t* zeroWeightVertices) const
+{
+  return skinning::RunValidated(*this, zeroWeightVertices);
+}
+
 std::size_t SkinningJob::Run(std::size_t begin, std::size_t end) const
 {
+  assert(this->Validate().empty() && "SkinningJob::Run(begin, end) requires a valid job");
+  end = std::min(end, this->NumberOfVertices);
   if (begin >= end)
   {
     return 0;
@@ -881,49 +688,14 @@ std::size_t SkinningJob::Run(std::size_t begin, std::size_t end) const
   {
 #if ARMATURE_SKINNING_X86
     case SkinningKernel::AVX2:
-      return WithFastTypes(*this, [&](auto j, auto w, auto t) {
-        return avx2::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
-      });
+      return simd::avx2::RunKernel<avx2::LinearKernel>(
+        *this, MakeFastConstants(*this), begin, end);
     case SkinningKernel::AVX512:
-      return WithFastTypes(*this, [&](auto j, auto w, auto t) {
-        return avx512::Run<decltype(j), decltype(w), decltype(t)>(*this, begin, end);
-      });
+      return simd::avx512::RunKernel<avx512::LinearKernel>(
+        *this, MakeFastConstants(*this), begin, end);
 #endif
     default:
       return RunTyped<double>(*this, this->Palette.data(), begin, end);
-  }
-}
-
-bool IsSkinningKernelAvailable(SkinningKernel kernel)
-{
-  switch (kernel)
-  {
-    case SkinningKernel::Auto:
-    case SkinningKernel::Reference:
-      return true;
-#if ARMATURE_SKINNING_X86
-    case SkinningKernel::AVX2:
-      return simd::CpuHasAvx2();
-    case SkinningKernel::AVX512:
-      return simd::CpuHasAvx512();
-#endif
-    default:
-      return false;
-  }
-}
-
-const char* SkinningKernelName(SkinningKernel kernel)
-{
-  switch (kernel)
-  {
-    case SkinningKernel::Reference:
-      return "reference";
-    case SkinningKernel::AVX2:
-      return "avx2";
-    case SkinningKernel::AVX512:
-      return "avx512";
-    default:
-      return "auto";
   }
 }
 
@@ -931,6 +703,14 @@ InfluenceReport CheckInfluences(
   Span<const InfluenceSet> sets, std::size_t numberOfVertices, std::size_t numberOfJoints)
 {
   InfluenceReport report;
+  for (std::size_t s = 0; s < sets.size() && report.Error.empty(); ++s)
+  {
+    report.Error = skinning::CheckInfluenceSet(sets[s], s, numberOfVertices);
+  }
+  if (!report.Error.empty())
+  {
+    return report;
+  }
   std::vector<double> sums(numberOfVertices, 0.0);
   for (std::size_t s = 0; s < sets.size() && report.Error.empty(); ++s)
   {
@@ -940,8 +720,8 @@ InfluenceReport CheckInfluences(
       using J = decltype(jt);
       WithRealType(set.WeightType, [&](auto wt) {
         using W = decltype(wt);
-        const J* joints = static_cast<const J*>(set.Joints);
-        const W* weights = static_cast<const W*>(set.Weights);
+        const J* joints = simd::Typed<J>(set.Joints);
+        const W* weights = simd::Typed<W>(set.Weights);
         for (std::size_t v = 0; v < numberOfVertices; ++v)
         {
           for (int k = 0; k < c; ++k)

@@ -1,6 +1,11 @@
-#include "ForwardKinematicsJob.h"
+// Private to Filters/Core: the affine matrix products behind LocalToWorldJob and
+// SkinningPaletteJob, chosen once per process: AVX (4 doubles per column, the same multiplies
+// and additions in the same order as AffineMultiply, so bit-identical results) where the CPU
+// has it, else AffineMultiply itself. Not installed, no VTK.
+#ifndef AffineKernels_h
+#define AffineKernels_h
 
-#include <cstring>
+#include "LocalToWorldJob.h"
 
 #if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
 #define ARMATURE_FK_X86 1
@@ -11,28 +16,10 @@
 
 namespace armature
 {
-
-Mat4 AffineMultiply(const Mat4& a, const Mat4& b)
-{
-  Mat4 r;
-  for (int col = 0; col < 4; ++col)
-  {
-    const glm::dvec4& bc = b[col];
-    r[col] = a[0] * bc.x + a[1] * bc.y + a[2] * bc.z;
-  }
-  r[3] += a[3];
-  // Keep the bottom row exact.
-  r[0][3] = r[1][3] = r[2][3] = 0.0;
-  r[3][3] = 1.0;
-  return r;
-}
-
-namespace
+namespace affine
 {
 
-// The jobs' loops run a kernel chosen once per process: AVX (4 doubles per column, the same
-// multiplies and additions in the same order as AffineMultiply, so bit-identical results)
-// where the CPU has it, else AffineMultiply itself. Matrices are GLM's column-major dmat4.
+// Matrices are GLM's column-major dmat4.
 static_assert(sizeof(Mat4) == 16 * sizeof(double), "dmat4 is 16 packed doubles");
 
 struct GenericKernel
@@ -113,7 +100,7 @@ struct AvxKernel
   }
 };
 
-bool UseAvx()
+inline bool UseAvx()
 {
   static const bool avx = __builtin_cpu_supports("avx");
   return avx;
@@ -121,92 +108,7 @@ bool UseAvx()
 
 #endif
 
-template <class Kernel>
-void RunLocalToWorld(const LocalToWorldJob& job)
-{
-  const int* parents = job.Parents.data();
-  const Mat4* local = job.Local.data();
-  Mat4* world = job.World.data();
-  for (const int j : job.Order)
-  {
-    const int p = parents[j];
-    if (p < 0)
-    {
-      world[j] = local[j];
-    }
-    else
-    {
-      Kernel::Multiply(world[p], local[j], world[j]);
-    }
-  }
-}
-
-template <class Kernel>
-void RunPalette(const SkinningPaletteJob& job)
-{
-  const std::size_t n = job.World.size();
-  const Mat4* world = job.World.data();
-  const Mat4* inverseBind = job.InverseBind.data();
-  Mat4* skinning = job.Skinning.empty() ? nullptr : job.Skinning.data();
-  Affine34<double>* palette = job.Palette.data();
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    Kernel::MultiplyToPalette(world[j], inverseBind[j], skinning ? skinning + j : nullptr, palette[j]);
-  }
-}
-
-} // namespace
-
-std::string LocalToWorldJob::Validate() const
-{
-  const std::size_t n = this->Parents.size();
-  if (this->Order.size() != n || this->Local.size() != n || this->World.size() != n)
-  {
-    return "Parents, Order, Local and World must have one entry per joint";
-  }
-  if (this->World.data() == this->Local.data() && n > 0)
-  {
-    return "World must not alias Local";
-  }
-  return std::string();
-}
-
-void LocalToWorldJob::Run() const
-{
-#if ARMATURE_FK_X86
-  if (UseAvx())
-  {
-    RunLocalToWorld<AvxKernel>(*this);
-    return;
-  }
-#endif
-  RunLocalToWorld<GenericKernel>(*this);
-}
-
-std::string SkinningPaletteJob::Validate() const
-{
-  const std::size_t n = this->World.size();
-  if (this->InverseBind.size() != n || this->Palette.size() != n)
-  {
-    return "World, InverseBind and Palette must have one entry per joint";
-  }
-  if (!this->Skinning.empty() && this->Skinning.size() != n)
-  {
-    return "Skinning must be empty or have one entry per joint";
-  }
-  return std::string();
-}
-
-void SkinningPaletteJob::Run() const
-{
-#if ARMATURE_FK_X86
-  if (UseAvx())
-  {
-    RunPalette<AvxKernel>(*this);
-    return;
-  }
-#endif
-  RunPalette<GenericKernel>(*this);
-}
-
+} // namespace affine
 } // namespace armature
+
+#endif

@@ -1,7 +1,8 @@
 // Forward kinematics: local-to-parent transforms to character-space (world) transforms.
-#ifndef ForwardKinematicsJob_h
-#define ForwardKinematicsJob_h
+#ifndef LocalToWorldJob_h
+#define LocalToWorldJob_h
 
+#include "ArmatureJob.h"
 #include "ArmatureMath.h"
 #include "ArmatureSpan.h"
 
@@ -26,26 +27,11 @@ struct LocalToWorldJob
   Span<const Mat4> Local;
   Span<Mat4> World;
 
-  /// "" when the spans are consistent, else the reason.
+  /// "" when the spans have one entry per joint, every Order and Parents entry is in range
+  /// and World does not alias Local, else the reason (see ArmatureJob.h).
   std::string Validate() const;
-  /// Requires Validate() == "".
-  void Run() const;
-};
-
-/// Skinning[j] = World[j] * InverseBind[j] (the seed's M_ia M_id^-1), also converted to the
-/// compact 3x4 palette used by SkinningJob.
-///
-/// Inputs:  World, InverseBind  #J
-/// Outputs: Skinning (#J 4x4; may be empty), Palette (#J 3x4)
-struct SkinningPaletteJob
-{
-  Span<const Mat4> World;
-  Span<const Mat4> InverseBind;
-  Span<Mat4> Skinning;
-  Span<Affine34<double>> Palette;
-
-  std::string Validate() const;
-  void Run() const;
+  /// Validates, then computes World. False (nothing written) when Validate() reports an error.
+  bool Run() const;
 };
 
 /// Multiplies two affine matrices (bottom rows (0,0,0,1)) with 36 multiplies instead of 64.
