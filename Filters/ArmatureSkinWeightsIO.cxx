@@ -1,6 +1,6 @@
 #include "ArmatureSkinWeightsIO.h"
 
-#include "ArmatureSkeletonIO.h"
+#include "ArmatureInfluenceIO.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -64,48 +64,14 @@ void CollectTriangles(vtkPolyData* mesh, std::vector<std::int64_t>& triangles)
 
 std::string ReadWeights(vtkPointData* pd, std::int64_t numberOfPoints, VertexWeights& out)
 {
-  std::vector<vtkDataArray*> joints, weights;
-  for (int s = 0;; ++s)
+  InfluenceArrays read;
+  std::string error = ReadInfluenceSets(pd, numberOfPoints, read);
+  if (!error.empty())
   {
-    const std::string jn = "JOINTS_" + std::to_string(s);
-    const std::string wn = "WEIGHTS_" + std::to_string(s);
-    vtkAbstractArray* ja = pd->GetAbstractArray(jn.c_str());
-    vtkAbstractArray* wa = pd->GetAbstractArray(wn.c_str());
-    if (!ja && !wa)
-    {
-      break;
-    }
-    if (!ja || !wa)
-    {
-      return "the mesh has " + (ja ? jn : wn) + " but no " + (ja ? wn : jn) + " point array";
-    }
-    vtkDataArray* j = vtkDataArray::SafeDownCast(ja);
-    vtkDataArray* w = vtkDataArray::SafeDownCast(wa);
-    if (!j || !IsIntegerArray(j))
-    {
-      return jn + " must be an integer array, not " + ja->GetDataTypeAsString();
-    }
-    if (!w || (w->GetDataType() != VTK_FLOAT && w->GetDataType() != VTK_DOUBLE))
-    {
-      return wn + " must be a float or double array, not " + std::string(wa->GetDataTypeAsString());
-    }
-    if (j->GetNumberOfComponents() != w->GetNumberOfComponents())
-    {
-      return jn + " has " + std::to_string(j->GetNumberOfComponents()) + " components but " + wn +
-        " has " + std::to_string(w->GetNumberOfComponents());
-    }
-    if (j->GetNumberOfTuples() != numberOfPoints || w->GetNumberOfTuples() != numberOfPoints)
-    {
-      return jn + "/" + wn + " must have one tuple per point (" + std::to_string(numberOfPoints) +
-        ")";
-    }
-    joints.push_back(j);
-    weights.push_back(w);
+    return error;
   }
-  if (joints.empty())
-  {
-    return "the mesh has no JOINTS_0/WEIGHTS_0 point arrays";
-  }
+  const std::vector<vtkDataArray*>& joints = read.Joints;
+  const std::vector<vtkDataArray*>& weights = read.Weights;
   int k = 0;
   for (vtkDataArray* j : joints)
   {

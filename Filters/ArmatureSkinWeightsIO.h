@@ -22,10 +22,10 @@ namespace vtk
 /// consistent. Vertices and lines are ignored.
 void CollectTriangles(vtkPolyData* mesh, std::vector<std::int64_t>& triangles);
 
-/// Reads every JOINTS_s / WEIGHTS_s pair (numbered from 0 without gaps, equal component
-/// counts, integer joints, float or double weights, one tuple per point) into `out`, whose
-/// stride is the total number of components. Weights must be finite and non-negative and the
-/// joints of non-zero weights non-negative. Returns "" or a message naming the array or vertex.
+/// Reads every JOINTS_s / WEIGHTS_s pair (as ReadInfluenceSets does, with its messages) into
+/// `out`, whose stride is the total number of components. Weights must be finite and
+/// non-negative and the joints of non-zero weights non-negative. Returns "" or a message
+/// naming the array or vertex.
 std::string ReadWeights(vtkPointData* pd, std::int64_t numberOfPoints, VertexWeights& out);
 
 /// Removes every JOINTS_* and WEIGHTS_* array from `pd`, then adds ceil(K / 4) sets of 4

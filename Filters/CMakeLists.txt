@@ -18,6 +18,7 @@ set(classes
 set(private_headers
   ArmatureGLTFAccessor.h
   ArmatureIKIO.h
+  ArmatureInfluenceIO.h
   ArmatureSkeletonIO.h
   ArmatureSkinWeightsIO.h
   )
@@ -25,6 +26,7 @@ set(private_headers
 set(sources
   ArmatureGLTFAccessor.cxx
   ArmatureIKIO.cxx
+  ArmatureInfluenceIO.cxx
   ArmatureSkeletonIO.cxx
   ArmatureSkinWeightsIO.cxx
   $<TARGET_OBJECTS:ArmatureCore>

@@ -1,5 +1,6 @@
 #include "vtkSkinningFilter.h"
 
+#include "ArmatureInfluenceIO.h"
 #include "ArmatureSkeletonIO.h"
 #include "DualQuaternionSkinningJob.h"
 #include "SkinningJob.h"
@@ -21,7 +22,6 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -255,92 +255,17 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
   vtkPointData* pd = input->GetPointData();
   std::vector<vtkSmartPointer<vtkDataArray>> keep;
 
-  // Influence sets JOINTS_s / WEIGHTS_s, contiguous from 0.
-  std::vector<armature::InfluenceSet> sets;
-  std::vector<vtkDataArray*> setArrays;
-  for (int s = 0;; ++s)
+  armature::vtk::InfluenceArrays influences;
+  const std::string influenceError = armature::vtk::ReadInfluenceSets(pd, n, influences);
+  if (!influenceError.empty())
   {
-    const std::string jn = "JOINTS_" + std::to_string(s);
-    const std::string wn = "WEIGHTS_" + std::to_string(s);
-    vtkAbstractArray* ja = pd->GetAbstractArray(jn.c_str());
-    vtkAbstractArray* wa = pd->GetAbstractArray(wn.c_str());
-    if (!ja && !wa)
-    {
-      break;
-    }
-    if (!ja || !wa)
-    {
-      vtkErrorWithObjectMacro(self, << where << "has " << (ja ? jn : wn) << " but no "
-                                    << (ja ? wn : jn) << " point array");
-      return false;
-    }
-    vtkDataArray* j = vtkDataArray::SafeDownCast(ja);
-    vtkDataArray* w = vtkDataArray::SafeDownCast(wa);
-    armature::InfluenceSet set;
-    if (!j || !armature::vtk::IsIntegerArray(j) || !ToScalarType(j->GetDataType(), set.JointType))
-    {
-      vtkErrorWithObjectMacro(self, << where << jn << " must be an integer array (unsigned char, "
-                                    << "unsigned short or int), not " << ja->GetDataTypeAsString());
-      return false;
-    }
-    if (!w || (w->GetDataType() != VTK_FLOAT && w->GetDataType() != VTK_DOUBLE))
-    {
-      vtkErrorWithObjectMacro(self, << where << wn << " must be a float or double array, not "
-                                    << wa->GetDataTypeAsString());
-      return false;
-    }
-    ToScalarType(w->GetDataType(), set.WeightType);
-    if (j->GetNumberOfComponents() != w->GetNumberOfComponents())
-    {
-      vtkErrorWithObjectMacro(self, << where << jn << " has " << j->GetNumberOfComponents()
-                                    << " components but " << wn << " has "
-                                    << w->GetNumberOfComponents());
-      return false;
-    }
-    if (j->GetNumberOfTuples() != n || w->GetNumberOfTuples() != n)
-    {
-      vtkErrorWithObjectMacro(self, << where << jn << "/" << wn << " must have one tuple per point ("
-                                    << n << ")");
-      return false;
-    }
-    j = Contiguous(j, keep);
-    w = Contiguous(w, keep);
-    set.Components = j->GetNumberOfComponents();
-    set.Joints = j->GetVoidPointer(0);
-    set.Weights = w->GetVoidPointer(0);
-    sets.push_back(set);
-    setArrays.push_back(j);
-    setArrays.push_back(w);
-  }
-  if (sets.empty())
-  {
-    vtkErrorWithObjectMacro(self, << where << "has no JOINTS_0/WEIGHTS_0 point arrays to skin with");
+    vtkErrorWithObjectMacro(self, << where << influenceError);
     return false;
   }
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-  {
-    const char* name = pd->GetArrayName(a);
-    for (const char* prefix : { "JOINTS_", "WEIGHTS_" })
-    {
-      const std::size_t len = std::char_traits<char>::length(prefix);
-      if (name && std::string(name).compare(0, len, prefix) == 0 &&
-        std::atoi(name + len) >= static_cast<int>(sets.size()))
-      {
-        vtkErrorWithObjectMacro(self, << where << "has " << name << " but the influence sets must be "
-                                      << "numbered from 0 without gaps (found " << sets.size() << ")");
-        return false;
-      }
-    }
-  }
+  const std::vector<armature::InfluenceSet>& sets = influences.Sets;
 
   // Check the influences once per change of the arrays, not per time step.
-  std::vector<std::pair<vtkDataArray*, vtkMTimeType>> key;
-  key.reserve(setArrays.size());
-  for (vtkDataArray* a : setArrays)
-  {
-    key.emplace_back(a, a->GetMTime());
-  }
-  if (key != cache.CheckedArrays || cache.CheckedJoints != this->Skeleton.size())
+  if (influences.Stamp != cache.CheckedArrays || cache.CheckedJoints != this->Skeleton.size())
   {
     cache.CheckedArrays.clear();
     const armature::InfluenceReport report =
@@ -350,7 +275,7 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
       vtkErrorWithObjectMacro(self, << where << report.Error);
       return false;
     }
-    cache.CheckedArrays = key;
+    cache.CheckedArrays = influences.Stamp;
     cache.CheckedJoints = this->Skeleton.size();
     cache.ZeroWeightVertices = report.ZeroWeightVertices;
   }
@@ -497,7 +422,7 @@ int vtkSkinningFilter::RequestData(
   bool ok = true;
   if (auto* inSet = vtkPointSet::SafeDownCast(input))
   {
-    ok = this->Internals->Skin(this, inSet, vtkPointSet::SafeDownCast(output), this->Internals->Blocks[0], "mesh ");
+    ok = this->Internals->Skin(this, inSet, vtkPointSet::SafeDownCast(output), this->Internals->Blocks[0], "");
   }
   else if (auto* inComposite = vtkCompositeDataSet::SafeDownCast(input))
   {

@@ -8,8 +8,9 @@ set(classes
   )
 vtk_module_add_module(Armature::Rendering
   CLASSES ${classes})
-# vtkSkinnedPolyDataMapper reads the skeleton and builds its palette with the Filters module's
-# private bridge and core (GLM stays private: no wrapped header includes them).
+# vtkSkinnedPolyDataMapper and vtkSkinWeightColoring read the skeleton and the influences, and
+# the mapper builds its palette, with the Filters module's private bridge and core (GLM stays
+# private: no wrapped header includes them).
 vtk_module_include(Armature::Rendering PRIVATE
   "${PROJECT_SOURCE_DIR}/Filters"
   "${PROJECT_SOURCE_DIR}/Filters/Core")

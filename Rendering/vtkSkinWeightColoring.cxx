@@ -1,5 +1,7 @@
 #include "vtkSkinWeightColoring.h"
 
+#include "ArmatureInfluenceIO.h"
+
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
@@ -73,38 +75,17 @@ int vtkSkinWeightColoring::RequestData(vtkInformation*,
   const vtkIdType n = input->GetNumberOfPoints();
   vtkPointData* pd = input->GetPointData();
 
-  // The influence sets JOINTS_s / WEIGHTS_s.
-  std::vector<std::pair<vtkDataArray*, vtkDataArray*>> sets;
-  for (int s = 0;; ++s)
+  armature::vtk::InfluenceArrays read;
+  const std::string readError = armature::vtk::ReadInfluenceSets(pd, n, read);
+  if (!readError.empty())
   {
-    const std::string suffix = std::to_string(s);
-    vtkDataArray* joints = pd->GetArray(("JOINTS_" + suffix).c_str());
-    vtkDataArray* weights = pd->GetArray(("WEIGHTS_" + suffix).c_str());
-    if (!joints && !weights)
-    {
-      break;
-    }
-    if (!joints || !weights)
-    {
-      vtkErrorMacro(<< (joints ? "WEIGHTS_" : "JOINTS_") << suffix << " is missing while "
-                    << (joints ? "JOINTS_" : "WEIGHTS_") << suffix << " is present");
-      return 0;
-    }
-    if (joints->GetNumberOfComponents() != weights->GetNumberOfComponents() ||
-      joints->GetNumberOfTuples() != n || weights->GetNumberOfTuples() != n)
-    {
-      vtkErrorMacro(<< "JOINTS_" << suffix << " (" << joints->GetNumberOfTuples() << " x "
-                    << joints->GetNumberOfComponents() << ") and WEIGHTS_" << suffix << " ("
-                    << weights->GetNumberOfTuples() << " x " << weights->GetNumberOfComponents()
-                    << ") do not match each other or the " << n << " points");
-      return 0;
-    }
-    sets.emplace_back(joints, weights);
-  }
-  if (sets.empty())
-  {
-    vtkErrorMacro(<< "the mesh has no JOINTS_0 / WEIGHTS_0 point arrays");
+    vtkErrorMacro(<< readError);
     return 0;
+  }
+  std::vector<std::pair<vtkDataArray*, vtkDataArray*>> sets;
+  for (std::size_t s = 0; s < read.Sets.size(); ++s)
+  {
+    sets.emplace_back(read.Joints[s], read.Weights[s]);
   }
 
   // Count the joints: the skeleton's, else the largest index used.

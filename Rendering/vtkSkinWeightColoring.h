@@ -4,9 +4,10 @@
  *          dominant joint.
  *
  * Port 0: a mesh (any vtkDataSet) with the influence arrays of the data contract: JOINTS_0
- * (integer joint indices) and WEIGHTS_0 with the same number of components, optionally
- * JOINTS_1/WEIGHTS_1... Port 1 (optional): the skeleton, needed only to find a joint by name
- * and to count the joints.
+ * (integer joint indices) and WEIGHTS_0 (float or double) with the same number of components,
+ * optionally JOINTS_1/WEIGHTS_1...; they are checked with the same rules and messages as in
+ * vtkSkinningFilter. Port 1 (optional): the skeleton, needed only to find a joint by name and
+ * to count the joints.
  *
  * JOINT_WEIGHT mode adds "Weight" (float, in [0, 1]): the weight of the chosen joint at each
  * vertex, summed over every influence slot that names it and divided by the vertex's weight

@@ -1,5 +1,6 @@
 #include "vtkSkinnedPolyDataMapper.h"
 
+#include "ArmatureInfluenceIO.h"
 #include "ArmatureSkeletonIO.h"
 #include "DualQuaternionSkinningJob.h"
 #include "SkinningJob.h"
@@ -30,7 +31,6 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
-#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -43,9 +43,6 @@ namespace
 
 // Uniform vectors left to VTK's own vertex-shader uniforms (matrices, clip planes...).
 constexpr int ReservedUniformVectors = 64;
-
-using armature::vtk::Contiguous;
-using armature::vtk::ToScalarType;
 
 struct Box
 {
@@ -146,82 +143,21 @@ struct vtkSkinnedPolyDataMapper::vtkInternals
   std::string VertexShaderDeclarations(bool normalize, int method) const;
 };
 
-// Validates the influence arrays (as vtkSkinningFilter does, plus the GPU's limit of two sets
-// of at most four components) and gathers the per-joint bind-pose boxes for the bounds.
+// Reads and validates the influence arrays (ReadInfluenceSets and CheckInfluences, as
+// vtkSkinningFilter does, plus the GPU's limit of two sets of at most four components) and
+// gathers the per-joint bind-pose boxes for the bounds.
 std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
   vtkPolyData* mesh, vtkIdType& zeroWeights)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
   vtkPointData* pd = mesh->GetPointData();
-  std::vector<vtkSmartPointer<vtkDataArray>> keep;
-  std::vector<armature::InfluenceSet> sets;
-  std::vector<vtkDataArray*> arrays;
-  std::vector<std::pair<vtkDataArray*, vtkMTimeType>> key;
-  for (int s = 0;; ++s)
+  armature::vtk::InfluenceArrays read;
+  std::string readError = armature::vtk::ReadInfluenceSets(pd, n, read);
+  if (!readError.empty())
   {
-    const std::string jn = "JOINTS_" + std::to_string(s);
-    const std::string wn = "WEIGHTS_" + std::to_string(s);
-    vtkAbstractArray* ja = pd->GetAbstractArray(jn.c_str());
-    vtkAbstractArray* wa = pd->GetAbstractArray(wn.c_str());
-    if (!ja && !wa)
-    {
-      break;
-    }
-    if (!ja || !wa)
-    {
-      return "mesh has " + (ja ? jn : wn) + " but no " + (ja ? wn : jn) + " point array";
-    }
-    auto* j = vtkDataArray::SafeDownCast(ja);
-    auto* w = vtkDataArray::SafeDownCast(wa);
-    armature::InfluenceSet set;
-    if (!j || !armature::vtk::IsIntegerArray(j) || !ToScalarType(j->GetDataType(), set.JointType))
-    {
-      return jn + " must be an integer array (unsigned char, unsigned short or int), not " +
-        ja->GetDataTypeAsString();
-    }
-    if (!w || (w->GetDataType() != VTK_FLOAT && w->GetDataType() != VTK_DOUBLE))
-    {
-      return wn + " must be a float or double array, not " + std::string(wa->GetDataTypeAsString());
-    }
-    ToScalarType(w->GetDataType(), set.WeightType);
-    if (j->GetNumberOfComponents() != w->GetNumberOfComponents())
-    {
-      return jn + " has " + std::to_string(j->GetNumberOfComponents()) + " components but " + wn +
-        " has " + std::to_string(w->GetNumberOfComponents());
-    }
-    if (j->GetNumberOfTuples() != n || w->GetNumberOfTuples() != n)
-    {
-      return jn + "/" + wn + " must have one tuple per point (" + std::to_string(n) + ")";
-    }
-    key.emplace_back(j, j->GetMTime());
-    key.emplace_back(w, w->GetMTime());
-    j = Contiguous(j, keep);
-    w = Contiguous(w, keep);
-    set.Components = j->GetNumberOfComponents();
-    set.Joints = j->GetVoidPointer(0);
-    set.Weights = w->GetVoidPointer(0);
-    sets.push_back(set);
-    arrays.push_back(j);
-    arrays.push_back(w);
+    return readError;
   }
-  if (sets.empty())
-  {
-    return "mesh has no JOINTS_0/WEIGHTS_0 point arrays to skin with";
-  }
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-  {
-    const char* name = pd->GetArrayName(a);
-    for (const char* prefix : { "JOINTS_", "WEIGHTS_" })
-    {
-      const std::size_t len = std::char_traits<char>::length(prefix);
-      if (name && std::string(name).compare(0, len, prefix) == 0 &&
-        std::atoi(name + len) >= static_cast<int>(sets.size()))
-      {
-        return std::string("mesh has ") + name + " but the influence sets must be numbered from 0 " +
-          "without gaps (found " + std::to_string(sets.size()) + ")";
-      }
-    }
-  }
+  const std::vector<armature::InfluenceSet>& sets = read.Sets;
   int influences = 0;
   for (const armature::InfluenceSet& set : sets)
   {
@@ -229,14 +165,14 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
   }
   if (sets.size() > 2 || sets[0].Components > 4 || (sets.size() == 2 && sets[1].Components > 4))
   {
-    return "mesh has " + std::to_string(influences) + " influences per vertex in " +
+    return "the mesh has " + std::to_string(influences) + " influences per vertex in " +
       std::to_string(sets.size()) + " sets (JOINTS_0 has " + std::to_string(sets[0].Components) +
       " components); the GPU skins at most 8, in at most two sets of at most 4 components: " +
       "limit them with vtkSkinWeightTools (MaximumInfluences) or skin with vtkSkinningFilter";
   }
 
   const vtkMTimeType pointsTime = mesh->GetPoints() ? mesh->GetPoints()->GetMTime() : 0;
-  if (this->MeshValid && key == this->CheckedArrays && pointsTime == this->CheckedPointsMTime &&
+  if (this->MeshValid && read.Stamp == this->CheckedArrays && pointsTime == this->CheckedPointsMTime &&
     this->CheckedJoints == this->Skeleton.size())
   {
     return std::string(); // unchanged since the last check
@@ -246,7 +182,7 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
     armature::CheckInfluences(sets, static_cast<std::size_t>(n), this->Skeleton.size());
   if (!report.Error.empty())
   {
-    return "mesh " + report.Error;
+    return report.Error;
   }
   zeroWeights = static_cast<vtkIdType>(report.ZeroWeightVertices);
 
@@ -268,8 +204,8 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
     int count = 0;
     for (std::size_t s = 0; s < sets.size(); ++s)
     {
-      arrays[2 * s]->GetTuple(v, joints.data());
-      arrays[2 * s + 1]->GetTuple(v, weights.data());
+      read.Joints[s]->GetTuple(v, joints.data());
+      read.Weights[s]->GetTuple(v, weights.data());
       for (int k = 0; k < sets[s].Components; ++k)
       {
         if (weights[k] != 0.0)
@@ -317,7 +253,7 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
   this->NumberOfSets = static_cast<int>(sets.size());
   this->Components[0] = sets[0].Components;
   this->Components[1] = sets.size() > 1 ? sets[1].Components : 0;
-  this->CheckedArrays = key;
+  this->CheckedArrays = read.Stamp;
   this->CheckedPointsMTime = pointsTime;
   this->CheckedJoints = this->Skeleton.size();
   this->MeshValid = true;

@@ -5,6 +5,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestKeyframeAnimation.cxx
   TestSkinningFilter.cxx
   TestSkinningBadInput.cxx
+  TestInfluenceArraysBadInput.cxx
   TestSkinningProgress.cxx
   TestSkinningDualQuaternion.cxx
   TestSkinWeightsFilter.cxx

@@ -32,8 +32,11 @@ int TestSkinningBadInput(int, char*[])
   std::mt19937 rng(3);
   const Forest f = RandomForest(rng, 6, 1);
   const Case cases[] = {
-    { "no JOINTS_0", [](vtkPolyData* m, vtkPolyData*) { m->GetPointData()->RemoveArray("JOINTS_0");
-        m->GetPointData()->RemoveArray("WEIGHTS_0"); }, "no JOINTS_0/WEIGHTS_0" },
+    { "no influence arrays", [](vtkPolyData* m, vtkPolyData*) {
+        for (const char* name : { "JOINTS_0", "WEIGHTS_0", "JOINTS_1", "WEIGHTS_1" }) {
+          m->GetPointData()->RemoveArray(name); } }, "no JOINTS_0/WEIGHTS_0" },
+    { "sets numbered from 1", [](vtkPolyData* m, vtkPolyData*) { m->GetPointData()->RemoveArray("JOINTS_0");
+        m->GetPointData()->RemoveArray("WEIGHTS_0"); }, "numbered from 0 without gaps (found 0)" },
     { "JOINTS_0 without WEIGHTS_0", [](vtkPolyData* m, vtkPolyData*) { m->GetPointData()->RemoveArray("WEIGHTS_0"); },
       "has JOINTS_0 but no WEIGHTS_0" },
     { "WEIGHTS_1 without JOINTS_1", [](vtkPolyData* m, vtkPolyData*) { m->GetPointData()->RemoveArray("JOINTS_1"); },

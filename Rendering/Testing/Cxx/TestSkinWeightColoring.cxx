@@ -164,14 +164,14 @@ int TestSkinWeightColoring(int, char*[])
   bare->SetPoints(mesh->GetPoints());
   coloring->SetInputData(bare);
   coloring->Update();
-  ARMATURE_CHECK(observer->HasError("no JOINTS_0 / WEIGHTS_0"));
+  ARMATURE_CHECK(observer->HasError("the mesh has no JOINTS_0/WEIGHTS_0 point arrays"));
   observer->Clear();
   vtkNew<vtkPolyData> mismatched;
   mismatched->DeepCopy(mesh);
   mismatched->GetPointData()->GetArray("WEIGHTS_0")->SetNumberOfComponents(2);
   coloring->SetInputData(mismatched);
   coloring->Update();
-  ARMATURE_CHECK(observer->HasError("do not match"));
+  ARMATURE_CHECK(observer->HasError("JOINTS_0 has 4 components but WEIGHTS_0 has 2"));
   observer->Clear();
   vtkNew<vtkPolyData> negative;
   negative->DeepCopy(mesh);

@@ -143,13 +143,13 @@ int TestSkinnedPolyDataMapperErrors(int, char*[])
       }));
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
-    "no JOINTS_0/WEIGHTS_0");
+    "the mesh has no JOINTS_0/WEIGHTS_0 point arrays");
   check("weights without joints",
     [&](vtkSkinnedPolyDataMapper* m) {
       m->SetInputData(copy([](vtkPolyData* p) { p->GetPointData()->RemoveArray("JOINTS_0"); }));
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
-    "has WEIGHTS_0 but no JOINTS_0");
+    "the mesh has WEIGHTS_0 but no JOINTS_0 point array");
   check("joint out of range",
     [&](vtkSkinnedPolyDataMapper* m) {
       m->SetInputData(copy([](vtkPolyData* p) {
