@@ -311,9 +311,9 @@ armature::IKSkeleton vtkInverseKinematicsBase::vtkProblem::View()
   return v;
 }
 
-bool vtkInverseKinematicsBase::vtkProblem::ResolveGoals(const std::vector<GoalSpec>& specs,
-  std::vector<armature::IKGoal>& goals)
+bool vtkInverseKinematicsBase::vtkProblem::ResolveGoals(const std::vector<GoalSpec>& specs)
 {
+  std::vector<armature::IKGoal>& goals = this->Goals;
   goals.clear();
   this->Effectors.clear();
   this->GoalTargets.clear();

@@ -58,6 +58,8 @@ struct vtkInverseKinematicsBase::vtkProblem
   vtkPointSet* Targets = nullptr;           // port 1, or nullptr when not connected
 
   // Filled by Solve.
+  std::vector<armature::IKGoal> Goals;     // per goal, resolved (ResolveGoals)
+  armature::IKSettings Settings;           // iterative solvers' settings
   std::vector<int> Effectors;              // per goal
   std::vector<armature::Vec3> GoalTargets; // per goal, world space
   int Iterations = 0;
@@ -77,11 +79,36 @@ struct vtkInverseKinematicsBase::vtkProblem
   /// finite).
   bool Target(bool fromPort, vtkIdType id, const double xyz[3], armature::Vec3& out);
 
-  /// Resolves specs into core goals (and Effectors, GoalTargets); false with Error set.
-  bool ResolveGoals(const std::vector<GoalSpec>& specs, std::vector<armature::IKGoal>& goals);
+  /// Resolves specs into Goals (and Effectors, GoalTargets); false with Error set.
+  bool ResolveGoals(const std::vector<GoalSpec>& specs);
 
   /// The core's view of the skeleton (PoseLocal writable).
   armature::IKSkeleton View();
+
+  /// Hands the skeleton, Goals, Limits and Settings to a multi-goal core solver
+  /// (armature::CCDSolver, armature::FABRIKSolver).
+  template <typename Solver>
+  void SetUp(Solver& solver)
+  {
+    solver.Skeleton = this->View();
+    solver.Goals = this->Goals;
+    solver.Limits = this->Limits;
+    solver.Settings = this->Settings;
+  }
+
+  /// Runs a solver set up by SetUp: true with Iterations set, or false with Error
+  /// "<name>: <why>".
+  template <typename Solver>
+  bool Run(Solver& solver, const char* name)
+  {
+    if (!solver.Run())
+    {
+      this->Error = std::string(name) + ": " + solver.Validate();
+      return false;
+    }
+    this->Iterations = solver.Result.Iterations;
+    return true;
+  }
 };
 
 #endif

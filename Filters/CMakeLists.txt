@@ -5,6 +5,7 @@ set(classes
   vtkForwardKinematics
   vtkGLTFCharacterReader
   vtkInverseKinematicsBase
+  vtkIterativeInverseKinematics
   vtkKeyframeAnimation
   vtkSkeletonBuilder
   vtkSkeletonReader

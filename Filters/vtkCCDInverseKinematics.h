@@ -8,10 +8,8 @@
  * spent (Filters/Core/CCDSolver.h). An iteration costs O(chain length): world transforms are
  * carried incrementally from joint to joint, never recomputed by a full FK.
  *
- * Goals: the single goal (Effector, with Root or ChainLength, and the target: port 1's point
- * TargetPointId when port 1 is connected, else Target), when Effector is set, followed by the
- * goals added with AddGoal / AddGoalAtTargetPoint (e.g. both hands). Chains may share joints;
- * each iteration sweeps the goals in turn.
+ * Goals (see vtkIterativeInverseKinematics): the single goal and the added ones. Chains may
+ * share joints; each iteration sweeps the goals in turn. MaximumIterations defaults to 200.
  *
  * Joint limits (the skeleton's LimitType/LimitAxis/LimitAngles arrays, see
  * vtkInverseKinematicsBase) are honoured: a hinge joint turns about its axis only, a cone
@@ -20,7 +18,8 @@
  * nearest each effector are solved by the two-bone law of cosines every iteration, which cures
  * plain CCD's crawl near full extension.
  *
- * See vtkInverseKinematicsBase for the ports, time, the output and its field data.
+ * See vtkIterativeInverseKinematics for the goals and vtkInverseKinematicsBase for the
+ * ports, time, the output and its field data.
  *
  * @code
  * vtkNew<vtkCCDInverseKinematics> ik;
@@ -35,70 +34,16 @@
 #define vtkCCDInverseKinematics_h
 
 #include "vtkArmatureFiltersModule.h" // For export macro
-#include "vtkInverseKinematicsBase.h"
+#include "vtkIterativeInverseKinematics.h"
 
 #include <memory> // For std::unique_ptr
 
-class VTKARMATUREFILTERS_EXPORT vtkCCDInverseKinematics : public vtkInverseKinematicsBase
+class VTKARMATUREFILTERS_EXPORT vtkCCDInverseKinematics : public vtkIterativeInverseKinematics
 {
 public:
   static vtkCCDInverseKinematics* New();
-  vtkTypeMacro(vtkCCDInverseKinematics, vtkInverseKinematicsBase);
+  vtkTypeMacro(vtkCCDInverseKinematics, vtkIterativeInverseKinematics);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The single goal's effector joint (by name); nullptr or "" for no single goal.
-   */
-  vtkSetStringMacro(Effector);
-  vtkGetStringMacro(Effector);
-  ///@}
-
-  ///@{
-  /**
-   * The single goal's chain root (by name): the topmost joint the solve rotates, a proper
-   * ancestor of the effector. When not set, ChainLength decides.
-   */
-  vtkSetStringMacro(Root);
-  vtkGetStringMacro(Root);
-  ///@}
-
-  ///@{
-  /**
-   * When Root is not set: the number of joints the chain rotates (1: only the effector's
-   * parent). 0 (default): every ancestor up to the skeleton's root.
-   */
-  vtkSetClampMacro(ChainLength, int, 0, VTK_INT_MAX);
-  vtkGetMacro(ChainLength, int);
-  ///@}
-
-  ///@{
-  /**
-   * Add a goal: the joint named `effector` to the fixed world position (x, y, z), or to point
-   * `pointId` of port 1. `root` names the chain root (nullptr or "": up to the skeleton's
-   * root). Returns the goal's index among the added goals.
-   */
-  int AddGoal(const char* effector, const char* root, double x, double y, double z);
-  int AddGoalAtTargetPoint(const char* effector, const char* root, vtkIdType pointId);
-  void RemoveAllGoals();
-  int GetNumberOfGoals() const;
-  ///@}
-
-  ///@{
-  /**
-   * Iterations at most (each sweeps every chain once). Default 200.
-   */
-  vtkSetClampMacro(MaximumIterations, int, 0, VTK_INT_MAX);
-  vtkGetMacro(MaximumIterations, int);
-  ///@}
-
-  ///@{
-  /**
-   * Damping: the most a joint turns per iteration, degrees; 0 (default) = unlimited.
-   */
-  vtkSetClampMacro(MaximumStepAngle, double, 0.0, 180.0);
-  vtkGetMacro(MaximumStepAngle, double);
-  ///@}
 
   ///@{
   /**
@@ -118,11 +63,6 @@ protected:
 
   bool Solve(vtkProblem& problem) override;
 
-  char* Effector = nullptr;
-  char* Root = nullptr;
-  int ChainLength = 0;
-  int MaximumIterations = 200;
-  double MaximumStepAngle = 0.0;
   bool AnalyticFinish = true;
 
 private:

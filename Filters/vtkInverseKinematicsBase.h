@@ -31,8 +31,9 @@
  * target of one time step are solved together, and the output's DATA_TIME_STEP is that time.
  * Both inputs are always requested whole (no pieces).
  *
- * A subclass (vtkCCDInverseKinematics, vtkFABRIKInverseKinematics,
- * vtkTwoBoneInverseKinematics) only resolves its goals and runs its solver.
+ * A subclass (vtkTwoBoneInverseKinematics; vtkCCDInverseKinematics and
+ * vtkFABRIKInverseKinematics through vtkIterativeInverseKinematics, which holds their goals)
+ * only resolves its goals and runs its solver.
  */
 #ifndef vtkInverseKinematicsBase_h
 #define vtkInverseKinematicsBase_h
