@@ -32,40 +32,6 @@ void CCDSolver::Reserve(int numJoints, int maxGoals)
   }
 }
 
-std::string CCDSolver::CheckInputs() const
-{
-  return CheckGoals(this->Skeleton, this->Goals, this->Limits, this->Settings);
-}
-
-std::string CCDSolver::Validate() const
-{
-  std::string why = this->CheckInputs();
-  if (!why.empty())
-  {
-    return why;
-  }
-  // Run the setup on a scratch solver: the same checks Run() makes, without writing.
-  CCDSolver probe;
-  probe.Skeleton = this->Skeleton;
-  probe.Goals = this->Goals;
-  probe.Limits = this->Limits;
-  probe.Settings = this->Settings;
-  probe.Reserve(
-    static_cast<int>(this->Skeleton.Parents.size()), static_cast<int>(this->Goals.size()));
-  const char* reason = probe.Build();
-  probe.Unbuild();
-  return reason ? std::string(reason) : std::string();
-}
-
-void CCDSolver::Unbuild()
-{
-  for (int i = 0; i < this->NodeCount; ++i)
-  {
-    this->JointNode[this->Nodes[i].Joint] = -1;
-  }
-  this->NodeCount = 0;
-}
-
 // Gathers the chains and decomposes their joints. Returns nullptr, or why not (workspace
 // reset) when a matrix does not decompose or a frame is unusable.
 const char* CCDSolver::Build()
@@ -100,7 +66,7 @@ const char* CCDSolver::Build()
         nd.Users = 0;
         nd.Dirty = false;
         nd.Limit = LimitOf(this->Limits, j);
-        if (!Decompose(this->Skeleton.PoseLocal[j], nd.X))
+        if (!Decompose(this->Skeleton.PoseLocal[j], nd.LocalTRS))
         {
           this->Unbuild();
           return "a chain pose matrix does not decompose into T * R * S";
@@ -150,7 +116,7 @@ Vec3 CCDSolver::ForwardEnd(const Chain& c) const
   Vec3 e = c.EndT;
   for (int i = c.Count - 1; i >= 0; --i)
   {
-    e = ToParent(this->Nodes[this->ChainNodes[c.Begin + i]].X, e);
+    e = ToParent(this->Nodes[this->ChainNodes[c.Begin + i]].LocalTRS, e);
   }
   return e;
 }
@@ -207,10 +173,10 @@ void CCDSolver::Turn(Node& nd, const Quat& q) const
   const double maxStep = this->Settings.MaxStepAngle;
   const Quat step =
     maxStep > 0.0 ? ClampRotationAngle(q, std::cos(0.5 * maxStep), std::sin(0.5 * maxStep)) : q;
-  nd.X.R = glm::normalize(step * nd.X.R);
+  nd.LocalTRS.R = glm::normalize(step * nd.LocalTRS.R);
   if (nd.Limit)
   {
-    nd.X.R = ApplyLimit(*nd.Limit, nd.Rest, nd.X.R);
+    nd.LocalTRS.R = ApplyLimit(*nd.Limit, nd.Rest, nd.LocalTRS.R);
   }
   nd.Dirty = true;
 }
@@ -220,8 +186,8 @@ Vec3 CCDSolver::SolveTail(const Chain& c, const Vec3& target)
   Node& upper = this->Nodes[this->ChainNodes[c.Begin + c.Count - 2]];
   Node& middle = this->Nodes[this->ChainNodes[c.Begin + c.Count - 1]];
   TwoBoneProblem p;
-  p.Upper = upper.X;
-  p.Middle = middle.X;
+  p.Upper = upper.LocalTRS;
+  p.Middle = middle.LocalTRS;
   p.EndT = c.EndT;
   p.Target = target;
   p.UpperLimit = upper.Limit;
@@ -229,8 +195,8 @@ Vec3 CCDSolver::SolveTail(const Chain& c, const Vec3& target)
   p.MiddleLimit = middle.Limit;
   p.MiddleRest = middle.Rest;
   const Vec3 e = SolveTwoBone(p);
-  upper.X.R = p.Upper.R;
-  middle.X.R = p.Middle.R;
+  upper.LocalTRS.R = p.Upper.R;
+  middle.LocalTRS.R = p.Middle.R;
   upper.Dirty = middle.Dirty = true;
   return e;
 }
@@ -250,7 +216,7 @@ Vec3 CCDSolver::Sweep(const Chain& c, const Vec3& targetInFrame, bool reach)
   for (int i = 0; i < k; ++i)
   {
     targets[i] = t;
-    t = FromParent(nodes[chain[i]].X, t);
+    t = FromParent(nodes[chain[i]].LocalTRS, t);
   }
 
   if (reach)
@@ -260,31 +226,31 @@ Vec3 CCDSolver::Sweep(const Chain& c, const Vec3& targetInFrame, bool reach)
     // from b; then the pair lands the effector on the target exactly.
     const Node& upper = nodes[chain[k - 2]];
     const Node& middle = nodes[chain[k - 1]];
-    const double lu = glm::length(upper.X.S * middle.X.T);
-    const double lf = glm::length(upper.X.S * (middle.X.R * (middle.X.S * c.EndT)));
+    const double lu = glm::length(upper.LocalTRS.S * middle.LocalTRS.T);
+    const double lf = glm::length(upper.LocalTRS.S * (middle.LocalTRS.R * (middle.LocalTRS.S * c.EndT)));
     const double dMax = lu + lf;
     const double dMin = std::abs(lu - lf);
-    Vec3 b = upper.X.T; // in the frame of chain[k - 3]
+    Vec3 b = upper.LocalTRS.T; // in the frame of chain[k - 3]
     double scale = 1.0; // lengths in the pair's frame -> the visited joint's parent frame
     for (int i = k - 3; i >= 0; --i)
     {
       Node& nd = nodes[chain[i]];
-      scale *= MeanScale(nd.X.S);
+      scale *= MeanScale(nd.LocalTRS.S);
       this->Turn(
-        nd, ReachRotation(nd.X.T, ToParent(nd.X, b), targets[i], dMin * scale, dMax * scale));
-      b = ToParent(nd.X, b);
+        nd, ReachRotation(nd.LocalTRS.T, ToParent(nd.LocalTRS, b), targets[i], dMin * scale, dMax * scale));
+      b = ToParent(nd.LocalTRS, b);
     }
     // The target in the pair's frame after those turns, the analytic pair, and the
     // effector back up to the root's parent frame.
     t = targetInFrame;
     for (int i = 0; i < k - 2; ++i)
     {
-      t = FromParent(nodes[chain[i]].X, t);
+      t = FromParent(nodes[chain[i]].LocalTRS, t);
     }
     Vec3 e = this->SolveTail(c, t);
     for (int i = k - 3; i >= 0; --i)
     {
-      e = ToParent(nodes[chain[i]].X, e);
+      e = ToParent(nodes[chain[i]].LocalTRS, e);
     }
     return e;
   }
@@ -300,13 +266,13 @@ Vec3 CCDSolver::Sweep(const Chain& c, const Vec3& targetInFrame, bool reach)
   for (; i >= 0; --i)
   {
     Node& nd = nodes[chain[i]];
-    const Vec3 toEnd = nd.X.R * (nd.X.S * e);
-    const Vec3 toTarget = targets[i] - nd.X.T;
+    const Vec3 toEnd = nd.LocalTRS.R * (nd.LocalTRS.S * e);
+    const Vec3 toTarget = targets[i] - nd.LocalTRS.T;
     this->Turn(nd,
       (nd.Limit && nd.Limit->Kind == JointLimit::Hinge)
         ? HingeRotation(nd.HingeAxis, toEnd, toTarget)
         : MinimalRotation(toEnd, toTarget));
-    e = ToParent(nd.X, e);
+    e = ToParent(nd.LocalTRS, e);
   }
   return e;
 }
@@ -318,7 +284,7 @@ void CCDSolver::WriteBack(const Chain& c)
     Node& nd = this->Nodes[this->ChainNodes[c.Begin + i]];
     if (nd.Dirty)
     {
-      this->Skeleton.PoseLocal[nd.Joint] = ComposeTRS(nd.X.T, nd.X.R, nd.X.S);
+      this->Skeleton.PoseLocal[nd.Joint] = ComposeTRS(nd.LocalTRS.T, nd.LocalTRS.R, nd.LocalTRS.S);
       nd.Dirty = false;
     }
   }
@@ -336,16 +302,11 @@ double EffectorDistance(const IKSkeleton& s, const IKGoal& g)
 
 bool CCDSolver::Run()
 {
-  if (!this->CheckInputs().empty())
+  if (!this->Begin())
   {
     return false;
   }
   const int numGoals = static_cast<int>(this->Goals.size());
-  this->Reserve(static_cast<int>(this->Skeleton.Parents.size()), numGoals);
-  if (this->Build())
-  {
-    return false;
-  }
   const IKSettings& settings = this->Settings;
 
   // Start inside the limits, whatever the incoming pose.
@@ -354,7 +315,7 @@ bool CCDSolver::Run()
     Node& nd = this->Nodes[i];
     if (nd.Limit)
     {
-      nd.X.R = ApplyLimit(*nd.Limit, nd.Rest, nd.X.R);
+      nd.LocalTRS.R = ApplyLimit(*nd.Limit, nd.Rest, nd.LocalTRS.R);
       nd.Dirty = true;
     }
   }

@@ -26,36 +26,26 @@
 // the next goal's frame F is current; Distance is the max over goals of the fresh-FK
 // distance.
 //
-// Inputs: Skeleton (#J joints, see InverseKinematics.h), Goals (#G), Limits (#J or empty),
-// Settings. Output: Result; PoseLocal of the chain joints.
+// Inputs (IKChainSolver.h, with Validate): Skeleton (#J joints, see InverseKinematics.h),
+// Goals (#G), Limits (#J or empty), Settings. Output: Result; PoseLocal of the chain joints.
 #ifndef CCDSolver_h
 #define CCDSolver_h
 
-#include "InverseKinematics.h"
+#include "IKChainSolver.h"
 
 #include <vector>
 
 namespace armature
 {
 
-class CCDSolver
+class CCDSolver : public IKChainSolver<CCDSolver>
 {
 public:
-  // Inputs.
-  IKSkeleton Skeleton;
-  Span<const IKGoal> Goals;
-  Span<const JointLimit> Limits; // #J or empty
-  IKSettings Settings;
   /// Solve the last two chain joints analytically each iteration (see above).
   bool AnalyticFinish = true;
 
-  // Output of the last successful Run().
-  IKResult Result;
-
   /// Sizes the workspace (otherwise the first Run() does).
   void Reserve(int numJoints, int maxGoals);
-  /// "" or why Run() would fail.
-  std::string Validate() const;
   /// Solves in place. False (nothing written) on invalid input.
   bool Run();
 
@@ -63,7 +53,7 @@ private:
   struct Node
   {
     int Joint;
-    ik_detail::TRS X;
+    ik_detail::TRS LocalTRS; // the joint's PoseLocal, decomposed
     const JointLimit* Limit;
     Quat Rest;      // rest rotation (limited joints)
     Vec3 HingeAxis; // hinge axis in the parent frame: Rest * Axis
@@ -79,9 +69,8 @@ private:
     Vec3 EndT;  // effector translation in its parent's frame
   };
 
-  std::string CheckInputs() const;
+  friend class IKChainSolver<CCDSolver>;
   const char* Build();
-  void Unbuild();
   Vec3 ForwardEnd(const Chain& c) const;
   Vec3 Sweep(const Chain& c, const Vec3& targetInFrame, bool reach);
   Vec3 SolveTail(const Chain& c, const Vec3& target);

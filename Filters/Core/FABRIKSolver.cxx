@@ -63,40 +63,6 @@ void FABRIKSolver::Reserve(int numJoints, int maxGoals)
   }
 }
 
-std::string FABRIKSolver::CheckInputs() const
-{
-  return CheckGoals(this->Skeleton, this->Goals, this->Limits, this->Settings);
-}
-
-std::string FABRIKSolver::Validate() const
-{
-  std::string why = this->CheckInputs();
-  if (!why.empty())
-  {
-    return why;
-  }
-  // Run the setup on a scratch solver: the same checks Run() makes, without writing.
-  FABRIKSolver probe;
-  probe.Skeleton = this->Skeleton;
-  probe.Goals = this->Goals;
-  probe.Limits = this->Limits;
-  probe.Settings = this->Settings;
-  probe.Reserve(
-    static_cast<int>(this->Skeleton.Parents.size()), static_cast<int>(this->Goals.size()));
-  const char* reason = probe.Build();
-  probe.Unbuild();
-  return reason ? std::string(reason) : std::string();
-}
-
-void FABRIKSolver::Unbuild()
-{
-  for (int i = 0; i < this->NodeCount; ++i)
-  {
-    this->JointNode[this->Nodes[i].Joint] = -1;
-  }
-  this->NodeCount = 0;
-}
-
 // The world transform of n's parent frame; scratch holds it when it must be computed.
 const Mat4& FABRIKSolver::ParentFrame(const Node& n, Mat4& scratch) const
 {
@@ -261,7 +227,7 @@ const char* FABRIKSolver::Build()
     if (nd.Limit)
     {
       TRS rest;
-      if (!Decompose(nd.Local, nd.X) || !Decompose(this->Skeleton.RestLocal[nd.Joint], rest))
+      if (!Decompose(nd.Local, nd.LocalTRS) || !Decompose(this->Skeleton.RestLocal[nd.Joint], rest))
       {
         this->Unbuild();
         return "a limited joint's rest matrix does not decompose into T * R * S";
@@ -277,8 +243,8 @@ const char* FABRIKSolver::Build()
         nd.ConeOnBone = length > 0.0 && glm::dot(bone, nd.HingeAxis) > (1.0 - 1e-9) * length;
       }
       // Start inside the limits, whatever the incoming pose.
-      nd.X.R = ApplyLimit(*nd.Limit, nd.Rest, nd.X.R);
-      nd.Local = ComposeTRS(nd.X.T, nd.X.R, nd.X.S);
+      nd.LocalTRS.R = ApplyLimit(*nd.Limit, nd.Rest, nd.LocalTRS.R);
+      nd.Local = ComposeTRS(nd.LocalTRS.T, nd.LocalTRS.R, nd.LocalTRS.S);
       nd.Dirty = true;
       positional = false;
     }
@@ -294,13 +260,13 @@ const char* FABRIKSolver::Build()
     if (nd.Anchor)
     {
       nd.World = AffineMultiply(frame, nd.Local);
-      nd.P = Vec3(nd.World[3]);
+      nd.Position = Vec3(nd.World[3]);
     }
     else
     {
-      nd.P = TransformPoint(frame, Vec3(nd.Local[3]));
+      nd.Position = TransformPoint(frame, Vec3(nd.Local[3]));
     }
-    nd.Length = nd.Active ? glm::length(nd.P - this->Nodes[nd.Parent].P) : 0.0;
+    nd.Length = nd.Active ? glm::length(nd.Position - this->Nodes[nd.Parent].Position) : 0.0;
   }
   return nullptr;
 }
@@ -321,11 +287,11 @@ void FABRIKSolver::Passes()
   for (int t = count - 1; t >= 0; --t)
   {
     Node& nd = nodes[topo[t]];
-    nd.B = nd.Count > 0.0 ? (nd.Count == 1.0 ? nd.Acc : nd.Acc / nd.Count) : nd.P;
+    nd.BackwardPosition = nd.Count > 0.0 ? (nd.Count == 1.0 ? nd.Acc : nd.Acc / nd.Count) : nd.Position;
     if (nd.Active)
     {
       Node& parent = nodes[nd.Parent];
-      parent.Acc += nd.B + nd.Length * Direction(parent.P - nd.B, parent.P - nd.P);
+      parent.Acc += nd.BackwardPosition + nd.Length * Direction(parent.Position - nd.BackwardPosition, parent.Position - nd.Position);
       parent.Count += 1.0;
     }
   }
@@ -333,8 +299,8 @@ void FABRIKSolver::Passes()
   this->Forward();
 }
 
-// Turns the rotating joints toward the positions in P (parents first), applies damping and
-// limits, and runs FK: P becomes the true pose.
+// Turns the rotating joints toward the solved Positions (parents first), applies damping and
+// limits, and runs FK: Position becomes the true pose.
 void FABRIKSolver::Rigidify(bool damp)
 {
   Node* nodes = this->Nodes.data();
@@ -360,7 +326,7 @@ void FABRIKSolver::Rigidify(bool damp)
       const glm::dmat3 linear(nd.Local); // R * S
       const Vec3 c0(frame[0]), c1(frame[1]), c2(frame[2]);
       const Vec3 x01 = glm::cross(c0, c1), x12 = glm::cross(c1, c2), x20 = glm::cross(c2, c0);
-      const Vec3 r = child.P - origin;
+      const Vec3 r = child.Position - origin;
       Vec3 to(glm::dot(x12, r), glm::dot(x20, r), glm::dot(x01, r)); // det(M) M^-1 r
       if (glm::dot(c0, x12) < 0.0)
       {
@@ -373,7 +339,7 @@ void FABRIKSolver::Rigidify(bool damp)
       nd.Dirty = true;
       nd.World = Mat4(glm::dmat3(frame) * turned); // it has a child: its frame is needed
       nd.World[3] = glm::dvec4(origin, 1.0);
-      nd.P = origin;
+      nd.Position = origin;
       continue;
     }
     else if (nd.ChildCount > 0)
@@ -385,7 +351,7 @@ void FABRIKSolver::Rigidify(bool damp)
       {
         const Node& child = nodes[this->Children[nd.ChildBegin]];
         const Vec3 from = linear * Vec3(child.Local[3]);
-        const Vec3 to = inv * (child.P - origin);
+        const Vec3 to = inv * (child.Position - origin);
         q = (nd.Limit && nd.Limit->Kind == JointLimit::Hinge)
           ? HingeRotation(nd.HingeAxis, from, to)
           : MinimalRotation(from, to);
@@ -400,7 +366,7 @@ void FABRIKSolver::Rigidify(bool damp)
         {
           const Node& child = nodes[this->Children[nd.ChildBegin + c]];
           this->From[c] = linear * Vec3(child.Local[3]);
-          this->To[c] = inv * (child.P - origin);
+          this->To[c] = inv * (child.Position - origin);
         }
         q = BestFitRotation(
           this->From.data(), this->To.data(), nd.ChildCount, Quat(1.0, 0.0, 0.0, 0.0));
@@ -411,8 +377,8 @@ void FABRIKSolver::Rigidify(bool damp)
       }
       if (nd.Limit)
       {
-        nd.X.R = ApplyLimit(*nd.Limit, nd.Rest, glm::normalize(q * nd.X.R));
-        nd.Local = ComposeTRS(nd.X.T, nd.X.R, nd.X.S);
+        nd.LocalTRS.R = ApplyLimit(*nd.Limit, nd.Rest, glm::normalize(q * nd.LocalTRS.R));
+        nd.Local = ComposeTRS(nd.LocalTRS.T, nd.LocalTRS.R, nd.LocalTRS.S);
       }
       else
       {
@@ -428,7 +394,7 @@ void FABRIKSolver::Rigidify(bool damp)
     {
       nd.World = AffineMultiply(frame, nd.Local);
     }
-    nd.P = origin;
+    nd.Position = origin;
   }
 }
 
@@ -472,7 +438,7 @@ Quat FABRIKSolver::AlignBendPlane(const Node& joint, const Node& child, const gl
   const glm::dmat3& inv, const Vec3& to, Quat q) const
 {
   const Node& grandchild = this->Nodes[this->Children[child.ChildBegin]];
-  const Vec3 next = inv * (grandchild.P - child.P); // solved direction of the child's bone
+  const Vec3 next = inv * (grandchild.Position - child.Position); // solved direction of the child's bone
   const Vec3 d = Direction(to, to);
   Vec3 normal = glm::cross(d, next);
   const double n = glm::length(normal);
@@ -485,7 +451,7 @@ Quat FABRIKSolver::AlignBendPlane(const Node& joint, const Node& child, const gl
   // The child bone's current direction, carried by q; the child's current hinge angle.
   const glm::dmat3 childLinear(child.Local);
   const Vec3 bone = q * (linear * (childLinear * Vec3(grandchild.Local[3])));
-  const Quat relative = glm::inverse(child.Rest) * child.X.R;
+  const Quat relative = glm::inverse(child.Rest) * child.LocalTRS.R;
   const double angle = TwistAngle(relative, glm::normalize(child.Limit->Axis));
   Quat best = q;
   double bestCost = 0.0;
@@ -500,7 +466,7 @@ Quat FABRIKSolver::AlignBendPlane(const Node& joint, const Node& child, const gl
     if (joint.Limit && joint.Limit->Kind == JointLimit::Cone)
     {
       // What the joint's own cone and twist limits would take back.
-      const Quat rel = glm::inverse(joint.Rest) * glm::normalize(twist * q * joint.X.R);
+      const Quat rel = glm::inverse(joint.Rest) * glm::normalize(twist * q * joint.LocalTRS.R);
       const Vec3 coneAxis = glm::normalize(joint.Limit->Axis);
       cost += Outside(TwistAngle(rel, coneAxis), joint.Limit->TwistMin, joint.Limit->TwistMax) +
         std::max(0.0, SwingAngle(rel, coneAxis) - joint.Limit->ConeHalfAngle);
@@ -518,7 +484,7 @@ Quat FABRIKSolver::AlignBendPlane(const Node& joint, const Node& child, const gl
 }
 
 // Forward pass alone: every active node placed at its bone length from its parent toward
-// B. Restores the bone lengths of any set of B positions.
+// its BackwardPosition. Restores the bone lengths of any set of backward positions.
 void FABRIKSolver::Forward()
 {
   Node* nodes = this->Nodes.data();
@@ -529,9 +495,9 @@ void FABRIKSolver::Forward()
     if (nd.Active)
     {
       const Node& parent = nodes[nd.Parent];
-      const Vec3& base = parent.P;
-      const Vec3 direction = Direction(nd.B - base, nd.P - base);
-      nd.P = base + nd.Length * (parent.ConeOnBone ? this->IntoCone(parent, direction) : direction);
+      const Vec3& base = parent.Position;
+      const Vec3 direction = Direction(nd.BackwardPosition - base, nd.Position - base);
+      nd.Position = base + nd.Length * (parent.ConeOnBone ? this->IntoCone(parent, direction) : direction);
     }
   }
 }
@@ -551,14 +517,14 @@ bool FABRIKSolver::Accelerate(bool haveStep)
   {
     for (int i = 0; i < count; ++i)
     {
-      nodes[i].Step = nodes[i].P - nodes[i].Prev;
+      nodes[i].Step = nodes[i].Position - nodes[i].Prev;
     }
     return true;
   }
   double dd = 0.0, dp = 0.0, pp = 0.0;
   for (int i = 0; i < count; ++i)
   {
-    const Vec3 step = nodes[i].P - nodes[i].Prev;
+    const Vec3 step = nodes[i].Position - nodes[i].Prev;
     dd += glm::dot(step, step);
     dp += glm::dot(step, nodes[i].Step);
     pp += glm::dot(nodes[i].Step, nodes[i].Step);
@@ -567,7 +533,7 @@ bool FABRIKSolver::Accelerate(bool haveStep)
   {
     for (int i = 0; i < count; ++i)
     {
-      nodes[i].Step = nodes[i].P - nodes[i].Prev;
+      nodes[i].Step = nodes[i].Position - nodes[i].Prev;
     }
     return true;
   }
@@ -575,16 +541,16 @@ bool FABRIKSolver::Accelerate(bool haveStep)
   double best = this->GoalDistance();
   for (int i = 0; i < count; ++i)
   {
-    nodes[i].Base = nodes[i].P;
-    nodes[i].Best = nodes[i].P;
+    nodes[i].Base = nodes[i].Position;
+    nodes[i].Best = nodes[i].Position;
   }
   double f = rho < 0.95 ? rho / (1.0 - rho) : 1.0;
   for (int trial = 0; trial < 8; ++trial, f *= 2.0)
   {
     for (int i = 0; i < count; ++i)
     {
-      nodes[i].B = nodes[i].Base + f * (nodes[i].Base - nodes[i].Prev);
-      nodes[i].P = nodes[i].Base;
+      nodes[i].BackwardPosition = nodes[i].Base + f * (nodes[i].Base - nodes[i].Prev);
+      nodes[i].Position = nodes[i].Base;
     }
     this->Forward();
     const double d = this->GoalDistance();
@@ -595,12 +561,12 @@ bool FABRIKSolver::Accelerate(bool haveStep)
     best = d;
     for (int i = 0; i < count; ++i)
     {
-      nodes[i].Best = nodes[i].P;
+      nodes[i].Best = nodes[i].Position;
     }
   }
   for (int i = 0; i < count; ++i)
   {
-    nodes[i].P = nodes[i].Best;
+    nodes[i].Position = nodes[i].Best;
   }
   return false;
 }
@@ -612,7 +578,7 @@ bool FABRIKSolver::Unfold()
 {
   Node* nodes = this->Nodes.data();
   const int* topo = this->Topo.data();
-  const Vec3 top = nodes[topo[0]].P;
+  const Vec3 top = nodes[topo[0]].Position;
   const Vec3 line = this->Goals[0].Target - top;
   const double lineLength = glm::length(line);
   if (this->NodeCount < 2 || !(lineLength > 0.0))
@@ -623,7 +589,7 @@ bool FABRIKSolver::Unfold()
   for (int t = 1; t < this->NodeCount; ++t)
   {
     const Node& nd = nodes[topo[t]];
-    const Vec3 bone = nd.P - nodes[nd.Parent].P;
+    const Vec3 bone = nd.Position - nodes[nd.Parent].Position;
     if (glm::length(glm::cross(bone, dir)) > 1e-9 * nd.Length)
     {
       return false; // not collinear: FABRIK bends it as usual
@@ -633,7 +599,7 @@ bool FABRIKSolver::Unfold()
   for (int t = 1; t < this->NodeCount; ++t)
   {
     Node& nd = nodes[topo[t]];
-    nd.B = nd.P + (0.1 * t) * nd.Length * side;
+    nd.BackwardPosition = nd.Position + (0.1 * t) * nd.Length * side;
   }
   this->Forward();
   return true;
@@ -644,23 +610,18 @@ double FABRIKSolver::GoalDistance() const
   double worst = 0.0;
   for (std::size_t g = 0; g < this->Goals.size(); ++g)
   {
-    worst = std::max(worst, glm::length(this->Nodes[this->GoalNode[g]].P - this->Goals[g].Target));
+    worst = std::max(worst, glm::length(this->Nodes[this->GoalNode[g]].Position - this->Goals[g].Target));
   }
   return worst;
 }
 
 bool FABRIKSolver::Run()
 {
-  if (!this->CheckInputs().empty())
+  if (!this->Begin())
   {
     return false;
   }
   const int numGoals = static_cast<int>(this->Goals.size());
-  this->Reserve(static_cast<int>(this->Skeleton.Parents.size()), numGoals);
-  if (this->Build())
-  {
-    return false;
-  }
   const IKSettings& settings = this->Settings;
   const bool unfolded = numGoals == 1 && settings.MaxIterations > 0 &&
     this->GoalDistance() > settings.Tolerance && this->Unfold();
@@ -677,14 +638,14 @@ bool FABRIKSolver::Run()
       {
         reach += this->Nodes[this->Topo[t]].Length;
       }
-      const Vec3 toTarget = this->Goals[0].Target - top.P;
+      const Vec3 toTarget = this->Goals[0].Target - top.Position;
       if (glm::length(toTarget) > reach && this->GoalDistance() > settings.Tolerance)
       {
         const Vec3 dir = Direction(toTarget, toTarget);
         for (int t = 1; t < this->NodeCount; ++t)
         {
           Node& nd = this->Nodes[this->Topo[t]];
-          nd.P = this->Nodes[nd.Parent].P + nd.Length * dir;
+          nd.Position = this->Nodes[nd.Parent].Position + nd.Length * dir;
         }
         iterations = 1;
         moved = true;
@@ -695,7 +656,7 @@ bool FABRIKSolver::Run()
     {
       for (int i = 0; i < this->NodeCount; ++i)
       {
-        this->Nodes[i].Prev = this->Nodes[i].P;
+        this->Nodes[i].Prev = this->Nodes[i].Position;
       }
       this->Passes();
       ++iterations;
@@ -716,7 +677,7 @@ bool FABRIKSolver::Run()
     }
   }
 
-  // P is now FK of the final rotations (Rigidify, or Build when nothing moved).
+  // Position is now FK of the final rotations (Rigidify, or Build when nothing moved).
   const double distance = this->GoalDistance();
   const Span<Mat4> pose = this->Skeleton.PoseLocal;
   for (int i = 0; i < this->NodeCount; ++i)

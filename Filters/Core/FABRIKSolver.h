@@ -37,34 +37,23 @@
 // that direction (Aitken step, then doubling, kept only while the goal distance falls,
 // bone lengths restored by a forward pass) skips the crawl.
 //
-// Inputs: Skeleton (#J joints, see InverseKinematics.h), Goals (#G), Limits (#J or empty),
-// Settings. Output: Result; PoseLocal of the chain joints.
+// Inputs (IKChainSolver.h, with Validate): Skeleton (#J joints, see InverseKinematics.h),
+// Goals (#G), Limits (#J or empty), Settings. Output: Result; PoseLocal of the chain joints.
 #ifndef FABRIKSolver_h
 #define FABRIKSolver_h
 
-#include "InverseKinematics.h"
+#include "IKChainSolver.h"
 
 #include <vector>
 
 namespace armature
 {
 
-class FABRIKSolver
+class FABRIKSolver : public IKChainSolver<FABRIKSolver>
 {
 public:
-  // Inputs.
-  IKSkeleton Skeleton;
-  Span<const IKGoal> Goals;
-  Span<const JointLimit> Limits; // #J or empty
-  IKSettings Settings;
-
-  // Output of the last successful Run().
-  IKResult Result;
-
   /// Sizes the workspace (otherwise the first Run() does).
   void Reserve(int numJoints, int maxGoals);
-  /// "" or why Run() would fail.
-  std::string Validate() const;
   /// Solves in place. False (nothing written) on invalid input.
   bool Run();
 
@@ -86,21 +75,20 @@ private:
     Mat4 Gap;      // parent frame in Parent's frame, or in world when Parent == -1
     Mat4 World;
     Mat4 Local;       // current local transform
-    ik_detail::TRS X; // limited joints: Local decomposed
+    ik_detail::TRS LocalTRS; // limited joints: Local decomposed
     const JointLimit* Limit;
     Quat Rest;
     Vec3 HingeAxis; // limit axis at rest, in the parent frame
     bool ConeOnBone; // cone limit about this joint's (single) bone: the passes keep the bone in it
-    Vec3 P;         // position (world)
-    Vec3 B;         // backward-pass position
+    Vec3 Position;         // world position: solved by the passes, then FK of the rotations
+    Vec3 BackwardPosition; // where the backward pass puts the joint
     Vec3 Acc;       // backward-pass accumulation
     double Count;
     Vec3 Prev, Step, Base, Best; // acceleration (positional mode)
   };
 
-  std::string CheckInputs() const;
+  friend class IKChainSolver<FABRIKSolver>;
   const char* Build();
-  void Unbuild();
   const Mat4& ParentFrame(const Node& n, Mat4& scratch) const;
   void Passes();
   void Forward();

@@ -1,0 +1,87 @@
+// The part the multi-goal chain solvers (CCDSolver, FABRIKSolver) share: their inputs and
+// result, Validate, the start of Run and the reset of the workspace's joint-to-node map.
+//
+// A solver derives from IKChainSolver<itself>, befriends it and provides
+//   void Reserve(int numJoints, int maxGoals);  sizes the workspace;
+//   const char* Build();   sets the workspace up from the inputs (which CheckGoals accepted):
+//                          nullptr, or why Run must refuse, after Unbuild();
+//   std::vector<Node> Nodes; int NodeCount; std::vector<int> JointNode;
+//                          the chain joints' nodes (Node::Joint, its joint) and the map from
+//                          joint to node (-1: on no chain), which Unbuild() resets.
+// Validate() runs the solver's own Build on a scratch solver, so it reports exactly what Run
+// refuses, and Run's results never depend on whether Validate was called.
+#ifndef IKChainSolver_h
+#define IKChainSolver_h
+
+#include "InverseKinematics.h"
+
+#include <string>
+
+namespace armature
+{
+
+template <typename Solver>
+class IKChainSolver
+{
+public:
+  // Inputs.
+  IKSkeleton Skeleton;
+  Span<const IKGoal> Goals;
+  Span<const JointLimit> Limits; // #J or empty
+  IKSettings Settings;
+
+  // Output of the last successful Run().
+  IKResult Result;
+
+  /// "" or why Run() would fail.
+  std::string Validate() const
+  {
+    std::string why = this->CheckInputs();
+    if (!why.empty())
+    {
+      return why;
+    }
+    // The setup on a scratch solver: the same checks Run() makes, without writing. Assigning
+    // through the base copies the inputs, not the workspace.
+    Solver probe;
+    static_cast<IKChainSolver&>(probe) = *this;
+    const char* reason = probe.SetUp();
+    probe.Unbuild();
+    return reason ? std::string(reason) : std::string();
+  }
+
+protected:
+  /// The start of Run(): the input checks, then the workspace sized and set up. False when
+  /// Run must refuse (nothing written).
+  bool Begin() { return this->CheckInputs().empty() && !this->SetUp(); }
+
+  /// Forgets the nodes of the last setup (O(nodes), not O(joints)).
+  void Unbuild()
+  {
+    Solver& self = static_cast<Solver&>(*this);
+    for (int i = 0; i < self.NodeCount; ++i)
+    {
+      self.JointNode[self.Nodes[i].Joint] = -1;
+    }
+    self.NodeCount = 0;
+  }
+
+private:
+  std::string CheckInputs() const
+  {
+    return ik_detail::CheckGoals(this->Skeleton, this->Goals, this->Limits, this->Settings);
+  }
+
+  // Sizes the workspace and builds it: Build()'s answer.
+  const char* SetUp()
+  {
+    Solver& self = static_cast<Solver&>(*this);
+    self.Reserve(
+      static_cast<int>(this->Skeleton.Parents.size()), static_cast<int>(this->Goals.size()));
+    return self.Build();
+  }
+};
+
+} // namespace armature
+
+#endif
