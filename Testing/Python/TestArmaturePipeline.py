@@ -240,6 +240,22 @@ def test_ik(temp, require):
         c_plain = dict(zip(xs, ring_centres(plain.GetOutput())))
         check(dist(c_plain[7.5], past_wrist) > 0.5, "t=%g: the IK moved the hand" % t)
 
+    # The iterative solvers share their goal API (vtkIterativeInverseKinematics).
+    for name, iterations in (("vtkCCDInverseKinematics", 200), ("vtkFABRIKInverseKinematics", 50)):
+        solver = getattr(armature, name)()
+        check(isinstance(solver, armature.vtkIterativeInverseKinematics),
+              name + " derives from vtkIterativeInverseKinematics")
+        check(solver.GetMaximumIterations() == iterations,
+              "%s: %d iterations by default, got %d" % (name, iterations, solver.GetMaximumIterations()))
+        solver.SetInputConnection(reader.GetOutputPort())
+        check(solver.AddGoal("hand", "", *target) == 0, name + ": AddGoal returns the goal's index")
+        check(solver.GetNumberOfGoals() == 1, name + ": one goal added")
+        solver.UpdateTimeStep(0.5)
+        reached = solver.GetOutput().GetFieldData().GetArray("IKReached")
+        check(reached is not None and reached.GetValue(0) == 1, name + ": IKReached")
+        solver.RemoveAllGoals()
+        check(solver.GetNumberOfGoals() == 0, name + ": RemoveAllGoals")
+
 
 def test_progress_and_abort():
     """ProgressEvent values rise and end at 1; AbortExecute from an observer stops the run."""
