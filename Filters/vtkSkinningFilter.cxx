@@ -105,8 +105,8 @@ struct vtkSkinningFilter::vtkInternals
 template <typename Job>
 bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self, const Job& job, vtkIdType n)
 {
-  // Each chunk is a separate parallel loop (a barrier and a worker wake-up, ~10% of a 1M-vertex
-  // step for 10 chunks), so split only when someone listens to progress.
+  // Each chunk is a separate parallel loop, with its barrier and worker wake-up, so split only
+  // when someone listens to progress.
   const vtkIdType chunks = self->HasObserver(vtkCommand::ProgressEvent)
     ? std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 16384))
     : 1;

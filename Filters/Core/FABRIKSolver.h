@@ -31,8 +31,8 @@
 // target in one step.
 //
 // Acceleration (positional mode): plain FABRIK crawls when the solution has nearly
-// straight or nearly folded joints (on 2-bone chains about 3% of random reachable targets
-// need more than 50 iterations at a tolerance of 1e-3 of the chain length). When two
+// straight or nearly folded joints, where each iteration shrinks the error by only the
+// squared cosine of the joint angle. When two
 // successive iterations move the joints in nearly the same direction, a line search along
 // that direction (Aitken step, then doubling, kept only while the goal distance falls,
 // bone lengths restored by a forward pass) skips the crawl.
