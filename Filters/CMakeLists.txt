@@ -6,6 +6,7 @@ set(classes
   vtkForwardKinematics
   vtkGLTFCharacterReader
   vtkInverseKinematicsBase
+  vtkIterativeInverseKinematics
   vtkKeyframeAnimation
   vtkRootMotion
   vtkSkeletonBlend
@@ -23,6 +24,7 @@ set(private_headers
   ArmatureGLTFDocument.h
   ArmatureGLTFLoader.h
   ArmatureIKIO.h
+  ArmatureInfluenceIO.h
   ArmatureSkeletonIO.h
   ArmatureSkinWeightsIO.h
   ArmatureTimeIO.h
@@ -36,6 +38,7 @@ set(sources
   ArmatureGLTFDocumentSkeleton.cxx
   ArmatureGLTFLoader.cxx
   ArmatureIKIO.cxx
+  ArmatureInfluenceIO.cxx
   ArmatureSkeletonIO.cxx
   ArmatureSkinWeightsIO.cxx
   ArmatureTimeIO.cxx

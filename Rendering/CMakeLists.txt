@@ -6,10 +6,11 @@ set(classes
   vtkSkinWeightRepresentation
   vtkSkinnedPolyDataMapper
   )
-# vtkSkinnedPolyDataMapper reads the skeleton with the Filters module's exported bridge
-# (Filters/ArmatureSkeletonIO.h) and builds its palette with the core, which the Filters
-# library keeps hidden: the core's objects are compiled in here too, as in Filters (GLM stays
-# private: no wrapped header includes it).
+# vtkSkinnedPolyDataMapper and vtkSkinWeightColoring read the skeleton and the influences with
+# the Filters module's exported bridge (Filters/ArmatureSkeletonIO.h, ArmatureInfluenceIO.h),
+# and the mapper builds its palette with the core, which the Filters library keeps hidden: the
+# core's objects are compiled in here too, as in Filters (GLM stays private: no wrapped header
+# includes it).
 vtk_module_add_module(Armature::Rendering
   CLASSES ${classes}
   SOURCES $<TARGET_OBJECTS:ArmatureCore>)
