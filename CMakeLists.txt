@@ -70,6 +70,7 @@ endif()
 include(cmake/ArmaturePackage.cmake)
 include(cmake/ArmatureParaView.cmake)
 
+add_subdirectory(Tools/armature)
 add_subdirectory(Examples)
 if(BUILD_TESTING)
   add_subdirectory(Testing)

@@ -1,4 +1,3 @@
-add_subdirectory(CommandLine)
 add_subdirectory(SeedArmData)
 add_subdirectory(Benchmark)
 add_subdirectory(BVHPlayback)

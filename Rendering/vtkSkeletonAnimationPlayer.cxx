@@ -7,6 +7,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkAssembly.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkGenericMovieWriter.h"
 #include "vtkInformation.h"
@@ -195,6 +196,25 @@ void vtkSkeletonAnimationPlayer::SetRendererTime(vtkRenderer* renderer, double t
   {
     vtkSkeletonAnimationPlayer::SetPropTime(prop, time);
   }
+}
+
+void vtkSkeletonAnimationPlayer::FrameCharacter(vtkRenderer* renderer,
+  const double bounds[6],
+  double zoom)
+{
+  if (!renderer || !bounds)
+  {
+    return;
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(0, 0, 1);
+  camera->SetViewUp(0, 1, 0);
+  camera->Azimuth(25);
+  camera->Elevation(12);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCamera(bounds);
+  camera->Zoom(zoom);
 }
 
 bool vtkSkeletonAnimationPlayer::UpdateTimeInformation()

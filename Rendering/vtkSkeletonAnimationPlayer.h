@@ -138,6 +138,13 @@ public:
   static void SetRendererTime(vtkRenderer* renderer, double time);
 
   /**
+   * Points the renderer's camera at `bounds` from the front (+z, y up: the way glTF
+   * characters face), a little from the right and above, as animation tools open a scene,
+   * then zooms by `zoom`.
+   */
+  static void FrameCharacter(vtkRenderer* renderer, const double bounds[6], double zoom = 0.95);
+
+  /**
    * Writes the window's current picture as PNG. Returns false with an error on failure.
    */
   bool WriteImage(const char* fileName);

@@ -4,6 +4,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
+#include "vtkGLTFCharacterReader.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -242,6 +243,38 @@ void vtkSkeletonGlyphFilter::GetHiddenJoints(vtkIdList* joints)
   {
     joints->InsertNextId(j);
   }
+}
+
+void vtkSkeletonGlyphFilter::HideNonSkinJoints(vtkGLTFCharacterReader* reader)
+{
+  if (!reader)
+  {
+    return;
+  }
+  reader->Update(1);
+  const vtkIdType joints = reader->GetSkeletonOutput()->GetNumberOfPoints();
+  std::vector<char> used(static_cast<std::size_t>(joints), 0);
+  vtkNew<vtkIdList> skinJoints;
+  for (int s = 0; s < reader->GetNumberOfSkins(); ++s)
+  {
+    reader->GetSkinJoints(s, skinJoints);
+    for (vtkIdType i = 0; i < skinJoints->GetNumberOfIds(); ++i)
+    {
+      if (skinJoints->GetId(i) >= 0 && skinJoints->GetId(i) < joints)
+      {
+        used[static_cast<std::size_t>(skinJoints->GetId(i))] = 1;
+      }
+    }
+  }
+  vtkNew<vtkIdList> hidden;
+  for (vtkIdType j = 0; j < joints; ++j)
+  {
+    if (!used[static_cast<std::size_t>(j)])
+    {
+      hidden->InsertNextId(j);
+    }
+  }
+  this->SetHiddenJoints(hidden);
 }
 
 int vtkSkeletonGlyphFilter::RequestData(vtkInformation*,

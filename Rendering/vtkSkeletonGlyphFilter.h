@@ -39,6 +39,7 @@
 
 #include <vector> // For the hidden joints
 
+class vtkGLTFCharacterReader;
 class vtkIdList;
 
 class VTKARMATURERENDERING_EXPORT vtkSkeletonGlyphFilter : public vtkPolyDataAlgorithm
@@ -111,6 +112,13 @@ public:
   void SetHiddenJoints(vtkIdList* joints);
   void GetHiddenJoints(vtkIdList* joints);
   ///@}
+
+  /**
+   * Hides the joints that no skin of `reader` uses (the "Armature", "Z_UP"... nodes the reader
+   * keeps for their transforms), so that no bone is drawn from the scene origin to the hips.
+   * Updates the reader's skeleton output. Does nothing without a reader.
+   */
+  void HideNonSkinJoints(vtkGLTFCharacterReader* reader);
 
   ///@{
   /**

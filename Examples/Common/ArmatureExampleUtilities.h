@@ -154,51 +154,6 @@ inline int RunExample(const char* name,
   return 0;
 }
 
-/// Hides the joints of a glTF skeleton that no skin uses (the "Armature", "Z_UP"... nodes the
-/// reader keeps for their transforms), so no bone is drawn from the scene origin to the hips.
-inline void HideNonSkinJoints(vtkGLTFCharacterReader* reader, vtkSkeletonGlyphFilter* glyphs)
-{
-  reader->Update(1);
-  const vtkIdType joints = reader->GetSkeletonOutput()->GetNumberOfPoints();
-  std::vector<char> used(static_cast<std::size_t>(joints), 0);
-  vtkNew<vtkIdList> skinJoints;
-  for (int s = 0; s < reader->GetNumberOfSkins(); ++s)
-  {
-    reader->GetSkinJoints(s, skinJoints);
-    for (vtkIdType i = 0; i < skinJoints->GetNumberOfIds(); ++i)
-    {
-      if (skinJoints->GetId(i) >= 0 && skinJoints->GetId(i) < joints)
-      {
-        used[static_cast<std::size_t>(skinJoints->GetId(i))] = 1;
-      }
-    }
-  }
-  vtkNew<vtkIdList> hidden;
-  for (vtkIdType j = 0; j < joints; ++j)
-  {
-    if (!used[static_cast<std::size_t>(j)])
-    {
-      hidden->InsertNextId(j);
-    }
-  }
-  glyphs->SetHiddenJoints(hidden);
-}
-
-/// Points the camera at `bounds` from the front (+z, y up: the way glTF characters face), a
-/// little from the right and above, as animation tools open a scene.
-inline void FrameCharacter(vtkRenderer* renderer, const double bounds[6], double zoom = 0.95)
-{
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetPosition(0, 0, 1);
-  camera->SetViewUp(0, 1, 0);
-  camera->Azimuth(25);
-  camera->Elevation(12);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCamera(bounds);
-  camera->Zoom(zoom);
-}
-
 } // namespace example
 } // namespace armature
 

@@ -65,7 +65,7 @@ int main(int argc, char* argv[])
   // The skeleton straight from the reader's port 1; the nodes no skin uses are not drawn.
   vtkNew<vtkSkeletonRepresentation> skeleton;
   skeleton->SetInputConnection(reader->GetOutputPort(1));
-  armature::example::HideNonSkinJoints(reader, skeleton->GetGlyphFilter());
+  skeleton->GetGlyphFilter()->HideNonSkinJoints(reader);
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.12, 0.13, 0.15);
@@ -82,7 +82,7 @@ int main(int argc, char* argv[])
   skinning->Update();
   double bounds[6];
   vtkCompositeDataSet::SafeDownCast(skinning->GetOutputDataObject(0))->GetBounds(bounds);
-  armature::example::FrameCharacter(renderer, bounds);
+  vtkSkeletonAnimationPlayer::FrameCharacter(renderer, bounds);
 
   vtkNew<vtkRenderWindow> window;
   window->SetMultiSamples(0);

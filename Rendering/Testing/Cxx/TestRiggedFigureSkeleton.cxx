@@ -3,7 +3,6 @@
 // the skin, semi-transparent, over the reader's posed skeleton drawn by
 // vtkSkeletonRepresentation (the non-joint ancestor nodes hidden). Both viewports share one
 // camera, so the change of pose is all that differs.
-#include "../../../Examples/Common/ArmatureExampleUtilities.h"
 
 #include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonAnimationPlayer.h"
@@ -54,7 +53,7 @@ int TestRiggedFigureSkeleton(int argc, char* argv[])
     skin->GetProperty()->BackfaceCullingOn();
     vtkNew<vtkSkeletonRepresentation> skeleton;
     skeleton->SetInputConnection(reader->GetOutputPort(1));
-    armature::example::HideNonSkinJoints(reader, skeleton->GetGlyphFilter());
+    skeleton->GetGlyphFilter()->HideNonSkinJoints(reader);
 
     vtkNew<vtkRenderer> renderer;
     renderer->SetViewport(0.5 * i, 0, 0.5 * (i + 1), 1);
@@ -69,7 +68,7 @@ int TestRiggedFigureSkeleton(int argc, char* argv[])
       skinning->UpdateTimeStep(times[i]);
       double bounds[6];
       vtkCompositeDataSet::SafeDownCast(skinning->GetOutputDataObject(0))->GetBounds(bounds);
-      armature::example::FrameCharacter(renderer, bounds, 0.92);
+      vtkSkeletonAnimationPlayer::FrameCharacter(renderer, bounds, 0.92);
       camera = renderer->GetActiveCamera();
     }
     else

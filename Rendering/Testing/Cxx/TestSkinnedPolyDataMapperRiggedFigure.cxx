@@ -7,7 +7,6 @@
 // baseline of the GPU image.
 #include "ArmatureGPUSkinningTest.h"
 
-#include "../../../Examples/Common/ArmatureExampleUtilities.h"
 
 #include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonAnimationPlayer.h"
@@ -98,7 +97,7 @@ int TestSkinnedPolyDataMapperRiggedFigure(int argc, char* argv[])
         skinning->UpdateTimeStep(times[i]);
         double bounds[6];
         vtkCompositeDataSet::SafeDownCast(skinning->GetOutputDataObject(0))->GetBounds(bounds);
-        armature::example::FrameCharacter(renderer, bounds, 0.85);
+        vtkSkeletonAnimationPlayer::FrameCharacter(renderer, bounds, 0.85);
         camera = renderer->GetActiveCamera();
       }
       else

@@ -1,4 +1,5 @@
-# The `armature` command-line tool: info, skin (and later pose, ik, render).
+# The `armature` command-line tool (info, skin, pose, ik, render), installed to bin/. A product,
+# not an example: it uses the Armature libraries only, never the examples' headers.
 add_executable(armature
   armature.cxx
   ArmatureCommands.cxx
@@ -15,7 +16,6 @@ install(TARGETS armature RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # `armature render`: off-screen pictures, frames and movies through Armature::Rendering.
 target_sources(armature PRIVATE ArmatureRender.cxx)
-target_include_directories(armature PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")
 target_link_libraries(armature PRIVATE
   Armature::Rendering
   VTK::FiltersGeometry VTK::IOImage VTK::InteractionStyle VTK::RenderingCore
@@ -61,6 +61,12 @@ if(BUILD_TESTING)
   add_test(NAME Armature.CLI.RenderUsage COMMAND armature render --time 1)
   set_tests_properties(Armature.CLI.RenderUsage PROPERTIES
     PASS_REGULAR_EXPRESSION "error: nothing to write")
+  # An empty ARMATURE_DEFAULT_CHARACTER stands for a tree without the bundled character.
+  add_test(NAME Armature.CLI.RenderNoCharacter
+    COMMAND armature render -o "${_render_out}/none.png")
+  set_tests_properties(Armature.CLI.RenderNoCharacter PROPERTIES
+    ENVIRONMENT "ARMATURE_DEFAULT_CHARACTER="
+    PASS_REGULAR_EXPRESSION "armature render: error: no file given and the bundled character")
   add_test(NAME Armature.CLI.RenderBadJoint
     COMMAND armature render --weights no_such_joint -o "${_render_out}/bad.png")
   set_tests_properties(Armature.CLI.RenderBadJoint PROPERTIES

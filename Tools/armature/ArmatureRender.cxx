@@ -2,8 +2,6 @@
 // time of its clip or for every frame (PNG files, or an Ogg Theora movie where VTK has one).
 #include "ArmatureCLIUtilities.h"
 #include "ArmatureCommands.h"
-#include "ArmatureExampleUtilities.h"
-#include "ArmatureSeedArm.h"
 
 #include "vtkSkeletonAnimationPlayer.h"
 #include "vtkSkeletonGlyphFilter.h"
@@ -71,7 +69,6 @@ struct Scene
   int BindMeshPort = 0;
   vtkSmartPointer<vtkAlgorithm> SkeletonSource;
   int SkeletonPort = 0;
-  double LeafBoneLength = 0.5;
   vtkSmartPointer<vtkGLTFCharacterReader> Reader; ///< glTF input: hide the non-skin nodes
   std::vector<vtkSmartPointer<vtkObject>> Keep; ///< upstream objects kept alive
 };
@@ -100,24 +97,6 @@ std::string DefaultCharacter()
   return std::string();
 }
 
-/// The seed's arm, built in code: the fallback when no character file is available.
-void SeedArm(Scene& scene)
-{
-  auto skeleton = example::MakeArmSkeleton();
-  auto animation = example::MakeArmAnimation(skeleton->GetOutputPort());
-  auto skinning = vtkSmartPointer<vtkSkinningFilter>::New();
-  skinning->SetInputData(example::MakeArmMesh(true));
-  skinning->SetSkeletonConnection(animation->GetOutputPort());
-  scene.Description = "the seed arm";
-  scene.TimeSource = animation;
-  scene.MeshSource = skinning;
-  scene.Skinning = skinning;
-  scene.BindMesh = skinning->GetInputAlgorithm(0, 0);
-  scene.SkeletonSource = animation;
-  scene.LeafBoneLength = example::ArmLeafBoneLength;
-  scene.Keep.push_back(skeleton);
-}
-
 bool IsIndex(const std::string& s)
 {
   return !s.empty() &&
@@ -130,11 +109,11 @@ std::string LoadScene(const std::vector<std::string>& files,
   Scene& scene,
   ErrorCapture& errors)
 {
-  std::string file = files.empty() ? DefaultCharacter() : files[0];
-  if (files.empty() && file.empty())
+  const std::string file = files.empty() ? DefaultCharacter() : files[0];
+  if (file.empty())
   {
-    SeedArm(scene);
-    return std::string();
+    return "no file given and the bundled character (RiggedFigure.gltf) was not found: give a "
+           "FILE, or set ARMATURE_DEFAULT_CHARACTER";
   }
   if (!vtksys::SystemTools::FileExists(file, true))
   {
@@ -440,7 +419,6 @@ int Render(int argc, char** argv)
   if (drawSkeleton)
   {
     skeleton->SetInputConnection(scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
-    skeleton->GetGlyphFilter()->SetLeafBoneLength(scene.LeafBoneLength);
     skeleton->SetLabelVisibility(args.Has("--labels"));
     if (scene.Reader)
     {
@@ -449,7 +427,7 @@ int Render(int argc, char** argv)
       {
         return Fail("render", errors.Message("cannot read the input"));
       }
-      example::HideNonSkinJoints(scene.Reader, skeleton->GetGlyphFilter());
+      skeleton->GetGlyphFilter()->HideNonSkinJoints(scene.Reader);
     }
     errors.Watch(skeleton->GetGlyphFilter());
     renderer->AddViewProp(skeleton);
@@ -516,7 +494,7 @@ int Render(int argc, char** argv)
   }
   double bounds[6];
   box.GetBounds(bounds);
-  example::FrameCharacter(renderer, bounds, 0.95);
+  vtkSkeletonAnimationPlayer::FrameCharacter(renderer, bounds, 0.95);
   if (weights)
   {
     // The legend takes the right of the picture: draw the character left of centre.
