@@ -35,3 +35,11 @@ target_link_libraries(TestArmatureRenderCLI PRIVATE
   Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::IOXML)
 add_test(NAME Armature.CLI.RenderGPUAndMethod
   COMMAND TestArmatureRenderCLI $<TARGET_FILE:armature> "${CMAKE_CURRENT_BINARY_DIR}/cli-render-temp")
+# The conventions of every command: --help, exit codes, times outside the clip, no display,
+# numbers and JSON, stderr free of VTK's raw output.
+add_executable(TestArmatureCLIConventions TestArmatureCLIConventions.cxx)
+target_link_libraries(TestArmatureCLIConventions PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.Conventions
+  COMMAND TestArmatureCLIConventions $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-conventions-temp")

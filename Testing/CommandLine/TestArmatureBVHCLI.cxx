@@ -104,7 +104,8 @@ int main(int argc, char* argv[])
     "  [0] Hips  offset (0, 0, 0)  Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"));
   ARMATURE_CHECK(
     Contains(r.Out, "              [6] LeftToeBase_End  offset (0, 0, 1.11249)  End Site\n"));
-  ARMATURE_CHECK(Contains(r.Out, "time range: 0 to 2.8583219"));
+  ARMATURE_CHECK(Contains(r.Out, "duration 2.85832 s\n")); // for people: 6 significant digits
+  ARMATURE_CHECK(Contains(r.Out, "time range: 0 to 2.85832\n"));
   r = Run("info \"" + walk + "\" --json");
   ARMATURE_CHECK(r.Code == 0);
   ARMATURE_CHECK(Contains(r.Out, "{\"type\": \"bvh\", \"file\": "));
@@ -170,7 +171,7 @@ int main(int argc, char* argv[])
   // Outside the take: a warning, the nearest end.
   r = Run("pose \"" + walk + "\" --time 9 --skeleton-out \"" + Dir + "/bvh-late.vtp\"");
   ARMATURE_CHECK(r.Code == 0);
-  ARMATURE_CHECK(Contains(r.Err, "warning: time 9 is outside the take (0 to 2.8583219 s)"));
+  ARMATURE_CHECK(Contains(r.Err, "warning: time 9 is outside the clip (0 to 2.85832 s): the pose at 2.85832 s is held"));
 
   // --- Bad input: exit 1 with the reader's message; usage errors exit 2.
   const std::string bad = Dir + "/bvh-bad.bvh";
@@ -191,13 +192,13 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(r.Code == 1);
   ARMATURE_CHECK(Contains(r.Err, "cannot open BVH file"));
   r = Run("pose \"" + walk + "\" --time soon --skeleton-out \"" + Dir + "/bvh-never.vtp\"");
-  ARMATURE_CHECK(r.Code == 1);
+  ARMATURE_CHECK(r.Code == 2);
   ARMATURE_CHECK(Contains(r.Err, "--time expects a finite number, got 'soon'"));
   r = Run("pose \"" + walk + "\" --up x --skeleton-out \"" + Dir + "/bvh-never.vtp\"");
-  ARMATURE_CHECK(r.Code == 1);
+  ARMATURE_CHECK(r.Code == 2);
   ARMATURE_CHECK(Contains(r.Err, "--up expects y or z, got 'x'"));
   r = Run("pose \"" + walk + "\" --scale -1 --skeleton-out \"" + Dir + "/bvh-never.vtp\"");
-  ARMATURE_CHECK(r.Code == 1);
+  ARMATURE_CHECK(r.Code == 2);
   ARMATURE_CHECK(Contains(r.Err, "--scale must be positive"));
   r = Run("pose \"" + walk + "\" --skeleton-out \"" + Dir + "/bvh-never.obj\"");
   ARMATURE_CHECK(r.Code == 1);

@@ -205,7 +205,7 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(r.Code == 1);
   ARMATURE_CHECK(Contains(r.Err, "JointName"));
   r = Run("skin \"" + armMeshFile + "\" \"" + clipFile + "\" -o \"" + Dir + "/never.vtp\" --time abc");
-  ARMATURE_CHECK(r.Code == 1);
+  ARMATURE_CHECK(r.Code == 2); // a usage error, as in every command
   ARMATURE_CHECK(Contains(r.Err, "--time expects a finite number"));
   r = Run("skin \"" + armMeshFile + "\"");
   ARMATURE_CHECK(r.Code == 2);

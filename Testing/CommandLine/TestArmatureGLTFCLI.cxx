@@ -314,7 +314,7 @@ int main(int argc, char* argv[])
   r = Run("pose " + Q(figure) + " --clip 4 -o " + Q(mesh));
   ARMATURE_CHECK(r.Code == 1 && Contains(r.Err, "--clip 4: "));
   r = Run("pose " + Q(figure) + " --time soon -o " + Q(mesh));
-  ARMATURE_CHECK(r.Code == 1 && Contains(r.Err, "--time expects a finite number, got 'soon'"));
+  ARMATURE_CHECK(r.Code == 2 && Contains(r.Err, "--time expects a finite number, got 'soon'"));
   r = Run("pose " + Q(figure) + " -o " + Q(Dir + "/out.obj"));
   ARMATURE_CHECK(r.Code == 1 && Contains(r.Err, "unsupported output file type '.obj'"));
   r = Run("pose " + Q(Dir + "/missing.gltf") + " -o " + Q(mesh));

@@ -11,7 +11,6 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
-#include <charconv>
 #include <iostream>
 #include <sstream>
 #include <vector>
@@ -23,37 +22,6 @@ namespace cli
 
 namespace
 {
-
-// Shortest text that reads back as the same double.
-std::string Number(double v)
-{
-  char buffer[64];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v + 0.0); // no "-0"
-  return std::string(buffer, r.ptr);
-}
-
-void PrintJsonString(std::ostream& os, const std::string& s)
-{
-  static const char hex[] = "0123456789abcdef";
-  os << '"';
-  for (const char c : s)
-  {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\')
-    {
-      os << '\\' << c;
-    }
-    else if (u < 0x20)
-    {
-      os << "\\u00" << hex[u >> 4] << hex[u & 15];
-    }
-    else
-    {
-      os << c;
-    }
-  }
-  os << '"';
-}
 
 std::vector<std::string> Split(const std::string& s)
 {
@@ -91,7 +59,7 @@ bool IsBVHFile(const std::string& path)
 
 const char* BVHPoseUsage()
 {
-  return "armature pose FILE.bvh --skeleton-out S.vtp [--time T] [--scale S] [--up y|z] "
+  return "pose FILE.bvh --skeleton-out S.vtp [--time T] [--scale S] [--up y|z] "
          "[--nearest]";
 }
 
@@ -123,23 +91,20 @@ int BVHInfo(const std::string& file, bool json)
 
   if (json)
   {
-    std::cout << "{\"type\": \"bvh\", \"file\": ";
-    PrintJsonString(std::cout, file);
-    std::cout << ", \"joints\": [";
+    std::cout << "{\"type\": \"bvh\", \"file\": " << JsonString(file) << ", \"joints\": [";
     for (int j = 0; j < n; ++j)
     {
       double o[3];
       reader->GetJointOffset(j, o);
-      std::cout << (j ? ", " : "") << "{\"index\": " << j << ", \"name\": ";
-      PrintJsonString(std::cout, reader->GetJointName(j));
-      std::cout << ", \"parent\": " << reader->GetJointParent(j)
+      std::cout << (j ? ", " : "") << "{\"index\": " << j
+                << ", \"name\": " << JsonString(reader->GetJointName(j)) << ", \"parent\": " << reader->GetJointParent(j)
                 << ", \"end_site\": " << (reader->GetJointIsEndSite(j) ? "true" : "false")
-                << ", \"offset\": [" << Number(o[0]) << ", " << Number(o[1]) << ", " << Number(o[2])
+                << ", \"offset\": [" << JsonNumber(o[0]) << ", " << JsonNumber(o[1]) << ", " << JsonNumber(o[2])
                 << "], \"channels\": [";
       const std::vector<std::string> channels = Split(reader->GetJointChannels(j));
       for (std::size_t c = 0; c < channels.size(); ++c)
       {
-        std::cout << (c ? ", " : "") << "\"" << channels[c] << "\"";
+        std::cout << (c ? ", " : "") << JsonString(channels[c]);
       }
       std::cout << "]}";
     }
@@ -151,10 +116,10 @@ int BVHInfo(const std::string& file, bool json)
     std::cout << "], \"end_sites\": " << endSites
               << ", \"channels\": " << reader->GetNumberOfChannels()
               << ", \"frames\": " << reader->GetNumberOfFrames()
-              << ", \"frame_time\": " << Number(frameTime)
-              << ", \"frames_per_second\": " << Number(1.0 / frameTime)
-              << ", \"duration\": " << Number(duration) << ", \"time_range\": [0, "
-              << Number(duration) << "]}\n";
+              << ", \"frame_time\": " << JsonNumber(frameTime)
+              << ", \"frames_per_second\": " << JsonNumber(1.0 / frameTime)
+              << ", \"duration\": " << JsonNumber(duration) << ", \"time_range\": [0, "
+              << JsonNumber(duration) << "]}\n";
     return 0;
   }
 
@@ -162,15 +127,15 @@ int BVHInfo(const std::string& file, bool json)
             << endSites << " End Sites), " << roots.size()
             << (roots.size() == 1 ? " root, " : " roots, ") << reader->GetNumberOfChannels()
             << " channels\n";
-  std::cout << "frames: " << reader->GetNumberOfFrames() << ", frame time " << Number(frameTime)
-            << " s (" << 1.0 / frameTime << " fps), duration " << Number(duration) << " s\n";
+  std::cout << "frames: " << reader->GetNumberOfFrames() << ", frame time " << HumanNumber(frameTime)
+            << " s (" << HumanNumber(1.0 / frameTime) << " fps), duration " << HumanNumber(duration) << " s\n";
   for (int j = 0; j < n; ++j)
   {
     double o[3];
     reader->GetJointOffset(j, o);
     std::cout << "  " << std::string(2 * static_cast<std::size_t>(std::min(depth[j], 40)), ' ')
-              << "[" << j << "] " << reader->GetJointName(j) << "  offset (" << Number(o[0]) << ", "
-              << Number(o[1]) << ", " << Number(o[2]) << ")  ";
+              << "[" << j << "] " << reader->GetJointName(j) << "  offset (" << HumanNumber(o[0]) << ", "
+              << HumanNumber(o[1]) << ", " << HumanNumber(o[2]) << ")  ";
     if (reader->GetJointIsEndSite(j))
     {
       std::cout << "End Site\n";
@@ -180,43 +145,41 @@ int BVHInfo(const std::string& file, bool json)
       std::cout << reader->GetJointChannels(j) << "\n";
     }
   }
-  std::cout << "time range: 0 to " << Number(duration) << "\n";
+  std::cout << "time range: 0 to " << HumanNumber(duration) << "\n";
   return 0;
 }
 
 int BVHPose(int argc, char** argv)
 {
   Arguments args;
-  const std::string usageError =
+  std::string error =
     args.Parse(argc, argv, { "--time", "--skeleton-out", "--scale", "--up" }, { "--nearest" });
-  if (!usageError.empty() || args.Positional.size() != 1 || !args.Has("--skeleton-out") ||
-    !IsBVHFile(args.Positional[0]))
+  if (args.Help)
   {
-    std::cerr << "usage: " << BVHPoseUsage() << "\n";
-    if (!usageError.empty())
-    {
-      std::cerr << "armature pose: error: " << usageError << "\n";
-    }
-    else if (!args.Has("--skeleton-out"))
-    {
-      std::cerr << "armature pose: error: --skeleton-out is required\n";
-    }
-    return 2;
+    return PrintUsage(BVHPoseUsage());
   }
-  std::string error;
-  double time = 0.0;
-  if (args.Has("--time") && !args.GetNumber("--time", time, error))
+  if (error.empty() && (args.Positional.size() != 1 || !IsBVHFile(args.Positional[0])))
   {
-    return Fail("pose", error);
+    error = "expected one input file (.bvh)";
+  }
+  if (error.empty() && !args.Has("--skeleton-out"))
+  {
+    error = "--skeleton-out is required";
+  }
+  double time = 0.0;
+  if (error.empty() && args.Has("--time"))
+  {
+    args.GetNumber("--time", time, error);
   }
   double scale = 1.0;
-  if (args.Has("--scale") && !args.GetNumber("--scale", scale, error))
+  if (error.empty() && args.Has("--scale") && args.GetNumber("--scale", scale, error) &&
+    !(scale > 0.0))
   {
-    return Fail("pose", error);
+    error = "--scale must be positive, got " + args.Get("--scale");
   }
-  if (!(scale > 0.0))
+  if (!error.empty())
   {
-    return Fail("pose", "--scale must be positive, got " + args.Get("--scale"));
+    return UsageError("pose", BVHPoseUsage(), error);
   }
   std::string up = args.Get("--up", "y");
   std::transform(up.begin(),
@@ -225,7 +188,7 @@ int BVHPose(int argc, char** argv)
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (up != "y" && up != "z")
   {
-    return Fail("pose", "--up expects y or z, got '" + args.Get("--up") + "'");
+    return UsageError("pose", BVHPoseUsage(), "--up expects y or z, got '" + args.Get("--up") + "'");
   }
   const std::string out = args.Get("--skeleton-out");
   if (Extension(out) != ".vtp")
@@ -243,12 +206,8 @@ int BVHPose(int argc, char** argv)
   {
     return code;
   }
-  const double duration = reader->GetDuration();
-  if (time < 0.0 || time > duration)
-  {
-    std::cerr << "armature pose: warning: time " << Number(time) << " is outside the take (0 to "
-              << Number(duration) << " s); the nearest end is used\n";
-  }
+  const double take[2] = { 0.0, reader->GetDuration() };
+  CheckClipTime("pose", time, take);
   ErrorCapture errors;
   errors.Watch(reader);
   if (!reader->UpdateTimeStep(time) || errors.Failed())

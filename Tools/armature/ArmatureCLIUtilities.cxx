@@ -1,16 +1,24 @@
 #include "ArmatureCLIUtilities.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkExecutive.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkLogger.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkSkinningFilter.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLDataSetWriter.h"
@@ -24,13 +32,50 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <iostream>
 #include <limits>
+#include <locale>
+#include <sstream>
 
 namespace armature
 {
 namespace cli
 {
+
+namespace
+{
+/// A VTK message without its "ERROR: In file, line N\nvtkClass (0x...): " preamble and its
+/// trailing newlines; "" for the executive's echo of an error already reported.
+std::string CleanVTKMessage(std::string message)
+{
+  const bool preamble = (message.compare(0, 10, "ERROR: In ") == 0 ||
+                          message.compare(0, 12, "Warning: In ") == 0 ||
+                          message.compare(0, 19, "Generic Warning: In") == 0) &&
+    message.find('\n') != std::string::npos;
+  if (preamble)
+  {
+    message = message.substr(message.find('\n') + 1);
+  }
+  const std::size_t prefix = message.find("): ");
+  if (prefix < 80) // npos when absent
+  {
+    message = message.substr(prefix + 3);
+  }
+  if (message.find("returned failure for request") != std::string::npos)
+  {
+    return std::string();
+  }
+  while (!message.empty() &&
+    (message.back() == '\n' || message.back() == ' ' || message.back() == '\r'))
+  {
+    message.pop_back();
+  }
+  return message;
+}
+} // namespace
 
 class ErrorCapture::Observer : public vtkCommand
 {
@@ -43,26 +88,11 @@ public:
     {
       return;
     }
-    std::string message = static_cast<const char*>(callData);
-    // Drop VTK's "ERROR: In file, line N\nvtkClass (0x...): " prefix and trailing newlines.
-    if (message.compare(0, 10, "ERROR: In ") == 0 && message.find('\n') != std::string::npos)
+    const std::string message = CleanVTKMessage(static_cast<const char*>(callData));
+    if (!message.empty())
     {
-      message = message.substr(message.find('\n') + 1);
+      this->Errors->push_back(message);
     }
-    const std::size_t prefix = message.find("): ");
-    if (prefix < 80) // npos when absent
-    {
-      message = message.substr(prefix + 3);
-    }
-    if (message.find("returned failure for request") != std::string::npos)
-    {
-      return; // the executive's echo of an error already captured
-    }
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-    {
-      message.pop_back();
-    }
-    this->Errors->push_back(message);
   }
 };
 
@@ -96,6 +126,170 @@ std::string ErrorCapture::Message(const std::string& fallback) const
     all += (all.empty() ? "" : "; ") + e;
   }
   return all;
+}
+
+std::string JsonNumber(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null"; // JSON has no NaN or infinity
+  }
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), value + 0.0); // + 0.0: no "-0"
+  return std::string(buffer, r.ptr);
+}
+
+std::string HumanNumber(double value)
+{
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os.precision(6);
+  os << value + 0.0;
+  return os.str();
+}
+
+std::string JsonString(const std::string& text)
+{
+  static const char hex[] = "0123456789abcdef";
+  std::string out = "\"";
+  for (const char c : text)
+  {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\')
+    {
+      out += '\\';
+      out += c;
+    }
+    else if (u < 0x20)
+    {
+      out += "\\u00";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    }
+    else
+    {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+vtkSmartPointer<vtkPolyData> AppendBlocks(vtkMultiBlockDataSet* blocks)
+{
+  vtkNew<vtkAppendPolyData> append;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(blocks->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+    {
+      append->AddInputData(pd);
+    }
+  }
+  append->Update();
+  vtkSmartPointer<vtkPolyData> out = append->GetOutput();
+  return out;
+}
+
+std::string CheckClipTime(const std::string& command, double time, const double range[2])
+{
+  if (!(time < range[0] || time > range[1]))
+  {
+    return std::string();
+  }
+  const std::string held = HumanNumber(time < range[0] ? range[0] : range[1]);
+  std::cerr << "armature " << command << ": warning: time " << HumanNumber(time)
+            << " is outside the clip (" << HumanNumber(range[0]) << " to " << HumanNumber(range[1])
+            << " s): the pose at " << held << " s is held\n";
+  return ", held at " + held;
+}
+
+std::string CheckClipTime(const std::string& command, double time, vtkInformation* info)
+{
+  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()))
+  {
+    return std::string();
+  }
+  double range[2];
+  info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range);
+  return CheckClipTime(command, time, range);
+}
+
+namespace
+{
+/// The command that RouteVTKMessages reports for; a plain array so that it outlives every
+/// static destructor that might still log.
+char RoutedCommand[32] = "";
+
+/// The last message the logger reported: VTK 9.1 hands each vtkErrorMacro/vtkWarningMacro
+/// message to the logger and then to the output window, and the tool prints it once.
+std::string LastLogged;
+
+void ReportVTK(const char* kind, const char* text, bool logged)
+{
+  const std::string message = CleanVTKMessage(text ? text : "");
+  if (message.empty())
+  {
+    return;
+  }
+  if (!logged && message == LastLogged)
+  {
+    LastLogged.clear();
+    return;
+  }
+  LastLogged = logged ? message : std::string();
+  std::cerr << "armature " << RoutedCommand << ": " << kind << ": " << message << "\n";
+}
+
+/// VTK's output window for the tool: one "armature <command>: error|warning: ..." line each.
+class CLIOutputWindow : public vtkOutputWindow
+{
+public:
+  static CLIOutputWindow* New();
+  vtkTypeMacro(CLIOutputWindow, vtkOutputWindow);
+
+  void DisplayText(const char* text) override { ReportVTK("warning", text, false); }
+  void DisplayErrorText(const char* text) override { ReportVTK("error", text, false); }
+  void DisplayWarningText(const char* text) override { ReportVTK("warning", text, false); }
+  void DisplayGenericWarningText(const char* text) override
+  {
+    ReportVTK("warning", text, false);
+  }
+  void DisplayDebugText(const char*) override {}
+
+protected:
+  CLIOutputWindow() = default;
+  ~CLIOutputWindow() override = default;
+
+private:
+  CLIOutputWindow(const CLIOutputWindow&) = delete;
+  void operator=(const CLIOutputWindow&) = delete;
+};
+vtkStandardNewMacro(CLIOutputWindow);
+
+/// vtkLogger's callback: warnings and errors as the tool's own lines, the rest dropped.
+void LogToCLI(void*, const vtkLogger::Message& message)
+{
+  if (message.verbosity <= vtkLogger::VERBOSITY_ERROR)
+  {
+    ReportVTK("error", message.message, true);
+  }
+  else if (message.verbosity == vtkLogger::VERBOSITY_WARNING)
+  {
+    ReportVTK("warning", message.message, true);
+  }
+}
+} // namespace
+
+void RouteVTKMessages(const std::string& command)
+{
+  std::snprintf(RoutedCommand, sizeof(RoutedCommand), "%s", command.c_str());
+  vtkNew<CLIOutputWindow> window;
+  vtkOutputWindow::SetInstance(window);
+  // The logger writes to stderr itself (with preambles and ANSI colours): silence that and
+  // take its warnings and errors through the same reporting instead.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkLogger::AddCallback("armature", LogToCLI, nullptr, vtkLogger::VERBOSITY_WARNING);
 }
 
 std::string Extension(const std::string& path)

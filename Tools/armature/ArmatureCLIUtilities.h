@@ -1,4 +1,5 @@
-// Helpers shared by the `armature` subcommands: error capture, file I/O, summaries.
+// Helpers shared by the `armature` subcommands: error capture, file I/O, summaries, and the
+// one way the tool writes numbers and JSON strings.
 #ifndef ArmatureCLIUtilities_h
 #define ArmatureCLIUtilities_h
 
@@ -10,8 +11,11 @@
 
 class vtkDataObject;
 class vtkFieldData;
+class vtkInformation;
+class vtkMultiBlockDataSet;
 class vtkObject;
 class vtkPointSet;
+class vtkPolyData;
 
 namespace armature
 {
@@ -35,6 +39,36 @@ private:
   vtkSmartPointer<vtkCommand> Command;
   std::vector<std::string> Errors;
 };
+
+/// A number for JSON: the shortest text that reads back as the same double (full precision);
+/// -0 is written 0, NaN and infinities null.
+std::string JsonNumber(double value);
+
+/// A number for people: at most 6 significant digits (4.1329199999999995 -> 4.13292), in the
+/// classic locale; -0 is written 0.
+std::string HumanNumber(double value);
+
+/// `text` as a JSON string literal: quoted, with quotes, backslashes and control characters
+/// escaped.
+std::string JsonString(const std::string& text);
+
+/// The polydata blocks of a multiblock (a skinned glTF character's primitives) appended into
+/// one polydata, in block order.
+vtkSmartPointer<vtkPolyData> AppendBlocks(vtkMultiBlockDataSet* blocks);
+
+/// Where `time` lies outside `range` (a clip's start and end), warns on stderr ("armature
+/// <command>: warning: time 99 is outside the clip (0 to 1.25 s): the pose at 1.25 s is held",
+/// as glTF samplers hold their first and last keys) and returns the note for the command's own
+/// report (", held at 1.25"); returns "" inside the range.
+std::string CheckClipTime(const std::string& command, double time, const double range[2]);
+
+/// CheckClipTime with the TIME_RANGE of a pipeline output's information; "" without one.
+std::string CheckClipTime(const std::string& command, double time, vtkInformation* info);
+
+/// Routes what VTK reports outside the observed objects (its output window and its logger)
+/// through the tool's own "armature <command>: error|warning: ..." lines on stderr, without
+/// VTK's file/line preambles and colour codes; debug and informational lines are dropped.
+void RouteVTKMessages(const std::string& command);
 
 /// Lower-case extension with the dot (".vtp"), "" when none.
 std::string Extension(const std::string& path);

@@ -34,7 +34,11 @@ std::string Arguments::Parse(int argc, char** argv, const std::vector<std::strin
   for (int i = 0; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if (a.size() > 1 && a[0] == '-' && !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))
+    if (a == "-h" || a == "--help")
+    {
+      this->Help = true;
+    }
+    else if (a.size() > 1 && a[0] == '-' && !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))
     {
       if (std::find(valueOptions.begin(), valueOptions.end(), a) != valueOptions.end())
       {
@@ -89,38 +93,29 @@ int Fail(const std::string& command, const std::string& message)
   return 1;
 }
 
+int UsageError(const std::string& command, const std::string& usage, const std::string& error)
+{
+  std::cerr << "usage: armature " << usage << "\n";
+  if (!error.empty())
+  {
+    std::cerr << "armature " << command << ": error: " << error << "\n";
+  }
+  return 2;
+}
+
+int PrintUsage(const std::string& usage)
+{
+  std::cout << "usage: armature " << usage << "\n";
+  return 0;
+}
+
+void Warn(const std::string& command, const std::string& message)
+{
+  std::cerr << "armature " << command << ": warning: " << message << "\n";
+}
+
 namespace
 {
-
-void PrintJsonString(std::ostream& os, const std::string& s)
-{
-  os << '"';
-  for (const char c : s)
-  {
-    switch (c)
-    {
-      case '"':
-        os << "\\\"";
-        break;
-      case '\\':
-        os << "\\\\";
-        break;
-      case '\n':
-        os << "\\n";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20)
-        {
-          os << "\\u00" << "0123456789abcdef"[(c >> 4) & 0xf] << "0123456789abcdef"[c & 0xf];
-        }
-        else
-        {
-          os << c;
-        }
-    }
-  }
-  os << '"';
-}
 
 int SkeletonInfo(const std::string& file, bool json)
 {
@@ -164,14 +159,12 @@ int SkeletonInfo(const std::string& file, bool json)
 
   if (json)
   {
-    std::cout << "{\"type\": \"skeleton\", \"file\": ";
-    PrintJsonString(std::cout, file);
-    std::cout << ", \"joints\": [";
+    std::cout << "{\"type\": \"skeleton\", \"file\": " << JsonString(file) << ", \"joints\": [";
     for (vtkIdType j = 0; j < n; ++j)
     {
-      std::cout << (j ? ", " : "") << "{\"index\": " << j << ", \"name\": ";
-      PrintJsonString(std::cout, names->GetValue(j));
-      std::cout << ", \"parent\": " << parent[j] << "}";
+      std::cout << (j ? ", " : "") << "{\"index\": " << j
+                << ", \"name\": " << JsonString(names->GetValue(j)) << ", \"parent\": " << parent[j]
+                << "}";
     }
     std::cout << "], \"roots\": [";
     for (std::size_t r = 0; r < roots.size(); ++r)
@@ -181,15 +174,16 @@ int SkeletonInfo(const std::string& file, bool json)
     std::cout << "], \"clips\": [";
     for (std::size_t c = 0; c < clips.size(); ++c)
     {
-      std::cout << (c ? ", " : "") << "{\"name\": ";
-      PrintJsonString(std::cout, clips[c].Name);
-      std::cout << ", \"channels\": " << clips[c].Channels << ", \"keys\": " << clips[c].Keys
-                << ", \"time_range\": [" << clips[c].Start << ", " << clips[c].End << "]}";
+      std::cout << (c ? ", " : "") << "{\"name\": " << JsonString(clips[c].Name)
+                << ", \"channels\": " << clips[c].Channels << ", \"keys\": " << clips[c].Keys
+                << ", \"time_range\": [" << JsonNumber(clips[c].Start) << ", "
+                << JsonNumber(clips[c].End) << "]}";
     }
     std::cout << "]";
     if (timed)
     {
-      std::cout << ", \"time_range\": [" << range[0] << ", " << range[1] << "]";
+      std::cout << ", \"time_range\": [" << JsonNumber(range[0]) << ", " << JsonNumber(range[1])
+                << "]";
     }
     std::cout << "}\n";
     return 0;
@@ -221,12 +215,12 @@ int SkeletonInfo(const std::string& file, bool json)
   for (std::size_t c = 0; c < clips.size(); ++c)
   {
     std::cout << "clip " << c << " '" << clips[c].Name << "': " << clips[c].Channels
-              << " channels, " << clips[c].Keys << " keys, time " << clips[c].Start << " to "
-              << clips[c].End << "\n";
+              << " channels, " << clips[c].Keys << " keys, time " << HumanNumber(clips[c].Start)
+              << " to " << HumanNumber(clips[c].End) << "\n";
   }
   if (timed)
   {
-    std::cout << "time range: " << range[0] << " to " << range[1] << "\n";
+    std::cout << "time range: " << HumanNumber(range[0]) << " to " << HumanNumber(range[1]) << "\n";
   }
   return 0;
 }
@@ -242,19 +236,17 @@ int MeshInfo(const std::string& file, bool json)
   const InfluenceStatistics st = ComputeInfluenceStatistics(mesh);
   if (json)
   {
-    std::cout << "{\"type\": \"mesh\", \"file\": ";
-    PrintJsonString(std::cout, file);
-    std::cout << ", \"points\": " << mesh->GetNumberOfPoints() << ", \"cells\": "
+    std::cout << "{\"type\": \"mesh\", \"file\": " << JsonString(file) << ", \"points\": " << mesh->GetNumberOfPoints() << ", \"cells\": "
               << mesh->GetNumberOfCells() << ", \"influence_sets\": " << st.Sets
               << ", \"influences_per_vertex\": " << st.Components
               << ", \"max_nonzero_influences\": " << st.MaxNonZero
               << ", \"max_joint_index\": " << st.MaxJoint << ", \"weight_sum_range\": ["
-              << st.MinSum << ", " << st.MaxSum << "], \"zero_weight_vertices\": " << st.ZeroWeight
+              << JsonNumber(st.MinSum) << ", " << JsonNumber(st.MaxSum)
+              << "], \"zero_weight_vertices\": " << st.ZeroWeight
               << ", \"has_normals\": " << (st.HasNormals ? "true" : "false");
     if (!st.Error.empty())
     {
-      std::cout << ", \"error\": ";
-      PrintJsonString(std::cout, st.Error);
+      std::cout << ", \"error\": " << JsonString(st.Error);
     }
     std::cout << "}\n";
   }
@@ -273,7 +265,7 @@ int MeshInfo(const std::string& file, bool json)
                 << " influences per vertex), at most " << st.MaxNonZero
                 << " non-zero per vertex\n"
                 << "joint indices used: 0 to " << st.MaxJoint << "\n"
-                << "weight sums: " << st.MinSum << " to " << st.MaxSum << "\n"
+                << "weight sums: " << HumanNumber(st.MinSum) << " to " << HumanNumber(st.MaxSum) << "\n"
                 << "vertices with all-zero weights: " << st.ZeroWeight << "\n";
     }
     if (!st.Error.empty())
@@ -288,16 +280,16 @@ int MeshInfo(const std::string& file, bool json)
 
 int Info(int argc, char** argv)
 {
+  const char* const usage = "info FILE [--json]";
   Arguments args;
-  std::string error = args.Parse(argc, argv, {}, { "--json" });
+  const std::string error = args.Parse(argc, argv, {}, { "--json" });
+  if (args.Help)
+  {
+    return PrintUsage(usage);
+  }
   if (!error.empty() || args.Positional.size() != 1)
   {
-    std::cerr << "usage: armature info FILE [--json]\n";
-    if (!error.empty())
-    {
-      std::cerr << "armature info: error: " << error << "\n";
-    }
-    return 2;
+    return UsageError("info", usage, error.empty() ? "expected one input file" : error);
   }
   const std::string file = args.Positional[0];
   const bool json = args.Has("--json");
@@ -323,29 +315,37 @@ int Info(int argc, char** argv)
 
 int Skin(int argc, char** argv)
 {
+  const char* const usage = "skin MESH.vtp|.vtu SKELETON.vtp -o OUT.vtp|.vtu [--time T] "
+                            "[--no-normalize] [--method linear|dualquat]";
   Arguments args;
   std::string error =
     args.Parse(argc, argv, { "-o", "--time", "--method" }, { "--no-normalize" });
+  if (args.Help)
+  {
+    return PrintUsage(usage);
+  }
   int method = vtkSkinningFilter::LINEAR;
   if (error.empty())
   {
     ParseSkinningMethod(args.Get("--method"), method, error);
   }
-  if (!error.empty() || args.Positional.size() != 2 || !args.Has("-o"))
+  if (error.empty() && args.Positional.size() != 2)
   {
-    std::cerr << "usage: armature skin MESH.vtp|.vtu SKELETON.vtp -o OUT.vtp|.vtu [--time T] "
-                 "[--no-normalize] [--method linear|dualquat]\n";
-    if (!error.empty())
-    {
-      std::cerr << "armature skin: error: " << error << "\n";
-    }
-    return 2;
+    error = "expected a mesh and a skeleton";
+  }
+  if (error.empty() && !args.Has("-o"))
+  {
+    error = "-o OUT.vtp|.vtu is required";
   }
   double time = 0.0;
   const bool timed = args.Has("--time");
-  if (timed && !args.GetNumber("--time", time, error))
+  if (error.empty() && timed)
   {
-    return Fail("skin", error);
+    args.GetNumber("--time", time, error);
+  }
+  if (!error.empty())
+  {
+    return UsageError("skin", usage, error);
   }
   const std::string out = args.Get("-o");
   vtkSmartPointer<vtkPointSet> mesh = ReadPointSet(args.Positional[0], error);
@@ -368,6 +368,11 @@ int Skin(int argc, char** argv)
   skinning->SetSkeletonConnection(skeleton->GetOutputPort());
   skinning->SetNormalizeWeights(!args.Has("--no-normalize"));
   skinning->SetMethod(method);
+  if (timed)
+  {
+    skinning->UpdateInformation();
+    CheckClipTime("skin", time, skinning->GetOutputInformation(0));
+  }
   const int ok = timed ? skinning->UpdateTimeStep(time) : skinning->Update(0, nullptr);
   if (!ok || errors.Failed())
   {

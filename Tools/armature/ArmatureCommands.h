@@ -17,6 +17,7 @@ struct Arguments
 {
   std::vector<std::string> Positional;
   std::map<std::string, std::string> Options;
+  bool Help = false; ///< -h or --help: the command prints its usage on stdout and exits 0
 
   /// valueOptions: the options that take a value (e.g. "-o", "--time"); the others are flags.
   /// Returns "" or a usage error.
@@ -37,8 +38,18 @@ int Pose(int argc, char** argv);
 /// `ik SKELETON.vtp|CHARACTER.gltf ...`: CCD, FABRIK or two-bone IK (ArmatureIK.cxx).
 int IK(int argc, char** argv);
 
-/// Prints "armature <command>: error: message" to stderr; returns 1.
+/// Prints "armature <command>: error: message" to stderr; returns 1 (bad input, runtime error).
 int Fail(const std::string& command, const std::string& message);
+
+/// Prints "usage: armature <usage>" and, when `error` is not empty, "armature <command>: error:
+/// <error>" to stderr; returns 2 (a usage error: what the command line alone shows is wrong).
+int UsageError(const std::string& command, const std::string& usage, const std::string& error);
+
+/// Prints "usage: armature <usage>" to stdout; returns 0 (the answer to -h and --help).
+int PrintUsage(const std::string& usage);
+
+/// Prints "armature <command>: warning: message" to stderr.
+void Warn(const std::string& command, const std::string& message);
 
 } // namespace cli
 } // namespace armature

@@ -18,7 +18,6 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
-#include <charconv>
 #include <iostream>
 #include <set>
 #include <utility>
@@ -31,40 +30,6 @@ namespace cli
 
 namespace
 {
-
-// Shortest text that reads back as the same double.
-std::string Number(double v)
-{
-  char buffer[64];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, r.ptr);
-}
-
-std::string JsonString(const std::string& s)
-{
-  static const char hex[] = "0123456789abcdef";
-  std::string out = "\"";
-  for (const char c : s)
-  {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\')
-    {
-      out += '\\';
-      out += c;
-    }
-    else if (u < 0x20)
-    {
-      out += "\\u00";
-      out += hex[u >> 4];
-      out += hex[u & 15];
-    }
-    else
-    {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 struct Joint
 {
@@ -196,8 +161,8 @@ int GLTFInfo(const std::string& file, bool json)
       std::cout << (c ? ", " : "") << "{\"name\": " << JsonString(reader->GetClipName(c))
                 << ", \"animation\": " << reader->GetClipAnimationIndex(c)
                 << ", \"channels\": " << reader->GetClipNumberOfChannels(c)
-                << ", \"keys\": " << keys << ", \"time_range\": [" << Number(range[0]) << ", "
-                << Number(range[1])
+                << ", \"keys\": " << keys << ", \"time_range\": [" << JsonNumber(range[0]) << ", "
+                << JsonNumber(range[1])
                 << "], \"morph_weight_channels\": " << reader->GetClipNumberOfMorphWeightChannels(c)
                 << "}";
     }
@@ -279,8 +244,8 @@ int GLTFInfo(const std::string& file, bool json)
       c < static_cast<int>(clipKeys.size()) ? clipKeys[static_cast<std::size_t>(c)].Keys : 0;
     std::cout << "clip " << c << " '" << reader->GetClipName(c) << "' (animation "
               << reader->GetClipAnimationIndex(c) << "): " << reader->GetClipNumberOfChannels(c)
-              << " channels, " << keys << " keys, time " << Number(range[0]) << " to "
-              << Number(range[1]);
+              << " channels, " << keys << " keys, time " << HumanNumber(range[0]) << " to "
+              << HumanNumber(range[1]);
     if (reader->GetClipNumberOfMorphWeightChannels(c) > 0)
     {
       std::cout << ", " << reader->GetClipNumberOfMorphWeightChannels(c)

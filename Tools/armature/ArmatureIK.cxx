@@ -13,8 +13,6 @@
 #include "vtkSkinningFilter.h"
 #include "vtkTwoBoneInverseKinematics.h"
 
-#include "vtkAppendPolyData.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
@@ -44,12 +42,7 @@ const char* IKUsageText =
 
 int IKUsage(const std::string& error)
 {
-  std::cerr << "usage: armature " << IKUsageText << "\n";
-  if (!error.empty())
-  {
-    std::cerr << "armature ik: error: " << error << "\n";
-  }
-  return 2;
+  return UsageError("ik", IKUsageText, error);
 }
 
 /// "X,Y,Z": three finite numbers (C locale).
@@ -86,24 +79,6 @@ bool ParseCount(const std::string& text, int& value)
   return true;
 }
 
-/// The primitives of a skinned multiblock appended into one polydata, in block order.
-vtkSmartPointer<vtkPolyData> Append(vtkMultiBlockDataSet* blocks)
-{
-  vtkNew<vtkAppendPolyData> append;
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(blocks->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-    {
-      append->AddInputData(pd);
-    }
-  }
-  append->Update();
-  vtkSmartPointer<vtkPolyData> out = append->GetOutput();
-  return out;
-}
-
 } // namespace
 
 int IK(int argc, char** argv)
@@ -124,6 +99,10 @@ int IK(int argc, char** argv)
       "--time",
       "--mesh-out" },
     { "--no-limits" });
+  if (args.Help)
+  {
+    return PrintUsage(IKUsageText);
+  }
   if (!error.empty())
   {
     return IKUsage(error);
@@ -244,7 +223,7 @@ int IK(int argc, char** argv)
   const bool timed = args.Has("--time");
   if (timed && !args.GetNumber("--time", time, error))
   {
-    return Fail("ik", error);
+    return IKUsage(error);
   }
   const std::string effector = args.Get("--effector");
   const std::string root = args.Get("--root");
@@ -296,6 +275,7 @@ int IK(int argc, char** argv)
   vtkNew<vtkSkeletonReader> skeletonReader;
   vtkNew<vtkGLTFCharacterReader> characterReader;
   vtkNew<vtkSkinningFilter> skinning;
+  std::string held; // the note when --time lies outside the clip
   if (gltf)
   {
     errors.Watch(characterReader);
@@ -315,6 +295,10 @@ int IK(int argc, char** argv)
         time = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[0];
       }
     }
+    else
+    {
+      held = CheckClipTime("ik", time, characterReader->GetOutputInformation(1));
+    }
     ik->SetInputConnection(characterReader->GetOutputPort(1));
   }
   else
@@ -322,6 +306,11 @@ int IK(int argc, char** argv)
     errors.Watch(skeletonReader);
     errors.Watch(skeletonReader->GetExecutive());
     skeletonReader->SetFileName(file.c_str());
+    if (timed)
+    {
+      skeletonReader->UpdateInformation();
+      held = CheckClipTime("ik", time, skeletonReader->GetOutputInformation(0));
+    }
     ik->SetInputConnection(skeletonReader->GetOutputPort());
   }
 
@@ -359,7 +348,7 @@ int IK(int argc, char** argv)
     vtkSmartPointer<vtkDataObject> mesh = blocks;
     if (Extension(meshOut) == ".vtp")
     {
-      mesh = Append(blocks);
+      mesh = AppendBlocks(blocks);
     }
     if (!WriteDataObject(mesh, meshOut, error))
     {
@@ -368,13 +357,13 @@ int IK(int argc, char** argv)
   }
   std::ostringstream summary;
   summary.imbue(std::locale::classic());
-  summary << "armature ik: " << solverName << ", " << effector << ": distance " << ik->GetDistance()
+  summary << "armature ik: " << solverName << ", " << effector << ": distance " << HumanNumber(ik->GetDistance())
           << " after " << ik->GetIterations()
           << (ik->GetIterations() == 1 ? " iteration" : " iterations") << ", "
-          << (ik->GetReached() ? "reached" : "not reached") << " (tolerance " << tolerance << ")";
+          << (ik->GetReached() ? "reached" : "not reached") << " (tolerance " << HumanNumber(tolerance) << ")";
   if (gltf || timed)
   {
-    summary << " at time " << time;
+    summary << " at time " << HumanNumber(time) << held;
   }
   std::cout << summary.str() << "\n";
   return 0;

@@ -9,8 +9,6 @@
 #include "vtkGLTFCharacterReader.h"
 #include "vtkSkinningFilter.h"
 
-#include "vtkAppendPolyData.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -61,12 +59,7 @@ const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "-
 
 int GLTFUsage(const std::string& error)
 {
-  std::cerr << "usage: armature " << GLTFPoseUsage() << "\n";
-  if (!error.empty())
-  {
-    std::cerr << "armature pose: error: " << error << "\n";
-  }
-  return 2;
+  return UsageError("pose", GLTFPoseUsage(), error);
 }
 
 bool IsInteger(const std::string& s)
@@ -86,24 +79,6 @@ bool IsInteger(const std::string& s)
   return true;
 }
 
-/// The primitives of a skinned multiblock appended into one polydata, in block order.
-vtkSmartPointer<vtkPolyData> AppendBlocks(vtkMultiBlockDataSet* blocks)
-{
-  vtkNew<vtkAppendPolyData> append;
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(blocks->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-    {
-      append->AddInputData(pd);
-    }
-  }
-  append->Update();
-  vtkSmartPointer<vtkPolyData> out = append->GetOutput();
-  return out;
-}
-
 } // namespace
 
 const char* GLTFPoseUsage()
@@ -116,6 +91,10 @@ int GLTFPose(int argc, char** argv)
 {
   Arguments args;
   std::string error = args.Parse(argc, argv, GLTFValueOptions, { "--no-normalize" });
+  if (args.Help)
+  {
+    return PrintUsage(GLTFPoseUsage());
+  }
   int method = vtkSkinningFilter::LINEAR;
   if (error.empty())
   {
@@ -151,7 +130,7 @@ int GLTFPose(int argc, char** argv)
   const bool timed = args.Has("--time");
   if (timed && !args.GetNumber("--time", time, error))
   {
-    return Fail("pose", error);
+    return GLTFUsage(error);
   }
 
   ErrorCapture errors;
@@ -211,6 +190,10 @@ int GLTFPose(int argc, char** argv)
       time = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[0];
     }
   }
+  else
+  {
+    CheckClipTime("pose", time, reader->GetOutputInformation(1));
+  }
 
   if (args.Has("-o"))
   {
@@ -267,6 +250,12 @@ int Pose(int argc, char** argv)
 {
   // Dispatch by the input's extension. Each format parses its own options.
   const std::string file = InputFile(argc, argv, IsInputFile);
+  if (file.empty() && std::any_of(argv, argv + argc, [](const char* a)
+                        { return std::string(a) == "-h" || std::string(a) == "--help"; }))
+  {
+    PrintUsage(GLTFPoseUsage());
+    return PrintUsage(BVHPoseUsage());
+  }
   if (IsGLTFFile(file))
   {
     return GLTFPose(argc, argv);
@@ -290,8 +279,8 @@ int Pose(int argc, char** argv)
           " (expected .gltf, .glb or .bvh)");
     }
   }
-  std::cerr << "usage: armature " << GLTFPoseUsage() << "\n";
-  return 2;
+  UsageError("pose", GLTFPoseUsage(), "");
+  return UsageError("pose", BVHPoseUsage(), "expected an input file (.gltf, .glb or .bvh)");
 }
 
 } // namespace cli

@@ -2,6 +2,7 @@
 // time of its clip or for every frame (PNG files, or an Ogg Theora movie where VTK has one).
 #include "ArmatureCLIUtilities.h"
 #include "ArmatureCommands.h"
+#include "ArmatureDisplay.h"
 
 #include "vtkSkeletonAnimationPlayer.h"
 #include "vtkSkeletonGlyphFilter.h"
@@ -53,10 +54,10 @@ namespace
 {
 
 const char* const RenderUsage =
-  "usage: armature render [FILE | MESH.vtp|.vtu SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
+  "render [FILE | MESH.vtp|.vtu SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
   "                       [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels]\n"
   "                       [--weights JOINT | --dominant] [--clip K|NAME]\n"
-  "                       [--method linear|dualquat] [--gpu] -o OUT.png\n";
+  "                       [--method linear|dualquat] [--gpu] -o OUT.png";
 
 /// What is drawn: a mesh (skinned, or none) and a skeleton, and where time comes from.
 struct Scene
@@ -248,6 +249,10 @@ int Render(int argc, char** argv)
     { "-o", "--time", "--frames", "--fps", "--movie", "--size", "--weights", "--clip",
       "--method" },
     { "--skeleton", "--labels", "--dominant", "--gpu" });
+  if (args.Help)
+  {
+    return PrintUsage(RenderUsage);
+  }
   const bool anyOutput = args.Has("-o") || args.Has("--frames") || args.Has("--movie");
   if (error.empty() && args.Positional.size() > 2)
   {
@@ -291,8 +296,7 @@ int Render(int argc, char** argv)
   }
   if (!error.empty())
   {
-    std::cerr << RenderUsage << "armature render: error: " << error << "\n";
-    return 2;
+    return UsageError("render", RenderUsage, error);
   }
 #ifndef ARMATURE_HAVE_OGG_THEORA
   if (args.Has("--movie"))
@@ -300,6 +304,13 @@ int Render(int argc, char** argv)
     return Fail("render", "this build has no movie writer (VTK::IOOggTheora was not found)");
   }
 #endif
+
+  // VTK aborts the process when GLX finds no display: check first, and say what to do.
+  error = CheckDisplay();
+  if (!error.empty())
+  {
+    return Fail("render", error);
+  }
 
   ErrorCapture errors;
   Scene scene;
@@ -444,7 +455,7 @@ int Render(int argc, char** argv)
   player->SetRenderWindow(window);
   player->SetTimeSource(scene.TimeSource);
   player->SetFrameRate(fps);
-  player->UpdateTimeInformation();
+  const bool animated = player->UpdateTimeInformation();
   if (errors.Failed())
   {
     return Fail("render", errors.Message("cannot read the input"));
@@ -455,6 +466,7 @@ int Render(int argc, char** argv)
   {
     time = range[0];
   }
+  const std::string held = timed && animated ? CheckClipTime("render", time, range) : std::string();
   const bool allFrames = args.Has("--frames") || args.Has("--movie");
 
   // One camera for every frame: the bounds over the times shown (sampled when there are many),
@@ -532,8 +544,8 @@ int Render(int argc, char** argv)
     {
       return Fail("render", errors.Message("cannot write the frames to " + dir));
     }
-    std::cout << "wrote " << frames << " frames (" << range[0] << " to " << range[1] << " s at "
-              << fps << " fps) of " << scene.Description << " to " << dir << "\n";
+    std::cout << "wrote " << frames << " frames (" << HumanNumber(range[0]) << " to "
+              << HumanNumber(range[1]) << " s at " << HumanNumber(fps) << " fps) of " << scene.Description << " to " << dir << "\n";
   }
 #ifdef ARMATURE_HAVE_OGG_THEORA
   if (args.Has("--movie"))
@@ -569,7 +581,7 @@ int Render(int argc, char** argv)
     {
       return Fail("render", errors.Message("cannot write " + out));
     }
-    std::cout << "wrote " << out << " (" << scene.Description << " at t = " << time << ")\n";
+    std::cout << "wrote " << out << " (" << scene.Description << " at t = " << HumanNumber(time) << held << ")\n";
   }
   return 0;
 }

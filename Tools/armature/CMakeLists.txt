@@ -15,7 +15,13 @@ target_link_libraries(armature PRIVATE
 install(TARGETS armature RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # `armature render`: off-screen pictures, frames and movies through Armature::Rendering.
-target_sources(armature PRIVATE ArmatureRender.cxx)
+target_sources(armature PRIVATE ArmatureRender.cxx ArmatureDisplay.cxx)
+# Xlib checks the display before VTK's GLX window would abort without one.
+find_package(X11 QUIET)
+if(TARGET X11::X11)
+  target_link_libraries(armature PRIVATE X11::X11)
+  target_compile_definitions(armature PRIVATE ARMATURE_HAVE_XLIB)
+endif()
 target_link_libraries(armature PRIVATE
   Armature::Rendering
   VTK::FiltersGeometry VTK::IOImage VTK::InteractionStyle VTK::RenderingCore

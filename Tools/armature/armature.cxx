@@ -1,4 +1,5 @@
 // armature: inspect, skin and pose skeletal characters from the command line.
+#include "ArmatureCLIUtilities.h"
 #include "ArmatureCommands.h"
 
 #include <cstring>
@@ -49,7 +50,9 @@ void Usage(std::ostream& os)
         "      unless --no-limits. On a glTF character at time T (default: the clip's start), the\n"
         "      skinned mesh too (--mesh-out). Prints the distance and whether it was reached\n"
         "\n"
-        "Errors go to stderr with exit code 1 (2 for usage errors).\n";
+        "Every command takes -h/--help (its usage on stdout). Errors and warnings go to stderr\n"
+        "as 'armature <command>: error|warning: ...'; the exit code is 0 on success, 1 for bad\n"
+        "input or a runtime error, 2 for a usage error (what the command line alone shows).\n";
 }
 } // namespace
 
@@ -62,6 +65,7 @@ int main(int argc, char** argv)
     return argc < 2 ? 2 : 0;
   }
   const std::string command = argv[1];
+  armature::cli::RouteVTKMessages(command);
   if (command == "info")
   {
     return armature::cli::Info(argc - 2, argv + 2);
