@@ -17,6 +17,15 @@ option(ARMATURE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 include(CTest)
 include(GNUInstallDirs)
 
+# Installed programs (the armature tool, the examples) and libraries find the installed
+# Armature libraries without LD_LIBRARY_PATH: an RPATH relative to their own folder, so the
+# prefix can move (`cmake --install --prefix`). VTK adds its own for the Python modules.
+if(NOT DEFINED CMAKE_INSTALL_RPATH AND NOT APPLE AND NOT WIN32)
+  file(RELATIVE_PATH _armature_bin_to_lib
+    "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/${_armature_bin_to_lib}")
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")

@@ -43,3 +43,24 @@ target_link_libraries(TestArmatureCLIConventions PRIVATE
 add_test(NAME Armature.CLI.Conventions
   COMMAND TestArmatureCLIConventions $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-conventions-temp")
+# The install (issue 18): the runtime and Python components into a fresh prefix, then the
+# installed tool and package run without LD_LIBRARY_PATH (the RPATH of the top-level
+# CMakeLists.txt). A sanitized build installs sanitized libraries that a plain interpreter
+# cannot load: the Python part is left out there.
+set(_armature_installed_python "")
+if(ARMATURE_WRAP_PYTHON AND NOT ARMATURE_ENABLE_SANITIZERS)
+  set(_armature_installed_python "${ARMATURE_PYTHON_EXECUTABLE}")
+endif()
+add_test(NAME Armature.CLI.Installed
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+    "-DCONFIG=$<CONFIG>"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed"
+    "-DBINDIR=${CMAKE_INSTALL_BINDIR}"
+    "-DDATADIR=${CMAKE_INSTALL_DATADIR}"
+    "-DPYTHON=${_armature_installed_python}"
+    "-DPYTHON_DESTINATION=${ARMATURE_PYTHON_DESTINATION}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInstalledTool.cmake")
+set_tests_properties(Armature.CLI.Installed PROPERTIES
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "installed: all checks passed")

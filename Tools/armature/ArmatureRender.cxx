@@ -82,6 +82,15 @@ std::string DefaultCharacter()
     return env;
   }
   std::vector<std::string> candidates;
+#ifdef ARMATURE_RELATIVE_CHARACTER
+  // Next to this binary, wherever the prefix is (Linux names the running binary in /proc).
+  const std::string self = vtksys::SystemTools::GetRealPath("/proc/self/exe");
+  if (!self.empty() && self != "/proc/self/exe")
+  {
+    candidates.push_back(vtksys::SystemTools::CollapseFullPath(
+      ARMATURE_RELATIVE_CHARACTER, vtksys::SystemTools::GetFilenamePath(self)));
+  }
+#endif
 #ifdef ARMATURE_INSTALLED_CHARACTER
   candidates.push_back(ARMATURE_INSTALLED_CHARACTER);
 #endif
@@ -149,7 +158,9 @@ std::string LoadScene(const std::vector<std::string>& files,
     errors.Watch(skinning);
     skinning->SetInputConnection(0, reader->GetOutputPort(0));
     skinning->SetSkeletonConnection(reader->GetOutputPort(1));
-    scene.Description = vtksys::SystemTools::GetFilenameName(file);
+    // The bundled character by its full path: which copy was found is worth knowing.
+    scene.Description = files.empty() ? "the bundled character " + file
+                                      : vtksys::SystemTools::GetFilenameName(file);
     scene.TimeSource = skinning;
     scene.MeshSource = skinning;
     scene.Skinning = skinning;

@@ -12,7 +12,7 @@ add_executable(armature
 target_link_libraries(armature PRIVATE
   Armature::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::IOXML)
-install(TARGETS armature RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(TARGETS armature RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
 
 # `armature render`: off-screen pictures, frames and movies through Armature::Rendering.
 target_sources(armature PRIVATE ArmatureRender.cxx ArmatureDisplay.cxx)
@@ -36,13 +36,19 @@ vtk_module_autoinit(TARGETS armature
 # The bundled default character of `armature render` (RiggedFigure, CC-BY 4.0, Cesium): read
 # from the source tree in a build, from share/armature once installed.
 set(_armature_character "${PROJECT_SOURCE_DIR}/Testing/Data/RiggedFigure.gltf")
+# Relative to the installed binary too, so that a prefix moved or chosen at install time
+# (`cmake --install --prefix`) still finds it.
+file(RELATIVE_PATH _armature_relative_character "${CMAKE_INSTALL_FULL_BINDIR}"
+  "${CMAKE_INSTALL_FULL_DATADIR}/armature/RiggedFigure.gltf")
 target_compile_definitions(armature PRIVATE
   "ARMATURE_SOURCE_CHARACTER=\"${_armature_character}\""
+  "ARMATURE_RELATIVE_CHARACTER=\"${_armature_relative_character}\""
   "ARMATURE_INSTALLED_CHARACTER=\"${CMAKE_INSTALL_FULL_DATADIR}/armature/RiggedFigure.gltf\"")
 if(EXISTS "${_armature_character}")
-  install(FILES "${_armature_character}" DESTINATION "${CMAKE_INSTALL_DATADIR}/armature")
+  install(FILES "${_armature_character}" DESTINATION "${CMAKE_INSTALL_DATADIR}/armature"
+    COMPONENT runtime)
   install(FILES DefaultCharacter.md DESTINATION "${CMAKE_INSTALL_DATADIR}/armature"
-    RENAME RiggedFigure.LICENSE.md)
+    RENAME RiggedFigure.LICENSE.md COMPONENT runtime)
 endif()
 
 if(BUILD_TESTING)
