@@ -361,6 +361,10 @@ int Skin(int argc, char** argv)
   ErrorCapture errors;
   vtkNew<vtkSkeletonReader> skeleton;
   skeleton->SetFileName(args.Positional[1].c_str());
+  if (!timed)
+  {
+    skeleton->SetActiveClip(-1); // the skeleton's own pose; --time samples its clip
+  }
   vtkNew<vtkSkinningFilter> skinning;
   errors.Watch(skeleton);
   errors.Watch(skinning);

@@ -1,11 +1,13 @@
-// `armature ik`: inverse kinematics on a skeleton (.vtp) or a glTF character (.gltf, .glb) at
-// one time, with the CCD, FABRIK or two-bone filter; writes the solved skeleton and, for a
+// `armature ik`: inverse kinematics on a skeleton (.vtp: its own pose, or its clip at --time),
+// a BVH take or a glTF character (.gltf, .glb) at one time, with the CCD, FABRIK or two-bone filter; writes the solved skeleton and, for a
 // character, the skinned mesh.
+#include "ArmatureBVHCommands.h"
 #include "ArmatureCommands.h"
 #include "ArmatureGLTFCommands.h"
 
 #include "ArmatureCLIUtilities.h"
 
+#include "vtkBVHReader.h"
 #include "vtkCCDInverseKinematics.h"
 #include "vtkFABRIKInverseKinematics.h"
 #include "vtkGLTFCharacterReader.h"
@@ -35,7 +37,7 @@ namespace
 {
 
 const char* IKUsageText =
-  "ik SKELETON.vtp|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME | "
+  "ik SKELETON.vtp|.bvh|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME | "
   "--chain-length N] [--solver ccd|fabrik|two-bone] [--iterations N] [--tolerance E] "
   "[--pole X,Y,Z] [--max-step DEGREES] [--no-limits] [--time T] [-o OUT.vtp] "
   "[--mesh-out MESH.vtp|.vtm]";
@@ -117,11 +119,12 @@ int IK(int argc, char** argv)
   }
   const std::string file = args.Positional[0];
   const bool gltf = IsGLTFFile(file);
-  if (!gltf && Extension(file) != ".vtp")
+  const bool bvh = IsBVHFile(file);
+  if (!gltf && !bvh && Extension(file) != ".vtp")
   {
     return Fail("ik",
       "unsupported file type '" + Extension(file) + "' for " + file +
-        " (expected a skeleton .vtp, .gltf or .glb)");
+        " (expected a skeleton .vtp, .bvh, .gltf or .glb)");
   }
   if (!args.Has("-o") && !(gltf && args.Has("--mesh-out")))
   {
@@ -274,6 +277,7 @@ int IK(int argc, char** argv)
   errors.Watch(ik->GetExecutive());
   vtkNew<vtkSkeletonReader> skeletonReader;
   vtkNew<vtkGLTFCharacterReader> characterReader;
+  vtkNew<vtkBVHReader> take;
   vtkNew<vtkSkinningFilter> skinning;
   std::string held; // the note when --time lies outside the clip
   if (gltf)
@@ -301,12 +305,29 @@ int IK(int argc, char** argv)
     }
     ik->SetInputConnection(characterReader->GetOutputPort(1));
   }
+  else if (bvh)
+  {
+    errors.Watch(take);
+    take->SetFileName(file.c_str());
+    take->UpdateInformation();
+    if (errors.Failed())
+    {
+      return Fail("ik", errors.Message("cannot read BVH file " + file));
+    }
+    const double range[2] = { 0.0, take->GetDuration() };
+    held = timed ? CheckClipTime("ik", time, range) : std::string();
+    ik->SetInputConnection(take->GetOutputPort());
+  }
   else
   {
     errors.Watch(skeletonReader);
     errors.Watch(skeletonReader->GetExecutive());
     skeletonReader->SetFileName(file.c_str());
-    if (timed)
+    if (!timed)
+    {
+      skeletonReader->SetActiveClip(-1); // the skeleton's own pose; --time samples its clip
+    }
+    else
     {
       skeletonReader->UpdateInformation();
       held = CheckClipTime("ik", time, skeletonReader->GetOutputInformation(0));
@@ -331,7 +352,7 @@ int IK(int argc, char** argv)
   }
   else
   {
-    const int ok = (gltf || timed) ? ik->UpdateTimeStep(time) : ik->Update(0, nullptr);
+    const int ok = (gltf || bvh || timed) ? ik->UpdateTimeStep(time) : ik->Update(0, nullptr);
     if (!ok || errors.Failed())
     {
       return Fail("ik", errors.Message("inverse kinematics failed"));
@@ -361,7 +382,7 @@ int IK(int argc, char** argv)
           << " after " << ik->GetIterations()
           << (ik->GetIterations() == 1 ? " iteration" : " iterations") << ", "
           << (ik->GetReached() ? "reached" : "not reached") << " (tolerance " << HumanNumber(tolerance) << ")";
-  if (gltf || timed)
+  if (gltf || bvh || timed)
   {
     summary << " at time " << HumanNumber(time) << held;
   }

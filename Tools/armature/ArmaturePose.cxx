@@ -7,6 +7,7 @@
 #include "ArmatureCLIUtilities.h"
 
 #include "vtkGLTFCharacterReader.h"
+#include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
 
 #include "vtkExecutive.h"
@@ -49,17 +50,14 @@ std::string InputFile(int argc, char** argv, bool (*isInput)(const std::string&)
   return std::string();
 }
 
-bool IsInputFile(const std::string& path)
+bool IsSkeletonInput(const std::string& path)
 {
-  return IsGLTFFile(path) || IsBVHFile(path);
+  return Extension(path) == ".vtp";
 }
 
-const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "--skeleton-out",
-  "--method" };
-
-int GLTFUsage(const std::string& error)
+bool IsInputFile(const std::string& path)
 {
-  return UsageError("pose", GLTFPoseUsage(), error);
+  return IsGLTFFile(path) || IsBVHFile(path) || IsSkeletonInput(path);
 }
 
 bool IsInteger(const std::string& s)
@@ -78,6 +76,104 @@ bool IsInteger(const std::string& s)
   }
   return true;
 }
+
+const char* const SkeletonPoseUsage = "pose SKELETON.vtp --skeleton-out S.vtp [--time T] [--clip K]";
+
+/// `pose SKELETON.vtp`: the skeleton's own pose (what `ik` or `pose` wrote), or its clip at
+/// --time, written again (e.g. to pick one time out of a clip).
+int SkeletonPose(int argc, char** argv)
+{
+  Arguments args;
+  std::string error = args.Parse(argc, argv, { "--time", "--clip", "--skeleton-out" }, {});
+  if (args.Help)
+  {
+    return PrintUsage(SkeletonPoseUsage);
+  }
+  if (error.empty() && args.Positional.size() != 1)
+  {
+    error = "expected one input file";
+  }
+  if (error.empty() && !args.Has("--skeleton-out"))
+  {
+    error = "--skeleton-out is required";
+  }
+  double time = 0.0;
+  const bool timed = args.Has("--time");
+  if (error.empty() && timed)
+  {
+    args.GetNumber("--time", time, error);
+  }
+  int clip = timed ? 0 : -1; // without --time: the skeleton's own pose
+  if (error.empty() && args.Has("--clip"))
+  {
+    const std::string text = args.Get("--clip");
+    if (text == "none")
+    {
+      clip = -1;
+    }
+    else if (!IsInteger(text) || std::stoi(text) < 0)
+    {
+      error = "--clip takes an index (or none) for a .vtp skeleton, got '" + text + "'";
+    }
+    else
+    {
+      clip = std::stoi(text);
+    }
+  }
+  if (!error.empty())
+  {
+    return UsageError("pose", SkeletonPoseUsage, error);
+  }
+  const std::string file = args.Positional[0];
+  const std::string out = args.Get("--skeleton-out");
+  if (Extension(out) != ".vtp")
+  {
+    return Fail("pose", "--skeleton-out must name a .vtp file, got '" + out + "'");
+  }
+  if (!IsSkeletonFile(file))
+  {
+    return Fail("pose", file + " is not a skeleton file (.vtp with a JointName array)");
+  }
+  ErrorCapture errors;
+  vtkNew<vtkSkeletonReader> reader;
+  errors.Watch(reader);
+  reader->SetFileName(file.c_str());
+  reader->SetActiveClip(clip);
+  reader->UpdateInformation();
+  if (errors.Failed())
+  {
+    return Fail("pose", errors.Message("cannot read skeleton " + file));
+  }
+  if (clip >= reader->GetNumberOfClips())
+  {
+    return Fail("pose",
+      "--clip " + std::to_string(clip) + ": " + file + " has " +
+        std::to_string(reader->GetNumberOfClips()) + " clip(s)");
+  }
+  if (timed)
+  {
+    CheckClipTime("pose", time, reader->GetOutputInformation(0));
+  }
+  const int ok = timed ? reader->UpdateTimeStep(time) : reader->Update(0, nullptr);
+  if (!ok || errors.Failed())
+  {
+    return Fail("pose", errors.Message("cannot pose " + file));
+  }
+  if (!WriteDataObject(reader->GetOutput(), out, error))
+  {
+    return Fail("pose", error);
+  }
+  return 0;
+}
+
+const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "--skeleton-out",
+  "--method" };
+
+int GLTFUsage(const std::string& error)
+{
+  return UsageError("pose", GLTFPoseUsage(), error);
+}
+
 
 } // namespace
 
@@ -254,7 +350,8 @@ int Pose(int argc, char** argv)
                         { return std::string(a) == "-h" || std::string(a) == "--help"; }))
   {
     PrintUsage(GLTFPoseUsage());
-    return PrintUsage(BVHPoseUsage());
+    PrintUsage(BVHPoseUsage());
+    return PrintUsage(SkeletonPoseUsage);
   }
   if (IsGLTFFile(file))
   {
@@ -263,6 +360,10 @@ int Pose(int argc, char** argv)
   if (IsBVHFile(file))
   {
     return BVHPose(argc, argv);
+  }
+  if (IsSkeletonInput(file))
+  {
+    return SkeletonPose(argc, argv);
   }
   // No input of a known type: name the argument that looks like the input, if any.
   for (int i = 0; i < argc; ++i)
@@ -276,7 +377,7 @@ int Pose(int argc, char** argv)
     {
       return Fail("pose",
         "unsupported file type '" + Extension(a) + "' for " + a +
-          " (expected .gltf, .glb or .bvh)");
+          " (expected .gltf, .glb, .bvh or a skeleton .vtp)");
     }
   }
   UsageError("pose", GLTFPoseUsage(), "");

@@ -1,9 +1,11 @@
 // `armature render`: off-screen pictures of a character, a skinned mesh or a skeleton, at one
 // time of its clip or for every frame (PNG files, or an Ogg Theora movie where VTK has one).
+#include "ArmatureBVHCommands.h"
 #include "ArmatureCLIUtilities.h"
 #include "ArmatureCommands.h"
 #include "ArmatureDisplay.h"
 
+#include "vtkBVHReader.h"
 #include "vtkSkeletonAnimationPlayer.h"
 #include "vtkSkeletonGlyphFilter.h"
 #include "vtkSkeletonReader.h"
@@ -116,6 +118,7 @@ bool IsIndex(const std::string& s)
 /// Sets up `scene` from the positional arguments. Returns "" or an error.
 std::string LoadScene(const std::vector<std::string>& files,
   const std::string& clip,
+  bool storedPose,
   Scene& scene,
   ErrorCapture& errors)
 {
@@ -170,9 +173,23 @@ std::string LoadScene(const std::vector<std::string>& files,
     scene.Reader = reader;
     return std::string();
   }
+  if (IsBVHFile(file))
+  {
+    if (files.size() > 1 || !clip.empty())
+    {
+      return "a BVH take is one skeleton with one clip: give it alone, without --clip";
+    }
+    auto take = vtkSmartPointer<vtkBVHReader>::New();
+    errors.Watch(take);
+    take->SetFileName(file.c_str());
+    scene.Description = vtksys::SystemTools::GetFilenameName(file);
+    scene.TimeSource = take;
+    scene.SkeletonSource = take;
+    return std::string();
+  }
   if (ext != ".vtp" && ext != ".vtu")
   {
-    return "unsupported file type '" + ext + "' (expected .gltf, .glb, .vtp or .vtu)";
+    return "unsupported file type '" + ext + "' (expected .gltf, .glb, .bvh, .vtp or .vtu)";
   }
   auto skeletonReader = vtkSmartPointer<vtkSkeletonReader>::New();
   errors.Watch(skeletonReader);
@@ -183,6 +200,12 @@ std::string LoadScene(const std::vector<std::string>& files,
       return "--clip takes an index (or none) for a .vtp skeleton";
     }
     skeletonReader->SetActiveClip(clip == "none" ? -1 : std::atoi(clip.c_str()));
+  }
+  else if (storedPose)
+  {
+    // A skeleton file carries its pose (an IK result, a posed skeleton): one picture without
+    // --time shows that pose, not its clip's first key.
+    skeletonReader->SetActiveClip(-1);
   }
   if (files.size() == 1)
   {
@@ -325,7 +348,8 @@ int Render(int argc, char** argv)
 
   ErrorCapture errors;
   Scene scene;
-  error = LoadScene(args.Positional, args.Get("--clip"), scene, errors);
+  const bool allFrames = args.Has("--frames") || args.Has("--movie");
+  error = LoadScene(args.Positional, args.Get("--clip"), !timed && !allFrames, scene, errors);
   if (!error.empty())
   {
     return Fail("render", error);
@@ -478,7 +502,6 @@ int Render(int argc, char** argv)
     time = range[0];
   }
   const std::string held = timed && animated ? CheckClipTime("render", time, range) : std::string();
-  const bool allFrames = args.Has("--frames") || args.Has("--movie");
 
   // One camera for every frame: the bounds over the times shown (sampled when there are many),
   // from the CPU-skinned mesh also with --gpu (exact, so both draw with the same camera),
