@@ -13,3 +13,5 @@ add_subdirectory(Downstream)
 if(ARMATURE_BUILD_PARAVIEW_PLUGIN)
   add_subdirectory(ParaView)
 endif()
+# README.md's shell and Python examples, run against this build.
+add_subdirectory(Readme)
