@@ -8,7 +8,7 @@ build=${1:-build}
   echo "lint: $build/compile_commands.json missing (configure with -DCMAKE_EXPORT_COMPILE_COMMANDS=ON)" >&2
   exit 2
 }
-mapfile -t sources < <(git ls-files 'Filters/*.cxx' 'Rendering/*.cxx' 'Examples/*.cxx' | grep -v '/Testing/')
+mapfile -t sources < <(git ls-files 'Filters/*.cxx' 'Rendering/*.cxx' 'Examples/*.cxx' 'Tools/*.cxx' | grep -v '/Testing/')
 
 echo "lint: clang-tidy on ${#sources[@]} files"
 tidy=$(command -v clang-tidy-14 || command -v clang-tidy)

@@ -15,6 +15,7 @@ import argparse
 import os
 import re
 import shlex
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -77,6 +78,13 @@ def main():
     with open(args.readme, encoding="utf-8") as f:
         text = f.read()
     scratch = tempfile.mkdtemp(prefix="armature-readme-")
+    try:
+        return run_blocks(text, args, scratch)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+def run_blocks(text, args, scratch):
     os.symlink(os.path.abspath(args.build), os.path.join(scratch, "build"))
     env = dict(os.environ)
     ok, ran, skipped = True, 0, []

@@ -155,6 +155,8 @@ int SkeletonPose(int argc, char** argv)
     CheckClipTime("pose", time, reader->GetOutputInformation(0));
   }
   const int ok = timed ? reader->UpdateTimeStep(time) : reader->Update(0, nullptr);
+  // The observer records the errors of the update (after the information pass above).
+  // cppcheck-suppress identicalConditionAfterEarlyExit
   if (!ok || errors.Failed())
   {
     return Fail("pose", errors.Message("cannot pose " + file));
