@@ -1,4 +1,5 @@
-# The `armature` command-line tool: info, skin (and later pose, ik, render).
+# The `armature` command-line tool (info, skin, pose, ik, render), installed to bin/. A product,
+# not an example: it uses the Armature libraries only, never the examples' headers.
 add_executable(armature
   armature.cxx
   ArmatureCommands.cxx
@@ -11,11 +12,16 @@ add_executable(armature
 target_link_libraries(armature PRIVATE
   Armature::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::IOXML)
-install(TARGETS armature RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(TARGETS armature RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
 
 # `armature render`: off-screen pictures, frames and movies through Armature::Rendering.
-target_sources(armature PRIVATE ArmatureRender.cxx)
-target_include_directories(armature PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")
+target_sources(armature PRIVATE ArmatureRender.cxx ArmatureDisplay.cxx)
+# Xlib checks the display before VTK's GLX window would abort without one.
+find_package(X11 QUIET)
+if(TARGET X11::X11)
+  target_link_libraries(armature PRIVATE X11::X11)
+  target_compile_definitions(armature PRIVATE ARMATURE_HAVE_XLIB)
+endif()
 target_link_libraries(armature PRIVATE
   Armature::Rendering
   VTK::FiltersGeometry VTK::IOImage VTK::InteractionStyle VTK::RenderingCore
@@ -30,13 +36,19 @@ vtk_module_autoinit(TARGETS armature
 # The bundled default character of `armature render` (RiggedFigure, CC-BY 4.0, Cesium): read
 # from the source tree in a build, from share/armature once installed.
 set(_armature_character "${PROJECT_SOURCE_DIR}/Testing/Data/RiggedFigure.gltf")
+# Relative to the installed binary too, so that a prefix moved or chosen at install time
+# (`cmake --install --prefix`) still finds it.
+file(RELATIVE_PATH _armature_relative_character "${CMAKE_INSTALL_FULL_BINDIR}"
+  "${CMAKE_INSTALL_FULL_DATADIR}/armature/RiggedFigure.gltf")
 target_compile_definitions(armature PRIVATE
   "ARMATURE_SOURCE_CHARACTER=\"${_armature_character}\""
+  "ARMATURE_RELATIVE_CHARACTER=\"${_armature_relative_character}\""
   "ARMATURE_INSTALLED_CHARACTER=\"${CMAKE_INSTALL_FULL_DATADIR}/armature/RiggedFigure.gltf\"")
 if(EXISTS "${_armature_character}")
-  install(FILES "${_armature_character}" DESTINATION "${CMAKE_INSTALL_DATADIR}/armature")
+  install(FILES "${_armature_character}" DESTINATION "${CMAKE_INSTALL_DATADIR}/armature"
+    COMPONENT runtime)
   install(FILES DefaultCharacter.md DESTINATION "${CMAKE_INSTALL_DATADIR}/armature"
-    RENAME RiggedFigure.LICENSE.md)
+    RENAME RiggedFigure.LICENSE.md COMPONENT runtime)
 endif()
 
 if(BUILD_TESTING)
@@ -61,6 +73,12 @@ if(BUILD_TESTING)
   add_test(NAME Armature.CLI.RenderUsage COMMAND armature render --time 1)
   set_tests_properties(Armature.CLI.RenderUsage PROPERTIES
     PASS_REGULAR_EXPRESSION "error: nothing to write")
+  # An empty ARMATURE_DEFAULT_CHARACTER stands for a tree without the bundled character.
+  add_test(NAME Armature.CLI.RenderNoCharacter
+    COMMAND armature render -o "${_render_out}/none.png")
+  set_tests_properties(Armature.CLI.RenderNoCharacter PROPERTIES
+    ENVIRONMENT "ARMATURE_DEFAULT_CHARACTER="
+    PASS_REGULAR_EXPRESSION "armature render: error: no file given and the bundled character")
   add_test(NAME Armature.CLI.RenderBadJoint
     COMMAND armature render --weights no_such_joint -o "${_render_out}/bad.png")
   set_tests_properties(Armature.CLI.RenderBadJoint PROPERTIES

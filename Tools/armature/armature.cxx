@@ -1,4 +1,5 @@
 // armature: inspect, skin and pose skeletal characters from the command line.
+#include "ArmatureCLIUtilities.h"
 #include "ArmatureCommands.h"
 
 #include <cstring>
@@ -32,13 +33,14 @@ void Usage(std::ostream& os)
         "         [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels] [--weights JOINT |\n"
         "         --dominant] [--clip K|NAME] [--method linear|dualquat] [--gpu]\n"
         "      renders off screen a glTF character (.gltf, .glb), a mesh skinned by a\n"
-        "      skeleton, or a skeleton (.vtp); no FILE: the bundled character (RiggedFigure,\n"
+        "      skeleton, a skeleton (.vtp: its own pose, or its clip at --time) or a BVH take\n"
+        "      (.bvh); no FILE: the bundled character (RiggedFigure,\n"
         "      CC-BY 4.0 Cesium). --skeleton draws the bones over the semi-transparent mesh,\n"
         "      --weights colours the mesh by one joint's weight, --dominant by its dominant\n"
         "      joint; --frames writes every frame (DIR/frame_NNNN.png), --movie an Ogg Theora\n"
         "      movie; --method skins by linear blending (default) or dual quaternions, --gpu\n"
         "      skins in the vertex shader (vtkSkinnedPolyDataMapper) instead of on the CPU\n"
-        "  ik SKELETON.vtp|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME |\n"
+        "  ik SKELETON.vtp|.bvh|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME |\n"
         "     --chain-length N] [--solver ccd|fabrik|two-bone] [--iterations N] [--tolerance E]\n"
         "     [--pole X,Y,Z] [--max-step DEG] [--no-limits] [--time T] -o OUT.vtp\n"
         "     [--mesh-out MESH.vtp|.vtm]\n"
@@ -49,7 +51,9 @@ void Usage(std::ostream& os)
         "      unless --no-limits. On a glTF character at time T (default: the clip's start), the\n"
         "      skinned mesh too (--mesh-out). Prints the distance and whether it was reached\n"
         "\n"
-        "Errors go to stderr with exit code 1 (2 for usage errors).\n";
+        "Every command takes -h/--help (its usage on stdout). Errors and warnings go to stderr\n"
+        "as 'armature <command>: error|warning: ...'; the exit code is 0 on success, 1 for bad\n"
+        "input or a runtime error, 2 for a usage error (what the command line alone shows).\n";
 }
 } // namespace
 
@@ -62,6 +66,7 @@ int main(int argc, char** argv)
     return argc < 2 ? 2 : 0;
   }
   const std::string command = argv[1];
+  armature::cli::RouteVTKMessages(command);
   if (command == "info")
   {
     return armature::cli::Info(argc - 2, argv + 2);

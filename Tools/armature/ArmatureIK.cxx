@@ -1,11 +1,13 @@
-// `armature ik`: inverse kinematics on a skeleton (.vtp) or a glTF character (.gltf, .glb) at
-// one time, with the CCD, FABRIK or two-bone filter; writes the solved skeleton and, for a
+// `armature ik`: inverse kinematics on a skeleton (.vtp: its own pose, or its clip at --time),
+// a BVH take or a glTF character (.gltf, .glb) at one time, with the CCD, FABRIK or two-bone filter; writes the solved skeleton and, for a
 // character, the skinned mesh.
+#include "ArmatureBVHCommands.h"
 #include "ArmatureCommands.h"
 #include "ArmatureGLTFCommands.h"
 
 #include "ArmatureCLIUtilities.h"
 
+#include "vtkBVHReader.h"
 #include "vtkCCDInverseKinematics.h"
 #include "vtkFABRIKInverseKinematics.h"
 #include "vtkGLTFCharacterReader.h"
@@ -13,8 +15,6 @@
 #include "vtkSkinningFilter.h"
 #include "vtkTwoBoneInverseKinematics.h"
 
-#include "vtkAppendPolyData.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
@@ -37,19 +37,14 @@ namespace
 {
 
 const char* IKUsageText =
-  "ik SKELETON.vtp|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME | "
+  "ik SKELETON.vtp|.bvh|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME | "
   "--chain-length N] [--solver ccd|fabrik|two-bone] [--iterations N] [--tolerance E] "
   "[--pole X,Y,Z] [--max-step DEGREES] [--no-limits] [--time T] [-o OUT.vtp] "
   "[--mesh-out MESH.vtp|.vtm]";
 
 int IKUsage(const std::string& error)
 {
-  std::cerr << "usage: armature " << IKUsageText << "\n";
-  if (!error.empty())
-  {
-    std::cerr << "armature ik: error: " << error << "\n";
-  }
-  return 2;
+  return UsageError("ik", IKUsageText, error);
 }
 
 /// "X,Y,Z": three finite numbers (C locale).
@@ -86,24 +81,6 @@ bool ParseCount(const std::string& text, int& value)
   return true;
 }
 
-/// The primitives of a skinned multiblock appended into one polydata, in block order.
-vtkSmartPointer<vtkPolyData> Append(vtkMultiBlockDataSet* blocks)
-{
-  vtkNew<vtkAppendPolyData> append;
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(blocks->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-    {
-      append->AddInputData(pd);
-    }
-  }
-  append->Update();
-  vtkSmartPointer<vtkPolyData> out = append->GetOutput();
-  return out;
-}
-
 } // namespace
 
 int IK(int argc, char** argv)
@@ -124,6 +101,10 @@ int IK(int argc, char** argv)
       "--time",
       "--mesh-out" },
     { "--no-limits" });
+  if (args.Help)
+  {
+    return PrintUsage(IKUsageText);
+  }
   if (!error.empty())
   {
     return IKUsage(error);
@@ -138,11 +119,12 @@ int IK(int argc, char** argv)
   }
   const std::string file = args.Positional[0];
   const bool gltf = IsGLTFFile(file);
-  if (!gltf && Extension(file) != ".vtp")
+  const bool bvh = IsBVHFile(file);
+  if (!gltf && !bvh && Extension(file) != ".vtp")
   {
     return Fail("ik",
       "unsupported file type '" + Extension(file) + "' for " + file +
-        " (expected a skeleton .vtp, .gltf or .glb)");
+        " (expected a skeleton .vtp, .bvh, .gltf or .glb)");
   }
   if (!args.Has("-o") && !(gltf && args.Has("--mesh-out")))
   {
@@ -244,7 +226,7 @@ int IK(int argc, char** argv)
   const bool timed = args.Has("--time");
   if (timed && !args.GetNumber("--time", time, error))
   {
-    return Fail("ik", error);
+    return IKUsage(error);
   }
   const std::string effector = args.Get("--effector");
   const std::string root = args.Get("--root");
@@ -295,7 +277,9 @@ int IK(int argc, char** argv)
   errors.Watch(ik->GetExecutive());
   vtkNew<vtkSkeletonReader> skeletonReader;
   vtkNew<vtkGLTFCharacterReader> characterReader;
+  vtkNew<vtkBVHReader> take;
   vtkNew<vtkSkinningFilter> skinning;
+  std::string held; // the note when --time lies outside the clip
   if (gltf)
   {
     errors.Watch(characterReader);
@@ -315,13 +299,39 @@ int IK(int argc, char** argv)
         time = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[0];
       }
     }
+    else
+    {
+      held = CheckClipTime("ik", time, characterReader->GetOutputInformation(1));
+    }
     ik->SetInputConnection(characterReader->GetOutputPort(1));
+  }
+  else if (bvh)
+  {
+    errors.Watch(take);
+    take->SetFileName(file.c_str());
+    take->UpdateInformation();
+    if (errors.Failed())
+    {
+      return Fail("ik", errors.Message("cannot read BVH file " + file));
+    }
+    const double range[2] = { 0.0, take->GetDuration() };
+    held = timed ? CheckClipTime("ik", time, range) : std::string();
+    ik->SetInputConnection(take->GetOutputPort());
   }
   else
   {
     errors.Watch(skeletonReader);
     errors.Watch(skeletonReader->GetExecutive());
     skeletonReader->SetFileName(file.c_str());
+    if (!timed)
+    {
+      skeletonReader->SetActiveClip(-1); // the skeleton's own pose; --time samples its clip
+    }
+    else
+    {
+      skeletonReader->UpdateInformation();
+      held = CheckClipTime("ik", time, skeletonReader->GetOutputInformation(0));
+    }
     ik->SetInputConnection(skeletonReader->GetOutputPort());
   }
 
@@ -342,7 +352,7 @@ int IK(int argc, char** argv)
   }
   else
   {
-    const int ok = (gltf || timed) ? ik->UpdateTimeStep(time) : ik->Update(0, nullptr);
+    const int ok = (gltf || bvh || timed) ? ik->UpdateTimeStep(time) : ik->Update(0, nullptr);
     if (!ok || errors.Failed())
     {
       return Fail("ik", errors.Message("inverse kinematics failed"));
@@ -359,7 +369,7 @@ int IK(int argc, char** argv)
     vtkSmartPointer<vtkDataObject> mesh = blocks;
     if (Extension(meshOut) == ".vtp")
     {
-      mesh = Append(blocks);
+      mesh = AppendBlocks(blocks);
     }
     if (!WriteDataObject(mesh, meshOut, error))
     {
@@ -368,13 +378,13 @@ int IK(int argc, char** argv)
   }
   std::ostringstream summary;
   summary.imbue(std::locale::classic());
-  summary << "armature ik: " << solverName << ", " << effector << ": distance " << ik->GetDistance()
+  summary << "armature ik: " << solverName << ", " << effector << ": distance " << HumanNumber(ik->GetDistance())
           << " after " << ik->GetIterations()
           << (ik->GetIterations() == 1 ? " iteration" : " iterations") << ", "
-          << (ik->GetReached() ? "reached" : "not reached") << " (tolerance " << tolerance << ")";
-  if (gltf || timed)
+          << (ik->GetReached() ? "reached" : "not reached") << " (tolerance " << HumanNumber(tolerance) << ")";
+  if (gltf || bvh || timed)
   {
-    summary << " at time " << time;
+    summary << " at time " << HumanNumber(time) << held;
   }
   std::cout << summary.str() << "\n";
   return 0;

@@ -7,10 +7,9 @@
 #include "ArmatureCLIUtilities.h"
 
 #include "vtkGLTFCharacterReader.h"
+#include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
 
-#include "vtkAppendPolyData.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -51,22 +50,14 @@ std::string InputFile(int argc, char** argv, bool (*isInput)(const std::string&)
   return std::string();
 }
 
-bool IsInputFile(const std::string& path)
+bool IsSkeletonInput(const std::string& path)
 {
-  return IsGLTFFile(path) || IsBVHFile(path);
+  return Extension(path) == ".vtp";
 }
 
-const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "--skeleton-out",
-  "--method" };
-
-int GLTFUsage(const std::string& error)
+bool IsInputFile(const std::string& path)
 {
-  std::cerr << "usage: armature " << GLTFPoseUsage() << "\n";
-  if (!error.empty())
-  {
-    std::cerr << "armature pose: error: " << error << "\n";
-  }
-  return 2;
+  return IsGLTFFile(path) || IsBVHFile(path) || IsSkeletonInput(path);
 }
 
 bool IsInteger(const std::string& s)
@@ -86,23 +77,105 @@ bool IsInteger(const std::string& s)
   return true;
 }
 
-/// The primitives of a skinned multiblock appended into one polydata, in block order.
-vtkSmartPointer<vtkPolyData> AppendBlocks(vtkMultiBlockDataSet* blocks)
+const char* const SkeletonPoseUsage = "pose SKELETON.vtp --skeleton-out S.vtp [--time T] [--clip K]";
+
+/// `pose SKELETON.vtp`: the skeleton's own pose (what `ik` or `pose` wrote), or its clip at
+/// --time, written again (e.g. to pick one time out of a clip).
+int SkeletonPose(int argc, char** argv)
 {
-  vtkNew<vtkAppendPolyData> append;
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(blocks->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  Arguments args;
+  std::string error = args.Parse(argc, argv, { "--time", "--clip", "--skeleton-out" }, {});
+  if (args.Help)
   {
-    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+    return PrintUsage(SkeletonPoseUsage);
+  }
+  if (error.empty() && args.Positional.size() != 1)
+  {
+    error = "expected one input file";
+  }
+  if (error.empty() && !args.Has("--skeleton-out"))
+  {
+    error = "--skeleton-out is required";
+  }
+  double time = 0.0;
+  const bool timed = args.Has("--time");
+  if (error.empty() && timed)
+  {
+    args.GetNumber("--time", time, error);
+  }
+  int clip = timed ? 0 : -1; // without --time: the skeleton's own pose
+  if (error.empty() && args.Has("--clip"))
+  {
+    const std::string text = args.Get("--clip");
+    if (text == "none")
     {
-      append->AddInputData(pd);
+      clip = -1;
+    }
+    else if (!IsInteger(text) || std::stoi(text) < 0)
+    {
+      error = "--clip takes an index (or none) for a .vtp skeleton, got '" + text + "'";
+    }
+    else
+    {
+      clip = std::stoi(text);
     }
   }
-  append->Update();
-  vtkSmartPointer<vtkPolyData> out = append->GetOutput();
-  return out;
+  if (!error.empty())
+  {
+    return UsageError("pose", SkeletonPoseUsage, error);
+  }
+  const std::string file = args.Positional[0];
+  const std::string out = args.Get("--skeleton-out");
+  if (Extension(out) != ".vtp")
+  {
+    return Fail("pose", "--skeleton-out must name a .vtp file, got '" + out + "'");
+  }
+  if (!IsSkeletonFile(file))
+  {
+    return Fail("pose", file + " is not a skeleton file (.vtp with a JointName array)");
+  }
+  ErrorCapture errors;
+  vtkNew<vtkSkeletonReader> reader;
+  errors.Watch(reader);
+  reader->SetFileName(file.c_str());
+  reader->SetActiveClip(clip);
+  reader->UpdateInformation();
+  if (errors.Failed())
+  {
+    return Fail("pose", errors.Message("cannot read skeleton " + file));
+  }
+  if (clip >= reader->GetNumberOfClips())
+  {
+    return Fail("pose",
+      "--clip " + std::to_string(clip) + ": " + file + " has " +
+        std::to_string(reader->GetNumberOfClips()) + " clip(s)");
+  }
+  if (timed)
+  {
+    CheckClipTime("pose", time, reader->GetOutputInformation(0));
+  }
+  const int ok = timed ? reader->UpdateTimeStep(time) : reader->Update(0, nullptr);
+  // The observer records the errors of the update (after the information pass above).
+  // cppcheck-suppress identicalConditionAfterEarlyExit
+  if (!ok || errors.Failed())
+  {
+    return Fail("pose", errors.Message("cannot pose " + file));
+  }
+  if (!WriteDataObject(reader->GetOutput(), out, error))
+  {
+    return Fail("pose", error);
+  }
+  return 0;
 }
+
+const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "--skeleton-out",
+  "--method" };
+
+int GLTFUsage(const std::string& error)
+{
+  return UsageError("pose", GLTFPoseUsage(), error);
+}
+
 
 } // namespace
 
@@ -116,6 +189,10 @@ int GLTFPose(int argc, char** argv)
 {
   Arguments args;
   std::string error = args.Parse(argc, argv, GLTFValueOptions, { "--no-normalize" });
+  if (args.Help)
+  {
+    return PrintUsage(GLTFPoseUsage());
+  }
   int method = vtkSkinningFilter::LINEAR;
   if (error.empty())
   {
@@ -151,7 +228,7 @@ int GLTFPose(int argc, char** argv)
   const bool timed = args.Has("--time");
   if (timed && !args.GetNumber("--time", time, error))
   {
-    return Fail("pose", error);
+    return GLTFUsage(error);
   }
 
   ErrorCapture errors;
@@ -211,6 +288,10 @@ int GLTFPose(int argc, char** argv)
       time = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[0];
     }
   }
+  else
+  {
+    CheckClipTime("pose", time, reader->GetOutputInformation(1));
+  }
 
   if (args.Has("-o"))
   {
@@ -267,6 +348,13 @@ int Pose(int argc, char** argv)
 {
   // Dispatch by the input's extension. Each format parses its own options.
   const std::string file = InputFile(argc, argv, IsInputFile);
+  if (file.empty() && std::any_of(argv, argv + argc, [](const char* a)
+                        { return std::string(a) == "-h" || std::string(a) == "--help"; }))
+  {
+    PrintUsage(GLTFPoseUsage());
+    PrintUsage(BVHPoseUsage());
+    return PrintUsage(SkeletonPoseUsage);
+  }
   if (IsGLTFFile(file))
   {
     return GLTFPose(argc, argv);
@@ -274,6 +362,10 @@ int Pose(int argc, char** argv)
   if (IsBVHFile(file))
   {
     return BVHPose(argc, argv);
+  }
+  if (IsSkeletonInput(file))
+  {
+    return SkeletonPose(argc, argv);
   }
   // No input of a known type: name the argument that looks like the input, if any.
   for (int i = 0; i < argc; ++i)
@@ -287,11 +379,11 @@ int Pose(int argc, char** argv)
     {
       return Fail("pose",
         "unsupported file type '" + Extension(a) + "' for " + a +
-          " (expected .gltf, .glb or .bvh)");
+          " (expected .gltf, .glb, .bvh or a skeleton .vtp)");
     }
   }
-  std::cerr << "usage: armature " << GLTFPoseUsage() << "\n";
-  return 2;
+  UsageError("pose", GLTFPoseUsage(), "");
+  return UsageError("pose", BVHPoseUsage(), "expected an input file (.gltf, .glb or .bvh)");
 }
 
 } // namespace cli

@@ -1,10 +1,11 @@
 // `armature render`: off-screen pictures of a character, a skinned mesh or a skeleton, at one
 // time of its clip or for every frame (PNG files, or an Ogg Theora movie where VTK has one).
+#include "ArmatureBVHCommands.h"
 #include "ArmatureCLIUtilities.h"
 #include "ArmatureCommands.h"
-#include "ArmatureExampleUtilities.h"
-#include "ArmatureSeedArm.h"
+#include "ArmatureDisplay.h"
 
+#include "vtkBVHReader.h"
 #include "vtkSkeletonAnimationPlayer.h"
 #include "vtkSkeletonGlyphFilter.h"
 #include "vtkSkeletonReader.h"
@@ -55,10 +56,10 @@ namespace
 {
 
 const char* const RenderUsage =
-  "usage: armature render [FILE | MESH.vtp|.vtu SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
+  "render [FILE | MESH.vtp|.vtu SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
   "                       [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels]\n"
   "                       [--weights JOINT | --dominant] [--clip K|NAME]\n"
-  "                       [--method linear|dualquat] [--gpu] -o OUT.png\n";
+  "                       [--method linear|dualquat] [--gpu] -o OUT.png";
 
 /// What is drawn: a mesh (skinned, or none) and a skeleton, and where time comes from.
 struct Scene
@@ -71,7 +72,6 @@ struct Scene
   int BindMeshPort = 0;
   vtkSmartPointer<vtkAlgorithm> SkeletonSource;
   int SkeletonPort = 0;
-  double LeafBoneLength = 0.5;
   vtkSmartPointer<vtkGLTFCharacterReader> Reader; ///< glTF input: hide the non-skin nodes
   std::vector<vtkSmartPointer<vtkObject>> Keep; ///< upstream objects kept alive
 };
@@ -84,6 +84,15 @@ std::string DefaultCharacter()
     return env;
   }
   std::vector<std::string> candidates;
+#ifdef ARMATURE_RELATIVE_CHARACTER
+  // Next to this binary, wherever the prefix is (Linux names the running binary in /proc).
+  const std::string self = vtksys::SystemTools::GetRealPath("/proc/self/exe");
+  if (!self.empty() && self != "/proc/self/exe")
+  {
+    candidates.push_back(vtksys::SystemTools::CollapseFullPath(
+      ARMATURE_RELATIVE_CHARACTER, vtksys::SystemTools::GetFilenamePath(self)));
+  }
+#endif
 #ifdef ARMATURE_INSTALLED_CHARACTER
   candidates.push_back(ARMATURE_INSTALLED_CHARACTER);
 #endif
@@ -100,24 +109,6 @@ std::string DefaultCharacter()
   return std::string();
 }
 
-/// The seed's arm, built in code: the fallback when no character file is available.
-void SeedArm(Scene& scene)
-{
-  auto skeleton = example::MakeArmSkeleton();
-  auto animation = example::MakeArmAnimation(skeleton->GetOutputPort());
-  auto skinning = vtkSmartPointer<vtkSkinningFilter>::New();
-  skinning->SetInputData(example::MakeArmMesh(true));
-  skinning->SetSkeletonConnection(animation->GetOutputPort());
-  scene.Description = "the seed arm";
-  scene.TimeSource = animation;
-  scene.MeshSource = skinning;
-  scene.Skinning = skinning;
-  scene.BindMesh = skinning->GetInputAlgorithm(0, 0);
-  scene.SkeletonSource = animation;
-  scene.LeafBoneLength = example::ArmLeafBoneLength;
-  scene.Keep.push_back(skeleton);
-}
-
 bool IsIndex(const std::string& s)
 {
   return !s.empty() &&
@@ -127,14 +118,15 @@ bool IsIndex(const std::string& s)
 /// Sets up `scene` from the positional arguments. Returns "" or an error.
 std::string LoadScene(const std::vector<std::string>& files,
   const std::string& clip,
+  bool storedPose,
   Scene& scene,
   ErrorCapture& errors)
 {
-  std::string file = files.empty() ? DefaultCharacter() : files[0];
-  if (files.empty() && file.empty())
+  const std::string file = files.empty() ? DefaultCharacter() : files[0];
+  if (file.empty())
   {
-    SeedArm(scene);
-    return std::string();
+    return "no file given and the bundled character (RiggedFigure.gltf) was not found: give a "
+           "FILE, or set ARMATURE_DEFAULT_CHARACTER";
   }
   if (!vtksys::SystemTools::FileExists(file, true))
   {
@@ -169,7 +161,9 @@ std::string LoadScene(const std::vector<std::string>& files,
     errors.Watch(skinning);
     skinning->SetInputConnection(0, reader->GetOutputPort(0));
     skinning->SetSkeletonConnection(reader->GetOutputPort(1));
-    scene.Description = vtksys::SystemTools::GetFilenameName(file);
+    // The bundled character by its full path: which copy was found is worth knowing.
+    scene.Description = files.empty() ? "the bundled character " + file
+                                      : vtksys::SystemTools::GetFilenameName(file);
     scene.TimeSource = skinning;
     scene.MeshSource = skinning;
     scene.Skinning = skinning;
@@ -179,9 +173,23 @@ std::string LoadScene(const std::vector<std::string>& files,
     scene.Reader = reader;
     return std::string();
   }
+  if (IsBVHFile(file))
+  {
+    if (files.size() > 1 || !clip.empty())
+    {
+      return "a BVH take is one skeleton with one clip: give it alone, without --clip";
+    }
+    auto take = vtkSmartPointer<vtkBVHReader>::New();
+    errors.Watch(take);
+    take->SetFileName(file.c_str());
+    scene.Description = vtksys::SystemTools::GetFilenameName(file);
+    scene.TimeSource = take;
+    scene.SkeletonSource = take;
+    return std::string();
+  }
   if (ext != ".vtp" && ext != ".vtu")
   {
-    return "unsupported file type '" + ext + "' (expected .gltf, .glb, .vtp or .vtu)";
+    return "unsupported file type '" + ext + "' (expected .gltf, .glb, .bvh, .vtp or .vtu)";
   }
   auto skeletonReader = vtkSmartPointer<vtkSkeletonReader>::New();
   errors.Watch(skeletonReader);
@@ -192,6 +200,12 @@ std::string LoadScene(const std::vector<std::string>& files,
       return "--clip takes an index (or none) for a .vtp skeleton";
     }
     skeletonReader->SetActiveClip(clip == "none" ? -1 : std::atoi(clip.c_str()));
+  }
+  else if (storedPose)
+  {
+    // A skeleton file carries its pose (an IK result, a posed skeleton): one picture without
+    // --time shows that pose, not its clip's first key.
+    skeletonReader->SetActiveClip(-1);
   }
   if (files.size() == 1)
   {
@@ -269,6 +283,10 @@ int Render(int argc, char** argv)
     { "-o", "--time", "--frames", "--fps", "--movie", "--size", "--weights", "--clip",
       "--method" },
     { "--skeleton", "--labels", "--dominant", "--gpu" });
+  if (args.Help)
+  {
+    return PrintUsage(RenderUsage);
+  }
   const bool anyOutput = args.Has("-o") || args.Has("--frames") || args.Has("--movie");
   if (error.empty() && args.Positional.size() > 2)
   {
@@ -312,8 +330,7 @@ int Render(int argc, char** argv)
   }
   if (!error.empty())
   {
-    std::cerr << RenderUsage << "armature render: error: " << error << "\n";
-    return 2;
+    return UsageError("render", RenderUsage, error);
   }
 #ifndef ARMATURE_HAVE_OGG_THEORA
   if (args.Has("--movie"))
@@ -322,9 +339,17 @@ int Render(int argc, char** argv)
   }
 #endif
 
+  // VTK aborts the process when GLX finds no display: check first, and say what to do.
+  error = CheckDisplay();
+  if (!error.empty())
+  {
+    return Fail("render", error);
+  }
+
   ErrorCapture errors;
   Scene scene;
-  error = LoadScene(args.Positional, args.Get("--clip"), scene, errors);
+  const bool allFrames = args.Has("--frames") || args.Has("--movie");
+  error = LoadScene(args.Positional, args.Get("--clip"), !timed && !allFrames, scene, errors);
   if (!error.empty())
   {
     return Fail("render", error);
@@ -440,7 +465,6 @@ int Render(int argc, char** argv)
   if (drawSkeleton)
   {
     skeleton->SetInputConnection(scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
-    skeleton->GetGlyphFilter()->SetLeafBoneLength(scene.LeafBoneLength);
     skeleton->SetLabelVisibility(args.Has("--labels"));
     if (scene.Reader)
     {
@@ -449,7 +473,7 @@ int Render(int argc, char** argv)
       {
         return Fail("render", errors.Message("cannot read the input"));
       }
-      example::HideNonSkinJoints(scene.Reader, skeleton->GetGlyphFilter());
+      skeleton->GetGlyphFilter()->HideNonSkinJoints(scene.Reader);
     }
     errors.Watch(skeleton->GetGlyphFilter());
     renderer->AddViewProp(skeleton);
@@ -466,7 +490,7 @@ int Render(int argc, char** argv)
   player->SetRenderWindow(window);
   player->SetTimeSource(scene.TimeSource);
   player->SetFrameRate(fps);
-  player->UpdateTimeInformation();
+  const bool animated = player->UpdateTimeInformation();
   if (errors.Failed())
   {
     return Fail("render", errors.Message("cannot read the input"));
@@ -477,7 +501,7 @@ int Render(int argc, char** argv)
   {
     time = range[0];
   }
-  const bool allFrames = args.Has("--frames") || args.Has("--movie");
+  const std::string held = timed && animated ? CheckClipTime("render", time, range) : std::string();
 
   // One camera for every frame: the bounds over the times shown (sampled when there are many),
   // from the CPU-skinned mesh also with --gpu (exact, so both draw with the same camera),
@@ -516,7 +540,7 @@ int Render(int argc, char** argv)
   }
   double bounds[6];
   box.GetBounds(bounds);
-  example::FrameCharacter(renderer, bounds, 0.95);
+  vtkSkeletonAnimationPlayer::FrameCharacter(renderer, bounds, 0.95);
   if (weights)
   {
     // The legend takes the right of the picture: draw the character left of centre.
@@ -554,8 +578,8 @@ int Render(int argc, char** argv)
     {
       return Fail("render", errors.Message("cannot write the frames to " + dir));
     }
-    std::cout << "wrote " << frames << " frames (" << range[0] << " to " << range[1] << " s at "
-              << fps << " fps) of " << scene.Description << " to " << dir << "\n";
+    std::cout << "wrote " << frames << " frames (" << HumanNumber(range[0]) << " to "
+              << HumanNumber(range[1]) << " s at " << HumanNumber(fps) << " fps) of " << scene.Description << " to " << dir << "\n";
   }
 #ifdef ARMATURE_HAVE_OGG_THEORA
   if (args.Has("--movie"))
@@ -591,7 +615,7 @@ int Render(int argc, char** argv)
     {
       return Fail("render", errors.Message("cannot write " + out));
     }
-    std::cout << "wrote " << out << " (" << scene.Description << " at t = " << time << ")\n";
+    std::cout << "wrote " << out << " (" << scene.Description << " at t = " << HumanNumber(time) << held << ")\n";
   }
   return 0;
 }
