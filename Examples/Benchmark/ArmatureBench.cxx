@@ -23,6 +23,7 @@
 //   --vertices N  one mesh size N for the skinning rows and the pipeline (smoke tests)
 #include "LocalToWorldJob.h"
 #include "SkinningPaletteJob.h"
+#include "BlendingJob.h"
 #include "Skeleton.h"
 #include "SkinningJob.h"
 
@@ -567,6 +568,71 @@ FkRow MeasureFk(int joints, int runs, std::mt19937& rng)
 }
 
 // ---------------------------------------------------------------------------------------------
+// Animation layers
+
+struct BlendRow
+{
+  int Joints = 0, Layers = 0;
+  double Median = 0, Best = 0; // microseconds per blend
+};
+
+// BlendingJob on `joints` joints x `layers` layers, every layer masked, the last additive.
+BlendRow MeasureBlend(int joints, int layers, int runs, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
+  const std::size_t n = static_cast<std::size_t>(joints);
+  std::vector<std::vector<armature::JointTransform>> poses(static_cast<std::size_t>(layers)),
+    rests(static_cast<std::size_t>(layers));
+  std::vector<std::vector<double>> masks(static_cast<std::size_t>(layers));
+  std::vector<armature::BlendLayer> views(static_cast<std::size_t>(layers));
+  for (std::size_t l = 0; l < views.size(); ++l)
+  {
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      armature::JointTransform t;
+      t.Translation = armature::Vec3(u(rng), u(rng), u(rng));
+      t.Rotation = glm::normalize(armature::Quat(u(rng), u(rng), u(rng), u(rng)));
+      t.Scale = armature::Vec3(1 + 0.1 * u(rng));
+      poses[l].push_back(t);
+      t.Rotation = glm::normalize(armature::Quat(u(rng), u(rng), u(rng), u(rng)));
+      rests[l].push_back(t);
+      masks[l].push_back(unit(rng));
+    }
+    views[l].Pose = poses[l];
+    views[l].Rest = rests[l];
+    views[l].Mask = masks[l];
+    views[l].Weight = 0.25 + 0.5 * unit(rng);
+    views[l].Additive = l + 1 == views.size();
+  }
+  std::vector<armature::JointTransform> out(n);
+  armature::BlendingJob job;
+  job.Layers = views;
+  job.Rest = rests[0];
+  job.Output = out;
+  constexpr int batch = 100; // blends per timed sample: one takes about a microsecond
+  std::vector<double> times;
+  for (int i = 0; i < runs; ++i)
+  {
+    const auto t0 = Clock::now();
+    for (int b = 0; b < batch; ++b)
+    {
+      if (!job.Run())
+      {
+        std::fprintf(stderr, "blend job failed: %s\n", job.Validate().c_str());
+        std::exit(1);
+      }
+    }
+    times.push_back(Seconds(t0, Clock::now()) * 1e6 / batch);
+  }
+  BlendRow row;
+  row.Joints = joints;
+  row.Layers = layers;
+  row.Median = Median(times);
+  row.Best = Min(times);
+  return row;
+}
+
+// ---------------------------------------------------------------------------------------------
 // Pipeline overhead
 
 struct PipelineRow
@@ -696,6 +762,7 @@ int main(int argc, char* argv[])
   {
     fk.push_back(MeasureFk(joints, fkRuns, rng));
   }
+  const BlendRow blend = MeasureBlend(100, 4, fkRuns, rng);
   const PipelineRow pipeline = MeasurePipeline(pipelineVertices, pipelineSteps);
 
   if (json)
@@ -723,7 +790,9 @@ int main(int argc, char* argv[])
       std::printf("%s{\"joints\": %d, \"microseconds\": %.3f}", i ? ", " : "", fk[i].Joints,
         fk[i].Median);
     }
-    std::printf("], \"pipeline\": {\"vertices\": %lld, \"kernel_ms\": %.3f, \"update_ms\": %.3f}",
+    std::printf("], \"blend\": {\"joints\": %d, \"layers\": %d, \"microseconds\": %.3f}",
+      blend.Joints, blend.Layers, blend.Median);
+    std::printf(", \"pipeline\": {\"vertices\": %lld, \"kernel_ms\": %.3f, \"update_ms\": %.3f}",
       static_cast<long long>(pipeline.Vertices), pipeline.KernelBest, pipeline.UpdateBest);
     std::printf(", \"memcpy_gbps\": %.2f}\n", memcpyRate.TrafficBytesPerSecond / 1e9);
     return 0;
@@ -734,6 +803,11 @@ int main(int argc, char* argv[])
   {
     std::printf("%10d %14.2f %14.2f\n", r.Joints, r.Median, r.Best);
   }
+  std::printf("\nAnimation layers (BlendingJob, validated Run), %d joints x %d layers, masked, the "
+              "last additive\n",
+    blend.Joints, blend.Layers);
+  std::printf("%10s %14s %14s\n", "", "median (us)", "best (us)");
+  std::printf("%10s %14.2f %14.2f\n", "blend", blend.Median, blend.Best);
   std::printf("\nOne time step through the pipeline (UpdateTimeStep: keyframes, FK, skinning) vs the "
               "bare kernel, %lld vertices, 4 influences, %d steps interleaved\n",
     static_cast<long long>(pipeline.Vertices), pipelineSteps);
