@@ -1,49 +1,12 @@
 #include "BlendingJob.h"
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 
 namespace armature
 {
 
 namespace
 {
-
-static_assert(sizeof(JointTransform) == 10 * sizeof(double), "JointTransform is 10 doubles");
-
-// Whether all ten numbers are finite: the exponent bits of an infinity or NaN are all ones.
-// Integer tests without branches, so the loops over whole poses vectorise.
-bool Finite(const JointTransform& t)
-{
-  constexpr std::uint64_t exponent = 0x7FF0000000000000ULL;
-  std::uint64_t bits[10];
-  std::memcpy(bits, &t, sizeof(bits));
-  std::uint64_t bad = 0;
-  for (const std::uint64_t b : bits)
-  {
-    bad |= static_cast<std::uint64_t>((b & exponent) == exponent);
-  }
-  return bad == 0;
-}
-
-// The first joint whose transform is not finite, or `joints` when all are.
-std::size_t FirstNonFinite(Span<const JointTransform> poses, std::size_t joints)
-{
-  bool all = true;
-  for (std::size_t j = 0; j < joints; ++j)
-  {
-    all &= Finite(poses[j]);
-  }
-  for (std::size_t j = 0; !all && j < joints; ++j)
-  {
-    if (!Finite(poses[j]))
-    {
-      return j;
-    }
-  }
-  return joints;
-}
 
 double Dot(const Quat& a, const Quat& b)
 {
@@ -63,11 +26,6 @@ std::string BlendingJob::Validate() const
   if (!(this->Threshold >= 0.0) || !std::isfinite(this->Threshold))
   {
     return "the weight threshold must be finite and non-negative";
-  }
-  const std::size_t badRest = FirstNonFinite(this->Rest, joints);
-  if (badRest < joints)
-  {
-    return "the rest pose of joint " + std::to_string(badRest) + " is not finite";
   }
   for (std::size_t i = 0; i < this->Layers.size(); ++i)
   {
@@ -107,24 +65,6 @@ std::string BlendingJob::Validate() const
     {
       return name() + " is additive but its rest pose has " + std::to_string(layer.Rest.size()) +
         " joints for " + std::to_string(joints);
-    }
-    const std::size_t badPose = FirstNonFinite(layer.Pose, joints);
-    if (badPose < joints)
-    {
-      return name() + ": the pose of joint " + std::to_string(badPose) + " is not finite";
-    }
-    if (layer.Additive)
-    {
-      const std::size_t badLayerRest = FirstNonFinite(layer.Rest, joints);
-      for (std::size_t j = 0; j < joints; ++j)
-      {
-        const JointTransform& r = layer.Rest[j];
-        if (j == badLayerRest || r.Scale.x == 0.0 || r.Scale.y == 0.0 || r.Scale.z == 0.0)
-        {
-          return name() + ": the rest pose of joint " + std::to_string(j) +
-            " is not finite or has a zero scale (an additive layer divides by it)";
-        }
-      }
     }
   }
   return {};
@@ -177,12 +117,13 @@ bool BlendingJob::Run() const
     }
     else
     {
-      out.Translation = t / total;
-      out.Scale = s / total;
-      const double n = std::sqrt(Dot(q, q));
+      const double inverseTotal = 1.0 / total;
+      out.Translation = t * inverseTotal;
+      out.Scale = s * inverseTotal;
+      const double n2 = Dot(q, q);
       // Opposite rotations of equal weight cancel: fall back to the reference (the first
       // layer's) rather than dividing by zero.
-      out.Rotation = n > 1e-300 ? Quat(q.w / n, q.x / n, q.y / n, q.z / n) : reference;
+      out.Rotation = n2 > 1e-300 ? q * (1.0 / std::sqrt(n2)) : reference;
     }
     // Additive layers on top, in order.
     for (std::size_t i = 0; i < layers; ++i)
@@ -201,13 +142,17 @@ bool BlendingJob::Run() const
       {
         d = -d;
       }
-      Quat m((1.0 - a) + a * d.w, a * d.x, a * d.y, a * d.z);
-      const double n = std::sqrt(Dot(m, m));
-      if (n > 1e-300)
+      const Quat m((1.0 - a) + a * d.w, a * d.x, a * d.y, a * d.z);
+      const double n2 = Dot(m, m);
+      if (n2 > 1e-300)
       {
-        out.Rotation = out.Rotation * Quat(m.w / n, m.x / n, m.y / n, m.z / n);
+        out.Rotation = out.Rotation * (m * (1.0 / std::sqrt(n2)));
       }
-      out.Scale *= Vec3(1.0) + a * (p.Scale / r.Scale - Vec3(1.0));
+      // One division for the three ratios S / Srest.
+      const double inverse = 1.0 / (r.Scale.x * r.Scale.y * r.Scale.z);
+      const Vec3 ratio = p.Scale * inverse *
+        Vec3(r.Scale.y * r.Scale.z, r.Scale.x * r.Scale.z, r.Scale.x * r.Scale.y);
+      out.Scale *= Vec3(1.0) + a * (ratio - Vec3(1.0));
     }
     this->Output[j] = out;
   }

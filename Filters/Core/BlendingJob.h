@@ -57,8 +57,12 @@ struct BlendingJob
   double Threshold = 1e-6;
   Span<JointTransform> Output;
 
-  /// "" when the job is well formed, else the reason: sizes, negative or non-finite weights,
-  /// mask values outside [0, 1], additive layers without a rest pose, zero rest scales.
+  /// "" when the job is well formed, else the reason: sizes (poses, rest poses of additive
+  /// layers, masks), negative or non-finite weights, mask values outside [0, 1]. As in every
+  /// core job (ArmatureJob.h), the transforms' values are not checked: their source validates
+  /// them (vtkSkeletonBlend reads PoseLocal through the data contract's checks and splits it
+  /// with DecomposeTRS, which refuses zero scales); a non-finite joint only makes its own output
+  /// non-finite.
   std::string Validate() const;
   /// Validates, then blends. Returns false (Output untouched) when Validate() fails.
   bool Run() const;

@@ -399,11 +399,15 @@ TEST(Blend, ValidationErrors)
   layers[0].Pose = pose;
   layers[0].Additive = true;
   expectError("layer 0 is additive but its rest pose has 0 joints");
-  std::vector<JointTransform> zeroScale(3);
-  zeroScale[2].Scale = Vec3(1, 0, 1);
-  layers[0].Rest = zeroScale;
-  expectError("rest pose of joint 2 is not finite or has a zero scale");
   layers[0].Additive = false;
+
+  // A non-finite joint is not a job error (its source validates values): it stays in its own
+  // output, every other joint is blended as usual.
   pose[1].Translation.y = std::nan("");
-  expectError("layer 0: the pose of joint 1 is not finite");
+  pose[2].Translation.x = 3.0;
+  job.Layers = layers;
+  ASSERT_TRUE(job.Run());
+  EXPECT_TRUE(std::isnan(out[1].Translation.y));
+  EXPECT_EQ(out[0].Translation, Vec3(0.0));
+  EXPECT_EQ(out[2].Translation, Vec3(3, 0, 0));
 }
