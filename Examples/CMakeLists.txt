@@ -1,4 +1,4 @@
-add_subdirectory(SeedArmData)
+add_subdirectory(SampleArmData)
 add_subdirectory(Benchmark)
 add_subdirectory(BVHPlayback)
 add_subdirectory(BVHRetarget)

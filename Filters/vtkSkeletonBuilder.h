@@ -4,7 +4,7 @@
  *          given in C++ or Python.
  *
  * Each joint has a name, a parent (by name, or none for a root) and its to-parent transform in
- * the bind pose (RestLocal, the seed's M_ip), given as a row-major 4x4 matrix, a translation,
+ * the bind pose (RestLocal, M_ip), given as a row-major 4x4 matrix, a translation,
  * or translation + rotation + scale. Joints may be added in any order; parents are resolved
  * when the output is built. Optionally a pose (PoseLocal = M_ip M_il) and given inverse bind
  * matrices may be set per joint. The output carries every array of the data contract,
@@ -50,7 +50,7 @@ public:
 
   /**
    * Pose a joint by a local rotation after its rest transform: PoseLocal = RestLocal * R
-   * (the seed's M_ip M_il). Angle in degrees about the axis (ax, ay, az).
+   * (M_ip M_il). Angle in degrees about the axis (ax, ay, az).
    */
   bool SetJointRotation(const char* name, double angleDegrees, double ax, double ay, double az);
 

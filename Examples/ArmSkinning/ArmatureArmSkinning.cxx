@@ -1,14 +1,14 @@
-// The seed's arm, animated at the elbow and the wrist, skinned two ways side by side:
+// The sample arm, animated at the elbow and the wrist, skinned two ways side by side:
 //   left:  rigid per bone (each vertex follows only the bone it lies on), so the skin
 //          cracks open on the outside of the elbow and folds into itself on the inside;
-//   right: blended (the seed's weights table, 0.7/0.3, 0.5/0.5, 0.3/0.7 across the elbow),
+//   right: blended (the sample arm's weights table, 0.7/0.3, 0.5/0.5, 0.3/0.7 across the elbow),
 //          so the skin bends smoothly.
 // The skeleton is drawn inside the semi-transparent skin.
 //
 // usage: armature-arm-skinning [--out DIR] [--fps N] [--size WxH]
 //   (with --out, writes the frames as PNGs off screen; otherwise opens a window)
 #include "ArmatureExampleUtilities.h"
-#include "ArmatureSeedArm.h"
+#include "ArmatureSampleArm.h"
 
 #include "vtkSkeletonGlyphFilter.h"
 #include "vtkSkeletonRepresentation.h"
@@ -74,7 +74,7 @@ int main(int argc, char* argv[])
   if (!armature::example::ParseExampleOptions(argc,
         argv,
         "armature-arm-skinning",
-        "The seed's arm bending at the elbow and wrist: rigid per bone (left) versus blended "
+        "The sample arm bending at the elbow and wrist: rigid per bone (left) versus blended "
         "skinning (right).",
         options,
         exitCode))

@@ -1,4 +1,4 @@
-# The seed's arm: rigid-per-bone versus blended skinning, side by side.
+# The sample arm: rigid-per-bone versus blended skinning, side by side.
 add_executable(armature-arm-skinning ArmatureArmSkinning.cxx)
 target_include_directories(armature-arm-skinning PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")
 target_link_libraries(armature-arm-skinning PRIVATE

@@ -1,10 +1,10 @@
 // The IK reach scene, shared by the armature-ik-reach example and the TestIKReach image
-// test: the seed's arm following a target that circles in front of it, one viewport per IK
+// test: the sample arm following a target that circles in front of it, one viewport per IK
 // solver. Header-only: example code, not library API.
 #ifndef ArmatureIKReachScene_h
 #define ArmatureIKReachScene_h
 
-#include "ArmatureSeedArm.h"
+#include "ArmatureSampleArm.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"

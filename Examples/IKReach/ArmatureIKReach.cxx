@@ -1,4 +1,4 @@
-// IK reach: the seed's arm follows a target that circles in front of it, solved three ways
+// IK reach: the sample arm follows a target that circles in front of it, solved three ways
 // side by side, each frame from the same starting pose:
 //   left:   CCD (vtkCCDInverseKinematics), joint by joint from the hand back to the shoulder;
 //   middle: FABRIK (vtkFABRIKInverseKinematics), on joint positions, then back to rotations;
@@ -29,7 +29,7 @@ int main(int argc, char* argv[])
   if (!armature::example::ParseExampleOptions(argc,
         argv,
         "armature-ik-reach",
-        "The seed's arm reaching for a moving target: CCD, FABRIK and two-bone IK side by side.",
+        "The sample arm reaching for a moving target: CCD, FABRIK and two-bone IK side by side.",
         options,
         exitCode))
   {

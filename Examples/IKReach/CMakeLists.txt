@@ -1,4 +1,4 @@
-# IK reach: CCD, FABRIK and two-bone IK on the seed's arm following a moving target.
+# IK reach: CCD, FABRIK and two-bone IK on the sample arm following a moving target.
 add_executable(armature-ik-reach ArmatureIKReach.cxx)
 target_include_directories(armature-ik-reach PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")
 target_link_libraries(armature-ik-reach PRIVATE

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Skin the seed chapter's arm from Python with the `armature` package.
+"""Skin the sample arm from Python with the `armature` package.
 
 Builds a three-joint arm (upper arm, forearm 4 long, hand 3 long), a clip that bends the elbow
 to 90 degrees and the wrist to -45 over two seconds, a tube mesh weighted to the bones (a

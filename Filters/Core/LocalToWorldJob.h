@@ -11,7 +11,7 @@
 namespace armature
 {
 
-/// World[j] = World[parent(j)] * Local[j] (the seed's M_ia = M_(p)a M_ip M_il when Local is
+/// World[j] = World[parent(j)] * Local[j] (M_ia = M_(p)a M_ip M_il when Local is
 /// the pose M_ip M_il; M_id = M_(p)d M_ip when Local is the rest pose). Roots: World = Local.
 ///
 /// Inputs:

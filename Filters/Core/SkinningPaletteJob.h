@@ -11,7 +11,7 @@
 namespace armature
 {
 
-/// Skinning[j] = World[j] * InverseBind[j] (the seed's M_ia M_id^-1), also converted to the
+/// Skinning[j] = World[j] * InverseBind[j] (M_ia M_id^-1), also converted to the
 /// compact 3x4 palette used by SkinningJob.
 ///
 /// Inputs:  World, InverseBind  #J

@@ -1,4 +1,4 @@
-// `armature ik` end to end: the seed arm (.vtp written here) with each solver, tolerance as an
+// `armature ik` end to end: the sample arm (.vtp written here) with each solver, tolerance as an
 // absolute distance, the two-bone pole and upper joint, unreachable targets, a stored clip at
 // --time, and RiggedFigure.gltf at a time with the skinned mesh (--mesh-out) compared with the
 // same pipeline run in-process. Results are checked by FK written here on the written
@@ -195,7 +195,7 @@ int main(int argc, char* argv[])
   Dir = argv[3];
   vtksys::SystemTools::MakeDirectory(Dir);
 
-  // The seed arm as a file.
+  // The sample arm as a file.
   vtkNew<vtkSkeletonBuilder> builder;
   builder->AddJoint("upper_arm", nullptr, 0, 0, 0);
   builder->AddJoint("forearm", "upper_arm", 4, 0, 0);

@@ -1,4 +1,4 @@
-// The seed chapter's worked numbers: to-parent concatenation, top-down inverse bind,
+// The sample arm's worked numbers: to-parent concatenation, top-down inverse bind,
 // M_ia = M_(i-1)a M_ip M_il, and a random forest against the independent reference.
 #include "LocalToWorldJob.h"
 #include "Skeleton.h"
@@ -12,7 +12,7 @@ using namespace armature;
 
 namespace
 {
-Skeleton SeedArm()
+Skeleton SampleArm()
 {
   Skeleton s;
   s.Names = { "upper_arm", "forearm", "hand" };
@@ -26,7 +26,7 @@ Skeleton SeedArm()
 TEST(FK, SeedToParentConcatenation)
 {
   // v_h = (1, 0) in hand space is (8, 0) in upper-arm space: M_fp M_hp v_h.
-  Skeleton s = SeedArm();
+  Skeleton s = SampleArm();
   ASSERT_EQ(s.Finalize(), "");
   const glm::dvec4 v = s.PoseWorld[2] * glm::dvec4(1, 0, 0, 1);
   EXPECT_DOUBLE_EQ(v.x, 8.0);
@@ -36,7 +36,7 @@ TEST(FK, SeedToParentConcatenation)
 TEST(FK, SeedInverseBindTopDown)
 {
   // M_id = M_(p)d M_ip: upper (0), forearm (4), hand (7); inverses translate back.
-  Skeleton s = SeedArm();
+  Skeleton s = SampleArm();
   ASSERT_EQ(s.Finalize(), "");
   EXPECT_TRUE(s.InverseBindDerived);
   const double expected[3] = { 0, -4, -7 };
@@ -60,7 +60,7 @@ TEST(FK, SeedInverseBindTopDown)
 TEST(FK, SeedAnimatedPose)
 {
   // Bend the elbow 90 degrees and the wrist -90: M_ia = M_(i-1)a M_ip M_il.
-  Skeleton s = SeedArm();
+  Skeleton s = SampleArm();
   ASSERT_EQ(s.Finalize(), "");
   const Mat4 elbow = glm::rotate(Mat4(1.0), glm::radians(90.0), Vec3(0, 0, 1));
   const Mat4 wrist = glm::rotate(Mat4(1.0), glm::radians(-90.0), Vec3(0, 0, 1));
@@ -127,27 +127,27 @@ TEST(FK, JobValidation)
 
 TEST(FK, SkeletonErrors)
 {
-  Skeleton s = SeedArm();
+  Skeleton s = SampleArm();
   s.Names[2] = "forearm";
   EXPECT_NE(s.Finalize().find("duplicate joint name 'forearm'"), std::string::npos);
 
-  s = SeedArm();
+  s = SampleArm();
   s.Names[1] = "";
   EXPECT_NE(s.Finalize().find("empty name"), std::string::npos);
 
-  s = SeedArm();
+  s = SampleArm();
   s.Parents = { 2, 0, 1 };
   EXPECT_NE(s.Finalize().find("cycle"), std::string::npos);
 
-  s = SeedArm();
+  s = SampleArm();
   s.RestLocal[1][3][0] = std::nan("");
   EXPECT_NE(s.Finalize().find("RestLocal of joint 1 ('forearm')"), std::string::npos);
 
-  s = SeedArm();
+  s = SampleArm();
   s.RestLocal[1][1][1] = 0; // singular bind transform
   EXPECT_NE(s.Finalize().find("singular"), std::string::npos);
 
-  s = SeedArm();
+  s = SampleArm();
   s.InverseBind = { Mat4(1.0), Mat4(1.0), Mat4(0.0) };
   EXPECT_NE(s.Finalize().find("InverseBind of joint 2"), std::string::npos);
 
@@ -157,7 +157,7 @@ TEST(FK, SkeletonErrors)
 
 TEST(FK, GivenInverseBindIsKept)
 {
-  Skeleton s = SeedArm();
+  Skeleton s = SampleArm();
   const Mat4 ib = glm::translate(Mat4(1.0), Vec3(0, 0, -1));
   s.InverseBind = { ib, ib, ib };
   ASSERT_EQ(s.Finalize(), "");

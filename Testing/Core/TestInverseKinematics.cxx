@@ -227,8 +227,8 @@ bool Satisfies(const JointLimit& limit, const Quat& rel, double tol, std::string
     twist <= limit.TwistMax + tol;
 }
 
-// The seed arm: upper arm at the origin, forearm at (4,0,0), hand at (3,0,0).
-Rig SeedArm()
+// The sample arm: upper arm at the origin, forearm at (4,0,0), hand at (3,0,0).
+Rig SampleArm()
 {
   Rig rig;
   rig.Add(-1, Mat4(1.0));
@@ -295,7 +295,7 @@ const Solver AllSolvers[] = { Solver::TwoBone, Solver::CCD, Solver::FABRIK };
 
 } // namespace
 
-TEST(IKSeedArm, AllSolversReachTargets)
+TEST(IKSampleArm, AllSolversReachTargets)
 {
   const Vec3 targets[] = {
     Vec3(5, 2, 0), Vec3(0, 6, 1), Vec3(-3, -3, 3), Vec3(1.5, 0, 0), Vec3(2, 2, 2)
@@ -304,7 +304,7 @@ TEST(IKSeedArm, AllSolversReachTargets)
   {
     for (const Vec3& target : targets)
     {
-      Rig rig = SeedArm();
+      Rig rig = SampleArm();
       IKSettings settings;
       settings.Tolerance = 1e-6;
       settings.MaxIterations = 200;
@@ -372,7 +372,7 @@ TEST(IKTwoBone, PolePointSetsTheBendPlane)
   std::mt19937 rng(77);
   for (int trial = 0; trial < 200; ++trial)
   {
-    Rig rig = SeedArm();
+    Rig rig = SampleArm();
     RandomizePose(rig, { 0, 1 }, rng);
     const Vec3 target =
       RandomUnit(rng) * (1.5 + 5.0 * std::uniform_real_distribution<double>(0, 1)(rng));
@@ -408,7 +408,7 @@ TEST(IKTwoBone, SofteningFollowsItsFormula)
   const double s = 0.2, L = 7.0, da = (1 - s) * L;
   for (double lg : { 3.0, 5.0, 5.6, 6.0, 6.9, 7.0, 8.0, 20.0 })
   {
-    Rig rig = SeedArm();
+    Rig rig = SampleArm();
     const Vec3 dir = glm::normalize(Vec3(1, 2, -0.5));
     TwoBoneSolver solver;
     solver.Skeleton = rig.View();
@@ -578,7 +578,7 @@ TEST(IKUnreachable, ChainStretchesTowardTarget)
 TEST(IKUnreachable, TooCloseFoldsTowardTarget)
 {
   // l_g < |l_u - l_f|: folded, the hand on the target's side at |l_u - l_f| = 1.
-  Rig rig = SeedArm();
+  Rig rig = SampleArm();
   const Vec3 target(0.2, 0.3, 0.1);
   IKResult result;
   ASSERT_TRUE(Solve(Solver::TwoBone, rig, IKGoal{ 2, 0, target }, IKSettings(), result));
@@ -641,7 +641,7 @@ TEST(IKDegenerate, NoNaN)
     {
       for (int variant = 0; variant < 4; ++variant)
       {
-        Rig rig = SeedArm();
+        Rig rig = SampleArm();
         if (variant == 1)
         {
           rig.Pose[1] = Translate(Vec3(0, 0, 0)); // zero-length upper arm
@@ -818,7 +818,7 @@ TEST(IKChainOnly, OtherJointsUnchanged)
 
 TEST(IKValidate, ReportsBadInputAndWritesNothing)
 {
-  Rig rig = SeedArm();
+  Rig rig = SampleArm();
   rig.Add(-1, Mat4(1.0)); // 3, a second root
   const std::vector<Mat4> before = rig.Pose;
   const double nan = std::nan("");

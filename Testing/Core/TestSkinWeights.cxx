@@ -278,7 +278,7 @@ TEST(SkinWeights, IsolatedVerticesRejectedTrianglesAndSkeletonBones)
   ExpectPartitionOfUnity(w);
   EXPECT_EQ(WeightOf(w, static_cast<std::size_t>(lone), 1), 1.0);
 
-  // Bones of a skeleton: the seed arm (0 -> 4 -> 7) plus a second child of the root.
+  // Bones of a skeleton: the sample arm (0 -> 4 -> 7) plus a second child of the root.
   Skeleton s;
   s.Names = { "upper", "fore", "hand", "side" };
   s.Parents = { -1, 0, 1, 0 };

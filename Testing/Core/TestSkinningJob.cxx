@@ -1,4 +1,4 @@
-// Linear blend skinning against the independent reference and the seed's weights table.
+// Linear blend skinning against the independent reference and the sample arm's weights table.
 #include "Skeleton.h"
 #include "SkinningJob.h"
 
@@ -117,10 +117,10 @@ TEST(Skinning, RandomForestFloatEightInfluences)
   CheckRandom<float, std::uint8_t>(5, 2e-7);
 }
 
-TEST(Skinning, SeedArmWeightsTable)
+TEST(Skinning, SampleArmWeightsTable)
 {
   // Upper arm and forearm (elbow at x = 4), elbow bent 90 degrees. Vertices near the elbow
-  // blend the two bones with the seed's weights 0.7/0.3, 0.5/0.5, 0.3/0.7.
+  // blend the two bones with the sample arm's weights 0.7/0.3, 0.5/0.5, 0.3/0.7.
   Skeleton s;
   s.Names = { "upper_arm", "forearm", "hand" };
   s.Parents = { -1, 0, 1 };

@@ -1,4 +1,4 @@
-// Shared data of the piece and MPI tests: the seed arm (skeleton with its bending clip) and a
+// Shared data of the piece and MPI tests: the sample arm (skeleton with its bending clip) and a
 // tube along it, with a VertexId point array that survives the split into pieces, so that a
 // skinned piece can be compared point by point with the serial result.
 #ifndef ArmatureParallelTestData_h

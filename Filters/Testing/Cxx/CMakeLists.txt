@@ -36,7 +36,7 @@ target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE
   $<TARGET_PROPERTY:ArmatureCore,INTERFACE_COMPILE_DEFINITIONS>)
 target_link_libraries(vtkArmatureFiltersCxxTests PRIVATE glm::glm)
 
-# The same filter-level oracles (seed numbers, dual quaternions, vtkGLTFReader's skinning,
+# The same filter-level oracles (sample arm numbers, dual quaternions, vtkGLTFReader's skinning,
 # more than 4 influences) on each skinning kernel forced in turn: the SIMD kernels are chosen at run time,
 # so without these a CPU's default would be the only path tested here. A kernel this CPU lacks
 # falls back as Auto does (the core tests check that it is reported).

@@ -1,4 +1,4 @@
-// IK filters per time step: an animated target (port 1) driving the seed arm and a skinned
+// IK filters per time step: an animated target (port 1) driving the sample arm and a skinned
 // glTF character's arm over time.
 //  1. A point source publishing its own TIME_STEPS drives a static arm: the IK output
 //     publishes those steps, re-executes for each, and puts the hand on the point of that time.

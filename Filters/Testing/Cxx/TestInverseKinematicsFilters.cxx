@@ -1,7 +1,7 @@
 // The IK filters (vtkCCDInverseKinematics, vtkFABRIKInverseKinematics,
 // vtkTwoBoneInverseKinematics) through the data contract. Every result is checked on the
 // output's PoseLocal with the independent reference math of Testing/Common (row-major
-// products, no GLM, no Armature code): the seed's arm reaching targets, the two-bone law of
+// products, no GLM, no Armature code): the sample arm reaching targets, the two-bone law of
 // cosines and pole, honest IKReached/IKDistance, joint limits never violated, unreachable
 // targets giving the straight chain pointing at the target, bone lengths, degenerate targets
 // and bones without NaN, several goals, chain selection and what the output carries.
@@ -321,9 +321,9 @@ M16 Relative(const M16& rest, const M16& pose)
   return Multiply(rt, p);
 }
 
-/// The seed's arm: upper_arm at the origin, forearm 4 along x, hand 3 further, and a
+/// The sample arm: upper_arm at the origin, forearm 4 along x, hand 3 further, and a
 /// fingertip 1 beyond the hand (a descendant of the effector).
-vtkSmartPointer<vtkPolyData> SeedArm()
+vtkSmartPointer<vtkPolyData> SampleArm()
 {
   vtkNew<vtkSkeletonBuilder> arm;
   arm->AddJoint("upper_arm", nullptr, 0, 0, 0);
@@ -336,9 +336,9 @@ vtkSmartPointer<vtkPolyData> SeedArm()
   return s;
 }
 
-int TestSeedArm()
+int TestSampleArm()
 {
-  vtkSmartPointer<vtkPolyData> arm = SeedArm();
+  vtkSmartPointer<vtkPolyData> arm = SampleArm();
   const Pose before = Read(arm);
   const V3 targets[] = {
     { 5, 3, 0 }, { 2, 2, 2 }, { -3, 4, 1 }, { 0, 6.5, 0 }, { 1.5, 0, -0.5 }, { 6.9, 0.1, 0 }
@@ -513,7 +513,7 @@ int TestReachedIsHonest()
   return EXIT_SUCCESS;
 }
 
-/// Limit arrays on the seed arm: upper_arm a cone about x (half-angle 60, twist -30..30;
+/// Limit arrays on the sample arm: upper_arm a cone about x (half-angle 60, twist -30..30;
 /// none with freeShoulder), forearm a hinge about z (0..120 degrees).
 void AddArmLimits(vtkPolyData* s, double hingeMin = 0, double hingeMax = 120, bool freeShoulder = false)
 {
@@ -549,7 +549,7 @@ int LimitsNeverViolated(bool freeShoulder)
   const double eps = 1e-7;
   for (Kind kind : { CCD, FABRIK, TWO_BONE })
   {
-    vtkSmartPointer<vtkPolyData> arm = SeedArm();
+    vtkSmartPointer<vtkPolyData> arm = SampleArm();
     AddArmLimits(arm, 0, 120, freeShoulder);
     const int trials = 80;
     int feasible = 0;
@@ -632,7 +632,7 @@ int LimitsNeverViolated(bool freeShoulder)
   // A locked hinge (0..0) keeps the elbow straight; with UseJointLimits off it bends.
   for (Kind kind : { CCD, FABRIK, TWO_BONE })
   {
-    vtkSmartPointer<vtkPolyData> arm = SeedArm();
+    vtkSmartPointer<vtkPolyData> arm = SampleArm();
     AddArmLimits(arm, 0, 0);
     for (bool use : { true, false })
     {
@@ -760,7 +760,7 @@ int TestBoneLengthsAndDegenerate()
   b->AddJoint("d", "c", 1, 0, 0);
   b->Update();
   vtkSmartPointer<vtkPolyData> zero = b->GetOutput();
-  vtkSmartPointer<vtkPolyData> arm = SeedArm();
+  vtkSmartPointer<vtkPolyData> arm = SampleArm();
   struct Case
   {
     vtkPolyData* Skeleton;
@@ -930,7 +930,7 @@ int TestSeveralGoals()
 
 int TestChainSelection()
 {
-  vtkSmartPointer<vtkPolyData> arm = SeedArm();
+  vtkSmartPointer<vtkPolyData> arm = SampleArm();
   const Pose before = Read(arm);
   // ChainLength 1: only the forearm turns; the hand lands on the circle of radius 3 about
   // the elbow nearest the target.
@@ -995,7 +995,7 @@ int TestChainSelection()
 
 int TestSofteningAndDamping()
 {
-  vtkSmartPointer<vtkPolyData> arm = SeedArm();
+  vtkSmartPointer<vtkPolyData> arm = SampleArm();
   const Pose before = Read(arm);
   // Softness s: a target beyond d_a = (1 - s) L stops at d_a + s L (1 - exp(-(l_g - d_a) / (s L)))
   // from the shoulder, in the target's direction.
@@ -1058,7 +1058,7 @@ int TestLimitsNeverViolated()
 
 int TestInverseKinematicsFilters(int, char*[])
 {
-  int (*tests[])() = { TestSeedArm,
+  int (*tests[])() = { TestSampleArm,
     TestTwoBoneClosedForm,
     TestReachedIsHonest,
     TestLimitsNeverViolated,
@@ -1067,7 +1067,7 @@ int TestInverseKinematicsFilters(int, char*[])
     TestSeveralGoals,
     TestChainSelection,
     TestSofteningAndDamping };
-  const char* names[] = { "SeedArm",
+  const char* names[] = { "SampleArm",
     "TwoBoneClosedForm",
     "ReachedIsHonest",
     "LimitsNeverViolated",

@@ -20,7 +20,7 @@ using namespace armature_test;
 
 namespace
 {
-// The hand joint of the seed arm with the elbow at `deg` degrees about z.
+// The hand joint of the sample arm with the elbow at `deg` degrees about z.
 void HandAt(double deg, double p[3])
 {
   const double a = deg * M_PI / 180;

@@ -1,4 +1,4 @@
-// vtkSkeletonBuilder re-creates the seed's examples: the 2D arm (v_h = (1,0) in hand space is
+// vtkSkeletonBuilder re-creates the worked examples of docs/DataContract.md: the 2D arm (v_h = (1,0) in hand space is
 // (8,0) in upper-arm space) and the pelvis / spine / clavicle chain.
 #include "vtkSkeletonBuilder.h"
 

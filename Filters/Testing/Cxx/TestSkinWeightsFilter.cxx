@@ -1,4 +1,4 @@
-// vtkSkinWeights and vtkSkinWeightTools on the seed arm: array layout, partition of unity,
+// vtkSkinWeights and vtkSkinWeightTools on the sample arm: array layout, partition of unity,
 // rigid far from the joints, the nearest-bone closed form, skinning the arm bent with the
 // computed weights without artefacts (every triangle outward-facing, none collapsed), the
 // tools' guarantees, progress and abort, bad input.
@@ -20,11 +20,11 @@ using namespace armature_test;
 namespace
 {
 
-constexpr int Rings = 17; // the seed arm: x = 0, 0.5, ..., 8
+constexpr int Rings = 17; // the sample arm: x = 0, 0.5, ..., 8
 constexpr int Sides = 16;
 constexpr double Radius = 0.4;
 
-// The seed arm's tube (as armature-seed-arm writes it) without weights.
+// The sample arm's tube (as armature-sample-arm writes it) without weights.
 vtkSmartPointer<vtkPolyData> ArmTube()
 {
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
@@ -280,7 +280,7 @@ int TestSkinWeightsFilter(int, char*[])
   weights->Print(printed);
   ARMATURE_CHECK(printed.str().find("Method: BoneHeat") != std::string::npos);
 
-  // --- Bone heat on the seed arm.
+  // --- Bone heat on the sample arm.
   int progressEvents = 0;
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(&progressEvents);

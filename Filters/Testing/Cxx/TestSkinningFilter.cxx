@@ -1,4 +1,4 @@
-// vtkSkinningFilter: the seed arm's weights table through the pipeline and over time, random
+// vtkSkinningFilter: the sample arm's weights table through the pipeline and over time, random
 // forests with 8 influences against the independent reference (double and float points),
 // unstructured grids, multiblocks, pass-through and an untouched input.
 #include "vtkKeyframeAnimation.h"
@@ -21,7 +21,7 @@ using namespace armature_test;
 namespace
 {
 
-// Points along the seed arm: rigid on each bone away from the elbow, the weights table at it.
+// Points along the sample arm: rigid on each bone away from the elbow, the weights table at it.
 vtkSmartPointer<vtkPolyData> ArmMesh()
 {
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
@@ -75,7 +75,7 @@ void ArmReference(double x, double y, double wu, double wf, double wh, double a,
 
 int TestSkinningFilter(int, char*[])
 {
-  // --- Seed arm animated at the elbow and wrist, sampled between keys.
+  // --- Sample arm animated at the elbow and wrist, sampled between keys.
   vtkNew<vtkSkeletonBuilder> arm;
   arm->AddJoint("upper_arm", nullptr, 0, 0, 0);
   arm->AddJoint("forearm", "upper_arm", 4, 0, 0);

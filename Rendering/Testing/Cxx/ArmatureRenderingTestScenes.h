@@ -1,10 +1,10 @@
-// Scenes shared by the rendering tests: the seed arm's pipeline (skeleton -> clip ->
+// Scenes shared by the rendering tests: the sample arm's pipeline (skeleton -> clip ->
 // skinning) with its skin and skeleton props, and fixed cameras, so that every image test
 // frames the arm the same way.
 #ifndef ArmatureRenderingTestScenes_h
 #define ArmatureRenderingTestScenes_h
 
-#include "../../../Examples/Common/ArmatureSeedArm.h"
+#include "../../../Examples/Common/ArmatureSampleArm.h"
 
 #include "vtkSkeletonGlyphFilter.h"
 #include "vtkSkeletonRepresentation.h"

@@ -8,13 +8,13 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkeletonGlyphFilter.cxx,NO_VALID
   TestSkinWeightColoring.cxx,NO_VALID
   TestSkeletonAnimationPlayer.cxx,NO_VALID
-  TestSeedArmPoses.cxx
+  TestSampleArmPoses.cxx
   TestSkinWeightDisplay.cxx
   TestRiggedFigureSkeleton.cxx
   TestIKReach.cxx
   TestInverseKinematicsCharacter.cxx
   TestSkinningDualQuaternionTwist.cxx
-  TestSkinWeightsSeedArm.cxx
+  TestSkinWeightsSampleArm.cxx
   TestSkinnedPolyDataMapper.cxx
   TestSkinnedPolyDataMapperManyJoints.cxx
   TestSkinnedPolyDataMapperRiggedFigure.cxx

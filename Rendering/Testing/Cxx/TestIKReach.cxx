@@ -1,4 +1,4 @@
-// Regression image: an IK pose. The seed's arm reaching for its moving target at t = 0.6 s
+// Regression image: an IK pose. The sample arm reaching for its moving target at t = 0.6 s
 // (a point in front of and above the arm, off its plane), solved by CCD, FABRIK and two-bone
 // IK side by side (the armature-ik-reach scene, without captions), the skin semi-transparent
 // over the skeleton and the target drawn as a red ball on its path. Also asserts that each

@@ -1,4 +1,4 @@
-// vtkSkeletonAnimationPlayer on the seed arm, off screen: frames found from the mappers or a
+// vtkSkeletonAnimationPlayer on the sample arm, off screen: frames found from the mappers or a
 // time source, FRAME_RATE and TIME_STEPS frames, SetAnimationTime reaching every pipeline in
 // the window (skin and skeleton prop), PNG frames written with progress, frames that differ
 // as the arm moves, a still scene, and the interactive timer set up and torn down.

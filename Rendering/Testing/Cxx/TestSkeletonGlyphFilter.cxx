@@ -1,9 +1,9 @@
-// vtkSkeletonGlyphFilter on the seed arm: glyph counts and tags, sizes relative to bone
+// vtkSkeletonGlyphFilter on the sample arm: glyph counts and tags, sizes relative to bone
 // length, the leaf bone turning with the wrist, the octahedron's ring following a twist,
 // the tapered shape, time following through the pipeline, and bad input.
 #include "vtkSkeletonGlyphFilter.h"
 
-#include "../../../Examples/Common/ArmatureSeedArm.h"
+#include "../../../Examples/Common/ArmatureSampleArm.h"
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
 #include "vtkCellData.h"

@@ -1,9 +1,9 @@
-// vtkSkinWeightColoring: the seed's weights table read back as "Weight" (by index and by
+// vtkSkinWeightColoring: the sample arm's weights table read back as "Weight" (by index and by
 // name), the dominant joint, repeated slots, normalisation, pass-through after skinning,
 // errors, and the lookup-table helpers (continuous range, distinct categorical colours).
 #include "vtkSkinWeightColoring.h"
 
-#include "../../../Examples/Common/ArmatureSeedArm.h"
+#include "../../../Examples/Common/ArmatureSampleArm.h"
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
 #include "vtkIdList.h"
@@ -19,7 +19,7 @@ using namespace armature_test;
 
 namespace
 {
-/// A mesh of vertices on the x axis with the seed arm's weights.
+/// A mesh of vertices on the x axis with the sample arm's weights.
 vtkSmartPointer<vtkPolyData> TableMesh(const std::vector<double>& xs)
 {
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
@@ -62,7 +62,7 @@ int TestSkinWeightColoring(int, char*[])
   coloring->SetJointIndex(1);
   coloring->Update();
   vtkDataSet* out = vtkDataSet::SafeDownCast(coloring->GetOutputDataObject(0));
-  // The seed's table at the elbow: forearm 0.3, 0.5, 0.7.
+  // The sample arm's weight table at the elbow: forearm 0.3, 0.5, 0.7.
   const float forearm[] = { 0, 0.3f, 0.5f, 0.7f, 0.9f, 0.5f, 0.1f };
   for (int i = 0; i < 7; ++i)
   {

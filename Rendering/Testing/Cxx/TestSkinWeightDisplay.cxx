@@ -1,4 +1,4 @@
-// Regression image: weight display on the seed arm posed at t = 0.5. Left: the forearm's
+// Regression image: weight display on the sample arm posed at t = 0.5. Left: the forearm's
 // weight (continuous blue-to-red table, scalar bar) on the blended skin. Right: the dominant
 // joint (categorical table, scalar bar listing the joint names).
 #include "ArmatureRenderingTestScenes.h"

@@ -1,4 +1,4 @@
-// The seed's arm skinned on the GPU (vtkSkinnedPolyDataMapper) against the CPU filter
+// The sample arm skinned on the GPU (vtkSkinnedPolyDataMapper) against the CPU filter
 // (vtkSkinningFilter), at three times of its clip (bind pose; elbow 60 and wrist 35 degrees;
 // elbow 110 and wrist 50 degrees), linear blending in the top row and dual quaternions in the
 // bottom row. Asserts, rendered in the same window: the GPU image equals the CPU image within
@@ -74,7 +74,7 @@ int TestSkinnedPolyDataMapper(int argc, char* argv[])
   }
 
   bool ok = true;
-  const double error = comparison.Error(window, "seed arm, linear and dual quaternions");
+  const double error = comparison.Error(window, "sample arm, linear and dual quaternions");
   if (!(error <= armature_test::RegressionThreshold))
   {
     std::printf("FAIL: the GPU-skinned arm differs from the CPU-skinned arm\n");

@@ -7,7 +7,7 @@
 // and vtkSkeletonAnimationPlayer finds a clip's time through the mapper's skeleton port.
 #include "ArmatureGPUSkinningTest.h"
 
-#include "../../../Examples/Common/ArmatureSeedArm.h"
+#include "../../../Examples/Common/ArmatureSampleArm.h"
 #include "../../../Examples/Common/ArmatureSyntheticCharacter.h"
 
 #include "vtkSkeletonAnimationPlayer.h"

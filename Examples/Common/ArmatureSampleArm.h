@@ -1,11 +1,11 @@
-// The seed's arm, ready to render: a three-bone skeleton (upper arm, forearm, hand), a clip
-// that bends the elbow and the wrist, and a skin whose vertex weights follow the seed's table
+// The sample arm, ready to render: a three-bone skeleton (upper arm, forearm, hand), a clip
+// that bends the elbow and the wrist, and a skin whose vertex weights follow the sample arm's weight table
 // (0.7/0.3, 0.5/0.5, 0.3/0.7 across the elbow). Shared by the examples, the `armature render`
 // fallback and the rendering tests, so that all of them show the same arm.
 //
 // Header-only on purpose: it is example data, not library API.
-#ifndef ArmatureSeedArm_h
-#define ArmatureSeedArm_h
+#ifndef ArmatureSampleArm_h
+#define ArmatureSampleArm_h
 
 #include "vtkKeyframeAnimation.h"
 #include "vtkSkeletonBuilder.h"
@@ -38,7 +38,7 @@ constexpr double ArmLeafBoneLength = 1.0 / 3.0;
 /// The clip lasts this long (seconds) and returns to the bind pose at its end.
 constexpr double ArmClipDuration = 2.0;
 
-/// The seed's arm: upper_arm at the origin, forearm 4 further along x, hand 3 further.
+/// The sample arm: upper_arm at the origin, forearm 4 further along x, hand 3 further.
 inline vtkSmartPointer<vtkSkeletonBuilder> MakeArmSkeleton()
 {
   auto arm = vtkSmartPointer<vtkSkeletonBuilder>::New();
@@ -66,7 +66,7 @@ inline vtkSmartPointer<vtkKeyframeAnimation> MakeArmAnimation(vtkAlgorithmOutput
   return animation;
 }
 
-/// Weights of (upper_arm, forearm, hand) at bind-pose position x. Blended: the seed's table
+/// Weights of (upper_arm, forearm, hand) at bind-pose position x. Blended: the sample arm's weight table
 /// across the elbow (x = 3.5, 4, 4.5 give 0.7/0.3, 0.5/0.5, 0.3/0.7), extended linearly, and
 /// the same ramp across the wrist. Rigid: each vertex belongs to the bone it lies on.
 inline void ArmWeights(double x, bool blended, double w[3])

@@ -1,5 +1,5 @@
-// Regression image: the seed's arm skin with weights computed from its skeleton
-// (vtkSkinWeights, bone heat) instead of the seed's table. Left: the bind pose painted with
+// Regression image: the sample arm skin with weights computed from its skeleton
+// (vtkSkinWeights, bone heat) instead of the sample arm's weight table. Left: the bind pose painted with
 // the forearm's computed weight. Middle and right: the arm at its clip's strongest bend
 // (elbow 110, wrist 50 degrees) skinned with those weights, linear blending and dual
 // quaternions, skin semi-transparent over the skeleton. Also asserts that the computed weights
@@ -22,9 +22,9 @@
 #include <memory>
 #include <vector>
 
-int TestSkinWeightsSeedArm(int argc, char* argv[])
+int TestSkinWeightsSampleArm(int argc, char* argv[])
 {
-  // The seed arm's skin with its table weights removed.
+  // The sample arm's skin with its table weights removed.
   vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
   mesh->DeepCopy(armature::example::MakeArmMesh(true));
   mesh->GetPointData()->RemoveArray("JOINTS_0");

@@ -1,10 +1,10 @@
-// Writes the seed chapter's 2D arm as Armature files:
-//   seed_arm_skeleton.vtp  upper arm, forearm (to-parent translation 4), hand (3), with a clip
+// Writes the 2D sample arm as Armature files:
+//   sample_arm_skeleton.vtp  upper arm, forearm (to-parent translation 4), hand (3), with a clip
 //                          bending the elbow to 90 degrees and the wrist to -45 over 2 seconds;
-//   seed_arm_mesh.vtp      a tube along the arm, rings every 0.5, weighted rigidly to each
-//                          bone away from the joints and with the seed's 0.7/0.3, 0.5/0.5,
+//   sample_arm_mesh.vtp      a tube along the arm, rings every 0.5, weighted rigidly to each
+//                          bone away from the joints and with the sample arm's 0.7/0.3, 0.5/0.5,
 //                          0.3/0.7 table across the elbow and the wrist.
-// usage: armature-seed-arm [--out DIR]
+// usage: armature-sample-arm [--out DIR]
 #include "vtkKeyframeAnimation.h"
 #include "vtkSkeletonBuilder.h"
 
@@ -24,7 +24,7 @@
 
 namespace
 {
-// Weights of (upper arm, forearm, hand) for a ring at x: the seed's table across each joint.
+// Weights of (upper arm, forearm, hand) for a ring at x: the sample arm's weight table across each joint.
 void RingWeights(double x, float w[3])
 {
   const double table[3] = { 0.3, 0.5, 0.7 }; // share of the child bone at joint -0.5, 0, +0.5
@@ -53,7 +53,7 @@ bool Write(vtkPolyData* data, const std::string& path)
   writer->SetFileName(path.c_str());
   if (!writer->Write())
   {
-    std::cerr << "armature-seed-arm: error: cannot write " << path << "\n";
+    std::cerr << "armature-sample-arm: error: cannot write " << path << "\n";
     return false;
   }
   std::cout << "wrote " << path << "\n";
@@ -72,7 +72,7 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::cerr << "usage: armature-seed-arm [--out DIR]\n";
+      std::cerr << "usage: armature-sample-arm [--out DIR]\n";
       return 2;
     }
   }
@@ -135,8 +135,8 @@ int main(int argc, char* argv[])
   mesh->GetPointData()->AddArray(joints);
   mesh->GetPointData()->AddArray(weights);
 
-  return Write(clip->GetOutput(), dir + "/seed_arm_skeleton.vtp") &&
-      Write(mesh, dir + "/seed_arm_mesh.vtp")
+  return Write(clip->GetOutput(), dir + "/sample_arm_skeleton.vtp") &&
+      Write(mesh, dir + "/sample_arm_mesh.vtp")
     ? 0
     : 1;
 }

@@ -1,4 +1,4 @@
-// Regression image: the seed's arm with blended skinning at three times of its clip (bind
+// Regression image: the sample arm with blended skinning at three times of its clip (bind
 // pose; elbow 60 and wrist 35 degrees; elbow 110 and wrist 50 degrees), the skin
 // semi-transparent over the skeleton, one viewport per pose.
 #include "ArmatureRenderingTestScenes.h"
@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-int TestSeedArmPoses(int argc, char* argv[])
+int TestSampleArmPoses(int argc, char* argv[])
 {
   vtkNew<vtkRenderWindow> window;
   window->SetSize(660, 240);
