@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private helper of vtkGLTFCharacterReader: bounds-checked decoding of glTF accessors from the
 // buffers that vtkGLTFDocumentLoader has loaded. Not wrapped.
 //

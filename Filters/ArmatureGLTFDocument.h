@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private helper of vtkGLTFCharacterReader: builds what the reader outputs (the skeleton, the
 // mesh blocks and the clips) from a glTF model whose buffers ArmatureGLTFLoader has loaded.
 // Not wrapped: it exposes core types.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private helper of vtkGLTFCharacterReader: VTK 9.1's vtkGLTFDocumentLoader run on untrusted
 // files. Not wrapped.
 //

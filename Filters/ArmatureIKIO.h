@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private bridge between the IK filters and the IK core: joint limit arrays (see
 // docs/DataContract.md, "Joint limits"), chain and target resolution, and the problem an IK
 // filter hands to its solver. Not wrapped: it exposes core types.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private bridge between a skinned mesh's influence point arrays (JOINTS_n / WEIGHTS_n, see
 // docs/DataContract.md) and the core's InfluenceSet views. The one reader of those arrays:
 // vtkSkinningFilter, vtkSkinWeightTools (through ReadWeights) and Rendering's

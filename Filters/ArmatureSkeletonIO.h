@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private bridge between the skeleton data contract (vtkPolyData arrays) and the core.
 // Not wrapped: it exposes core types. Functions that code outside the Filters library calls
 // (Armature::Rendering, the tests) are exported on purpose (VTKARMATUREFILTERS_EXPORT); the

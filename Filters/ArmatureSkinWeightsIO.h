@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private bridge between skinned-mesh point arrays (JOINTS_n / WEIGHTS_n) and the core's
 // VertexWeights, shared by vtkSkinWeights and vtkSkinWeightTools. Not wrapped.
 #ifndef ArmatureSkinWeightsIO_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private bridge: the time a filter with several timed inputs publishes. Not wrapped.
 #ifndef ArmatureTimeIO_h
 #define ArmatureTimeIO_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkAimInverseKinematics
  * @brief   Aim IK: turns a joint so that its forward axis points at a target (a head looking,

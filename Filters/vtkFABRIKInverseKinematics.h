@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFABRIKInverseKinematics
  * @brief   FABRIK IK (Aristidou & Lasenby 2011) on a skeleton, one or several goals.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkGLTFCharacterReader
  * @brief   Reads a skinned glTF 2.0 character (.gltf, .glb): bind-pose mesh, skeleton, clips.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkIterativeInverseKinematics
  * @brief   Common part of the iterative, multi-goal IK filters: the goals, the iteration

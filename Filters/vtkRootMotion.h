@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkRootMotion
  * @brief   Splits a clip's root motion into a path and an in-place skeleton, or applies a path.

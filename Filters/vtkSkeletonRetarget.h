@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSkeletonRetarget
  * @brief   Poses a target skeleton from a source skeleton's pose, joints mapped by name.

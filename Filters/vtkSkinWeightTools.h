@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSkinWeightTools
  * @brief   Normalises, smooths, prunes and limits a mesh's skin weights.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSkinWeights
  * @brief   Computes skin weights (JOINTS_n / WEIGHTS_n) for a mesh from a skeleton.

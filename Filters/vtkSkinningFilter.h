@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSkinningFilter
  * @brief   Linear blend or dual-quaternion skinning of a mesh by a skeleton, per time step.

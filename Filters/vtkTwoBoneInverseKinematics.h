@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkTwoBoneInverseKinematics
  * @brief   Analytic two-bone IK (shoulder-elbow-wrist, hip-knee-ankle) on a skeleton.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Armature's ParaView plugin, a separate CMake project: ParaView (Debian 12: paraview-dev
 # 5.11) brings its own VTK (9.2), whose targets cannot share a project with the VTK 9.1 the
 # main build uses. The top-level build drives this project as an ExternalProject when

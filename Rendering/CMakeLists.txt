@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 set(classes
   vtkSkeletonAnimationPlayer
   vtkSkeletonGlyphFilter

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSkeletonAnimationPlayer
  * @brief   Plays an animated pipeline in a render window: interactively, or frame by frame

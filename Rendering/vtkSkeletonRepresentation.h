@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSkeletonRepresentation
  * @brief   A prop that draws a skeleton: bone glyphs, joint spheres and optional joint names.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSkinWeightColoring
  * @brief   Adds a point scalar that shows a skinned mesh's weights: one joint's weight, or the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSkinnedPolyDataMapper
  * @brief   Skins a mesh in the vertex shader: the GPU counterpart of vtkSkinningFilter.

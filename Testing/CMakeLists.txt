@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Unit tests of the VTK-free core (GoogleTest), command-line tests, and the fuzz targets
 # (libFuzzer executables with ARMATURE_BUILD_FUZZERS, corpus replay tests otherwise).
 add_subdirectory(Core)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Armature's CMake package: ArmatureConfig.cmake and its version file, for the install tree
 # (<prefix>/${CMAKE_INSTALL_LIBDIR}/cmake/Armature) and for the build tree (same relative
 # folder under the build directory, next to the targets file vtk_module_build exports there).

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # ParaView plugin (Plugin/): readers and filters with server-manager XML, built from the same
 # Filters/ sources against ParaView's SDK.
 #

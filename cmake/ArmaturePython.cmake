@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Python wrapping of the Armature modules: a package `armature` holding one extension module
 # per VTK module (vtkArmatureFilters, vtkArmatureRendering when it is built), importable by
 # the interpreter VTK was wrapped for (Debian: /usr/bin/python3 with python3-vtk9).

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds every libFuzzer target of a fuzz build and runs each for SECONDS on its seed corpus
 # (Testing/Fuzz/corpus/<dir>, named by armature_add_fuzzer in Testing/Fuzz/CMakeLists.txt).
 # Every target runs even when an earlier one fails; the script fails when any did. A crash

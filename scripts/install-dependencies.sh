@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs Armature's build and test dependencies from Debian 12's packages (as root, or with
 # sudo). Safe to re-run: apt-get skips what is already installed.
 #

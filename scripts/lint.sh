@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Static checks on the project's own sources: clang-tidy (checks in .clang-tidy) and cppcheck.
 # usage: scripts/lint.sh BUILD_DIR   (a configured build with compile_commands.json)
 set -euo pipefail

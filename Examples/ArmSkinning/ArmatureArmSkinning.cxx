@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The sample arm, animated at the elbow and the wrist, skinned two ways side by side:
 //   left:  rigid per bone (each vertex follows only the bone it lies on), so the skin
 //          cracks open on the outside of the elbow and folds into itself on the inside;

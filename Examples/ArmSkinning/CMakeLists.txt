@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The sample arm: rigid-per-bone versus blended skinning, side by side.
 add_executable(armature-arm-skinning ArmatureArmSkinning.cxx)
 target_include_directories(armature-arm-skinning PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // armature-bvh-playback: plays a BVH motion-capture take (e.g. from the CMU database) with
 // the skeleton renderer.
 //

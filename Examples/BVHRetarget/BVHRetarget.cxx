@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // armature-bvh-retarget: a BVH take (CMU skeleton) drives a glTF character's skeleton
 // through a table of joint names, and the character's skin follows.
 //

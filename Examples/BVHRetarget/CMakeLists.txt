@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # armature-bvh-retarget: a BVH take drives a glTF character's skeleton through a joint-name
 # mapping table (vtkSkeletonRetarget), and vtkSkinningFilter moves the character's skin.
 if(NOT TARGET Armature::Rendering)

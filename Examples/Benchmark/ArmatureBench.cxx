@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Skinning and forward-kinematics benchmark (GitHub issue 6).
 //
 // On generated meshes (a tube of rings bent by a chain of 64 joints, float points and normals,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // IK benchmark: convergence and speed of the two-bone, CCD and FABRIK solvers on random
 // reachable targets.
 //

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks. armature-bench: skinning (ours, the bare kernel, VTK's vtkWeightedTransformFilter,
 # the memcpy bound), forward kinematics and the per-time-step pipeline cost (GitHub issue 6).
 # It calls core functions (SkinningJob, the FK jobs) that the Filters library does not export,

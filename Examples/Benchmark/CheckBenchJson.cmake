@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs `armature-bench --quick --json --vertices 20000` and checks that it prints one JSON
 # object with the keys of issue 6 (no timing is checked). Usage: cmake -DBENCH=<exe> -P this.
 execute_process(COMMAND "${BENCH}" --quick --json --vertices 20000

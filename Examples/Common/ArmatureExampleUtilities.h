@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // What every example does the same way: read `--out DIR [--fps N] [--size WxH]`, then either
 // write the animation's frames as PNGs off screen (headless, for tests and CI) or play it in an
 // interactive window. Header-only: example code, not library API.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The IK reach scene, shared by the armature-ik-reach example and the TestIKReach image
 // test: the sample arm following a target that circles in front of it, one viewport per IK
 // solver. Header-only: example code, not library API.

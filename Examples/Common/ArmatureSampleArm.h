@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The sample arm, ready to render: a three-bone skeleton (upper arm, forearm, hand), a clip
 // that bends the elbow and the wrist, and a skin whose vertex weights follow the sample arm's weight table
 // (0.7/0.3, 0.5/0.5, 0.3/0.7 across the elbow). Shared by the examples, the `armature render`

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A synthetic character of any size for the GPU skinning tests and benchmark: a "tentacle", a
 // chain of J joints along +x (joint k at x = k * JointLength) wrapped in an open tube whose
 // vertices are weighted to the joints around them (2 to 8 influences, in JOINTS_0/WEIGHTS_0 and

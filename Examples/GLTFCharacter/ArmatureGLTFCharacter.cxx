@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A glTF character playing its clip, its skeleton drawn over the semi-transparent skin, the
 // way an animation tool shows a rig:
 //

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # A glTF character playing its clip, skeleton over the semi-transparent skin.
 add_executable(armature-gltf-character ArmatureGLTFCharacter.cxx)
 target_include_directories(armature-gltf-character PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // armature-gpu-skinning-bench: frames per second playing a large character, skinned on the CPU
 // (vtkSkinningFilter -> vtkPolyDataMapper: skin, then upload the skinned points and normals
 // every frame) versus in the vertex shader (vtkSkinnedPolyDataMapper: the bind pose uploaded

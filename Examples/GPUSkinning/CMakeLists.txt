@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # GPU skinning benchmark: frames per second, vtkSkinningFilter versus vtkSkinnedPolyDataMapper.
 add_executable(armature-gpu-skinning-bench ArmatureGPUSkinningBench.cxx)
 target_include_directories(armature-gpu-skinning-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // IK reach: the sample arm follows a target that circles in front of it, solved three ways
 // side by side, each frame from the same starting pose:
 //   left:   CCD (vtkCCDInverseKinematics), joint by joint from the hand back to the shoulder;

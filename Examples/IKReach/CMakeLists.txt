@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # IK reach: CCD, FABRIK and two-bone IK on the sample arm following a moving target.
 add_executable(armature-ik-reach ArmatureIKReach.cxx)
 target_include_directories(armature-ik-reach PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Skin the sample arm from Python with the `armature` package.
 
 Builds a three-joint arm (upper arm, forearm 4 long, hand 3 long), a clip that bends the elbow

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # armature-sample-arm: writes the sample arm (skeleton with a clip, skinned tube mesh)
 # as .vtp files, the bundled input of the README's quick start.
 add_executable(armature-sample-arm MakeSampleArm.cxx)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes the 2D sample arm as Armature files:
 //   sample_arm_skeleton.vtp  upper arm, forearm (to-parent translation 4), hand (3), with a clip
 //                          bending the elbow to 90 degrees and the wrist to -45 over 2 seconds;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Skin-weight and dual-quaternion skinning benchmark (GitHub issue 10).
 //
 // Weights: a closed tube (radius 0.3) along a chain of B bones of length 1 (B = 20 by

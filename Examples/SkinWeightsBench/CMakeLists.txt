@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # armature-weights-bench: bone heat and nearest-bone weights on a 50k-vertex, 20-bone tube,
 # and the dual-quaternion kernel against linear blending (GitHub issue 10). Calls core jobs the
 # Filters library does not export, so it links the ArmatureCore objects (with their private

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to Filters/Core: the affine matrix products behind LocalToWorldJob and
 // SkinningPaletteJob, chosen once per process: AVX (4 doubles per column, the same multiplies
 // and additions in the same order as AffineMultiply, so bit-identical results) where the CPU

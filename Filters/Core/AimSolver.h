@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Aim IK: turn one joint (or spread the turn over a chain ending at it) so that an axis of the
 // joint points at a target.
 //

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // An animation clip: translation / rotation / scale channels of joints, sampled into a pose.
 #ifndef AnimationClip_h
 #define AnimationClip_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The job contract of the VTK-free core, and the raw-array types its jobs share.
 //
 // Every job in Filters/Core (LocalToWorldJob, SkinningPaletteJob, SkinningJob,

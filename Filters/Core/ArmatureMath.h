@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Matrix and transform conventions of the Armature core.
 //
 // The VTK data contract stores 4x4 matrices as 16 doubles in row-major order (vtkMatrix4x4's

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to Filters/Core: the block loop the SIMD skinning kernels share, included by
 // ArmatureSkinningSimd.h once per instruction set, inside namespace simd::avx2 and
 // simd::avx512, which define GroupSize (vertices per group), Vector (a register of GroupSize

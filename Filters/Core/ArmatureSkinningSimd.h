@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to Filters/Core: the pieces the SIMD skinning kernels share (SkinningJob's linear
 // blend, DualQuaternionSkinningJob's dual quaternions): the "fast-path" layout test, typed
 // pointers, the zero-padded partial groups at the ends of a range, and the AVX2 helpers that

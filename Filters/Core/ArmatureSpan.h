@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A non-owning view of contiguous elements (C++17 has no std::span).
 #ifndef ArmatureSpan_h
 #define ArmatureSpan_h

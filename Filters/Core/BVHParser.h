@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A strict, fast parser of BVH (Biovision Hierarchy) motion capture files, and the evaluation
 // of their poses. VTK-free: plain C++17 + GLM.
 //

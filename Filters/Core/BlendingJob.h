@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Blends the local poses of several animation layers into one (normal and additive layers,
 // per-joint masks), as a crossfade or an overlay of clips.
 #ifndef BlendingJob_h

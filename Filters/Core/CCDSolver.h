@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Cyclic coordinate descent IK, one or several goals.
 //
 // Per iteration and goal, joints are visited from the effector's parent up to the chain

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # VTK-free math core: plain C++17 + GLM. Each job or function has its own file pair.
 add_library(ArmatureCore OBJECT
   ArmatureJob.cxx

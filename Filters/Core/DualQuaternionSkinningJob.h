@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Dual-quaternion skinning (Kavan, Collins, Zara and O'Sullivan, "Geometric Skinning with
 // Approximate Dual Quaternion Blending", ACM TOG 27(4), 2008) on raw interleaved arrays, with
 // the paper's two-phase treatment of scale and shear.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // FABRIK (Aristidou & Lasenby 2011, "FABRIK: A fast, iterative solver for the Inverse
 // Kinematics problem"), one or several goals.
 //

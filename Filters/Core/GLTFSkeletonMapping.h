@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Maps a glTF 2.0 node hierarchy and its skins onto one Armature skeleton. VTK-free: plain
 // C++17 + GLM. The glTF reader decodes the file; this file holds the decisions that make the
 // skinned result equal the glTF definition

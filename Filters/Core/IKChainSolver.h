@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The part the multi-goal chain solvers (CCDSolver, FABRIKSolver) share: their inputs and
 // result, Validate, the start of Run and the reset of the workspace's joint-to-node map.
 //

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Inverse kinematics on Armature skeletons: the data model shared by the solvers
 // (TwoBoneSolver.h, CCDSolver.h, FABRIKSolver.h) and their joint limits (JointLimits.h).
 //

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Joint limits for the IK solvers, and the rotation helpers the solvers share.
 //
 // A limit constrains a joint's rotation relative to its rest pose: with the local

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Sampling of one keyframe track (glTF animation sampler semantics).
 #ifndef KeyframeTrack_h
 #define KeyframeTrack_h

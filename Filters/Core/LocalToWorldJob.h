@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Forward kinematics: local-to-parent transforms to character-space (world) transforms.
 #ifndef LocalToWorldJob_h
 #define LocalToWorldJob_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Retargeting by joint name: a source skeleton's pose (e.g. a BVH take) drives a target
 // skeleton (e.g. a glTF character) with other joint names, other bone lengths and other rest
 // orientations of its joint frames. Rotations only (plus, optionally, the root's displacement).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Root motion: the travel of a clip's root joint split out into a path, and put back.
 #ifndef RootMotion_h
 #define RootMotion_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The runtime skeleton of the core: names, hierarchy, bind pose and current pose.
 #ifndef Skeleton_h
 #define Skeleton_h

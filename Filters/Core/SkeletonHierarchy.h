@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks a joint hierarchy given as a parent array and orders it top-down.
 #ifndef SkeletonHierarchy_h
 #define SkeletonHierarchy_h

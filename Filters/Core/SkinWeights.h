@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Automatic skin weights from a skeleton, and the weight tools (normalise, prune, limit,
 // smooth). Plain C++17 + GLM in the interface; OpenMesh (connectivity) and Eigen (sparse
 // Cholesky) are used only inside SkinWeights.cxx / SkinWeightTools.cxx.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to SkinWeights.cxx and SkinWeightTools.cxx (not installed, not wrapped): the
 // OpenMesh triangle mesh the weight computations walk for connectivity.
 #ifndef SkinWeightsMesh_h

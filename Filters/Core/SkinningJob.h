@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Linear blend skinning on raw interleaved arrays: v_a = sum_i w_i M_ia M_id^-1 v_d.
 #ifndef SkinningJob_h
 #define SkinningJob_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to Filters/Core: the rules SkinningJob and DualQuaternionSkinningJob share -- the
 // validation of their vertex streams and influence sets, and the choice of kernel. Not
 // installed, no VTK, no GLM.

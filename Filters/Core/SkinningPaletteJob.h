@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The skinning palette of a pose: world transforms times inverse bind matrices.
 #ifndef SkinningPaletteJob_h
 #define SkinningPaletteJob_h

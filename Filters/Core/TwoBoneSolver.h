@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Analytic two-bone IK (shoulder-elbow-wrist, hip-knee-ankle) by the law of cosines.
 //
 // Joints: Upper (u), Middle (m, a child of u) and End (e, a child of m). With the bone

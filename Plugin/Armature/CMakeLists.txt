@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The plugin: the Armature::Filters module (Filters/vtk.module, same sources as the VTK build)
 # wrapped for ParaView's client-server layer, with the server-manager XML.
 paraview_add_plugin(Armature

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Debian 12's paraview-dev (5.11) can be used without python3-paraview, with two workarounds.
 #
 # ParaView's SDK exports the Python extension modules of python3-paraview as imported targets

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // What the `armature` command-line tests share: running the tool as a user would (through the
 // shell, optionally with a changed environment) and reading its exit code and both streams.
 #ifndef ArmatureCLITestUtilities_h

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # End-to-end tests of the `armature` tool: files in, files out, exit codes and messages.
 add_executable(TestArmatureCLI TestArmatureCLI.cxx)
 target_link_libraries(TestArmatureCLI PRIVATE

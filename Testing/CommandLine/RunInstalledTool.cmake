@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # cmake -P driver of Armature.CLI.Installed: installs the build's runtime and Python
 # components into a fresh prefix and runs what was installed as a user would, with no
 # LD_LIBRARY_PATH (the RPATH finds the libraries): `armature info` on the bundled character,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature info FILE.bvh [--json]` and `armature pose FILE.bvh --time T --skeleton-out S.vtp`
 // end to end on walk.bvh: the summary and JSON name the hierarchy, channels, frames and frame
 // time; the written skeleton equals vtkBVHReader's output at T (also with --scale, --up z and

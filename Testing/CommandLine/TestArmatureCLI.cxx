@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature skin` and `armature info` end to end: a random forest of 30+ joints with random
 // TRS poses and 8 influences per vertex, written to .vtp/.vtu files, skinned by the tool and
 // compared with the independent double-precision reference (1e-9 relative for double points,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The conventions every `armature` command keeps, run as a user would:
 // - `-h`/`--help` on every command: its usage on stdout, exit 0;
 // - one exit-code rule: 2 for what the command line alone shows is wrong (`--time abc`,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Commands compose, run as a user would: a skeleton .vtp carries its pose, so the skeleton
 // that `ik` writes skins a mesh without --time in its IK pose (with --time, its clip is
 // sampled instead) and `pose` of it keeps that pose; `ik` and `render` read a .bvh directly.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature info` and `armature pose` on glTF characters, end to end: the Khronos samples and
 // small files written here (two primitives, a morph target and morph-weight channels, a mesh
 // node without a skin, a .glb, a bare skeleton). Posed files are compared with the same

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature ik` end to end: the sample arm (.vtp written here) with each solver, tolerance as an
 // absolute distance, the two-bone pole and upper joint, unreachable targets, a stored clip at
 // --time, and RiggedFigure.gltf at a time with the skinned mesh (--mesh-out) compared with the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature render --method linear|dualquat` and `--gpu` end to end: a cylinder twisted 180
 // degrees at its middle (written to .vtp files) and the bundled character, rendered by the tool
 // on the CPU and on the GPU. Asserts: linear and dualquat give different pictures (the candy

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature skin --method linear|dualquat` end to end: a cylinder twisted 180 degrees at its
 // middle, written to .vtp files and skinned by the tool both ways; the mid cross-section keeps
 // its area with dualquat and collapses with linear (the default); the dualquat output equals

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Independent reference math for the tests: plain row-major double[16] matrices, written
 // without GLM or any Armature code, so the library is checked against a separate path.
 #ifndef ArmatureTestReference_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers for the VTK-level tests: error capture and building data-contract inputs by hand
 // (without the library's own builder, so the filters are checked against independent data).
 #ifndef ArmatureTestUtilities_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // AimSolver on random skeletons (non-uniform scales above and on the joint): the forward axis
 // points at the target to 1e-9 rad, only the turned joints' rotations change, the pole puts
 // the up axis in the joint-target-pole plane, chains spread the turn and still aim exactly,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // BlendingJob against an independent reference of the blending semantics (written with plain
 // arrays, its own quaternion algebra), closed forms, and its validation.
 #include "BlendingJob.h"

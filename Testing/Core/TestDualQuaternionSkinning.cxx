@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Dual-quaternion skinning: the candy-wrapper cylinder (DQS keeps the cross-section, LBS
 // collapses it), equality with LBS on single-joint vertices, rigid blends against an
 // independent quaternion implementation, the two-phase scale/shear fallback, antipodality,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The sample arm's worked numbers: to-parent concatenation, top-down inverse bind,
 // M_ia = M_(i-1)a M_ip M_il, and a random forest against the independent reference.
 #include "LocalToWorldJob.h"

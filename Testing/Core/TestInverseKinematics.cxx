@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of the IK core: TwoBoneSolver, CCDSolver, FABRIKSolver and JointLimits.
 // Results are checked against closed forms and an FK written here, independent of the
 // solvers' own frame arithmetic.

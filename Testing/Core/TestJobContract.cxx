@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The job contract (ArmatureJob.h): Validate catches every malformed span before Run reads it,
 // the validating Run refuses such jobs without writing, and Run(begin, end) stays in range.
 #include "DualQuaternionSkinningJob.h"

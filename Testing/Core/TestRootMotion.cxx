@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Root motion: ExtractRootMotion leaves a clip whose root holds its ground position (and its
 // heading) and a path that carries them; ApplyRootMotion puts them back exactly.
 #include "RootMotion.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Automatic skin weights (nearest bone, bone heat) and the weight tools, on tubes whose
 // answers are known: sums, signs, rigid far ends, mirror symmetry, monotonic and smooth
 // blends, visibility, the closed form of the nearest-bone falloff, progress and abort.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The SIMD skinning kernels (AVX2, AVX-512; linear and dual quaternions) against the
 // generic Reference paths.
 //

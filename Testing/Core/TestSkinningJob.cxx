@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Linear blend skinning against the independent reference and the sample arm's weights table.
 #include "Skeleton.h"
 #include "SkinningJob.h"

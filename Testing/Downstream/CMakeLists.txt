@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # find_package(Armature) from an install: RunDownstream.cmake installs this build (the
 # runtime, development and python components) into a fresh prefix, configures and builds
 # Project/ against it with only that prefix on CMAKE_PREFIX_PATH, runs the result, and imports

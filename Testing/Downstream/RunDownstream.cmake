@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # cmake -P driver of Armature.Downstream.FindPackage (see CMakeLists.txt for the arguments).
 foreach(var ARMATURE_BUILD_DIR PROJECT_DIR WORK_DIR CMAKE_DESTINATION HEADERS_DESTINATION
     DOC_DESTINATION)

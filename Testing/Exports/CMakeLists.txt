@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The libraries export their vtk*.h classes and the marked bridge functions, nothing of the
 # core (hidden visibility, see the top-level CMakeLists.txt): the Filters library at most 50
 # symbols mentioning `armature::`, the Rendering library no armature:: function at all (it

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # cmake -P driver of Armature.Exports.*: reads the dynamic symbols LIBRARY defines
 # (nm -DC --defined-only) and fails when
 # - more than MAXIMUM of them mention `armature::` (counted as

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzz targets: each <name>.cxx defines LLVMFuzzerTestOneInput and has a seed corpus in
 # corpus/<dir> (crash inputs found later go there too, as regression inputs).
 #

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target of the BVH parser: ParseBVH on arbitrary bytes, and on success the
 // document's invariants, sampling and conversion. Any violated invariant aborts.
 //

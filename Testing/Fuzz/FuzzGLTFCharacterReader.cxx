@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target of the glTF reader path: arbitrary bytes, written to a private temporary
 // folder as in.glb (when they start with the GLB magic "glTF") or in.gltf, go through
 // vtkGLTFCharacterReader: vtkGLTFDocumentLoader's JSON parsing and buffer loading (data URIs,

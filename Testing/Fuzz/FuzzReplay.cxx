@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Replays libFuzzer inputs without libFuzzer: a main() that runs a fuzz target's
 // LLVMFuzzerTestOneInput once on every file named on the command line or found (sorted, not
 // recursively) in a folder named there. Linked with each fuzz target in builds without

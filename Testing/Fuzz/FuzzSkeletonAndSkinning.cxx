@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzzes the core validators behind every filter: Skeleton::Finalize (names, hierarchy,
 // matrices), AnimationClip::Validate + ClipSampler, CheckInfluences and SkinningJob. The input
 // bytes become a small skeleton, a clip and a mesh; whatever they are, validation must either

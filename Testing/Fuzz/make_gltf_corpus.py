@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the hand-made part of the glTF seed corpus (Testing/Fuzz/corpus/gltf): a tiny valid
 character as .gltf and .glb, and malformed variants of it (truncated, huge counts and lengths,
 bad accessors and views, bad GLB headers, type confusion in the JSON). The Khronos samples

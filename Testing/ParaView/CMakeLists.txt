@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of the ParaView plugin with pvbatch (headless, offscreen), serially and under
 # mpiexec -n 2. pvbatch needs ParaView's Python package (paraview.simple), which is
 # python3-paraview on Debian: that package cannot be installed next to python3-vtk9 (it

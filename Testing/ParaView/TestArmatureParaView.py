@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch test of the Armature ParaView plugin (headless).
 
 usage: pvbatch TestArmatureParaView.py PLUGIN TEMP_DIR [BVH_FILE] [--require-ik]

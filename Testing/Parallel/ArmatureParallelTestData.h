@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared data of the piece and MPI tests: the sample arm (skeleton with its bending clip) and a
 // tube along it, with a VertexId point array that survives the split into pieces, so that a
 // skinned piece can be compared point by point with the serial result.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Pieces and MPI. TestSkinningPieces needs VTK's FiltersParallel and IOParallelXML (to write
 # and read a partitioned mesh); TestSkinningMPI also needs ParallelMPI (vtkMPIController)
 # and mpiexec, and runs with 2 ranks. Both are skipped, with a message, when VTK lacks them.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // MPI: every rank reads its piece of a partitioned mesh (vtkXMLPPolyDataReader) and skins it
 // with the whole skeleton; rank 0 gathers the pieces through vtkMPIController and checks that
 // they equal the serial result bit for bit (points and normals, matched through VertexId) and

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Pieces without MPI: the mesh port of vtkSkinningFilter follows the requested piece, the
 // skeleton port always gets the whole skeleton, and the skeleton sources (vtkSkeletonBuilder,
 // vtkSkeletonReader, vtkBVHReader) output the whole skeleton for any piece. The skinned pieces of a

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Python tests of the wrapped `armature` package, run by the interpreter VTK was wrapped for
 # (Debian's /usr/bin/python3 with python3-vtk9) with the build tree's package folder on
 # PYTHONPATH. (vtk_add_test_python needs a vtkpython target Debian does not export.)

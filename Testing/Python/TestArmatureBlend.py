@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Python test of vtkSkeletonBlend from the wrapped `armature` package.
 
 Two layers on a three-joint arm (the elbow bending 0 -> 90 degrees over [0, 2], and a pose

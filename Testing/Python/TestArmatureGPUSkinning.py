@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkSkinnedPolyDataMapper from Python: a tube along x bent 90 degrees at x = 4 by a two-joint
 skeleton, skinned by dual quaternions on the GPU and by vtkSkinningFilter on the CPU, rendered
 off screen in one window (needs a display: ctest under xvfb-run). Asserts the two pictures agree

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Python test of the wrapped `armature` package (run by ctest with Debian's /usr/bin/python3).
 
 Pipeline: vtkSkeletonBuilder -> vtkKeyframeAnimation -> .vtp on disk -> vtkSkeletonReader

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # README.md as a tested document: every shell and Python example runs against this build
 # (run_readme.py says how blocks are marked). The quick start renders through xvfb-run, as
 # the README tells the reader to.

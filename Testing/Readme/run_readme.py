@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs every shell and Python example of README.md against a build, so the README cannot rot.
 
 Each ```sh / ```python block runs in order, in a scratch folder whose `build` is the build

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The BVH parts of the `armature` tool: `info FILE.bvh [--json]` and
 // `pose FILE.bvh --time T --skeleton-out S.vtp`. The generic commands dispatch here by the
 // file's extension (IsBVHFile).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers shared by the `armature` subcommands: error capture, file I/O, summaries, and the
 // one way the tool writes numbers and JSON strings.
 #ifndef ArmatureCLIUtilities_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Subcommands of the `armature` command-line tool. Each takes the arguments after its name
 // and returns the process exit code (0 success, 1 bad input or failure, 2 usage error).
 #ifndef ArmatureCommands_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Whether `armature render` can open a render window here. Kept apart from the VTK sources:
 // Xlib's macros (Status, None, Bool...) clash with VTK's headers.
 #ifndef ArmatureDisplay_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The glTF parts of the `armature` tool: `info FILE.gltf|.glb [--json]` and
 // `pose FILE.gltf|.glb ...`. The generic commands dispatch here by the file's extension
 // (IsGLTFFile).

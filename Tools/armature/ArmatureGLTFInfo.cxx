@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature info FILE.gltf|.glb [--json]`: what vtkGLTFCharacterReader makes of a glTF
 // character: the skeleton (hierarchy, skin joints and the non-joint ancestors kept with them),
 // the skins, the primitives of the skinned meshes, the clips with their time ranges, and the

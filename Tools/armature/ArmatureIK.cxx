@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature ik`: inverse kinematics on a skeleton (.vtp: its own pose, or its clip at --time),
 // a BVH take or a glTF character (.gltf, .glb) at one time, with the CCD, FABRIK or two-bone filter; writes the solved skeleton and, for a
 // character, the skinned mesh.

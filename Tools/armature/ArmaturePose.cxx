@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature pose FILE ...`: the character (skinned mesh and/or skeleton) of a file at one time.
 // Pose dispatches by the file's extension; each format has its own implementation (glTF here).
 #include "ArmatureBVHCommands.h"

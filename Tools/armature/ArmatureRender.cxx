@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // `armature render`: off-screen pictures of a character, a skinned mesh or a skeleton, at one
 // time of its clip or for every frame (PNG files, or an Ogg Theora movie where VTK has one).
 #include "ArmatureBVHCommands.h"

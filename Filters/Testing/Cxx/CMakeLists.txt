@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   NO_DATA NO_VALID
   TestSkeletonBuilder.cxx

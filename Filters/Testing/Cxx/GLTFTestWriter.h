@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes small glTF 2.0 files for the reader tests: binary data appended accessor by accessor,
 // the JSON of nodes, meshes, skins and animations given by the test as text. One document can
 // be written with an embedded (base64 data URI) buffer, an external .bin file, or as .glb.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkAimInverseKinematics: a head on a neck looks at a target (parameter and port-1 point over
 // time), the pole orients its up axis, a spine chain shares the turn, IKDistance measures how
 // far the aim line misses, and bad input (no joint, zero axis, target at the joint) is reported.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkBVHReader on walk.bvh (CMU, 31 joints + 7 End Sites, 344 frames) and on small hand-made
 // takes: joint world positions at frames and between frames equal an independent evaluation
 // written here (a naive line-based reader and explicit row-major matrices, no Armature code),

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Malformed BVH input through vtkBVHReader: each case is an error (vtkErrorMacro, observed on
 // the reader and its executive) whose message names the file and the problem, Update fails,
 // the output is empty (also when the reader had read a good take before), and nothing

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkForwardKinematics on random forests (children stored before parents) against the
 // independent reference; the input is never modified and extra arrays pass through.
 #include "vtkForwardKinematics.h"

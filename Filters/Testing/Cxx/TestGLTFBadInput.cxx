@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Malformed glTF files, written to the test's temporary folder: every one gives one clear
 // error from vtkGLTFCharacterReader (asserted by substring), no output and no crash, and the
 // reader reads a good file afterwards.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkGLTFCharacterReader against VTK's own vtkGLTFReader on the Khronos sample characters:
 // reader (port 1) -> vtkSkinningFilter (mesh from port 0), UpdateTimeStep(t) at 20 times per
 // clip (keys and between keys), points within 1e-5 of the bounding-box diagonal of VTK's

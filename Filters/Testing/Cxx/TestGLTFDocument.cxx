@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The glTF reader's document builder on its own (ArmatureGLTFLoader + ArmatureGLTFDocument,
 // no pipeline): a small file written here whose node order differs from its hierarchy and
 // whose skin lists its joints in yet another order. Checks what each stage builds: joints in

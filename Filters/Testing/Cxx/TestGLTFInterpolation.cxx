@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // STEP, LINEAR and CUBICSPLINE clips of a glTF file written here, sampled through
 // vtkGLTFCharacterReader + vtkSkinningFilter, against the closed-form glTF sampling computed
 // independently below (step: the last key at or before t; linear: lerp, shortest-path slerp;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Eight influences per vertex (JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1) in a glTF file
 // written here, skinned through vtkGLTFCharacterReader + vtkSkinningFilter and compared with
 // the independent reference of ArmatureTestReference.h applied to the glTF definition

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The influence arrays (JOINTS_n / WEIGHTS_n) have one reader: every filter that reads them
 // reports each broken rule with the same, complete message. vtkSkinningFilter (a mesh and a
 // multiblock of one) and vtkSkinWeightTools are checked here; Rendering's

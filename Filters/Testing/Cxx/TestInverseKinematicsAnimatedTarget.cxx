@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // IK filters per time step: an animated target (port 1) driving the sample arm and a skinned
 // glTF character's arm over time.
 //  1. A point source publishing its own TIME_STEPS drives a static arm: the IK output

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input to the IK filters: each case is one error naming the problem, no output, and the
 // filter works again once the input is fixed. Covers joint names, chains, targets (NaN,
 // port 1 missing, point ids), the limit arrays of the data contract (type, axis, angles,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The IK filters (vtkCCDInverseKinematics, vtkFABRIKInverseKinematics,
 // vtkTwoBoneInverseKinematics) through the data contract. Every result is checked on the
 // output's PoseLocal with the independent reference math of Testing/Common (row-major

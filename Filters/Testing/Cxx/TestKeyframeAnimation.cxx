@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkKeyframeAnimation: published time, exact sampling between keys, STEP / CUBICSPLINE,
 // clamping, and a clip that survives a .vtp round trip through vtkSkeletonReader.
 #include "vtkKeyframeAnimation.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkRootMotion on walk.bvh: the path follows the hips over the take, the in-place skeleton
 // keeps the hips over the first frame's ground position (height and limbs still move), APPLY
 // with that path restores the take at every time tested, and bad input gets its error.

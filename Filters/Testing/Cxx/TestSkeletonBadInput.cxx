@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Every array of the skeleton contract missing, of the wrong type or shape, and the hierarchy
 // errors: vtkForwardKinematics reports each clearly and never modifies its input.
 #include "vtkForwardKinematics.h"

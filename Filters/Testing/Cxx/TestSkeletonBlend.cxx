@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSkeletonBlend: crossfade weight keys held outside their keys, published time (union of the
 // layers' and the keys'), additive layers under masks (SetLayerMask and BlendMask), a layer
 // shifted by VTK's vtkTemporalShiftScale, inputs untouched, and every bad input with its message.

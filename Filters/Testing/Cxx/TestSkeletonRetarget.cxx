@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSkeletonRetarget (Filters/Core/Retarget.h): closed-form rotations with differing rest
 // orientations and a world rotation W; walk.bvh retargeted onto a skeleton with the same rest
 // joint positions but random joint frames, other names, other joint order and an extra

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSkinWeights and vtkSkinWeightTools on the sample arm: array layout, partition of unity,
 // rigid far from the joints, the nearest-bone closed form, skinning the arm bent with the
 // computed weights without artefacts (every triangle outward-facing, none collapsed), the

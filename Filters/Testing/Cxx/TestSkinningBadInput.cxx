@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad meshes and skeletons given to vtkSkinningFilter: each is a clear error naming the
 // problem (or a documented warning with a defined result), never a crash, never a modified input,
 // with linear blend and with dual-quaternion skinning alike.

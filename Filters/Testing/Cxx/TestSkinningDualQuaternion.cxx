@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSkinningFilter with Method DUAL_QUATERNION: the candy-wrapper cylinder through the
 // pipeline and over time (DQS keeps the mid cross-section, LBS collapses it), equality with
 // LBS on single-joint vertices of random forests, a scaled joint (two-phase fallback, equal

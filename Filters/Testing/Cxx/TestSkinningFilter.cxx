@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSkinningFilter: the sample arm's weights table through the pipeline and over time, random
 // forests with 8 influences against the independent reference (double and float points),
 // unstructured grids, multiblocks, pass-through and an untouched input.

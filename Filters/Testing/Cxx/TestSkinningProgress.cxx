@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Progress and abort of vtkSkinningFilter: ProgressEvent values rise and end at 1 (also over
 // the blocks of a composite mesh, and with dual-quaternion skinning), and AbortExecute set
 // from a progress observer stops the execution with an empty output, after which the next

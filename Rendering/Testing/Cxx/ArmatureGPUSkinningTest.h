@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers of the GPU skinning tests: every scene holds CPU-skinned actors (vtkSkinningFilter ->
 // vtkPolyDataMapper) and GPU-skinned ones (vtkSkinnedPolyDataMapper on the bind-pose mesh) at
 // the same place; the test renders each set alone in the same window and compares the images

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Scenes shared by the rendering tests: the sample arm's pipeline (skeleton -> clip ->
 // skinning) with its skin and skeleton props, and fixed cameras, so that every image test
 // frames the arm the same way.

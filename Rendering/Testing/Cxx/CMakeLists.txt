@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Unit tests (no baseline) and regression image tests (baselines in ../Data/Baseline, compared
 # by vtkRegressionTestImage). All need a display: run them under xvfb-run.
 vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests

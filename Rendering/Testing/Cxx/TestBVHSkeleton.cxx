@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: walk.bvh (CMU, 38 joints with End Sites) read by vtkBVHReader and drawn by
 // vtkSkeletonRepresentation (bones and joints coloured by joint) at frame 120 of 344 (t = 1 s,
 // mid-stride: left foot forward), seen from the front-right (left viewport) and from the

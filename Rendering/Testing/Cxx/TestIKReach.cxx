@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: an IK pose. The sample arm reaching for its moving target at t = 0.6 s
 // (a point in front of and above the arm, off its plane), solved by CCD, FABRIK and two-bone
 // IK side by side (the armature-ik-reach scene, without captions), the skin semi-transparent

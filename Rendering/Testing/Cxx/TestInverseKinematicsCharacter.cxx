@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: RiggedFigure.gltf (bind pose) whose left arm follows an animated target
 // by IK at three times. Per viewport: vtkGLTFCharacterReader -> vtkFABRIKInverseKinematics
 // (target on port 1: a point source circling in front of the left shoulder, publishing its

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: RiggedFigure.gltf (CC-BY 4.0, Cesium) at the two ends of its clip
 // (t = 0 and t = 1.25 s), one viewport each: vtkGLTFCharacterReader -> vtkSkinningFilter for
 // the skin, semi-transparent, over the reader's posed skeleton drawn by

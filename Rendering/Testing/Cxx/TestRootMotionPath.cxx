@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: root motion. walk.bvh split by vtkRootMotion (ground travel and heading):
 // the skeleton plays in place at frame 120 over the first frame's ground position, drawn next
 // to the path the hips travel over the take (yellow line on the floor, 344 points along +z).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: the sample arm with blended skinning at three times of its clip (bind
 // pose; elbow 60 and wrist 35 degrees; elbow 110 and wrist 50 degrees), the skin
 // semi-transparent over the skeleton, one viewport per pose.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSkeletonAnimationPlayer on the sample arm, off screen: frames found from the mappers or a
 // time source, FRAME_RATE and TIME_STEPS frames, SetAnimationTime reaching every pipeline in
 // the window (skin and skeleton prop), PNG frames written with progress, frames that differ

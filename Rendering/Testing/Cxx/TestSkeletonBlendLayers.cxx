@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: animation layers. walk.bvh (CMU) at frame 120 with an additive layer that
 // raises the left arm (shoulder 75 degrees about z, elbow 60 about x on top of the walk), masked
 // to the left arm with SetLayerMask (everything 0, then LeftArm and its descendants 1). Left

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSkeletonGlyphFilter on the sample arm: glyph counts and tags, sizes relative to bone
 // length, the leaf bone turning with the wrist, the octahedron's ring following a twist,
 // the tapered shape, time following through the pipeline, and bad input.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSkinWeightColoring: the sample arm's weights table read back as "Weight" (by index and by
 // name), the dominant joint, repeated slots, normalisation, pass-through after skinning,
 // errors, and the lookup-table helpers (continuous range, distinct categorical colours).

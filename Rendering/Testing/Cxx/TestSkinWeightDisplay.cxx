@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: weight display on the sample arm posed at t = 0.5. Left: the forearm's
 // weight (continuous blue-to-red table, scalar bar) on the blended skin. Right: the dominant
 // joint (categorical table, scalar bar listing the joint names).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: the sample arm skin with weights computed from its skeleton
 // (vtkSkinWeights, bone heat) instead of the sample arm's weight table. Left: the bind pose painted with
 // the forearm's computed weight. Middle and right: the arm at its clip's strongest bend

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The sample arm skinned on the GPU (vtkSkinnedPolyDataMapper) against the CPU filter
 // (vtkSkinningFilter), at three times of its clip (bind pose; elbow 60 and wrist 35 degrees;
 // elbow 110 and wrist 50 degrees), linear blending in the top row and dual quaternions in the

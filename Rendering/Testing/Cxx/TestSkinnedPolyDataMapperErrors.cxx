@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input to vtkSkinnedPolyDataMapper: each case renders without crashing, reports one error
 // (or more) on the mapper whose message names the problem, and draws nothing (the window stays
 // the background colour). Cases: no skeleton connected, a mesh without weights, WEIGHTS_0

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Synthetic characters with hundreds of joints on the GPU against the CPU filter: left, a
 // 200-joint tentacle curled into a helix (4 influences, linear blending); right, a 300-joint one
 // (6 influences in JOINTS_0 with 4 components and JOINTS_1 with 2, dual quaternions, every 10th

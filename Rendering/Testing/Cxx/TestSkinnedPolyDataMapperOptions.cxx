@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSkinnedPolyDataMapper options against vtkSkinningFilter, rendered in the same window: a
 // 40-joint tentacle whose weights sum to 0.75 (not normalised), curled. With NormalizeWeights
 // off on both, the GPU image equals the CPU image within the regression threshold and the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // RiggedFigure.gltf (CC-BY 4.0, Cesium; 19 joints) skinned on the GPU against the CPU filter,
 // at both ends of its clip (t = 0 and t = 1.25 s, columns), linear blending (top row) and dual
 // quaternions (bottom row). The GPU mapper draws the reader's bind-pose mesh with the reader's

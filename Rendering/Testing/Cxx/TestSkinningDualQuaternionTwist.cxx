@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: the candy wrapper. A striped cylinder whose far half is twisted 160
 // degrees about its axis, skinned with linear blending (left: the cross-section collapses
 // where the weights blend) and with dual quaternions (right: it keeps its radius and the

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+# SPDX-License-Identifier: BSD-3-Clause
 # A tiny downstream project: find_package(Armature) from an install, link Armature::Filters,
 # skin a few points. Configured, built and run by Testing/Downstream/RunDownstream.cmake.
 cmake_minimum_required(VERSION 3.16)

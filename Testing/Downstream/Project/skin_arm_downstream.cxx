@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Downstream use of an installed Armature: a two-joint arm bent 90 degrees at the elbow skins
 // three points; prints them and exits 0 when they match the closed form.
 #include "vtkSkeletonBuilder.h"
