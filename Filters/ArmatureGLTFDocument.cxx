@@ -22,8 +22,9 @@ std::string NodeLabel(const vtkGLTFDocumentLoader::Model& model, int node)
   return "node " + std::to_string(node) + Quoted(model.Nodes[static_cast<std::size_t>(node)].Name);
 }
 
-std::string BuildDocument(
-  const vtkGLTFDocumentLoader::Model& model, bool normalizeWeights, Document& doc)
+std::string BuildDocument(const vtkGLTFDocumentLoader::Model& model,
+  bool normalizeWeights,
+  Document& doc)
 {
   std::string e = BuildSkeleton(model, doc);
   if (e.empty())

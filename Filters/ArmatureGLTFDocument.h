@@ -85,15 +85,17 @@ struct Document
 /// it is not 0 or 1. Returns "" or the first problem, naming the node, skin, mesh primitive
 /// or animation channel ("skin 0 ('rig') has 1 inverse bind matrices for 2 joints"); after a
 /// failure `doc` is partly built and must be discarded.
-VTKARMATUREFILTERS_EXPORT std::string BuildDocument(
-  const vtkGLTFDocumentLoader::Model& model, bool normalizeWeights, Document& doc);
+VTKARMATUREFILTERS_EXPORT std::string BuildDocument(const vtkGLTFDocumentLoader::Model& model,
+  bool normalizeWeights,
+  Document& doc);
 
 /// The stages of BuildDocument, in their order; each returns "" or what is wrong.
 /// Rest, Mapping and Skins from the nodes and skins.
 std::string BuildSkeleton(const vtkGLTFDocumentLoader::Model& model, Document& doc);
 /// Mesh, Primitives, UnskinnedMeshNodes (and warnings), after BuildSkeleton.
-std::string BuildMeshes(
-  const vtkGLTFDocumentLoader::Model& model, bool normalizeWeights, Document& doc);
+std::string BuildMeshes(const vtkGLTFDocumentLoader::Model& model,
+  bool normalizeWeights,
+  Document& doc);
 /// Clips, ClipInfos and Animations, after BuildSkeleton.
 std::string BuildClips(const vtkGLTFDocumentLoader::Model& model, Document& doc);
 

@@ -443,8 +443,7 @@ private:
         ja.ComponentType == Loader::ComponentType::SHORT)
       {
         return label + " " + jn + " must be UNSIGNED_BYTE or UNSIGNED_SHORT, not " +
-          ComponentTypeName(ja.ComponentType) +
-          (ja.Normalized ? " normalized" : "");
+          ComponentTypeName(ja.ComponentType) + (ja.Normalized ? " normalized" : "");
       }
       if (wa.IsInteger() && !wa.Normalized)
       {
@@ -522,8 +521,9 @@ private:
 
 } // namespace
 
-std::string BuildMeshes(
-  const vtkGLTFDocumentLoader::Model& model, bool normalizeWeights, Document& doc)
+std::string BuildMeshes(const vtkGLTFDocumentLoader::Model& model,
+  bool normalizeWeights,
+  Document& doc)
 {
   return MeshBuilder(model, normalizeWeights, doc).Build();
 }

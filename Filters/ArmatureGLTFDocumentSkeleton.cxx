@@ -64,8 +64,7 @@ public:
         if (ibm.Type != Loader::AccessorType::MAT4 || ibm.IsInteger())
         {
           return label + " inverseBindMatrices must be a FLOAT MAT4 accessor, not " +
-            ComponentTypeName(ibm.ComponentType) + " " +
-            TypeName(ibm.Type);
+            ComponentTypeName(ibm.ComponentType) + " " + TypeName(ibm.Type);
         }
         if (ibm.Count != skin.Joints.size())
         {

@@ -158,7 +158,8 @@ std::string CheckDocumentForLoader(const std::string& file, bool glb)
       continue;
     }
     std::string problem = FixedNumbers(node, "matrix", 16);
-    for (const auto& trs : { std::make_pair("translation", 3u), std::make_pair("rotation", 4u),
+    for (const auto& trs : { std::make_pair("translation", 3u),
+           std::make_pair("rotation", 4u),
            std::make_pair("scale", 3u) })
     {
       if (problem.empty())
@@ -215,7 +216,8 @@ std::string CheckEmbeddedBufferLengths(const Loader::Model& model)
     }
     // The loader decodes what follows the last comma.
     const std::size_t comma = text.rfind(',');
-    const std::size_t base64 = comma == std::string::npos ? text.size() - 5 : text.size() - comma - 1;
+    const std::size_t base64 =
+      comma == std::string::npos ? text.size() - 5 : text.size() - comma - 1;
     const std::size_t groups = (base64 + 3) / 4; // 4 base64 characters hold 3 bytes
     const double capacity = 3.0 * static_cast<double>(groups);
     const double declared = length.asDouble();
@@ -264,8 +266,7 @@ std::string LoadModel(const std::string& file,
     }
     return false;
   };
-  auto notGLTF = [&thrown]()
-  { return "not a valid glTF 2.0 document (" + thrown + ")"; };
+  auto notGLTF = [&thrown]() { return "not a valid glTF 2.0 document (" + thrown + ")"; };
   std::string documentError;
   if (!guarded(
         [&]
@@ -283,7 +284,7 @@ std::string LoadModel(const std::string& file,
   if (!guarded([&] { return loader->LoadModelMetaDataFromFile(file); }) ||
     !messages->Errors.empty())
   {
-    return !thrown.empty()         ? notGLTF()
+    return !thrown.empty()       ? notGLTF()
       : messages->Errors.empty() ? "not a valid glTF 2.0 document"
                                  : messages->Joined();
   }
@@ -306,7 +307,7 @@ std::string LoadModel(const std::string& file,
   std::vector<char> glbBuffer;
   if (glb && !guarded([&] { return loader->LoadFileBuffer(file, glbBuffer); }))
   {
-    return !thrown.empty()         ? notGLTF()
+    return !thrown.empty()       ? notGLTF()
       : messages->Errors.empty() ? "no binary chunk"
                                  : messages->Joined();
   }
@@ -344,7 +345,7 @@ std::string LoadModel(const std::string& file,
   {
     // The loader's message names the buffer but not the usual cause.
     const std::string why = messages->Joined();
-    return why.empty()                             ? "cannot load its buffers"
+    return why.empty()                              ? "cannot load its buffers"
       : why.find("buffer.uri") != std::string::npos ? why +
         " (an external buffer file is missing, or its size differs from the declared "
         "byteLength)"

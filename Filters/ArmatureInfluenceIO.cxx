@@ -26,9 +26,11 @@ InfluenceSet MakeSet(vtkDataArray* joints, vtkDataArray* weights)
   ToScalarType(weights->GetDataType(), set.WeightType);
   set.Components = joints->GetNumberOfComponents();
   set.Joints = RawBytes(joints->GetVoidPointer(0),
-    static_cast<std::size_t>(joints->GetNumberOfValues()), set.JointType);
+    static_cast<std::size_t>(joints->GetNumberOfValues()),
+    set.JointType);
   set.Weights = RawBytes(weights->GetVoidPointer(0),
-    static_cast<std::size_t>(weights->GetNumberOfValues()), set.WeightType);
+    static_cast<std::size_t>(weights->GetNumberOfValues()),
+    set.WeightType);
   return set;
 }
 

@@ -48,8 +48,9 @@ struct InfluenceArrays
 /// number of components and one tuple per point (`numberOfPoints`), and there is at least
 /// one set. Returns "" or the message; `out` is complete only on "". The values themselves
 /// (finite weights, joint indices in range) are checked by CheckInfluences.
-VTKARMATUREFILTERS_EXPORT std::string ReadInfluenceSets(
-  vtkPointData* pd, vtkIdType numberOfPoints, InfluenceArrays& out);
+VTKARMATUREFILTERS_EXPORT std::string ReadInfluenceSets(vtkPointData* pd,
+  vtkIdType numberOfPoints,
+  InfluenceArrays& out);
 
 } // namespace vtk
 } // namespace armature

@@ -25,8 +25,10 @@ namespace vtk
 namespace
 {
 
-std::string ReadMatrices(
-  vtkPolyData* skeleton, const char* name, bool required, std::vector<Mat4>& out)
+std::string ReadMatrices(vtkPolyData* skeleton,
+  const char* name,
+  bool required,
+  std::vector<Mat4>& out)
 {
   out.clear();
   vtkAbstractArray* abstract = skeleton->GetPointData()->GetAbstractArray(name);
@@ -47,8 +49,8 @@ std::string ReadMatrices(
   const vtkIdType n = skeleton->GetNumberOfPoints();
   if (a->GetNumberOfTuples() != n)
   {
-    return std::string(name) + " has " + std::to_string(a->GetNumberOfTuples()) +
-      " tuples for " + std::to_string(n) + " joints";
+    return std::string(name) + " has " + std::to_string(a->GetNumberOfTuples()) + " tuples for " +
+      std::to_string(n) + " joints";
   }
   out.resize(static_cast<std::size_t>(n));
   double m[16];
@@ -284,8 +286,8 @@ std::string ReadClips(vtkFieldData* fd, std::vector<AnimationClip>& clips)
     const int clip = static_cast<int>(tuple[0]);
     if (clip < 0 || clip >= static_cast<int>(clips.size()))
     {
-      return "ClipChannels tuple " + std::to_string(c) + " refers to clip " +
-        std::to_string(clip) + " of " + std::to_string(clips.size());
+      return "ClipChannels tuple " + std::to_string(c) + " refers to clip " + std::to_string(clip) +
+        " of " + std::to_string(clips.size());
     }
     const int path = static_cast<int>(tuple[2]);
     const int mode = static_cast<int>(tuple[3]);
@@ -307,8 +309,8 @@ std::string ReadClips(vtkFieldData* fd, std::vector<AnimationClip>& clips)
     }
     const vtkIdType kb = static_cast<vtkIdType>(b);
     const vtkIdType ke = static_cast<vtkIdType>(e);
-    const vtkIdType perKey = AnimationChannel::ComponentsOf(ch.Path) *
-      (ch.Mode == Interpolation::CubicSpline ? 3 : 1);
+    const vtkIdType perKey =
+      AnimationChannel::ComponentsOf(ch.Path) * (ch.Mode == Interpolation::CubicSpline ? 3 : 1);
     const vtkIdType count = (ke - kb) * perKey;
     if (valueCursor + count > nv)
     {
@@ -367,8 +369,9 @@ void WriteClips(const std::vector<AnimationClip>& clips, vtkFieldData* fd)
     names->InsertNextValue(clips[c].Name);
     for (const AnimationChannel& ch : clips[c].Channels)
     {
-      const int tuple[4] = { static_cast<int>(c), ch.Joint, static_cast<int>(ch.Path),
-        static_cast<int>(ch.Mode) };
+      const int tuple[4] = {
+        static_cast<int>(c), ch.Joint, static_cast<int>(ch.Path), static_cast<int>(ch.Mode)
+      };
       channels->InsertNextTypedTuple(tuple);
       for (double t : ch.Times)
       {
@@ -419,7 +422,7 @@ bool ToScalarType(int vtkType, ScalarType& out)
     case VTK_UNSIGNED_LONG:
     case VTK_UNSIGNED_LONG_LONG:
       out = sizeof(unsigned long) == 8 || vtkType != VTK_UNSIGNED_LONG ? ScalarType::UInt64
-                                                                        : ScalarType::UInt32;
+                                                                       : ScalarType::UInt32;
       return true;
     case VTK_FLOAT:
       out = ScalarType::Float32;

@@ -56,8 +56,8 @@ VTKARMATUREFILTERS_EXPORT bool ToScalarType(int vtkType, ScalarType& out);
 
 /// `a` itself when it is contiguous (array-of-structures), else a plain copy of it, made once
 /// and kept alive in `keep`: the core's jobs read raw interleaved memory.
-VTKARMATUREFILTERS_EXPORT vtkDataArray* Contiguous(
-  vtkDataArray* a, std::vector<vtkSmartPointer<vtkDataArray>>& keep);
+VTKARMATUREFILTERS_EXPORT vtkDataArray* Contiguous(vtkDataArray* a,
+  std::vector<vtkSmartPointer<vtkDataArray>>& keep);
 
 /// Removes the clip arrays from `fd`.
 void RemoveClips(vtkFieldData* fd);

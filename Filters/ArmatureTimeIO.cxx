@@ -13,7 +13,8 @@ namespace vtk
 {
 
 void PublishTimeUnion(const std::vector<vtkInformation*>& inputs,
-  const std::vector<double>& extraSteps, vtkInformation* out)
+  const std::vector<double>& extraSteps,
+  vtkInformation* out)
 {
   using SDDP = vtkStreamingDemandDrivenPipeline;
   out->Remove(SDDP::TIME_STEPS());

@@ -19,7 +19,8 @@ namespace vtk
 /// Nothing timed at all: both keys are removed. The executive copies time from port 0 only, so
 /// every filter whose other inputs (or own keys) animate publishes the union itself.
 void PublishTimeUnion(const std::vector<vtkInformation*>& inputs,
-  const std::vector<double>& extraSteps, vtkInformation* out);
+  const std::vector<double>& extraSteps,
+  vtkInformation* out);
 
 } // namespace vtk
 } // namespace armature

@@ -59,8 +59,8 @@ void vtkAimInverseKinematics::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "AimJoint: " << (this->AimJoint ? this->AimJoint : "(none)") << "\n";
-  os << indent << "ForwardAxis: (" << this->ForwardAxis[0] << ", " << this->ForwardAxis[1]
-     << ", " << this->ForwardAxis[2] << ")\n";
+  os << indent << "ForwardAxis: (" << this->ForwardAxis[0] << ", " << this->ForwardAxis[1] << ", "
+     << this->ForwardAxis[2] << ")\n";
   os << indent << "UpAxis: (" << this->UpAxis[0] << ", " << this->UpAxis[1] << ", "
      << this->UpAxis[2] << ")\n";
   os << indent << "UsePole: " << (this->UsePole ? "On" : "Off") << "\n";

@@ -59,7 +59,8 @@ int vtkInverseKinematicsBase::RequestInformation(vtkInformation*,
 {
   // The executive copies time from port 0 only; the target port may animate too.
   armature::vtk::PublishTimeUnion(
-    { inputVector[0]->GetInformationObject(0), inputVector[1]->GetInformationObject(0) }, {},
+    { inputVector[0]->GetInformationObject(0), inputVector[1]->GetInformationObject(0) },
+    {},
     outputVector->GetInformationObject(0));
   return 1;
 }
@@ -128,8 +129,8 @@ int vtkInverseKinematicsBase::RequestData(vtkInformation*,
     vtkDataObject* target = vtkDataObject::GetData(inputVector[1]);
     if (!problem.Targets && target)
     {
-      vtkErrorMacro("the target (port 1) is a " << target->GetClassName()
-                                                << ", but a vtkPointSet is required");
+      vtkErrorMacro(
+        "the target (port 1) is a " << target->GetClassName() << ", but a vtkPointSet is required");
       return 0;
     }
   }

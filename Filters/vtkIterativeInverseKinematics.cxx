@@ -25,8 +25,11 @@ vtkIterativeInverseKinematics::~vtkIterativeInverseKinematics()
   this->SetRoot(nullptr);
 }
 
-int vtkIterativeInverseKinematics::AddGoal(
-  const char* effector, const char* root, double x, double y, double z)
+int vtkIterativeInverseKinematics::AddGoal(const char* effector,
+  const char* root,
+  double x,
+  double y,
+  double z)
 {
   vtkProblem::GoalSpec g;
   g.Effector = effector ? effector : "";
@@ -39,8 +42,9 @@ int vtkIterativeInverseKinematics::AddGoal(
   return static_cast<int>(this->GoalList->Added.size()) - 1;
 }
 
-int vtkIterativeInverseKinematics::AddGoalAtTargetPoint(
-  const char* effector, const char* root, vtkIdType pointId)
+int vtkIterativeInverseKinematics::AddGoalAtTargetPoint(const char* effector,
+  const char* root,
+  vtkIdType pointId)
 {
   vtkProblem::GoalSpec g;
   g.Effector = effector ? effector : "";

@@ -66,13 +66,17 @@ bool vtkKeyframeAnimation::AddKey(int channel, double time, const double* value)
   }
   auto& ch = channels[channel];
   ch.Times.push_back(time);
-  ch.Values.insert(ch.Values.end(), value, value + armature::AnimationChannel::ComponentsOf(ch.Path));
+  ch.Values.insert(
+    ch.Values.end(), value, value + armature::AnimationChannel::ComponentsOf(ch.Path));
   this->Modified();
   return true;
 }
 
-bool vtkKeyframeAnimation::AddCubicKey(
-  int channel, double time, const double* inTangent, const double* value, const double* outTangent)
+bool vtkKeyframeAnimation::AddCubicKey(int channel,
+  double time,
+  const double* inTangent,
+  const double* value,
+  const double* outTangent)
 {
   auto& channels = this->Internals->Clip.Channels;
   if (channel < 0 || channel >= static_cast<int>(channels.size()) || !inTangent || !value ||
@@ -94,8 +98,11 @@ bool vtkKeyframeAnimation::AddCubicKey(
 
 namespace
 {
-int FindOrAddChannel(vtkKeyframeAnimation* self, const std::vector<std::string>& names,
-  const armature::AnimationClip& clip, const char* joint, int path)
+int FindOrAddChannel(vtkKeyframeAnimation* self,
+  const std::vector<std::string>& names,
+  const armature::AnimationClip& clip,
+  const char* joint,
+  int path)
 {
   for (std::size_t c = 0; c < names.size(); ++c)
   {
@@ -109,15 +116,24 @@ int FindOrAddChannel(vtkKeyframeAnimation* self, const std::vector<std::string>&
 }
 } // namespace
 
-bool vtkKeyframeAnimation::AddTranslationKey(const char* joint, double time, double x, double y, double z)
+bool vtkKeyframeAnimation::AddTranslationKey(const char* joint,
+  double time,
+  double x,
+  double y,
+  double z)
 {
-  const int c = FindOrAddChannel(this, this->Internals->JointNames, this->Internals->Clip, joint, TRANSLATION);
+  const int c =
+    FindOrAddChannel(this, this->Internals->JointNames, this->Internals->Clip, joint, TRANSLATION);
   const double v[3] = { x, y, z };
   return c >= 0 && this->AddKey(c, time, v);
 }
 
-bool vtkKeyframeAnimation::AddRotationKey(
-  const char* joint, double time, double angleDegrees, double ax, double ay, double az)
+bool vtkKeyframeAnimation::AddRotationKey(const char* joint,
+  double time,
+  double angleDegrees,
+  double ax,
+  double ay,
+  double az)
 {
   const armature::Vec3 axis(ax, ay, az);
   if (!(glm::length(axis) > 0.0))
@@ -125,7 +141,8 @@ bool vtkKeyframeAnimation::AddRotationKey(
     vtkErrorMacro("AddRotationKey: zero rotation axis");
     return false;
   }
-  const int c = FindOrAddChannel(this, this->Internals->JointNames, this->Internals->Clip, joint, ROTATION);
+  const int c =
+    FindOrAddChannel(this, this->Internals->JointNames, this->Internals->Clip, joint, ROTATION);
   const armature::Quat q = glm::angleAxis(glm::radians(angleDegrees), glm::normalize(axis));
   double v[4];
   armature::QuatToXYZW(q, v);
@@ -144,8 +161,9 @@ int vtkKeyframeAnimation::GetNumberOfChannels() const
   return static_cast<int>(this->Internals->Clip.Channels.size());
 }
 
-int vtkKeyframeAnimation::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkKeyframeAnimation::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   // Without channels of our own, the input's time information (copied by the executive)
   // stands: the upstream reader knows the stored clip.
@@ -164,14 +182,15 @@ int vtkKeyframeAnimation::RequestInformation(
   }
   double range[2];
   clip.TimeRange(range);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(),
-    static_cast<int>(times.size()));
+  outInfo->Set(
+    vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   return 1;
 }
 
-int vtkKeyframeAnimation::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkKeyframeAnimation::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -214,8 +233,8 @@ int vtkKeyframeAnimation::RequestData(
     }
     if (this->ActiveClip > 0 && this->ActiveClip >= static_cast<int>(clips.size()))
     {
-      vtkErrorMacro("ActiveClip is " << this->ActiveClip << " but the input stores "
-                                     << clips.size() << " clips");
+      vtkErrorMacro("ActiveClip is " << this->ActiveClip << " but the input stores " << clips.size()
+                                     << " clips");
       return 0;
     }
     clip = this->ActiveClip >= 0 && this->ActiveClip < static_cast<int>(clips.size())

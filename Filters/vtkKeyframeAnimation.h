@@ -63,8 +63,11 @@ public:
   /**
    * Append a key to a CUBICSPLINE channel: in-tangent, value and out-tangent (glTF layout).
    */
-  bool AddCubicKey(
-    int channel, double time, const double* inTangent, const double* value, const double* outTangent);
+  bool AddCubicKey(int channel,
+    double time,
+    const double* inTangent,
+    const double* value,
+    const double* outTangent);
 
   ///@{
   /**
@@ -72,7 +75,12 @@ public:
    * use). The rotation is given as an angle in degrees about an axis.
    */
   bool AddTranslationKey(const char* joint, double time, double x, double y, double z);
-  bool AddRotationKey(const char* joint, double time, double angleDegrees, double ax, double ay, double az);
+  bool AddRotationKey(const char* joint,
+    double time,
+    double angleDegrees,
+    double ax,
+    double ay,
+    double az);
   ///@}
 
   /**

@@ -109,8 +109,9 @@ int vtkRootMotion::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkRootMotion::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkRootMotion::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   using SDDP = vtkStreamingDemandDrivenPipeline;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);

@@ -54,7 +54,9 @@ struct LayerSettings
     {
       return this->Keys.back().second;
     }
-    const auto next = std::upper_bound(this->Keys.begin(), this->Keys.end(), t,
+    const auto next = std::upper_bound(this->Keys.begin(),
+      this->Keys.end(),
+      t,
       [](double v, const std::pair<double, double>& k) { return v < k.first; });
     const auto prev = next - 1;
     const double u = (t - prev->first) / (next->first - prev->first);
@@ -70,7 +72,8 @@ struct LayerData
   std::vector<double> Mask;
 };
 
-bool Decompose(const std::vector<armature::Mat4>& in, std::vector<armature::JointTransform>& out,
+bool Decompose(const std::vector<armature::Mat4>& in,
+  std::vector<armature::JointTransform>& out,
   std::size_t& badJoint)
 {
   out.resize(in.size());
@@ -162,7 +165,9 @@ void vtkSkeletonBlend::AddLayerWeightKey(int layer, double time, double weight)
     return;
   }
   auto& keys = this->Internals->At(layer).Keys;
-  auto at = std::lower_bound(keys.begin(), keys.end(), time,
+  auto at = std::lower_bound(keys.begin(),
+    keys.end(),
+    time,
     [](const std::pair<double, double>& k, double v) { return k.first < v; });
   if (at != keys.end() && at->first == time)
   {
@@ -228,13 +233,15 @@ int vtkSkeletonBlend::GetLayerMode(int layer) const
   return s ? s->Mode : NORMAL;
 }
 
-void vtkSkeletonBlend::SetLayerMask(
-  int layer, const char* joint, double value, bool includeDescendants)
+void vtkSkeletonBlend::SetLayerMask(int layer,
+  const char* joint,
+  double value,
+  bool includeDescendants)
 {
   if (layer < 0 || !joint || !*joint || !(value >= 0.0 && value <= 1.0))
   {
-    vtkErrorMacro("SetLayerMask: layer " << std::to_string(layer) << ", joint '" << (joint ? joint : "(null)")
-                                         << "', value " << value
+    vtkErrorMacro("SetLayerMask: layer " << std::to_string(layer) << ", joint '"
+                                         << (joint ? joint : "(null)") << "', value " << value
                                          << ": needs a layer >= 0, a joint name and a value "
                                             "in [0, 1]");
     return;
@@ -268,8 +275,9 @@ int vtkSkeletonBlend::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-int vtkSkeletonBlend::RequestInformation(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkSkeletonBlend::RequestInformation(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   std::vector<vtkInformation*> inputs;
   inputs.reserve(static_cast<std::size_t>(inputVector[0]->GetNumberOfInformationObjects()));
@@ -293,8 +301,9 @@ int vtkSkeletonBlend::RequestInformation(
   return 1;
 }
 
-int vtkSkeletonBlend::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkSkeletonBlend::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   using SDDP = vtkStreamingDemandDrivenPipeline;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -317,8 +326,9 @@ int vtkSkeletonBlend::RequestUpdateExtent(
   return 1;
 }
 
-int vtkSkeletonBlend::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkSkeletonBlend::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   using SDDP = vtkStreamingDemandDrivenPipeline;
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -361,8 +371,8 @@ int vtkSkeletonBlend::RequestData(
       const armature::Skeleton& s0 = data[0].Skeleton;
       if (sk.size() != s0.size())
       {
-        vtkErrorMacro("layer " << i << " has " << sk.size() << " joints, layer 0 has "
-                               << s0.size() << " (layers blend joints by index)");
+        vtkErrorMacro("layer " << i << " has " << sk.size() << " joints, layer 0 has " << s0.size()
+                               << " (layers blend joints by index)");
         return 0;
       }
       for (std::size_t j = 0; j < sk.size(); ++j)
@@ -409,8 +419,7 @@ int vtkSkeletonBlend::RequestData(
       {
         vtkErrorMacro("layer " << i << ": BlendMask has " << maskArray->GetNumberOfTuples()
                                << " tuples of " << maskArray->GetNumberOfComponents()
-                               << " components; it needs 1 value per joint (" << sk.size()
-                               << ")");
+                               << " components; it needs 1 value per joint (" << sk.size() << ")");
         return 0;
       }
       for (std::size_t j = 0; j < sk.size(); ++j)

@@ -72,14 +72,21 @@ int vtkSkeletonBuilder::AddJoint(const char* name, const char* parent, const dou
   return static_cast<int>(this->Internals->Joints.size()) - 1;
 }
 
-int vtkSkeletonBuilder::AddJoint(const char* name, const char* parent, double tx, double ty, double tz)
+int vtkSkeletonBuilder::AddJoint(const char* name,
+  const char* parent,
+  double tx,
+  double ty,
+  double tz)
 {
   double m[16] = { 1, 0, 0, tx, 0, 1, 0, ty, 0, 0, 1, tz, 0, 0, 0, 1 };
   return this->AddJoint(name, parent, m);
 }
 
-int vtkSkeletonBuilder::AddJointTRS(const char* name, const char* parent,
-  const double translation[3], const double rotationXYZW[4], const double scale[3])
+int vtkSkeletonBuilder::AddJointTRS(const char* name,
+  const char* parent,
+  const double translation[3],
+  const double rotationXYZW[4],
+  const double scale[3])
 {
   const armature::Quat q = armature::QuatFromXYZW(rotationXYZW);
   const double len = glm::length(q);
@@ -88,16 +95,20 @@ int vtkSkeletonBuilder::AddJointTRS(const char* name, const char* parent,
     vtkErrorMacro("AddJointTRS: joint '" << (name ? name : "") << "' has a zero quaternion");
     return -1;
   }
-  const armature::Mat4 m = armature::ComposeTRS(
-    armature::Vec3(translation[0], translation[1], translation[2]), q / len,
-    armature::Vec3(scale[0], scale[1], scale[2]));
+  const armature::Mat4 m =
+    armature::ComposeTRS(armature::Vec3(translation[0], translation[1], translation[2]),
+      q / len,
+      armature::Vec3(scale[0], scale[1], scale[2]));
   double rm[16];
   armature::ToRowMajor(m, rm);
   return this->AddJoint(name, parent, rm);
 }
 
-bool vtkSkeletonBuilder::SetJointRotation(
-  const char* name, double angleDegrees, double ax, double ay, double az)
+bool vtkSkeletonBuilder::SetJointRotation(const char* name,
+  double angleDegrees,
+  double ax,
+  double ay,
+  double az)
 {
   vtkInternals::Joint* j = this->Internals->Find(name);
   const armature::Vec3 axis(ax, ay, az);
@@ -107,8 +118,8 @@ bool vtkSkeletonBuilder::SetJointRotation(
                                        << (j ? "" : (name ? name : "(null)")));
     return false;
   }
-  j->PoseLocal =
-    j->RestLocal * glm::rotate(armature::Mat4(1.0), glm::radians(angleDegrees), glm::normalize(axis));
+  j->PoseLocal = j->RestLocal *
+    glm::rotate(armature::Mat4(1.0), glm::radians(angleDegrees), glm::normalize(axis));
   j->HasPose = true;
   this->Modified();
   return true;
@@ -175,16 +186,18 @@ int vtkSkeletonBuilder::FindJoint(const char* name) const
   return -1;
 }
 
-int vtkSkeletonBuilder::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSkeletonBuilder::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   // Skeletons are small: every piece gets the whole skeleton (so every MPI rank has it).
   outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   return 1;
 }
 
-int vtkSkeletonBuilder::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSkeletonBuilder::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   const auto& joints = this->Internals->Joints;
@@ -240,7 +253,6 @@ void vtkSkeletonBuilder::PrintSelf(ostream& os, vtkIndent indent)
   for (const auto& j : this->Internals->Joints)
   {
     os << indent.GetNextIndent() << j.Name << " (parent: " << (j.Parent.empty() ? "none" : j.Parent)
-       << (j.HasPose ? ", posed" : "") << (j.HasInverseBind ? ", inverse bind given" : "")
-       << ")\n";
+       << (j.HasPose ? ", posed" : "") << (j.HasInverseBind ? ", inverse bind given" : "") << ")\n";
   }
 }

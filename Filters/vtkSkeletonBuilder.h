@@ -46,8 +46,11 @@ public:
    */
   int AddJoint(const char* name, const char* parent, double tx, double ty, double tz);
   int AddJoint(const char* name, const char* parent, const double restLocal[16]);
-  int AddJointTRS(const char* name, const char* parent, const double translation[3],
-    const double rotationXYZW[4], const double scale[3]);
+  int AddJointTRS(const char* name,
+    const char* parent,
+    const double translation[3],
+    const double rotationXYZW[4],
+    const double scale[3]);
   ///@}
 
   /**

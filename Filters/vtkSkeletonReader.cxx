@@ -23,8 +23,8 @@ struct vtkSkeletonReader::vtkInternals
 {
   std::string LoadedFile;
   long LoadedTime = -1;
-  vtkNew<vtkPolyData> Skeleton;           // the file as read
-  armature::Skeleton Rest;                // validated joints of the file
+  vtkNew<vtkPolyData> Skeleton; // the file as read
+  armature::Skeleton Rest;      // validated joints of the file
   std::vector<armature::AnimationClip> Clips;
 };
 
@@ -50,8 +50,9 @@ const char* vtkSkeletonReader::GetClipName(int index) const
   return index >= 0 && index < static_cast<int>(clips.size()) ? clips[index].Name.c_str() : nullptr;
 }
 
-int vtkSkeletonReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSkeletonReader::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInternals& in = *this->Internals;
   if (!this->FileName || !*this->FileName)
@@ -107,8 +108,8 @@ int vtkSkeletonReader::RequestInformation(
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   if (this->ActiveClip > 0 && this->ActiveClip >= static_cast<int>(in.Clips.size()))
   {
-    vtkErrorMacro("ActiveClip is " << this->ActiveClip << " but '" << this->FileName
-                                   << "' stores " << in.Clips.size() << " clips");
+    vtkErrorMacro("ActiveClip is " << this->ActiveClip << " but '" << this->FileName << "' stores "
+                                   << in.Clips.size() << " clips");
     return 0;
   }
   if (this->ActiveClip >= 0 && this->ActiveClip < static_cast<int>(in.Clips.size()))
@@ -117,15 +118,16 @@ int vtkSkeletonReader::RequestInformation(
     const std::vector<double> times = clip.KeyTimes();
     double range[2];
     clip.TimeRange(range);
-    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(),
-      static_cast<int>(times.size()));
+    outInfo->Set(
+      vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   }
   return 1;
 }
 
-int vtkSkeletonReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSkeletonReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);

@@ -6,10 +6,10 @@
  *
  * The file is read during RequestInformation, so the clip stored in its field data is known
  * before any data is requested: the reader publishes that clip's TIME_STEPS and TIME_RANGE and
- * poses the skeleton at each requested UPDATE_TIME_STEP (clamped to the clip's range). Without clips the file's pose is output as is, re-derived from
- * PoseLocal. The file is re-read only when its name or modification time changes.
- * Every piece requested gets the whole skeleton (CAN_HANDLE_PIECE_REQUEST), so each MPI rank
- * has it.
+ * poses the skeleton at each requested UPDATE_TIME_STEP (clamped to the clip's range). Without
+ * clips the file's pose is output as is, re-derived from PoseLocal. The file is re-read only when
+ * its name or modification time changes. Every piece requested gets the whole skeleton
+ * (CAN_HANDLE_PIECE_REQUEST), so each MPI rank has it.
  */
 #ifndef vtkSkeletonReader_h
 #define vtkSkeletonReader_h

@@ -38,14 +38,16 @@ using armature::vtk::ToScalarType;
 
 // An output array of `like`'s type and shape, reused from the previous execution when no one
 // else holds it (the pipeline released it from the old output).
-vtkDataArray* OutputArray(
-  vtkDataArray* like, const char* name, vtkSmartPointer<vtkDataArray>& cached)
+vtkDataArray* OutputArray(vtkDataArray* like,
+  const char* name,
+  vtkSmartPointer<vtkDataArray>& cached)
 {
   if (!cached || cached->GetReferenceCount() != 1 || cached->GetDataType() != like->GetDataType() ||
     cached->GetNumberOfComponents() != like->GetNumberOfComponents() ||
     cached->GetNumberOfTuples() != like->GetNumberOfTuples())
   {
-    cached = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(like->GetDataType()));
+    cached =
+      vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(like->GetDataType()));
     cached->SetNumberOfComponents(like->GetNumberOfComponents());
     cached->SetNumberOfTuples(like->GetNumberOfTuples());
   }
@@ -88,8 +90,7 @@ struct vtkSkinningFilter::vtkInternals
   // Method DUAL_QUATERNION: the palette, built once per execution (per time step).
   armature::DualQuaternionPalette DualQuaternionPalette;
   std::vector<armature::Vec3> BindPositions;
-  bool RunDualQuaternion(
-    vtkSkinningFilter* self, const armature::SkinningJob& linear, vtkIdType n);
+  bool RunDualQuaternion(vtkSkinningFilter* self, const armature::SkinningJob& linear, vtkIdType n);
 
   // Progress over all blocks of one execution, and whether AbortExecute stopped it.
   vtkIdType PointsTotal = 0;
@@ -98,7 +99,10 @@ struct vtkSkinningFilter::vtkInternals
 
   template <typename Job>
   bool Run(vtkSkinningFilter* self, const Job& job, vtkIdType n);
-  bool Skin(vtkSkinningFilter* self, vtkPointSet* input, vtkPointSet* output, Block& cache,
+  bool Skin(vtkSkinningFilter* self,
+    vtkPointSet* input,
+    vtkPointSet* output,
+    Block& cache,
     const std::string& where);
 };
 
@@ -123,9 +127,11 @@ bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self, const Job& jo
     }
     const vtkIdType begin = n * c / chunks;
     const vtkIdType end = n * (c + 1) / chunks;
-    vtkSMPTools::For(begin, end, 2048, [&job](vtkIdType b, vtkIdType e) {
-      job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
-    });
+    vtkSMPTools::For(begin,
+      end,
+      2048,
+      [&job](vtkIdType b, vtkIdType e)
+      { job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
     this->PointsDone += end - begin;
     if (this->PointsTotal > 0)
     {
@@ -138,8 +144,9 @@ bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self, const Job& jo
 
 // Method DUAL_QUATERNION: the same arrays as the linear job, skinned by the dual-quaternion
 // kernel with the palette built in RequestData; chunked like Run for progress and abort.
-bool vtkSkinningFilter::vtkInternals::RunDualQuaternion(
-  vtkSkinningFilter* self, const armature::SkinningJob& linear, vtkIdType n)
+bool vtkSkinningFilter::vtkInternals::RunDualQuaternion(vtkSkinningFilter* self,
+  const armature::SkinningJob& linear,
+  vtkIdType n)
 {
   armature::DualQuaternionSkinningJob job;
   job.NumberOfVertices = linear.NumberOfVertices;
@@ -189,8 +196,9 @@ int vtkSkinningFilter::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkSkinningFilter::RequestInformation(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkSkinningFilter::RequestInformation(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   // The executive copies time only from port 0; the animation lives on the skeleton port.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -205,8 +213,9 @@ int vtkSkinningFilter::RequestInformation(
   return 1;
 }
 
-int vtkSkinningFilter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkSkinningFilter::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* meshInfo = inputVector[0]->GetInformationObject(0);
@@ -243,8 +252,11 @@ int vtkSkinningFilter::RequestUpdateExtent(
   return 1;
 }
 
-bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet* input,
-  vtkPointSet* output, Block& cache, const std::string& where)
+bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self,
+  vtkPointSet* input,
+  vtkPointSet* output,
+  Block& cache,
+  const std::string& where)
 {
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
@@ -294,7 +306,8 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
   if (inPoints->GetDataType() != VTK_FLOAT && inPoints->GetDataType() != VTK_DOUBLE)
   {
     // Integer points: skin in double.
-    vtkSmartPointer<vtkDataArray> d = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(VTK_DOUBLE));
+    vtkSmartPointer<vtkDataArray> d =
+      vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(VTK_DOUBLE));
     d->DeepCopy(inPoints);
     keep.push_back(d);
     inPoints = d;
@@ -303,14 +316,16 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
   vtkDataArray* outPoints = OutputArray(inPoints, "Points", cache.Points);
   job.Points = Stream(inPoints, outPoints);
 
-  auto vectors = [&](vtkDataArray* attribute, const char* fallback, bool tangent) -> vtkDataArray* {
+  auto vectors = [&](vtkDataArray* attribute, const char* fallback, bool tangent) -> vtkDataArray*
+  {
     vtkDataArray* a = attribute ? attribute : pd->GetArray(fallback);
     if (!a || (a->GetDataType() != VTK_FLOAT && a->GetDataType() != VTK_DOUBLE))
     {
       return nullptr;
     }
     const int c = a->GetNumberOfComponents();
-    return (c == 3 || (tangent && c == 4)) && a->GetNumberOfTuples() == n ? Contiguous(a, keep) : nullptr;
+    return (c == 3 || (tangent && c == 4)) && a->GetNumberOfTuples() == n ? Contiguous(a, keep)
+                                                                          : nullptr;
   };
   vtkDataArray* inNormals = vectors(pd->GetNormals(), "Normals", false);
   vtkDataArray* inTangents = vectors(pd->GetTangents(), "Tangents", true);
@@ -372,8 +387,9 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self, vtkPointSet*
   return true;
 }
 
-int vtkSkinningFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkSkinningFilter::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
   vtkDataObject* output = vtkDataObject::GetData(outputVector);
@@ -426,7 +442,8 @@ int vtkSkinningFilter::RequestData(
   bool ok = true;
   if (auto* inSet = vtkPointSet::SafeDownCast(input))
   {
-    ok = this->Internals->Skin(this, inSet, vtkPointSet::SafeDownCast(output), this->Internals->Blocks[0], "");
+    ok = this->Internals->Skin(
+      this, inSet, vtkPointSet::SafeDownCast(output), this->Internals->Blocks[0], "");
   }
   else if (auto* inComposite = vtkCompositeDataSet::SafeDownCast(input))
   {
@@ -443,9 +460,13 @@ int vtkSkinningFilter::RequestData(
         outComposite->SetDataSet(it, block); // not skinnable: passed through
         continue;
       }
-      vtkSmartPointer<vtkPointSet> skinned = vtkSmartPointer<vtkPointSet>::Take(blockSet->NewInstance());
+      vtkSmartPointer<vtkPointSet> skinned =
+        vtkSmartPointer<vtkPointSet>::Take(blockSet->NewInstance());
       const unsigned int index = it->GetCurrentFlatIndex();
-      ok = this->Internals->Skin(this, blockSet, skinned, this->Internals->Blocks[index],
+      ok = this->Internals->Skin(this,
+        blockSet,
+        skinned,
+        this->Internals->Blocks[index],
         "block " + std::to_string(index) + ": ");
       outComposite->SetDataSet(it, skinned);
     }

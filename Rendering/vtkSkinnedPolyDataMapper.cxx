@@ -32,9 +32,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -80,7 +80,8 @@ struct Box
     for (int c = 0; c < 8; ++c)
     {
       const double p[3] = { (c & 1) ? this->Max[0] : this->Min[0],
-        (c & 2) ? this->Max[1] : this->Min[1], (c & 4) ? this->Max[2] : this->Min[2] };
+        (c & 2) ? this->Max[1] : this->Min[1],
+        (c & 4) ? this->Max[2] : this->Min[2] };
       double q[3];
       for (int row = 0; row < 3; ++row)
       {
@@ -148,8 +149,8 @@ struct vtkSkinnedPolyDataMapper::vtkInternals
 // Reads and validates the influence arrays (ReadInfluenceSets and CheckInfluences, as
 // vtkSkinningFilter does, plus the GPU's limit of two sets of at most four components) and
 // gathers the per-joint bind-pose boxes for the bounds.
-std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
-  vtkPolyData* mesh, vtkIdType& zeroWeights)
+std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(vtkPolyData* mesh,
+  vtkIdType& zeroWeights)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
   vtkPointData* pd = mesh->GetPointData();
@@ -174,8 +175,8 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(
   }
 
   const vtkMTimeType pointsTime = mesh->GetPoints() ? mesh->GetPoints()->GetMTime() : 0;
-  if (this->MeshValid && read.Stamp == this->CheckedArrays && pointsTime == this->CheckedPointsMTime &&
-    this->CheckedJoints == this->Skeleton.size())
+  if (this->MeshValid && read.Stamp == this->CheckedArrays &&
+    pointsTime == this->CheckedPointsMTime && this->CheckedJoints == this->Skeleton.size())
   {
     return std::string(); // unchanged since the last check
   }
@@ -309,8 +310,9 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::BuildPalette(int method)
   return std::string();
 }
 
-void vtkSkinnedPolyDataMapper::vtkInternals::SkinnedBounds(
-  int method, bool normalize, double bounds[6]) const
+void vtkSkinnedPolyDataMapper::vtkInternals::SkinnedBounds(int method,
+  bool normalize,
+  double bounds[6]) const
 {
   const std::size_t joints = std::min(this->JointBoxes.size(), this->Skeleton.size());
   // Dual quaternions: a vertex of two rigid joints a, b moves along the screw motion between
@@ -336,14 +338,15 @@ void vtkSkinnedPolyDataMapper::vtkInternals::SkinnedBounds(
       double chord = 0.0;
       for (int c = 0; c < 8; ++c)
       {
-        const double p[3] = { (c & 1) ? box.Max[0] : box.Min[0], (c & 2) ? box.Max[1] : box.Min[1],
+        const double p[3] = { (c & 1) ? box.Max[0] : box.Min[0],
+          (c & 2) ? box.Max[1] : box.Min[1],
           (c & 4) ? box.Max[2] : box.Min[2] };
         double d2 = 0.0;
         for (int row = 0; row < 3; ++row)
         {
           const double d = (ma[4 * row] - mb[4 * row]) * p[0] +
-            (ma[4 * row + 1] - mb[4 * row + 1]) * p[1] + (ma[4 * row + 2] - mb[4 * row + 2]) * p[2] +
-            (ma[4 * row + 3] - mb[4 * row + 3]);
+            (ma[4 * row + 1] - mb[4 * row + 1]) * p[1] +
+            (ma[4 * row + 2] - mb[4 * row + 2]) * p[2] + (ma[4 * row + 3] - mb[4 * row + 3]);
           d2 += d * d;
         }
         chord = std::max(chord, std::sqrt(d2));
@@ -411,8 +414,8 @@ void vtkSkinnedPolyDataMapper::vtkInternals::SkinnedBounds(
 
 // GLSL declared before the vertex shader's main(): the influence attributes, the palette and
 // the blend for the method. The blend returns the three rows of the vertex's 3x4 matrix.
-std::string vtkSkinnedPolyDataMapper::vtkInternals::VertexShaderDeclarations(
-  bool normalize, int method) const
+std::string vtkSkinnedPolyDataMapper::vtkInternals::VertexShaderDeclarations(bool normalize,
+  int method) const
 {
   std::ostringstream s;
   s << "//ARMATURE::Skinning::Dec\n";
@@ -432,7 +435,8 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::VertexShaderDeclarations(
       << "vec4 armFetch(int i) { return texelFetch(armPaletteTexture, i); }\n";
   }
   // Unused components of a set (fewer than 4) read as 0, except w which reads as 1: mask it.
-  auto mask = [](int components) {
+  auto mask = [](int components)
+  {
     std::ostringstream m;
     m << "vec4(" << (components > 0 ? 1 : 0) << ".0, " << (components > 1 ? 1 : 0) << ".0, "
       << (components > 2 ? 1 : 0) << ".0, " << (components > 3 ? 1 : 0) << ".0)";
@@ -491,9 +495,12 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::VertexShaderDeclarations(
          "  vec4 e = dual * inv;\n"
          "  float x = q.x, y = q.y, z = q.z, w = q.w;\n"
          "  vec3 t = 2.0 * (w * e.xyz - e.w * q.xyz + cross(q.xyz, e.xyz));\n"
-         "  vec3 m0 = vec3(1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y));\n"
-         "  vec3 m1 = vec3(2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x));\n"
-         "  vec3 m2 = vec3(2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y));\n"
+         "  vec3 m0 = vec3(1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * "
+         "y));\n"
+         "  vec3 m1 = vec3(2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * "
+         "x));\n"
+         "  vec3 m2 = vec3(2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * "
+         "y));\n"
          "  float is = 1.0 / wsum;\n"
          "  b0 = (m0.x * k0 + m0.y * k1 + m0.z * k2) * is + vec4(0.0, 0.0, 0.0, t.x);\n"
          "  b1 = (m1.x * k0 + m1.y * k1 + m1.z * k2) * is + vec4(0.0, 0.0, 0.0, t.y);\n"
@@ -726,10 +733,14 @@ bool vtkSkinnedPolyDataMapper::PreparePose()
       const std::string w = "armWeights" + std::to_string(s);
       if (s < in.NumberOfSets)
       {
-        this->MapDataArrayToVertexAttribute(j.c_str(), ("JOINTS_" + std::to_string(s)).c_str(),
-          vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-        this->MapDataArrayToVertexAttribute(w.c_str(), ("WEIGHTS_" + std::to_string(s)).c_str(),
-          vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+        this->MapDataArrayToVertexAttribute(j.c_str(),
+          ("JOINTS_" + std::to_string(s)).c_str(),
+          vtkDataObject::FIELD_ASSOCIATION_POINTS,
+          -1);
+        this->MapDataArrayToVertexAttribute(w.c_str(),
+          ("WEIGHTS_" + std::to_string(s)).c_str(),
+          vtkDataObject::FIELD_ASSOCIATION_POINTS,
+          -1);
       }
       else
       {
@@ -769,7 +780,8 @@ void vtkSkinnedPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     in.MaxUniformVectors = components / 4;
   }
   const int joints = static_cast<int>(in.Skeleton.size());
-  const bool fits = static_cast<int>(in.NumberOfVectors()) + ReservedUniformVectors <= in.MaxUniformVectors;
+  const bool fits =
+    static_cast<int>(in.NumberOfVectors()) + ReservedUniformVectors <= in.MaxUniformVectors;
   int storage = this->PaletteStorage;
   if (storage == AUTOMATIC)
   {
@@ -802,9 +814,9 @@ void vtkSkinnedPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   }
   in.Storage = storage;
   std::ostringstream key;
-  key << this->Method << ' ' << storage << ' '
-      << (storage == UNIFORMS ? in.NumberOfVectors() : 0) << ' ' << in.NumberOfSets << ' '
-      << in.Components[0] << ' ' << in.Components[1] << ' ' << this->NormalizeWeights;
+  key << this->Method << ' ' << storage << ' ' << (storage == UNIFORMS ? in.NumberOfVectors() : 0)
+      << ' ' << in.NumberOfSets << ' ' << in.Components[0] << ' ' << in.Components[1] << ' '
+      << this->NormalizeWeights;
   if (key.str() != in.ShaderKey)
   {
     in.ShaderKey = key.str();
@@ -855,8 +867,9 @@ void vtkSkinnedPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
-bool vtkSkinnedPolyDataMapper::GetNeedToRebuildShaders(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+bool vtkSkinnedPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   // The superclass first, always: it also records the light complexity the shaders are built
   // for (skipping it would build unlit shaders).
@@ -864,8 +877,9 @@ bool vtkSkinnedPolyDataMapper::GetNeedToRebuildShaders(
   return superclass || cellBO.ShaderSourceTime < this->Internals->ShaderKeyTime;
 }
 
-void vtkSkinnedPolyDataMapper::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+void vtkSkinnedPolyDataMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   vtkInternals& in = *this->Internals;
@@ -910,8 +924,9 @@ void vtkSkinnedPolyDataMapper::ReplaceShaderValues(
   vertexShader->SetSource(source);
 }
 
-void vtkSkinnedPolyDataMapper::SetMapperShaderParameters(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+void vtkSkinnedPolyDataMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   vtkInternals& in = *this->Internals;
@@ -923,8 +938,7 @@ void vtkSkinnedPolyDataMapper::SetMapperShaderParameters(
   program->SetUniformi("armNumberOfJoints", static_cast<int>(in.Skeleton.size()));
   if (in.Storage == UNIFORMS)
   {
-    program->SetUniform4fv(
-      "armPalette", static_cast<int>(in.NumberOfVectors()), in.Palette.data());
+    program->SetUniform4fv("armPalette", static_cast<int>(in.NumberOfVectors()), in.Palette.data());
   }
   else if (in.TextureActive)
   {
@@ -941,9 +955,8 @@ void vtkSkinnedPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* ac
 void vtkSkinnedPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  auto storage = [](int s) {
-    return s == UNIFORMS ? "Uniforms" : (s == TEXTURE_BUFFER ? "TextureBuffer" : "Automatic");
-  };
+  auto storage = [](int s)
+  { return s == UNIFORMS ? "Uniforms" : (s == TEXTURE_BUFFER ? "TextureBuffer" : "Automatic"); };
   os << indent << "Method: " << this->GetMethodAsString() << "\n";
   os << indent << "NormalizeWeights: " << (this->NormalizeWeights ? "On" : "Off") << "\n";
   os << indent << "PaletteStorage: " << storage(this->PaletteStorage) << "\n";

@@ -12,6 +12,23 @@ build=${1:-build}
 }
 mapfile -t sources < <(git ls-files 'Filters/*.cxx' 'Rendering/*.cxx' 'Examples/*.cxx' 'Tools/*.cxx' | grep -v '/Testing/')
 
+# Formatting (.clang-format, clang-format 14) of every C++ file, tests included, and a licence
+# line in every source file: both cheap, so they run first.
+format=$(command -v clang-format-14 || command -v clang-format)
+mapfile -t cxx < <(git ls-files '*.h' '*.cxx')
+echo "lint: clang-format on ${#cxx[@]} files"
+if ! "$format" --style=file --dry-run -Werror "${cxx[@]}" > "$build/clang-format.log" 2>&1; then
+  head -40 "$build/clang-format.log" >&2
+  echo "lint: unformatted files (fix: git ls-files '*.h' '*.cxx' | xargs $format -i)" >&2
+  exit 1
+fi
+mapfile -t unlicensed < <(git ls-files '*.h' '*.cxx' '*.py' '*.cmake' '*.sh' '*CMakeLists.txt' \
+  '*.in' .ci/run | grep -v '^Testing/Fuzz/corpus/' | xargs grep -L 'SPDX-License-Identifier: BSD-3-Clause')
+if [ ${#unlicensed[@]} -gt 0 ]; then
+  printf 'lint: no SPDX-License-Identifier line: %s\n' "${unlicensed[@]}" >&2
+  exit 1
+fi
+
 echo "lint: clang-tidy on ${#sources[@]} files"
 tidy=$(command -v clang-tidy-14 || command -v clang-tidy)
 printf '%s\n' "${sources[@]}" | xargs -P "$(nproc)" -n 4 "$tidy" -p "$build" --quiet \

@@ -23,11 +23,11 @@
 //   --quick       100k and 1M vertices only, fewer repeats (well under a minute)
 //   --json        one JSON object on stdout instead of the tables
 //   --vertices N  one mesh size N for the skinning rows and the pipeline (smoke tests)
-#include "LocalToWorldJob.h"
-#include "SkinningPaletteJob.h"
 #include "BlendingJob.h"
+#include "LocalToWorldJob.h"
 #include "Skeleton.h"
 #include "SkinningJob.h"
+#include "SkinningPaletteJob.h"
 
 #include "vtkFloatArray.h"
 #include "vtkKeyframeAnimation.h"
@@ -108,12 +108,16 @@ MemcpyResult MeasureMemcpy(int repeats)
   for (int i = 0; i < repeats; ++i)
   {
     const auto t0 = Clock::now();
-    vtkSMPTools::For(0, 2, 1, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType h = b; h < e; ++h)
+    vtkSMPTools::For(0,
+      2,
+      1,
+      [&](vtkIdType b, vtkIdType e)
       {
-        std::memcpy(dst.get() + h * (bytes / 2), src.get() + h * (bytes / 2), bytes / 2);
-      }
-    });
+        for (vtkIdType h = b; h < e; ++h)
+        {
+          std::memcpy(dst.get() + h * (bytes / 2), src.get() + h * (bytes / 2), bytes / 2);
+        }
+      });
     const auto t1 = Clock::now();
     best = std::min(best, Seconds(t0, t1));
   }
@@ -203,39 +207,44 @@ Mesh MakeMesh(vtkIdType n, int k)
   const vtkIdType rings = (n + RingVertices - 1) / RingVertices;
   float* p = points->GetPointer(0);
   float* q = normals->GetPointer(0);
-  vtkSMPTools::For(0, n, 4096, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
+  vtkSMPTools::For(0,
+    n,
+    4096,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const double a = 2 * 3.14159265358979 * static_cast<double>(v % RingVertices) / RingVertices;
-      const vtkIdType ring = v / RingVertices;
-      const double t = (static_cast<double>(ring) + 0.5) / static_cast<double>(rings) *
-        (ChainJoints - 1);
-      p[3 * v] = static_cast<float>(std::cos(a));
-      p[3 * v + 1] = static_cast<float>(std::sin(a));
-      p[3 * v + 2] = static_cast<float>(t);
-      q[3 * v] = static_cast<float>(std::cos(a));
-      q[3 * v + 1] = static_cast<float>(std::sin(a));
-      q[3 * v + 2] = 0.0f;
-      const Influence inf = Weigh(t, k);
-      for (int s = 0; s < sets; ++s)
+      for (vtkIdType v = begin; v < end; ++v)
       {
-        std::uint16_t* j = joints[s]->GetPointer(4 * v);
-        float* w = weights[s]->GetPointer(4 * v);
-        for (int c = 0; c < 4; ++c)
+        const double a =
+          2 * 3.14159265358979 * static_cast<double>(v % RingVertices) / RingVertices;
+        const vtkIdType ring = v / RingVertices;
+        const double t =
+          (static_cast<double>(ring) + 0.5) / static_cast<double>(rings) * (ChainJoints - 1);
+        p[3 * v] = static_cast<float>(std::cos(a));
+        p[3 * v + 1] = static_cast<float>(std::sin(a));
+        p[3 * v + 2] = static_cast<float>(t);
+        q[3 * v] = static_cast<float>(std::cos(a));
+        q[3 * v + 1] = static_cast<float>(std::sin(a));
+        q[3 * v + 2] = 0.0f;
+        const Influence inf = Weigh(t, k);
+        for (int s = 0; s < sets; ++s)
         {
-          // Set 0 takes the nearest 4 joints, set 1 the outer ones (glTF orders freely).
-          const int i = sets == 1 ? c : (s == 0 ? 2 + c : (c < 2 ? c : 4 + c));
-          j[c] = inf.Joint[i];
-          w[c] = inf.Weight[i];
-        }
-        if (sets > 1)
-        {
-          std::copy(j, j + 4, vtkJoints->GetPointer(k * v + 4 * s));
-          std::copy(w, w + 4, vtkWeights->GetPointer(k * v + 4 * s));
+          std::uint16_t* j = joints[s]->GetPointer(4 * v);
+          float* w = weights[s]->GetPointer(4 * v);
+          for (int c = 0; c < 4; ++c)
+          {
+            // Set 0 takes the nearest 4 joints, set 1 the outer ones (glTF orders freely).
+            const int i = sets == 1 ? c : (s == 0 ? 2 + c : (c < 2 ? c : 4 + c));
+            j[c] = inf.Joint[i];
+            w[c] = inf.Weight[i];
+          }
+          if (sets > 1)
+          {
+            std::copy(j, j + 4, vtkJoints->GetPointer(k * v + 4 * s));
+            std::copy(w, w + 4, vtkWeights->GetPointer(k * v + 4 * s));
+          }
         }
       }
-    }
-  });
+    });
   vtkNew<vtkPoints> pts;
   pts->SetData(points);
   m.Ours = vtkSmartPointer<vtkPolyData>::New();
@@ -356,8 +365,8 @@ struct BareKernel
     Job.Points.In = armature::RawBytes(
       m.Ours->GetPoints()->GetData()->GetVoidPointer(0), values, armature::ScalarType::Float32);
     Job.Points.Out = armature::AsWritableBytes(armature::Span<float>(PointsOut));
-    Job.Normals.In =
-      armature::RawBytes(pd->GetNormals()->GetVoidPointer(0), values, armature::ScalarType::Float32);
+    Job.Normals.In = armature::RawBytes(
+      pd->GetNormals()->GetVoidPointer(0), values, armature::ScalarType::Float32);
     Job.Normals.Out = armature::AsWritableBytes(armature::Span<float>(NormalsOut));
     // As the filter does once per time step: validate, then lay out the palette.
     const std::string error = Job.Validate();
@@ -373,10 +382,11 @@ struct BareKernel
   {
     const auto t0 = Clock::now();
     const armature::SkinningJob& job = this->Job;
-    vtkSMPTools::For(0, static_cast<vtkIdType>(job.NumberOfVertices), 2048,
-      [&job](vtkIdType b, vtkIdType e) {
-        job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
-      });
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(job.NumberOfVertices),
+      2048,
+      [&job](vtkIdType b, vtkIdType e)
+      { job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
     return Seconds(t0, Clock::now());
   }
 };
@@ -419,7 +429,7 @@ struct LbsRow
   int Influences = 0;
   double Ours = 0, Kernel = 0, Vtk = 0, Memcpy = 0; // M vertices / s
   double DualQuaternion = 0; // ours with Method DUAL_QUATERNION, M vertices / s
-  double VtkDifference = 0;                        // max |ours - vtk| over the points
+  double VtkDifference = 0;  // max |ours - vtk| over the points
 };
 
 double BytesPerVertex(int influences)
@@ -499,8 +509,8 @@ LbsRow MeasureLbs(vtkIdType n, int k, int steps, int vtkRuns, const MemcpyResult
     vtkOut->GetPoint(v, a);
     for (int c = 0; c < 3; ++c)
     {
-      row.VtkDifference =
-        std::max(row.VtkDifference, std::abs(a[c] - static_cast<double>(kernel.PointsOut[3 * v + c])));
+      row.VtkDifference = std::max(
+        row.VtkDifference, std::abs(a[c] - static_cast<double>(kernel.PointsOut[3 * v + c])));
     }
   }
   return row;
@@ -519,10 +529,12 @@ FkRow MeasureFk(int joints, int runs, std::mt19937& rng)
 {
   armature::Skeleton s;
   std::uniform_real_distribution<double> u(-1, 1);
-  auto randomTrs = [&]() {
+  auto randomTrs = [&]()
+  {
     const armature::Vec3 axis = glm::normalize(armature::Vec3(u(rng), u(rng), u(rng)) + 1e-9);
     const armature::Quat q = glm::angleAxis(3.0 * u(rng), axis);
-    return armature::ComposeTRS(armature::Vec3(u(rng), u(rng), u(rng)), q,
+    return armature::ComposeTRS(armature::Vec3(u(rng), u(rng), u(rng)),
+      q,
       armature::Vec3(1 + 0.2 * u(rng), 1 + 0.2 * u(rng), 1 + 0.2 * u(rng)));
   };
   // Random forest with a few roots; joints in shuffled order (parents need not come first).
@@ -557,7 +569,8 @@ FkRow MeasureFk(int joints, int runs, std::mt19937& rng)
     const auto t0 = Clock::now();
     if (!fk.Run() || !palette.Run())
     {
-      std::fprintf(stderr, "FK jobs failed: %s%s\n", fk.Validate().c_str(), palette.Validate().c_str());
+      std::fprintf(
+        stderr, "FK jobs failed: %s%s\n", fk.Validate().c_str(), palette.Validate().c_str());
       std::exit(1);
     }
     times.push_back(Seconds(t0, Clock::now()) * 1e6);
@@ -653,7 +666,8 @@ PipelineRow MeasurePipeline(vtkIdType n, int steps)
   BareKernel kernel(mesh, PosedChain(0.3));
   kernel.Run();
   pipeline.Update();
-  auto outputPoints = [&pipeline]() {
+  auto outputPoints = [&pipeline]()
+  {
     return vtkPointSet::SafeDownCast(pipeline.Skinning->GetOutputDataObject(0))
       ->GetPoints()
       ->GetData()
@@ -729,16 +743,28 @@ int main(int argc, char* argv[])
     const armature::Skeleton s = PosedChain(0);
     const BareKernel k(probe, s);
     std::printf("armature-bench: %d threads (vtkSMPTools %s), skinning kernel: %s\n",
-      vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(),
+      vtkSMPTools::GetEstimatedNumberOfThreads(),
+      vtkSMPTools::GetBackend(),
       armature::SkinningKernelName(k.Job.SelectedKernel()));
     std::printf("memcpy of 256 MB: %.1f GB/s copied = %.1f GB/s of traffic (two threads: %.1f GB/s "
                 "of traffic)\n\n",
-      memcpyRate.TrafficBytesPerSecond / 2e9, memcpyRate.TrafficBytesPerSecond / 1e9,
+      memcpyRate.TrafficBytesPerSecond / 2e9,
+      memcpyRate.TrafficBytesPerSecond / 1e9,
       memcpyRate.TwoThreadTrafficBytesPerSecond / 1e9);
-    std::printf("Linear blend skinning, float points + normals, %d joints (M vertices/s, best step)\n",
+    std::printf(
+      "Linear blend skinning, float points + normals, %d joints (M vertices/s, best step)\n",
       ChainJoints);
-    std::printf("%10s %3s %10s %10s %10s %10s %8s %9s %12s %10s\n", "vertices", "k", "ours", "kernel",
-      "vtk", "memcpy", "ours/vtk", "ours/mem", "|ours-vtk|", "ours dqs");
+    std::printf("%10s %3s %10s %10s %10s %10s %8s %9s %12s %10s\n",
+      "vertices",
+      "k",
+      "ours",
+      "kernel",
+      "vtk",
+      "memcpy",
+      "ours/vtk",
+      "ours/mem",
+      "|ours-vtk|",
+      "ours dqs");
     std::fflush(stdout);
   }
 
@@ -752,8 +778,16 @@ int main(int argc, char* argv[])
       if (!json)
       {
         std::printf("%10lld %3d %10.1f %10.1f %10.2f %10.1f %7.0fx %9.2f %12.2g %10.1f\n",
-          static_cast<long long>(r.Vertices), r.Influences, r.Ours, r.Kernel, r.Vtk, r.Memcpy,
-          r.Ours / r.Vtk, r.Ours / r.Memcpy, r.VtkDifference, r.DualQuaternion);
+          static_cast<long long>(r.Vertices),
+          r.Influences,
+          r.Ours,
+          r.Kernel,
+          r.Vtk,
+          r.Memcpy,
+          r.Ours / r.Vtk,
+          r.Ours / r.Memcpy,
+          r.VtkDifference,
+          r.DualQuaternion);
         std::fflush(stdout);
       }
     }
@@ -775,7 +809,12 @@ int main(int argc, char* argv[])
       const LbsRow& r = lbs[i];
       std::printf("%s{\"vertices\": %lld, \"influences\": %d, \"ours_mvps\": %.2f, "
                   "\"vtk_mvps\": %.3f, \"memcpy_mvps\": %.2f, \"kernel_mvps\": %.2f}",
-        i ? ", " : "", static_cast<long long>(r.Vertices), r.Influences, r.Ours, r.Vtk, r.Memcpy,
+        i ? ", " : "",
+        static_cast<long long>(r.Vertices),
+        r.Influences,
+        r.Ours,
+        r.Vtk,
+        r.Memcpy,
         r.Kernel);
     }
     std::printf("], \"dqs\": [");
@@ -784,18 +823,26 @@ int main(int argc, char* argv[])
       const LbsRow& r = lbs[i];
       std::printf("%s{\"vertices\": %lld, \"influences\": %d, \"ours_mvps\": %.2f, "
                   "\"lbs_mvps\": %.2f}",
-        i ? ", " : "", static_cast<long long>(r.Vertices), r.Influences, r.DualQuaternion, r.Ours);
+        i ? ", " : "",
+        static_cast<long long>(r.Vertices),
+        r.Influences,
+        r.DualQuaternion,
+        r.Ours);
     }
     std::printf("], \"fk\": [");
     for (std::size_t i = 0; i < fk.size(); ++i)
     {
-      std::printf("%s{\"joints\": %d, \"microseconds\": %.3f}", i ? ", " : "", fk[i].Joints,
-        fk[i].Median);
+      std::printf(
+        "%s{\"joints\": %d, \"microseconds\": %.3f}", i ? ", " : "", fk[i].Joints, fk[i].Median);
     }
     std::printf("], \"blend\": {\"joints\": %d, \"layers\": %d, \"microseconds\": %.3f}",
-      blend.Joints, blend.Layers, blend.Median);
+      blend.Joints,
+      blend.Layers,
+      blend.Median);
     std::printf(", \"pipeline\": {\"vertices\": %lld, \"kernel_ms\": %.3f, \"update_ms\": %.3f}",
-      static_cast<long long>(pipeline.Vertices), pipeline.KernelBest, pipeline.UpdateBest);
+      static_cast<long long>(pipeline.Vertices),
+      pipeline.KernelBest,
+      pipeline.UpdateBest);
     std::printf(", \"memcpy_gbps\": %.2f}\n", memcpyRate.TrafficBytesPerSecond / 1e9);
     return 0;
   }
@@ -807,17 +854,22 @@ int main(int argc, char* argv[])
   }
   std::printf("\nAnimation layers (BlendingJob, validated Run), %d joints x %d layers, masked, the "
               "last additive\n",
-    blend.Joints, blend.Layers);
+    blend.Joints,
+    blend.Layers);
   std::printf("%10s %14s %14s\n", "", "median (us)", "best (us)");
   std::printf("%10s %14.2f %14.2f\n", "blend", blend.Median, blend.Best);
-  std::printf("\nOne time step through the pipeline (UpdateTimeStep: keyframes, FK, skinning) vs the "
-              "bare kernel, %lld vertices, 4 influences, %d steps interleaved\n",
-    static_cast<long long>(pipeline.Vertices), pipelineSteps);
+  std::printf(
+    "\nOne time step through the pipeline (UpdateTimeStep: keyframes, FK, skinning) vs the "
+    "bare kernel, %lld vertices, 4 influences, %d steps interleaved\n",
+    static_cast<long long>(pipeline.Vertices),
+    pipelineSteps);
   std::printf("%10s %12s %12s %8s\n", "", "best (ms)", "median (ms)", "");
   std::printf("%10s %12.3f %12.3f\n", "kernel", pipeline.KernelBest, pipeline.KernelMedian);
   std::printf("%10s %12.3f %12.3f\n", "update", pipeline.UpdateBest, pipeline.UpdateMedian);
-  std::printf("%10s %12.2f %12.2f   (output arrays reused across steps: %s)\n", "ratio",
-    pipeline.UpdateBest / pipeline.KernelBest, pipeline.UpdateMedian / pipeline.KernelMedian,
+  std::printf("%10s %12.2f %12.2f   (output arrays reused across steps: %s)\n",
+    "ratio",
+    pipeline.UpdateBest / pipeline.KernelBest,
+    pipeline.UpdateMedian / pipeline.KernelMedian,
     pipeline.ArraysReused ? "yes" : "NO");
   return 0;
 }

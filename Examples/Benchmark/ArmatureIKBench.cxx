@@ -199,7 +199,9 @@ int main(int argc, char** argv)
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--quick] [--json] [--ignore-timing] [--trials N] [--seed S]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--quick] [--json] [--ignore-timing] [--trials N] [--seed S]\n",
+        argv[0]);
       return 2;
     }
   }

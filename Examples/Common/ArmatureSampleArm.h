@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
 // The sample arm, ready to render: a three-bone skeleton (upper arm, forearm, hand), a clip
-// that bends the elbow and the wrist, and a skin whose vertex weights follow the sample arm's weight table
-// (0.7/0.3, 0.5/0.5, 0.3/0.7 across the elbow). Shared by the examples, the `armature render`
-// fallback and the rendering tests, so that all of them show the same arm.
+// that bends the elbow and the wrist, and a skin whose vertex weights follow the sample arm's
+// weight table (0.7/0.3, 0.5/0.5, 0.3/0.7 across the elbow). Shared by the examples, the `armature
+// render` fallback and the rendering tests, so that all of them show the same arm.
 //
 // Header-only on purpose: it is example data, not library API.
 #ifndef ArmatureSampleArm_h
@@ -68,8 +68,8 @@ inline vtkSmartPointer<vtkKeyframeAnimation> MakeArmAnimation(vtkAlgorithmOutput
   return animation;
 }
 
-/// Weights of (upper_arm, forearm, hand) at bind-pose position x. Blended: the sample arm's weight table
-/// across the elbow (x = 3.5, 4, 4.5 give 0.7/0.3, 0.5/0.5, 0.3/0.7), extended linearly, and
+/// Weights of (upper_arm, forearm, hand) at bind-pose position x. Blended: the sample arm's weight
+/// table across the elbow (x = 3.5, 4, 4.5 give 0.7/0.3, 0.5/0.5, 0.3/0.7), extended linearly, and
 /// the same ramp across the wrist. Rigid: each vertex belongs to the bone it lies on.
 inline void ArmWeights(double x, bool blended, double w[3])
 {

@@ -52,8 +52,11 @@ inline vtkSmartPointer<vtkSkeletonBuilder> MakeTentacleSkeleton(const TentacleSh
   for (int k = 0; k < shape.Joints; ++k)
   {
     const std::string parent = k > 0 ? TentacleJointName(k - 1) : std::string();
-    builder->AddJoint(TentacleJointName(k).c_str(), k > 0 ? parent.c_str() : nullptr,
-      k > 0 ? shape.JointLength : 0.0, 0, 0);
+    builder->AddJoint(TentacleJointName(k).c_str(),
+      k > 0 ? parent.c_str() : nullptr,
+      k > 0 ? shape.JointLength : 0.0,
+      0,
+      0);
   }
   return builder;
 }
@@ -62,8 +65,12 @@ inline vtkSmartPointer<vtkSkeletonBuilder> MakeTentacleSkeleton(const TentacleSh
 /// both are set); with stretchEvery > 0, every stretchEvery-th joint is also scaled by
 /// (1, stretch, stretch) across the chain and its child undoes the scale before turning, so
 /// only that joint's skinning matrix is non-rigid (a bulge) and the scale does not compound.
-inline void PoseTentacle(vtkSkeletonBuilder* builder, const TentacleShape& shape, double curlZ,
-  double curlY, int stretchEvery = 0, double stretch = 1.0)
+inline void PoseTentacle(vtkSkeletonBuilder* builder,
+  const TentacleShape& shape,
+  double curlZ,
+  double curlY,
+  int stretchEvery = 0,
+  double stretch = 1.0)
 {
   for (int k = 1; k < shape.Joints; ++k)
   {
@@ -84,7 +91,7 @@ inline void PoseTentacle(vtkSkeletonBuilder* builder, const TentacleShape& shape
     vtkMath::Multiply3x3(rz, ry, r);
     const bool stretched = stretchEvery > 0 && k % stretchEvery == 0;
     const bool unstretched = stretchEvery > 0 && k > 1 && (k - 1) % stretchEvery == 0;
-    const double s = stretched ? stretch : 1.0;   // R * diag(1, s, s)
+    const double s = stretched ? stretch : 1.0;         // R * diag(1, s, s)
     const double u = unstretched ? 1.0 / stretch : 1.0; // diag(1, u, u) * R
     double m[16] = { 0 };
     for (int i = 0; i < 3; ++i)
@@ -103,7 +110,10 @@ inline void PoseTentacle(vtkSkeletonBuilder* builder, const TentacleShape& shape
 /// A wave travelling along the chain: joint k turns about z by amplitude * sin(2 pi (t / period
 /// - k / wavelength)) degrees, keys every period / 8 over one period (LINEAR).
 inline vtkSmartPointer<vtkKeyframeAnimation> MakeTentacleWave(vtkAlgorithmOutput* skeleton,
-  const TentacleShape& shape, double amplitude = 6.0, double period = 2.0, double wavelength = 50)
+  const TentacleShape& shape,
+  double amplitude = 6.0,
+  double period = 2.0,
+  double wavelength = 50)
 {
   auto clip = vtkSmartPointer<vtkKeyframeAnimation>::New();
   clip->SetInputConnection(skeleton);
@@ -196,7 +206,8 @@ inline vtkSmartPointer<vtkPolyData> MakeTentacleMesh(const TentacleShape& shape)
     }
   }
   vtkNew<vtkCellArray> triangles;
-  triangles->AllocateExact(2 * static_cast<vtkIdType>(rings - 1) * sides, 6 * static_cast<vtkIdType>(rings - 1) * sides);
+  triangles->AllocateExact(
+    2 * static_cast<vtkIdType>(rings - 1) * sides, 6 * static_cast<vtkIdType>(rings - 1) * sides);
   for (int r = 0; r + 1 < rings; ++r)
   {
     for (int s = 0; s < sides; ++s)

@@ -34,9 +34,13 @@ int main(int argc, char* argv[])
   options.Height = 600;
   options.FrameRate = 24;
   int exitCode = 0;
-  if (!armature::example::ParseExampleOptions(argc, argv, "armature-gltf-character",
+  if (!armature::example::ParseExampleOptions(argc,
+        argv,
+        "armature-gltf-character",
         "A glTF character playing its first clip, skeleton over the semi-transparent skin.",
-        options, exitCode, "FILE.gltf"))
+        options,
+        exitCode,
+        "FILE.gltf"))
   {
     return exitCode;
   }
@@ -90,6 +94,5 @@ int main(int argc, char* argv[])
   window->SetMultiSamples(0);
   window->SetAlphaBitPlanes(1);
   window->AddRenderer(renderer);
-  return armature::example::RunExample(
-    "armature-gltf-character", window, options, skinning);
+  return armature::example::RunExample("armature-gltf-character", window, options, skinning);
 }

@@ -172,15 +172,16 @@ int main(int argc, char* argv[])
   vtkNew<vtkSkinningFilter> skinning;
   skinning->SetInputData(mesh);
   skinning->SetSkeletonConnection(clip->GetOutputPort());
-  skinning->SetMethod(dualQuaternion ? vtkSkinningFilter::DUAL_QUATERNION : vtkSkinningFilter::LINEAR);
+  skinning->SetMethod(
+    dualQuaternion ? vtkSkinningFilter::DUAL_QUATERNION : vtkSkinningFilter::LINEAR);
   vtkNew<vtkPolyDataMapper> cpuMapper;
   cpuMapper->SetInputConnection(skinning->GetOutputPort());
   cpuMapper->ScalarVisibilityOff();
   vtkNew<vtkSkinnedPolyDataMapper> gpuMapper;
   gpuMapper->SetInputData(mesh);
   gpuMapper->SetSkeletonConnection(clip->GetOutputPort());
-  gpuMapper->SetMethod(dualQuaternion ? vtkSkinnedPolyDataMapper::DUAL_QUATERNION
-                                      : vtkSkinnedPolyDataMapper::LINEAR);
+  gpuMapper->SetMethod(
+    dualQuaternion ? vtkSkinnedPolyDataMapper::DUAL_QUATERNION : vtkSkinnedPolyDataMapper::LINEAR);
   gpuMapper->ScalarVisibilityOff();
   vtkNew<vtkPolyDataMapper> staticMapper; // the bind pose, no skinning: the renderer's bound
   staticMapper->SetInputData(mesh);
@@ -200,18 +201,20 @@ int main(int argc, char* argv[])
   const double length = shape.Joints * shape.JointLength;
   renderer->GetActiveCamera()->SetFocalPoint(0.5 * length, 0, 0);
   renderer->GetActiveCamera()->SetPosition(0.5 * length, 0, 1.1 * length);
-  renderer->ResetCameraClippingRange(-0.2 * length, 1.2 * length, -0.8 * length, 0.8 * length,
-    -0.8 * length, 0.8 * length);
+  renderer->ResetCameraClippingRange(
+    -0.2 * length, 1.2 * length, -0.8 * length, 0.8 * length, -0.8 * length, 0.8 * length);
 
   std::cout << "character: " << mesh->GetNumberOfPoints() << " vertices, "
             << mesh->GetNumberOfPolys() << " triangles, " << shape.Joints << " joints, "
-            << shape.Influences << " influences, " << (dualQuaternion ? "dual quaternions" : "linear")
-            << "; " << frames << " frames at " << width << "x" << height << "\n";
+            << shape.Influences << " influences, "
+            << (dualQuaternion ? "dual quaternions" : "linear") << "; " << frames << " frames at "
+            << width << "x" << height << "\n";
   gpu->SetVisibility(0);
   still->SetVisibility(0);
   window->Render();
   std::cout << "renderer:" << Renderer(window) << "\n";
-  const char* names[3] = { "CPU vtkSkinningFilter", "GPU vtkSkinnedPolyDataMapper",
+  const char* names[3] = { "CPU vtkSkinningFilter",
+    "GPU vtkSkinnedPolyDataMapper",
     "static bind pose, no skinning (the renderer's bound)" };
   for (int path = 0; path < 3; ++path)
   {
@@ -220,8 +223,12 @@ int main(int argc, char* argv[])
     still->SetVisibility(path == 2);
     const Timing t = Play(window, renderer, frames, period);
     const double fps = (frames - 1) / t.Rest;
-    std::printf("%s: %d frames in %.3f s = %.2f fps (first frame %.0f ms)\n", names[path],
-      frames - 1, t.Rest, fps, 1000.0 * t.First);
+    std::printf("%s: %d frames in %.3f s = %.2f fps (first frame %.0f ms)\n",
+      names[path],
+      frames - 1,
+      t.Rest,
+      fps,
+      1000.0 * t.First);
     if (path == 1 && gpuMapper->GetNumberOfJoints() != shape.Joints)
     {
       std::cerr << "armature-gpu-skinning-bench: error: the GPU mapper did not draw\n";

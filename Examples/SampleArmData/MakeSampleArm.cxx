@@ -26,12 +26,14 @@
 
 namespace
 {
-// Weights of (upper arm, forearm, hand) for a ring at x: the sample arm's weight table across each joint.
+// Weights of (upper arm, forearm, hand) for a ring at x: the sample arm's weight table across each
+// joint.
 void RingWeights(double x, float w[3])
 {
   const double table[3] = { 0.3, 0.5, 0.7 }; // share of the child bone at joint -0.5, 0, +0.5
   w[0] = w[1] = w[2] = 0;
-  auto blend = [&](double joint, int parent, int child) {
+  auto blend = [&](double joint, int parent, int child)
+  {
     const double d = x - joint;
     if (std::abs(d) > 0.75)
     {
@@ -125,8 +127,10 @@ int main(int argc, char* argv[])
   {
     for (int s = 0; s < sides; ++s)
     {
-      const vtkIdType q[4] = { r * sides + s, r * sides + (s + 1) % sides,
-        (r + 1) * sides + (s + 1) % sides, (r + 1) * sides + s };
+      const vtkIdType q[4] = { r * sides + s,
+        r * sides + (s + 1) % sides,
+        (r + 1) * sides + (s + 1) % sides,
+        (r + 1) * sides + s };
       quads->InsertNextCell(4, q);
     }
   }

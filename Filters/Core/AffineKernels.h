@@ -28,7 +28,10 @@ struct GenericKernel
 {
   static void Multiply(const Mat4& a, const Mat4& b, Mat4& r) { r = AffineMultiply(a, b); }
 
-  static void MultiplyToPalette(const Mat4& a, const Mat4& b, Mat4* skinning, Affine34<double>& palette)
+  static void MultiplyToPalette(const Mat4& a,
+    const Mat4& b,
+    Mat4* skinning,
+    Affine34<double>& palette)
   {
     const Mat4 s = AffineMultiply(a, b);
     palette = ToAffine34<double>(s);
@@ -56,8 +59,8 @@ struct AvxKernel
     for (int c = 0; c < 4; ++c)
     {
       const double* bc = b + 4 * c;
-      __m256d x = _mm256_add_pd(_mm256_mul_pd(a0, _mm256_broadcast_sd(bc)),
-        _mm256_mul_pd(a1, _mm256_broadcast_sd(bc + 1)));
+      __m256d x = _mm256_add_pd(
+        _mm256_mul_pd(a0, _mm256_broadcast_sd(bc)), _mm256_mul_pd(a1, _mm256_broadcast_sd(bc + 1)));
       x = _mm256_add_pd(x, _mm256_mul_pd(a2, _mm256_broadcast_sd(bc + 2)));
       if (c == 3)
       {
@@ -78,8 +81,10 @@ struct AvxKernel
     }
   }
 
-  ARMATURE_FK_AVX static void MultiplyToPalette(
-    const Mat4& a, const Mat4& b, Mat4* skinning, Affine34<double>& palette)
+  ARMATURE_FK_AVX static void MultiplyToPalette(const Mat4& a,
+    const Mat4& b,
+    Mat4* skinning,
+    Affine34<double>& palette)
   {
     __m256d c[4];
     Columns(&a[0][0], &b[0][0], c);

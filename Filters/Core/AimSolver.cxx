@@ -230,8 +230,7 @@ bool AimSolver::Run()
   }
 
   const Mat4 w = World(s, this->Joint);
-  this->Result.Angle =
-    AngleBetween(Direction(w, this->Forward), this->Target - Vec3(w[3]));
+  this->Result.Angle = AngleBetween(Direction(w, this->Forward), this->Target - Vec3(w[3]));
   return true;
 }
 

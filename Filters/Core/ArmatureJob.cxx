@@ -5,7 +5,10 @@
 namespace armature
 {
 
-std::string CheckRawArray(ConstBytes bytes, std::size_t count, int components, ScalarType type,
+std::string CheckRawArray(ConstBytes bytes,
+  std::size_t count,
+  int components,
+  ScalarType type,
   const std::string& what)
 {
   if (!bytes.data() && !bytes.empty())
@@ -17,14 +20,16 @@ std::string CheckRawArray(ConstBytes bytes, std::size_t count, int components, S
   if (bytes.size() < needed)
   {
     return what + " has " + std::to_string(bytes.size()) + " bytes but needs " +
-      std::to_string(needed) + " (" + std::to_string(count) + " x " +
-      std::to_string(components) + " x " + std::to_string(ScalarSize(type)) + ")";
+      std::to_string(needed) + " (" + std::to_string(count) + " x " + std::to_string(components) +
+      " x " + std::to_string(ScalarSize(type)) + ")";
   }
   return std::string();
 }
 
-std::string CheckSpanSize(
-  const void* data, std::size_t size, std::size_t count, const std::string& what)
+std::string CheckSpanSize(const void* data,
+  std::size_t size,
+  std::size_t count,
+  const std::string& what)
 {
   if (!data && size != 0)
   {

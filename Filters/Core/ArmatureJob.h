@@ -3,8 +3,8 @@
 // The job contract of the VTK-free core, and the raw-array types its jobs share.
 //
 // Every job in Filters/Core (LocalToWorldJob, SkinningPaletteJob, SkinningJob,
-// DualQuaternionSkinningJob, SkinWeightsJob, the IK solvers) follows one contract, as
-// ozz-animation's jobs do:
+// DualQuaternionSkinningJob, SkinWeightsJob, BlendingJob, the IK solvers including AimSolver)
+// follows one contract, as ozz-animation's jobs do:
 //
 //  - A job is a plain struct: its inputs, outputs and options are public members. Arrays are
 //    spans that carry their sizes: Span<T> for typed arrays, and, for arrays whose element type
@@ -131,11 +131,16 @@ MutableBytes AsWritableBytes(Span<T> s)
 
 /// "" when `bytes` holds `count` x `components` elements of `type` (more is allowed), else
 /// the reason, naming `what`: null data with a non-zero size, or too few bytes.
-std::string CheckRawArray(ConstBytes bytes, std::size_t count, int components, ScalarType type,
+std::string CheckRawArray(ConstBytes bytes,
+  std::size_t count,
+  int components,
+  ScalarType type,
   const std::string& what);
 
 /// "" when a typed span holds `count` entries (exactly), else the reason, naming `what`.
-std::string CheckSpanSize(const void* data, std::size_t size, std::size_t count,
+std::string CheckSpanSize(const void* data,
+  std::size_t size,
+  std::size_t count,
   const std::string& what);
 
 template <class T>

@@ -15,8 +15,11 @@
 
 // Prepares the influences of vertices [first, first + count), count <= BlockVertices.
 template <class Kernel, class J, class W>
-ARMATURE_DRIVER_TARGET void PrepareBlock(const FastConstants& c, const InfluenceArrays& arrays,
-  std::size_t first, std::size_t count, typename Kernel::Prepared* out)
+ARMATURE_DRIVER_TARGET void PrepareBlock(const FastConstants& c,
+  const InfluenceArrays& arrays,
+  std::size_t first,
+  std::size_t count,
+  typename Kernel::Prepared* out)
 {
   const std::size_t sets = c.NumberOfSets;
   const InfluencePointers<J, W> p = InfluencePointers<J, W>::From(arrays, first, sets);
@@ -35,17 +38,21 @@ ARMATURE_DRIVER_TARGET void PrepareBlock(const FastConstants& c, const Influence
 template <class Kernel, class Job>
 PrepareBlockFunction<typename Kernel::Prepared> SelectPrepareBlock(const Job& job)
 {
-  return WithInfluenceTypes(job, [](auto j, auto w) {
-    return PrepareBlockFunction<typename Kernel::Prepared>(
-      &PrepareBlock<Kernel, decltype(j), decltype(w)>);
-  });
+  return WithInfluenceTypes(job,
+    [](auto j, auto w)
+    {
+      return PrepareBlockFunction<typename Kernel::Prepared>(
+        &PrepareBlock<Kernel, decltype(j), decltype(w)>);
+    });
 }
 
 // Applies the blends b to `count` (< GroupSize) vertices at p through zero-padded copies of
 // their streams, so that they go through the same code as whole groups.
 template <class T>
-ARMATURE_DRIVER_TARGET void ApplyPartial(
-  const FastConstants& c, const StreamPointers<T>& p, std::size_t count, const Vector b[12])
+ARMATURE_DRIVER_TARGET void ApplyPartial(const FastConstants& c,
+  const StreamPointers<T>& p,
+  std::size_t count,
+  const Vector b[12])
 {
   T pointsIn[3 * GroupSize] = {}, pointsOut[3 * GroupSize];
   T normalsIn[3 * GroupSize] = {}, normalsOut[3 * GroupSize];
@@ -83,8 +90,11 @@ ARMATURE_DRIVER_TARGET void ApplyPartial(
 // at compile time (1, 2), else 0. Returns the number of unweighted vertices.
 template <class Kernel, std::size_t Sets, class T>
 ARMATURE_DRIVER_TARGET std::size_t RunBlocks(const FastConstants& c,
-  PrepareBlockFunction<typename Kernel::Prepared> prepare, const InfluenceArrays& arrays,
-  const StreamPointers<T>& streams, std::size_t begin, std::size_t end)
+  PrepareBlockFunction<typename Kernel::Prepared> prepare,
+  const InfluenceArrays& arrays,
+  const StreamPointers<T>& streams,
+  std::size_t begin,
+  std::size_t end)
 {
   static_assert(BlockVertices % GroupSize == 0, "whole groups per block");
   const int tc = c.TangentComponents;
@@ -116,31 +126,31 @@ ARMATURE_DRIVER_TARGET std::size_t RunBlocks(const FastConstants& c,
 // Skins vertices [begin, end) of a fast-path job with Kernel; the streams' type and the
 // number of sets are dispatched here, the influence types by SelectPrepareBlock.
 template <class Kernel, class Job>
-std::size_t RunKernel(
-  const Job& job, const FastConstants& c, std::size_t begin, std::size_t end)
+std::size_t RunKernel(const Job& job, const FastConstants& c, std::size_t begin, std::size_t end)
 {
-  const PrepareBlockFunction<typename Kernel::Prepared> prepare =
-    SelectPrepareBlock<Kernel>(job);
+  const PrepareBlockFunction<typename Kernel::Prepared> prepare = SelectPrepareBlock<Kernel>(job);
   const InfluenceArrays arrays = MakeInfluenceArrays(job);
   std::size_t zero = 0;
-  WithRealType(job.Points.Type, [&](auto t) {
-    using T = decltype(t);
-    const StreamPointers<T> streams = MakeStreamPointers<T>(job);
-    if constexpr (Kernel::SpecialisesSets)
+  WithRealType(job.Points.Type,
+    [&](auto t)
     {
-      switch (c.NumberOfSets)
+      using T = decltype(t);
+      const StreamPointers<T> streams = MakeStreamPointers<T>(job);
+      if constexpr (Kernel::SpecialisesSets)
       {
-        case 1:
-          zero = RunBlocks<Kernel, 1>(c, prepare, arrays, streams, begin, end);
-          return;
-        case 2:
-          zero = RunBlocks<Kernel, 2>(c, prepare, arrays, streams, begin, end);
-          return;
-        default:
-          break;
+        switch (c.NumberOfSets)
+        {
+          case 1:
+            zero = RunBlocks<Kernel, 1>(c, prepare, arrays, streams, begin, end);
+            return;
+          case 2:
+            zero = RunBlocks<Kernel, 2>(c, prepare, arrays, streams, begin, end);
+            return;
+          default:
+            break;
+        }
       }
-    }
-    zero = RunBlocks<Kernel, 0>(c, prepare, arrays, streams, begin, end);
-  });
+      zero = RunBlocks<Kernel, 0>(c, prepare, arrays, streams, begin, end);
+    });
   return zero;
 }

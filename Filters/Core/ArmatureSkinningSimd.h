@@ -3,7 +3,8 @@
 // Private to Filters/Core: the pieces the SIMD skinning kernels share (SkinningJob's linear
 // blend, DualQuaternionSkinningJob's dual quaternions): the "fast-path" layout test, typed
 // pointers, the zero-padded partial groups at the ends of a range, and the AVX2 helpers that
-// deinterleave, transform and store vertex streams, and their AVX-512 counterparts. Not installed, no VTK, no GLM.
+// deinterleave, transform and store vertex streams, and their AVX-512 counterparts. Not installed,
+// no VTK, no GLM.
 #ifndef ArmatureSkinningSimd_h
 #define ArmatureSkinningSimd_h
 
@@ -169,13 +170,15 @@ auto WithInfluenceTypes(const Job& job, F&& f) -> decltype(f(std::uint8_t{}, flo
 {
   decltype(f(std::uint8_t{}, float{})) result{};
   const InfluenceSet& set = job.Influences[0];
-  WithType(set.JointType, [&](auto j) {
-    using J = decltype(j);
-    if constexpr (std::is_integral<J>::value && sizeof(J) <= 4)
+  WithType(set.JointType,
+    [&](auto j)
     {
-      WithRealType(set.WeightType, [&](auto w) { result = f(j, w); });
-    }
-  });
+      using J = decltype(j);
+      if constexpr (std::is_integral<J>::value && sizeof(J) <= 4)
+      {
+        WithRealType(set.WeightType, [&](auto w) { result = f(j, w); });
+      }
+    });
   return result;
 }
 
@@ -237,8 +240,9 @@ struct PaddedInfluences
   J Joints[MaxFastSets][4 * N] = {};
   W Weights[MaxFastSets][4 * N] = {};
 
-  InfluencePointers<J, W> Copy(
-    const InfluencePointers<J, W>& p, std::size_t numberOfSets, std::size_t count)
+  InfluencePointers<J, W> Copy(const InfluencePointers<J, W>& p,
+    std::size_t numberOfSets,
+    std::size_t count)
   {
     InfluencePointers<J, W> r;
     for (std::size_t s = 0; s < numberOfSets; ++s)
@@ -320,8 +324,11 @@ constexpr std::size_t BlockVertices = 32;
 // Prepares the influences of vertices [first, first + count) (count <= BlockVertices) into
 // ceil(count / group size) prepared groups, the last one zero-padded when partial.
 template <class Prepared>
-using PrepareBlockFunction = void (*)(const FastConstants& c, const InfluenceArrays& arrays,
-  std::size_t first, std::size_t count, Prepared* out);
+using PrepareBlockFunction = void (*)(const FastConstants& c,
+  const InfluenceArrays& arrays,
+  std::size_t first,
+  std::size_t count,
+  Prepared* out);
 
 /// The kernel that ARMATURE_SKINNING_KERNEL names (Auto when unset or unknown); read once.
 SkinningKernel EnvironmentKernel();
@@ -391,8 +398,7 @@ ARMATURE_TARGET_AVX2 inline __m256d MaskedWeights4(const double* w, __m128i& val
 {
   const __m256d wd = _mm256_loadu_pd(w);
   const __m256d nonZero = _mm256_cmp_pd(wd, _mm256_setzero_pd(), _CMP_NEQ_UQ);
-  const __m256d valid64 =
-    _mm256_and_pd(nonZero, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(valid)));
+  const __m256d valid64 = _mm256_and_pd(nonZero, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(valid)));
   valid = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
     _mm256_castpd_si256(valid64), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
   return _mm256_and_pd(wd, valid64);
@@ -411,17 +417,17 @@ ARMATURE_TARGET_AVX2 inline void Store(double* p, __m256d v)
 // 4 interleaved xyz vectors to x, y, z across the vertices, and back.
 ARMATURE_TARGET_AVX2 inline void Load3(const float* p, __m256d& x, __m256d& y, __m256d& z)
 {
-  const __m128 a = _mm_loadu_ps(p);     // x0 y0 z0 x1
-  const __m128 b = _mm_loadu_ps(p + 4); // y1 z1 x2 y2
-  const __m128 c = _mm_loadu_ps(p + 8); // z2 x3 y3 z3
-  const __m128 bc = _mm_shuffle_ps(b, c, _MM_SHUFFLE(0, 1, 0, 2));          // b2 . c1 .
-  const __m128 xf = _mm_shuffle_ps(a, bc, _MM_SHUFFLE(2, 0, 3, 0));         // a0 a3 b2 c1
-  const __m128 ab = _mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 0, 1));          // a1 . b0 .
-  const __m128 bc2 = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3));         // b3 . c2 .
-  const __m128 yf = _mm_shuffle_ps(ab, bc2, _MM_SHUFFLE(2, 0, 2, 0));       // a1 b0 b3 c2
-  const __m128 ab2 = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));         // a2 . b1 .
-  const __m128 cc = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));          // c0 . c3 .
-  const __m128 zf = _mm_shuffle_ps(ab2, cc, _MM_SHUFFLE(2, 0, 2, 0));       // a2 b1 c0 c3
+  const __m128 a = _mm_loadu_ps(p);                                   // x0 y0 z0 x1
+  const __m128 b = _mm_loadu_ps(p + 4);                               // y1 z1 x2 y2
+  const __m128 c = _mm_loadu_ps(p + 8);                               // z2 x3 y3 z3
+  const __m128 bc = _mm_shuffle_ps(b, c, _MM_SHUFFLE(0, 1, 0, 2));    // b2 . c1 .
+  const __m128 xf = _mm_shuffle_ps(a, bc, _MM_SHUFFLE(2, 0, 3, 0));   // a0 a3 b2 c1
+  const __m128 ab = _mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 0, 1));    // a1 . b0 .
+  const __m128 bc2 = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3));   // b3 . c2 .
+  const __m128 yf = _mm_shuffle_ps(ab, bc2, _MM_SHUFFLE(2, 0, 2, 0)); // a1 b0 b3 c2
+  const __m128 ab2 = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));   // a2 . b1 .
+  const __m128 cc = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));    // c0 . c3 .
+  const __m128 zf = _mm_shuffle_ps(ab2, cc, _MM_SHUFFLE(2, 0, 2, 0)); // a2 b1 c0 c3
   x = _mm256_cvtps_pd(xf);
   y = _mm256_cvtps_pd(yf);
   z = _mm256_cvtps_pd(zf);
@@ -432,15 +438,15 @@ ARMATURE_TARGET_AVX2 inline void Store3(float* p, __m256d x, __m256d y, __m256d 
   const __m128 xf = _mm256_cvtpd_ps(x);
   const __m128 yf = _mm256_cvtpd_ps(y);
   const __m128 zf = _mm256_cvtpd_ps(z);
-  const __m128 xy0 = _mm_unpacklo_ps(xf, yf);                               // x0 y0 x1 y1
-  const __m128 zx0 = _mm_shuffle_ps(zf, xf, _MM_SHUFFLE(1, 1, 0, 0));       // z0 . x1 .
-  const __m128 a = _mm_shuffle_ps(xy0, zx0, _MM_SHUFFLE(2, 0, 1, 0));       // x0 y0 z0 x1
-  const __m128 yz1 = _mm_shuffle_ps(yf, zf, _MM_SHUFFLE(1, 1, 1, 1));       // y1 . z1 .
-  const __m128 xy2 = _mm_unpackhi_ps(xf, yf);                               // x2 y2 x3 y3
-  const __m128 b = _mm_shuffle_ps(yz1, xy2, _MM_SHUFFLE(1, 0, 2, 0));       // y1 z1 x2 y2
-  const __m128 zx2 = _mm_shuffle_ps(zf, xf, _MM_SHUFFLE(3, 3, 2, 2));       // z2 . x3 .
-  const __m128 yz3 = _mm_shuffle_ps(yf, zf, _MM_SHUFFLE(3, 3, 3, 3));       // y3 . z3 .
-  const __m128 c = _mm_shuffle_ps(zx2, yz3, _MM_SHUFFLE(2, 0, 2, 0));       // z2 x3 y3 z3
+  const __m128 xy0 = _mm_unpacklo_ps(xf, yf);                         // x0 y0 x1 y1
+  const __m128 zx0 = _mm_shuffle_ps(zf, xf, _MM_SHUFFLE(1, 1, 0, 0)); // z0 . x1 .
+  const __m128 a = _mm_shuffle_ps(xy0, zx0, _MM_SHUFFLE(2, 0, 1, 0)); // x0 y0 z0 x1
+  const __m128 yz1 = _mm_shuffle_ps(yf, zf, _MM_SHUFFLE(1, 1, 1, 1)); // y1 . z1 .
+  const __m128 xy2 = _mm_unpackhi_ps(xf, yf);                         // x2 y2 x3 y3
+  const __m128 b = _mm_shuffle_ps(yz1, xy2, _MM_SHUFFLE(1, 0, 2, 0)); // y1 z1 x2 y2
+  const __m128 zx2 = _mm_shuffle_ps(zf, xf, _MM_SHUFFLE(3, 3, 2, 2)); // z2 . x3 .
+  const __m128 yz3 = _mm_shuffle_ps(yf, zf, _MM_SHUFFLE(3, 3, 3, 3)); // y3 . z3 .
+  const __m128 c = _mm_shuffle_ps(zx2, yz3, _MM_SHUFFLE(2, 0, 2, 0)); // z2 x3 y3 z3
   Store(p, a);
   Store(p + 4, b);
   Store(p + 8, c);
@@ -448,9 +454,9 @@ ARMATURE_TARGET_AVX2 inline void Store3(float* p, __m256d x, __m256d y, __m256d 
 
 ARMATURE_TARGET_AVX2 inline void Load3(const double* p, __m256d& x, __m256d& y, __m256d& z)
 {
-  const __m256d a = _mm256_loadu_pd(p);     // x0 y0 z0 x1
-  const __m256d b = _mm256_loadu_pd(p + 4); // y1 z1 x2 y2
-  const __m256d c = _mm256_loadu_pd(p + 8); // z2 x3 y3 z3
+  const __m256d a = _mm256_loadu_pd(p);                  // x0 y0 z0 x1
+  const __m256d b = _mm256_loadu_pd(p + 4);              // y1 z1 x2 y2
+  const __m256d c = _mm256_loadu_pd(p + 8);              // z2 x3 y3 z3
   const __m256d l1 = _mm256_permute2f128_pd(a, b, 0x30); // x0 y0 x2 y2
   const __m256d l2 = _mm256_permute2f128_pd(a, c, 0x21); // z0 x1 z2 x3
   const __m256d l3 = _mm256_permute2f128_pd(b, c, 0x30); // y1 z1 y3 z3
@@ -461,17 +467,20 @@ ARMATURE_TARGET_AVX2 inline void Load3(const double* p, __m256d& x, __m256d& y, 
 
 ARMATURE_TARGET_AVX2 inline void Store3(double* p, __m256d x, __m256d y, __m256d z)
 {
-  const __m256d l1 = _mm256_shuffle_pd(x, y, 0x0); // x0 y0 x2 y2
-  const __m256d l2 = _mm256_shuffle_pd(z, x, 0xA); // z0 x1 z2 x3
-  const __m256d l3 = _mm256_shuffle_pd(y, z, 0xF); // y1 z1 y3 z3
+  const __m256d l1 = _mm256_shuffle_pd(x, y, 0x0);    // x0 y0 x2 y2
+  const __m256d l2 = _mm256_shuffle_pd(z, x, 0xA);    // z0 x1 z2 x3
+  const __m256d l3 = _mm256_shuffle_pd(y, z, 0xF);    // y1 z1 y3 z3
   Store(p, _mm256_permute2f128_pd(l1, l2, 0x20));     // x0 y0 z0 x1
   Store(p + 4, _mm256_permute2f128_pd(l3, l1, 0x30)); // y1 z1 x2 y2
   Store(p + 8, _mm256_permute2f128_pd(l2, l3, 0x31)); // z2 x3 y3 z3
 }
 
 // 4 xyzw vectors (tangents): w is carried as raw bits and stored back unchanged.
-ARMATURE_TARGET_AVX2 inline void Load4(
-  const float* p, __m256d& x, __m256d& y, __m256d& z, __m256d& w)
+ARMATURE_TARGET_AVX2 inline void Load4(const float* p,
+  __m256d& x,
+  __m256d& y,
+  __m256d& z,
+  __m256d& w)
 {
   __m128 r0 = _mm_loadu_ps(p), r1 = _mm_loadu_ps(p + 4), r2 = _mm_loadu_ps(p + 8),
          r3 = _mm_loadu_ps(p + 12);
@@ -482,8 +491,7 @@ ARMATURE_TARGET_AVX2 inline void Load4(
   w = _mm256_castps_pd(_mm256_castps128_ps256(r3));
 }
 
-ARMATURE_TARGET_AVX2 inline void Store4(
-  float* p, __m256d x, __m256d y, __m256d z, __m256d w)
+ARMATURE_TARGET_AVX2 inline void Store4(float* p, __m256d x, __m256d y, __m256d z, __m256d w)
 {
   __m128 r0 = _mm256_cvtpd_ps(x), r1 = _mm256_cvtpd_ps(y), r2 = _mm256_cvtpd_ps(z),
          r3 = _mm256_castps256_ps128(_mm256_castpd_ps(w));
@@ -494,8 +502,11 @@ ARMATURE_TARGET_AVX2 inline void Store4(
   Store(p + 12, r3);
 }
 
-ARMATURE_TARGET_AVX2 inline void Load4(
-  const double* p, __m256d& x, __m256d& y, __m256d& z, __m256d& w)
+ARMATURE_TARGET_AVX2 inline void Load4(const double* p,
+  __m256d& x,
+  __m256d& y,
+  __m256d& z,
+  __m256d& w)
 {
   x = _mm256_loadu_pd(p);
   y = _mm256_loadu_pd(p + 4);
@@ -504,8 +515,7 @@ ARMATURE_TARGET_AVX2 inline void Load4(
   Transpose4(x, y, z, w);
 }
 
-ARMATURE_TARGET_AVX2 inline void Store4(
-  double* p, __m256d x, __m256d y, __m256d z, __m256d w)
+ARMATURE_TARGET_AVX2 inline void Store4(double* p, __m256d x, __m256d y, __m256d z, __m256d w)
 {
   Transpose4(x, y, z, w);
   Store(p, x);
@@ -518,7 +528,8 @@ ARMATURE_TARGET_AVX2 inline void Normalize(__m256d& x, __m256d& y, __m256d& z)
 {
   const __m256d len2 = _mm256_fmadd_pd(z, z, _mm256_fmadd_pd(y, y, _mm256_mul_pd(x, x)));
   const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d inv = _mm256_blendv_pd(one, _mm256_div_pd(one, _mm256_sqrt_pd(len2)),
+  const __m256d inv = _mm256_blendv_pd(one,
+    _mm256_div_pd(one, _mm256_sqrt_pd(len2)),
     _mm256_cmp_pd(len2, _mm256_setzero_pd(), _CMP_GT_OQ));
   x = _mm256_mul_pd(x, inv);
   y = _mm256_mul_pd(y, inv);
@@ -527,8 +538,9 @@ ARMATURE_TARGET_AVX2 inline void Normalize(__m256d& x, __m256d& y, __m256d& z)
 
 // Transforms the points, normals and tangents of the 4 vertices at p by their blends b.
 template <class T>
-ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(
-  const FastConstants& c, const StreamPointers<T>& p, const __m256d b[12])
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(const FastConstants& c,
+  const StreamPointers<T>& p,
+  const __m256d b[12])
 {
   const __m256d zero = _mm256_setzero_pd();
   __m256d x, y, z;
@@ -558,14 +570,13 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(
     const __m256d cz = _mm256_fmsub_pd(b[0], b[5], _mm256_mul_pd(b[4], b[1]));
     const __m256d det =
       _mm256_fmadd_pd(b[8], az, _mm256_fmadd_pd(b[4], ay, _mm256_mul_pd(b[0], ax)));
-    const __m256d flip =
-      _mm256_and_pd(_mm256_cmp_pd(det, zero, _CMP_LT_OQ), _mm256_set1_pd(-0.0));
-    __m256d nx = _mm256_xor_pd(
-      _mm256_fmadd_pd(cx, z, _mm256_fmadd_pd(bx, y, _mm256_mul_pd(ax, x))), flip);
-    __m256d ny = _mm256_xor_pd(
-      _mm256_fmadd_pd(cy, z, _mm256_fmadd_pd(by, y, _mm256_mul_pd(ay, x))), flip);
-    __m256d nz = _mm256_xor_pd(
-      _mm256_fmadd_pd(cz, z, _mm256_fmadd_pd(bz, y, _mm256_mul_pd(az, x))), flip);
+    const __m256d flip = _mm256_and_pd(_mm256_cmp_pd(det, zero, _CMP_LT_OQ), _mm256_set1_pd(-0.0));
+    __m256d nx =
+      _mm256_xor_pd(_mm256_fmadd_pd(cx, z, _mm256_fmadd_pd(bx, y, _mm256_mul_pd(ax, x))), flip);
+    __m256d ny =
+      _mm256_xor_pd(_mm256_fmadd_pd(cy, z, _mm256_fmadd_pd(by, y, _mm256_mul_pd(ay, x))), flip);
+    __m256d nz =
+      _mm256_xor_pd(_mm256_fmadd_pd(cz, z, _mm256_fmadd_pd(bz, y, _mm256_mul_pd(az, x))), flip);
     Normalize(nx, ny, nz);
     Store3(p.NormalsOut, nx, ny, nz);
   }
@@ -677,7 +688,7 @@ ARMATURE_TARGET_AVX512 inline void Store(double* p, __m512d v)
 // 8 interleaved xyz vectors to x, y, z across the vertices (double), and back.
 ARMATURE_TARGET_AVX512 inline void Load3(const float* p, __m512d& x, __m512d& y, __m512d& z)
 {
-  const __m512 a = _mm512_loadu_ps(p);                            // floats 0..15
+  const __m512 a = _mm512_loadu_ps(p);                              // floats 0..15
   const __m512 b = _mm512_castps256_ps512(_mm256_loadu_ps(p + 16)); // floats 16..23
   const __m512i ix = _mm512_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21, 0, 0, 0, 0, 0, 0, 0, 0);
   const __m512i iy = _mm512_setr_epi32(1, 4, 7, 10, 13, 16, 19, 22, 0, 0, 0, 0, 0, 0, 0, 0);
@@ -705,36 +716,51 @@ ARMATURE_TARGET_AVX512 inline void Load3(const double* p, __m512d& x, __m512d& y
   const __m512d b = _mm512_loadu_pd(p + 8);
   const __m512d c = _mm512_loadu_pd(p + 16);
   x = _mm512_mask_permutexvar_pd(
-    _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), b), 0xC0,
-    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 2, 5), c);
+    _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), b),
+    0xC0,
+    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 2, 5),
+    c);
   y = _mm512_mask_permutexvar_pd(
-    _mm512_permutex2var_pd(a, _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), b), 0xE0,
-    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 3, 6), c);
+    _mm512_permutex2var_pd(a, _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), b),
+    0xE0,
+    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 3, 6),
+    c);
   z = _mm512_mask_permutexvar_pd(
-    _mm512_permutex2var_pd(a, _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), b), 0xE0,
-    _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 4, 7), c);
+    _mm512_permutex2var_pd(a, _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), b),
+    0xE0,
+    _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 4, 7),
+    c);
 }
 
 ARMATURE_TARGET_AVX512 inline void Store3(double* p, __m512d x, __m512d y, __m512d z)
 {
   // x_v at v, y_v at 8 + v of (x, y); then z where it belongs.
   const __m512d a = _mm512_mask_permutexvar_pd(
-    _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), y), 0x24,
-    _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0), z);
+    _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), y),
+    0x24,
+    _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0),
+    z);
   const __m512d b = _mm512_mask_permutexvar_pd(
-    _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), y), 0x49,
-    _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0), z);
+    _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), y),
+    0x49,
+    _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0),
+    z);
   const __m512d c = _mm512_mask_permutexvar_pd(
-    _mm512_permutex2var_pd(x, _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), y), 0x92,
-    _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7), z);
+    _mm512_permutex2var_pd(x, _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), y),
+    0x92,
+    _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7),
+    z);
   Store(p, a);
   Store(p + 8, b);
   Store(p + 16, c);
 }
 
 // 8 xyzw vectors (tangents): w is carried as raw bits and stored back unchanged.
-ARMATURE_TARGET_AVX512 inline void Load4(
-  const float* p, __m512d& x, __m512d& y, __m512d& z, __m512d& w)
+ARMATURE_TARGET_AVX512 inline void Load4(const float* p,
+  __m512d& x,
+  __m512d& y,
+  __m512d& z,
+  __m512d& w)
 {
   const __m512 a = _mm512_loadu_ps(p);
   const __m512 b = _mm512_loadu_ps(p + 16);
@@ -750,13 +776,12 @@ ARMATURE_TARGET_AVX512 inline void Load4(
   w = _mm512_castps_pd(wf); // the low 8 floats
 }
 
-ARMATURE_TARGET_AVX512 inline void Store4(
-  float* p, __m512d x, __m512d y, __m512d z, __m512d w)
+ARMATURE_TARGET_AVX512 inline void Store4(float* p, __m512d x, __m512d y, __m512d z, __m512d w)
 {
   const __m512 xy =
     _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtpd_ps(x)), _mm512_cvtpd_ps(y), 1);
-  const __m512 zw = _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtpd_ps(z)),
-    _mm512_castps512_ps256(_mm512_castpd_ps(w)), 1);
+  const __m512 zw = _mm512_insertf32x8(
+    _mm512_castps256_ps512(_mm512_cvtpd_ps(z)), _mm512_castps512_ps256(_mm512_castpd_ps(w)), 1);
   // x_v at v, y_v at 8 + v of xy; z_v at 16 + v, w_v at 24 + v of zw.
   const __m512i i0 = _mm512_setr_epi32(0, 8, 16, 24, 1, 9, 17, 25, 2, 10, 18, 26, 3, 11, 19, 27);
   const __m512i i1 = _mm512_add_epi32(i0, _mm512_set1_epi32(4));
@@ -764,17 +789,24 @@ ARMATURE_TARGET_AVX512 inline void Store4(
   Store(p + 16, _mm512_permutex2var_ps(xy, i1, zw));
 }
 
-ARMATURE_TARGET_AVX512 inline __m512d Gather4(
-  __m512d a, __m512d b, __m512d c, __m512d d, int component)
+ARMATURE_TARGET_AVX512 inline __m512d Gather4(__m512d a,
+  __m512d b,
+  __m512d c,
+  __m512d d,
+  int component)
 {
   // Component `component` of the 8 xyzw vectors a (vertices 0, 1), b (2, 3), c, d.
-  const __m512i i = _mm512_add_epi64(
-    _mm512_setr_epi64(0, 4, 8, 12, 0, 4, 8, 12), _mm512_set1_epi64(component));
-  return _mm512_mask_blend_pd(0xF0, _mm512_permutex2var_pd(a, i, b), _mm512_permutex2var_pd(c, i, d));
+  const __m512i i =
+    _mm512_add_epi64(_mm512_setr_epi64(0, 4, 8, 12, 0, 4, 8, 12), _mm512_set1_epi64(component));
+  return _mm512_mask_blend_pd(
+    0xF0, _mm512_permutex2var_pd(a, i, b), _mm512_permutex2var_pd(c, i, d));
 }
 
-ARMATURE_TARGET_AVX512 inline void Load4(
-  const double* p, __m512d& x, __m512d& y, __m512d& z, __m512d& w)
+ARMATURE_TARGET_AVX512 inline void Load4(const double* p,
+  __m512d& x,
+  __m512d& y,
+  __m512d& z,
+  __m512d& w)
 {
   const __m512d a = _mm512_loadu_pd(p), b = _mm512_loadu_pd(p + 8), c = _mm512_loadu_pd(p + 16),
                 d = _mm512_loadu_pd(p + 24);
@@ -784,18 +816,17 @@ ARMATURE_TARGET_AVX512 inline void Load4(
   w = Gather4(a, b, c, d, 3);
 }
 
-ARMATURE_TARGET_AVX512 inline void Store4(
-  double* p, __m512d x, __m512d y, __m512d z, __m512d w)
+ARMATURE_TARGET_AVX512 inline void Store4(double* p, __m512d x, __m512d y, __m512d z, __m512d w)
 {
   // Output vector q holds vertices 2q, 2q+1: (x y z w x y z w).
   for (int q = 0; q < 4; ++q)
   {
-    const __m512i ixy = _mm512_add_epi64(
-      _mm512_setr_epi64(0, 8, 0, 0, 1, 9, 0, 0), _mm512_set1_epi64(2 * q));
-    const __m512i izw = _mm512_add_epi64(
-      _mm512_setr_epi64(0, 0, 0, 8, 0, 0, 1, 9), _mm512_set1_epi64(2 * q));
-    const __m512d v = _mm512_mask_blend_pd(0xCC, _mm512_permutex2var_pd(x, ixy, y),
-      _mm512_permutex2var_pd(z, izw, w));
+    const __m512i ixy =
+      _mm512_add_epi64(_mm512_setr_epi64(0, 8, 0, 0, 1, 9, 0, 0), _mm512_set1_epi64(2 * q));
+    const __m512i izw =
+      _mm512_add_epi64(_mm512_setr_epi64(0, 0, 0, 8, 0, 0, 1, 9), _mm512_set1_epi64(2 * q));
+    const __m512d v = _mm512_mask_blend_pd(
+      0xCC, _mm512_permutex2var_pd(x, ixy, y), _mm512_permutex2var_pd(z, izw, w));
     Store(p + 8 * q, v);
   }
 }
@@ -851,8 +882,8 @@ ARMATURE_TARGET_AVX512 inline void Transpose8x4(const __m256d r[8], __m512d out[
     const __m256d h0 = _mm256_unpackhi_pd(r[4 * h], r[4 * h + 1]);     // a1 b1 a3 b3
     const __m256d l1 = _mm256_unpacklo_pd(r[4 * h + 2], r[4 * h + 3]); // c0 d0 c2 d2
     const __m256d h1 = _mm256_unpackhi_pd(r[4 * h + 2], r[4 * h + 3]); // c1 d1 c3 d3
-    lo[h] = _mm512_insertf64x4(_mm512_castpd256_pd512(l0), l1, 1); // ab:e0 ab:e2 cd:e0 cd:e2
-    hi[h] = _mm512_insertf64x4(_mm512_castpd256_pd512(h0), h1, 1); // ab:e1 ab:e3 cd:e1 cd:e3
+    lo[h] = _mm512_insertf64x4(_mm512_castpd256_pd512(l0), l1, 1);     // ab:e0 ab:e2 cd:e0 cd:e2
+    hi[h] = _mm512_insertf64x4(_mm512_castpd256_pd512(h0), h1, 1);     // ab:e1 ab:e3 cd:e1 cd:e3
   }
   out[0] = _mm512_shuffle_f64x2(lo[0], lo[1], 0x88);
   out[2] = _mm512_shuffle_f64x2(lo[0], lo[1], 0xDD);
@@ -862,8 +893,9 @@ ARMATURE_TARGET_AVX512 inline void Transpose8x4(const __m256d r[8], __m512d out[
 
 // Transforms the points, normals and tangents of the 8 vertices at p by their blends b.
 template <class T>
-ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(
-  const FastConstants& c, const StreamPointers<T>& p, const __m512d b[12])
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(const FastConstants& c,
+  const StreamPointers<T>& p,
+  const __m512d b[12])
 {
   const __m512d zero = _mm512_setzero_pd();
   __m512d x, y, z;

@@ -21,14 +21,16 @@ public:
     , Size(size)
   {
   }
-  template <class U, class A,
+  template <class U,
+    class A,
     class = std::enable_if_t<std::is_convertible<U (*)[], T (*)[]>::value>>
   Span(std::vector<U, A>& v) // NOLINT(google-explicit-constructor): views convert implicitly
     : Data(v.data())
     , Size(v.size())
   {
   }
-  template <class U, class A,
+  template <class U,
+    class A,
     class = std::enable_if_t<std::is_convertible<const U (*)[], T (*)[]>::value>>
   Span(const std::vector<U, A>& v) // NOLINT(google-explicit-constructor)
     : Data(v.data())
@@ -36,7 +38,8 @@ public:
   {
   }
   template <class U, class = std::enable_if_t<std::is_convertible<U (*)[], T (*)[]>::value>>
-  constexpr Span(const Span<U>& other) // NOLINT(google-explicit-constructor): Span<T> -> Span<const T>
+  constexpr Span(
+    const Span<U>& other) // NOLINT(google-explicit-constructor): Span<T> -> Span<const T>
     : Data(other.data())
     , Size(other.size())
   {

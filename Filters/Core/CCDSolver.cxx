@@ -229,17 +229,19 @@ Vec3 CCDSolver::Sweep(const Chain& c, const Vec3& targetInFrame, bool reach)
     const Node& upper = nodes[chain[k - 2]];
     const Node& middle = nodes[chain[k - 1]];
     const double lu = glm::length(upper.LocalTRS.S * middle.LocalTRS.T);
-    const double lf = glm::length(upper.LocalTRS.S * (middle.LocalTRS.R * (middle.LocalTRS.S * c.EndT)));
+    const double lf =
+      glm::length(upper.LocalTRS.S * (middle.LocalTRS.R * (middle.LocalTRS.S * c.EndT)));
     const double dMax = lu + lf;
     const double dMin = std::abs(lu - lf);
     Vec3 b = upper.LocalTRS.T; // in the frame of chain[k - 3]
-    double scale = 1.0; // lengths in the pair's frame -> the visited joint's parent frame
+    double scale = 1.0;        // lengths in the pair's frame -> the visited joint's parent frame
     for (int i = k - 3; i >= 0; --i)
     {
       Node& nd = nodes[chain[i]];
       scale *= MeanScale(nd.LocalTRS.S);
-      this->Turn(
-        nd, ReachRotation(nd.LocalTRS.T, ToParent(nd.LocalTRS, b), targets[i], dMin * scale, dMax * scale));
+      this->Turn(nd,
+        ReachRotation(
+          nd.LocalTRS.T, ToParent(nd.LocalTRS, b), targets[i], dMin * scale, dMax * scale));
       b = ToParent(nd.LocalTRS, b);
     }
     // The target in the pair's frame after those turns, the analytic pair, and the

@@ -425,8 +425,9 @@ struct PreparedGroup
 };
 
 template <class J, class W>
-ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(const FastConstants& c,
+  const InfluencePointers<J, W>& p,
+  PreparedGroup& out)
 {
   const std::size_t numberOfSets = c.NumberOfSets;
   const __m128i bias = _mm_set1_epi32(static_cast<int>(0x80000000u));
@@ -476,8 +477,9 @@ ARMATURE_TARGET_AVX2 inline __m256d LaneMask(int bits)
     _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), select), select));
 }
 
-ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(
-  const FastConstants& c, const PreparedGroup& in, __m256d b[12])
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(const FastConstants& c,
+  const PreparedGroup& in,
+  __m256d b[12])
 {
   const __m256d zero = _mm256_setzero_pd();
   const __m256d signBit = _mm256_set1_pd(-0.0);
@@ -519,10 +521,12 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(
   Transpose4(e[0], e[1], e[2], e[3]);
   const __m256d one = _mm256_set1_pd(1.0);
   const __m256d two = _mm256_set1_pd(2.0);
-  const __m256d n2 = _mm256_fmadd_pd(q[3], q[3],
+  const __m256d n2 = _mm256_fmadd_pd(q[3],
+    q[3],
     _mm256_fmadd_pd(q[2], q[2], _mm256_fmadd_pd(q[1], q[1], _mm256_mul_pd(q[0], q[0]))));
   // Unweighted lanes have n2 = 0; they are replaced by the identity below.
-  const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_blendv_pd(n2, one, LaneMask(in.None))));
+  const __m256d inv =
+    _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_blendv_pd(n2, one, LaneMask(in.None))));
   const __m256d x = _mm256_mul_pd(q[0], inv), y = _mm256_mul_pd(q[1], inv),
                 z = _mm256_mul_pd(q[2], inv), w = _mm256_mul_pd(q[3], inv);
   const __m256d ex = _mm256_mul_pd(e[0], inv), ey = _mm256_mul_pd(e[1], inv),
@@ -541,14 +545,14 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(
   b[10] = _mm256_fnmadd_pd(two, _mm256_add_pd(xx, yy), one);
   // t = 2 (w e_v - e_w q_v + q_v x e_v), as the reference.
   b[3] = _mm256_mul_pd(two,
-    _mm256_add_pd(_mm256_fmsub_pd(w, ex, _mm256_mul_pd(ew, x)),
-      _mm256_fmsub_pd(y, ez, _mm256_mul_pd(z, ey))));
+    _mm256_add_pd(
+      _mm256_fmsub_pd(w, ex, _mm256_mul_pd(ew, x)), _mm256_fmsub_pd(y, ez, _mm256_mul_pd(z, ey))));
   b[7] = _mm256_mul_pd(two,
-    _mm256_add_pd(_mm256_fmsub_pd(w, ey, _mm256_mul_pd(ew, y)),
-      _mm256_fmsub_pd(z, ex, _mm256_mul_pd(x, ez))));
+    _mm256_add_pd(
+      _mm256_fmsub_pd(w, ey, _mm256_mul_pd(ew, y)), _mm256_fmsub_pd(z, ex, _mm256_mul_pd(x, ez))));
   b[11] = _mm256_mul_pd(two,
-    _mm256_add_pd(_mm256_fmsub_pd(w, ez, _mm256_mul_pd(ew, z)),
-      _mm256_fmsub_pd(x, ey, _mm256_mul_pd(y, ex))));
+    _mm256_add_pd(
+      _mm256_fmsub_pd(w, ez, _mm256_mul_pd(ew, z)), _mm256_fmsub_pd(x, ey, _mm256_mul_pd(y, ex))));
   if (in.Single)
   {
     // The joint's matrix itself (rows at doubles 8, 12, 16 of its SIMD joint).
@@ -558,8 +562,8 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(
       __m256d m[4];
       for (int v = 0; v < 4; ++v)
       {
-        m[v] = _mm256_load_pd(
-          reinterpret_cast<const double*>(c.Palette + in.First[v]) + 8 + 4 * row);
+        m[v] =
+          _mm256_load_pd(reinterpret_cast<const double*>(c.Palette + in.First[v]) + 8 + 4 * row);
       }
       Transpose4(m[0], m[1], m[2], m[3]);
       for (int col = 0; col < 4; ++col)
@@ -585,8 +589,10 @@ struct DualQuaternionKernel
   static constexpr bool SpecialisesSets = false;
 
   template <class J, class W>
-  ARMATURE_TARGET_AVX2 static void PrepareGroups(
-    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
+  ARMATURE_TARGET_AVX2 static void PrepareGroups(const FastConstants& c,
+    const InfluencePointers<J, W>& p,
+    std::size_t groups,
+    Prepared* out)
   {
     for (std::size_t g = 0; g < groups; ++g)
     {
@@ -595,8 +601,7 @@ struct DualQuaternionKernel
   }
 
   template <std::size_t>
-  ARMATURE_TARGET_AVX2 static int Blend(
-    const FastConstants& c, const Prepared& in, __m256d b[12])
+  ARMATURE_TARGET_AVX2 static int Blend(const FastConstants& c, const Prepared& in, __m256d b[12])
   {
     BlendGroup(c, in, b);
     return in.None;
@@ -627,8 +632,9 @@ struct PreparedGroup
 };
 
 template <class J, class W>
-ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const FastConstants& c,
+  const InfluencePointers<J, W>& p,
+  PreparedGroup& out)
 {
   const std::size_t numberOfSets = c.NumberOfSets;
   const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
@@ -641,7 +647,8 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
       __m512d lo, hi;
       const __mmask16 nonZero = Weights16(p.Weights[s] + 16 * h, lo, hi);
       const __mmask16 keep = _mm512_mask_cmplt_epu32_mask(nonZero, j, limit);
-      _mm512_store_pd(out.Weights[s] + 16 * h, _mm512_maskz_mov_pd(static_cast<__mmask8>(keep), lo));
+      _mm512_store_pd(
+        out.Weights[s] + 16 * h, _mm512_maskz_mov_pd(static_cast<__mmask8>(keep), lo));
       _mm512_store_pd(
         out.Weights[s] + 16 * h + 8, _mm512_maskz_mov_pd(static_cast<__mmask8>(keep >> 8), hi));
       _mm512_store_si512(out.Offsets[s] + 16 * h,
@@ -678,8 +685,9 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
   out.None = static_cast<__mmask8>(none);
 }
 
-ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(
-  const FastConstants& c, const PreparedGroup& in, __m512d b[12])
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(const FastConstants& c,
+  const PreparedGroup& in,
+  __m512d b[12])
 {
   const __m256d zero4 = _mm256_setzero_pd();
   const __m256d signBit = _mm256_set1_pd(-0.0);
@@ -694,7 +702,8 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(
       __m512d m[4];
       for (int k = 0; k < 4; ++k)
       {
-        m[k] = _mm512_load_pd(reinterpret_cast<const double*>(c.Palette + in.Offsets[s][4 * v + k]));
+        m[k] =
+          _mm512_load_pd(reinterpret_cast<const double*>(c.Palette + in.Offsets[s][4 * v + k]));
       }
       // <r0, r_k> for k = 0..3, as in the AVX2 kernel.
       const __m256d h01 = _mm256_hadd_pd(_mm256_mul_pd(r0, _mm512_castpd512_pd256(m[0])),
@@ -715,7 +724,8 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(
   Transpose8(qe); // qe[e]: component e (x y z w of the real part, then of the dual) of 8 vertices
   const __m512d one = _mm512_set1_pd(1.0);
   const __m512d two = _mm512_set1_pd(2.0);
-  const __m512d n2 = _mm512_fmadd_pd(qe[3], qe[3],
+  const __m512d n2 = _mm512_fmadd_pd(qe[3],
+    qe[3],
     _mm512_fmadd_pd(qe[2], qe[2], _mm512_fmadd_pd(qe[1], qe[1], _mm512_mul_pd(qe[0], qe[0]))));
   const __m512d inv = _mm512_div_pd(one, _mm512_sqrt_pd(_mm512_mask_mov_pd(n2, in.None, one)));
   const __m512d x = _mm512_mul_pd(qe[0], inv), y = _mm512_mul_pd(qe[1], inv),
@@ -735,14 +745,14 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(
   b[9] = _mm512_mul_pd(two, _mm512_add_pd(yz, wx));
   b[10] = _mm512_fnmadd_pd(two, _mm512_add_pd(xx, yy), one);
   b[3] = _mm512_mul_pd(two,
-    _mm512_add_pd(_mm512_fmsub_pd(w, ex, _mm512_mul_pd(ew, x)),
-      _mm512_fmsub_pd(y, ez, _mm512_mul_pd(z, ey))));
+    _mm512_add_pd(
+      _mm512_fmsub_pd(w, ex, _mm512_mul_pd(ew, x)), _mm512_fmsub_pd(y, ez, _mm512_mul_pd(z, ey))));
   b[7] = _mm512_mul_pd(two,
-    _mm512_add_pd(_mm512_fmsub_pd(w, ey, _mm512_mul_pd(ew, y)),
-      _mm512_fmsub_pd(z, ex, _mm512_mul_pd(x, ez))));
+    _mm512_add_pd(
+      _mm512_fmsub_pd(w, ey, _mm512_mul_pd(ew, y)), _mm512_fmsub_pd(z, ex, _mm512_mul_pd(x, ez))));
   b[11] = _mm512_mul_pd(two,
-    _mm512_add_pd(_mm512_fmsub_pd(w, ez, _mm512_mul_pd(ew, z)),
-      _mm512_fmsub_pd(x, ey, _mm512_mul_pd(y, ex))));
+    _mm512_add_pd(
+      _mm512_fmsub_pd(w, ez, _mm512_mul_pd(ew, z)), _mm512_fmsub_pd(x, ey, _mm512_mul_pd(y, ex))));
   if (in.Single)
   {
     // The joints' matrices: rows 0-1 at doubles 8..15 of the SIMD joint, row 2 at 16..19.
@@ -783,8 +793,10 @@ struct DualQuaternionKernel
   static constexpr bool SpecialisesSets = false;
 
   template <class J, class W>
-  ARMATURE_TARGET_AVX512 static void PrepareGroups(
-    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
+  ARMATURE_TARGET_AVX512 static void PrepareGroups(const FastConstants& c,
+    const InfluencePointers<J, W>& p,
+    std::size_t groups,
+    Prepared* out)
   {
     for (std::size_t g = 0; g < groups; ++g)
     {
@@ -793,8 +805,9 @@ struct DualQuaternionKernel
   }
 
   template <std::size_t>
-  ARMATURE_TARGET_AVX512 static __mmask8 Blend(
-    const FastConstants& c, const Prepared& in, __m512d b[12])
+  ARMATURE_TARGET_AVX512 static __mmask8 Blend(const FastConstants& c,
+    const Prepared& in,
+    __m512d b[12])
   {
     BlendGroup(c, in, b);
     return in.None;
@@ -923,8 +936,8 @@ bool DualQuaternionSkinningJob::Run(std::size_t* zeroWeightVertices) const
 
 std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) const
 {
-  assert(this->Validate().empty() &&
-    "DualQuaternionSkinningJob::Run(begin, end) requires a valid job");
+  assert(
+    this->Validate().empty() && "DualQuaternionSkinningJob::Run(begin, end) requires a valid job");
   end = std::min(end, this->NumberOfVertices);
   if (begin >= end)
   {

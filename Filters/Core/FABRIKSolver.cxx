@@ -289,11 +289,13 @@ void FABRIKSolver::Passes()
   for (int t = count - 1; t >= 0; --t)
   {
     Node& nd = nodes[topo[t]];
-    nd.BackwardPosition = nd.Count > 0.0 ? (nd.Count == 1.0 ? nd.Acc : nd.Acc / nd.Count) : nd.Position;
+    nd.BackwardPosition =
+      nd.Count > 0.0 ? (nd.Count == 1.0 ? nd.Acc : nd.Acc / nd.Count) : nd.Position;
     if (nd.Active)
     {
       Node& parent = nodes[nd.Parent];
-      parent.Acc += nd.BackwardPosition + nd.Length * Direction(parent.Position - nd.BackwardPosition, parent.Position - nd.Position);
+      parent.Acc += nd.BackwardPosition +
+        nd.Length * Direction(parent.Position - nd.BackwardPosition, parent.Position - nd.Position);
       parent.Count += 1.0;
     }
   }
@@ -407,7 +409,8 @@ void FABRIKSolver::Rigidify(bool damp)
 Vec3 FABRIKSolver::IntoCone(const Node& joint, const Vec3& direction) const
 {
   Mat4 scratch;
-  const Vec3 axis = Direction(glm::dmat3(this->ParentFrame(joint, scratch)) * joint.HingeAxis, direction);
+  const Vec3 axis =
+    Direction(glm::dmat3(this->ParentFrame(joint, scratch)) * joint.HingeAxis, direction);
   const double half = joint.Limit->ConeHalfAngle;
   const double c = glm::dot(direction, axis);
   if (c >= std::cos(half))
@@ -417,7 +420,9 @@ Vec3 FABRIKSolver::IntoCone(const Node& joint, const Vec3& direction) const
   Vec3 side = direction - c * axis;
   const double n = glm::length(side);
   // Straight against the axis: any side will do.
-  side = n > 1e-12 ? side / n : Direction(glm::cross(axis, Vec3(0.0, 0.0, 1.0)), glm::cross(axis, Vec3(1.0, 0.0, 0.0)));
+  side = n > 1e-12
+    ? side / n
+    : Direction(glm::cross(axis, Vec3(0.0, 0.0, 1.0)), glm::cross(axis, Vec3(1.0, 0.0, 0.0)));
   return std::cos(half) * axis + std::sin(half) * side;
 }
 
@@ -436,11 +441,16 @@ bool FABRIKSolver::DrivesHinge(const Node& child) const
 // brings the hinge axis perpendicular to the solved bend plane (bone, child bone), with the
 // sign that keeps the hinge angle it then needs, and the joint's own cone and twist, inside
 // (or nearest) their limits.
-Quat FABRIKSolver::AlignBendPlane(const Node& joint, const Node& child, const glm::dmat3& linear,
-  const glm::dmat3& inv, const Vec3& to, Quat q) const
+Quat FABRIKSolver::AlignBendPlane(const Node& joint,
+  const Node& child,
+  const glm::dmat3& linear,
+  const glm::dmat3& inv,
+  const Vec3& to,
+  Quat q) const
 {
   const Node& grandchild = this->Nodes[this->Children[child.ChildBegin]];
-  const Vec3 next = inv * (grandchild.Position - child.Position); // solved direction of the child's bone
+  const Vec3 next =
+    inv * (grandchild.Position - child.Position); // solved direction of the child's bone
   const Vec3 d = Direction(to, to);
   Vec3 normal = glm::cross(d, next);
   const double n = glm::length(normal);
@@ -499,7 +509,8 @@ void FABRIKSolver::Forward()
       const Node& parent = nodes[nd.Parent];
       const Vec3& base = parent.Position;
       const Vec3 direction = Direction(nd.BackwardPosition - base, nd.Position - base);
-      nd.Position = base + nd.Length * (parent.ConeOnBone ? this->IntoCone(parent, direction) : direction);
+      nd.Position =
+        base + nd.Length * (parent.ConeOnBone ? this->IntoCone(parent, direction) : direction);
     }
   }
 }
@@ -612,7 +623,8 @@ double FABRIKSolver::GoalDistance() const
   double worst = 0.0;
   for (std::size_t g = 0; g < this->Goals.size(); ++g)
   {
-    worst = std::max(worst, glm::length(this->Nodes[this->GoalNode[g]].Position - this->Goals[g].Target));
+    worst =
+      std::max(worst, glm::length(this->Nodes[this->GoalNode[g]].Position - this->Goals[g].Target));
   }
   return worst;
 }

@@ -17,9 +17,10 @@
 // Mueller et al. 2016, when it drives several branches; about its hinge axis when
 // hinge-limited; with a twist about its bone that puts a hinge-limited child's plane through
 // the solved positions), then its limit is applied; forward kinematics of the result gives the
-// reported distance. In the passes a cone-limited joint's bone stays inside its cone. An unlimited joint's new local matrix is [Q * A | T] with A = R * S
-// its old linear part and Q that rotation in the parent frame, i.e. T * (Q R) * S without
-// a decomposition round trip; limited joints go through DecomposeTRS / ComposeTRS.
+// reported distance. In the passes a cone-limited joint's bone stays inside its cone. An unlimited
+// joint's new local matrix is [Q * A | T] with A = R * S its old linear part and Q that rotation in
+// the parent frame, i.e. T * (Q R) * S without a decomposition round trip; limited joints go
+// through DecomposeTRS / ComposeTRS.
 //
 // A straight chain whose line passes through the target (FABRIK cannot bend it: every
 // pass keeps the joints on that line) is first bent by ~0.1 rad per bone.
@@ -76,15 +77,15 @@ private:
     double Length; // bone length from Parent (active nodes)
     Mat4 Gap;      // parent frame in Parent's frame, or in world when Parent == -1
     Mat4 World;
-    Mat4 Local;       // current local transform
+    Mat4 Local;              // current local transform
     ik_detail::TRS LocalTRS; // limited joints: Local decomposed
     const JointLimit* Limit;
     Quat Rest;
-    Vec3 HingeAxis; // limit axis at rest, in the parent frame
+    Vec3 HingeAxis;  // limit axis at rest, in the parent frame
     bool ConeOnBone; // cone limit about this joint's (single) bone: the passes keep the bone in it
-    Vec3 Position;         // world position: solved by the passes, then FK of the rotations
+    Vec3 Position;   // world position: solved by the passes, then FK of the rotations
     Vec3 BackwardPosition; // where the backward pass puts the joint
-    Vec3 Acc;       // backward-pass accumulation
+    Vec3 Acc;              // backward-pass accumulation
     double Count;
     Vec3 Prev, Step, Base, Best; // acceleration (positional mode)
   };
@@ -99,8 +100,12 @@ private:
   bool Accelerate(bool haveStep);
   void Rigidify(bool damp);
   bool DrivesHinge(const Node& child) const;
-  Quat AlignBendPlane(const Node& joint, const Node& child, const glm::dmat3& linear,
-    const glm::dmat3& inv, const Vec3& to, Quat q) const;
+  Quat AlignBendPlane(const Node& joint,
+    const Node& child,
+    const glm::dmat3& linear,
+    const glm::dmat3& inv,
+    const Vec3& to,
+    Quat q) const;
   double GoalDistance() const;
 
   std::vector<Node> Nodes;

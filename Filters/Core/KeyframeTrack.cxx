@@ -126,8 +126,9 @@ void SampleTrack(const TrackView& track, double t, double* out)
   {
     // Key i with Times[i] <= t < Times[i+1].
     const std::size_t i =
-      static_cast<std::size_t>(std::upper_bound(track.Times.begin(), track.Times.end(), t) -
-        track.Times.begin()) - 1;
+      static_cast<std::size_t>(
+        std::upper_bound(track.Times.begin(), track.Times.end(), t) - track.Times.begin()) -
+      1;
     const double t0 = track.Times[i];
     const double t1 = track.Times[i + 1];
     const double dt = t1 - t0;

@@ -26,7 +26,11 @@ int FindChannel(const AnimationClip& clip, int joint, TrackPath path)
 }
 
 // The value of a channel at time t, or `fallback` (the rest value) without a channel.
-void Sample(const AnimationClip& clip, int channel, double t, const double* fallback, int n,
+void Sample(const AnimationClip& clip,
+  int channel,
+  double t,
+  const double* fallback,
+  int n,
   double* out)
 {
   if (channel < 0)
@@ -89,8 +93,11 @@ void SamplePath(const RootPath& path, double t, Vec3& position, double& yaw)
   yaw = hasYaw ? path.Yaw[k - 1] + u * (path.Yaw[k] - path.Yaw[k - 1]) : 0.0;
 }
 
-std::string CheckOptions(const AnimationClip& clip, const Mat4& restLocal,
-  const RootMotionOptions& options, Vec3& restT, Quat& restR)
+std::string CheckOptions(const AnimationClip& clip,
+  const Mat4& restLocal,
+  const RootMotionOptions& options,
+  Vec3& restT,
+  Quat& restR)
 {
   if (options.Joint < 0)
   {
@@ -121,8 +128,11 @@ std::string CheckOptions(const AnimationClip& clip, const Mat4& restLocal,
 
 } // namespace
 
-std::string ExtractRootMotion(const AnimationClip& clip, const Mat4& restLocal,
-  const RootMotionOptions& options, AnimationClip& inPlace, RootPath& path)
+std::string ExtractRootMotion(const AnimationClip& clip,
+  const Mat4& restLocal,
+  const RootMotionOptions& options,
+  AnimationClip& inPlace,
+  RootPath& path)
 {
   Vec3 restT;
   Quat restR;
@@ -216,8 +226,11 @@ std::string ExtractRootMotion(const AnimationClip& clip, const Mat4& restLocal,
   return {};
 }
 
-std::string ApplyRootMotion(const AnimationClip& inPlace, const Mat4& restLocal,
-  const RootMotionOptions& options, const RootPath& path, AnimationClip& out)
+std::string ApplyRootMotion(const AnimationClip& inPlace,
+  const Mat4& restLocal,
+  const RootMotionOptions& options,
+  const RootPath& path,
+  AnimationClip& out)
 {
   Vec3 restT;
   Quat restR;
@@ -260,8 +273,8 @@ std::string ApplyRootMotion(const AnimationClip& inPlace, const Mat4& restLocal,
   translation.Joint = options.Joint;
   translation.Path = TrackPath::Translation;
   translation.Mode = Interpolation::Linear;
-  translation.Times = UnionTimes(
-    tc >= 0 ? inPlace.Channels[static_cast<std::size_t>(tc)].Times : none, path.Times);
+  translation.Times =
+    UnionTimes(tc >= 0 ? inPlace.Channels[static_cast<std::size_t>(tc)].Times : none, path.Times);
   for (const double t : translation.Times)
   {
     double v[3];
@@ -280,8 +293,8 @@ std::string ApplyRootMotion(const AnimationClip& inPlace, const Mat4& restLocal,
     rotation.Joint = options.Joint;
     rotation.Path = TrackPath::Rotation;
     rotation.Mode = Interpolation::Linear;
-    rotation.Times = UnionTimes(
-      rc >= 0 ? inPlace.Channels[static_cast<std::size_t>(rc)].Times : none, path.Times);
+    rotation.Times =
+      UnionTimes(rc >= 0 ? inPlace.Channels[static_cast<std::size_t>(rc)].Times : none, path.Times);
     for (const double t : rotation.Times)
     {
       double q[4];

@@ -28,9 +28,9 @@ struct RootPath
 
 struct RootMotionOptions
 {
-  int Joint = 0;             ///< the joint whose translation (and yaw) travels
-  int UpAxis = 1;            ///< 0, 1, 2: x, y (the default, glTF's and BVH's), z
-  bool ExtractYaw = false;   ///< also split the heading out of its rotation
+  int Joint = 0;           ///< the joint whose translation (and yaw) travels
+  int UpAxis = 1;          ///< 0, 1, 2: x, y (the default, glTF's and BVH's), z
+  bool ExtractYaw = false; ///< also split the heading out of its rotation
 };
 
 /// Splits root motion out of `clip`. The path has a point at every key time of the joint's
@@ -42,16 +42,22 @@ struct RootMotionOptions
 /// translations keep their values at the keys (their horizontal tangents go to 0).
 /// `restLocal` is the joint's rest transform (its T and R when the joint has no channel).
 /// Returns "" or why not (joint out of range, up axis, rest with shear).
-std::string ExtractRootMotion(const AnimationClip& clip, const Mat4& restLocal,
-  const RootMotionOptions& options, AnimationClip& inPlace, RootPath& path);
+std::string ExtractRootMotion(const AnimationClip& clip,
+  const Mat4& restLocal,
+  const RootMotionOptions& options,
+  AnimationClip& inPlace,
+  RootPath& path);
 
 /// The reverse: `out` is `inPlace` moved along `path` (linear between its points): the joint's
 /// translation at time t is inPlace's plus (P(t) - P(t_0)), and with a Yaw its rotation is
 /// turned by Yaw(t) - Yaw(t_0) about the up axis. The joint's channels in `out` are LINEAR with
 /// keys at the union of the path's times and their own (exact for LINEAR in-place channels).
 /// Returns "" or why not (empty path, times not increasing, sizes, non-finite values).
-std::string ApplyRootMotion(const AnimationClip& inPlace, const Mat4& restLocal,
-  const RootMotionOptions& options, const RootPath& path, AnimationClip& out);
+std::string ApplyRootMotion(const AnimationClip& inPlace,
+  const Mat4& restLocal,
+  const RootMotionOptions& options,
+  const RootPath& path,
+  AnimationClip& out);
 
 } // namespace armature
 

@@ -132,11 +132,13 @@ std::string Skeleton::UpdatePose()
     // Finite locals can still overflow when composed down a long chain of large scales.
     if (!IsFinite(this->PoseWorld[j]))
     {
-      return "PoseWorld of " + JointLabel(*this, j) + " overflows (the chain's scales are too large)";
+      return "PoseWorld of " + JointLabel(*this, j) +
+        " overflows (the chain's scales are too large)";
     }
   }
-  const SkinningPaletteJob palette{ this->PoseWorld, this->InverseBind, this->Skinning,
-    this->Palette };
+  const SkinningPaletteJob palette{
+    this->PoseWorld, this->InverseBind, this->Skinning, this->Palette
+  };
   return palette.Run() ? std::string() : "the skinning palette: " + palette.Validate();
 }
 

@@ -27,11 +27,11 @@ struct Skeleton
   std::vector<Mat4> PoseLocal;    ///< #J current local-to-parent transforms, or empty: rest
 
   // Derived by Finalize / UpdatePose -----------------------------------------------------
-  std::vector<int> Order;               ///< #J joints, parents before children
-  std::vector<Mat4> PoseWorld;          ///< #J M_ia
-  std::vector<Mat4> Skinning;           ///< #J M_ia M_id^-1
+  std::vector<int> Order;                ///< #J joints, parents before children
+  std::vector<Mat4> PoseWorld;           ///< #J M_ia
+  std::vector<Mat4> Skinning;            ///< #J M_ia M_id^-1
   std::vector<Affine34<double>> Palette; ///< #J Skinning as 3x4 rows
-  bool InverseBindDerived = false;      ///< true when InverseBind came from RestLocal
+  bool InverseBindDerived = false;       ///< true when InverseBind came from RestLocal
 
   std::size_t size() const { return this->Names.size(); }
 

@@ -27,8 +27,8 @@ std::string OrderHierarchy(Span<const int> parents, std::vector<int>& order)
     if (p < -1 || p >= n)
     {
       std::ostringstream os;
-      os << "joint " << j << " has a dangling parent index " << p << " (valid: -1 or 0.."
-         << n - 1 << ")";
+      os << "joint " << j << " has a dangling parent index " << p << " (valid: -1 or 0.." << n - 1
+         << ")";
       return os.str();
     }
     if (p >= 0)

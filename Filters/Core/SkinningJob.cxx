@@ -37,8 +37,12 @@ struct Chunk
 };
 
 template <class J, class W, class Real>
-void Accumulate(const InfluenceSet& set, std::size_t first, std::size_t count,
-  const Affine34<Real>* palette, std::size_t numberOfJoints, Chunk<Real>& chunk)
+void Accumulate(const InfluenceSet& set,
+  std::size_t first,
+  std::size_t count,
+  const Affine34<Real>* palette,
+  std::size_t numberOfJoints,
+  Chunk<Real>& chunk)
 {
   const int c = set.Components;
   const J* joints = simd::Typed<J>(set.Joints) + first * c;
@@ -166,7 +170,10 @@ inline void SkinTangent(const Real* b, const T* in, T* out, int c)
 }
 
 template <class T, class Real>
-void ApplyPoints(const VertexStream& s, std::size_t first, std::size_t count, const Chunk<Real>& chunk)
+void ApplyPoints(const VertexStream& s,
+  std::size_t first,
+  std::size_t count,
+  const Chunk<Real>& chunk)
 {
   const T* in = simd::Typed<T>(s.In) + 3 * first;
   T* out = simd::Typed<T>(s.Out) + 3 * first;
@@ -177,7 +184,10 @@ void ApplyPoints(const VertexStream& s, std::size_t first, std::size_t count, co
 }
 
 template <class T, class Real>
-void ApplyNormals(const VertexStream& s, std::size_t first, std::size_t count, const Chunk<Real>& chunk)
+void ApplyNormals(const VertexStream& s,
+  std::size_t first,
+  std::size_t count,
+  const Chunk<Real>& chunk)
 {
   const T* in = simd::Typed<T>(s.In) + 3 * first;
   T* out = simd::Typed<T>(s.Out) + 3 * first;
@@ -188,7 +198,10 @@ void ApplyNormals(const VertexStream& s, std::size_t first, std::size_t count, c
 }
 
 template <class T, class Real>
-void ApplyTangents(const VertexStream& s, std::size_t first, std::size_t count, const Chunk<Real>& chunk)
+void ApplyTangents(const VertexStream& s,
+  std::size_t first,
+  std::size_t count,
+  const Chunk<Real>& chunk)
 {
   const int c = s.Components;
   const T* in = simd::Typed<T>(s.In) + c * first;
@@ -200,7 +213,9 @@ void ApplyTangents(const VertexStream& s, std::size_t first, std::size_t count, 
 }
 
 template <class Real>
-std::size_t RunTyped(const SkinningJob& job, const Affine34<Real>* palette, std::size_t begin,
+std::size_t RunTyped(const SkinningJob& job,
+  const Affine34<Real>* palette,
+  std::size_t begin,
   std::size_t end)
 {
   Chunk<Real> chunk;
@@ -219,29 +234,30 @@ std::size_t RunTyped(const SkinningJob& job, const Affine34<Real>* palette, std:
     }
     for (const InfluenceSet& set : job.Influences)
     {
-      WithType(set.JointType, [&](auto j) {
-        using J = decltype(j);
-        WithRealType(set.WeightType, [&](auto w) {
-          using W = decltype(w);
-          Accumulate<J, W, Real>(set, first, count, palette, numberOfJoints, chunk);
+      WithType(set.JointType,
+        [&](auto j)
+        {
+          using J = decltype(j);
+          WithRealType(set.WeightType,
+            [&](auto w)
+            {
+              using W = decltype(w);
+              Accumulate<J, W, Real>(set, first, count, palette, numberOfJoints, chunk);
+            });
         });
-      });
     }
     zero += FinishBlend(count, job.NormalizeWeights, chunk);
-    WithRealType(job.Points.Type, [&](auto t) {
-      ApplyPoints<decltype(t), Real>(job.Points, first, count, chunk);
-    });
+    WithRealType(job.Points.Type,
+      [&](auto t) { ApplyPoints<decltype(t), Real>(job.Points, first, count, chunk); });
     if (job.Normals.Present())
     {
-      WithRealType(job.Normals.Type, [&](auto t) {
-        ApplyNormals<decltype(t), Real>(job.Normals, first, count, chunk);
-      });
+      WithRealType(job.Normals.Type,
+        [&](auto t) { ApplyNormals<decltype(t), Real>(job.Normals, first, count, chunk); });
     }
     if (job.Tangents.Present())
     {
-      WithRealType(job.Tangents.Type, [&](auto t) {
-        ApplyTangents<decltype(t), Real>(job.Tangents, first, count, chunk);
-      });
+      WithRealType(job.Tangents.Type,
+        [&](auto t) { ApplyTangents<decltype(t), Real>(job.Tangents, first, count, chunk); });
     }
   }
   return zero;
@@ -338,12 +354,13 @@ struct PreparedGroup
 {
   alignas(32) std::uint32_t Offsets[MaxFastSets][16]; ///< bytes in the padded palette
   alignas(32) double Weights[MaxFastSets][16];        ///< rejected influences: +0
-  __m256d Total;                                     ///< weight sums of the 4 vertices
+  __m256d Total;                                      ///< weight sums of the 4 vertices
 };
 
 template <std::size_t Sets, class J, class W>
-ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(const FastConstants& c,
+  const InfluencePointers<J, W>& p,
+  PreparedGroup& out)
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m128i bias = _mm_set1_epi32(static_cast<int>(0x80000000u));
@@ -367,8 +384,8 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
     }
     // Weight sums in the reference's order: ((w0 + w1) + w2) + w3 per set, sets in order.
     Transpose4(w[0], w[1], w[2], w[3]);
-    total = _mm256_add_pd(
-      total, _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(w[0], w[1]), w[2]), w[3]));
+    total =
+      _mm256_add_pd(total, _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(w[0], w[1]), w[2]), w[3]));
   }
   out.Total = total;
 }
@@ -376,8 +393,9 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(
 // Blends the 4 vertices prepared in `in` into b (entry e of their blended, normalised 3x4
 // matrices). Returns the zero-sum mask (bit v: vertex v keeps its rest position).
 template <std::size_t Sets>
-ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline int BlendGroup(
-  const FastConstants& c, const PreparedGroup& in, __m256d b[12])
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline int BlendGroup(const FastConstants& c,
+  const PreparedGroup& in,
+  __m256d b[12])
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m256d zero = _mm256_setzero_pd();
@@ -439,8 +457,10 @@ struct LinearKernel
   static constexpr bool SpecialisesSets = true;
 
   template <class J, class W>
-  ARMATURE_TARGET_AVX2 static void PrepareGroups(
-    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
+  ARMATURE_TARGET_AVX2 static void PrepareGroups(const FastConstants& c,
+    const InfluencePointers<J, W>& p,
+    std::size_t groups,
+    Prepared* out)
   {
     switch (c.NumberOfSets)
     {
@@ -465,15 +485,13 @@ struct LinearKernel
   }
 
   template <std::size_t Sets>
-  ARMATURE_TARGET_AVX2 static int Blend(
-    const FastConstants& c, const Prepared& in, __m256d b[12])
+  ARMATURE_TARGET_AVX2 static int Blend(const FastConstants& c, const Prepared& in, __m256d b[12])
   {
     return BlendGroup<Sets>(c, in, b);
   }
 };
 
 } // namespace avx2
-
 
 namespace avx512
 {
@@ -487,12 +505,13 @@ struct PreparedGroup
 {
   alignas(64) std::uint32_t Offsets[MaxFastSets][32]; ///< bytes in the padded palette
   alignas(64) double Weights[MaxFastSets][32];        ///< rejected influences: +0
-  __m512d Total;                                     ///< weight sums of the 8 vertices
+  __m512d Total;                                      ///< weight sums of the 8 vertices
 };
 
 template <std::size_t Sets, class J, class W>
-ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
-  const FastConstants& c, const InfluencePointers<J, W>& p, PreparedGroup& out)
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const FastConstants& c,
+  const InfluencePointers<J, W>& p,
+  PreparedGroup& out)
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
@@ -527,8 +546,7 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
     const __m512d w1 = _mm512_shuffle_f64x2(t01, u01, 0xEE);
     const __m512d w2 = _mm512_shuffle_f64x2(t23, u23, 0x44);
     const __m512d w3 = _mm512_shuffle_f64x2(t23, u23, 0xEE);
-    total = _mm512_add_pd(
-      total, _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(w0, w1), w2), w3));
+    total = _mm512_add_pd(total, _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(w0, w1), w2), w3));
   }
   out.Total = total;
 }
@@ -539,7 +557,9 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(
 // compile time (1, 2), else 0 (c.NumberOfSets).
 template <std::size_t Sets>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 BlendGroup(
-  const FastConstants& c, const PreparedGroup& in, __m512d b[12])
+  const FastConstants& c,
+  const PreparedGroup& in,
+  __m512d b[12])
 {
   const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m512d zero = _mm512_setzero_pd();
@@ -600,8 +620,10 @@ struct LinearKernel
   static constexpr bool SpecialisesSets = true;
 
   template <class J, class W>
-  ARMATURE_TARGET_AVX512 static void PrepareGroups(
-    const FastConstants& c, const InfluencePointers<J, W>& p, std::size_t groups, Prepared* out)
+  ARMATURE_TARGET_AVX512 static void PrepareGroups(const FastConstants& c,
+    const InfluencePointers<J, W>& p,
+    std::size_t groups,
+    Prepared* out)
   {
     switch (c.NumberOfSets)
     {
@@ -626,15 +648,15 @@ struct LinearKernel
   }
 
   template <std::size_t Sets>
-  ARMATURE_TARGET_AVX512 static __mmask8 Blend(
-    const FastConstants& c, const Prepared& in, __m512d b[12])
+  ARMATURE_TARGET_AVX512 static __mmask8 Blend(const FastConstants& c,
+    const Prepared& in,
+    __m512d b[12])
   {
     return BlendGroup<Sets>(c, in, b);
   }
 };
 
 } // namespace avx512
-
 
 #endif // ARMATURE_SKINNING_X86
 
@@ -690,8 +712,7 @@ std::size_t SkinningJob::Run(std::size_t begin, std::size_t end) const
   {
 #if ARMATURE_SKINNING_X86
     case SkinningKernel::AVX2:
-      return simd::avx2::RunKernel<avx2::LinearKernel>(
-        *this, MakeFastConstants(*this), begin, end);
+      return simd::avx2::RunKernel<avx2::LinearKernel>(*this, MakeFastConstants(*this), begin, end);
     case SkinningKernel::AVX512:
       return simd::avx512::RunKernel<avx512::LinearKernel>(
         *this, MakeFastConstants(*this), begin, end);
@@ -701,8 +722,9 @@ std::size_t SkinningJob::Run(std::size_t begin, std::size_t end) const
   }
 }
 
-InfluenceReport CheckInfluences(
-  Span<const InfluenceSet> sets, std::size_t numberOfVertices, std::size_t numberOfJoints)
+InfluenceReport CheckInfluences(Span<const InfluenceSet> sets,
+  std::size_t numberOfVertices,
+  std::size_t numberOfJoints)
 {
   InfluenceReport report;
   for (std::size_t s = 0; s < sets.size() && report.Error.empty(); ++s)
@@ -718,40 +740,44 @@ InfluenceReport CheckInfluences(
   {
     const InfluenceSet& set = sets[s];
     const int c = set.Components;
-    WithType(set.JointType, [&](auto jt) {
-      using J = decltype(jt);
-      WithRealType(set.WeightType, [&](auto wt) {
-        using W = decltype(wt);
-        const J* joints = simd::Typed<J>(set.Joints);
-        const W* weights = simd::Typed<W>(set.Weights);
-        for (std::size_t v = 0; v < numberOfVertices; ++v)
-        {
-          for (int k = 0; k < c; ++k)
+    WithType(set.JointType,
+      [&](auto jt)
+      {
+        using J = decltype(jt);
+        WithRealType(set.WeightType,
+          [&](auto wt)
           {
-            const double w = static_cast<double>(weights[v * c + k]);
-            const J j = joints[v * c + k];
-            if (!std::isfinite(w) || w < 0.0)
+            using W = decltype(wt);
+            const J* joints = simd::Typed<J>(set.Joints);
+            const W* weights = simd::Typed<W>(set.Weights);
+            for (std::size_t v = 0; v < numberOfVertices; ++v)
             {
-              std::ostringstream os;
-              os << "vertex " << v << " has weight " << w << " (WEIGHTS_" << s << " component "
-                 << k << "); weights must be finite and non-negative";
-              report.Error = os.str();
-              return;
+              for (int k = 0; k < c; ++k)
+              {
+                const double w = static_cast<double>(weights[v * c + k]);
+                const J j = joints[v * c + k];
+                if (!std::isfinite(w) || w < 0.0)
+                {
+                  std::ostringstream os;
+                  os << "vertex " << v << " has weight " << w << " (WEIGHTS_" << s << " component "
+                     << k << "); weights must be finite and non-negative";
+                  report.Error = os.str();
+                  return;
+                }
+                if (w != 0.0 && static_cast<std::uint64_t>(j) >= numberOfJoints)
+                {
+                  std::ostringstream os;
+                  os << "vertex " << v << " references joint index " << +j << " (JOINTS_" << s
+                     << " component " << k << ") but the skeleton has " << numberOfJoints
+                     << " joints";
+                  report.Error = os.str();
+                  return;
+                }
+                sums[v] += w;
+              }
             }
-            if (w != 0.0 && static_cast<std::uint64_t>(j) >= numberOfJoints)
-            {
-              std::ostringstream os;
-              os << "vertex " << v << " references joint index " << +j << " (JOINTS_" << s
-                 << " component " << k << ") but the skeleton has " << numberOfJoints
-                 << " joints";
-              report.Error = os.str();
-              return;
-            }
-            sums[v] += w;
-          }
-        }
+          });
       });
-    });
   }
   if (report.Error.empty())
   {

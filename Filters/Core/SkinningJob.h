@@ -139,11 +139,11 @@ struct PreparedPalette
 struct SkinningJob
 {
   std::size_t NumberOfVertices = 0;
-  Span<const Affine34<double>> Palette;     ///< #J
-  Span<const InfluenceSet> Influences;      ///< #S sets
-  VertexStream Points;                      ///< required
-  VertexStream Normals;                     ///< optional (absent: In empty and null)
-  VertexStream Tangents;                    ///< optional
+  Span<const Affine34<double>> Palette; ///< #J
+  Span<const InfluenceSet> Influences;  ///< #S sets
+  VertexStream Points;                  ///< required
+  VertexStream Normals;                 ///< optional (absent: In empty and null)
+  VertexStream Tangents;                ///< optional
   bool NormalizeWeights = true;
   SkinningKernel Kernel = SkinningKernel::Auto; ///< see above
   /// Optional, from PreparePalette on this Palette after its last change (a stale one whose
@@ -175,14 +175,15 @@ struct SkinningJob
 /// Result of CheckInfluences.
 struct InfluenceReport
 {
-  std::string Error;                   ///< "" when every influence is usable
-  std::size_t ZeroWeightVertices = 0;  ///< vertices whose weights are all zero
+  std::string Error;                     ///< "" when every influence is usable
+  std::size_t ZeroWeightVertices = 0;    ///< vertices whose weights are all zero
   std::size_t NonUnitWeightVertices = 0; ///< vertices whose weights do not sum to 1 (1e-3)
 };
 
 /// Checks every influence of #V vertices: weights finite and non-negative, joint indices of
 /// non-zero weights in [0, numberOfJoints). The error names the vertex, the set, the value.
-InfluenceReport CheckInfluences(Span<const InfluenceSet> sets, std::size_t numberOfVertices,
+InfluenceReport CheckInfluences(Span<const InfluenceSet> sets,
+  std::size_t numberOfVertices,
   std::size_t numberOfJoints);
 
 /// Whether this CPU (and build) can run `kernel`. Auto and Reference always can.

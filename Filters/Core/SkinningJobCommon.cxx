@@ -14,7 +14,8 @@ namespace simd
 
 SkinningKernel EnvironmentKernel()
 {
-  static const SkinningKernel kernel = [] {
+  static const SkinningKernel kernel = []
+  {
     const char* e = std::getenv("ARMATURE_SKINNING_KERNEL");
     const std::string name = e ? e : "";
     for (SkinningKernel k :
@@ -39,9 +40,9 @@ bool CpuHasAvx2()
 
 bool CpuHasAvx512()
 {
-  static const bool has = __builtin_cpu_supports("avx512f") &&
-    __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
-    __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("fma");
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+    __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+    __builtin_cpu_supports("fma");
   return has;
 }
 #endif
@@ -71,8 +72,8 @@ std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
 
 std::string CheckStreamSize(const VertexStream& s, const char* what, std::size_t numberOfVertices)
 {
-  std::string e = CheckRawArray(
-    s.In, numberOfVertices, s.Components, s.Type, std::string("the input ") + what);
+  std::string e =
+    CheckRawArray(s.In, numberOfVertices, s.Components, s.Type, std::string("the input ") + what);
   if (e.empty())
   {
     e = CheckRawArray(
@@ -81,7 +82,9 @@ std::string CheckStreamSize(const VertexStream& s, const char* what, std::size_t
   return e;
 }
 
-std::string CheckInfluenceSet(const InfluenceSet& set, std::size_t index, std::size_t numberOfVertices)
+std::string CheckInfluenceSet(const InfluenceSet& set,
+  std::size_t index,
+  std::size_t numberOfVertices)
 {
   const std::string s = std::to_string(index);
   if (!simd::IsInteger(set.JointType))
@@ -96,18 +99,27 @@ std::string CheckInfluenceSet(const InfluenceSet& set, std::size_t index, std::s
   {
     return "influence set " + s + " has no components";
   }
-  std::string e = CheckRawArray(set.Joints, numberOfVertices, set.Components, set.JointType,
+  std::string e = CheckRawArray(set.Joints,
+    numberOfVertices,
+    set.Components,
+    set.JointType,
     "the joint indices of influence set " + s);
   if (e.empty())
   {
-    e = CheckRawArray(set.Weights, numberOfVertices, set.Components, set.WeightType,
+    e = CheckRawArray(set.Weights,
+      numberOfVertices,
+      set.Components,
+      set.WeightType,
       "the weights of influence set " + s);
   }
   return e;
 }
 
-std::string ValidateVertexInputs(std::size_t numberOfVertices, Span<const InfluenceSet> influences,
-  const VertexStream& points, const VertexStream& normals, const VertexStream& tangents)
+std::string ValidateVertexInputs(std::size_t numberOfVertices,
+  Span<const InfluenceSet> influences,
+  const VertexStream& points,
+  const VertexStream& normals,
+  const VertexStream& tangents)
 {
   if (!points.Present())
   {
@@ -122,8 +134,9 @@ std::string ValidateVertexInputs(std::size_t numberOfVertices, Span<const Influe
     const VertexStream& Stream;
     const char* What;
     bool Tangent;
-  } streams[] = { { points, "points", false }, { normals, "normals", false },
-    { tangents, "tangents", true } };
+  } streams[] = {
+    { points, "points", false }, { normals, "normals", false }, { tangents, "tangents", true }
+  };
   for (const auto& s : streams)
   {
     if (!s.Stream.Present())

@@ -21,7 +21,9 @@ std::string CheckStream(const VertexStream& s, const char* what, bool tangent);
 
 /// "" when influence set `index` is usable for #V vertices: integer joints, real weights,
 /// at least one component, both arrays covering #V x Components elements.
-std::string CheckInfluenceSet(const InfluenceSet& set, std::size_t index, std::size_t numberOfVertices);
+std::string CheckInfluenceSet(const InfluenceSet& set,
+  std::size_t index,
+  std::size_t numberOfVertices);
 
 /// "" when a stream is usable for #V vertices (see CheckStream; In and Out covering #V x
 /// Components elements).
@@ -30,8 +32,11 @@ std::string CheckStreamSize(const VertexStream& s, const char* what, std::size_t
 /// The checks both jobs make of their streams and influence sets: points required, normals
 /// and tangents optional (absent: In empty and null), each as CheckStream and CheckStreamSize,
 /// every set as CheckInfluenceSet. "" or the first reason.
-std::string ValidateVertexInputs(std::size_t numberOfVertices, Span<const InfluenceSet> influences,
-  const VertexStream& points, const VertexStream& normals, const VertexStream& tangents);
+std::string ValidateVertexInputs(std::size_t numberOfVertices,
+  Span<const InfluenceSet> influences,
+  const VertexStream& points,
+  const VertexStream& normals,
+  const VertexStream& tangents);
 
 /// The kernel a job runs: `requested` (Auto: the environment's choice) when the CPU has it,
 /// else the fastest the CPU has; Reference when the job is not a fast-path job

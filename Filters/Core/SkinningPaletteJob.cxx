@@ -22,7 +22,8 @@ void RunPalette(const SkinningPaletteJob& job)
   Affine34<double>* palette = job.Palette.data();
   for (std::size_t j = 0; j < n; ++j)
   {
-    Kernel::MultiplyToPalette(world[j], inverseBind[j], skinning ? skinning + j : nullptr, palette[j]);
+    Kernel::MultiplyToPalette(
+      world[j], inverseBind[j], skinning ? skinning + j : nullptr, palette[j]);
   }
 }
 

@@ -17,8 +17,8 @@ namespace armature_cli_test
 
 struct Result
 {
-  int Code = -1;         ///< the exit status; -1 when the tool died of a signal
-  int Signal = 0;        ///< the signal that ended it (SIGABRT: 6), 0 when it exited
+  int Code = -1;  ///< the exit status; -1 when the tool died of a signal
+  int Signal = 0; ///< the signal that ended it (SIGABRT: 6), 0 when it exited
   std::string Out, Err;
 };
 

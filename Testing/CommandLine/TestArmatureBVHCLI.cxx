@@ -173,7 +173,8 @@ int main(int argc, char* argv[])
   // Outside the take: a warning, the nearest end.
   r = Run("pose \"" + walk + "\" --time 9 --skeleton-out \"" + Dir + "/bvh-late.vtp\"");
   ARMATURE_CHECK(r.Code == 0);
-  ARMATURE_CHECK(Contains(r.Err, "warning: time 9 is outside the clip (0 to 2.85832 s): the pose at 2.85832 s is held"));
+  ARMATURE_CHECK(Contains(
+    r.Err, "warning: time 9 is outside the clip (0 to 2.85832 s): the pose at 2.85832 s is held"));
 
   // --- Bad input: exit 1 with the reader's message; usage errors exit 2.
   const std::string bad = Dir + "/bvh-bad.bvh";

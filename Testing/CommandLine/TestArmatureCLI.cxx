@@ -95,7 +95,8 @@ int main(int argc, char* argv[])
     const bool floatPoints = trial % 2 == 1;
     const Forest f = RandomForest(rng, 30 + 3 * trial, 1 + trial);
     vtkSmartPointer<vtkPolyData> skeleton = MakeSkeleton(f);
-    vtkSmartPointer<vtkPolyData> mesh = MakeMesh(rng, 3000, static_cast<int>(f.Parents.size()), 2, floatPoints);
+    vtkSmartPointer<vtkPolyData> mesh =
+      MakeMesh(rng, 3000, static_cast<int>(f.Parents.size()), 2, floatPoints);
     const std::string sk = Dir + "/skeleton" + std::to_string(trial) + ".vtp";
     Write<vtkXMLPolyDataWriter>(skeleton, sk);
     std::string in, out;
@@ -134,7 +135,8 @@ int main(int argc, char* argv[])
     ARMATURE_CHECK(skinned && skinned->GetNumberOfPoints() == mesh->GetNumberOfPoints());
     ARMATURE_CHECK(skinned->GetPoints()->GetDataType() == (floatPoints ? VTK_FLOAT : VTK_DOUBLE));
     const double err = MaxRelativeError(f, mesh, skinned);
-    std::cout << "trial " << trial << (floatPoints ? " float" : " double") << ": max relative error " << err << "\n";
+    std::cout << "trial " << trial << (floatPoints ? " float" : " double")
+              << ": max relative error " << err << "\n";
     ARMATURE_CHECK(err < (floatPoints ? 1e-6 : 1e-9));
   }
 
@@ -154,7 +156,8 @@ int main(int argc, char* argv[])
   const std::string armMeshFile = Dir + "/arm-mesh.vtp";
   Write<vtkXMLPolyDataWriter>(armMesh, armMeshFile);
   const std::string armOut = Dir + "/arm-skinned.vtp";
-  Result r = Run("skin \"" + armMeshFile + "\" \"" + clipFile + "\" -o \"" + armOut + "\" --time 0.7");
+  Result r =
+    Run("skin \"" + armMeshFile + "\" \"" + clipFile + "\" -o \"" + armOut + "\" --time 0.7");
   ARMATURE_CHECK(r.Code == 0);
   vtkNew<vtkSkinningFilter> skin;
   skin->SetInputData(armMesh);
@@ -206,7 +209,8 @@ int main(int argc, char* argv[])
   r = Run("skin \"" + armMeshFile + "\" \"" + armMeshFile + "\" -o \"" + Dir + "/never.vtp\"");
   ARMATURE_CHECK(r.Code == 1);
   ARMATURE_CHECK(Contains(r.Err, "JointName"));
-  r = Run("skin \"" + armMeshFile + "\" \"" + clipFile + "\" -o \"" + Dir + "/never.vtp\" --time abc");
+  r = Run(
+    "skin \"" + armMeshFile + "\" \"" + clipFile + "\" -o \"" + Dir + "/never.vtp\" --time abc");
   ARMATURE_CHECK(r.Code == 2); // a usage error, as in every command
   ARMATURE_CHECK(Contains(r.Err, "--time expects a finite number"));
   r = Run("skin \"" + armMeshFile + "\"");

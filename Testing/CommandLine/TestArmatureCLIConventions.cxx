@@ -131,7 +131,8 @@ int main(int argc, char* argv[])
   r = Armature("skin a.vtp b.vtp -o " + never + " --time abc");
   ARMATURE_CHECK(r.Code == 2);
   ARMATURE_CHECK(Contains(r.Err, "usage: armature skin"));
-  ARMATURE_CHECK(Contains(r.Err, "armature skin: error: --time expects a finite number, got 'abc'"));
+  ARMATURE_CHECK(
+    Contains(r.Err, "armature skin: error: --time expects a finite number, got 'abc'"));
   r = Armature("pose " + Quote(figure) + " --time abc --skeleton-out " + never);
   ARMATURE_CHECK(r.Code == 2);
   ARMATURE_CHECK(Contains(r.Err, "armature pose: error: --time expects a finite number"));
@@ -161,8 +162,8 @@ int main(int argc, char* argv[])
   double clip[2];
   gltf->GetClipTimeRange(0, clip);
   const std::string atEnd = Dir + "/figure-end.vtp", late = Dir + "/figure-late.vtp";
-  r = Armature("pose " + Quote(figure) + " --time " + Shortest(clip[1]) + " --skeleton-out " +
-    Quote(atEnd));
+  r = Armature(
+    "pose " + Quote(figure) + " --time " + Shortest(clip[1]) + " --skeleton-out " + Quote(atEnd));
   ARMATURE_CHECK(r.Code == 0);
   ARMATURE_CHECK(Lacks(r.Err, "warning"));
   r = Armature("pose " + Quote(figure) + " --time 99 --skeleton-out " + Quote(late));
@@ -204,8 +205,8 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Err, "no X display (DISPLAY is not set)"));
   if (std::getenv("DISPLAY"))
   {
-    r = Armature("render " + Quote(figure) + " --time 99 --size 64x48 -o " +
-      Quote(Dir + "/late.png"));
+    r = Armature(
+      "render " + Quote(figure) + " --time 99 --size 64x48 -o " + Quote(Dir + "/late.png"));
     ARMATURE_CHECK(r.Code == 0);
     ARMATURE_CHECK(Contains(r.Err, "armature render: warning: time 99 is outside the clip"));
     ARMATURE_CHECK(Contains(r.Out, "at t = 99, held at " + Human(clip[1]) + ")"));

@@ -94,8 +94,9 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkPolyData> armMesh = MakeMesh(rng, 300, 3, 1, false);
   Write(armMesh, mesh);
   const std::string ik = Dir + "/ik.vtp";
-  Result r = Run(Exe, Dir, "ik " + Quote(skeleton) +
-      " --effector hand --target 3,4,0 --solver two-bone -o " + Quote(ik));
+  Result r = Run(Exe,
+    Dir,
+    "ik " + Quote(skeleton) + " --effector hand --target 3,4,0 --solver two-bone -o " + Quote(ik));
   ARMATURE_CHECK(r.Code == 0);
   ARMATURE_CHECK(Contains(r.Out, "reached"));
   vtkSmartPointer<vtkPolyData> solved = ReadPolyData(ik);
@@ -113,7 +114,8 @@ int main(int argc, char* argv[])
   const double stored = MaxDistance(ReadPolyData(skinned), reference->GetPolyDataOutput());
   std::cout << "skin with ik's skeleton, without --time: " << stored << " from its PoseLocal\n";
   ARMATURE_CHECK(stored < 1e-12);
-  r = Run(Exe, Dir, "skin " + Quote(mesh) + " " + Quote(ik) + " -o " + Quote(skinned) + " --time 1");
+  r =
+    Run(Exe, Dir, "skin " + Quote(mesh) + " " + Quote(ik) + " -o " + Quote(skinned) + " --time 1");
   ARMATURE_CHECK(r.Code == 0);
   ARMATURE_CHECK(MaxDistance(ReadPolyData(skinned), reference->GetPolyDataOutput()) > 1e-3);
 
@@ -124,17 +126,21 @@ int main(int argc, char* argv[])
   vtkDataArray* before = solved->GetPointData()->GetArray("PoseLocal");
   vtkSmartPointer<vtkPolyData> after = ReadPolyData(reposed);
   vtkDataArray* afterPose = after->GetPointData()->GetArray("PoseLocal");
-  ARMATURE_CHECK(before && afterPose && before->GetNumberOfValues() == afterPose->GetNumberOfValues());
+  ARMATURE_CHECK(
+    before && afterPose && before->GetNumberOfValues() == afterPose->GetNumberOfValues());
   for (vtkIdType i = 0; i < before->GetNumberOfValues(); ++i)
   {
-    ARMATURE_CHECK_NEAR(before->GetVariantValue(i).ToDouble(), afterPose->GetVariantValue(i).ToDouble(), 1e-12);
+    ARMATURE_CHECK_NEAR(
+      before->GetVariantValue(i).ToDouble(), afterPose->GetVariantValue(i).ToDouble(), 1e-12);
   }
   r = Run(Exe, Dir, "pose " + Quote(ik) + " --clip x --skeleton-out " + Quote(reposed));
   ARMATURE_CHECK(r.Code == 2);
   ARMATURE_CHECK(Contains(r.Err, "--clip takes an index (or none) for a .vtp skeleton"));
 
   // --- A BVH take directly.
-  r = Run(Exe, Dir, "ik " + Quote(walk) + " --effector LeftFoot --target 5,0,5 --time 1 -o " +
+  r = Run(Exe,
+    Dir,
+    "ik " + Quote(walk) + " --effector LeftFoot --target 5,0,5 --time 1 -o " +
       Quote(Dir + "/walk-ik.vtp"));
   ARMATURE_CHECK(r.Code == 0);
   ARMATURE_CHECK(Contains(r.Out, "armature ik: ccd, LeftFoot: distance "));
@@ -142,13 +148,14 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(vtksys::SystemTools::FileExists(Dir + "/walk-ik.vtp"));
   if (std::getenv("DISPLAY"))
   {
-    r = Run(Exe, Dir, "render " + Quote(walk) + " --time 1 --size 64x48 -o " +
-        Quote(Dir + "/walk.png"));
+    r = Run(
+      Exe, Dir, "render " + Quote(walk) + " --time 1 --size 64x48 -o " + Quote(Dir + "/walk.png"));
     ARMATURE_CHECK(r.Code == 0);
     ARMATURE_CHECK(Contains(r.Out, "(walk.bvh at t = 1)"));
     ARMATURE_CHECK(vtksys::SystemTools::FileExists(Dir + "/walk.png"));
   }
-  r = Run(Exe, Dir, "render " + Quote(walk) + " " + Quote(skeleton) + " -o " + Quote(Dir + "/never.png"));
+  r = Run(
+    Exe, Dir, "render " + Quote(walk) + " " + Quote(skeleton) + " -o " + Quote(Dir + "/never.png"));
   ARMATURE_CHECK(r.Code == 1);
   ARMATURE_CHECK(Contains(r.Err, "a BVH take is one skeleton with one clip"));
   return EXIT_SUCCESS;

@@ -443,6 +443,7 @@ int main(int argc, char* argv[])
   // The usage text lists the command.
   const Result help = Run("--help");
   ARMATURE_CHECK(help.Code == 0 &&
-    Contains(help.Out, "  ik SKELETON.vtp|.bvh|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z"));
+    Contains(
+      help.Out, "  ik SKELETON.vtp|.bvh|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z"));
   return EXIT_SUCCESS;
 }

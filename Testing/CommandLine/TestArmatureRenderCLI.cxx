@@ -144,13 +144,16 @@ int main(int argc, char* argv[])
   auto png = [](const char* name) { return Dir + "/" + name + ".png"; };
 
   // The twisted cylinder, each method on the CPU and on the GPU.
-  ARMATURE_CHECK(Run("render " + files + " --method linear -o \"" + png("linear") + "\"").Code == 0);
-  ARMATURE_CHECK(Run("render " + files + " --method dualquat -o \"" + png("dualquat") + "\"").Code == 0);
+  ARMATURE_CHECK(
+    Run("render " + files + " --method linear -o \"" + png("linear") + "\"").Code == 0);
+  ARMATURE_CHECK(
+    Run("render " + files + " --method dualquat -o \"" + png("dualquat") + "\"").Code == 0);
   Result gpuLinear = Run("render " + files + " --gpu -o \"" + png("linear-gpu") + "\"");
   ARMATURE_CHECK(gpuLinear.Code == 0);
   ARMATURE_CHECK(gpuLinear.Out.find("skinned on the GPU") != std::string::npos);
   ARMATURE_CHECK(
-    Run("render " + files + " --gpu --method dualquat -o \"" + png("dualquat-gpu") + "\"").Code == 0);
+    Run("render " + files + " --gpu --method dualquat -o \"" + png("dualquat-gpu") + "\"").Code ==
+    0);
   ARMATURE_CHECK(Difference(png("linear"), png("dualquat")) > Threshold); // the candy wrapper
   ARMATURE_CHECK(Difference(png("linear-gpu"), png("linear")) <= Threshold);
   ARMATURE_CHECK(Difference(png("dualquat-gpu"), png("dualquat")) <= Threshold);

@@ -106,9 +106,22 @@ inline std::array<double, 3> Apply(const M16& m, const double p[3])
 inline M16 Rotation(double angle, double x, double y, double z)
 {
   const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
-  return M16{ t * x * x + c, t * x * y - s * z, t * x * z + s * y, 0, t * x * y + s * z,
-    t * y * y + c, t * y * z - s * x, 0, t * x * z - s * y, t * y * z + s * x, t * z * z + c, 0,
-    0, 0, 0, 1 };
+  return M16{ t * x * x + c,
+    t * x * y - s * z,
+    t * x * z + s * y,
+    0,
+    t * x * y + s * z,
+    t * y * y + c,
+    t * y * z - s * x,
+    0,
+    t * x * z - s * y,
+    t * y * z + s * x,
+    t * z * z + c,
+    0,
+    0,
+    0,
+    0,
+    1 };
 }
 
 inline M16 Translation(double x, double y, double z)
@@ -129,8 +142,8 @@ inline M16 RandomTRS(std::mt19937& rng, double translation = 2.0)
   double ax = u(rng), ay = u(rng), az = u(rng);
   const double len = std::sqrt(ax * ax + ay * ay + az * az) + 1e-12;
   const M16 r = Rotation(3.0 * u(rng), ax / len, ay / len, az / len);
-  return Multiply(Multiply(Translation(translation * u(rng), translation * u(rng),
-                             translation * u(rng)), r),
+  return Multiply(
+    Multiply(Translation(translation * u(rng), translation * u(rng), translation * u(rng)), r),
     Scale(s(rng), s(rng), s(rng)));
 }
 
@@ -203,8 +216,11 @@ inline std::vector<M16> SkinningMatrices(const Forest& f)
 }
 
 /// v_a = sum_i w_i S_i v_d / sum_i w_i.
-inline std::array<double, 3> SkinPoint(const std::vector<M16>& skinning, const double p[3],
-  const int* joints, const double* weights, int count)
+inline std::array<double, 3> SkinPoint(const std::vector<M16>& skinning,
+  const double p[3],
+  const int* joints,
+  const double* weights,
+  int count)
 {
   std::array<double, 3> r{ 0, 0, 0 };
   double sum = 0;

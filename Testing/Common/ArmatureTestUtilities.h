@@ -56,7 +56,10 @@ public:
     this->Errors.clear();
     this->Warnings.clear();
   }
-  bool HasError(const std::string& what) const { return this->Errors.find(what) != std::string::npos; }
+  bool HasError(const std::string& what) const
+  {
+    return this->Errors.find(what) != std::string::npos;
+  }
   std::string Errors;
   std::string Warnings;
 };
@@ -131,8 +134,11 @@ inline vtkSmartPointer<vtkPolyData> MakeSkeleton(const Forest& f, bool withPose 
 
 /// Random mesh points in [-3,3]^3 with `sets` influence sets of 4 (JOINTS_s unsigned short /
 /// unsigned char alternating, WEIGHTS_s float / double alternating), random weights.
-inline vtkSmartPointer<vtkPolyData> MakeMesh(
-  std::mt19937& rng, int vertices, int joints, int sets, bool floatPoints)
+inline vtkSmartPointer<vtkPolyData> MakeMesh(std::mt19937& rng,
+  int vertices,
+  int joints,
+  int sets,
+  bool floatPoints)
 {
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -159,8 +165,9 @@ inline vtkSmartPointer<vtkPolyData> MakeMesh(
     }
     else
     {
-      ja = joints <= 256 ? vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkUnsignedCharArray>::New())
-                         : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkIntArray>::New());
+      ja = joints <= 256
+        ? vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkUnsignedCharArray>::New())
+        : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkIntArray>::New());
       wa = vtkSmartPointer<vtkDoubleArray>::New();
     }
     ja->SetName(("JOINTS_" + std::to_string(s)).c_str());
@@ -237,7 +244,7 @@ inline double MaxRelativeError(const Forest& f, vtkPointSet* mesh, vtkPointSet* 
     const double _a = (a), _b = (b);                                                               \
     if (!(std::abs(_a - _b) <= (tol)))                                                             \
     {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": " #a " = " << _a << ", expected " #b " = "   \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": " #a " = " << _a << ", expected " #b " = "    \
                 << _b << " (tolerance " << (tol) << ")" << std::endl;                              \
       return EXIT_FAILURE;                                                                         \
     }                                                                                              \

@@ -56,7 +56,8 @@ Rig RandomRig(std::mt19937& rng, int joints)
 Mat4 WorldOf(const Rig& r, int j)
 {
   Mat4 w = r.Pose[static_cast<std::size_t>(j)];
-  for (int p = r.Parents[static_cast<std::size_t>(j)]; p >= 0; p = r.Parents[static_cast<std::size_t>(p)])
+  for (int p = r.Parents[static_cast<std::size_t>(j)]; p >= 0;
+       p = r.Parents[static_cast<std::size_t>(p)])
   {
     w = r.Pose[static_cast<std::size_t>(p)] * w;
   }
@@ -76,7 +77,8 @@ double Angle(const Vec3& a, const Vec3& b)
 int Depth(const Rig& r, int j)
 {
   int d = 0;
-  for (int p = r.Parents[static_cast<std::size_t>(j)]; p >= 0; p = r.Parents[static_cast<std::size_t>(p)])
+  for (int p = r.Parents[static_cast<std::size_t>(j)]; p >= 0;
+       p = r.Parents[static_cast<std::size_t>(p)])
   {
     ++d;
   }
@@ -112,7 +114,8 @@ TEST(Aim, RandomSkeletonsAimExactly)
     aim.Joint = static_cast<int>(rng() % rig.Parents.size());
     aim.Forward = Vec3(u(rng), u(rng), u(rng));
     aim.Target = Vec3(5 * u(rng), 5 * u(rng), 5 * u(rng));
-    aim.ChainLength = 1 + static_cast<int>(rng() % static_cast<unsigned>(1 + Depth(rig, aim.Joint)));
+    aim.ChainLength =
+      1 + static_cast<int>(rng() % static_cast<unsigned>(1 + Depth(rig, aim.Joint)));
     chains += aim.ChainLength > 1 ? 1 : 0;
     aim.UsePole = round % 2 == 0;
     aim.Up = Vec3(u(rng), u(rng), u(rng));
@@ -138,7 +141,8 @@ TEST(Aim, RandomSkeletonsAimExactly)
     }
     // Only the chain's rotations changed.
     std::vector<char> turned(rig.Parents.size(), 0);
-    for (int k = 0, j = aim.Joint; k < aim.ChainLength; ++k, j = rig.Parents[static_cast<std::size_t>(j)])
+    for (int k = 0, j = aim.Joint; k < aim.ChainLength;
+         ++k, j = rig.Parents[static_cast<std::size_t>(j)])
     {
       turned[static_cast<std::size_t>(j)] = 1;
     }
@@ -255,7 +259,8 @@ TEST(Aim, ValidationErrors)
   aim.Joint = 2;
   aim.Target = Vec3(1, 2, 3);
   EXPECT_EQ(aim.Validate(), "");
-  auto expect = [&](const char* part) {
+  auto expect = [&](const char* part)
+  {
     const std::string why = aim.Validate();
     EXPECT_NE(why.find(part), std::string::npos) << why;
     EXPECT_FALSE(aim.Run());

@@ -50,8 +50,8 @@ struct RefLayer
 };
 
 // The semantics of issue 17, written from the text.
-std::vector<RefTransform> ReferenceBlend(
-  const std::vector<RefLayer>& layers, const std::vector<RefTransform>& rest)
+std::vector<RefTransform> ReferenceBlend(const std::vector<RefLayer>& layers,
+  const std::vector<RefTransform>& rest)
 {
   std::vector<RefTransform> out(rest.size());
   for (std::size_t j = 0; j < rest.size(); ++j)
@@ -377,7 +377,8 @@ TEST(Blend, ValidationErrors)
   job.Output = out;
   EXPECT_EQ(job.Validate(), "");
 
-  auto expectError = [&](const std::string& part) {
+  auto expectError = [&](const std::string& part)
+  {
     job.Layers = layers;
     const std::string error = job.Validate();
     EXPECT_NE(error.find(part), std::string::npos) << error;

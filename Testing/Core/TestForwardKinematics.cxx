@@ -19,8 +19,9 @@ Skeleton SampleArm()
   Skeleton s;
   s.Names = { "upper_arm", "forearm", "hand" };
   s.Parents = { -1, 0, 1 };
-  s.RestLocal = { Mat4(1.0), glm::translate(Mat4(1.0), Vec3(4, 0, 0)),
-    glm::translate(Mat4(1.0), Vec3(3, 0, 0)) };
+  s.RestLocal = {
+    Mat4(1.0), glm::translate(Mat4(1.0), Vec3(4, 0, 0)), glm::translate(Mat4(1.0), Vec3(3, 0, 0))
+  };
   return s;
 }
 } // namespace

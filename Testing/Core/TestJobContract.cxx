@@ -186,8 +186,7 @@ TEST(JobContract, NullWithNonZeroCount)
 {
   Fixture f;
   f.Job.Points.In = ConstBytes(nullptr, 24);
-  EXPECT_TRUE(Contains(f.Error(), "input points is null but has a size of 24 bytes"))
-    << f.Error();
+  EXPECT_TRUE(Contains(f.Error(), "input points is null but has a size of 24 bytes")) << f.Error();
 
   Fixture g;
   g.Set.Joints = ConstBytes(nullptr, 16);

@@ -45,8 +45,9 @@ TEST(Track, SlerpShortestPath)
   // 0 and 170 degrees about z; the second key stored with a negated sign (same rotation).
   const double a = 0.0, b = glm::radians(170.0);
   const std::vector<double> times = { 0, 1 };
-  const std::vector<double> values = { 0, 0, std::sin(a / 2), std::cos(a / 2), 0, 0,
-    -std::sin(b / 2), -std::cos(b / 2) };
+  const std::vector<double> values = {
+    0, 0, std::sin(a / 2), std::cos(a / 2), 0, 0, -std::sin(b / 2), -std::cos(b / 2)
+  };
   TrackView t{ times, values, 4, Interpolation::Linear, true };
   ASSERT_EQ(ValidateTrack(t), "");
   for (double u : { 0.1, 0.25, 0.5, 0.9 })
@@ -72,8 +73,9 @@ TEST(Track, CubicSplineHermite)
   for (double time : { 1.0, 1.5, 2.0, 2.7, 3.0 })
   {
     const double s = (time - 1) / 2, dt = 2;
-    const double expected = (2 * s * s * s - 3 * s * s + 1) * 1 + (s * s * s - 2 * s * s + s) * dt * 2 +
-      (-2 * s * s * s + 3 * s * s) * 3 + (s * s * s - s * s) * dt * -1;
+    const double expected = (2 * s * s * s - 3 * s * s + 1) * 1 +
+      (s * s * s - 2 * s * s + s) * dt * 2 + (-2 * s * s * s + 3 * s * s) * 3 +
+      (s * s * s - s * s) * dt * -1;
     double out;
     SampleTrack(t, time, &out);
     EXPECT_NEAR(out, expected, 1e-14) << time;
@@ -85,17 +87,22 @@ TEST(Track, ValidationErrors)
   const std::vector<double> times = { 0, 1 };
   const std::vector<double> bad = { 0, 0 };
   const std::vector<double> values = { 0, 1 };
-  EXPECT_NE(ValidateTrack({ times, bad, 3, Interpolation::Linear, false }).find("expected 6"), std::string::npos);
+  EXPECT_NE(ValidateTrack({ times, bad, 3, Interpolation::Linear, false }).find("expected 6"),
+    std::string::npos);
   const std::vector<double> backwards = { 1, 0 };
-  EXPECT_NE(ValidateTrack({ backwards, values, 1, Interpolation::Linear, false }).find("increasing"),
+  EXPECT_NE(
+    ValidateTrack({ backwards, values, 1, Interpolation::Linear, false }).find("increasing"),
     std::string::npos);
   const std::vector<double> nan = { 0, std::nan("") };
-  EXPECT_NE(ValidateTrack({ times, nan, 1, Interpolation::Linear, false }).find("NaN"), std::string::npos);
+  EXPECT_NE(
+    ValidateTrack({ times, nan, 1, Interpolation::Linear, false }).find("NaN"), std::string::npos);
   const std::vector<double> none;
-  EXPECT_NE(ValidateTrack({ none, none, 1, Interpolation::Linear, false }).find("no keys"), std::string::npos);
+  EXPECT_NE(ValidateTrack({ none, none, 1, Interpolation::Linear, false }).find("no keys"),
+    std::string::npos);
   const std::vector<double> one = { 0 };
   const std::vector<double> zeroQuat = { 0, 0, 0, 0 };
-  EXPECT_NE(ValidateTrack({ one, zeroQuat, 4, Interpolation::Linear, true }).find("zero quaternion"),
+  EXPECT_NE(
+    ValidateTrack({ one, zeroQuat, 4, Interpolation::Linear, true }).find("zero quaternion"),
     std::string::npos);
 }
 

@@ -64,7 +64,8 @@ TEST(Math, CheckTransform)
 
 TEST(Math, AffineInverse)
 {
-  const Mat4 m = ComposeTRS(Vec3(1, 2, 3), glm::angleAxis(0.7, glm::normalize(Vec3(1, 1, 0))), Vec3(2, 3, 4));
+  const Mat4 m =
+    ComposeTRS(Vec3(1, 2, 3), glm::angleAxis(0.7, glm::normalize(Vec3(1, 1, 0))), Vec3(2, 3, 4));
   const Mat4 i = AffineInverse(m) * m;
   for (int c = 0; c < 4; ++c)
   {

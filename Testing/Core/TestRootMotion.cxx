@@ -213,12 +213,12 @@ TEST(RootMotion, Errors)
   RootPath path;
   RootMotionOptions options;
   options.UpAxis = 3;
-  EXPECT_NE(ExtractRootMotion(clip, Mat4(1.0), options, out, path).find("up axis"),
-    std::string::npos);
+  EXPECT_NE(
+    ExtractRootMotion(clip, Mat4(1.0), options, out, path).find("up axis"), std::string::npos);
   options.UpAxis = 1;
   options.Joint = -1;
-  EXPECT_NE(ExtractRootMotion(clip, Mat4(1.0), options, out, path).find("negative"),
-    std::string::npos);
+  EXPECT_NE(
+    ExtractRootMotion(clip, Mat4(1.0), options, out, path).find("negative"), std::string::npos);
   options.Joint = 0;
   Mat4 shear(1.0);
   shear[1][0] = 0.5;
@@ -235,6 +235,6 @@ TEST(RootMotion, Errors)
     std::string::npos);
   path.Positions[1].x = 0.0;
   path.Yaw = { 0.0 };
-  EXPECT_NE(ApplyRootMotion(clip, Mat4(1.0), options, path, out).find("1 yaw values"),
-    std::string::npos);
+  EXPECT_NE(
+    ApplyRootMotion(clip, Mat4(1.0), options, path, out).find("1 yaw values"), std::string::npos);
 }

@@ -168,8 +168,11 @@ struct Output
 };
 
 template <class J, class W, class T>
-SkinningJob MakeJob(const Mesh<J, W, T>& m, const std::vector<Affine34<double>>& palette,
-  Output<T>& out, bool normals, bool tangents)
+SkinningJob MakeJob(const Mesh<J, W, T>& m,
+  const std::vector<Affine34<double>>& palette,
+  Output<T>& out,
+  bool normals,
+  bool tangents)
 {
   out.Points.assign(m.Points.size(), T(-7));
   out.Normals.assign(m.Normals.size(), T(-7));
@@ -196,7 +199,10 @@ SkinningJob MakeJob(const Mesh<J, W, T>& m, const std::vector<Affine34<double>>&
 double WorstFloat = 0, WorstDouble = 0; // the largest ratios seen, printed at the end
 
 template <class T>
-double WorstDifference(const std::vector<T>& a, const std::vector<T>& ref, int n, double scale,
+double WorstDifference(const std::vector<T>& a,
+  const std::vector<T>& ref,
+  int n,
+  double scale,
   std::size_t* where)
 {
   const double eps = std::numeric_limits<T>::epsilon();
@@ -233,13 +239,17 @@ double WorstDifference(const std::vector<T>& a, const std::vector<T>& ref, int n
 }
 
 template <class J, class W, class T>
-void CompareKernels(unsigned seed, int sets, bool normals, bool tangents, int tangentComponents,
+void CompareKernels(unsigned seed,
+  int sets,
+  bool normals,
+  bool tangents,
+  int tangentComponents,
   bool normalize)
 {
-  SCOPED_TRACE(::testing::Message() << "seed " << seed << " J " << sizeof(J) << (std::is_signed<J>::value ? "s" : "u")
-                                    << " W " << sizeof(W) << " T " << sizeof(T) << " sets " << sets
-                                    << " normals " << normals << " tangents " << tangents << "/"
-                                    << tangentComponents << " normalize " << normalize);
+  SCOPED_TRACE(::testing::Message()
+    << "seed " << seed << " J " << sizeof(J) << (std::is_signed<J>::value ? "s" : "u") << " W "
+    << sizeof(W) << " T " << sizeof(T) << " sets " << sets << " normals " << normals << " tangents "
+    << tangents << "/" << tangentComponents << " normalize " << normalize);
   std::mt19937 rng(seed);
   const int joints = 30 + static_cast<int>(seed % 50);
   const std::vector<Affine34<double>> palette = RandomPalette(rng, joints);
@@ -280,7 +290,8 @@ void CompareKernels(unsigned seed, int sets, bool normals, bool tangents, int ta
     EXPECT_LE(WorstDifference(out.Points, ref.Points, 3, 32.0, &where), 1.0) << "point " << where;
     if (normals)
     {
-      EXPECT_LE(WorstDifference(out.Normals, ref.Normals, 3, 1.0, &where), 1.0) << "normal " << where;
+      EXPECT_LE(WorstDifference(out.Normals, ref.Normals, 3, 1.0, &where), 1.0)
+        << "normal " << where;
     }
     else
     {
@@ -302,8 +313,10 @@ void CompareKernels(unsigned seed, int sets, bool normals, bool tangents, int ta
     wholeJob.NormalizeWeights = normalize;
     wholeJob.Kernel = kernel;
     EXPECT_EQ(wholeJob.Run(0, mesh.Vertices), ref.Zero);
-    EXPECT_EQ(0, std::memcmp(whole.Points.data(), out.Points.data(), out.Points.size() * sizeof(T)));
-    EXPECT_EQ(0, std::memcmp(whole.Normals.data(), out.Normals.data(), out.Normals.size() * sizeof(T)));
+    EXPECT_EQ(
+      0, std::memcmp(whole.Points.data(), out.Points.data(), out.Points.size() * sizeof(T)));
+    EXPECT_EQ(
+      0, std::memcmp(whole.Normals.data(), out.Normals.data(), out.Normals.size() * sizeof(T)));
     EXPECT_EQ(
       0, std::memcmp(whole.Tangents.data(), out.Tangents.data(), out.Tangents.size() * sizeof(T)));
   }
@@ -471,10 +484,8 @@ TEST(SkinningFastPath, FloatAccuracyAgainstTheIndependentReference)
         weights[k / 4][4 * v + k % 4] = static_cast<float>(w(rng));
       }
     }
-    const InfluenceSet sets[2] = {
-      MakeInfluenceSet(joints[0], weights[0], 4),
-      MakeInfluenceSet(joints[1], weights[1], 4)
-    };
+    const InfluenceSet sets[2] = { MakeInfluenceSet(joints[0], weights[0], 4),
+      MakeInfluenceSet(joints[1], weights[1], 4) };
     for (SkinningKernel kernel :
       { SkinningKernel::Reference, SkinningKernel::AVX2, SkinningKernel::AVX512 })
     {
@@ -555,7 +566,8 @@ TEST(SkinningFastPath, JointsOfRejectedInfluencesAreNeverUsed)
     }
   }
   const InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
-  auto run = [&](SkinningKernel kernel, std::vector<float>& p, std::vector<float>& q) {
+  auto run = [&](SkinningKernel kernel, std::vector<float>& p, std::vector<float>& q)
+  {
     p.assign(3 * n, 0);
     q.assign(3 * n, 0);
     SkinningJob job;
@@ -613,7 +625,8 @@ TEST(SkinningFastPath, InPlaceAndUnalignedOutputs)
     normals[i] = u(rng);
   }
   const InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
-  auto run = [&](SkinningKernel kernel, float* p, float* q, const float* pin, const float* qin) {
+  auto run = [&](SkinningKernel kernel, float* p, float* q, const float* pin, const float* qin)
+  {
     SkinningJob job;
     job.NumberOfVertices = n;
     job.Palette = palette;
@@ -628,7 +641,8 @@ TEST(SkinningFastPath, InPlaceAndUnalignedOutputs)
   std::vector<float> refP(3 * n), refN(3 * n);
   const std::size_t refZero =
     run(SkinningKernel::Reference, refP.data(), refN.data(), points.data(), normals.data());
-  auto check = [&](const float* p, const float* q, const char* what) {
+  auto check = [&](const float* p, const float* q, const char* what)
+  {
     std::size_t bad = 0;
     for (std::size_t i = 0; i < 3 * n; ++i)
     {
@@ -727,11 +741,16 @@ std::vector<Mat4> RandomRigid(std::mt19937& rng, int joints)
 }
 
 template <class J, class W, class T>
-void CompareDualQuaternionKernels(SkinningKernel kernel, unsigned seed, int sets, bool normals,
-  bool tangents, int tangentComponents)
+void CompareDualQuaternionKernels(SkinningKernel kernel,
+  unsigned seed,
+  int sets,
+  bool normals,
+  bool tangents,
+  int tangentComponents)
 {
-  SCOPED_TRACE(::testing::Message() << "DQS " << SkinningKernelName(kernel) << " seed " << seed << " J " << sizeof(J) << " W "
-                                    << sizeof(W) << " T " << sizeof(T) << " sets " << sets);
+  SCOPED_TRACE(::testing::Message()
+    << "DQS " << SkinningKernelName(kernel) << " seed " << seed << " J " << sizeof(J) << " W "
+    << sizeof(W) << " T " << sizeof(T) << " sets " << sets);
   std::mt19937 rng(seed);
   const int joints = 20 + static_cast<int>(seed % 40);
   DualQuaternionPalette palette;
@@ -749,7 +768,8 @@ void CompareDualQuaternionKernels(SkinningKernel kernel, unsigned seed, int sets
       }
     }
   }
-  auto makeJob = [&](Output<T>& out, SkinningKernel kernel) {
+  auto makeJob = [&](Output<T>& out, SkinningKernel kernel)
+  {
     out.Points.assign(mesh.Points.size(), T(-7));
     out.Normals.assign(mesh.Normals.size(), T(-7));
     out.Tangents.assign(mesh.Tangents.size(), T(-7));
@@ -788,7 +808,8 @@ void CompareDualQuaternionKernels(SkinningKernel kernel, unsigned seed, int sets
   EXPECT_LE(WorstDifference(fast.Points, ref.Points, 3, 16.0, &where), 1.0) << "point " << where;
   if (normals)
   {
-    EXPECT_LE(WorstDifference(fast.Normals, ref.Normals, 3, 1.0, &where), 1.0) << "normal " << where;
+    EXPECT_LE(WorstDifference(fast.Normals, ref.Normals, 3, 1.0, &where), 1.0)
+      << "normal " << where;
   }
   if (tangents)
   {
@@ -810,9 +831,10 @@ void CompareDualQuaternionKernels(SkinningKernel kernel, unsigned seed, int sets
     for (int r = 0; weighted && r < 3; ++r)
     {
       const double expected = m[4 * r] * double(mesh.Points[3 * v]) +
-        m[4 * r + 1] * double(mesh.Points[3 * v + 1]) + m[4 * r + 2] * double(mesh.Points[3 * v + 2]) +
-        m[4 * r + 3];
-      EXPECT_NEAR(double(fast.Points[3 * v + r]), expected,
+        m[4 * r + 1] * double(mesh.Points[3 * v + 1]) +
+        m[4 * r + 2] * double(mesh.Points[3 * v + 2]) + m[4 * r + 3];
+      EXPECT_NEAR(double(fast.Points[3 * v + r]),
+        expected,
         4 * std::numeric_limits<T>::epsilon() * std::max(1.0, std::abs(expected)))
         << "single-joint vertex " << v;
     }

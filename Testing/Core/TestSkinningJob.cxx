@@ -126,8 +126,9 @@ TEST(Skinning, SampleArmWeightsTable)
   Skeleton s;
   s.Names = { "upper_arm", "forearm", "hand" };
   s.Parents = { -1, 0, 1 };
-  s.RestLocal = { Mat4(1.0), glm::translate(Mat4(1.0), Vec3(4, 0, 0)),
-    glm::translate(Mat4(1.0), Vec3(3, 0, 0)) };
+  s.RestLocal = {
+    Mat4(1.0), glm::translate(Mat4(1.0), Vec3(4, 0, 0)), glm::translate(Mat4(1.0), Vec3(3, 0, 0))
+  };
   ASSERT_EQ(s.Finalize(), "");
   s.PoseLocal[1] = s.RestLocal[1] * glm::rotate(Mat4(1.0), glm::radians(90.0), Vec3(0, 0, 1));
   ASSERT_EQ(s.UpdatePose(), "");
@@ -166,7 +167,8 @@ TEST(Skinning, NormalsInverseTransposeAndTangents)
   s.Parents = { -1 };
   s.RestLocal = { Mat4(1.0) };
   ASSERT_EQ(s.Finalize(), "");
-  s.PoseLocal[0] = glm::rotate(Mat4(1.0), 0.3, Vec3(0, 0, 1)) * glm::scale(Mat4(1.0), Vec3(3, 1, 1));
+  s.PoseLocal[0] =
+    glm::rotate(Mat4(1.0), 0.3, Vec3(0, 0, 1)) * glm::scale(Mat4(1.0), Vec3(3, 1, 1));
   ASSERT_EQ(s.UpdatePose(), "");
 
   const double p[3] = { 1, 1, 0 };
@@ -189,7 +191,8 @@ TEST(Skinning, NormalsInverseTransposeAndTangents)
   job.Run(0, 1);
 
   const glm::dmat3 l(s.PoseLocal[0]);
-  const glm::dvec3 en = glm::normalize(glm::transpose(glm::inverse(l)) * glm::dvec3(n[0], n[1], n[2]));
+  const glm::dvec3 en =
+    glm::normalize(glm::transpose(glm::inverse(l)) * glm::dvec3(n[0], n[1], n[2]));
   const glm::dvec3 et = glm::normalize(l * glm::dvec3(t[0], t[1], t[2]));
   for (int c = 0; c < 3; ++c)
   {

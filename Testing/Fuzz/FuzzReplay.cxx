@@ -69,7 +69,8 @@ int main(int argc, char** argv)
   for (const fs::path& p : inputs)
   {
     std::ifstream in(p, std::ios::binary);
-    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<char> bytes(
+      (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (!in.eof() && in.fail())
     {
       std::fprintf(stderr, "%s: cannot read %s\n", argv[0], p.c_str());

@@ -108,7 +108,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ch.Path = static_cast<TrackPath>(in.Byte() % 3);
     ch.Mode = static_cast<Interpolation>(in.Byte() % 3);
     const int keys = in.Byte() % 5;
-    const int per = AnimationChannel::ComponentsOf(ch.Path) * (ch.Mode == Interpolation::CubicSpline ? 3 : 1);
+    const int per =
+      AnimationChannel::ComponentsOf(ch.Path) * (ch.Mode == Interpolation::CubicSpline ? 3 : 1);
     double t = 0;
     for (int k = 0; k < keys; ++k)
     {
@@ -153,9 +154,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     w32.pop_back();
   }
-  InfluenceSet sets[2] = { MakeInfluenceSet(j8, w32, components), MakeInfluenceSet(j16, w64, components) };
+  InfluenceSet sets[2] = { MakeInfluenceSet(j8, w32, components),
+    MakeInfluenceSet(j16, w64, components) };
   const int setCount = 1 + in.Byte() % 2;
-  std::vector<float> points(3 * vertices), out(3 * vertices), normals(3 * vertices), outNormals(3 * vertices);
+  std::vector<float> points(3 * vertices), out(3 * vertices), normals(3 * vertices),
+    outNormals(3 * vertices);
   for (std::size_t i = 0; i < 3 * vertices; ++i)
   {
     points[i] = static_cast<float>(in.Real());

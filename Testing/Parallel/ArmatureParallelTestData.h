@@ -70,8 +70,10 @@ inline vtkSmartPointer<vtkPolyData> MakeTube(int rings, int sides)
     // Share of the child bone across each joint, linear over +-1.
     const double elbow = std::min(1.0, std::max(0.0, (x - 3.0) / 2.0));
     const double wrist = std::min(1.0, std::max(0.0, (x - 6.0) / 2.0));
-    const float w[4] = { static_cast<float>(1 - elbow), static_cast<float>(elbow - wrist),
-      static_cast<float>(wrist), 0.f };
+    const float w[4] = { static_cast<float>(1 - elbow),
+      static_cast<float>(elbow - wrist),
+      static_cast<float>(wrist),
+      0.f };
     for (int s = 0; s < sides; ++s)
     {
       const double a = 2 * M_PI * s / sides;
@@ -88,8 +90,10 @@ inline vtkSmartPointer<vtkPolyData> MakeTube(int rings, int sides)
   {
     for (int s = 0; s < sides; ++s)
     {
-      const vtkIdType q[4] = { r * sides + s, r * sides + (s + 1) % sides,
-        (r + 1) * sides + (s + 1) % sides, (r + 1) * sides + s };
+      const vtkIdType q[4] = { r * sides + s,
+        r * sides + (s + 1) % sides,
+        (r + 1) * sides + (s + 1) % sides,
+        (r + 1) * sides + s };
       quads->InsertNextCell(4, q);
     }
   }
@@ -124,7 +128,9 @@ inline bool WritePartitioned(vtkPolyData* mesh, const std::string& path, int pie
 // Compares a skinned piece with the serial result point by point through VertexId: points
 // and normals must be bitwise equal. Marks the ids seen in `covered`. Returns the number of
 // mismatches (each one printed, up to a few).
-inline int ComparePiece(vtkPolyData* piece, vtkPolyData* serial, std::vector<char>& covered,
+inline int ComparePiece(vtkPolyData* piece,
+  vtkPolyData* serial,
+  std::vector<char>& covered,
   const std::string& what)
 {
   auto* ids = vtkIdTypeArray::SafeDownCast(piece->GetPointData()->GetArray("VertexId"));

@@ -32,7 +32,9 @@ void Run(vtkMultiProcessController* controller, const std::string& temp)
 {
   const int rank = controller->GetLocalProcessId();
   const int ranks = controller->GetNumberOfProcesses();
-  Check(ranks >= 2, rank, "run under mpiexec with at least 2 ranks (got " + std::to_string(ranks) + ")");
+  Check(ranks >= 2,
+    rank,
+    "run under mpiexec with at least 2 ranks (got " + std::to_string(ranks) + ")");
 
   vtkSmartPointer<vtkPolyData> tube = armature_test::MakeTube(65, 32);
   const std::string meshFile = temp + "/mpi_tube.pvtp";
@@ -66,7 +68,8 @@ void Run(vtkMultiProcessController* controller, const std::string& temp)
     vtkNew<vtkPolyData> piece;
     piece->ShallowCopy(skin->GetOutputDataObject(0));
     const vtkIdType n = piece->GetNumberOfPoints();
-    Check(n > 0 && n < tube->GetNumberOfPoints(), rank,
+    Check(n > 0 && n < tube->GetNumberOfPoints(),
+      rank,
       at + "this rank skins a proper part of the mesh (" + std::to_string(n) + " points)");
     auto* skeleton = vtkPolyData::SafeDownCast(skin->GetInputDataObject(1, 0));
     Check(skeleton && skeleton->GetNumberOfPoints() == 3, rank, at + "the whole skeleton arrives");
@@ -84,7 +87,8 @@ void Run(vtkMultiProcessController* controller, const std::string& temp)
     serialSkin->SetSkeletonConnection(clip->GetOutputPort());
     serialSkin->UpdateTimeStep(t, 0, 1, 0);
     vtkPolyData* serial = vtkPolyData::SafeDownCast(serialSkin->GetOutputDataObject(0));
-    Check(serial && serial->GetNumberOfPoints() == tube->GetNumberOfPoints(), rank,
+    Check(serial && serial->GetNumberOfPoints() == tube->GetNumberOfPoints(),
+      rank,
       at + "serial: every point");
     Check(static_cast<int>(gathered.size()) == ranks, rank, at + "one piece per rank gathered");
     if (!serial)
@@ -99,7 +103,8 @@ void Run(vtkMultiProcessController* controller, const std::string& temp)
       Check(p && p->GetNumberOfPoints() > 0, rank, what + ": not empty");
       if (p)
       {
-        Check(armature_test::ComparePiece(p, serial, covered, what) == 0, rank,
+        Check(armature_test::ComparePiece(p, serial, covered, what) == 0,
+          rank,
           what + ": equals the serial result bit for bit");
       }
     }

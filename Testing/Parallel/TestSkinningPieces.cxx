@@ -142,8 +142,8 @@ int main(int argc, char* argv[])
       Check(pieceSkin->GetInputDataObject(1, 0) &&
           vtkPolyData::SafeDownCast(pieceSkin->GetInputDataObject(1, 0))->GetNumberOfPoints() == 3,
         what + ": the whole skeleton arrives");
-      Check(out && out->GetNumberOfPoints() > 0 &&
-          out->GetNumberOfPoints() < tube->GetNumberOfPoints(),
+      Check(
+        out && out->GetNumberOfPoints() > 0 && out->GetNumberOfPoints() < tube->GetNumberOfPoints(),
         what + ": a proper part of the mesh (" +
           std::to_string(out ? out->GetNumberOfPoints() : -1) + " points)");
       if (out)

@@ -99,10 +99,11 @@ int BVHInfo(const std::string& file, bool json)
       double o[3];
       reader->GetJointOffset(j, o);
       std::cout << (j ? ", " : "") << "{\"index\": " << j
-                << ", \"name\": " << JsonString(reader->GetJointName(j)) << ", \"parent\": " << reader->GetJointParent(j)
+                << ", \"name\": " << JsonString(reader->GetJointName(j))
+                << ", \"parent\": " << reader->GetJointParent(j)
                 << ", \"end_site\": " << (reader->GetJointIsEndSite(j) ? "true" : "false")
-                << ", \"offset\": [" << JsonNumber(o[0]) << ", " << JsonNumber(o[1]) << ", " << JsonNumber(o[2])
-                << "], \"channels\": [";
+                << ", \"offset\": [" << JsonNumber(o[0]) << ", " << JsonNumber(o[1]) << ", "
+                << JsonNumber(o[2]) << "], \"channels\": [";
       const std::vector<std::string> channels = Split(reader->GetJointChannels(j));
       for (std::size_t c = 0; c < channels.size(); ++c)
       {
@@ -129,15 +130,16 @@ int BVHInfo(const std::string& file, bool json)
             << endSites << " End Sites), " << roots.size()
             << (roots.size() == 1 ? " root, " : " roots, ") << reader->GetNumberOfChannels()
             << " channels\n";
-  std::cout << "frames: " << reader->GetNumberOfFrames() << ", frame time " << HumanNumber(frameTime)
-            << " s (" << HumanNumber(1.0 / frameTime) << " fps), duration " << HumanNumber(duration) << " s\n";
+  std::cout << "frames: " << reader->GetNumberOfFrames() << ", frame time "
+            << HumanNumber(frameTime) << " s (" << HumanNumber(1.0 / frameTime)
+            << " fps), duration " << HumanNumber(duration) << " s\n";
   for (int j = 0; j < n; ++j)
   {
     double o[3];
     reader->GetJointOffset(j, o);
     std::cout << "  " << std::string(2 * static_cast<std::size_t>(std::min(depth[j], 40)), ' ')
-              << "[" << j << "] " << reader->GetJointName(j) << "  offset (" << HumanNumber(o[0]) << ", "
-              << HumanNumber(o[1]) << ", " << HumanNumber(o[2]) << ")  ";
+              << "[" << j << "] " << reader->GetJointName(j) << "  offset (" << HumanNumber(o[0])
+              << ", " << HumanNumber(o[1]) << ", " << HumanNumber(o[2]) << ")  ";
     if (reader->GetJointIsEndSite(j))
     {
       std::cout << "End Site\n";
@@ -190,7 +192,8 @@ int BVHPose(int argc, char** argv)
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (up != "y" && up != "z")
   {
-    return UsageError("pose", BVHPoseUsage(), "--up expects y or z, got '" + args.Get("--up") + "'");
+    return UsageError(
+      "pose", BVHPoseUsage(), "--up expects y or z, got '" + args.Get("--up") + "'");
   }
   const std::string out = args.Get("--skeleton-out");
   if (Extension(out) != ".vtp")

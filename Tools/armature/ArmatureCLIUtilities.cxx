@@ -6,8 +6,8 @@
 #include "vtkAppendPolyData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkExecutive.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkLogger.h"
@@ -53,9 +53,9 @@ namespace
 /// trailing newlines; "" for the executive's echo of an error already reported.
 std::string CleanVTKMessage(std::string message)
 {
-  const bool preamble = (message.compare(0, 10, "ERROR: In ") == 0 ||
-                          message.compare(0, 12, "Warning: In ") == 0 ||
-                          message.compare(0, 19, "Generic Warning: In") == 0) &&
+  const bool preamble =
+    (message.compare(0, 10, "ERROR: In ") == 0 || message.compare(0, 12, "Warning: In ") == 0 ||
+      message.compare(0, 19, "Generic Warning: In") == 0) &&
     message.find('\n') != std::string::npos;
   if (preamble)
   {
@@ -70,8 +70,8 @@ std::string CleanVTKMessage(std::string message)
   {
     return std::string();
   }
-  while (!message.empty() &&
-    (message.back() == '\n' || message.back() == ' ' || message.back() == '\r'))
+  while (
+    !message.empty() && (message.back() == '\n' || message.back() == ' ' || message.back() == '\r'))
   {
     message.pop_back();
   }
@@ -253,10 +253,7 @@ public:
   void DisplayText(const char* text) override { ReportVTK("warning", text, false); }
   void DisplayErrorText(const char* text) override { ReportVTK("error", text, false); }
   void DisplayWarningText(const char* text) override { ReportVTK("warning", text, false); }
-  void DisplayGenericWarningText(const char* text) override
-  {
-    ReportVTK("warning", text, false);
-  }
+  void DisplayGenericWarningText(const char* text) override { ReportVTK("warning", text, false); }
   void DisplayDebugText(const char*) override {}
 
 protected:
@@ -297,7 +294,9 @@ void RouteVTKMessages(const std::string& command)
 std::string Extension(const std::string& path)
 {
   std::string ext = vtksys::SystemTools::GetFilenameLastExtension(path);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
+  std::transform(ext.begin(),
+    ext.end(),
+    ext.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }

@@ -12,13 +12,13 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
-#include "vtkStringArray.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkInformation.h"
+#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +30,9 @@ namespace armature
 namespace cli
 {
 
-std::string Arguments::Parse(int argc, char** argv, const std::vector<std::string>& valueOptions,
+std::string Arguments::Parse(int argc,
+  char** argv,
+  const std::vector<std::string>& valueOptions,
   const std::vector<std::string>& flags)
 {
   for (int i = 0; i < argc; ++i)
@@ -40,7 +42,8 @@ std::string Arguments::Parse(int argc, char** argv, const std::vector<std::strin
     {
       this->Help = true;
     }
-    else if (a.size() > 1 && a[0] == '-' && !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))
+    else if (a.size() > 1 && a[0] == '-' &&
+      !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))
     {
       if (std::find(valueOptions.begin(), valueOptions.end(), a) != valueOptions.end())
       {
@@ -203,8 +206,8 @@ int SkeletonInfo(const std::string& file, bool json)
   {
     const auto [j, depth] = stack.back();
     stack.pop_back();
-    std::cout << "  " << std::string(2 * static_cast<std::size_t>(std::min(depth, 40)), ' ') << "[" << j
-              << "] " << names->GetValue(j) << "\n";
+    std::cout << "  " << std::string(2 * static_cast<std::size_t>(std::min(depth, 40)), ' ') << "["
+              << j << "] " << names->GetValue(j) << "\n";
     for (auto c = children[j].rbegin(); c != children[j].rend(); ++c)
     {
       stack.emplace_back(*c, depth + 1);
@@ -238,8 +241,9 @@ int MeshInfo(const std::string& file, bool json)
   const InfluenceStatistics st = ComputeInfluenceStatistics(mesh);
   if (json)
   {
-    std::cout << "{\"type\": \"mesh\", \"file\": " << JsonString(file) << ", \"points\": " << mesh->GetNumberOfPoints() << ", \"cells\": "
-              << mesh->GetNumberOfCells() << ", \"influence_sets\": " << st.Sets
+    std::cout << "{\"type\": \"mesh\", \"file\": " << JsonString(file)
+              << ", \"points\": " << mesh->GetNumberOfPoints()
+              << ", \"cells\": " << mesh->GetNumberOfCells() << ", \"influence_sets\": " << st.Sets
               << ", \"influences_per_vertex\": " << st.Components
               << ", \"max_nonzero_influences\": " << st.MaxNonZero
               << ", \"max_joint_index\": " << st.MaxJoint << ", \"weight_sum_range\": ["
@@ -264,10 +268,10 @@ int MeshInfo(const std::string& file, bool json)
     else
     {
       std::cout << "influence sets: " << st.Sets << " (" << st.Components
-                << " influences per vertex), at most " << st.MaxNonZero
-                << " non-zero per vertex\n"
+                << " influences per vertex), at most " << st.MaxNonZero << " non-zero per vertex\n"
                 << "joint indices used: 0 to " << st.MaxJoint << "\n"
-                << "weight sums: " << HumanNumber(st.MinSum) << " to " << HumanNumber(st.MaxSum) << "\n"
+                << "weight sums: " << HumanNumber(st.MinSum) << " to " << HumanNumber(st.MaxSum)
+                << "\n"
                 << "vertices with all-zero weights: " << st.ZeroWeight << "\n";
     }
     if (!st.Error.empty())
@@ -312,7 +316,8 @@ int Info(int argc, char** argv)
   {
     return MeshInfo(file, json);
   }
-  return Fail("info", "unsupported file type '" + ext + "' (expected .vtp, .vtu, .bvh, .gltf or .glb)");
+  return Fail(
+    "info", "unsupported file type '" + ext + "' (expected .vtp, .vtu, .bvh, .gltf or .glb)");
 }
 
 int Skin(int argc, char** argv)
@@ -320,8 +325,7 @@ int Skin(int argc, char** argv)
   const char* const usage = "skin MESH.vtp|.vtu SKELETON.vtp -o OUT.vtp|.vtu [--time T] "
                             "[--no-normalize] [--method linear|dualquat]";
   Arguments args;
-  std::string error =
-    args.Parse(argc, argv, { "-o", "--time", "--method" }, { "--no-normalize" });
+  std::string error = args.Parse(argc, argv, { "-o", "--time", "--method" }, { "--no-normalize" });
   if (args.Help)
   {
     return PrintUsage(usage);

@@ -23,7 +23,9 @@ struct Arguments
 
   /// valueOptions: the options that take a value (e.g. "-o", "--time"); the others are flags.
   /// Returns "" or a usage error.
-  std::string Parse(int argc, char** argv, const std::vector<std::string>& valueOptions,
+  std::string Parse(int argc,
+    char** argv,
+    const std::vector<std::string>& valueOptions,
     const std::vector<std::string>& flags);
   bool Has(const std::string& option) const { return this->Options.count(option) > 0; }
   std::string Get(const std::string& option, const std::string& fallback = "") const;

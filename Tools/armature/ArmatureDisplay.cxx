@@ -6,7 +6,7 @@
 
 #include <cstdlib>
 
-#if defined(VTK_USE_X) && defined(ARMATURE_HAVE_XLIB) && !defined(VTK_OPENGL_HAS_EGL) &&     \
+#if defined(VTK_USE_X) && defined(ARMATURE_HAVE_XLIB) && !defined(VTK_OPENGL_HAS_EGL) &&           \
   !defined(VTK_OPENGL_HAS_OSMESA)
 #define ARMATURE_CHECK_X_DISPLAY
 #include <X11/Xlib.h>

@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
 // `armature ik`: inverse kinematics on a skeleton (.vtp: its own pose, or its clip at --time),
-// a BVH take or a glTF character (.gltf, .glb) at one time, with the CCD, FABRIK or two-bone filter; writes the solved skeleton and, for a
-// character, the skinned mesh.
+// a BVH take or a glTF character (.gltf, .glb) at one time, with the CCD, FABRIK or two-bone
+// filter; writes the solved skeleton and, for a character, the skinned mesh.
 #include "ArmatureBVHCommands.h"
 #include "ArmatureCommands.h"
 #include "ArmatureGLTFCommands.h"
@@ -380,10 +380,11 @@ int IK(int argc, char** argv)
   }
   std::ostringstream summary;
   summary.imbue(std::locale::classic());
-  summary << "armature ik: " << solverName << ", " << effector << ": distance " << HumanNumber(ik->GetDistance())
-          << " after " << ik->GetIterations()
+  summary << "armature ik: " << solverName << ", " << effector << ": distance "
+          << HumanNumber(ik->GetDistance()) << " after " << ik->GetIterations()
           << (ik->GetIterations() == 1 ? " iteration" : " iterations") << ", "
-          << (ik->GetReached() ? "reached" : "not reached") << " (tolerance " << HumanNumber(tolerance) << ")";
+          << (ik->GetReached() ? "reached" : "not reached") << " (tolerance "
+          << HumanNumber(tolerance) << ")";
   if (gltf || bvh || timed)
   {
     summary << " at time " << HumanNumber(time) << held;

@@ -79,7 +79,8 @@ bool IsInteger(const std::string& s)
   return true;
 }
 
-const char* const SkeletonPoseUsage = "pose SKELETON.vtp --skeleton-out S.vtp [--time T] [--clip K]";
+const char* const SkeletonPoseUsage =
+  "pose SKELETON.vtp --skeleton-out S.vtp [--time T] [--clip K]";
 
 /// `pose SKELETON.vtp`: the skeleton's own pose (what `ik` or `pose` wrote), or its clip at
 /// --time, written again (e.g. to pick one time out of a clip).
@@ -170,14 +171,16 @@ int SkeletonPose(int argc, char** argv)
   return 0;
 }
 
-const std::vector<std::string> GLTFValueOptions = { "-o", "--time", "--clip", "--skeleton-out",
+const std::vector<std::string> GLTFValueOptions = { "-o",
+  "--time",
+  "--clip",
+  "--skeleton-out",
   "--method" };
 
 int GLTFUsage(const std::string& error)
 {
   return UsageError("pose", GLTFPoseUsage(), error);
 }
-
 
 } // namespace
 
@@ -350,8 +353,10 @@ int Pose(int argc, char** argv)
 {
   // Dispatch by the input's extension. Each format parses its own options.
   const std::string file = InputFile(argc, argv, IsInputFile);
-  if (file.empty() && std::any_of(argv, argv + argc, [](const char* a)
-                        { return std::string(a) == "-h" || std::string(a) == "--help"; }))
+  if (file.empty() &&
+    std::any_of(argv,
+      argv + argc,
+      [](const char* a) { return std::string(a) == "-h" || std::string(a) == "--help"; }))
   {
     PrintUsage(GLTFPoseUsage());
     PrintUsage(BVHPoseUsage());

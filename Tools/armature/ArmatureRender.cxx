@@ -8,6 +8,7 @@
 #include "ArmatureDisplay.h"
 
 #include "vtkBVHReader.h"
+#include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonAnimationPlayer.h"
 #include "vtkSkeletonGlyphFilter.h"
 #include "vtkSkeletonReader.h"
@@ -16,7 +17,6 @@
 #include "vtkSkinWeightRepresentation.h"
 #include "vtkSkinnedPolyDataMapper.h"
 #include "vtkSkinningFilter.h"
-#include "vtkGLTFCharacterReader.h"
 
 #include "vtkActor.h"
 #include "vtkBoundingBox.h"
@@ -42,8 +42,8 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -68,14 +68,14 @@ struct Scene
 {
   std::string Description;
   vtkSmartPointer<vtkAlgorithm> TimeSource;
-  vtkSmartPointer<vtkAlgorithm> MeshSource; ///< output 0: the skinned mesh, or null
+  vtkSmartPointer<vtkAlgorithm> MeshSource;    ///< output 0: the skinned mesh, or null
   vtkSmartPointer<vtkSkinningFilter> Skinning; ///< the CPU skinning (MeshSource), or null
-  vtkSmartPointer<vtkAlgorithm> BindMesh;     ///< the mesh before skinning, or null
+  vtkSmartPointer<vtkAlgorithm> BindMesh;      ///< the mesh before skinning, or null
   int BindMeshPort = 0;
   vtkSmartPointer<vtkAlgorithm> SkeletonSource;
   int SkeletonPort = 0;
   vtkSmartPointer<vtkGLTFCharacterReader> Reader; ///< glTF input: hide the non-skin nodes
-  std::vector<vtkSmartPointer<vtkObject>> Keep; ///< upstream objects kept alive
+  std::vector<vtkSmartPointer<vtkObject>> Keep;   ///< upstream objects kept alive
 };
 
 /// The bundled character, found next to an installed binary or in the source tree.
@@ -164,8 +164,8 @@ std::string LoadScene(const std::vector<std::string>& files,
     skinning->SetInputConnection(0, reader->GetOutputPort(0));
     skinning->SetSkeletonConnection(reader->GetOutputPort(1));
     // The bundled character by its full path: which copy was found is worth knowing.
-    scene.Description = files.empty() ? "the bundled character " + file
-                                      : vtksys::SystemTools::GetFilenameName(file);
+    scene.Description =
+      files.empty() ? "the bundled character " + file : vtksys::SystemTools::GetFilenameName(file);
     scene.TimeSource = skinning;
     scene.MeshSource = skinning;
     scene.Skinning = skinning;
@@ -282,8 +282,7 @@ int Render(int argc, char** argv)
   Arguments args;
   std::string error = args.Parse(argc,
     argv,
-    { "-o", "--time", "--frames", "--fps", "--movie", "--size", "--weights", "--clip",
-      "--method" },
+    { "-o", "--time", "--frames", "--fps", "--movie", "--size", "--weights", "--clip", "--method" },
     { "--skeleton", "--labels", "--dominant", "--gpu" });
   if (args.Help)
   {
@@ -581,7 +580,8 @@ int Render(int argc, char** argv)
       return Fail("render", errors.Message("cannot write the frames to " + dir));
     }
     std::cout << "wrote " << frames << " frames (" << HumanNumber(range[0]) << " to "
-              << HumanNumber(range[1]) << " s at " << HumanNumber(fps) << " fps) of " << scene.Description << " to " << dir << "\n";
+              << HumanNumber(range[1]) << " s at " << HumanNumber(fps) << " fps) of "
+              << scene.Description << " to " << dir << "\n";
   }
 #ifdef ARMATURE_HAVE_OGG_THEORA
   if (args.Has("--movie"))
@@ -617,7 +617,8 @@ int Render(int argc, char** argv)
     {
       return Fail("render", errors.Message("cannot write " + out));
     }
-    std::cout << "wrote " << out << " (" << scene.Description << " at t = " << HumanNumber(time) << held << ")\n";
+    std::cout << "wrote " << out << " (" << scene.Description << " at t = " << HumanNumber(time)
+              << held << ")\n";
   }
   return 0;
 }

@@ -38,10 +38,11 @@ double AngleTo(vtkPolyData* s, vtkIdType j, const double axis[3], const double t
   AxisOf(s, j, axis, f);
   s->GetPoint(j, o);
   const double d[3] = { target[0] - o[0], target[1] - o[1], target[2] - o[2] };
-  const double c[3] = { f[1] * d[2] - f[2] * d[1], f[2] * d[0] - f[0] * d[2],
-    f[0] * d[1] - f[1] * d[0] };
-  return std::atan2(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]),
-    f[0] * d[0] + f[1] * d[1] + f[2] * d[2]);
+  const double c[3] = {
+    f[1] * d[2] - f[2] * d[1], f[2] * d[0] - f[0] * d[2], f[0] * d[1] - f[1] * d[0]
+  };
+  return std::atan2(
+    std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]), f[0] * d[0] + f[1] * d[1] + f[2] * d[2]);
 }
 } // namespace
 
@@ -82,8 +83,9 @@ int TestAimInverseKinematics(int, char*[])
     out->GetPoint(4, o);
     const double d[3] = { target[0] - o[0], target[1] - o[1], target[2] - o[2] };
     const double p[3] = { 3 - o[0], 10 - o[1], 1 - o[2] };
-    const double n[3] = { d[1] * p[2] - d[2] * p[1], d[2] * p[0] - d[0] * p[2],
-      d[0] * p[1] - d[1] * p[0] };
+    const double n[3] = {
+      d[1] * p[2] - d[2] * p[1], d[2] * p[0] - d[0] * p[2], d[0] * p[1] - d[1] * p[0]
+    };
     const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     ARMATURE_CHECK_NEAR((up[0] * n[0] + up[1] * n[1] + up[2] * n[2]) / nn, 0.0, 1e-9);
     ARMATURE_CHECK(up[1] > 0.0);
@@ -99,7 +101,7 @@ int TestAimInverseKinematics(int, char*[])
   out->GetPointData()->GetArray("PoseLocal")->GetTuple(1, m);
   ARMATURE_CHECK(m[0] < 1.0 - 1e-3); // the spine turned
   out->GetPointData()->GetArray("PoseLocal")->GetTuple(0, m);
-  ARMATURE_CHECK(m[0] == 1.0);      // the hips did not
+  ARMATURE_CHECK(m[0] == 1.0); // the hips did not
   look->SetChainLength(1);
 
   // Half weight: the aim line misses, and IKDistance says by how much.

@@ -39,7 +39,8 @@ int TestForwardKinematicsFilter(int, char*[])
     fk->Update();
     vtkPolyData* out = fk->GetOutput();
     ARMATURE_CHECK(out->GetNumberOfPoints() == input->GetNumberOfPoints());
-    ARMATURE_CHECK(out->GetNumberOfLines() == static_cast<vtkIdType>(f.Parents.size()) - (1 + trial % 3));
+    ARMATURE_CHECK(
+      out->GetNumberOfLines() == static_cast<vtkIdType>(f.Parents.size()) - (1 + trial % 3));
     ARMATURE_CHECK(out->GetPointData()->GetArray("Stiffness") == extra.Get());
 
     const auto world = World(f.Parents, f.PoseLocal);

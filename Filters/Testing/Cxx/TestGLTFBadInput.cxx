@@ -410,7 +410,8 @@ int TestGLTFBadInput(int argc, char* argv[])
           json(
             [](GLTFTestWriter& w)
             {
-              Replace(w.Nodes, "{\"name\": \"a\", ",
+              Replace(w.Nodes,
+                "{\"name\": \"a\", ",
                 "{\"name\": \"a\", \"matrix\": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0], ");
             }));
       },

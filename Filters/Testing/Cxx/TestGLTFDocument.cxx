@@ -56,20 +56,20 @@ GLTFTestWriter Character(const std::function<void(GLTFTestWriter&)>& edit = null
   w.Add(std::vector<float>{ 0, 0, 0, 1, 0, 0, 0, 1, 0 }, GLTF_FLOAT, "VEC3", false, true); // 0
   w.Add(std::vector<std::uint8_t>{ 0, 1, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0 },
     GLTF_UNSIGNED_BYTE,
-    "VEC4"); // 1
+    "VEC4");                                                                                   // 1
   w.Add(std::vector<float>{ 1, 0, 0, 0, 1, 0, 0, 0, 0.25f, 0.25f, 0, 0 }, GLTF_FLOAT, "VEC4"); // 2
-  w.Add(std::vector<std::uint16_t>{ 0, 1, 2 }, GLTF_UNSIGNED_SHORT, "SCALAR");                // 3
+  w.Add(std::vector<std::uint16_t>{ 0, 1, 2 }, GLTF_UNSIGNED_SHORT, "SCALAR");                 // 3
   std::vector<float> ibm = ColumnMajor(Translation(0, -2, 0)); // arm
   const std::vector<float> hand = ColumnMajor(Translation(0, -6, 0));
   ibm.insert(ibm.end(), hand.begin(), hand.end());
-  w.Add(ibm, GLTF_FLOAT, "MAT4");                                                          // 4
-  w.Add(std::vector<float>{ 0, 2 }, GLTF_FLOAT, "SCALAR", false, true);                    // 5
-  w.Add(std::vector<float>{ 0, 0, 0, 1, 0, 0, 0.6f, 0.8f }, GLTF_FLOAT, "VEC4");           // 6
-  w.Add(std::vector<float>{ 0.5f, 1.5f }, GLTF_FLOAT, "SCALAR", false, true);              // 7
-  w.Add(std::vector<float>{ 0, 2, 0, 0, 3, 0 }, GLTF_FLOAT, "VEC3");                       // 8
-  w.Add(std::vector<float>{ 1, 4 }, GLTF_FLOAT, "SCALAR", false, true);                    // 9
-  w.Add(std::vector<float>(18, 0.5f), GLTF_FLOAT, "VEC3");                                 // 10
-  w.Add(std::vector<float>{ 0, 1 }, GLTF_FLOAT, "SCALAR");                                 // 11
+  w.Add(ibm, GLTF_FLOAT, "MAT4");                                                // 4
+  w.Add(std::vector<float>{ 0, 2 }, GLTF_FLOAT, "SCALAR", false, true);          // 5
+  w.Add(std::vector<float>{ 0, 0, 0, 1, 0, 0, 0.6f, 0.8f }, GLTF_FLOAT, "VEC4"); // 6
+  w.Add(std::vector<float>{ 0.5f, 1.5f }, GLTF_FLOAT, "SCALAR", false, true);    // 7
+  w.Add(std::vector<float>{ 0, 2, 0, 0, 3, 0 }, GLTF_FLOAT, "VEC3");             // 8
+  w.Add(std::vector<float>{ 1, 4 }, GLTF_FLOAT, "SCALAR", false, true);          // 9
+  w.Add(std::vector<float>(18, 0.5f), GLTF_FLOAT, "VEC3");                       // 10
+  w.Add(std::vector<float>{ 0, 1 }, GLTF_FLOAT, "SCALAR");                       // 11
   w.Nodes = "{\"name\": \"hand\", \"translation\": [0, 2, 0]},\n"
             "{\"name\": \"skinned\", \"mesh\": 0, \"skin\": 0, \"translation\": [5, 0, 0]},\n"
             "{\"name\": \"arm\", \"children\": [0], \"translation\": [0, 1, 0]},\n"
@@ -172,20 +172,20 @@ int CheckValidDocument(const std::string& file)
   ARMATURE_CHECK(SameMatrix(rest.InverseBind[0], Translation(0, -6, 0)));
   ARMATURE_CHECK(SameMatrix(rest.InverseBind[1], Translation(0, -2, 0)));
   // The non-joint root gets the inverse of its bind-pose world transform (scale 2).
-  ARMATURE_CHECK(SameMatrix(rest.InverseBind[2],
-    { 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1 }));
+  ARMATURE_CHECK(
+    SameMatrix(rest.InverseBind[2], { 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1 }));
   ARMATURE_CHECK(doc.Skins.size() == 1 && doc.Skins[0].Name == "rig");
   ARMATURE_CHECK(doc.Skins[0].Joints == (std::vector<int>{ 1, 0 }));
   ARMATURE_CHECK(doc.Skeleton->GetNumberOfPoints() == 3);
   vtkDataArray* gltfNode = doc.Skeleton->GetPointData()->GetArray("GLTFNode");
   ARMATURE_CHECK(gltfNode && gltfNode->GetNumberOfTuples() == 3);
-  ARMATURE_CHECK(gltfNode->GetTuple1(0) == 0 && gltfNode->GetTuple1(1) == 2 &&
-    gltfNode->GetTuple1(2) == 3);
+  ARMATURE_CHECK(
+    gltfNode->GetTuple1(0) == 0 && gltfNode->GetTuple1(1) == 2 && gltfNode->GetTuple1(2) == 3);
 
   // Mesh: one block, named after the mesh, JOINTS_0 as skeleton joints, weights normalized.
   ARMATURE_CHECK(doc.Mesh->GetNumberOfBlocks() == 1);
-  ARMATURE_CHECK(std::string(doc.Mesh->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME())) ==
-    "body/0");
+  ARMATURE_CHECK(
+    std::string(doc.Mesh->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME())) == "body/0");
   ARMATURE_CHECK(doc.Primitives.size() == 1 && doc.Primitives[0].Name == "body/0");
   ARMATURE_CHECK(doc.Primitives[0].Points == 3 && doc.Primitives[0].Sets == 1);
   ARMATURE_CHECK(doc.UnskinnedMeshNodes == 0 && doc.Warnings.empty());

@@ -69,7 +69,8 @@ int TestInfluenceArraysBadInput(int, char*[])
   const Forest f = RandomForest(rng, 6, 1);
   const Case cases[] = {
     { "no sets",
-      [](vtkPolyData* m) {
+      [](vtkPolyData* m)
+      {
         m->GetPointData()->RemoveArray("JOINTS_0");
         m->GetPointData()->RemoveArray("WEIGHTS_0");
         m->GetPointData()->RemoveArray("JOINTS_1");
@@ -77,28 +78,35 @@ int TestInfluenceArraysBadInput(int, char*[])
       },
       "the mesh has no JOINTS_0/WEIGHTS_0 point arrays" },
     { "sets numbered from 1",
-      [](vtkPolyData* m) {
+      [](vtkPolyData* m)
+      {
         m->GetPointData()->RemoveArray("JOINTS_0");
         m->GetPointData()->RemoveArray("WEIGHTS_0");
       },
       "the mesh has JOINTS_1 but the influence sets must be numbered from 0 without gaps "
       "(found 0)" },
-    { "joints without weights", [](vtkPolyData* m) { m->GetPointData()->RemoveArray("WEIGHTS_1"); },
+    { "joints without weights",
+      [](vtkPolyData* m) { m->GetPointData()->RemoveArray("WEIGHTS_1"); },
       "the mesh has JOINTS_1 but no WEIGHTS_1 point array" },
-    { "weights without joints", [](vtkPolyData* m) { m->GetPointData()->RemoveArray("JOINTS_0"); },
+    { "weights without joints",
+      [](vtkPolyData* m) { m->GetPointData()->RemoveArray("JOINTS_0"); },
       "the mesh has WEIGHTS_0 but no JOINTS_0 point array" },
     { "gap",
-      [](vtkPolyData* m) {
+      [](vtkPolyData* m)
+      {
         Renamed(m, "JOINTS_1", "JOINTS_2");
         Renamed(m, "WEIGHTS_1", "WEIGHTS_2");
       },
       "the mesh has JOINTS_2 but the influence sets must be numbered from 0 without gaps "
       "(found 1)" },
-    { "float joints", [](vtkPolyData* m) { Replace<vtkFloatArray>(m, "JOINTS_0", 4, 0); },
+    { "float joints",
+      [](vtkPolyData* m) { Replace<vtkFloatArray>(m, "JOINTS_0", 4, 0); },
       "JOINTS_0 must be an integer array, not float" },
-    { "integer weights", [](vtkPolyData* m) { Replace<vtkIntArray>(m, "WEIGHTS_1", 4, 1); },
+    { "integer weights",
+      [](vtkPolyData* m) { Replace<vtkIntArray>(m, "WEIGHTS_1", 4, 1); },
       "WEIGHTS_1 must be a float or double array, not int" },
-    { "component counts", [](vtkPolyData* m) { Replace<vtkFloatArray>(m, "WEIGHTS_0", 3, 0.3); },
+    { "component counts",
+      [](vtkPolyData* m) { Replace<vtkFloatArray>(m, "WEIGHTS_0", 3, 0.3); },
       "JOINTS_0 has 4 components but WEIGHTS_0 has 3" },
     { "short array",
       [](vtkPolyData* m) { m->GetPointData()->GetArray("JOINTS_1")->SetNumberOfTuples(7); },
@@ -106,7 +114,8 @@ int TestInfluenceArraysBadInput(int, char*[])
   };
 
   int failures = 0;
-  auto expect = [&failures](const char* what, const Case& c, bool ok, const ErrorObserver& e) {
+  auto expect = [&failures](const char* what, const Case& c, bool ok, const ErrorObserver& e)
+  {
     const std::string got = FirstMessage(e.Errors);
     if (ok || got != c.Message)
     {

@@ -199,8 +199,8 @@ int TestInverseKinematicsBadInput(int, char*[])
     vtkNew<vtkImageData> image;
     image->SetDimensions(1, 1, 1);
     ik->SetTargetData(image);
-    failures +=
-      ExpectError(ik, arm, "the target (port 1) is a vtkImageData, but a vtkPointSet is required", label);
+    failures += ExpectError(
+      ik, arm, "the target (port 1) is a vtkImageData, but a vtkPointSet is required", label);
     ik->SetTargetData(nullptr);
 
     // Added goals: numbered in the message; from port 1 without a connection.

@@ -517,7 +517,10 @@ int TestReachedIsHonest()
 
 /// Limit arrays on the sample arm: upper_arm a cone about x (half-angle 60, twist -30..30;
 /// none with freeShoulder), forearm a hinge about z (0..120 degrees).
-void AddArmLimits(vtkPolyData* s, double hingeMin = 0, double hingeMax = 120, bool freeShoulder = false)
+void AddArmLimits(vtkPolyData* s,
+  double hingeMin = 0,
+  double hingeMax = 120,
+  bool freeShoulder = false)
 {
   vtkNew<vtkIntArray> type;
   type->SetName("LimitType");

@@ -46,7 +46,8 @@ int TestKeyframeAnimation(int argc, char* argv[])
   ARMATURE_CHECK(anim->AddRotationKey("forearm", 1.0, 90, 0, 0, 1));
   ARMATURE_CHECK(anim->AddRotationKey("forearm", 3.0, 170, 0, 0, 1));
   // A STEP translation channel on the upper arm.
-  const int step = anim->AddChannel("upper_arm", vtkKeyframeAnimation::TRANSLATION, vtkKeyframeAnimation::STEP);
+  const int step =
+    anim->AddChannel("upper_arm", vtkKeyframeAnimation::TRANSLATION, vtkKeyframeAnimation::STEP);
   const double t0[3] = { 0, 0, 0 }, t1[3] = { 0, 0, 5 };
   ARMATURE_CHECK(anim->AddKey(step, 0.0, t0));
   ARMATURE_CHECK(anim->AddKey(step, 2.0, t1));
@@ -67,8 +68,14 @@ int TestKeyframeAnimation(int argc, char* argv[])
     double Time, Degrees, Z;
   };
   // Between keys the slerp angle is linear in time; the STEP channel holds its key.
-  const Sample samples[] = { { 0.25, 22.5, 0 }, { 0.5, 45, 0 }, { 1.0, 90, 0 }, { 2.0, 130, 5 },
-    { 2.5, 150, 5 }, { 3.0, 170, 5 }, { -1.0, 0, 0 }, { 10.0, 170, 5 } };
+  const Sample samples[] = { { 0.25, 22.5, 0 },
+    { 0.5, 45, 0 },
+    { 1.0, 90, 0 },
+    { 2.0, 130, 5 },
+    { 2.5, 150, 5 },
+    { 3.0, 170, 5 },
+    { -1.0, 0, 0 },
+    { 10.0, 170, 5 } };
   for (const Sample& s : samples)
   {
     ARMATURE_CHECK(anim->UpdateTimeStep(s.Time));
@@ -85,7 +92,8 @@ int TestKeyframeAnimation(int argc, char* argv[])
   // CUBICSPLINE: translation of the hand along y with tangents (glTF Hermite).
   vtkNew<vtkKeyframeAnimation> cubic;
   cubic->SetInputConnection(arm->GetOutputPort());
-  const int c = cubic->AddChannel("hand", vtkKeyframeAnimation::TRANSLATION, vtkKeyframeAnimation::CUBICSPLINE);
+  const int c =
+    cubic->AddChannel("hand", vtkKeyframeAnimation::TRANSLATION, vtkKeyframeAnimation::CUBICSPLINE);
   const double in0[3] = { 0, 0, 0 }, v0[3] = { 3, 0, 0 }, out0[3] = { 0, 2, 0 };
   const double in1[3] = { 0, -1, 0 }, v1[3] = { 3, 1, 0 }, out1[3] = { 0, 0, 0 };
   ARMATURE_CHECK(cubic->AddCubicKey(c, 1.0, in0, v0, out0));
@@ -103,7 +111,8 @@ int TestKeyframeAnimation(int argc, char* argv[])
   }
 
   // Round trip: save the animated skeleton, read it back, it plays the same.
-  char* tempDir = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  char* tempDir =
+    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
   const std::string file = std::string(tempDir) + "/TestKeyframeAnimation.vtp";
   delete[] tempDir;
   anim->UpdateTimeStep(0.5);
@@ -123,7 +132,8 @@ int TestKeyframeAnimation(int argc, char* argv[])
   {
     ARMATURE_CHECK(reader->UpdateTimeStep(s.Time));
     ARMATURE_CHECK(anim->UpdateTimeStep(s.Time));
-    ARMATURE_CHECK(reader->GetOutput()->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == s.Time);
+    ARMATURE_CHECK(
+      reader->GetOutput()->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == s.Time);
     for (vtkIdType j = 0; j < 3; ++j)
     {
       double a[3], b[3];

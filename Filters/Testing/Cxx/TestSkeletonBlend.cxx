@@ -164,8 +164,8 @@ int TestSkeletonBlend(int, char*[])
   ARMATURE_CHECK(!out->GetPointData()->GetArray("BlendMask"));
   // The input is not modified.
   ARMATURE_CHECK(masked->GetPointData()->GetArray("BlendMask")->GetTuple1(1) == 0.0);
-  ARMATURE_CHECK(masked->GetPointData()->GetNumberOfArrays() ==
-    maskedCopy->GetPointData()->GetNumberOfArrays());
+  ARMATURE_CHECK(
+    masked->GetPointData()->GetNumberOfArrays() == maskedCopy->GetPointData()->GetNumberOfArrays());
   for (vtkIdType j = 0; j < 3; ++j)
   {
     double a[16], b[16];
@@ -202,13 +202,14 @@ int TestSkeletonBlend(int, char*[])
   blend->SetLayerMask(0, "hand", 2.0, false);
   ARMATURE_CHECK(errors->HasError("value in [0, 1]"));
 
-  auto expectError = [&](const std::string& text) {
+  auto expectError = [&](const std::string& text)
+  {
     errors->Clear();
     blend->UpdateTimeStep(0.5);
     if (!errors->HasError(text) || blend->GetOutput()->GetNumberOfPoints() != 0)
     {
-      std::cerr << "expected an error containing '" << text << "' and an empty output, got: "
-                << errors->Errors << std::endl;
+      std::cerr << "expected an error containing '" << text
+                << "' and an empty output, got: " << errors->Errors << std::endl;
       return false;
     }
     return true;

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkSkeletonBuilder re-creates the worked examples of docs/DataContract.md: the 2D arm (v_h = (1,0) in hand space is
-// (8,0) in upper-arm space) and the pelvis / spine / clavicle chain.
+// vtkSkeletonBuilder re-creates the worked examples of docs/DataContract.md: the 2D arm (v_h =
+// (1,0) in hand space is (8,0) in upper-arm space) and the pelvis / spine / clavicle chain.
 #include "vtkSkeletonBuilder.h"
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"

@@ -34,57 +34,133 @@ int TestSkinningBadInput(int, char*[])
   std::mt19937 rng(3);
   const Forest f = RandomForest(rng, 6, 1);
   const Case cases[] = {
-    { "no influence arrays", [](vtkPolyData* m, vtkPolyData*) {
-        for (const char* name : { "JOINTS_0", "WEIGHTS_0", "JOINTS_1", "WEIGHTS_1" }) {
-          m->GetPointData()->RemoveArray(name); } }, "no JOINTS_0/WEIGHTS_0" },
-    { "sets numbered from 1", [](vtkPolyData* m, vtkPolyData*) { m->GetPointData()->RemoveArray("JOINTS_0");
-        m->GetPointData()->RemoveArray("WEIGHTS_0"); }, "numbered from 0 without gaps (found 0)" },
-    { "JOINTS_0 without WEIGHTS_0", [](vtkPolyData* m, vtkPolyData*) { m->GetPointData()->RemoveArray("WEIGHTS_0"); },
+    { "no influence arrays",
+      [](vtkPolyData* m, vtkPolyData*)
+      {
+        for (const char* name : { "JOINTS_0", "WEIGHTS_0", "JOINTS_1", "WEIGHTS_1" })
+        {
+          m->GetPointData()->RemoveArray(name);
+        }
+      },
+      "no JOINTS_0/WEIGHTS_0" },
+    { "sets numbered from 1",
+      [](vtkPolyData* m, vtkPolyData*)
+      {
+        m->GetPointData()->RemoveArray("JOINTS_0");
+        m->GetPointData()->RemoveArray("WEIGHTS_0");
+      },
+      "numbered from 0 without gaps (found 0)" },
+    { "JOINTS_0 without WEIGHTS_0",
+      [](vtkPolyData* m, vtkPolyData*) { m->GetPointData()->RemoveArray("WEIGHTS_0"); },
       "has JOINTS_0 but no WEIGHTS_0" },
-    { "WEIGHTS_1 without JOINTS_1", [](vtkPolyData* m, vtkPolyData*) { m->GetPointData()->RemoveArray("JOINTS_1"); },
+    { "WEIGHTS_1 without JOINTS_1",
+      [](vtkPolyData* m, vtkPolyData*) { m->GetPointData()->RemoveArray("JOINTS_1"); },
       "has WEIGHTS_1 but no JOINTS_1" },
-    { "mismatched components", [](vtkPolyData* m, vtkPolyData*) {
-        vtkNew<vtkFloatArray> w; w->SetName("WEIGHTS_0"); w->SetNumberOfComponents(3);
-        w->SetNumberOfTuples(m->GetNumberOfPoints()); w->Fill(0.3);
-        m->GetPointData()->AddArray(w); }, "JOINTS_0 has 4 components but WEIGHTS_0 has 3" },
-    { "float joints", [](vtkPolyData* m, vtkPolyData*) {
-        vtkNew<vtkFloatArray> j; j->SetName("JOINTS_0"); j->SetNumberOfComponents(4);
-        j->SetNumberOfTuples(m->GetNumberOfPoints()); j->Fill(0);
-        m->GetPointData()->AddArray(j); }, "JOINTS_0 must be an integer array" },
-    { "integer weights", [](vtkPolyData* m, vtkPolyData*) {
-        vtkNew<vtkIntArray> w; w->SetName("WEIGHTS_0"); w->SetNumberOfComponents(4);
-        w->SetNumberOfTuples(m->GetNumberOfPoints()); w->Fill(1);
-        m->GetPointData()->AddArray(w); }, "WEIGHTS_0 must be a float or double array" },
-    { "short weights array", [](vtkPolyData* m, vtkPolyData*) {
-        vtkNew<vtkFloatArray> w; w->SetName("WEIGHTS_0"); w->SetNumberOfComponents(4);
-        w->SetNumberOfTuples(3); w->Fill(0.25);
-        m->GetPointData()->AddArray(w); }, "must have one tuple per point" },
-    { "joint index out of range", [](vtkPolyData* m, vtkPolyData*) {
+    { "mismatched components",
+      [](vtkPolyData* m, vtkPolyData*)
+      {
+        vtkNew<vtkFloatArray> w;
+        w->SetName("WEIGHTS_0");
+        w->SetNumberOfComponents(3);
+        w->SetNumberOfTuples(m->GetNumberOfPoints());
+        w->Fill(0.3);
+        m->GetPointData()->AddArray(w);
+      },
+      "JOINTS_0 has 4 components but WEIGHTS_0 has 3" },
+    { "float joints",
+      [](vtkPolyData* m, vtkPolyData*)
+      {
+        vtkNew<vtkFloatArray> j;
+        j->SetName("JOINTS_0");
+        j->SetNumberOfComponents(4);
+        j->SetNumberOfTuples(m->GetNumberOfPoints());
+        j->Fill(0);
+        m->GetPointData()->AddArray(j);
+      },
+      "JOINTS_0 must be an integer array" },
+    { "integer weights",
+      [](vtkPolyData* m, vtkPolyData*)
+      {
+        vtkNew<vtkIntArray> w;
+        w->SetName("WEIGHTS_0");
+        w->SetNumberOfComponents(4);
+        w->SetNumberOfTuples(m->GetNumberOfPoints());
+        w->Fill(1);
+        m->GetPointData()->AddArray(w);
+      },
+      "WEIGHTS_0 must be a float or double array" },
+    { "short weights array",
+      [](vtkPolyData* m, vtkPolyData*)
+      {
+        vtkNew<vtkFloatArray> w;
+        w->SetName("WEIGHTS_0");
+        w->SetNumberOfComponents(4);
+        w->SetNumberOfTuples(3);
+        w->Fill(0.25);
+        m->GetPointData()->AddArray(w);
+      },
+      "must have one tuple per point" },
+    { "joint index out of range",
+      [](vtkPolyData* m, vtkPolyData*)
+      {
         m->GetPointData()->GetArray("JOINTS_0")->SetComponent(17, 2, 6);
-        m->GetPointData()->GetArray("WEIGHTS_0")->SetComponent(17, 2, 0.5); },
+        m->GetPointData()->GetArray("WEIGHTS_0")->SetComponent(17, 2, 0.5);
+      },
       "vertex 17 references joint index 6" },
-    { "negative weight", [](vtkPolyData* m, vtkPolyData*) {
-        m->GetPointData()->GetArray("WEIGHTS_1")->SetComponent(9, 1, -0.25); }, "vertex 9 has weight -0.25" },
-    { "NaN weight", [](vtkPolyData* m, vtkPolyData*) {
-        m->GetPointData()->GetArray("WEIGHTS_0")->SetComponent(4, 0, std::nan("")); }, "vertex 4 has weight nan" },
-    { "infinite weight", [](vtkPolyData* m, vtkPolyData*) {
-        m->GetPointData()->GetArray("WEIGHTS_0")->SetComponent(4, 0, INFINITY); }, "vertex 4 has weight inf" },
-    { "gap in the sets", [](vtkPolyData* m, vtkPolyData*) {
+    { "negative weight",
+      [](vtkPolyData* m, vtkPolyData*)
+      { m->GetPointData()->GetArray("WEIGHTS_1")->SetComponent(9, 1, -0.25); },
+      "vertex 9 has weight -0.25" },
+    { "NaN weight",
+      [](vtkPolyData* m, vtkPolyData*)
+      { m->GetPointData()->GetArray("WEIGHTS_0")->SetComponent(4, 0, std::nan("")); },
+      "vertex 4 has weight nan" },
+    { "infinite weight",
+      [](vtkPolyData* m, vtkPolyData*)
+      { m->GetPointData()->GetArray("WEIGHTS_0")->SetComponent(4, 0, INFINITY); },
+      "vertex 4 has weight inf" },
+    { "gap in the sets",
+      [](vtkPolyData* m, vtkPolyData*)
+      {
         vtkDataArray* j = m->GetPointData()->GetArray("JOINTS_1");
         vtkDataArray* w = m->GetPointData()->GetArray("WEIGHTS_1");
-        j->SetName("JOINTS_2"); w->SetName("WEIGHTS_2"); }, "numbered from 0 without gaps" },
-    { "cycle in the skeleton", [](vtkPolyData*, vtkPolyData* s) {
+        j->SetName("JOINTS_2");
+        w->SetName("WEIGHTS_2");
+      },
+      "numbered from 0 without gaps" },
+    { "cycle in the skeleton",
+      [](vtkPolyData*, vtkPolyData* s)
+      {
         vtkDataArray* p = s->GetPointData()->GetArray("JointParent");
         const int root = static_cast<int>(p->GetComponent(0, 0)) < 0 ? 0 : -1;
         (void)root;
-        for (vtkIdType j = 0; j < p->GetNumberOfTuples(); ++j) { if (p->GetComponent(j, 0) < 0) { p->SetComponent(j, 0, (j + 1) % p->GetNumberOfTuples()); } } },
+        for (vtkIdType j = 0; j < p->GetNumberOfTuples(); ++j)
+        {
+          if (p->GetComponent(j, 0) < 0)
+          {
+            p->SetComponent(j, 0, (j + 1) % p->GetNumberOfTuples());
+          }
+        }
+      },
       "invalid skeleton" },
-    { "NaN pose", [](vtkPolyData*, vtkPolyData* s) {
-        s->GetPointData()->GetArray("PoseLocal")->SetComponent(2, 5, std::nan("")); }, "PoseLocal of joint 2" },
-    { "skeleton without joints", [](vtkPolyData*, vtkPolyData* s) { s->Initialize(); }, "no joints" },
-    { "all-zero weights (warning, rest position)", [](vtkPolyData* m, vtkPolyData*) {
-        for (const char* n : { "WEIGHTS_0", "WEIGHTS_1" }) {
-          for (int k = 0; k < 4; ++k) { m->GetPointData()->GetArray(n)->SetComponent(3, k, 0); } } },
+    { "NaN pose",
+      [](vtkPolyData*, vtkPolyData* s)
+      { s->GetPointData()->GetArray("PoseLocal")->SetComponent(2, 5, std::nan("")); },
+      "PoseLocal of joint 2" },
+    { "skeleton without joints",
+      [](vtkPolyData*, vtkPolyData* s) { s->Initialize(); },
+      "no joints" },
+    { "all-zero weights (warning, rest position)",
+      [](vtkPolyData* m, vtkPolyData*)
+      {
+        for (const char* n : { "WEIGHTS_0", "WEIGHTS_1" })
+        {
+          for (int k = 0; k < 4; ++k)
+          {
+            m->GetPointData()->GetArray(n)->SetComponent(3, k, 0);
+          }
+        }
+      },
       nullptr },
   };
 
@@ -114,7 +190,8 @@ int TestSkinningBadInput(int, char*[])
       }
       else
       {
-        pass = ok && errors->Errors.empty() && errors->Warnings.find("1 vertices have all-zero weights") != std::string::npos;
+        pass = ok && errors->Errors.empty() &&
+          errors->Warnings.find("1 vertices have all-zero weights") != std::string::npos;
         double p[3], q[3];
         mesh->GetPoint(3, p);
         skin->GetPolyDataOutput()->GetPoint(3, q);
@@ -130,7 +207,8 @@ int TestSkinningBadInput(int, char*[])
       }
       if (!pass)
       {
-        std::cerr << "case '" << c.Name << "' (" << skin->GetMethodAsString() << ") failed: ok=" << ok << " errors: " << errors->Errors
+        std::cerr << "case '" << c.Name << "' (" << skin->GetMethodAsString()
+                  << ") failed: ok=" << ok << " errors: " << errors->Errors
                   << " warnings: " << errors->Warnings << "\n";
         ++failures;
       }
@@ -160,7 +238,8 @@ int TestSkinningBadInput(int, char*[])
     vtkNew<vtkPolyData> empty;
     skin->SetInputData(empty);
     skin->SetSkeletonData(MakeSkeleton(f));
-    if (!skin->Update(0, nullptr) || !errors->Errors.empty() || skin->GetPolyDataOutput()->GetNumberOfPoints() != 0)
+    if (!skin->Update(0, nullptr) || !errors->Errors.empty() ||
+      skin->GetPolyDataOutput()->GetNumberOfPoints() != 0)
     {
       std::cerr << "empty mesh: " << errors->Errors << "\n";
       ++failures;

@@ -59,7 +59,14 @@ vtkSmartPointer<vtkPolyData> ArmMesh()
 }
 
 // Reference skinning of a 2D point by the arm with elbow angle a and wrist angle b (z axis).
-void ArmReference(double x, double y, double wu, double wf, double wh, double a, double b, double out[2])
+void ArmReference(double x,
+  double y,
+  double wu,
+  double wf,
+  double wh,
+  double a,
+  double b,
+  double out[2])
 {
   // Forearm: rotation a about (4,0). Hand: forearm motion, then rotation b about the wrist,
   // which sits at (4 + 3 cos a, 3 sin a) after the elbow turns.
@@ -116,7 +123,8 @@ int TestSkinningFilter(int, char*[])
       double p[3], q[3], e[2];
       mesh->GetPoint(v, p);
       out->GetPoint(v, q);
-      ArmReference(p[0], p[1], w->GetComponent(v, 0), w->GetComponent(v, 1), w->GetComponent(v, 2), a, b, e);
+      ArmReference(
+        p[0], p[1], w->GetComponent(v, 0), w->GetComponent(v, 1), w->GetComponent(v, 2), a, b, e);
       ARMATURE_CHECK_NEAR(q[0], e[0], 1e-6); // float weights
       ARMATURE_CHECK_NEAR(q[1], e[1], 1e-6);
     }
@@ -175,9 +183,11 @@ int TestSkinningFilter(int, char*[])
     s->Update();
     auto* blocksOut = vtkMultiBlockDataSet::SafeDownCast(s->GetOutputDataObject(0));
     ARMATURE_CHECK(blocksOut && blocksOut->GetNumberOfBlocks() == 2);
-    ARMATURE_CHECK(MaxRelativeError(f, m, vtkPointSet::SafeDownCast(blocksOut->GetBlock(0))) < 1e-6);
+    ARMATURE_CHECK(
+      MaxRelativeError(f, m, vtkPointSet::SafeDownCast(blocksOut->GetBlock(0))) < 1e-6);
     ARMATURE_CHECK(vtkUnstructuredGrid::SafeDownCast(blocksOut->GetBlock(1)) != nullptr);
-    ARMATURE_CHECK(MaxRelativeError(f, m, vtkPointSet::SafeDownCast(blocksOut->GetBlock(1))) < 1e-6);
+    ARMATURE_CHECK(
+      MaxRelativeError(f, m, vtkPointSet::SafeDownCast(blocksOut->GetBlock(1))) < 1e-6);
   }
 
   // --- Weights that do not sum to one are normalised unless told otherwise.

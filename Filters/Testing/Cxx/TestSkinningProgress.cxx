@@ -140,8 +140,9 @@ int TestSkinningProgress(int, char*[])
   callback->SetClientData(&aborting);
   skin->Modified();
   skin->Update();
-  Check(Inner(aborting.Values) == 1, "the run stops at the first report after the abort (" +
-      std::to_string(Inner(aborting.Values)) + " reports)");
+  Check(Inner(aborting.Values) == 1,
+    "the run stops at the first report after the abort (" + std::to_string(Inner(aborting.Values)) +
+      " reports)");
   out = vtkPolyData::SafeDownCast(skin->GetOutput());
   Check(out && out->GetNumberOfPoints() == 0, "an aborted run leaves an empty output");
   skin->RemoveObserver(tag);

@@ -116,7 +116,11 @@ struct Comparison
     const double error = ImageError(gpu, cpu, &raw);
     std::printf("%s: GPU versus CPU image error %g (threshold %g; unthresholded %g; %.3f%% of "
                 "the pixels differ at all)\n",
-      what, error, RegressionThreshold, raw, 100.0 * ChangedPixels(gpu, cpu));
+      what,
+      error,
+      RegressionThreshold,
+      raw,
+      100.0 * ChangedPixels(gpu, cpu));
     return error;
   }
 };
@@ -129,8 +133,8 @@ struct ErrorCounter
   ErrorCounter()
   {
     this->Callback->SetClientData(this);
-    this->Callback->SetCallback(
-      [](vtkObject*, unsigned long, void* data, void*) { ++static_cast<ErrorCounter*>(data)->Errors; });
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* data, void*)
+      { ++static_cast<ErrorCounter*>(data)->Errors; });
   }
   void Watch(vtkObject* o) { o->AddObserver(vtkCommand::ErrorEvent, this->Callback); }
 };

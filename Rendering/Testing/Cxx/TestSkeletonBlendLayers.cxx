@@ -105,8 +105,9 @@ int TestSkeletonBlendLayers(int argc, char* argv[])
     std::cerr << "the blend lost joints\n";
     return EXIT_FAILURE;
   }
-  const std::string arm[] = { "LeftArm", "LeftForeArm", "LeftHand", "LeftFingerBase",
-    "LeftHandIndex1", "LThumb" };
+  const std::string arm[] = {
+    "LeftArm", "LeftForeArm", "LeftHand", "LeftFingerBase", "LeftHandIndex1", "LThumb"
+  };
   double handMoved = 0.0;
   for (vtkIdType j = 0; j < walk->GetNumberOfPoints(); ++j)
   {

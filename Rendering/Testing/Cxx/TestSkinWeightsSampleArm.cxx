@@ -1,11 +1,10 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Regression image: the sample arm skin with weights computed from its skeleton
-// (vtkSkinWeights, bone heat) instead of the sample arm's weight table. Left: the bind pose painted with
-// the forearm's computed weight. Middle and right: the arm at its clip's strongest bend
-// (elbow 110, wrist 50 degrees) skinned with those weights, linear blending and dual
-// quaternions, skin semi-transparent over the skeleton. Also asserts that the computed weights
-// sum to one everywhere.
+// (vtkSkinWeights, bone heat) instead of the sample arm's weight table. Left: the bind pose painted
+// with the forearm's computed weight. Middle and right: the arm at its clip's strongest bend (elbow
+// 110, wrist 50 degrees) skinned with those weights, linear blending and dual quaternions, skin
+// semi-transparent over the skeleton. Also asserts that the computed weights sum to one everywhere.
 #include "ArmatureRenderingTestScenes.h"
 
 #include "vtkSkeletonAnimationPlayer.h"

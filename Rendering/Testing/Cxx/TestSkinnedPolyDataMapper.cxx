@@ -50,8 +50,8 @@ int TestSkinnedPolyDataMapper(int argc, char* argv[])
       auto mapper = vtkSmartPointer<vtkSkinnedPolyDataMapper>::New();
       mapper->SetInputData(vtkPolyData::SafeDownCast(scene.Skinning->GetInputDataObject(0, 0)));
       mapper->SetSkeletonConnection(scene.Animation->GetOutputPort());
-      mapper->SetMethod(row == 1 ? vtkSkinnedPolyDataMapper::DUAL_QUATERNION
-                                 : vtkSkinnedPolyDataMapper::LINEAR);
+      mapper->SetMethod(
+        row == 1 ? vtkSkinnedPolyDataMapper::DUAL_QUATERNION : vtkSkinnedPolyDataMapper::LINEAR);
       mapper->ScalarVisibilityOff();
       errors.Watch(mapper);
       errors.Watch(scene.Skinning);
@@ -88,8 +88,10 @@ int TestSkinnedPolyDataMapper(int argc, char* argv[])
     if (mapper->GetPaletteStorageInUse() != vtkSkinnedPolyDataMapper::UNIFORMS ||
       mapper->GetNumberOfJoints() != 3)
     {
-      std::printf("FAIL: viewport %zu: storage %d, %lld joints (expected uniforms, 3)\n", k,
-        mapper->GetPaletteStorageInUse(), static_cast<long long>(mapper->GetNumberOfJoints()));
+      std::printf("FAIL: viewport %zu: storage %d, %lld joints (expected uniforms, 3)\n",
+        k,
+        mapper->GetPaletteStorageInUse(),
+        static_cast<long long>(mapper->GetNumberOfJoints()));
       ok = false;
     }
     double gpuBounds[6], cpuBounds[6];
@@ -98,8 +100,19 @@ int TestSkinnedPolyDataMapper(int argc, char* argv[])
     vtkPointSet::SafeDownCast(scenes[k]->Skinning->GetOutputDataObject(0))->GetBounds(cpuBounds);
     std::printf("viewport %zu: GPU bounds [%g %g] [%g %g] [%g %g], CPU mesh [%g %g] [%g %g] "
                 "[%g %g]\n",
-      k, gpuBounds[0], gpuBounds[1], gpuBounds[2], gpuBounds[3], gpuBounds[4], gpuBounds[5],
-      cpuBounds[0], cpuBounds[1], cpuBounds[2], cpuBounds[3], cpuBounds[4], cpuBounds[5]);
+      k,
+      gpuBounds[0],
+      gpuBounds[1],
+      gpuBounds[2],
+      gpuBounds[3],
+      gpuBounds[4],
+      gpuBounds[5],
+      cpuBounds[0],
+      cpuBounds[1],
+      cpuBounds[2],
+      cpuBounds[3],
+      cpuBounds[4],
+      cpuBounds[5]);
     if (!armature_test::Contains(gpuBounds, cpuBounds, 1e-4))
     {
       std::printf("FAIL: viewport %zu: the mapper's bounds miss part of the skinned mesh\n", k);
@@ -137,7 +150,8 @@ int TestSkinnedPolyDataMapper(int argc, char* argv[])
   {
     if (mappers[k]->GetNumberOfMeshUploads() != 1)
     {
-      std::printf("FAIL: viewport %zu: the mesh was uploaded %d times\n", k,
+      std::printf("FAIL: viewport %zu: the mesh was uploaded %d times\n",
+        k,
         mappers[k]->GetNumberOfMeshUploads());
       ok = false;
     }

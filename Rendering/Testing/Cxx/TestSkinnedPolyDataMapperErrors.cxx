@@ -46,15 +46,16 @@ struct Messages
   Messages()
   {
     this->OnError->SetClientData(this);
-    this->OnError->SetCallback([](vtkObject*, unsigned long, void* data, void* message) {
-      auto* self = static_cast<Messages*>(data);
-      ++self->ErrorCount;
-      self->Errors += static_cast<const char*>(message);
-    });
+    this->OnError->SetCallback(
+      [](vtkObject*, unsigned long, void* data, void* message)
+      {
+        auto* self = static_cast<Messages*>(data);
+        ++self->ErrorCount;
+        self->Errors += static_cast<const char*>(message);
+      });
     this->OnWarning->SetClientData(this);
-    this->OnWarning->SetCallback([](vtkObject*, unsigned long, void* data, void* message) {
-      static_cast<Messages*>(data)->Warnings += static_cast<const char*>(message);
-    });
+    this->OnWarning->SetCallback([](vtkObject*, unsigned long, void* data, void* message)
+      { static_cast<Messages*>(data)->Warnings += static_cast<const char*>(message); });
   }
 };
 
@@ -98,8 +99,10 @@ int TestSkinnedPolyDataMapperErrors(int, char*[])
 
   int failures = 0;
   // Runs one case on a fresh mapper: `setup` prepares it; `expected` must appear in the errors.
-  auto check = [&](const char* name, const std::function<void(vtkSkinnedPolyDataMapper*)>& setup,
-                 const char* expected) {
+  auto check = [&](const char* name,
+                 const std::function<void(vtkSkinnedPolyDataMapper*)>& setup,
+                 const char* expected)
+  {
     vtkNew<vtkSkinnedPolyDataMapper> mapper;
     Messages messages;
     mapper->AddObserver(vtkCommand::ErrorEvent, messages.OnError);
@@ -127,91 +130,117 @@ int TestSkinnedPolyDataMapperErrors(int, char*[])
       ++failures;
     }
   };
-  auto copy = [&](const std::function<void(vtkPolyData*)>& edit) {
+  auto copy = [&](const std::function<void(vtkPolyData*)>& edit)
+  {
     auto mesh = vtkSmartPointer<vtkPolyData>::New();
     mesh->DeepCopy(good);
     edit(mesh);
     return mesh;
   };
 
-  check("no skeleton",
+  check(
+    "no skeleton",
     [&](vtkSkinnedPolyDataMapper* m) { m->SetInputData(good); },
     "no skeleton: connect one to port 1");
-  check("no weights",
-    [&](vtkSkinnedPolyDataMapper* m) {
-      m->SetInputData(copy([](vtkPolyData* p) {
-        p->GetPointData()->RemoveArray("JOINTS_0");
-        p->GetPointData()->RemoveArray("WEIGHTS_0");
-      }));
+  check(
+    "no weights",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
+      m->SetInputData(copy(
+        [](vtkPolyData* p)
+        {
+          p->GetPointData()->RemoveArray("JOINTS_0");
+          p->GetPointData()->RemoveArray("WEIGHTS_0");
+        }));
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
     "the mesh has no JOINTS_0/WEIGHTS_0 point arrays");
-  check("weights without joints",
-    [&](vtkSkinnedPolyDataMapper* m) {
+  check(
+    "weights without joints",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
       m->SetInputData(copy([](vtkPolyData* p) { p->GetPointData()->RemoveArray("JOINTS_0"); }));
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
     "the mesh has WEIGHTS_0 but no JOINTS_0 point array");
-  check("joint out of range",
-    [&](vtkSkinnedPolyDataMapper* m) {
-      m->SetInputData(copy([](vtkPolyData* p) {
-        auto* j = vtkUnsignedShortArray::SafeDownCast(p->GetPointData()->GetArray("JOINTS_0"));
-        auto* w = vtkFloatArray::SafeDownCast(p->GetPointData()->GetArray("WEIGHTS_0"));
-        j->SetTypedComponent(5, 0, 8);
-        w->SetTypedComponent(5, 0, 0.5f);
-      }));
+  check(
+    "joint out of range",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
+      m->SetInputData(copy(
+        [](vtkPolyData* p)
+        {
+          auto* j = vtkUnsignedShortArray::SafeDownCast(p->GetPointData()->GetArray("JOINTS_0"));
+          auto* w = vtkFloatArray::SafeDownCast(p->GetPointData()->GetArray("WEIGHTS_0"));
+          j->SetTypedComponent(5, 0, 8);
+          w->SetTypedComponent(5, 0, 0.5f);
+        }));
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
     "vertex 5");
-  check("NaN weight",
-    [&](vtkSkinnedPolyDataMapper* m) {
-      m->SetInputData(copy([](vtkPolyData* p) {
-        auto* w = vtkFloatArray::SafeDownCast(p->GetPointData()->GetArray("WEIGHTS_0"));
-        w->SetTypedComponent(7, 1, std::numeric_limits<float>::quiet_NaN());
-      }));
+  check(
+    "NaN weight",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
+      m->SetInputData(copy(
+        [](vtkPolyData* p)
+        {
+          auto* w = vtkFloatArray::SafeDownCast(p->GetPointData()->GetArray("WEIGHTS_0"));
+          w->SetTypedComponent(7, 1, std::numeric_limits<float>::quiet_NaN());
+        }));
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
     "vertex 7");
-  check("three influence sets",
-    [&](vtkSkinnedPolyDataMapper* m) {
-      m->SetInputData(copy([](vtkPolyData* p) {
-        for (int s = 1; s < 3; ++s)
+  check(
+    "three influence sets",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
+      m->SetInputData(copy(
+        [](vtkPolyData* p)
         {
-          vtkNew<vtkUnsignedShortArray> j;
-          j->DeepCopy(p->GetPointData()->GetArray("JOINTS_0"));
-          j->SetName(("JOINTS_" + std::to_string(s)).c_str());
-          vtkNew<vtkFloatArray> w;
-          w->DeepCopy(p->GetPointData()->GetArray("WEIGHTS_0"));
-          w->SetName(("WEIGHTS_" + std::to_string(s)).c_str());
-          p->GetPointData()->AddArray(j);
-          p->GetPointData()->AddArray(w);
-        }
-      }));
+          for (int s = 1; s < 3; ++s)
+          {
+            vtkNew<vtkUnsignedShortArray> j;
+            j->DeepCopy(p->GetPointData()->GetArray("JOINTS_0"));
+            j->SetName(("JOINTS_" + std::to_string(s)).c_str());
+            vtkNew<vtkFloatArray> w;
+            w->DeepCopy(p->GetPointData()->GetArray("WEIGHTS_0"));
+            w->SetName(("WEIGHTS_" + std::to_string(s)).c_str());
+            p->GetPointData()->AddArray(j);
+            p->GetPointData()->AddArray(w);
+          }
+        }));
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
     "12 influences per vertex in 3 sets");
-  check("five components",
-    [&](vtkSkinnedPolyDataMapper* m) {
-      m->SetInputData(copy([](vtkPolyData* p) {
-        const vtkIdType n = p->GetNumberOfPoints();
-        vtkNew<vtkUnsignedCharArray> j;
-        j->SetName("JOINTS_0");
-        j->SetNumberOfComponents(5);
-        j->SetNumberOfTuples(n);
-        j->FillValue(0);
-        vtkNew<vtkFloatArray> w;
-        w->SetName("WEIGHTS_0");
-        w->SetNumberOfComponents(5);
-        w->SetNumberOfTuples(n);
-        w->FillValue(0.2f);
-        p->GetPointData()->AddArray(j);
-        p->GetPointData()->AddArray(w);
-      }));
+  check(
+    "five components",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
+      m->SetInputData(copy(
+        [](vtkPolyData* p)
+        {
+          const vtkIdType n = p->GetNumberOfPoints();
+          vtkNew<vtkUnsignedCharArray> j;
+          j->SetName("JOINTS_0");
+          j->SetNumberOfComponents(5);
+          j->SetNumberOfTuples(n);
+          j->FillValue(0);
+          vtkNew<vtkFloatArray> w;
+          w->SetName("WEIGHTS_0");
+          w->SetNumberOfComponents(5);
+          w->SetNumberOfTuples(n);
+          w->FillValue(0.2f);
+          p->GetPointData()->AddArray(j);
+          p->GetPointData()->AddArray(w);
+        }));
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
     "the GPU skins at most 8");
-  check("cyclic skeleton",
-    [&](vtkSkinnedPolyDataMapper* m) {
+  check(
+    "cyclic skeleton",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
       skeleton->Update();
       auto bad = vtkSmartPointer<vtkPolyData>::New();
       bad->DeepCopy(skeleton->GetOutput());
@@ -221,8 +250,10 @@ int TestSkinnedPolyDataMapperErrors(int, char*[])
       m->SetSkeletonData(bad);
     },
     "invalid skeleton");
-  check("palette too large for uniforms",
-    [&](vtkSkinnedPolyDataMapper* m) {
+  check(
+    "palette too large for uniforms",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
       armature::example::TentacleShape big = shape;
       big.Joints = 1200; // 1200 joints x 8 vectors: past any vertex uniform limit
       big.RingsPerJoint = 1;
@@ -244,20 +275,23 @@ int TestSkinnedPolyDataMapperErrors(int, char*[])
     Messages messages;
     mapper->AddObserver(vtkCommand::ErrorEvent, messages.OnError);
     mapper->AddObserver(vtkCommand::WarningEvent, messages.OnWarning);
-    mapper->SetInputData(copy([](vtkPolyData* p) {
-      auto* w = vtkFloatArray::SafeDownCast(p->GetPointData()->GetArray("WEIGHTS_0"));
-      for (int c = 0; c < 4; ++c)
+    mapper->SetInputData(copy(
+      [](vtkPolyData* p)
       {
-        w->SetTypedComponent(3, c, 0.0f);
-      }
-    }));
+        auto* w = vtkFloatArray::SafeDownCast(p->GetPointData()->GetArray("WEIGHTS_0"));
+        for (int c = 0; c < 4; ++c)
+        {
+          w->SetTypedComponent(3, c, 0.0f);
+        }
+      }));
     mapper->SetSkeletonConnection(skeleton->GetOutputPort());
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     renderer->AddActor(actor);
     const bool drew = DrewSomething(window);
     renderer->RemoveActor(actor);
-    std::printf("zero weights: %d errors, %s warning, %lld counted\n", messages.ErrorCount,
+    std::printf("zero weights: %d errors, %s warning, %lld counted\n",
+      messages.ErrorCount,
       messages.Warnings.find("all-zero weights") == std::string::npos ? "no" : "the",
       static_cast<long long>(mapper->GetNumberOfZeroWeightVertices()));
     if (messages.ErrorCount != 0 || !drew || mapper->GetNumberOfZeroWeightVertices() != 1 ||
@@ -289,8 +323,10 @@ int TestSkinnedPolyDataMapperErrors(int, char*[])
     const bool animated = player->UpdateTimeInformation();
     double range[2];
     player->GetTimeRange(range);
-    std::printf("player through the skeleton port: animated %d, range [%g, %g]\n", animated,
-      range[0], range[1]);
+    std::printf("player through the skeleton port: animated %d, range [%g, %g]\n",
+      animated,
+      range[0],
+      range[1]);
     if (!animated || range[0] != 0.0 || range[1] != 2.0)
     {
       std::printf("FAIL: the player did not find the clip through the skeleton port\n");

@@ -42,8 +42,13 @@ struct Character
   vtkNew<vtkActor> GPU;
   vtkNew<vtkRenderer> Renderer;
 
-  Character(int joints, int influences, bool dualQuaternion, double curlZ, double curlY,
-    int stretchEvery, double stretch)
+  Character(int joints,
+    int influences,
+    bool dualQuaternion,
+    double curlZ,
+    double curlY,
+    int stretchEvery,
+    double stretch)
   {
     this->Shape.Joints = joints;
     this->Shape.JointLength = 0.5;
@@ -52,12 +57,14 @@ struct Character
     this->Shape.Sides = 24;
     this->Shape.Influences = influences;
     this->Skeleton = armature::example::MakeTentacleSkeleton(this->Shape);
-    armature::example::PoseTentacle(this->Skeleton, this->Shape, curlZ, curlY, stretchEvery, stretch);
+    armature::example::PoseTentacle(
+      this->Skeleton, this->Shape, curlZ, curlY, stretchEvery, stretch);
     this->Rest = armature::example::MakeTentacleSkeleton(this->Shape);
     this->Mesh = armature::example::MakeTentacleMesh(this->Shape);
     this->Skinning->SetInputData(this->Mesh);
     this->Skinning->SetSkeletonConnection(this->Skeleton->GetOutputPort());
-    this->Skinning->SetMethod(dualQuaternion ? vtkSkinningFilter::DUAL_QUATERNION : vtkSkinningFilter::LINEAR);
+    this->Skinning->SetMethod(
+      dualQuaternion ? vtkSkinningFilter::DUAL_QUATERNION : vtkSkinningFilter::LINEAR);
     this->CPUMapper->SetInputConnection(this->Skinning->GetOutputPort());
     this->CPUMapper->ScalarVisibilityOff();
     this->GPUMapper->SetInputData(this->Mesh);
@@ -93,8 +100,19 @@ struct Character
     double gpu[6], cpu[6];
     this->GPUMapper->GetBounds(gpu);
     this->Skinning->GetPolyDataOutput()->GetBounds(cpu);
-    std::printf("%s: GPU bounds [%g %g] [%g %g] [%g %g], CPU mesh [%g %g] [%g %g] [%g %g]\n", what,
-      gpu[0], gpu[1], gpu[2], gpu[3], gpu[4], gpu[5], cpu[0], cpu[1], cpu[2], cpu[3], cpu[4],
+    std::printf("%s: GPU bounds [%g %g] [%g %g] [%g %g], CPU mesh [%g %g] [%g %g] [%g %g]\n",
+      what,
+      gpu[0],
+      gpu[1],
+      gpu[2],
+      gpu[3],
+      gpu[4],
+      gpu[5],
+      cpu[0],
+      cpu[1],
+      cpu[2],
+      cpu[3],
+      cpu[4],
       cpu[5]);
     if (!armature_test::Contains(gpu, cpu, 1e-4))
     {
@@ -125,8 +143,10 @@ int TestSkinnedPolyDataMapperManyJoints(int argc, char* argv[])
   right.Frame();
 
   armature_test::ErrorCounter errors;
-  for (vtkObject* o : { static_cast<vtkObject*>(left.GPUMapper), static_cast<vtkObject*>(right.GPUMapper),
-         static_cast<vtkObject*>(left.Skinning), static_cast<vtkObject*>(right.Skinning) })
+  for (vtkObject* o : { static_cast<vtkObject*>(left.GPUMapper),
+         static_cast<vtkObject*>(right.GPUMapper),
+         static_cast<vtkObject*>(left.Skinning),
+         static_cast<vtkObject*>(right.Skinning) })
   {
     errors.Watch(o);
   }
@@ -148,7 +168,8 @@ int TestSkinnedPolyDataMapperManyJoints(int argc, char* argv[])
   {
     std::printf("FAIL: storage %d and %d for %lld and %lld joints (expected uniforms for 200, "
                 "the texture buffer for 300)\n",
-      left.GPUMapper->GetPaletteStorageInUse(), right.GPUMapper->GetPaletteStorageInUse(),
+      left.GPUMapper->GetPaletteStorageInUse(),
+      right.GPUMapper->GetPaletteStorageInUse(),
       static_cast<long long>(left.GPUMapper->GetNumberOfJoints()),
       static_cast<long long>(right.GPUMapper->GetNumberOfJoints()));
     ok = false;

@@ -80,7 +80,8 @@ int TestSkinnedPolyDataMapperOptions(int, char*[])
   comparison.CPU = { cpu };
   comparison.GPU = { gpu };
   bool ok = true;
-  auto same = [&](const char* what) {
+  auto same = [&](const char* what)
+  {
     if (!(comparison.Error(window, what) <= armature_test::RegressionThreshold))
     {
       std::printf("FAIL: %s: the GPU image differs from the CPU image\n", what);
@@ -98,8 +99,18 @@ int TestSkinnedPolyDataMapperOptions(int, char*[])
   skinning->GetPolyDataOutput()->GetBounds(cpuBounds);
   std::printf("not normalised: GPU bounds [%g %g] [%g %g] [%g %g], CPU mesh [%g %g] [%g %g] "
               "[%g %g]\n",
-    gpuBounds[0], gpuBounds[1], gpuBounds[2], gpuBounds[3], gpuBounds[4], gpuBounds[5],
-    cpuBounds[0], cpuBounds[1], cpuBounds[2], cpuBounds[3], cpuBounds[4], cpuBounds[5]);
+    gpuBounds[0],
+    gpuBounds[1],
+    gpuBounds[2],
+    gpuBounds[3],
+    gpuBounds[4],
+    gpuBounds[5],
+    cpuBounds[0],
+    cpuBounds[1],
+    cpuBounds[2],
+    cpuBounds[3],
+    cpuBounds[4],
+    cpuBounds[5]);
   if (!armature_test::Contains(gpuBounds, cpuBounds, 1e-4))
   {
     std::printf("FAIL: the bounds miss part of the un-normalised mesh\n");
@@ -146,9 +157,19 @@ int TestSkinnedPolyDataMapperOptions(int, char*[])
     skinning->GetPolyDataOutput()->GetBounds(cpuBounds);
     std::printf("dual quaternions, %s: GPU bounds [%g %g] [%g %g] [%g %g], CPU mesh [%g %g] "
                 "[%g %g] [%g %g]\n",
-      stretched ? "stretched" : "rigid", gpuBounds[0], gpuBounds[1], gpuBounds[2], gpuBounds[3],
-      gpuBounds[4], gpuBounds[5], cpuBounds[0], cpuBounds[1], cpuBounds[2], cpuBounds[3],
-      cpuBounds[4], cpuBounds[5]);
+      stretched ? "stretched" : "rigid",
+      gpuBounds[0],
+      gpuBounds[1],
+      gpuBounds[2],
+      gpuBounds[3],
+      gpuBounds[4],
+      gpuBounds[5],
+      cpuBounds[0],
+      cpuBounds[1],
+      cpuBounds[2],
+      cpuBounds[3],
+      cpuBounds[4],
+      cpuBounds[5]);
     if (!armature_test::Contains(gpuBounds, cpuBounds, 1e-4))
     {
       std::printf("FAIL: the dual-quaternion bounds miss part of the mesh\n");

@@ -9,7 +9,6 @@
 // baseline of the GPU image.
 #include "ArmatureGPUSkinningTest.h"
 
-
 #include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonAnimationPlayer.h"
 #include "vtkSkinnedPolyDataMapper.h"
@@ -136,8 +135,20 @@ int TestSkinnedPolyDataMapperRiggedFigure(int argc, char* argv[])
     vtkCompositeDataSet::SafeDownCast(skinnings[k]->GetOutputDataObject(0))->GetBounds(cpu);
     std::printf("viewport %zu: GPU bounds [%g %g] [%g %g] [%g %g], CPU mesh [%g %g] [%g %g] "
                 "[%g %g], %lld joints\n",
-      k, gpu[0], gpu[1], gpu[2], gpu[3], gpu[4], gpu[5], cpu[0], cpu[1], cpu[2], cpu[3], cpu[4],
-      cpu[5], static_cast<long long>(mappers[k]->GetNumberOfJoints()));
+      k,
+      gpu[0],
+      gpu[1],
+      gpu[2],
+      gpu[3],
+      gpu[4],
+      gpu[5],
+      cpu[0],
+      cpu[1],
+      cpu[2],
+      cpu[3],
+      cpu[4],
+      cpu[5],
+      static_cast<long long>(mappers[k]->GetNumberOfJoints()));
     if (!armature_test::Contains(gpu, cpu, 1e-4))
     {
       std::printf("FAIL: viewport %zu: the mapper's bounds miss part of the skinned mesh\n", k);
