@@ -74,5 +74,21 @@ void PublishTimeUnion(const std::vector<vtkInformation*>& inputs,
   out->Set(SDDP::TIME_RANGE(), range, 2);
 }
 
+void RequestWholeAtTime(vtkInformation* output, vtkInformation* input)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (output->Has(SDDP::UPDATE_TIME_STEP()))
+  {
+    input->Set(SDDP::UPDATE_TIME_STEP(), output->Get(SDDP::UPDATE_TIME_STEP()));
+  }
+  else
+  {
+    input->Remove(SDDP::UPDATE_TIME_STEP());
+  }
+  input->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+  input->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+  input->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
 } // namespace vtk
 } // namespace armature

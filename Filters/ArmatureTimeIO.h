@@ -22,6 +22,11 @@ void PublishTimeUnion(const std::vector<vtkInformation*>& inputs,
   const std::vector<double>& extraSteps,
   vtkInformation* out);
 
+/// Asks `input` for the whole data (piece 0 of 1, no ghost levels) at the time requested of
+/// `output` (its UPDATE_TIME_STEP, or none): what a filter whose inputs are skeletons or
+/// targets, needed whole by every piece, requests of each of them.
+void RequestWholeAtTime(vtkInformation* output, vtkInformation* input);
+
 } // namespace vtk
 } // namespace armature
 

@@ -69,7 +69,6 @@ int vtkInverseKinematicsBase::RequestUpdateExtent(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  using SDDP = vtkStreamingDemandDrivenPipeline;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   for (int port = 0; port < 2; ++port)
   {
@@ -79,18 +78,7 @@ int vtkInverseKinematicsBase::RequestUpdateExtent(vtkInformation*,
       continue;
     }
     // The same time on both ports: the pose and the target of one time step.
-    if (outInfo->Has(SDDP::UPDATE_TIME_STEP()))
-    {
-      in->Set(SDDP::UPDATE_TIME_STEP(), outInfo->Get(SDDP::UPDATE_TIME_STEP()));
-    }
-    else
-    {
-      in->Remove(SDDP::UPDATE_TIME_STEP());
-    }
-    // Every piece needs the whole skeleton and the whole target.
-    in->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
-    in->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
-    in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    armature::vtk::RequestWholeAtTime(outInfo, in);
   }
   return 1;
 }

@@ -305,23 +305,12 @@ int vtkSkeletonBlend::RequestUpdateExtent(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  using SDDP = vtkStreamingDemandDrivenPipeline;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
   {
     vtkInformation* in = inputVector[0]->GetInformationObject(i);
     // Every layer at the output's time: a time filter in front of one shifts that layer alone.
-    if (outInfo->Has(SDDP::UPDATE_TIME_STEP()))
-    {
-      in->Set(SDDP::UPDATE_TIME_STEP(), outInfo->Get(SDDP::UPDATE_TIME_STEP()));
-    }
-    else
-    {
-      in->Remove(SDDP::UPDATE_TIME_STEP());
-    }
-    in->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
-    in->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
-    in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    armature::vtk::RequestWholeAtTime(outInfo, in);
   }
   return 1;
 }

@@ -3,6 +3,7 @@
 #include "vtkSkeletonRetarget.h"
 
 #include "ArmatureSkeletonIO.h"
+#include "ArmatureTimeIO.h"
 #include "Retarget.h"
 
 #include "vtkDataObject.h"
@@ -163,7 +164,6 @@ int vtkSkeletonRetarget::RequestUpdateExtent(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  using SDDP = vtkStreamingDemandDrivenPipeline;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   for (int port = 0; port < 2; ++port)
   {
@@ -172,18 +172,7 @@ int vtkSkeletonRetarget::RequestUpdateExtent(vtkInformation*,
     {
       continue;
     }
-    if (outInfo->Has(SDDP::UPDATE_TIME_STEP()))
-    {
-      in->Set(SDDP::UPDATE_TIME_STEP(), outInfo->Get(SDDP::UPDATE_TIME_STEP()));
-    }
-    else
-    {
-      in->Remove(SDDP::UPDATE_TIME_STEP());
-    }
-    // Skeletons are always requested whole.
-    in->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
-    in->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
-    in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    armature::vtk::RequestWholeAtTime(outInfo, in);
   }
   return 1;
 }

@@ -42,11 +42,15 @@ target_link_libraries(vtkArmatureFiltersCxxTests PRIVATE glm::glm)
 # more than 4 influences) on each skinning kernel forced in turn: the SIMD kernels are chosen at run time,
 # so without these a CPU's default would be the only path tested here. A kernel this CPU lacks
 # falls back as Auto does (the core tests check that it is reported).
+# Each kernel's runs write their scratch files in a folder of their own: the same test under
+# another kernel may run at the same time (ctest -j) and would read a file half written.
 foreach(kernel reference avx2 avx512)
+  set(_armature_kernel_temp "${CMAKE_BINARY_DIR}/Testing/Temporary/kernel-${kernel}")
+  file(MAKE_DIRECTORY "${_armature_kernel_temp}")
   foreach(test TestSkinningFilter TestSkinningDualQuaternion TestGLTFCharacterReader
     TestGLTFMoreInfluences)
     add_test(NAME Armature::FiltersCxx-${test}-${kernel}
-      COMMAND vtkArmatureFiltersCxxTests ${test} -T "${CMAKE_BINARY_DIR}/Testing/Temporary"
+      COMMAND vtkArmatureFiltersCxxTests ${test} -T "${_armature_kernel_temp}"
       WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
     set_tests_properties(Armature::FiltersCxx-${test}-${kernel} PROPERTIES
       ENVIRONMENT "ARMATURE_SKINNING_KERNEL=${kernel}"
