@@ -313,6 +313,18 @@ armature::IKSkeleton vtkInverseKinematicsBase::vtkProblem::View()
   return v;
 }
 
+bool vtkInverseKinematicsBase::vtkProblem::Pole(const GoalSpec& spec, armature::IKGoal& goal)
+{
+  goal.UsePole = spec.UsePole;
+  goal.Pole = armature::Vec3(spec.Pole[0], spec.Pole[1], spec.Pole[2]);
+  if (spec.UsePole && !armature::ik_detail::IsFinite(goal.Pole))
+  {
+    this->Error = "the pole is not finite";
+    return false;
+  }
+  return true;
+}
+
 bool vtkInverseKinematicsBase::vtkProblem::ResolveGoals(const std::vector<GoalSpec>& specs)
 {
   std::vector<armature::IKGoal>& goals = this->Goals;
@@ -334,7 +346,8 @@ bool vtkInverseKinematicsBase::vtkProblem::ResolveGoals(const std::vector<GoalSp
       goal.Root = this->ChainRoot(goal.Effector, spec.Root.c_str(), spec.ChainLength);
     }
     if (goal.Effector < 0 || goal.Root < 0 ||
-      !this->Target(spec.FromPort, spec.PointId, spec.Position, goal.Target))
+      !this->Target(spec.FromPort, spec.PointId, spec.Position, goal.Target) ||
+      !this->Pole(spec, goal))
     {
       if (specs.size() > 1)
       {

@@ -53,6 +53,8 @@ struct vtkInverseKinematicsBase::vtkProblem
     bool FromPort = false;
     vtkIdType PointId = 0;
     double Position[3] = { 0.0, 0.0, 0.0 };
+    bool UsePole = false;
+    double Pole[3] = { 0.0, 0.0, 0.0 }; // world space
   };
 
   armature::Skeleton Skeleton;              // finalized; the solve edits PoseLocal
@@ -85,6 +87,8 @@ struct vtkInverseKinematicsBase::vtkProblem
   /// finite).
   bool Target(bool fromPort, vtkIdType id, const double xyz[3], armature::Vec3& out);
 
+  /// A goal's pole (Error "the pole is not finite" when used and not finite).
+  bool Pole(const GoalSpec& spec, armature::IKGoal& goal);
   /// Resolves specs into Goals (and Effectors, GoalTargets); false with Error set.
   bool ResolveGoals(const std::vector<GoalSpec>& specs);
 

@@ -65,6 +65,30 @@ void vtkIterativeInverseKinematics::RemoveAllGoals()
   }
 }
 
+void vtkIterativeInverseKinematics::SetGoalPole(int goal, double x, double y, double z)
+{
+  if (goal < 0 || goal >= this->GetNumberOfGoals())
+  {
+    return;
+  }
+  vtkProblem::GoalSpec& g = this->GoalList->Added[static_cast<std::size_t>(goal)];
+  g.UsePole = true;
+  g.Pole[0] = x;
+  g.Pole[1] = y;
+  g.Pole[2] = z;
+  this->Modified();
+}
+
+void vtkIterativeInverseKinematics::RemoveGoalPole(int goal)
+{
+  if (goal >= 0 && goal < this->GetNumberOfGoals() &&
+    this->GoalList->Added[static_cast<std::size_t>(goal)].UsePole)
+  {
+    this->GoalList->Added[static_cast<std::size_t>(goal)].UsePole = false;
+    this->Modified();
+  }
+}
+
 int vtkIterativeInverseKinematics::GetNumberOfGoals() const
 {
   return static_cast<int>(this->GoalList->Added.size());
@@ -85,6 +109,10 @@ bool vtkIterativeInverseKinematics::PrepareGoals(vtkProblem& problem)
     g.Position[0] = this->Target[0];
     g.Position[1] = this->Target[1];
     g.Position[2] = this->Target[2];
+    g.UsePole = this->UsePole;
+    g.Pole[0] = this->Pole[0];
+    g.Pole[1] = this->Pole[1];
+    g.Pole[2] = this->Pole[2];
     specs.push_back(g);
   }
   specs.insert(specs.end(), this->GoalList->Added.begin(), this->GoalList->Added.end());
@@ -100,6 +128,9 @@ void vtkIterativeInverseKinematics::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Effector: " << (this->Effector ? this->Effector : "(none)") << "\n";
   os << indent << "Root: " << (this->Root ? this->Root : "(none)") << "\n";
   os << indent << "ChainLength: " << this->ChainLength << "\n";
+  os << indent << "UsePole: " << (this->UsePole ? "On" : "Off") << "\n";
+  os << indent << "Pole: (" << this->Pole[0] << ", " << this->Pole[1] << ", " << this->Pole[2]
+     << ")\n";
   os << indent << "Goals added: " << this->GoalList->Added.size() << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "MaximumStepAngle: " << this->MaximumStepAngle << "\n";

@@ -10,6 +10,14 @@
  * goals added with AddGoal / AddGoalAtTargetPoint (e.g. both hands), in that order: it is
  * the order of the output's IKDistance and IKReached values.
  *
+ * Pole targets: with UsePole, the single goal's chain bends toward Pole (a world-space point,
+ * a knee or elbow marker) after the solve: its root twists about the line from the root to
+ * the effector, so the effector stays where the solve put it, until the mean offset of the
+ * chain's joints from that line points at the pole (Filters/Core/IKChainSolver.h). An added
+ * goal gets one with SetGoalPole. A pole on that line, a straight chain or a one-joint chain
+ * leave the pose as solved; a limited root twists only as far as its limit allows; a chain
+ * whose root has another goal's effector below it is not twisted.
+ *
  * Each iteration moves every goal's chain once; the solve stops when every effector is
  * within Tolerance of its target or MaximumIterations is spent. MaximumStepAngle damps each
  * joint's turn per iteration.
@@ -60,6 +68,18 @@ public:
 
   ///@{
   /**
+   * Pole point (world space) the single goal's chain bends toward, used when UsePole is on
+   * (default off).
+   */
+  vtkSetVector3Macro(Pole, double);
+  vtkGetVector3Macro(Pole, double);
+  vtkSetMacro(UsePole, bool);
+  vtkGetMacro(UsePole, bool);
+  vtkBooleanMacro(UsePole, bool);
+  ///@}
+
+  ///@{
+  /**
    * Add a goal: the joint named `effector` to the fixed world position (x, y, z), or to point
    * `pointId` of port 1. `root` names the chain root (nullptr or "": up to the skeleton's
    * root). Returns the goal's index among the added goals.
@@ -67,6 +87,12 @@ public:
   int AddGoal(const char* effector, const char* root, double x, double y, double z);
   int AddGoalAtTargetPoint(const char* effector, const char* root, vtkIdType pointId);
   void RemoveAllGoals();
+  /**
+   * The pole point (world space) of added goal `goal` (an index AddGoal* returned); ignored
+   * for an index out of range. RemoveGoalPole: that goal has no pole again.
+   */
+  void SetGoalPole(int goal, double x, double y, double z);
+  void RemoveGoalPole(int goal);
   int GetNumberOfGoals() const;
   ///@}
 
@@ -102,6 +128,8 @@ protected:
   int ChainLength = 0;
   int MaximumIterations = 50;
   double MaximumStepAngle = 0.0;
+  double Pole[3] = { 0.0, 0.0, 0.0 };
+  bool UsePole = false;
 
 private:
   vtkIterativeInverseKinematics(const vtkIterativeInverseKinematics&) = delete;

@@ -294,16 +294,6 @@ void CCDSolver::WriteBack(const Chain& c)
   }
 }
 
-namespace
-{
-double EffectorDistance(const IKSkeleton& s, const IKGoal& g)
-{
-  Mat4 parent;
-  ParentWorld(s, g.Effector, parent);
-  return glm::length(TransformPoint(parent, Vec3(s.PoseLocal[g.Effector][3])) - g.Target);
-}
-} // namespace
-
 bool CCDSolver::Run()
 {
   if (!this->Begin())
@@ -387,6 +377,7 @@ bool CCDSolver::Run()
     }
   }
 
+  this->ApplyPoles();
   // Honest result: fresh FK of what was written.
   double worst = 0.0;
   for (int gi = 0; gi < numGoals; ++gi)

@@ -20,6 +20,7 @@ add_library(ArmatureCore OBJECT
   GLTFSkeletonMapping.cxx
   JointLimits.cxx
   TwoBoneSolver.cxx
+  IKChainSolver.cxx
   CCDSolver.cxx
   FABRIKSolver.cxx
   BlendingJob.cxx

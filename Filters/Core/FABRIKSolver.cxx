@@ -692,7 +692,7 @@ bool FABRIKSolver::Run()
   }
 
   // Position is now FK of the final rotations (Rigidify, or Build when nothing moved).
-  const double distance = this->GoalDistance();
+  double distance = this->GoalDistance();
   const Span<Mat4> pose = this->Skeleton.PoseLocal;
   for (int i = 0; i < this->NodeCount; ++i)
   {
@@ -700,6 +700,16 @@ bool FABRIKSolver::Run()
     if (nd.Dirty)
     {
       pose[nd.Joint] = nd.Local;
+    }
+  }
+  if (AnyPole(this->Goals))
+  {
+    // The twists keep the effectors on their lines up to rounding: measure again.
+    this->ApplyPoles();
+    distance = 0.0;
+    for (const IKGoal& g : this->Goals)
+    {
+      distance = std::max(distance, EffectorDistance(this->Skeleton, g));
     }
   }
   this->Unbuild();

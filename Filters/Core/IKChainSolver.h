@@ -10,6 +10,16 @@
 //   std::vector<Node> Nodes; int NodeCount; std::vector<int> JointNode;
 //                          the chain joints' nodes (Node::Joint, its joint) and the map from
 //                          joint to node (-1: on no chain), which Unbuild() resets.
+// Pole targets (IKGoal::UsePole): after the iterations, ApplyPoles() twists each such goal's
+// chain root about the line from the root's origin to the effector (so the effector, on that
+// line, stays where the solve put it) until the chain's bend, the mean offset from that line
+// of the chain joints below the root, points toward the pole (ik_detail::PoleTwist, the
+// two-bone solver's plane math). Worked in the root's parent frame, so exact for similarity
+// frames above the chain. No twist when the chain has one joint, lies straight along the
+// line, or the pole is on the line; none either when another goal's effector hangs below the
+// root (the twist would move it). A limited root turns only as far toward the pole as its
+// limit allows.
+//
 // Validate() runs the solver's own Build on a scratch solver, so it reports exactly what Run
 // refuses, and Run's results never depend on whether Validate was called.
 #ifndef IKChainSolver_h
@@ -21,6 +31,18 @@
 
 namespace armature
 {
+namespace ik_detail
+{
+/// The pole twists of IKChainSolver::ApplyPoles on skeleton.PoseLocal (inputs that
+/// CheckGoals accepted; a chain root whose matrices do not decompose is left alone).
+void ApplyPoles(const IKSkeleton& skeleton,
+  Span<const IKGoal> goals,
+  Span<const JointLimit> limits);
+/// Whether some goal has a pole.
+bool AnyPole(Span<const IKGoal> goals);
+/// The distance from goal g's effector (forward kinematics of PoseLocal) to its target.
+double EffectorDistance(const IKSkeleton& skeleton, const IKGoal& g);
+} // namespace ik_detail
 
 template <typename Solver>
 class IKChainSolver
@@ -56,6 +78,9 @@ protected:
   /// The start of Run(): the input checks, then the workspace sized and set up. False when
   /// Run must refuse (nothing written).
   bool Begin() { return this->CheckInputs().empty() && !this->SetUp(); }
+
+  /// The pole twists (see the top of this file), on PoseLocal; the end of Run().
+  void ApplyPoles() { ik_detail::ApplyPoles(this->Skeleton, this->Goals, this->Limits); }
 
   /// Forgets the nodes of the last setup (O(nodes), not O(joints)).
   void Unbuild()

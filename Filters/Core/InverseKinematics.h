@@ -46,6 +46,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -59,6 +60,12 @@ struct IKGoal
   int Effector = -1;       // joint to move onto Target
   int Root = -1;           // topmost joint the solve may rotate, a proper ancestor of Effector
   Vec3 Target = Vec3(0.0); // world space
+  /// Pole target (CCD, FABRIK): after the solve, the chain root twists about the line from
+  /// its origin to the effector so that the chain's bend (the mean offset of the joints
+  /// below the root from that line) points toward Pole, a world-space point (a knee or elbow
+  /// marker), as the two-bone solver's pole does. See IKChainSolver.h.
+  bool UsePole = false;
+  Vec3 Pole = Vec3(0.0);
 };
 
 struct IKSettings
@@ -125,6 +132,22 @@ inline Mat4 AffineMultiply(const Mat4& a, const Mat4& b)
   r[2] = glm::dvec4(a0 * b[2].x + a1 * b[2].y + a2 * b[2].z, 0.0);
   r[3] = glm::dvec4(a0 * b[3].x + a1 * b[3].y + a2 * b[3].z + a3, 1.0);
   return r;
+}
+
+/// The twist about the unit axis d that takes the part of `bend` perpendicular to d into
+/// the half plane of d and `pole` (both offsets from a point on the axis): the plane math of
+/// every pole target (two-bone, CCD, FABRIK). Identity when either part is no longer than
+/// eps (a length below which the problem's offsets count as zero) or, for the pole, than
+/// 1e-12 |pole|: a straight chain, or a pole on the line, has no plane to turn to.
+inline Quat PoleTwist(const Vec3& d, const Vec3& bend, const Vec3& pole, double eps)
+{
+  const Vec3 bp = bend - glm::dot(bend, d) * d;
+  const Vec3 pp = pole - glm::dot(pole, d) * d;
+  if (!(glm::length(bp) > eps) || !(glm::length(pp) > std::max(eps, 1e-12 * glm::length(pole))))
+  {
+    return Quat(1.0, 0.0, 0.0, 0.0);
+  }
+  return HingeRotation(d, bp, pp);
 }
 
 inline std::string CheckSkeleton(const IKSkeleton& s, bool needRest)
@@ -246,6 +269,10 @@ inline std::string CheckGoals(const IKSkeleton& skeleton,
     if (!IsFinite(g.Target))
     {
       return "goal target is not finite";
+    }
+    if (g.UsePole && !IsFinite(g.Pole))
+    {
+      return "goal pole is not finite";
     }
     if (limits.empty())
     {

@@ -150,15 +150,7 @@ Vec3 SolveTwoBone(TwoBoneProblem& p)
   // 3. Twist about the upper-target axis to put the middle joint on the pole's side.
   if (p.Pole && lg > eps)
   {
-    const Vec3 d = toTarget / lg;
-    const Vec3 ab = b - a;
-    const Vec3 ap = *p.Pole - a;
-    const Vec3 bp = ab - glm::dot(ab, d) * d;
-    const Vec3 pp = ap - glm::dot(ap, d) * d;
-    if (glm::length(bp) > eps && glm::length(pp) > 1e-12 * glm::length(ap))
-    {
-      p.Upper.R = glm::normalize(HingeRotation(d, bp, pp) * p.Upper.R);
-    }
+    p.Upper.R = glm::normalize(PoleTwist(toTarget / lg, b - a, *p.Pole - a, eps) * p.Upper.R);
   }
   if (p.UpperLimit)
   {

@@ -576,6 +576,14 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Joints the chain rotates when Root is empty (0: up to the root).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="UsePole" command="SetUsePole" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Pole" command="SetPole" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>World point the single goal's chain bends toward (with UsePole).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="Goals" command="AddGoal" clean_command="RemoveAllGoals"
                             repeat_command="1" number_of_elements_per_command="5"
                             element_types="2 2 1 1 1" number_of_elements="0">
@@ -661,6 +669,14 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Joints the chain rotates when Root is empty (0: up to the root).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="UsePole" command="SetUsePole" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Pole" command="SetPole" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>World point the single goal's chain bends toward (with UsePole).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="Goals" command="AddGoal" clean_command="RemoveAllGoals"
                             repeat_command="1" number_of_elements_per_command="5"
                             element_types="2 2 1 1 1" number_of_elements="0">

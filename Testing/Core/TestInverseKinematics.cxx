@@ -1225,3 +1225,210 @@ TEST(IKReuse, OneSolverManySkeletons)
     }
   }
 }
+
+namespace
+{
+// Pole targets: the chain hangs below a scaled, rotated joint 0 (so the pole is worked in a
+// frame that is not the world's); the chain root is joint 1, the effector joint bones + 1.
+Rig PoleChain(int bones, std::mt19937& rng)
+{
+  Rig rig = RandomChain(bones + 1, rng);
+  rig.Pose[0] = rig.Pose[0] * glm::scale(Mat4(1.0), Vec3(1.7));
+  rig.Rest[0] = rig.Pose[0];
+  return rig;
+}
+
+// The chain's bend measured from world positions: the mean offset of the joints strictly
+// between the root and the effector from the root-effector line, and the pole's offset.
+void BendAndPole(const Rig& rig,
+  int root,
+  int effector,
+  const Vec3& pole,
+  Vec3& bend,
+  Vec3& polePerp)
+{
+  const std::vector<Mat4> w = WorldOf(rig);
+  const Vec3 a(w[root][3]);
+  const Vec3 d = glm::normalize(Vec3(w[effector][3]) - a);
+  bend = Vec3(0.0);
+  for (int j = rig.Parents[effector]; j != root; j = rig.Parents[j])
+  {
+    const Vec3 o = Vec3(w[j][3]) - a;
+    bend += o - glm::dot(o, d) * d;
+  }
+  const Vec3 p = pole - a;
+  polePerp = p - glm::dot(p, d) * d;
+}
+
+} // namespace
+
+TEST(IKPole, BendPlaneTurnsTowardThePoleOnRandomChains)
+{
+  std::mt19937 rng(1717);
+  int checked = 0;
+  for (Solver which : { Solver::CCD, Solver::FABRIK })
+  {
+    for (int trial = 0; trial < 150; ++trial)
+    {
+      const int bones = 3 + trial % 5;
+      Rig rig = PoleChain(bones, rng);
+      RandomizePose(rig, Range(1, bones + 1), rng);
+      IKGoal goal{ bones + 1, 1, RandomReachable(rig, Range(1, bones + 1), bones + 1, rng) };
+      goal.UsePole = true;
+      goal.Pole = RandomUnit(rng) * 20.0;
+      IKSettings settings;
+      settings.MaxIterations = 500;
+      settings.Tolerance = 1e-6;
+      Rig plain = rig;
+      IKGoal plainGoal = goal;
+      plainGoal.UsePole = false;
+      IKResult result, plainResult;
+      ASSERT_TRUE(Solve(which, rig, goal, settings, result));
+      ASSERT_TRUE(Solve(which, plain, plainGoal, settings, plainResult));
+      ASSERT_TRUE(AllFinite(rig.Pose));
+      // The effector stays where the solve put it: on its target when reached.
+      const double distance = glm::length(PositionOf(rig, goal.Effector) - goal.Target);
+      EXPECT_NEAR(distance, glm::length(PositionOf(plain, goal.Effector) - goal.Target), 1e-9)
+        << Name(which) << " trial " << trial;
+      EXPECT_EQ(result.Reached, plainResult.Reached);
+      EXPECT_EQ(result.Reached, distance <= settings.Tolerance);
+      if (!result.Reached)
+      {
+        continue;
+      }
+      EXPECT_LE(distance, settings.Tolerance);
+      // Only the chain root's rotation differs from the pole-less solve.
+      for (int j = 2; j <= bones + 1; ++j)
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          EXPECT_LE(glm::length(rig.Pose[j][c] - plain.Pose[j][c]), 1e-12) << j;
+        }
+      }
+      Vec3 bend, polePerp;
+      BendAndPole(rig, 1, goal.Effector, goal.Pole, bend, polePerp);
+      if (glm::length(bend) < 1e-3 || glm::length(polePerp) < 1e-3)
+      {
+        continue; // nearly straight, or the pole nearly on the line: no plane to test
+      }
+      // The bend lies in the half plane of the root-effector line and the pole.
+      EXPECT_GT(glm::dot(bend, polePerp), 0.0) << Name(which) << " trial " << trial;
+      EXPECT_LE(glm::length(glm::cross(glm::normalize(bend), glm::normalize(polePerp))), 1e-7)
+        << Name(which) << " trial " << trial;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 200);
+}
+
+TEST(IKPole, PoleOnTheLineIsANoOp)
+{
+  std::mt19937 rng(404);
+  for (Solver which : { Solver::CCD, Solver::FABRIK })
+  {
+    for (int trial = 0; trial < 40; ++trial)
+    {
+      const int bones = 3 + trial % 4;
+      Rig rig = PoleChain(bones, rng);
+      RandomizePose(rig, Range(1, bones + 1), rng);
+      const IKGoal plainGoal{
+        bones + 1, 1, RandomReachable(rig, Range(1, bones + 1), bones + 1, rng)
+      };
+      IKSettings settings;
+      settings.MaxIterations = 300;
+      settings.Tolerance = 1e-6;
+      Rig plain = rig;
+      IKResult plainResult;
+      ASSERT_TRUE(Solve(which, plain, plainGoal, settings, plainResult));
+      const Vec3 a = PositionOf(plain, 1);
+      const Vec3 e = PositionOf(plain, bones + 1);
+      // Beyond the effector on the root-effector line, and at the root itself.
+      for (const Vec3& pole : { a + 2.5 * (e - a), a })
+      {
+        Rig posed = rig;
+        IKGoal goal = plainGoal;
+        goal.UsePole = true;
+        goal.Pole = pole;
+        IKResult result;
+        ASSERT_TRUE(Solve(which, posed, goal, settings, result));
+        ASSERT_TRUE(AllFinite(posed.Pose));
+        EXPECT_EQ(result.Reached, plainResult.Reached);
+        for (int j = 0; j <= bones + 1; ++j)
+        {
+          for (int c = 0; c < 4; ++c)
+          {
+            EXPECT_LE(glm::length(posed.Pose[j][c] - plain.Pose[j][c]), 1e-9)
+              << Name(which) << " trial " << trial << " joint " << j;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(IKPole, JointLimitsStillHold)
+{
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  int checked = 0;
+  for (Solver which : { Solver::CCD, Solver::FABRIK })
+  {
+    for (int trial = 0; trial < 80; ++trial)
+    {
+      const int bones = 3 + trial % 4;
+      Rig rig = PoleChain(bones, rng);
+      std::vector<JointLimit> limits(rig.Parents.size());
+      for (int j = 1; j <= bones; ++j)
+      {
+        JointLimit& l = limits[j];
+        l.Kind = JointLimit::Cone;
+        l.Axis = RandomUnit(rng);
+        l.ConeHalfAngle = 0.3 + 1.2 * uni(rng);
+        l.TwistMin = -0.2 - 0.5 * uni(rng); // the root's twist is bounded too
+        l.TwistMax = 0.2 + 0.5 * uni(rng);
+      }
+      const IKGoal plainGoal{ bones + 1, 1, RandomUnit(rng) * (0.5 + 2.0 * uni(rng)) };
+      IKGoal goal = plainGoal;
+      goal.UsePole = true;
+      goal.Pole = RandomUnit(rng) * 10.0;
+      IKSettings settings;
+      settings.MaxIterations = 40;
+      settings.Tolerance = 1e-4;
+      Rig plain = rig;
+      IKResult result, plainResult;
+      ASSERT_TRUE(Solve(which, rig, goal, settings, result, limits));
+      ASSERT_TRUE(Solve(which, plain, plainGoal, settings, plainResult, limits));
+      ASSERT_TRUE(AllFinite(rig.Pose));
+      EXPECT_NEAR(glm::length(PositionOf(rig, goal.Effector) - goal.Target),
+        glm::length(PositionOf(plain, goal.Effector) - goal.Target),
+        1e-9);
+      for (int j = 1; j <= bones; ++j)
+      {
+        const Quat rel = glm::conjugate(RotationOf(rig.Rest[j])) * RotationOf(rig.Pose[j]);
+        std::string why;
+        EXPECT_TRUE(Satisfies(limits[j], rel, 1e-9, &why))
+          << Name(which) << " trial " << trial << " joint " << j << ": " << why;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 500);
+}
+
+TEST(IKPole, NotFinitePoleIsRefused)
+{
+  Rig rig = SampleArm();
+  IKGoal goal{ 2, 0, Vec3(3, 3, 0) };
+  goal.UsePole = true;
+  goal.Pole = Vec3(0, std::nan(""), 0);
+  CCDSolver ccd;
+  ccd.Skeleton = rig.View();
+  ccd.Goals = Span<const IKGoal>(&goal, 1);
+  EXPECT_EQ(ccd.Validate(), "goal pole is not finite");
+  EXPECT_FALSE(ccd.Run());
+  FABRIKSolver fab;
+  fab.Skeleton = rig.View();
+  fab.Goals = Span<const IKGoal>(&goal, 1);
+  EXPECT_EQ(fab.Validate(), "goal pole is not finite");
+  EXPECT_FALSE(fab.Run());
+}

@@ -6,6 +6,7 @@
 // shapes), two-bone joint relationships and invalid skeletons.
 #include "vtkCCDInverseKinematics.h"
 #include "vtkFABRIKInverseKinematics.h"
+#include "vtkIterativeInverseKinematics.h"
 #include "vtkTwoBoneInverseKinematics.h"
 
 #include "vtkSkeletonBuilder.h"
@@ -173,6 +174,18 @@ int TestInverseKinematicsBadInput(int, char*[])
     ik->SetTarget(nan, 0, 0);
     failures += ExpectError(ik, arm, "target position is not finite", label);
     ik->SetTarget(3, 3, 0);
+    auto* iterative = vtkIterativeInverseKinematics::SafeDownCast(ik);
+    iterative->UsePoleOn();
+    iterative->SetPole(0, nan, 0);
+    failures += ExpectError(ik, arm, "the pole is not finite", label);
+    iterative->SetPole(0, 5, 0);
+    failures += ExpectSuccess(ik, arm, label);
+    iterative->UsePoleOff();
+    iterative->AddGoal("forearm", nullptr, 2, 2, 0);
+    iterative->SetGoalPole(0, std::numeric_limits<double>::infinity(), 0, 0);
+    failures += ExpectError(ik, arm, "goal 1: the pole is not finite", label);
+    iterative->RemoveGoalPole(0);
+    iterative->RemoveAllGoals();
     failures += ExpectSuccess(ik, arm, label);
 
     // Targets from port 1.

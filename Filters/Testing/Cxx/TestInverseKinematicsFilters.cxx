@@ -9,6 +9,7 @@
 // and bones without NaN, several goals, chain selection and what the output carries.
 #include "vtkCCDInverseKinematics.h"
 #include "vtkFABRIKInverseKinematics.h"
+#include "vtkIterativeInverseKinematics.h"
 #include "vtkTwoBoneInverseKinematics.h"
 
 #include "vtkSkeletonBuilder.h"
@@ -1061,6 +1062,89 @@ int TestLimitsNeverViolated()
 
 } // namespace
 
+/// The chain's bend (the mean offset of the joints strictly between root and effector from
+/// the root-effector line) and the pole's offset from that line, from world positions.
+void BendAndPole(const Pose& p, int root, int effector, const V3& pole, V3& bend, V3& polePerp)
+{
+  const V3 a = p.At(root);
+  const V3 line = Sub(p.At(effector), a);
+  const double ll = Dot(line, line);
+  auto perp = [&](const V3& v)
+  {
+    const double k = Dot(v, line) / ll;
+    return V3{ v[0] - k * line[0], v[1] - k * line[1], v[2] - k * line[2] };
+  };
+  bend = { 0, 0, 0 };
+  for (int j = p.Parents[static_cast<std::size_t>(effector)]; j != root;
+       j = p.Parents[static_cast<std::size_t>(j)])
+  {
+    const V3 o = perp(Sub(p.At(j), a));
+    bend = { bend[0] + o[0], bend[1] + o[1], bend[2] + o[2] };
+  }
+  polePerp = perp(Sub(pole, a));
+}
+
+int TestPoleTargets()
+{
+  std::mt19937 rng(23);
+  for (Kind kind : { CCD, FABRIK })
+  {
+    int checked = 0;
+    for (int trial = 0; trial < 30; ++trial)
+    {
+      double length = 0;
+      Forest f = RandomChain(rng, 4, &length); // base, j0 (root) .. j4 (effector)
+      vtkSmartPointer<vtkPolyData> s = MakeSkeleton(f);
+      const V3 t = RandomReachable(f, 1, 4, 5, rng);
+      const V3 u = RandomUnit(rng);
+      const V3 pole{ 10 * u[0], 10 * u[1], 10 * u[2] };
+      // The single goal's pole, and the same goal added with SetGoalPole: the same pose.
+      vtkSmartPointer<vtkPolyData> outs[2];
+      for (int added = 0; added < 2; ++added)
+      {
+        vtkSmartPointer<vtkInverseKinematicsBase> ik =
+          MakeIK(kind, added ? nullptr : "j4", added ? nullptr : "j0", 500);
+        auto* iterative = vtkIterativeInverseKinematics::SafeDownCast(ik);
+        if (added)
+        {
+          iterative->SetGoalPole(
+            iterative->AddGoal("j4", "j0", t[0], t[1], t[2]), pole[0], pole[1], pole[2]);
+        }
+        else
+        {
+          ik->SetTarget(t[0], t[1], t[2]);
+          iterative->UsePoleOn();
+          iterative->SetPole(pole[0], pole[1], pole[2]);
+        }
+        ik->SetTolerance(1e-6);
+        outs[added] = Solve(ik, s);
+        ARMATURE_CHECK(outs[added] && AllFinite(outs[added]));
+      }
+      ARMATURE_CHECK(Matrices(outs[0], "PoseLocal") == Matrices(outs[1], "PoseLocal"));
+      const Pose p = Read(outs[0]);
+      const double d = Dist(p.At(5), t);
+      ARMATURE_CHECK_NEAR(FieldValue(outs[0], "IKDistance"), d, 1e-12);
+      if (FieldValue(outs[0], "IKReached") != 1)
+      {
+        continue;
+      }
+      ARMATURE_CHECK(d <= 1e-6);
+      V3 bend, polePerp;
+      BendAndPole(p, 1, 5, pole, bend, polePerp);
+      if (Norm(bend) < 1e-3 || Norm(polePerp) < 1e-3)
+      {
+        continue;
+      }
+      ARMATURE_CHECK(Dot(bend, polePerp) > 0);
+      ARMATURE_CHECK(Norm(Cross(bend, polePerp)) <= 1e-7 * Norm(bend) * Norm(polePerp));
+      ++checked;
+    }
+    std::cout << KindName(kind) << " pole: " << checked << "/30 checked\n";
+    ARMATURE_CHECK(checked >= 20);
+  }
+  return EXIT_SUCCESS;
+}
+
 int TestInverseKinematicsFilters(int, char*[])
 {
   int (*tests[])() = { TestSampleArm,
@@ -1071,7 +1155,8 @@ int TestInverseKinematicsFilters(int, char*[])
     TestBoneLengthsAndDegenerate,
     TestSeveralGoals,
     TestChainSelection,
-    TestSofteningAndDamping };
+    TestSofteningAndDamping,
+    TestPoleTargets };
   const char* names[] = { "SampleArm",
     "TwoBoneClosedForm",
     "ReachedIsHonest",
@@ -1080,7 +1165,8 @@ int TestInverseKinematicsFilters(int, char*[])
     "BoneLengthsAndDegenerate",
     "SeveralGoals",
     "ChainSelection",
-    "SofteningAndDamping" };
+    "SofteningAndDamping",
+    "PoleTargets" };
   int failed = 0;
   for (std::size_t i = 0; i < sizeof(tests) / sizeof(tests[0]); ++i)
   {
