@@ -30,6 +30,13 @@ target_link_libraries(TestArmatureIKCLI PRIVATE
 add_test(NAME Armature.CLI.IK
   COMMAND TestArmatureIKCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-ik-temp")
+# `armature pose --layer/--mask` and `armature ik --solver aim` / --pole (issue 17).
+add_executable(TestArmatureLayersCLI TestArmatureLayersCLI.cxx)
+target_link_libraries(TestArmatureLayersCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.Layers
+  COMMAND TestArmatureLayersCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-layers-temp")
 # `armature render --method` and `--gpu`: pictures compared with vtkImageDifference (needs a
 # display: ctest under xvfb-run).
 add_executable(TestArmatureRenderCLI TestArmatureRenderCLI.cxx)

@@ -52,6 +52,7 @@ std::string Arguments::Parse(int argc,
           return "option " + a + " needs a value";
         }
         this->Options[a] = argv[++i];
+        this->Sequence.emplace_back(a, this->Options[a]);
       }
       else if (std::find(flags.begin(), flags.end(), a) != flags.end())
       {

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace armature
@@ -18,7 +19,9 @@ namespace cli
 struct Arguments
 {
   std::vector<std::string> Positional;
-  std::map<std::string, std::string> Options;
+  std::map<std::string, std::string> Options; ///< the last value of each option
+  /// Every value option with its value, in command-line order (for repeatable options).
+  std::vector<std::pair<std::string, std::string>> Sequence;
   bool Help = false; ///< -h or --help: the command prints its usage on stdout and exits 0
 
   /// valueOptions: the options that take a value (e.g. "-o", "--time"); the others are flags.

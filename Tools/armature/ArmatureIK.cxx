@@ -1,14 +1,15 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
 // `armature ik`: inverse kinematics on a skeleton (.vtp: its own pose, or its clip at --time),
-// a BVH take or a glTF character (.gltf, .glb) at one time, with the CCD, FABRIK or two-bone
-// filter; writes the solved skeleton and, for a character, the skinned mesh.
+// a BVH take or a glTF character (.gltf, .glb) at one time, with the CCD, FABRIK, two-bone or
+// aim filter; writes the solved skeleton and, for a character, the skinned mesh.
 #include "ArmatureBVHCommands.h"
 #include "ArmatureCommands.h"
 #include "ArmatureGLTFCommands.h"
 
 #include "ArmatureCLIUtilities.h"
 
+#include "vtkAimInverseKinematics.h"
 #include "vtkBVHReader.h"
 #include "vtkCCDInverseKinematics.h"
 #include "vtkFABRIKInverseKinematics.h"
@@ -29,6 +30,7 @@
 #include <iostream>
 #include <locale>
 #include <sstream>
+#include <utility>
 
 namespace armature
 {
@@ -40,9 +42,9 @@ namespace
 
 const char* IKUsageText =
   "ik SKELETON.vtp|.bvh|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME | "
-  "--chain-length N] [--solver ccd|fabrik|two-bone] [--iterations N] [--tolerance E] "
-  "[--pole X,Y,Z] [--max-step DEGREES] [--no-limits] [--time T] [-o OUT.vtp] "
-  "[--mesh-out MESH.vtp|.vtm]";
+  "--chain-length N] [--solver ccd|fabrik|two-bone|aim] [--iterations N] [--tolerance E] "
+  "[--pole X,Y,Z] [--max-step DEGREES] [--forward X,Y,Z] [--up X,Y,Z] [--weight W] "
+  "[--no-limits] [--time T] [-o OUT.vtp] [--mesh-out MESH.vtp|.vtm]";
 
 int IKUsage(const std::string& error)
 {
@@ -100,6 +102,9 @@ int IK(int argc, char** argv)
       "--tolerance",
       "--pole",
       "--max-step",
+      "--forward",
+      "--up",
+      "--weight",
       "--time",
       "--mesh-out" },
     { "--no-limits" });
@@ -151,11 +156,47 @@ int IK(int argc, char** argv)
         "' for --mesh-out (expected .vtp or .vtm)");
   }
   const std::string solverName = args.Get("--solver", "ccd");
-  if (solverName != "ccd" && solverName != "fabrik" && solverName != "two-bone")
+  if (solverName != "ccd" && solverName != "fabrik" && solverName != "two-bone" &&
+    solverName != "aim")
   {
-    return IKUsage("--solver must be ccd, fabrik or two-bone, not '" + solverName + "'");
+    return IKUsage("--solver must be ccd, fabrik, two-bone or aim, not '" + solverName + "'");
   }
   const bool twoBone = solverName == "two-bone";
+  const bool aim = solverName == "aim";
+  // The aim solver's own options (the effector is the joint that turns to aim).
+  double forward[3] = { 0, 0, 1 };
+  double up[3] = { 0, 1, 0 };
+  double weight = 1.0;
+  for (const char* option : { "--forward", "--up", "--weight" })
+  {
+    if (args.Has(option) && !aim)
+    {
+      return IKUsage(std::string(option) + " applies to --solver aim only");
+    }
+  }
+  for (const auto& axis : { std::make_pair("--forward", forward), std::make_pair("--up", up) })
+  {
+    if (args.Has(axis.first) &&
+      (!ParsePoint(args.Get(axis.first), axis.second) ||
+        std::sqrt(axis.second[0] * axis.second[0] + axis.second[1] * axis.second[1] +
+          axis.second[2] * axis.second[2]) <= 1e-12))
+    {
+      return IKUsage(std::string(axis.first) +
+        " expects a non-zero axis X,Y,Z (three finite numbers), got '" + args.Get(axis.first) +
+        "'");
+    }
+  }
+  if (args.Has("--weight") &&
+    (!args.GetNumber("--weight", weight, error) || weight < 0 || weight > 1))
+  {
+    return IKUsage(
+      error.empty() ? "--weight must be in [0, 1], got '" + args.Get("--weight") + "'" : error);
+  }
+  if (aim && args.Has("--root"))
+  {
+    return IKUsage("--root does not apply to --solver aim (use --chain-length for the joints "
+                   "that share the turn)");
+  }
   double target[3];
   if (!ParsePoint(args.Get("--target"), target))
   {
@@ -165,10 +206,6 @@ int IK(int argc, char** argv)
   double pole[3] = { 0, 0, 0 };
   if (args.Has("--pole"))
   {
-    if (!twoBone)
-    {
-      return IKUsage("--pole applies to --solver two-bone only");
-    }
     if (!ParsePoint(args.Get("--pole"), pole))
     {
       return IKUsage(
@@ -178,9 +215,10 @@ int IK(int argc, char** argv)
   int iterations = -1;
   if (args.Has("--iterations"))
   {
-    if (twoBone)
+    if (twoBone || aim)
     {
-      return IKUsage("--iterations does not apply to --solver two-bone (one analytic step)");
+      return IKUsage(
+        "--iterations does not apply to --solver " + solverName + " (one analytic step)");
     }
     if (!ParseCount(args.Get("--iterations"), iterations))
     {
@@ -196,7 +234,7 @@ int IK(int argc, char** argv)
       return IKUsage(
         "--chain-length does not apply to --solver two-bone (use --root for the upper joint)");
     }
-    if (args.Has("--root"))
+    if (args.Has("--root") && !aim)
     {
       return IKUsage("give --root or --chain-length, not both");
     }
@@ -215,9 +253,9 @@ int IK(int argc, char** argv)
   double maxStep = 0;
   if (args.Has("--max-step"))
   {
-    if (twoBone)
+    if (twoBone || aim)
     {
-      return IKUsage("--max-step does not apply to --solver two-bone");
+      return IKUsage("--max-step does not apply to --solver " + solverName);
     }
     if (!args.GetNumber("--max-step", maxStep, error) || maxStep < 0 || maxStep > 180)
     {
@@ -246,6 +284,8 @@ int IK(int argc, char** argv)
       ccd->SetMaximumIterations(iterations);
     }
     ccd->SetMaximumStepAngle(maxStep);
+    ccd->SetUsePole(args.Has("--pole"));
+    ccd->SetPole(pole);
     ik = ccd;
   }
   else if (solverName == "fabrik")
@@ -259,7 +299,21 @@ int IK(int argc, char** argv)
       fabrik->SetMaximumIterations(iterations);
     }
     fabrik->SetMaximumStepAngle(maxStep);
+    fabrik->SetUsePole(args.Has("--pole"));
+    fabrik->SetPole(pole);
     ik = fabrik;
+  }
+  else if (aim)
+  {
+    auto look = vtkSmartPointer<vtkAimInverseKinematics>::New();
+    look->SetAimJoint(effector.c_str());
+    look->SetForwardAxis(forward);
+    look->SetUpAxis(up);
+    look->SetUsePole(args.Has("--pole"));
+    look->SetPole(pole);
+    look->SetWeight(weight);
+    look->SetChainLength(chainLength > 0 ? chainLength : 1);
+    ik = look;
   }
   else
   {

@@ -7,8 +7,10 @@
 #include "ArmatureGLTFCommands.h"
 
 #include "ArmatureCLIUtilities.h"
+#include "ArmatureLayers.h"
 
 #include "vtkGLTFCharacterReader.h"
+#include "vtkSkeletonBlend.h"
 #include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
 
@@ -80,17 +82,56 @@ bool IsInteger(const std::string& s)
 }
 
 const char* const SkeletonPoseUsage =
-  "pose SKELETON.vtp --skeleton-out S.vtp [--time T] [--clip K]";
+  "pose SKELETON.vtp --skeleton-out S.vtp [--time T] [--clip K | --layer CLIP[:WEIGHT[:additive]] "
+  "[--mask JOINT[:VALUE]]... ...]";
+
+/// The names of a reader's clips (after UpdateInformation).
+template <typename Reader>
+std::vector<std::string> ClipNames(Reader* reader)
+{
+  std::vector<std::string> names;
+  for (int k = 0; k < reader->GetNumberOfClips(); ++k)
+  {
+    const char* name = reader->GetClipName(k);
+    names.emplace_back(name ? name : "");
+  }
+  return names;
+}
+
+/// The time of a layered pose: --time (checked against the blend's range), else the start of
+/// the blend's range (0 without one).
+void LayersTime(vtkSkeletonBlend* blend, bool timed, double& time)
+{
+  vtkInformation* info = blend->GetOutputInformation(0);
+  if (timed)
+  {
+    CheckClipTime("pose", time, info);
+  }
+  else if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()))
+  {
+    time = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[0];
+  }
+}
 
 /// `pose SKELETON.vtp`: the skeleton's own pose (what `ik` or `pose` wrote), or its clip at
 /// --time, written again (e.g. to pick one time out of a clip).
 int SkeletonPose(int argc, char** argv)
 {
   Arguments args;
-  std::string error = args.Parse(argc, argv, { "--time", "--clip", "--skeleton-out" }, {});
+  std::string error =
+    args.Parse(argc, argv, { "--time", "--clip", "--skeleton-out", "--layer", "--mask" }, {});
   if (args.Help)
   {
     return PrintUsage(SkeletonPoseUsage);
+  }
+  std::vector<LayerSpec> layers;
+  if (error.empty())
+  {
+    error = ParseLayers(args, layers);
+  }
+  if (error.empty() && !layers.empty() && args.Has("--clip"))
+  {
+    error = "give --clip or --layer, not both";
   }
   if (error.empty() && args.Positional.size() != 1)
   {
@@ -147,6 +188,46 @@ int SkeletonPose(int argc, char** argv)
   {
     return Fail("pose", errors.Message("cannot read skeleton " + file));
   }
+  if (!layers.empty())
+  {
+    // One reader per layer, each playing its clip, blended.
+    const std::vector<std::string> names = ClipNames(reader.Get());
+    std::vector<vtkSmartPointer<vtkSkeletonReader>> readers;
+    std::vector<vtkAlgorithm*> sources;
+    for (const LayerSpec& layer : layers)
+    {
+      const int k = FindLayerClip(layer.Clip, names, file, error);
+      if (k < 0)
+      {
+        return Fail("pose", error);
+      }
+      auto layerReader = vtkSmartPointer<vtkSkeletonReader>::New();
+      errors.Watch(layerReader);
+      errors.Watch(layerReader->GetExecutive());
+      layerReader->SetFileName(file.c_str());
+      layerReader->SetActiveClip(k);
+      readers.push_back(layerReader);
+      sources.push_back(layerReader);
+    }
+    vtkSmartPointer<vtkSkeletonBlend> blend = BlendLayers(layers, sources, 0, file, error);
+    if (!blend)
+    {
+      return Fail("pose", errors.Message(error));
+    }
+    errors.Watch(blend);
+    errors.Watch(blend->GetExecutive());
+    blend->UpdateInformation();
+    LayersTime(blend, timed, time);
+    if (!blend->UpdateTimeStep(time) || errors.Failed())
+    {
+      return Fail("pose", errors.Message("cannot blend the layers of " + file));
+    }
+    if (!WriteDataObject(blend->GetOutput(), out, error))
+    {
+      return Fail("pose", error);
+    }
+    return 0;
+  }
   if (clip >= reader->GetNumberOfClips())
   {
     return Fail("pose",
@@ -175,7 +256,9 @@ const std::vector<std::string> GLTFValueOptions = { "-o",
   "--time",
   "--clip",
   "--skeleton-out",
-  "--method" };
+  "--method",
+  "--layer",
+  "--mask" };
 
 int GLTFUsage(const std::string& error)
 {
@@ -186,7 +269,8 @@ int GLTFUsage(const std::string& error)
 
 const char* GLTFPoseUsage()
 {
-  return "pose FILE.gltf|.glb [--time T] [--clip K|NAME] [-o OUT.vtp|.vtm] [--skeleton-out S.vtp] "
+  return "pose FILE.gltf|.glb [--time T] [--clip K|NAME | --layer CLIP[:WEIGHT[:additive]] "
+         "[--mask JOINT[:VALUE]]... ...] [-o OUT.vtp|.vtm] [--skeleton-out S.vtp] "
          "[--no-normalize] [--method linear|dualquat]";
 }
 
@@ -202,6 +286,15 @@ int GLTFPose(int argc, char** argv)
   if (error.empty())
   {
     ParseSkinningMethod(args.Get("--method"), method, error);
+  }
+  std::vector<LayerSpec> layers;
+  if (error.empty())
+  {
+    error = ParseLayers(args, layers);
+  }
+  if (error.empty() && !layers.empty() && args.Has("--clip"))
+  {
+    error = "give --clip or --layer, not both";
   }
   if (!error.empty())
   {
@@ -249,8 +342,45 @@ int GLTFPose(int argc, char** argv)
     return Fail("pose", errors.Message("cannot read glTF file " + file));
   }
 
+  // --layer: one reader per layer, each playing its clip, blended; the mesh is the first's.
+  std::vector<vtkSmartPointer<vtkGLTFCharacterReader>> readers;
+  vtkSmartPointer<vtkSkeletonBlend> blend;
+  if (!layers.empty())
+  {
+    const std::vector<std::string> names = ClipNames(reader.Get());
+    std::vector<vtkAlgorithm*> sources;
+    for (const LayerSpec& layer : layers)
+    {
+      const int k = FindLayerClip(layer.Clip, names, file, error);
+      if (k < 0)
+      {
+        return Fail("pose", error);
+      }
+      auto layerReader = vtkSmartPointer<vtkGLTFCharacterReader>::New();
+      errors.Watch(layerReader);
+      errors.Watch(layerReader->GetExecutive());
+      layerReader->SetFileName(file.c_str());
+      layerReader->SetNormalizeWeights(!args.Has("--no-normalize"));
+      layerReader->SetActiveClip(k);
+      readers.push_back(layerReader);
+      sources.push_back(layerReader);
+    }
+    blend = BlendLayers(layers, sources, 1, file, error);
+    if (!blend)
+    {
+      return Fail("pose", errors.Message(error));
+    }
+    errors.Watch(blend);
+    errors.Watch(blend->GetExecutive());
+    blend->UpdateInformation();
+    if (errors.Failed())
+    {
+      return Fail("pose", errors.Message("cannot blend the layers of " + file));
+    }
+    LayersTime(blend, timed, time);
+  }
   // --clip: an index (-1: none, the bind pose), a name, or "none".
-  if (args.Has("--clip"))
+  else if (args.Has("--clip"))
   {
     const std::string clip = args.Get("--clip");
     if (IsInteger(clip))
@@ -284,16 +414,16 @@ int GLTFPose(int argc, char** argv)
   {
     return Fail("pose", errors.Message("cannot select the clip"));
   }
-  if (!timed)
+  if (!blend && !timed)
   {
-    // Without --time: the start of the clip.
+    // Without --time: the start of the clip (a blend's time was chosen above).
     vtkInformation* info = reader->GetOutputInformation(1);
     if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()))
     {
       time = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[0];
     }
   }
-  else
+  else if (!blend)
   {
     CheckClipTime("pose", time, reader->GetOutputInformation(1));
   }
@@ -311,7 +441,7 @@ int GLTFPose(int argc, char** argv)
     errors.Watch(skinning);
     errors.Watch(skinning->GetExecutive());
     skinning->SetInputConnection(0, reader->GetOutputPort(0));
-    skinning->SetSkeletonConnection(reader->GetOutputPort(1));
+    skinning->SetSkeletonConnection(blend ? blend->GetOutputPort() : reader->GetOutputPort(1));
     skinning->SetNormalizeWeights(!args.Has("--no-normalize"));
     skinning->SetMethod(method);
     if (!skinning->UpdateTimeStep(time) || errors.Failed())
@@ -330,7 +460,18 @@ int GLTFPose(int argc, char** argv)
     }
   }
 
-  if (args.Has("--skeleton-out"))
+  if (args.Has("--skeleton-out") && blend)
+  {
+    if (!blend->UpdateTimeStep(time) || errors.Failed())
+    {
+      return Fail("pose", errors.Message("cannot blend the layers of " + file));
+    }
+    if (!WriteDataObject(blend->GetOutput(), skeletonOut, error))
+    {
+      return Fail("pose", error);
+    }
+  }
+  else if (args.Has("--skeleton-out"))
   {
     // Port 1 at the same time (already there when the mesh was skinned).
     vtkNew<vtkInformationVector> requests;

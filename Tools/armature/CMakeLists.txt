@@ -9,6 +9,7 @@ add_executable(armature
   ArmatureCLIUtilities.cxx
   ArmatureGLTFInfo.cxx
   ArmaturePose.cxx
+  ArmatureLayers.cxx
   ArmatureIK.cxx
   )
 target_link_libraries(armature PRIVATE
