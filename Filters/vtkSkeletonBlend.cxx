@@ -92,6 +92,12 @@ bool Decompose(const std::vector<armature::Mat4>& in,
 struct vtkSkeletonBlend::vtkInternals
 {
   std::vector<LayerSettings> Layers;
+  // RequestData's buffers, kept across executions (time steps) so that a blend of skeletons
+  // of the same size allocates nothing after the first.
+  std::vector<LayerData> Data;
+  std::vector<armature::BlendLayer> Views;
+  std::vector<armature::JointTransform> Blended;
+  std::vector<char> Under;
 
   LayerSettings& At(int layer)
   {
@@ -332,8 +338,10 @@ int vtkSkeletonBlend::RequestData(vtkInformation*,
   const double time =
     outInfo->Has(SDDP::UPDATE_TIME_STEP()) ? outInfo->Get(SDDP::UPDATE_TIME_STEP()) : 0.0;
 
-  std::vector<LayerData> data(static_cast<std::size_t>(count));
-  std::vector<armature::BlendLayer> layers(static_cast<std::size_t>(count));
+  std::vector<LayerData>& data = this->Internals->Data;
+  std::vector<armature::BlendLayer>& layers = this->Internals->Views;
+  data.resize(static_cast<std::size_t>(count));
+  layers.assign(static_cast<std::size_t>(count), armature::BlendLayer());
   vtkPolyData* first = nullptr;
   for (int i = 0; i < count; ++i)
   {
@@ -397,6 +405,7 @@ int vtkSkeletonBlend::RequestData(vtkInformation*,
     }
     // The mask: BlendMask, then the SetLayerMask edits in call order.
     vtkDataArray* maskArray = input->GetPointData()->GetArray("BlendMask");
+    d.Mask.clear();
     if (maskArray || !settings->Masks.empty())
     {
       d.Mask.assign(sk.size(), 1.0);
@@ -436,7 +445,8 @@ int vtkSkeletonBlend::RequestData(vtkInformation*,
       if (edit.Descendants)
       {
         // Order lists parents before children: one pass marks every descendant.
-        std::vector<char> under(sk.size(), 0);
+        std::vector<char>& under = this->Internals->Under;
+        under.assign(sk.size(), 0);
         under[static_cast<std::size_t>(joint)] = 1;
         for (int k : sk.Order)
         {
@@ -460,7 +470,8 @@ int vtkSkeletonBlend::RequestData(vtkInformation*,
     layer.Additive = additive;
   }
 
-  std::vector<armature::JointTransform> blended(data[0].Skeleton.size());
+  std::vector<armature::JointTransform>& blended = this->Internals->Blended;
+  blended.resize(data[0].Skeleton.size());
   armature::BlendingJob job;
   job.Layers = layers;
   job.Rest = data[0].Rest;
