@@ -17,6 +17,7 @@ add_executable(ArmatureCoreTests
   TestGLTFSkeletonMapping.cxx
   TestInverseKinematics.cxx
   TestBlendingJob.cxx
+  TestBlendingOzzCases.cxx
   TestRootMotion.cxx
   TestAimSolver.cxx
   )
