@@ -257,6 +257,18 @@ def test_ik(temp, require):
         check(reached is not None and reached.GetValue(0) == 1, name + ": IKReached")
         solver.RemoveAllGoals()
         check(solver.GetNumberOfGoals() == 0, name + ": RemoveAllGoals")
+        # A pole target: the elbow bends toward +y, then -y; the hand stays on the target.
+        solver.SetEffector("hand")
+        solver.SetTarget(*target)
+        solver.SetTolerance(1e-6)
+        solver.UsePoleOn()
+        for side in (1.0, -1.0):
+            solver.SetPole(1.5, 10.0 * side, 2.0)
+            solver.UpdateTimeStep(0.5)
+            out = solver.GetOutput()
+            check(dist(out.GetPoint(2), target) < 1e-6, "%s, pole %g: hand on the target" % (name, side))
+            check(out.GetPoint(1)[1] * side > 1.0,
+                  "%s, pole %g: elbow %s on the pole's side" % (name, side, out.GetPoint(1)))
 
 
 def test_progress_and_abort():
