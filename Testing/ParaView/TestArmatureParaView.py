@@ -255,6 +255,17 @@ def main():
         miss = aimed.GetFieldData().GetArray("IKDistance").GetValue(0)
         check(miss < 1e-9, "aim IK: the hand's axis misses the target by %g" % miss)
 
+    # CCD and FABRIK with a pole target: the elbow bends toward -y, the hand on its target.
+    if not MPI and check("ArmatureFABRIKIK" in globals(), "the plugin defines ArmatureFABRIKIK"):
+        for make in (ArmatureCCDIK, ArmatureFABRIKIK):  # noqa: F821
+            chain = make(Input=clip, Effector="hand", TargetPosition=[3.0, 0.0, 4.0],
+                         Tolerance=1e-6, UsePole=1, Pole=[1.5, -10.0, 2.0])
+            solved = fetch_at(chain, 1.0)
+            hand, elbow = solved.GetPoint(2), solved.GetPoint(1)
+            check(math.sqrt((hand[0] - 3) ** 2 + hand[1] ** 2 + (hand[2] - 4) ** 2) < 1e-6,
+                  "pole IK: the hand %s on the target" % (hand,))
+            check(elbow[1] < -1.0, "pole IK: the elbow %s on the pole's side" % (elbow,))
+
     # Animation layers: the clip crossfading into a second one (the elbow held at 30 degrees)
     # over [0.5, 1.5]; at t = 1 both weigh 0.5, so the elbow is at the midpoint of its angles.
     # (Serially: fetched from every rank, the whole skeleton would come twice.)
