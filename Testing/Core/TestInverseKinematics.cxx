@@ -1432,3 +1432,79 @@ TEST(IKPole, NotFinitePoleIsRefused)
   EXPECT_EQ(fab.Validate(), "goal pole is not finite");
   EXPECT_FALSE(fab.Run());
 }
+
+TEST(IKPole, SeveralGoals)
+{
+  // The left arm's goal (chain root: the left shoulder) has a pole and is twisted; the right
+  // arm's (chain root: spine0, with the left hand below it) has one too but is left as solved,
+  // since its twist would move the left hand.
+  std::mt19937 rng(31);
+  int checked = 0;
+  for (int which = 0; which < 2; ++which)
+  {
+    for (int trial = 0; trial < 40; ++trial)
+    {
+      Rig rig = TwoArmRig(rng);
+      Rig posed = rig;
+      RandomizePose(posed, { 4, 5, 7, 8 }, rng);
+      std::vector<IKGoal> goals = { IKGoal{ 6, 4, PositionOf(posed, 6) },
+        IKGoal{ 9, 1, PositionOf(posed, 9) } };
+      IKSettings settings;
+      settings.Tolerance = 1e-6;
+      settings.MaxIterations = 300;
+      Rig plain = rig;
+      auto solve = [&](Rig& r, const std::vector<IKGoal>& g, IKResult& result)
+      {
+        if (which == 0)
+        {
+          CCDSolver s;
+          s.Skeleton = r.View();
+          s.Goals = g;
+          s.Settings = settings;
+          ASSERT_TRUE(s.Run());
+          result = s.Result;
+        }
+        else
+        {
+          FABRIKSolver s;
+          s.Skeleton = r.View();
+          s.Goals = g;
+          s.Settings = settings;
+          ASSERT_TRUE(s.Run());
+          result = s.Result;
+        }
+      };
+      IKResult plainResult, result;
+      solve(plain, goals, plainResult);
+      for (IKGoal& g : goals)
+      {
+        g.UsePole = true;
+        g.Pole = RandomUnit(rng) * 5.0;
+      }
+      solve(rig, goals, result);
+      ASSERT_TRUE(AllFinite(rig.Pose));
+      EXPECT_NEAR(result.Distance, plainResult.Distance, 1e-9);
+      for (int j = 0; j < static_cast<int>(rig.Pose.size()); ++j)
+      {
+        if (j != 4)
+        {
+          EXPECT_EQ(rig.Pose[j], plain.Pose[j]) << (which ? "FABRIK" : "CCD") << " joint " << j;
+        }
+      }
+      if (!result.Reached)
+      {
+        continue;
+      }
+      Vec3 bend, polePerp;
+      BendAndPole(rig, 4, 6, goals[0].Pole, bend, polePerp);
+      if (glm::length(bend) < 1e-3 || glm::length(polePerp) < 1e-3)
+      {
+        continue;
+      }
+      EXPECT_GT(glm::dot(bend, polePerp), 0.0);
+      EXPECT_LE(glm::length(glm::cross(glm::normalize(bend), glm::normalize(polePerp))), 1e-7);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 40);
+}
