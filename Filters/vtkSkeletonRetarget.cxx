@@ -4,6 +4,7 @@
 
 #include "ArmatureSkeletonIO.h"
 #include "ArmatureTimeIO.h"
+#include "JointMapSearch.h"
 #include "Retarget.h"
 
 #include "vtkDataObject.h"
@@ -23,7 +24,14 @@ vtkStandardNewMacro(vtkSkeletonRetarget);
 struct vtkSkeletonRetarget::vtkInternals
 {
   std::vector<std::pair<std::string, std::string>> Mapping; // (source, target)
+  std::vector<std::string> Reasons;                         // per pair, "" when set by hand
   armature::Retargeter Retargeter;
+
+  void Set(std::vector<std::pair<std::string, std::string>> mapping, std::vector<std::string> why)
+  {
+    this->Mapping = std::move(mapping);
+    this->Reasons = std::move(why);
+  }
 };
 
 vtkSkeletonRetarget::vtkSkeletonRetarget()
@@ -52,19 +60,21 @@ void vtkSkeletonRetarget::SetMapping(const char* source, const char* target)
     return;
   }
   auto& mapping = this->Internals->Mapping;
-  for (auto& pair : mapping)
+  for (std::size_t i = 0; i < mapping.size(); ++i)
   {
-    if (pair.second == target)
+    if (mapping[i].second == target)
     {
-      if (pair.first != source)
+      if (mapping[i].first != source)
       {
-        pair.first = source;
+        mapping[i].first = source;
+        this->Internals->Reasons[i].clear();
         this->Modified();
       }
       return;
     }
   }
   mapping.emplace_back(source, target);
+  this->Internals->Reasons.emplace_back();
   this->Modified();
 }
 
@@ -75,6 +85,7 @@ void vtkSkeletonRetarget::RemoveMapping(const char* target)
   {
     if (it->second == target)
     {
+      this->Internals->Reasons.erase(this->Internals->Reasons.begin() + (it - mapping.begin()));
       mapping.erase(it);
       this->Modified();
       return;
@@ -86,7 +97,7 @@ void vtkSkeletonRetarget::RemoveAllMappings()
 {
   if (!this->Internals->Mapping.empty())
   {
-    this->Internals->Mapping.clear();
+    this->Internals->Set({}, {});
     this->Modified();
   }
 }
@@ -106,6 +117,65 @@ const char* vtkSkeletonRetarget::GetMappingTarget(int i) const
 {
   const auto& m = this->Internals->Mapping;
   return i >= 0 && i < static_cast<int>(m.size()) ? m[i].second.c_str() : nullptr;
+}
+
+const char* vtkSkeletonRetarget::GetMappingReason(int i) const
+{
+  const auto& r = this->Internals->Reasons;
+  return i >= 0 && i < static_cast<int>(r.size()) ? r[i].c_str() : nullptr;
+}
+
+namespace
+{
+// The automatic map of `source` onto `target` as (source, target) name pairs.
+std::string AutomaticMap(const armature::Skeleton& source,
+  const armature::Skeleton& target,
+  std::vector<std::pair<std::string, std::string>>& pairs,
+  std::vector<std::string>& reasons,
+  armature::JointMap& map)
+{
+  const std::string error = armature::FindJointMap(source, target, map);
+  pairs.clear();
+  reasons.clear();
+  for (const armature::JointMapPair& p : map.Pairs)
+  {
+    pairs.emplace_back(source.Names[p.Source], target.Names[p.Target]);
+    reasons.push_back(p.Reason);
+  }
+  return error;
+}
+}
+
+bool vtkSkeletonRetarget::ComputeAutomaticMapping(vtkPolyData* source, vtkPolyData* target)
+{
+  armature::Skeleton s, t;
+  std::string error = source ? armature::vtk::ReadSkeleton(source, s) : "no skeleton";
+  if (!error.empty())
+  {
+    vtkErrorMacro("source skeleton: " << error);
+    return false;
+  }
+  error = target ? armature::vtk::ReadSkeleton(target, t) : "no skeleton";
+  if (!error.empty())
+  {
+    vtkErrorMacro("target skeleton: " << error);
+    return false;
+  }
+  std::vector<std::pair<std::string, std::string>> pairs;
+  std::vector<std::string> reasons;
+  armature::JointMap map;
+  error = AutomaticMap(s, t, pairs, reasons, map);
+  this->SourceHipHeight = map.SourceHipHeight;
+  this->TargetHipHeight = map.TargetHipHeight;
+  this->FacingYaw = map.FacingYawDegrees;
+  if (!error.empty())
+  {
+    vtkErrorMacro("no automatic joint map: " << error);
+    return false;
+  }
+  this->Internals->Set(std::move(pairs), std::move(reasons));
+  this->Modified();
+  return true;
 }
 
 void vtkSkeletonRetarget::SetSourceToTargetRotation(double angleDegrees,
@@ -227,8 +297,24 @@ int vtkSkeletonRetarget::RequestData(vtkInformation*,
   const double s = std::sin(half) / axisLength;
   options.SourceToTarget = armature::Quat(std::cos(half), s * r[1], s * r[2], s * r[3]);
 
+  std::vector<std::pair<std::string, std::string>> automatic;
+  if (this->AutomaticMapping && this->Internals->Mapping.empty())
+  {
+    std::vector<std::string> reasons;
+    armature::JointMap map;
+    error = AutomaticMap(source, target, automatic, reasons, map);
+    this->SourceHipHeight = map.SourceHipHeight;
+    this->TargetHipHeight = map.TargetHipHeight;
+    this->FacingYaw = map.FacingYawDegrees;
+    if (!error.empty())
+    {
+      vtkErrorMacro("no automatic joint map: " << error);
+      return 0;
+    }
+  }
   armature::Retargeter& retargeter = this->Internals->Retargeter;
-  error = retargeter.Prepare(source, target, this->Internals->Mapping, options);
+  error = retargeter.Prepare(
+    source, target, automatic.empty() ? this->Internals->Mapping : automatic, options);
   if (error.empty())
   {
     error = retargeter.Apply(source.PoseLocal, target.PoseLocal);
@@ -272,6 +358,10 @@ void vtkSkeletonRetarget::PrintSelf(ostream& os, vtkIndent indent)
      << " degrees about (" << this->SourceToTargetRotation[1] << ", "
      << this->SourceToTargetRotation[2] << ", " << this->SourceToTargetRotation[3] << ")\n";
   os << indent << "AlignBoneDirections: " << (this->AlignBoneDirections ? "On" : "Off") << "\n";
+  os << indent << "AutomaticMapping: " << (this->AutomaticMapping ? "On" : "Off") << "\n";
+  os << indent << "SourceHipHeight: " << this->SourceHipHeight
+     << ", TargetHipHeight: " << this->TargetHipHeight << ", FacingYaw: " << this->FacingYaw
+     << "\n";
   os << indent << "NumberOfMappedJoints: " << this->NumberOfMappedJoints << "\n";
   os << indent << "NumberOfAlignedJoints: " << this->NumberOfAlignedJoints << "\n";
   os << indent << "Mappings: " << this->Internals->Mapping.size()

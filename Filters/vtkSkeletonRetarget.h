@@ -49,6 +49,8 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkPolyData;
+
 class VTKARMATUREFILTERS_EXPORT vtkSkeletonRetarget : public vtkPolyDataAlgorithm
 {
 public:
@@ -117,6 +119,46 @@ public:
   vtkBooleanMacro(AlignBoneDirections, bool);
   ///@}
 
+  ///@{
+  /**
+   * Find the mapping table from the two skeletons when none is set (SetMapping): joints with
+   * the same names when the skeletons share a convention, else the body's structure (hips,
+   * spine, chest, neck, head, and each limb's clavicle, upper, lower, hand or foot and toe,
+   * from the hierarchy and the rest positions, sides from the names). See
+   * Filters/Core/JointMapSearch.h. Default off: joints with equal names.
+   */
+  vtkSetMacro(AutomaticMapping, bool);
+  vtkGetMacro(AutomaticMapping, bool);
+  vtkBooleanMacro(AutomaticMapping, bool);
+  ///@}
+
+  /**
+   * Fills the mapping table (replacing it) with the automatic map of `source` onto `target`
+   * (skeletons of the data contract), so that it can be printed, edited or saved, and measures
+   * both skeletons' hip heights and the yaw between their facings. Returns false, with an error
+   * naming the skeleton and what is missing (no hips, no legs, nothing in common), and leaves
+   * the table unchanged when no map is found.
+   */
+  bool ComputeAutomaticMapping(vtkPolyData* source, vtkPolyData* target);
+
+  /**
+   * Why pair i of the table was chosen ("name", "hips", "left arm upper"...), or "" for pairs
+   * set by SetMapping.
+   */
+  const char* GetMappingReason(int i) const;
+
+  ///@{
+  /**
+   * From the last ComputeAutomaticMapping (or automatic execution): the hips' height above
+   * the lowest leg joint in each skeleton's units (0 when no legs were found; the ratio
+   * target / source is the factor for RootTranslationScale that keeps the feet on the ground),
+   * and the rotation about the up axis, in degrees, from the source's facing to the target's.
+   */
+  vtkGetMacro(SourceHipHeight, double);
+  vtkGetMacro(TargetHipHeight, double);
+  vtkGetMacro(FacingYaw, double);
+  ///@}
+
   /**
    * Target joints driven by a source joint in the last execution.
    */
@@ -141,6 +183,10 @@ protected:
   bool UseSourceRootReference = false;
   double SourceToTargetRotation[4] = { 0.0, 0.0, 1.0, 0.0 }; // angle (degrees), axis
   bool AlignBoneDirections = false;
+  bool AutomaticMapping = false;
+  double SourceHipHeight = 0.0;
+  double TargetHipHeight = 0.0;
+  double FacingYaw = 0.0;
   int NumberOfMappedJoints = 0;
   int NumberOfAlignedJoints = 0;
 

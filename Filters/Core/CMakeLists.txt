@@ -17,6 +17,7 @@ add_library(ArmatureCore OBJECT
   AnimationClip.cxx
   BVHParser.cxx
   Retarget.cxx
+  JointMapSearch.cxx
   GLTFSkeletonMapping.cxx
   JointLimits.cxx
   TwoBoneSolver.cxx

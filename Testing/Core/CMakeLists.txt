@@ -18,6 +18,7 @@ add_executable(ArmatureCoreTests
   TestInverseKinematics.cxx
   TestBlendingJob.cxx
   TestBlendingOzzCases.cxx
+  TestJointMapSearch.cxx
   TestRootMotion.cxx
   TestAimSolver.cxx
   )

@@ -20,6 +20,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestSkeletonRetarget.cxx
+  TestRetargetAutomaticMap.cxx
   TestInverseKinematicsFilters.cxx
   TestInverseKinematicsBadInput.cxx
   TestInverseKinematicsAnimatedTarget.cxx
