@@ -16,6 +16,7 @@
 #define ArmatureGLTFDocument_h
 
 #include "AnimationClip.h"
+#include "GLTFBindFrame.h"
 #include "GLTFSkeletonMapping.h"
 #include "Skeleton.h"
 
@@ -71,6 +72,9 @@ struct Document
   vtkNew<vtkPolyData> Skeleton; ///< the rest pose, GLTFNode array and the clips in field data
   armature::Skeleton Rest;
   GLTFSkeletonMapping Mapping; ///< nodes and skins onto the joints of Rest
+  /// Per skin: the frame its bind-pose mesh is moved into and its inverse binds rebased onto
+  /// (GLTFBindFrame.h), so that the mesh blocks and the skeleton at rest overlay.
+  std::vector<GLTFBindFrame> BindFrames;
   std::vector<AnimationClip> Clips;
   std::vector<ClipInfo> ClipInfos; ///< one per clip
   std::vector<AnimationInfo> Animations;
@@ -90,9 +94,10 @@ VTKARMATUREFILTERS_EXPORT std::string BuildDocument(const vtkGLTFDocumentLoader:
   Document& doc);
 
 /// The stages of BuildDocument, in their order; each returns "" or what is wrong.
-/// Rest, Mapping and Skins from the nodes and skins.
+/// Rest, Mapping, BindFrames and Skins from the nodes and skins.
 std::string BuildSkeleton(const vtkGLTFDocumentLoader::Model& model, Document& doc);
-/// Mesh, Primitives, UnskinnedMeshNodes (and warnings), after BuildSkeleton.
+/// Mesh, Primitives, UnskinnedMeshNodes (and warnings), after BuildSkeleton. Each block's
+/// positions, normals and tangents are moved into its skin's bind frame.
 std::string BuildMeshes(const vtkGLTFDocumentLoader::Model& model,
   bool normalizeWeights,
   Document& doc);

@@ -14,6 +14,10 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -74,12 +78,15 @@ public:
         PrimitiveInfo info;
         info.Name = (mesh.Name.empty() ? "mesh" + std::to_string(node.Mesh) : mesh.Name) + "/" +
           std::to_string(p);
-        std::string e = this->BuildPrimitive(mesh.Primitives[p],
-          node.Skin,
-          "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) + " primitive " +
-            std::to_string(p),
-          block,
-          info);
+        const std::string primitiveLabel = "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) +
+          " primitive " + std::to_string(p);
+        std::string e =
+          this->BuildPrimitive(mesh.Primitives[p], node.Skin, primitiveLabel, block, info);
+        if (e.empty())
+        {
+          e = MoveToBindFrame(
+            block, this->Doc.BindFrames[static_cast<std::size_t>(node.Skin)].Frame, primitiveLabel);
+        }
         if (!e.empty())
         {
           return e;
@@ -94,6 +101,53 @@ public:
   }
 
 private:
+  /// Moves a block into its skin's bind frame (GLTFBindFrame.h): positions by the frame,
+  /// normals by its inverse transpose and tangents (x, y, z; w kept) by its linear part, both
+  /// renormalised. Every position or direction attribute of a block goes through here.
+  static std::string MoveToBindFrame(vtkPolyData* pd,
+    const armature::Mat4& frame,
+    const std::string& label)
+  {
+    if (frame == armature::Mat4(1.0))
+    {
+      return std::string();
+    }
+    vtkPoints* points = pd->GetPoints();
+    for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
+    {
+      double p[3];
+      points->GetPoint(v, p);
+      const glm::dvec4 q = frame * glm::dvec4(p[0], p[1], p[2], 1.0);
+      for (int c = 0; c < 3; ++c)
+      {
+        if (!std::isfinite(static_cast<float>(q[c])))
+        {
+          return label + " POSITION of vertex " + std::to_string(v) +
+            " is not finite once moved into its skin's bind frame";
+        }
+      }
+      points->SetPoint(v, q.x, q.y, q.z);
+    }
+    const glm::dmat3 linear(frame);
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
+    auto turn = [](vtkDataArray* a, const glm::dmat3& m)
+    {
+      for (vtkIdType v = 0; a && v < a->GetNumberOfTuples(); ++v)
+      {
+        const glm::dvec3 d =
+          m * glm::dvec3(a->GetComponent(v, 0), a->GetComponent(v, 1), a->GetComponent(v, 2));
+        const double length = glm::length(d);
+        for (int c = 0; c < 3 && length > 0; ++c)
+        {
+          a->SetComponent(v, c, d[c] / length);
+        }
+      }
+    };
+    turn(pd->GetPointData()->GetNormals(), normalMatrix);
+    turn(pd->GetPointData()->GetTangents(), linear);
+    return std::string();
+  }
+
   /// Nodes reachable from the default scene (all nodes when the file has no scene).
   std::vector<char> SceneNodes() const
   {

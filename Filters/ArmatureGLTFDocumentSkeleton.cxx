@@ -6,6 +6,7 @@
 
 #include "vtkMatrix4x4.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace armature
@@ -82,6 +83,21 @@ public:
     if (!e.empty())
     {
       return e;
+    }
+    // The mesh is moved into each skin's bind frame (BuildMeshes) and the inverse binds are
+    // rebased to match, so that the bind-pose mesh overlays the skeleton at rest; the mapping
+    // is rebuilt from the rebased skins (a node shared by two skins may now need two joints).
+    this->Doc.BindFrames = armature::ComputeGLTFBindFrames(nodes, skins);
+    if (std::any_of(this->Doc.BindFrames.begin(),
+          this->Doc.BindFrames.end(),
+          [](const armature::GLTFBindFrame& f) { return f.Frame != armature::Mat4(1.0); }))
+    {
+      armature::RebaseGLTFSkins(skins, this->Doc.BindFrames);
+      e = armature::MapGLTFSkeleton(nodes, skins, this->Doc.Mapping);
+      if (!e.empty())
+      {
+        return e;
+      }
     }
     armature::Skeleton& rest = this->Doc.Rest;
     rest.Names = this->Doc.Mapping.Names;

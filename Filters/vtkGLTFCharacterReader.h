@@ -11,7 +11,12 @@
  * first active), "COLOR_n" (the first active scalars), any custom attribute under its glTF
  * name, and every JOINTS_n / WEIGHTS_n set: JOINTS_n as unsigned short (int beyond 65535
  * joints) indices into the skeleton of port 1, WEIGHTS_n as float, normalized-integer weights
- * decoded as glTF specifies. Meshes without a skin are skipped (with a warning). Port 0 is
+ * decoded as glTF specifies. The mesh is in the skeleton's frame: each skin's vertices are
+ * moved by its bind frame B (what the node transforms at rest put above the bind space, such
+ * as RiggedFigure's Z_UP rotation; see GLTFBindFrame.h), normals and tangents turned with it,
+ * and the skin's inverse bind matrices are rebased onto it, so the skinned result is glTF's
+ * while the bind-pose mesh overlays the skeleton at rest (Skinning is the identity there, as
+ * the data contract has it). Meshes without a skin are skipped (with a warning). Port 0 is
  * always multiblock so that its type does not depend on the file; vtkSkinningFilter skins it
  * block by block and vtkCompositePolyDataMapper2 renders it.
  *

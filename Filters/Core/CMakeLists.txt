@@ -18,6 +18,7 @@ add_library(ArmatureCore OBJECT
   BVHParser.cxx
   Retarget.cxx
   GLTFSkeletonMapping.cxx
+  GLTFBindFrame.cxx
   JointLimits.cxx
   TwoBoneSolver.cxx
   CCDSolver.cxx

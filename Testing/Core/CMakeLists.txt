@@ -15,6 +15,7 @@ add_executable(ArmatureCoreTests
   TestKeyframeTrack.cxx
   TestBVHParser.cxx
   TestGLTFSkeletonMapping.cxx
+  TestGLTFBindFrame.cxx
   TestInverseKinematics.cxx
   TestBlendingJob.cxx
   TestRootMotion.cxx

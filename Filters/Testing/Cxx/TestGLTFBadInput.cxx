@@ -382,6 +382,21 @@ int TestGLTFBadInput(int argc, char* argv[])
           d + "nan_position.gltf", edited([&](Character& c) { c.Positions[4] = nan; }));
       },
       "mesh 0 primitive 0 POSITION of vertex 1 is NaN or infinite" },
+    { "position beyond the float range in its skin's bind frame",
+      [&](const std::string& d)
+      {
+        Character c;
+        c.Positions[3] = 100;
+        c.Edit = [](GLTFTestWriter& w)
+        {
+          Replace(w.Nodes,
+            "{\"name\": \"a\", \"children\": [1]}",
+            "{\"name\": \"a\", \"children\": [1], \"scale\": [1e37, 1e37, 1e37]}");
+        };
+        return WriteCharacter(d + "huge_bind_frame.gltf", c);
+      },
+      "mesh 0 primitive 0 POSITION of vertex 1 is not finite once moved into its skin's bind "
+      "frame" },
     { "huge accessor count (fails before allocating)",
       [&](const std::string& d)
       {

@@ -5,7 +5,8 @@
 // clip (keys and between keys), points within 1e-5 of the bounding-box diagonal of VTK's
 // skinned output (ApplyDeformationsToGeometry on, same time). Also: the skeleton structure
 // (non-joint ancestors kept, inverse binds from the skin), TIME_STEPS / TIME_RANGE, clip
-// selection by name and none, and the saved skeleton replaying through vtkSkeletonReader.
+// selection by name and none, the bind-pose mesh of port 0 equal to VTK's reader at rest (in
+// the skeleton's frame), and the saved skeleton replaying through vtkSkeletonReader.
 #include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
@@ -231,6 +232,14 @@ int CheckSample(const Sample& sample, const std::string& tempDir)
     const double d =
       MaxDistance(Leaves(skinning->GetOutputDataObject(0)), Leaves(still->GetOutput()));
     ARMATURE_CHECK(d >= 0 && d <= 1e-5 * diagonal);
+    // The bind-pose mesh of port 0 is already where the skeleton at rest puts it (its skin's
+    // bind frame: RiggedFigure's Z_UP rotation is applied), so it overlays the skeleton.
+    const double raw = MaxDistance(Leaves(reader->GetMeshOutput()), Leaves(still->GetOutput()));
+    if (!(raw >= 0 && raw <= 1e-5 * diagonal))
+    {
+      std::cerr << sample.File << ": bind-pose mesh off the rest pose by " << raw << "\n";
+      return EXIT_FAILURE;
+    }
   }
 
   // By name: the same clip as index 0 (unnamed animations are called "animation<k>").

@@ -168,9 +168,17 @@ int CheckValidDocument(const std::string& file)
   ARMATURE_CHECK(doc.Mapping.JointNode == (std::vector<int>{ 0, 2, 3 }));
   ARMATURE_CHECK(doc.Mapping.IsSkinJoint == (std::vector<bool>{ true, true, false }));
   ARMATURE_CHECK(SameMatrix(rest.RestLocal[0], Translation(0, 2, 0)));
-  // Inverse binds follow the skin's order (arm, hand), not the node order.
-  ARMATURE_CHECK(SameMatrix(rest.InverseBind[0], Translation(0, -6, 0)));
-  ARMATURE_CHECK(SameMatrix(rest.InverseBind[1], Translation(0, -2, 0)));
+  // The skin's bind frame (GLTFBindFrame.h): its top joint's rest world transform, the arm's
+  // S(2) T(0, 1, 0), times its inverse bind T(0, -2, 0): B = S(2) T(0, -1, 0).
+  ARMATURE_CHECK(doc.BindFrames.size() == 1);
+  const std::vector<double> frame = { 2, 0, 0, 0, 0, 2, 0, -2, 0, 0, 2, 0, 0, 0, 0, 1 };
+  ARMATURE_CHECK(SameMatrix(doc.BindFrames[0].Frame, frame));
+  // Inverse binds follow the skin's order (arm, hand), not the node order, rebased onto B:
+  // the file's T(0, -6, 0) and T(0, -2, 0) times B^-1 = T(0, 1, 0) S(1/2).
+  ARMATURE_CHECK(
+    SameMatrix(rest.InverseBind[0], { 0.5, 0, 0, 0, 0, 0.5, 0, -5, 0, 0, 0.5, 0, 0, 0, 0, 1 }));
+  ARMATURE_CHECK(
+    SameMatrix(rest.InverseBind[1], { 0.5, 0, 0, 0, 0, 0.5, 0, -1, 0, 0, 0.5, 0, 0, 0, 0, 1 }));
   // The non-joint root gets the inverse of its bind-pose world transform (scale 2).
   ARMATURE_CHECK(
     SameMatrix(rest.InverseBind[2], { 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1 }));
@@ -191,6 +199,10 @@ int CheckValidDocument(const std::string& file)
   ARMATURE_CHECK(doc.UnskinnedMeshNodes == 0 && doc.Warnings.empty());
   vtkPolyData* block = vtkPolyData::SafeDownCast(doc.Mesh->GetBlock(0));
   ARMATURE_CHECK(block && block->GetNumberOfPoints() == 3 && block->GetNumberOfPolys() == 1);
+  // The vertices moved by B: (1, 0, 0) to (2, -2, 0).
+  double moved[3];
+  block->GetPoint(1, moved);
+  ARMATURE_CHECK(moved[0] == 2 && moved[1] == -2 && moved[2] == 0);
   vtkDataArray* joints = block->GetPointData()->GetArray("JOINTS_0");
   vtkDataArray* weights = block->GetPointData()->GetArray("WEIGHTS_0");
   ARMATURE_CHECK(joints && weights && joints->GetNumberOfComponents() == 4);
