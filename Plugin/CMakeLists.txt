@@ -27,7 +27,9 @@ set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
 include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/ArmatureDebianParaView.cmake")
 # Components: a server-side plugin needs no Qt (Debian's SDK otherwise demands qtbase5-dev).
-find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager)
+# RemotingViews brings ParaView's VTK rendering modules and their packages (X11, GLEW,
+# Freetype), which the Armature::Rendering module links.
+find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews)
 get_property(_armature_missing GLOBAL PROPERTY ARMATURE_PARAVIEW_MISSING_PYTHON_MODULES)
 if(_armature_missing)
   message(STATUS "Armature: ParaView ${ParaView_VERSION} SDK without its Python modules "

@@ -16,9 +16,10 @@ set(classes
 vtk_module_add_module(Armature::Rendering
   CLASSES ${classes}
   SOURCES $<TARGET_OBJECTS:ArmatureCore>)
+# Relative to this folder: the ParaView plugin (Plugin/, a project of its own) builds it too.
 vtk_module_include(Armature::Rendering PRIVATE
-  "${PROJECT_SOURCE_DIR}/Filters"
-  "${PROJECT_SOURCE_DIR}/Filters/Core")
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Filters"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/Core")
 vtk_module_link(Armature::Rendering PRIVATE glm::glm)
 # The core's skin weight objects call OpenMesh (see Filters/CMakeLists.txt).
 vtk_module_find_package(PACKAGE OpenMesh)

@@ -1,11 +1,91 @@
 <!--
-  Server-manager XML of the Armature ParaView plugin: the readers, animation, IK and skinning
-  filters of the Armature::Filters module (the same sources as the VTK build), under the
-  "Armature" menu.
+  Server-manager XML of the Armature ParaView plugin: the readers, animation, IK, retargeting
+  and skinning filters of the Armature::Filters module and the bone glyphs and weight colouring
+  of Armature::Rendering (the same sources as the VTK build), under the "Armature" menu. Every
+  label reads "Armature <What It Is>"; ParaView's Python names drop the spaces.
   Repeatable properties (Joints, RotationKeys) are flat lists, one joint or key per group of
   elements, pushed with a clean command first.
 -->
 <ServerManagerConfiguration>
+  <!-- What CCD and FABRIK share (the goal API of vtkIterativeInverseKinematics): each solver's
+       proxy names this one as its base and adds its own properties. -->
+  <ProxyGroup name="armature_internal">
+    <SourceProxy name="ArmatureIterativeIKBase">
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton; its pose at the animation time is the starting pose.</Documentation>
+      </InputProperty>
+      <InputProperty name="TargetInput" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: a point set whose point TargetPointId is the target (it may
+          move over time); without it the target is TargetPosition.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TargetPosition" command="SetTarget" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>The target (world space) when TargetInput is not connected.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetPointId" command="SetTargetPointId"
+                            number_of_elements="1" default_values="0">
+        <Documentation>Which point of TargetInput is the target.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
+                            default_values="0.001">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Distance at which a goal counts as reached.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseJointLimits" command="SetUseJointLimits"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Honour the skeleton's joint limit arrays.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Effector" command="SetEffector" number_of_elements="1"
+                            default_values="">
+        <Documentation>The single goal's effector joint (name).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="Root" command="SetRoot" number_of_elements="1"
+                            default_values="">
+        <Documentation>The chain's topmost joint (name); empty: ChainLength decides.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ChainLength" command="SetChainLength" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Joints the chain rotates when Root is empty (0: up to the root).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Goals" command="AddGoal" clean_command="RemoveAllGoals"
+                            repeat_command="1" number_of_elements_per_command="5"
+                            element_types="2 2 1 1 1" number_of_elements="0">
+        <Documentation>More goals: (effector, chain root or "", target x, y, z) each.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
+                         number_of_elements="1" default_values="200">
+        <IntRangeDomain name="range" min="0"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumStepAngle" command="SetMaximumStepAngle"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Damping: degrees a joint turns per iteration at most (0: unlimited).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
   <ProxyGroup name="sources">
 
     <SourceProxy name="ArmatureSkeletonReader" class="vtkSkeletonReader"
@@ -78,7 +158,7 @@
         <TimeRangeInformationHelper/>
       </DoubleVectorProperty>
       <Hints>
-        <ReaderFactory extensions="bvh" file_description="BVH motion capture (Armature)"/>
+        <ReaderFactory extensions="bvh" file_description="Armature BVH Motion Capture"/>
         <ShowInMenu category="Armature"/>
       </Hints>
     </SourceProxy>
@@ -113,7 +193,7 @@
         <TimeRangeInformationHelper/>
       </DoubleVectorProperty>
       <Hints>
-        <ReaderFactory extensions="gltf glb" file_description="glTF character (Armature)"/>
+        <ReaderFactory extensions="gltf glb" file_description="Armature glTF Character"/>
         <ShowInMenu category="Armature"/>
       </Hints>
     </SourceProxy>
@@ -350,9 +430,208 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="ArmatureSkeletonRetarget" class="vtkSkeletonRetarget"
+                 label="Armature Skeleton Retarget">
+      <Documentation short_help="Poses a character's skeleton from another skeleton's pose."
+                     long_help="Retargets a source skeleton's pose (a BVH take) onto a target skeleton (a character), joints mapped by name.">
+        Rotations only: each driven target joint gets its source joint's world rotation away
+        from the source's rest pose, on the target's own rest orientation; the target keeps its
+        bone lengths and InverseBind. Without Mappings, joints with the same name are mapped.
+        The time steps are the source's. Connect the output to Armature Skinning's Skeleton.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The target skeleton (e.g. the glTF character reader's Skeleton).</Documentation>
+      </InputProperty>
+      <InputProperty name="Source" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The source skeleton whose pose drives the target (e.g. a BVH take).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Mappings" command="SetMapping"
+                            clean_command="RemoveAllMappings" repeat_command="1"
+                            number_of_elements_per_command="2" element_types="2 2"
+                            number_of_elements="0">
+        <Documentation>(source joint, target joint) per pair; none: joints with the same
+          name.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="RootTranslationScale" command="SetRootTranslationScale"
+                            number_of_elements="1" default_values="0">
+        <Documentation>Factor on the source root's travel applied to the target (0: rotations
+          only; 0.01: a centimetre take on a metre character).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseSourceRootReference" command="SetUseSourceRootReference"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Measure the root's travel from SourceRootReference instead of the
+          source root's rest position.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SourceRootReference" command="SetSourceRootReference"
+                            number_of_elements="3" default_values="0 0 0">
+        <Documentation>The source root position matching the target's rest (source units),
+          e.g. a BVH take's first-frame root position.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SourceToTargetRotation" command="SetSourceToTargetRotation"
+                            number_of_elements="4" default_values="0 0 1 0">
+        <Documentation>(angle in degrees, axis x, y, z): from the source's world axes to the
+          target's, e.g. 180 0 1 0 when the take faces the other way.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AlignBoneDirections" command="SetAlignBoneDirections"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Correct differing rest postures (a T-pose take on an A-pose character)
+          by aligning the rest bone directions first.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureSkeletonGlyphs" class="vtkSkeletonGlyphFilter"
+                 label="Armature Skeleton Glyphs">
+      <Documentation short_help="Bones as solid glyphs and joints as spheres."
+                     long_help="Turns a skeleton into bone glyphs (octahedra or tapered cones) and joint spheres.">
+        One glyph per bone from parent to child joint, a leaf bone per leaf joint and a sphere
+        per joint, sized relative to the bone lengths. Cell arrays JointId and SkeletonPart
+        (0 bone, 1 joint) colour them. Output 1 holds one vertex per joint with JointName, to
+        label the joints. The glyphs follow the skeleton's pose at the animation time.
+      </Documentation>
+      <OutputPort name="Glyphs" index="0"/>
+      <OutputPort name="Joints" index="1"/>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The skeleton (Armature data contract).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="BoneShape" command="SetBoneShape" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Octahedral"/>
+          <Entry value="1" text="Tapered"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BoneWidth" command="SetBoneWidth" number_of_elements="1"
+                            default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>The bone's widest radius as a fraction of its length.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="JointRadius" command="SetJointRadius" number_of_elements="1"
+                            default_values="0.08">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>The joint sphere's radius as a fraction of the joint's bone.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GenerateBones" command="SetGenerateBones" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateJoints" command="SetGenerateJoints"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateLeafBones" command="SetGenerateLeafBones"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>A short bone on each leaf joint (hand, head), so its rotation
+          shows.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LeafBoneLength" command="SetLeafBoneLength"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="2"/>
+        <Documentation>A leaf bone's length as a fraction of its incoming bone.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ThetaResolution" command="SetThetaResolution"
+                         number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="3" max="128"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="PhiResolution" command="SetPhiResolution" number_of_elements="1"
+                         default_values="12">
+        <IntRangeDomain name="range" min="3" max="128"/>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ArmatureSkinWeightColoring" class="vtkSkinWeightColoring"
+                 label="Armature Skin Weight Coloring">
+      <Documentation short_help="Colours a skinned mesh by one joint's weight or its dominant joint."
+                     long_help="Adds a Weight (one joint's weight) or DominantJoint point array and makes it the active scalars.">
+        Joint Weight mode: "Weight" in [0, 1], the chosen joint's summed weight at each vertex.
+        Dominant Joint mode: "DominantJoint", the joint with the largest weight (-1 where all
+        weights are zero). The joint is chosen by JointName (needs the Skeleton) or JointIndex.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Documentation>The mesh with JOINTS_n / WEIGHTS_n (bind pose or skinned).</Documentation>
+      </InputProperty>
+      <InputProperty name="Skeleton" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: the skeleton, to choose the joint by name.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Joint Weight"/>
+          <Entry value="1" text="Dominant Joint"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <StringVectorProperty name="JointName" command="SetJointName" number_of_elements="1"
+                            default_values="">
+        <Documentation>Joint Weight mode: the joint, by name, when JointIndex is -1.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="JointIndex" command="SetJointIndex" number_of_elements="1"
+                         default_values="-1">
+        <IntRangeDomain name="range" min="-1"/>
+        <Documentation>Joint Weight mode: the joint, by index (-1: by JointName).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NormalizeWeights" command="SetNormalizeWeights"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Divide by each vertex's weight sum, as Armature Skinning does.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Armature"/>
+      </Hints>
+    </SourceProxy>
 
     <SourceProxy name="ArmatureTwoBoneIK" class="vtkTwoBoneInverseKinematics"
-                 label="Armature Two Bone IK">
+                 label="Armature Two-Bone IK">
       <Documentation short_help="Analytic two-bone IK: a limb's end joint reaches a target."
                      long_help="Analytic two-bone inverse kinematics (shoulder-elbow-wrist).">
         EndJoint reaches the target exactly when it can; MiddleJoint and UpperJoint default to
@@ -519,165 +798,23 @@
       </Hints>
     </SourceProxy>
 
-    <SourceProxy name="ArmatureCCDIK" class="vtkCCDInverseKinematics" label="Armature CCD IK">
+    <SourceProxy name="ArmatureCCDIK" class="vtkCCDInverseKinematics" label="Armature CCD IK"
+                 base_proxygroup="armature_internal" base_proxyname="ArmatureIterativeIKBase">
       <Documentation short_help="Cyclic coordinate descent IK, one or several goals."/>
-      <InputProperty name="Input" port_index="0" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <Documentation>The skeleton; its pose at the animation time is the starting pose.</Documentation>
-      </InputProperty>
-      <InputProperty name="TargetInput" port_index="1" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPointSet"/>
-        </DataTypeDomain>
-        <Hints>
-          <Optional/>
-        </Hints>
-        <Documentation>Optional: a point set whose point TargetPointId is the target (it may
-          move over time); without it the target is TargetPosition.</Documentation>
-      </InputProperty>
-      <DoubleVectorProperty name="TargetPosition" command="SetTarget" number_of_elements="3"
-                            default_values="0 0 0">
-        <Documentation>The target (world space) when TargetInput is not connected.</Documentation>
-      </DoubleVectorProperty>
-      <IdTypeVectorProperty name="TargetPointId" command="SetTargetPointId"
-                            number_of_elements="1" default_values="0">
-        <Documentation>Which point of TargetInput is the target.</Documentation>
-      </IdTypeVectorProperty>
-      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
-                            default_values="0.001">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Distance at which a goal counts as reached.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="UseJointLimits" command="SetUseJointLimits"
-                         number_of_elements="1" default_values="1">
-        <BooleanDomain name="bool"/>
-        <Documentation>Honour the skeleton's joint limit arrays.</Documentation>
-      </IntVectorProperty>
-      <StringVectorProperty name="Effector" command="SetEffector" number_of_elements="1"
-                            default_values="">
-        <Documentation>The single goal's effector joint (name).</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="Root" command="SetRoot" number_of_elements="1"
-                            default_values="">
-        <Documentation>The chain's topmost joint (name); empty: ChainLength decides.</Documentation>
-      </StringVectorProperty>
-      <IntVectorProperty name="ChainLength" command="SetChainLength" number_of_elements="1"
-                         default_values="0">
-        <IntRangeDomain name="range" min="0"/>
-        <Documentation>Joints the chain rotates when Root is empty (0: up to the root).</Documentation>
-      </IntVectorProperty>
-      <StringVectorProperty name="Goals" command="AddGoal" clean_command="RemoveAllGoals"
-                            repeat_command="1" number_of_elements_per_command="5"
-                            element_types="2 2 1 1 1" number_of_elements="0">
-        <Documentation>More goals: (effector, chain root or "", target x, y, z) each.</Documentation>
-      </StringVectorProperty>
-      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
-                         number_of_elements="1" default_values="200">
-        <IntRangeDomain name="range" min="0"/>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="MaximumStepAngle" command="SetMaximumStepAngle"
-                            number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Damping: degrees a joint turns per iteration at most (0: unlimited).</Documentation>
-      </DoubleVectorProperty>
       <IntVectorProperty name="AnalyticFinish" command="SetAnalyticFinish"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Solve the two joints nearest each effector analytically.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
-        <TimeStepsInformationHelper/>
-      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Armature"/>
       </Hints>
     </SourceProxy>
 
     <SourceProxy name="ArmatureFABRIKIK" class="vtkFABRIKInverseKinematics"
-                 label="Armature FABRIK IK">
+                 label="Armature FABRIK IK" base_proxygroup="armature_internal"
+                 base_proxyname="ArmatureIterativeIKBase">
       <Documentation short_help="FABRIK IK, one or several goals."/>
-      <InputProperty name="Input" port_index="0" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <Documentation>The skeleton; its pose at the animation time is the starting pose.</Documentation>
-      </InputProperty>
-      <InputProperty name="TargetInput" port_index="1" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPointSet"/>
-        </DataTypeDomain>
-        <Hints>
-          <Optional/>
-        </Hints>
-        <Documentation>Optional: a point set whose point TargetPointId is the target (it may
-          move over time); without it the target is TargetPosition.</Documentation>
-      </InputProperty>
-      <DoubleVectorProperty name="TargetPosition" command="SetTarget" number_of_elements="3"
-                            default_values="0 0 0">
-        <Documentation>The target (world space) when TargetInput is not connected.</Documentation>
-      </DoubleVectorProperty>
-      <IdTypeVectorProperty name="TargetPointId" command="SetTargetPointId"
-                            number_of_elements="1" default_values="0">
-        <Documentation>Which point of TargetInput is the target.</Documentation>
-      </IdTypeVectorProperty>
-      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
-                            default_values="0.001">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Distance at which a goal counts as reached.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="UseJointLimits" command="SetUseJointLimits"
-                         number_of_elements="1" default_values="1">
-        <BooleanDomain name="bool"/>
-        <Documentation>Honour the skeleton's joint limit arrays.</Documentation>
-      </IntVectorProperty>
-      <StringVectorProperty name="Effector" command="SetEffector" number_of_elements="1"
-                            default_values="">
-        <Documentation>The single goal's effector joint (name).</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="Root" command="SetRoot" number_of_elements="1"
-                            default_values="">
-        <Documentation>The chain's topmost joint (name); empty: ChainLength decides.</Documentation>
-      </StringVectorProperty>
-      <IntVectorProperty name="ChainLength" command="SetChainLength" number_of_elements="1"
-                         default_values="0">
-        <IntRangeDomain name="range" min="0"/>
-        <Documentation>Joints the chain rotates when Root is empty (0: up to the root).</Documentation>
-      </IntVectorProperty>
-      <StringVectorProperty name="Goals" command="AddGoal" clean_command="RemoveAllGoals"
-                            repeat_command="1" number_of_elements_per_command="5"
-                            element_types="2 2 1 1 1" number_of_elements="0">
-        <Documentation>More goals: (effector, chain root or "", target x, y, z) each.</Documentation>
-      </StringVectorProperty>
-      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
-                         number_of_elements="1" default_values="200">
-        <IntRangeDomain name="range" min="0"/>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="MaximumStepAngle" command="SetMaximumStepAngle"
-                            number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Damping: degrees a joint turns per iteration at most (0: unlimited).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
-        <TimeStepsInformationHelper/>
-      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Armature"/>
       </Hints>

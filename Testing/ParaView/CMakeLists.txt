@@ -52,3 +52,18 @@ if(ARMATURE_MPIEXEC_PREFIX)
     PROCESSORS 2
     TIMEOUT 300)
 endif()
+
+# A character as a user meets it (RiggedFigure.gltf): the proxies' labels, the reader's mesh and
+# skeleton in one frame, the weight colouring, the retarget filter, and a picture of the skinned
+# figure under its bone glyphs against a baseline (rendering needs a display: ctest under
+# xvfb-run, as the image tests).
+add_test(NAME Armature.ParaView.Character
+  COMMAND "${ARMATURE_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureParaViewCharacter.py"
+          "${ARMATURE_PARAVIEW_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Plugin/Armature/Armature.xml"
+          "${PROJECT_SOURCE_DIR}/Testing/Data" "${CMAKE_CURRENT_BINARY_DIR}/character-temp"
+          -V "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/TestArmatureParaViewCharacter.png")
+set_tests_properties(Armature.ParaView.Character PROPERTIES
+  ENVIRONMENT "${_armature_pv_env}"
+  PASS_REGULAR_EXPRESSION "armature paraview character: all checks passed"
+  TIMEOUT 300)
