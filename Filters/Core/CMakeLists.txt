@@ -19,6 +19,7 @@ add_library(ArmatureCore OBJECT
   Retarget.cxx
   JointMapSearch.cxx
   GLTFSkeletonMapping.cxx
+  GLTFBindFrame.cxx
   JointLimits.cxx
   TwoBoneSolver.cxx
   CCDSolver.cxx
