@@ -86,7 +86,7 @@ public:
   std::vector<std::string>* Errors = nullptr;
   void Execute(vtkObject*, unsigned long event, void* callData) override
   {
-    if (event != vtkCommand::ErrorEvent || !callData)
+    if (event != vtkCommand::ErrorEvent || !callData || !this->Errors)
     {
       return;
     }
@@ -105,7 +105,11 @@ ErrorCapture::ErrorCapture()
   this->Command = observer.Get();
 }
 
-ErrorCapture::~ErrorCapture() = default;
+ErrorCapture::~ErrorCapture()
+{
+  // The watched objects may outlive the capture: their observer then records nothing.
+  static_cast<Observer*>(this->Command.Get())->Errors = nullptr;
+}
 
 void ErrorCapture::Watch(vtkObject* object)
 {
