@@ -493,6 +493,13 @@
         <Documentation>Correct differing rest postures (a T-pose take on an A-pose character)
           by aligning the rest bone directions first.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="AutomaticMapping" command="SetAutomaticMapping"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Without mappings, find the joint map from the two skeletons (the same
+          names, else hips, spine, chest, neck, head and each limb found from the hierarchy and
+          the rest positions) instead of pairing equal names only.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
         <TimeStepsInformationHelper/>
       </DoubleVectorProperty>

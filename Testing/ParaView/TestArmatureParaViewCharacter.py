@@ -243,6 +243,24 @@ def check_retarget(t):
     check(same(out, rest, by["leg_joint_L_1"]) < 1e-9, "its unmapped parent stays at rest")
 
 
+def check_automatic_retarget():
+    """The CMU walk drives the figure through the automatic joint map: its names share
+    nothing with the figure's, so without the map nothing would move."""
+    take = ArmatureBVHReader(FileName=os.path.join(DATA, "walk.bvh"))  # noqa: F821
+    target = ArmatureglTFCharacterReader(FileName=FIGURE, ActiveClip=-1)  # noqa: F821
+    retarget = ArmatureSkeletonRetarget(Input=servermanager.OutputPort(target, 1),  # noqa: F821
+                                        Source=take, AutomaticMapping=1,
+                                        AlignBoneDirections=1)
+    rest = fetch_at(target, 1.0, 1)
+    out = fetch_at(retarget, 1.0)
+    names = out.GetPointData().GetAbstractArray("JointName")
+    by = {names.GetValue(j): j for j in range(names.GetNumberOfValues())}
+    rp, op = rest.GetPointData().GetArray("PoseWorld"), out.GetPointData().GetArray("PoseWorld")
+    turned = max(abs(a - b) for a, b in zip(rotation(op, by["leg_joint_L_2"]),
+                                             rotation(rp, by["leg_joint_L_2"])))
+    check(turned > 0.05, "the automatic map drives the figure's knee (%g)" % turned)
+
+
 def check_iterative_ik():
     """CCD and FABRIK share their goal properties through a base proxy: both have them all, and
     both solve a reachable goal (the left hand pulled a fifth of the way to the shoulder)."""
@@ -323,6 +341,7 @@ def main():
     skin, t = check_bind_and_pose(reader)
     check_weight_coloring(ArmatureglTFCharacterReader(FileName=FIGURE))  # noqa: F821
     check_retarget(t)
+    check_automatic_retarget()
     check_iterative_ik()
     reader.ActiveClip = 0
     check_picture(skin, reader, t)
