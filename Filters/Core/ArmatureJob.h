@@ -3,8 +3,8 @@
 // The job contract of the VTK-free core, and the raw-array types its jobs share.
 //
 // Every job in Filters/Core (LocalToWorldJob, SkinningPaletteJob, SkinningJob,
-// DualQuaternionSkinningJob, SkinWeightsJob, BlendingJob, the IK solvers including AimSolver)
-// follows one contract, as ozz-animation's jobs do:
+// DualQuaternionSkinningJob, MorphJob, SkinWeightsJob, BlendingJob, the IK solvers including
+// AimSolver) follows one contract, as ozz-animation's jobs do:
 //
 //  - A job is a plain struct: its inputs, outputs and options are public members. Arrays are
 //    spans that carry their sizes: Span<T> for typed arrays, and, for arrays whose element type
@@ -21,14 +21,14 @@
 //    them.
 //  - Whole jobs validate in Run: `bool Run()` (SkinWeightsJob: a Run that returns the error)
 //    fails, writing nothing, exactly when Validate() reports an error.
-//  - Range jobs (SkinningJob, DualQuaternionSkinningJob) split #V vertices across threads.
-//    `std::size_t Run(begin, end) const` is their hot loop, called once per chunk: it does not
+//  - Range jobs (SkinningJob, DualQuaternionSkinningJob, MorphJob) split #V vertices across
+//    threads. `Run(begin, end) const` is their hot loop, called once per chunk: it does not
 //    call Validate (the caller validates once per step, as the VTK filters do before their
 //    parallel loop) and keeps one cheap precondition, the range clamped to [0, #V), so a
 //    validated job never leaves its spans whatever range it is given. Debug builds (NDEBUG
 //    undefined) assert Validate() there too. `bool Run(std::size_t* zeroWeightVertices)`
 //    is the entry point for untrusted input: it validates, then skins [0, #V) on the calling
-//    thread.
+//    thread (MorphJob: `bool Run()`).
 #ifndef ArmatureJob_h
 #define ArmatureJob_h
 

@@ -25,6 +25,7 @@ add_library(ArmatureCore OBJECT
   BlendingJob.cxx
   RootMotion.cxx
   AimSolver.cxx
+  MorphJob.cxx
   )
 set_target_properties(ArmatureCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ArmatureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

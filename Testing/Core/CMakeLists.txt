@@ -19,6 +19,7 @@ add_executable(ArmatureCoreTests
   TestBlendingJob.cxx
   TestRootMotion.cxx
   TestAimSolver.cxx
+  TestMorphJob.cxx
   )
 target_compile_definitions(ArmatureCoreTests PRIVATE ARMATURE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 target_link_libraries(ArmatureCoreTests PRIVATE ArmatureCore GTest::gtest GTest::gtest_main)
