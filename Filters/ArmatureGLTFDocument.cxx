@@ -4,8 +4,10 @@
 
 #include "ArmatureSkeletonIO.h"
 
+#include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
+#include "vtkStringArray.h"
 
 namespace armature
 {
@@ -49,6 +51,20 @@ std::string BuildDocument(const vtkGLTFDocumentLoader::Model& model,
   }
   doc.Skeleton->GetPointData()->AddArray(node);
   armature::vtk::WriteClips(doc.Clips, doc.Skeleton->GetFieldData());
+  if (!doc.MorphNodes.empty())
+  {
+    vtkNew<vtkStringArray> names;
+    names->SetName("MorphNodes");
+    vtkNew<vtkIntArray> targets;
+    targets->SetName("MorphNodeTargets");
+    for (std::size_t m = 0; m < doc.MorphNodes.size(); ++m)
+    {
+      names->InsertNextValue(doc.MorphNodes[m]);
+      targets->InsertNextValue(doc.MorphNodeTargets[m]);
+    }
+    doc.Skeleton->GetFieldData()->AddArray(names);
+    doc.Skeleton->GetFieldData()->AddArray(targets);
+  }
   return std::string();
 }
 

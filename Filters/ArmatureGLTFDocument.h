@@ -8,6 +8,7 @@
 //   ArmatureGLTFDocumentSkeleton.cxx  nodes and skins -> the skeleton (GLTFSkeletonMapping)
 //   ArmatureGLTFDocumentMeshes.cxx    mesh nodes of the default scene -> one vtkPolyData block
 //                                     per primitive, influences mapped onto the skeleton
+//   ArmatureGLTFDocumentMorphs.cxx    (part of the mesh stage) morph target deltas and weights
 //   ArmatureGLTFDocumentClips.cxx     animations -> clips of the skeleton's joints
 // and BuildDocument (ArmatureGLTFDocument.cxx) writes the skeleton and its clips into the
 // data contract once every stage has succeeded. Every accessor goes through ReadAccessor
@@ -40,7 +41,7 @@ struct PrimitiveInfo
   std::string Name; ///< the block name, "<mesh name>/<primitive index>"
   vtkIdType Points = 0;
   int Sets = 0;         ///< JOINTS_n / WEIGHTS_n pairs
-  int MorphTargets = 0; ///< counted, not applied
+  int MorphTargets = 0; ///< the primitive's morph targets (deltas on the block)
 };
 
 /// One animation of the file, a clip or not.
@@ -76,8 +77,13 @@ struct Document
   std::vector<AnimationInfo> Animations;
   std::vector<SkinInfo> Skins;
   std::vector<PrimitiveInfo> Primitives; ///< one per block of Mesh
-  int UnskinnedMeshNodes = 0;            ///< mesh nodes left out of Mesh
-  std::vector<std::string> Warnings;     ///< for the reader to report, one line each
+  /// Mesh nodes with morph targets, in block order: their names (the blocks' MorphNode), their
+  /// number of targets, and each glTF node's index among them (-1: none).
+  std::vector<std::string> MorphNodes;
+  std::vector<int> MorphNodeTargets;
+  std::vector<int> MorphNodeOfNode;
+  int UnskinnedMeshNodes = 0;        ///< mesh nodes left out of Mesh
+  std::vector<std::string> Warnings; ///< for the reader to report, one line each
 };
 
 /// Builds `doc` (a fresh Document) from `model`, whose Buffers are loaded. With
@@ -95,6 +101,18 @@ std::string BuildSkeleton(const vtkGLTFDocumentLoader::Model& model, Document& d
 /// Mesh, Primitives, UnskinnedMeshNodes (and warnings), after BuildSkeleton.
 std::string BuildMeshes(const vtkGLTFDocumentLoader::Model& model,
   bool normalizeWeights,
+  Document& doc);
+/// Part of BuildMeshes (ArmatureGLTFDocumentMorphs.cxx): the morph targets of primitive
+/// `primitive` of the mesh on node `node`, whose block `pd` has its points: the deltas as
+/// point arrays MorphPosition_k / MorphNormal_k / MorphTangent_k, the default weights (the
+/// node's, else the mesh's, else 0) as the field array MorphWeights and the node's name in
+/// the morph nodes (doc.MorphNodes) as MorphNode; sets info.MorphTargets.
+std::string BuildMorphTargets(const vtkGLTFDocumentLoader::Model& model,
+  int node,
+  std::size_t primitive,
+  const std::string& label,
+  vtkPolyData* pd,
+  PrimitiveInfo& info,
   Document& doc);
 /// Clips, ClipInfos and Animations, after BuildSkeleton.
 std::string BuildClips(const vtkGLTFDocumentLoader::Model& model, Document& doc);

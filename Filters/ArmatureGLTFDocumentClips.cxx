@@ -55,7 +55,7 @@ public:
       this->Doc.Animations.push_back(info);
       if (clip.Channels.empty())
       {
-        continue; // morph weights only, or nodes outside the skeleton: nothing to pose
+        continue; // nodes outside the skeleton only: nothing to pose
       }
       armature::ClipSampler check;
       const std::string e = check.Prepare(clip, this->Doc.Rest.RestLocal);
@@ -83,10 +83,10 @@ private:
       return label + " uses sampler " + std::to_string(ch.Sampler) + ", which does not exist (" +
         std::to_string(animation.Samplers.size()) + " samplers)";
     }
-    if (ch.TargetPath == Loader::Animation::Channel::PathType::WEIGHTS)
+    const bool weights = ch.TargetPath == Loader::Animation::Channel::PathType::WEIGHTS;
+    if (weights)
     {
-      ++morphChannels; // morph targets are not applied (yet)
-      return std::string();
+      ++morphChannels;
     }
     if (ch.TargetNode < 0)
     {
@@ -97,17 +97,39 @@ private:
       return label + " targets node " + std::to_string(ch.TargetNode) +
         ", which does not exist (the file has " + std::to_string(m.Nodes.size()) + " nodes)";
     }
-    const std::vector<int>& targets =
-      this->Doc.Mapping.NodeJoints[static_cast<std::size_t>(ch.TargetNode)];
+    std::vector<int> targets = weights
+      ? std::vector<int>()
+      : this->Doc.Mapping.NodeJoints[static_cast<std::size_t>(ch.TargetNode)];
+    armature::AnimationChannel channel;
+    const char* pathName = "rotation";
+    int components = 4;
+    if (weights)
+    {
+      const std::vector<int>& morphNodes = this->Doc.MorphNodeOfNode;
+      const int morphNode = static_cast<std::size_t>(ch.TargetNode) < morphNodes.size()
+        ? morphNodes[static_cast<std::size_t>(ch.TargetNode)]
+        : -1;
+      if (morphNode < 0)
+      {
+        this->Doc.Warnings.push_back(label + " animates the morph weights of " +
+          NodeLabel(this->Model, ch.TargetNode) +
+          ", which has no skinned mesh with morph targets: ignored");
+        return std::string();
+      }
+      targets.push_back(morphNode);
+      channel.Path = armature::TrackPath::Weights;
+      channel.Components = this->Doc.MorphNodeTargets[static_cast<std::size_t>(morphNode)];
+      pathName = "weights";
+      components = channel.Components;
+    }
     if (targets.empty())
     {
       return std::string(); // a node outside the skeleton cannot move the character
     }
-    armature::AnimationChannel channel;
-    const char* pathName = "rotation";
-    int components = 4;
-    switch (ch.TargetPath)
+    switch (weights ? Loader::Animation::Channel::PathType::WEIGHTS : ch.TargetPath)
     {
+      case Loader::Animation::Channel::PathType::WEIGHTS:
+        break;
       case Loader::Animation::Channel::PathType::TRANSLATION:
         channel.Path = armature::TrackPath::Translation;
         pathName = "translation";
@@ -154,17 +176,39 @@ private:
     {
       return what + " input must be FLOAT SCALAR key times";
     }
-    if (output.Components != components || output.Type == Loader::AccessorType::MAT2)
-    {
-      return what + " output must be VEC" + std::to_string(components) + ", not " +
-        TypeName(output.Type);
-    }
     const std::size_t perKey = channel.Mode == armature::Interpolation::CubicSpline ? 3 : 1;
-    if (output.Count != perKey * input.Count)
+    if (weights)
     {
-      return what + " has " + std::to_string(input.Count) + " key times but " +
-        std::to_string(output.Count) + " output values (expected " +
-        std::to_string(perKey * input.Count) + ")";
+      // One SCALAR per target and key (CUBICSPLINE: in-tangents, values, out-tangents, each
+      // one per target).
+      if (output.Type != Loader::AccessorType::SCALAR)
+      {
+        return what + " output must be SCALAR, not " + TypeName(output.Type);
+      }
+      const std::size_t expected =
+        perKey * input.Count * static_cast<std::size_t>(channel.Components);
+      if (output.Count != expected)
+      {
+        return what + " has " + std::to_string(output.Count) + " output values for " +
+          std::to_string(input.Count) + " key times and " + std::to_string(channel.Components) +
+          " morph targets" +
+          (output.Count % channel.Components ? " (not a multiple of the targets)" : "") +
+          "; expected " + std::to_string(expected);
+      }
+    }
+    else
+    {
+      if (output.Components != components || output.Type == Loader::AccessorType::MAT2)
+      {
+        return what + " output must be VEC" + std::to_string(components) + ", not " +
+          TypeName(output.Type);
+      }
+      if (output.Count != perKey * input.Count)
+      {
+        return what + " has " + std::to_string(input.Count) + " key times but " +
+          std::to_string(output.Count) + " output values (expected " +
+          std::to_string(perKey * input.Count) + ")";
+      }
     }
     channel.Times = input.Values;
     channel.Values = output.Values;

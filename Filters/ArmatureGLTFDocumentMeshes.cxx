@@ -80,6 +80,17 @@ public:
             std::to_string(p),
           block,
           info);
+        if (e.empty())
+        {
+          e = BuildMorphTargets(m,
+            static_cast<int>(n),
+            p,
+            "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) + " primitive " +
+              std::to_string(p),
+            block,
+            info,
+            this->Doc);
+        }
         if (!e.empty())
         {
           return e;
@@ -313,7 +324,6 @@ private:
       }
     }
     info.Points = static_cast<vtkIdType>(nv);
-    info.MorphTargets = static_cast<int>(prim.Targets.size());
 
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();

@@ -16,6 +16,7 @@
 #include "vtkStringArray.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace armature
 {
@@ -271,6 +272,8 @@ std::string ReadClips(vtkFieldData* fd, std::vector<AnimationClip>& clips)
   }
   const vtkIdType nt = times->GetNumberOfTuples();
   const vtkIdType nv = values->GetNumberOfTuples();
+  // Weights channels: their values per key are the targets of their morph node.
+  vtkDataArray* morphTargets = fd->GetArray("MorphNodeTargets");
   vtkIdType valueCursor = 0;
   for (vtkIdType c = 0; c < nc; ++c)
   {
@@ -291,15 +294,32 @@ std::string ReadClips(vtkFieldData* fd, std::vector<AnimationClip>& clips)
     }
     const int path = static_cast<int>(tuple[2]);
     const int mode = static_cast<int>(tuple[3]);
-    if (path < 0 || path > 2 || mode < 0 || mode > 2)
+    if (path < 0 || path > 3 || mode < 0 || mode > 2)
     {
       return "ClipChannels tuple " + std::to_string(c) +
-        " has an unknown path (0 T, 1 R, 2 S) or interpolation (0 STEP, 1 LINEAR, 2 CUBICSPLINE)";
+        " has an unknown path (0 T, 1 R, 2 S, 3 weights) or interpolation (0 STEP, 1 LINEAR, 2 "
+        "CUBICSPLINE)";
     }
     AnimationChannel ch;
     ch.Joint = static_cast<int>(tuple[1]);
     ch.Path = static_cast<TrackPath>(path);
     ch.Mode = static_cast<Interpolation>(mode);
+    if (ch.Path == TrackPath::Weights)
+    {
+      if (!morphTargets || ch.Joint < 0 || ch.Joint >= morphTargets->GetNumberOfTuples())
+      {
+        return "ClipChannels tuple " + std::to_string(c) + " animates the weights of morph node " +
+          std::to_string(ch.Joint) + " but MorphNodeTargets has " +
+          std::to_string(morphTargets ? morphTargets->GetNumberOfTuples() : 0) + " morph nodes";
+      }
+      const double targets = morphTargets->GetComponent(ch.Joint, 0);
+      if (!(targets >= 1 && targets < 1e6) || targets != std::floor(targets))
+      {
+        return "MorphNodeTargets value " + std::to_string(ch.Joint) +
+          " is not a positive number of targets";
+      }
+      ch.Components = static_cast<int>(targets);
+    }
     const double b = offsets->GetComponent(c, 0);
     const double e = offsets->GetComponent(c + 1, 0);
     if (!(b >= 0 && e >= b && e <= static_cast<double>(nt)))
@@ -309,8 +329,7 @@ std::string ReadClips(vtkFieldData* fd, std::vector<AnimationClip>& clips)
     }
     const vtkIdType kb = static_cast<vtkIdType>(b);
     const vtkIdType ke = static_cast<vtkIdType>(e);
-    const vtkIdType perKey =
-      AnimationChannel::ComponentsOf(ch.Path) * (ch.Mode == Interpolation::CubicSpline ? 3 : 1);
+    const vtkIdType perKey = ch.ValueComponents() * (ch.Mode == Interpolation::CubicSpline ? 3 : 1);
     const vtkIdType count = (ke - kb) * perKey;
     if (valueCursor + count > nv)
     {
@@ -332,6 +351,44 @@ std::string ReadClips(vtkFieldData* fd, std::vector<AnimationClip>& clips)
   if (valueCursor != nv)
   {
     return "ClipKeyValues has " + std::to_string(nv - valueCursor) + " values beyond its channels";
+  }
+  return std::string();
+}
+
+std::string WriteMorphWeights(const AnimationClip* clip, double time, vtkFieldData* fd)
+{
+  if (!clip)
+  {
+    return std::string();
+  }
+  for (int a = fd->GetNumberOfArrays() - 1; a >= 0; --a)
+  {
+    const char* name = fd->GetArrayName(a);
+    if (name && std::strncmp(name, "MorphWeights_", 13) == 0)
+    {
+      fd->RemoveArray(a);
+    }
+  }
+  auto* nodes = vtkStringArray::SafeDownCast(fd->GetAbstractArray("MorphNodes"));
+  std::vector<double> values;
+  for (const AnimationChannel& ch : clip->Channels)
+  {
+    if (ch.Path != TrackPath::Weights)
+    {
+      continue;
+    }
+    if (!nodes || ch.Joint < 0 || ch.Joint >= nodes->GetNumberOfValues())
+    {
+      return "a weights channel animates morph node " + std::to_string(ch.Joint) +
+        " but MorphNodes has " + std::to_string(nodes ? nodes->GetNumberOfValues() : 0) + " names";
+    }
+    values.resize(static_cast<std::size_t>(ch.Components));
+    SampleTrack(ch.View(), time, values.data());
+    vtkNew<vtkDoubleArray> weights;
+    weights->SetName(("MorphWeights_" + nodes->GetValue(ch.Joint)).c_str());
+    weights->SetNumberOfTuples(ch.Components);
+    std::copy(values.begin(), values.end(), weights->GetPointer(0));
+    fd->AddArray(weights);
   }
   return std::string();
 }

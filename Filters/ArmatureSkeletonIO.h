@@ -41,6 +41,11 @@ void WriteSkeleton(const Skeleton& skeleton, vtkPolyData* out);
 /// ClipKeyTimes, ClipKeyValues; see docs/DataContract.md). No ClipNames array: no clips, "".
 std::string ReadClips(vtkFieldData* fd, std::vector<AnimationClip>& clips);
 
+/// Replaces the MorphWeights_<node> arrays of `fd` with the weights that `clip`'s weights
+/// channels give at `time` (clamped), one array per morph node it animates, named after the
+/// node in fd's MorphNodes; does nothing without a clip. Returns "" or what is wrong.
+std::string WriteMorphWeights(const AnimationClip* clip, double time, vtkFieldData* fd);
+
 /// Replaces the clip arrays of `fd` with `clips`.
 void WriteClips(const std::vector<AnimationClip>& clips, vtkFieldData* fd);
 

@@ -27,6 +27,7 @@ set(private_headers
   ArmatureGLTFLoader.h
   ArmatureIKIO.h
   ArmatureInfluenceIO.h
+  ArmatureMorphIO.h
   ArmatureSkeletonIO.h
   ArmatureSkinWeightsIO.h
   ArmatureTimeIO.h
@@ -36,11 +37,13 @@ set(sources
   ArmatureGLTFAccessor.cxx
   ArmatureGLTFDocument.cxx
   ArmatureGLTFDocumentClips.cxx
+  ArmatureGLTFDocumentMorphs.cxx
   ArmatureGLTFDocumentMeshes.cxx
   ArmatureGLTFDocumentSkeleton.cxx
   ArmatureGLTFLoader.cxx
   ArmatureIKIO.cxx
   ArmatureInfluenceIO.cxx
+  ArmatureMorphIO.cxx
   ArmatureSkeletonIO.cxx
   ArmatureSkinWeightsIO.cxx
   ArmatureTimeIO.cxx

@@ -6,6 +6,7 @@
 #include "ArmatureGLTFLoader.h"
 #include "ArmatureSkeletonIO.h"
 
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -272,12 +273,21 @@ int vtkGLTFCharacterReader::RequestData(vtkInformation*,
     const double time = skeletonInfo->Has(timeKey) ? skeletonInfo->Get(timeKey)
       : meshInfo->Has(timeKey)                     ? meshInfo->Get(timeKey)
                                                    : range[0];
-    const std::string error = armature::vtk::PoseFromClip(c, time, pose);
+    std::string error = armature::vtk::PoseFromClip(c, time, pose);
+    // The morph weights at this time, in a field data of the output's own (the document's
+    // is shared).
+    vtkNew<vtkFieldData> fd;
+    fd->ShallowCopy(skeleton->GetFieldData());
+    if (error.empty())
+    {
+      error = armature::vtk::WriteMorphWeights(&c, time, fd);
+    }
     if (!error.empty())
     {
       vtkErrorMacro("'" << this->FileName << "': " << error);
       return 0;
     }
+    skeleton->SetFieldData(fd);
     skeleton->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   }
   armature::vtk::WriteSkeleton(pose, skeleton);

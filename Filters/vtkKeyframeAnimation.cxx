@@ -281,6 +281,15 @@ int vtkKeyframeAnimation::RequestData(vtkInformation*,
   }
   if (clip)
   {
+    vtkNew<vtkFieldData> fd; // the morph weights at this time
+    fd->ShallowCopy(output->GetFieldData());
+    error = armature::vtk::WriteMorphWeights(clip, time, fd);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    output->SetFieldData(fd);
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   }
   return 1;

@@ -4,6 +4,7 @@
 
 #include "ArmatureSkeletonIO.h"
 
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -142,12 +143,19 @@ int vtkSkeletonReader::RequestData(vtkInformation*,
     const double time = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
       : range[0];
-    const std::string error = armature::vtk::PoseFromClip(clip, time, skeleton);
+    std::string error = armature::vtk::PoseFromClip(clip, time, skeleton);
+    vtkNew<vtkFieldData> fd; // the morph weights at this time
+    fd->ShallowCopy(output->GetFieldData());
+    if (error.empty())
+    {
+      error = armature::vtk::WriteMorphWeights(&clip, time, fd);
+    }
     if (!error.empty())
     {
       vtkErrorMacro("'" << this->FileName << "': " << error);
       return 0;
     }
+    output->SetFieldData(fd);
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   }
   armature::vtk::WriteSkeleton(skeleton, output);

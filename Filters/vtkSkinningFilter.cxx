@@ -3,6 +3,7 @@
 #include "vtkSkinningFilter.h"
 
 #include "ArmatureInfluenceIO.h"
+#include "ArmatureMorphIO.h"
 #include "ArmatureSkeletonIO.h"
 #include "DualQuaternionSkinningJob.h"
 #include "SkinningJob.h"
@@ -12,6 +13,7 @@
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -22,6 +24,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <map>
@@ -83,6 +86,8 @@ struct vtkSkinningFilter::vtkInternals
   std::map<unsigned int, Block> Blocks;
 
   armature::Skeleton Skeleton;
+  // The skeleton's field data: its MorphWeights_<node> arrays animate the blocks' morphs.
+  vtkFieldData* SkeletonFields = nullptr;
   // Method LINEAR: the palette in the SIMD kernel's layout, laid out once per block and step
   // rather than in every parallel task.
   armature::PreparedPalette LinearPalette;
@@ -90,7 +95,10 @@ struct vtkSkinningFilter::vtkInternals
   // Method DUAL_QUATERNION: the palette, built once per execution (per time step).
   armature::DualQuaternionPalette DualQuaternionPalette;
   std::vector<armature::Vec3> BindPositions;
-  bool RunDualQuaternion(vtkSkinningFilter* self, const armature::SkinningJob& linear, vtkIdType n);
+  bool RunDualQuaternion(vtkSkinningFilter* self,
+    const armature::SkinningJob& linear,
+    vtkIdType n,
+    const armature::MorphJob* morph);
 
   // Progress over all blocks of one execution, and whether AbortExecute stopped it.
   vtkIdType PointsTotal = 0;
@@ -98,7 +106,14 @@ struct vtkSkinningFilter::vtkInternals
   bool Aborted = false;
 
   template <typename Job>
-  bool Run(vtkSkinningFilter* self, const Job& job, vtkIdType n);
+  bool Run(vtkSkinningFilter* self, const Job& job, vtkIdType n, const armature::MorphJob* morph);
+  bool PrepareMorph(vtkSkinningFilter* self,
+    vtkPointSet* input,
+    armature::SkinningJob& job,
+    armature::vtk::MorphArrays& arrays,
+    armature::MorphJob& morph,
+    bool& morphed,
+    const std::string& where);
   bool Skin(vtkSkinningFilter* self,
     vtkPointSet* input,
     vtkPointSet* output,
@@ -109,9 +124,13 @@ struct vtkSkinningFilter::vtkInternals
 // Runs a kernel (SkinningJob, DualQuaternionSkinningJob) in a few serial chunks, each one
 // parallel (vtkSMPTools), reporting progress after each chunk and stopping before the next one
 // when AbortExecute is set (progress events are only fired from this thread). Returns false
-// when aborted.
+// when aborted. With a morph job, each range is morphed into the skinning job's input buffer
+// (the output arrays) and then skinned in place, while it is still in cache.
 template <typename Job>
-bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self, const Job& job, vtkIdType n)
+bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self,
+  const Job& job,
+  vtkIdType n,
+  const armature::MorphJob* morph)
 {
   // Each chunk is a separate parallel loop, with its barrier and worker wake-up, so split only
   // when someone listens to progress.
@@ -130,8 +149,14 @@ bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self, const Job& jo
     vtkSMPTools::For(begin,
       end,
       2048,
-      [&job](vtkIdType b, vtkIdType e)
-      { job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
+      [&job, morph](vtkIdType b, vtkIdType e)
+      {
+        if (morph)
+        {
+          morph->Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+        }
+        job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+      });
     this->PointsDone += end - begin;
     if (this->PointsTotal > 0)
     {
@@ -146,7 +171,8 @@ bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self, const Job& jo
 // kernel with the palette built in RequestData; chunked like Run for progress and abort.
 bool vtkSkinningFilter::vtkInternals::RunDualQuaternion(vtkSkinningFilter* self,
   const armature::SkinningJob& linear,
-  vtkIdType n)
+  vtkIdType n,
+  const armature::MorphJob* morph)
 {
   armature::DualQuaternionSkinningJob job;
   job.NumberOfVertices = linear.NumberOfVertices;
@@ -161,7 +187,7 @@ bool vtkSkinningFilter::vtkInternals::RunDualQuaternion(vtkSkinningFilter* self,
     vtkErrorWithObjectMacro(self, << "dual-quaternion skinning: " << error);
     return false;
   }
-  return this->Run(self, job, n);
+  return this->Run(self, job, n, morph);
 }
 
 vtkSkinningFilter::vtkSkinningFilter()
@@ -250,6 +276,86 @@ int vtkSkinningFilter::RequestUpdateExtent(vtkInformation*,
     skeletonInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   }
   return 1;
+}
+
+// The block's morph targets, when it has some with a non-zero weight: `morph` reads the
+// skinning job's input streams and writes its output arrays, and the job then skins those in
+// place (morphed true). False after an error.
+bool vtkSkinningFilter::vtkInternals::PrepareMorph(vtkSkinningFilter* self,
+  vtkPointSet* input,
+  armature::SkinningJob& job,
+  armature::vtk::MorphArrays& arrays,
+  armature::MorphJob& morph,
+  bool& morphed,
+  const std::string& where)
+{
+  morphed = false;
+  const std::string e =
+    armature::vtk::ReadMorphTargets(input, input->GetNumberOfPoints(), job.Points.Type, arrays);
+  if (!e.empty())
+  {
+    vtkErrorWithObjectMacro(self, << where << e);
+    return false;
+  }
+  // The skeleton's weights at this time for the block's morph node, when a clip animates
+  // them; else the block's own MorphWeights.
+  auto* node = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("MorphNode"));
+  if (node && node->GetNumberOfValues() == 1 && this->SkeletonFields && !arrays.Targets.empty())
+  {
+    const std::string name = "MorphWeights_" + node->GetValue(0);
+    if (vtkDataArray* animated = this->SkeletonFields->GetArray(name.c_str()))
+    {
+      if (animated->GetNumberOfComponents() != 1 ||
+        animated->GetNumberOfTuples() != static_cast<vtkIdType>(arrays.Targets.size()))
+      {
+        vtkErrorWithObjectMacro(self,
+          << where << "the skeleton's " << name << " has " << animated->GetNumberOfTuples()
+          << " values (" << animated->GetNumberOfComponents() << " components) but the mesh has "
+          << arrays.Targets.size() << " morph targets");
+        return false;
+      }
+      for (std::size_t k = 0; k < arrays.Weights.size(); ++k)
+      {
+        arrays.Weights[k] = animated->GetComponent(static_cast<vtkIdType>(k), 0);
+      }
+    }
+  }
+  if (std::all_of(arrays.Weights.begin(), arrays.Weights.end(), [](double w) { return w == 0; }))
+  {
+    return true; // nothing to add
+  }
+  for (const armature::VertexStream* s : { &job.Normals, &job.Tangents })
+  {
+    if (s->Present() && s->Type != job.Points.Type)
+    {
+      vtkErrorWithObjectMacro(self,
+        << where
+        << "morph targets need normals and tangents of the points' type (float or double)");
+      return false;
+    }
+  }
+  morph.NumberOfVertices = job.NumberOfVertices;
+  morph.Type = arrays.Type;
+  morph.Targets = arrays.Targets;
+  morph.Weights = arrays.Weights;
+  morph.Points = job.Points;
+  morph.Normals = job.Normals;
+  morph.Tangents = job.Tangents;
+  const std::string error = morph.Validate();
+  if (!error.empty())
+  {
+    vtkErrorWithObjectMacro(self, << where << "morph targets: " << error);
+    return false;
+  }
+  for (armature::VertexStream* s : { &job.Points, &job.Normals, &job.Tangents })
+  {
+    if (s->Present())
+    {
+      s->In = armature::ConstBytes(s->Out.data(), s->Out.size());
+    }
+  }
+  morphed = true;
+  return true;
 }
 
 bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self,
@@ -344,21 +450,32 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self,
     job.Tangents = Stream(inTangents, outTangents);
   }
 
+  // Morph targets (glTF morphs before it skins): MorphJob writes the morphed streams into the
+  // output arrays, and the skinning job reads and writes them there.
+  armature::vtk::MorphArrays morphs;
+  armature::MorphJob morph;
+  bool morphed = false;
+  if (!this->PrepareMorph(self, input, job, morphs, morph, morphed, where))
+  {
+    return false;
+  }
+
   const std::string error = job.Validate();
   if (!error.empty())
   {
     vtkErrorWithObjectMacro(self, << where << error);
     return false;
   }
+  const armature::MorphJob* morphJob = morphed ? &morph : nullptr;
   bool ran = false;
   if (self->GetMethod() == vtkSkinningFilter::DUAL_QUATERNION)
   {
-    ran = this->RunDualQuaternion(self, job, n);
+    ran = this->RunDualQuaternion(self, job, n, morphJob);
   }
   else
   {
     job.PreparePalette(this->LinearPalette);
-    ran = this->Run(self, job, n);
+    ran = this->Run(self, job, n, morphJob);
   }
   if (!ran)
   {
@@ -400,6 +517,7 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
     vtkErrorMacro("no skeleton: connect one to port 1 (SetSkeletonConnection)");
     return 0;
   }
+  this->Internals->SkeletonFields = skeleton->GetFieldData();
   const std::string error = armature::vtk::ReadSkeleton(skeleton, this->Internals->Skeleton);
   if (!error.empty())
   {

@@ -10,6 +10,7 @@
 #include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
@@ -32,6 +33,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -172,6 +174,26 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(vtkPolyData* mesh,
       std::to_string(sets.size()) + " sets (JOINTS_0 has " + std::to_string(sets[0].Components) +
       " components); the GPU skins at most 8, in at most two sets of at most 4 components: " +
       "limit them with vtkSkinWeightTools (MaximumInfluences) or skin with vtkSkinningFilter";
+  }
+
+  // Morph targets (docs/DataContract.md) are applied on the CPU only.
+  vtkDataArray* morphWeights = mesh->GetFieldData()->GetArray("MorphWeights");
+  bool morphDeltas = false;
+  for (int a = 0; a < pd->GetNumberOfArrays() && !morphDeltas; ++a)
+  {
+    const char* name = pd->GetArrayName(a);
+    morphDeltas = name &&
+      (std::strncmp(name, "MorphPosition_", 14) == 0 ||
+        std::strncmp(name, "MorphNormal_", 12) == 0 ||
+        std::strncmp(name, "MorphTangent_", 13) == 0);
+  }
+  if ((morphWeights && morphWeights->GetNumberOfTuples() > 0) || morphDeltas)
+  {
+    return "the mesh has morph targets (" +
+      (morphWeights ? std::to_string(morphWeights->GetNumberOfTuples()) + " in MorphWeights"
+                    : std::string("MorphPosition_k / MorphNormal_k / MorphTangent_k arrays")) +
+      "); the GPU mapper does not apply morph targets (its limit is 0): skin the mesh with "
+      "vtkSkinningFilter, which morphs and then skins";
   }
 
   const vtkMTimeType pointsTime = mesh->GetPoints() ? mesh->GetPoints()->GetMTime() : 0;

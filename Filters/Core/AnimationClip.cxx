@@ -18,6 +18,8 @@ const char* PathName(TrackPath p)
       return "translation";
     case TrackPath::Rotation:
       return "rotation";
+    case TrackPath::Weights:
+      return "weights";
     default:
       return "scale";
   }
@@ -29,7 +31,7 @@ TrackView AnimationChannel::View() const
   TrackView v;
   v.Times = this->Times;
   v.Values = this->Values;
-  v.Components = ComponentsOf(this->Path);
+  v.Components = this->ValueComponents();
   v.Mode = this->Mode;
   v.IsRotation = this->Path == TrackPath::Rotation;
   return v;
@@ -47,15 +49,21 @@ std::string AnimationClip::Validate(std::size_t numberOfJoints) const
   {
     const AnimationChannel& ch = this->Channels[c];
     const std::string where = clip + " channel " + std::to_string(c);
-    if (ch.Joint < 0 || static_cast<std::size_t>(ch.Joint) >= numberOfJoints)
+    const int path = static_cast<int>(ch.Path);
+    if (path < 0 || path > 3)
+    {
+      return where + " has an unknown path " + std::to_string(path);
+    }
+    const bool weights = ch.Path == TrackPath::Weights;
+    if (weights && (ch.Joint < 0 || ch.Components < 1))
+    {
+      return where + " animates the weights of morph node " + std::to_string(ch.Joint) + " with " +
+        std::to_string(ch.Components) + " components (a node index >= 0 and at least 1 target)";
+    }
+    if (!weights && (ch.Joint < 0 || static_cast<std::size_t>(ch.Joint) >= numberOfJoints))
     {
       return where + " targets joint " + std::to_string(ch.Joint) + " but the skeleton has " +
         std::to_string(numberOfJoints) + " joints";
-    }
-    const int path = static_cast<int>(ch.Path);
-    if (path < 0 || path > 2)
-    {
-      return where + " has an unknown path " + std::to_string(path);
     }
     const int mode = static_cast<int>(ch.Mode);
     if (mode < 0 || mode > 2)
@@ -65,9 +73,9 @@ std::string AnimationClip::Validate(std::size_t numberOfJoints) const
     auto inserted = seen.emplace(std::make_pair(ch.Joint, path), c);
     if (!inserted.second)
     {
-      return where + " animates the " + PathName(ch.Path) + " of joint " +
-        std::to_string(ch.Joint) + " already animated by channel " +
-        std::to_string(inserted.first->second);
+      return where + " animates the " + PathName(ch.Path) +
+        (weights ? " of morph node " : " of joint ") + std::to_string(ch.Joint) +
+        " already animated by channel " + std::to_string(inserted.first->second);
     }
     const std::string e = ValidateTrack(ch.View());
     if (!e.empty())
@@ -75,7 +83,8 @@ std::string AnimationClip::Validate(std::size_t numberOfJoints) const
       std::string message = where;
       message += " (";
       message += PathName(ch.Path);
-      message += " of joint " + std::to_string(ch.Joint) + "): " + e;
+      message +=
+        (weights ? " of morph node " : " of joint ") + std::to_string(ch.Joint) + "): " + e;
       return message;
     }
   }
@@ -123,6 +132,10 @@ std::string ClipSampler::Prepare(const AnimationClip& clip, Span<const Mat4> res
   std::vector<int> slot(restLocal.size(), -1);
   for (std::size_t c = 0; c < clip.Channels.size(); ++c)
   {
+    if (clip.Channels[c].Path == TrackPath::Weights)
+    {
+      continue; // not a joint's property
+    }
     const int j = clip.Channels[c].Joint;
     if (slot[j] < 0)
     {

@@ -18,19 +18,28 @@ enum class TrackPath : int
 {
   Translation = 0, ///< 3 values
   Rotation = 1,    ///< 4 values, quaternion (x, y, z, w)
-  Scale = 2        ///< 3 values
+  Scale = 2,       ///< 3 values
+  Weights = 3      ///< morph target weights: Components values (one per target)
 };
 
-/// One animated property of one joint.
+/// One animated property of one joint, or (Path Weights) the morph target weights of one
+/// morph node: then Joint is the morph node's index (the skeleton's MorphNodes, see
+/// docs/DataContract.md), not a joint, and Components its number of targets.
 struct AnimationChannel
 {
   int Joint = 0;
   TrackPath Path = TrackPath::Rotation;
   Interpolation Mode = Interpolation::Linear;
+  int Components = 0;         ///< Weights only: values per key (the targets)
   std::vector<double> Times;  ///< #K
   std::vector<double> Values; ///< #K by C, or #K by 3 by C for CubicSpline
 
   TrackView View() const;
+  /// C: 3 (translation, scale), 4 (rotation) or Components (weights).
+  int ValueComponents() const
+  {
+    return this->Path == TrackPath::Weights ? this->Components : ComponentsOf(this->Path);
+  }
   static int ComponentsOf(TrackPath path) { return path == TrackPath::Rotation ? 4 : 3; }
 };
 
@@ -42,7 +51,8 @@ struct AnimationClip
   std::vector<AnimationChannel> Channels;
 
   /// "" or what is wrong, naming the channel (no channels, joint out of range, bad track,
-  /// two channels for the same joint property).
+  /// two channels for the same joint property or morph node). Weights channels are checked
+  /// for a non-negative morph node and at least one component, not against the joints.
   std::string Validate(std::size_t numberOfJoints) const;
   /// Earliest and latest key time over all channels (0, 0 when there are none).
   void TimeRange(double range[2]) const;
@@ -50,7 +60,8 @@ struct AnimationClip
   std::vector<double> KeyTimes() const;
 };
 
-/// Samples a clip into local poses. Prepare once per clip and skeleton (it decomposes the
+/// Samples a clip into local poses (its Weights channels are sampled with SampleTrack on
+/// their View()). Prepare once per clip and skeleton (it decomposes the
 /// rest transforms of animated joints), then Sample at any time without allocating.
 class ClipSampler
 {

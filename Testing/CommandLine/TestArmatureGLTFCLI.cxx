@@ -123,7 +123,7 @@ double Distance(vtkPolyData* a, vtkMultiBlockDataSet* b)
   return offset == a->GetNumberOfPoints() ? worst : 1e300;
 }
 
-/// Two joints; mesh 0 has two skinned primitives (the second with a morph target), mesh 1 is
+/// Two joints; mesh 0 has two skinned primitives (a morph target each), mesh 1 is
 /// on a node without a skin; animation 0 bends the tip and animates the morph weight,
 /// animation 1 animates the morph weight only.
 GLTFTestWriter TwoPrimitives()
@@ -144,6 +144,8 @@ GLTFTestWriter TwoPrimitives()
     GLTF_FLOAT,
     "VEC4");
   const int target = w.Add(std::vector<float>(12, 0.1f), GLTF_FLOAT, "VEC3", false, true);
+  // glTF: every primitive of a mesh has as many targets (they share the mesh's weights).
+  const int target0 = w.Add(std::vector<float>(9, 0.2f), GLTF_FLOAT, "VEC3", false, true);
   const int times = w.Add(std::vector<float>{ 0, 1 }, GLTF_FLOAT, "SCALAR", false, true);
   const int rot = w.Add(std::vector<float>{ 0, 0, 0, 1, 0, 0, 0.6f, 0.8f }, GLTF_FLOAT, "VEC4");
   const int morph = w.Add(std::vector<float>{ 0, 1 }, GLTF_FLOAT, "SCALAR");
@@ -155,7 +157,8 @@ GLTFTestWriter TwoPrimitives()
   w.Meshes = "{\"name\": \"body\", \"weights\": [0], \"primitives\": ["
              "{\"attributes\": {\"POSITION\": " +
     s(p0) + ", \"JOINTS_0\": " + s(j0) + ", \"WEIGHTS_0\": " + s(w0) +
-    "}},"
+    "}, \"targets\": [{\"POSITION\": " + s(target0) +
+    "}]},"
     "{\"attributes\": {\"POSITION\": " +
     s(p1) + ", \"JOINTS_0\": " + s(j1) + ", \"WEIGHTS_0\": " + s(w1) +
     "}, \"mode\": 0, \"targets\": [{\"POSITION\": " + s(target) +
@@ -254,22 +257,22 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(two.Write(twoFile) && two.Write(twoGLB, GLTFTestWriter::Container::GLB));
   r = Run("info " + Q(twoFile));
   ARMATURE_CHECK(r.Code == 0);
-  ARMATURE_CHECK(Contains(r.Out, "2 joints (1 root), 1 skin, 2 primitives, 1 clip"));
+  ARMATURE_CHECK(Contains(r.Out, "2 joints (1 root), 1 skin, 2 primitives, 2 clips"));
   ARMATURE_CHECK(Contains(r.Out,
-    "primitive 1 'body/1': 4 points, 1 influence set(s) (JOINTS_n/WEIGHTS_n), 1 morph targets (not "
-    "applied)"));
+    "primitive 1 'body/1': 4 points, 1 influence set(s) (JOINTS_n/WEIGHTS_n), 1 morph targets\n"));
   ARMATURE_CHECK(Contains(r.Out, "1 mesh node(s) without a skin (not read)"));
   ARMATURE_CHECK(Contains(r.Out,
-    "clip 0 'bend' (animation 0): 1 channels, 2 keys, time 0 to 1, 1 morph-target weight "
-    "channel(s) (not applied)"));
-  ARMATURE_CHECK(Contains(
-    r.Out, "animation 1 'blink': 1 morph-target weight channel(s), no joint channels: not a clip"));
+    "clip 0 'bend' (animation 0): 2 channels, 4 keys, time 0 to 1, 1 of them morph-target "
+    "weights"));
+  ARMATURE_CHECK(Contains(r.Out,
+    "clip 1 'blink' (animation 1): 1 channels, 2 keys, time 0 to 1, 1 of them morph-target "
+    "weights"));
   r = Run("info " + Q(twoGLB) + " --json");
   ARMATURE_CHECK(r.Code == 0);
   ARMATURE_CHECK(Contains(r.Out,
     "\"animations\": [{\"name\": \"bend\", \"clip\": 0, \"morph_weight_channels\": 1}, "
-    "{\"name\": \"blink\", \"clip\": null, \"morph_weight_channels\": 1}]"));
-  ARMATURE_CHECK(Contains(r.Out, "\"morph_targets\": 1, \"unskinned_mesh_nodes\": 1}"));
+    "{\"name\": \"blink\", \"clip\": 1, \"morph_weight_channels\": 1}]"));
+  ARMATURE_CHECK(Contains(r.Out, "\"morph_targets\": 2, \"unskinned_mesh_nodes\": 1}"));
 
   const std::string twoVtp = Dir + "/two.vtp", twoVtm = Dir + "/two.vtm";
   r = Run("pose " + Q(twoGLB) + " --time 0.5 -o " + Q(twoVtp));

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `armature info FILE.gltf|.glb [--json]`: what vtkGLTFCharacterReader makes of a glTF
 // character: the skeleton (hierarchy, skin joints and the non-joint ancestors kept with them),
-// the skins, the primitives of the skinned meshes, the clips with their time ranges, and the
-// morph targets and morph-target weight channels, which are reported but not applied.
+// the skins, the primitives of the skinned meshes with their morph targets, the clips with
+// their time ranges, and the morph-target weight channels.
 #include "ArmatureGLTFCommands.h"
 
 #include "ArmatureCLIUtilities.h"
@@ -220,8 +220,7 @@ int GLTFInfo(const std::string& file, bool json)
               << " influence set(s) (JOINTS_n/WEIGHTS_n)";
     if (reader->GetPrimitiveNumberOfMorphTargets(p) > 0)
     {
-      std::cout << ", " << reader->GetPrimitiveNumberOfMorphTargets(p)
-                << " morph targets (not applied)";
+      std::cout << ", " << reader->GetPrimitiveNumberOfMorphTargets(p) << " morph targets";
     }
     std::cout << "\n";
   }
@@ -251,7 +250,7 @@ int GLTFInfo(const std::string& file, bool json)
     if (reader->GetClipNumberOfMorphWeightChannels(c) > 0)
     {
       std::cout << ", " << reader->GetClipNumberOfMorphWeightChannels(c)
-                << " morph-target weight channel(s) (not applied)";
+                << " of them morph-target weights";
     }
     std::cout << "\n";
   }
@@ -266,7 +265,7 @@ int GLTFInfo(const std::string& file, bool json)
   }
   if (morphTargets > 0)
   {
-    std::cout << "morph targets: " << morphTargets << " (not applied)\n";
+    std::cout << "morph targets: " << morphTargets << " (applied by the skinning filter)\n";
   }
   return 0;
 }

@@ -15,6 +15,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFCharacterReader.cxx
   TestGLTFInterpolation.cxx
   TestGLTFMoreInfluences.cxx
+  TestGLTFMorphTargets.cxx
   TestGLTFBadInput.cxx
   TestGLTFDocument.cxx
   TestBVHReader.cxx

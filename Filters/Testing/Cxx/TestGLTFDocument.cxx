@@ -47,9 +47,9 @@ std::vector<double> Translation(double x, double y, double z)
 
 /// Nodes: 0 hand (child of 2), 1 the skinned mesh node, 2 arm (child of 3), 3 root (a scaled
 /// non-joint ancestor). The skin lists arm before hand. Animations: "wave" (arm rotation,
-/// LINEAR over [0, 2]; hand translation, STEP over [0.5, 1.5]), "blink" (morph weights and the
-/// mesh node, neither moves a joint: not a clip) and an unnamed one (root translation,
-/// CUBICSPLINE over [1, 4]).
+/// LINEAR over [0, 2]; hand translation, STEP over [0.5, 1.5]), "blink" (morph weights of a
+/// mesh without targets, ignored with a warning, and the mesh node: not a clip) and an unnamed one
+/// (root translation, CUBICSPLINE over [1, 4]).
 GLTFTestWriter Character(const std::function<void(GLTFTestWriter&)>& edit = nullptr)
 {
   GLTFTestWriter w;
@@ -188,7 +188,9 @@ int CheckValidDocument(const std::string& file)
     std::string(doc.Mesh->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME())) == "body/0");
   ARMATURE_CHECK(doc.Primitives.size() == 1 && doc.Primitives[0].Name == "body/0");
   ARMATURE_CHECK(doc.Primitives[0].Points == 3 && doc.Primitives[0].Sets == 1);
-  ARMATURE_CHECK(doc.UnskinnedMeshNodes == 0 && doc.Warnings.empty());
+  // One warning: "blink" animates the weights of a mesh without morph targets.
+  ARMATURE_CHECK(doc.UnskinnedMeshNodes == 0 && doc.Warnings.size() == 1 &&
+    doc.Warnings[0].find("no skinned mesh with morph targets: ignored") != std::string::npos);
   vtkPolyData* block = vtkPolyData::SafeDownCast(doc.Mesh->GetBlock(0));
   ARMATURE_CHECK(block && block->GetNumberOfPoints() == 3 && block->GetNumberOfPolys() == 1);
   vtkDataArray* joints = block->GetPointData()->GetArray("JOINTS_0");

@@ -19,6 +19,7 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
@@ -237,6 +238,27 @@ int TestSkinnedPolyDataMapperErrors(int, char*[])
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
     "the GPU skins at most 8");
+  check(
+    "morph targets",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
+      m->SetInputData(copy(
+        [](vtkPolyData* p)
+        {
+          vtkNew<vtkFloatArray> d;
+          d->SetName("MorphPosition_0");
+          d->SetNumberOfComponents(3);
+          d->SetNumberOfTuples(p->GetNumberOfPoints());
+          d->FillValue(0.1f);
+          p->GetPointData()->AddArray(d);
+          vtkNew<vtkFloatArray> weights;
+          weights->SetName("MorphWeights");
+          weights->InsertNextValue(0.5f);
+          p->GetFieldData()->AddArray(weights);
+        }));
+      m->SetSkeletonConnection(skeleton->GetOutputPort());
+    },
+    "the GPU mapper does not apply morph targets");
   check(
     "cyclic skeleton",
     [&](vtkSkinnedPolyDataMapper* m)
