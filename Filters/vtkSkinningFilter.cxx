@@ -338,18 +338,38 @@ bool vtkSkinningFilter::vtkInternals::PrepareMorph(vtkSkinningFilter* self,
   morph.Type = arrays.Type;
   morph.Targets = arrays.Targets;
   morph.Weights = arrays.Weights;
+  // Normals and tangents go through the morph only when a weighted target moves them; else
+  // the skinning job reads them from the input as it would without morphs.
+  auto moved = [&arrays](armature::ConstBytes armature::MorphTarget::*deltas)
+  {
+    for (std::size_t k = 0; k < arrays.Targets.size(); ++k)
+    {
+      if (arrays.Weights[k] != 0 && (arrays.Targets[k].*deltas).data())
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   morph.Points = job.Points;
-  morph.Normals = job.Normals;
-  morph.Tangents = job.Tangents;
+  if (moved(&armature::MorphTarget::Normals))
+  {
+    morph.Normals = job.Normals;
+  }
+  if (moved(&armature::MorphTarget::Tangents))
+  {
+    morph.Tangents = job.Tangents;
+  }
   const std::string error = morph.Validate();
   if (!error.empty())
   {
     vtkErrorWithObjectMacro(self, << where << "morph targets: " << error);
     return false;
   }
-  for (armature::VertexStream* s : { &job.Points, &job.Normals, &job.Tangents })
+  job.Points.In = armature::ConstBytes(job.Points.Out.data(), job.Points.Out.size());
+  for (armature::VertexStream* s : { &job.Normals, &job.Tangents })
   {
-    if (s->Present())
+    if (s->Present() && (s == &job.Normals ? morph.Normals : morph.Tangents).Present())
     {
       s->In = armature::ConstBytes(s->Out.data(), s->Out.size());
     }

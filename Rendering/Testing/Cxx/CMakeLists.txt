@@ -16,6 +16,7 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestIKReach.cxx
   TestInverseKinematicsCharacter.cxx
   TestSkinningDualQuaternionTwist.cxx
+  TestMorphTargetsTwoTimes.cxx
   TestSkinWeightsSampleArm.cxx
   TestSkinnedPolyDataMapper.cxx
   TestSkinnedPolyDataMapperManyJoints.cxx
