@@ -19,6 +19,15 @@
 // skeletons (median of many runs), and the cost of one time step through the pipeline on 1M
 // vertices against the bare kernel, measured interleaved step by step.
 //
+// Then morph + skin (JSON "morph"): a glTF file written here (GLTFTestWriter, external buffer)
+// of N vertices (1M; --vertices N) with 16 POSITION morph targets of which 4 have a non-zero
+// weight, float points and normals, skinned to two joints; ours is vtkGLTFCharacterReader ->
+// vtkSkinningFilter::UpdateTimeStep (best step), against the memcpy bound for the bytes it reads
+// and writes per vertex (120: base point 12 + 4 deltas 48 + normal 12 + joints 8 + weights 16
+// read, point 12 + normal 12 written; the morphed point is skinned in place while in cache) and
+// against VTK 9.1's vtkGLTFReader (ApplyDeformationsToGeometry) on the same file, best of a few
+// UpdateTimeStep calls.
+//
 // Usage: armature-bench [--quick] [--json] [--vertices N]
 //   --quick       100k and 1M vertices only, fewer repeats (well under a minute)
 //   --json        one JSON object on stdout instead of the tables
@@ -29,8 +38,15 @@
 #include "SkinningJob.h"
 #include "SkinningPaletteJob.h"
 
+#include "GLTFTestWriter.h"
+
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkFloatArray.h"
+#include "vtkGLTFCharacterReader.h"
+#include "vtkGLTFReader.h"
 #include "vtkKeyframeAnimation.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -690,6 +706,189 @@ PipelineRow MeasurePipeline(vtkIdType n, int steps)
 
 } // namespace
 
+// ---------------------------------------------------------------------------------------------
+// morph + skin
+
+struct MorphRow
+{
+  vtkIdType Vertices = 0;
+  int Targets = 16, NonZero = 4;
+  double Ours = 0, Vtk = 0, Memcpy = 0; // M vertices / s
+  double FirstStepDifference = 0;       // max |ours - vtk| at VTK's first (correct) step
+};
+
+constexpr double MorphBytesPerVertex = 120;
+
+vtkPolyData* FirstLeaf(vtkDataObject* d)
+{
+  auto* c = vtkCompositeDataSet::SafeDownCast(d);
+  if (!c)
+  {
+    return vtkPolyData::SafeDownCast(d);
+  }
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(c->NewIterator());
+  it->InitTraversal();
+  return it->IsDoneWithTraversal() ? nullptr
+                                   : vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+}
+
+MorphRow MeasureMorph(vtkIdType n, int steps, int vtkRuns, const MemcpyResult& memcpyRate)
+{
+  using namespace armature_test;
+  MorphRow row;
+  row.Vertices = n;
+  row.Memcpy = memcpyRate.TrafficBytesPerSecond / MorphBytesPerVertex / 1e6;
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<float> u(-1, 1);
+  const std::size_t nv = static_cast<std::size_t>(n);
+  std::vector<float> points(3 * nv), normals(3 * nv), weights(4 * nv);
+  std::vector<std::uint16_t> joints(4 * nv, 0);
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    const float t = static_cast<float>(v) / static_cast<float>(nv);
+    points[3 * v] = u(rng);
+    points[3 * v + 1] = 2 * t;
+    points[3 * v + 2] = u(rng);
+    normals[3 * v] = 1;
+    joints[4 * v + 1] = 1;
+    weights[4 * v] = 1 - t;
+    weights[4 * v + 1] = t;
+  }
+  GLTFTestWriter w;
+  std::string attributes =
+    "\"POSITION\": " + std::to_string(w.Add(points, GLTF_FLOAT, "VEC3", false, true)) +
+    ", \"NORMAL\": " + std::to_string(w.Add(normals, GLTF_FLOAT, "VEC3")) +
+    ", \"JOINTS_0\": " + std::to_string(w.Add(joints, GLTF_UNSIGNED_SHORT, "VEC4")) +
+    ", \"WEIGHTS_0\": " + std::to_string(w.Add(weights, GLTF_FLOAT, "VEC4"));
+  std::string targets, meshWeights;
+  for (int k = 0; k < row.Targets; ++k)
+  {
+    std::vector<float> d(3 * nv);
+    for (float& x : d)
+    {
+      x = 0.1f * u(rng);
+    }
+    targets += std::string(k ? ", " : "") +
+      "{\"POSITION\": " + std::to_string(w.Add(d, GLTF_FLOAT, "VEC3")) + "}";
+    meshWeights += std::string(k ? ", " : "") + (k % 4 == 0 ? "0.3" : "0");
+  }
+  w.Meshes = "{\"primitives\": [{\"attributes\": {" + attributes +
+    "}, \"mode\": 0, \"targets\": [" + targets + "]}], \"weights\": [" + meshWeights + "]}";
+  w.Skins = "{\"joints\": [0, 1], \"inverseBindMatrices\": " +
+    std::to_string(w.Add(std::vector<float>{ 1,
+                           0,
+                           0,
+                           0,
+                           0,
+                           1,
+                           0,
+                           0,
+                           0,
+                           0,
+                           1,
+                           0,
+                           0,
+                           0,
+                           0,
+                           1,
+                           1,
+                           0,
+                           0,
+                           0,
+                           0,
+                           1,
+                           0,
+                           0,
+                           0,
+                           0,
+                           1,
+                           0,
+                           0,
+                           -1,
+                           0,
+                           1 },
+      GLTF_FLOAT,
+      "MAT4")) +
+    "}";
+  w.Nodes = "{\"name\": \"root\", \"children\": [1]}, {\"name\": \"tip\", \"translation\": [0, 1, "
+            "0]}, {\"name\": \"body\", \"mesh\": 0, \"skin\": 0}";
+  w.SceneNodes = "0, 2";
+  const int in = w.Add(std::vector<float>{ 0, 1 }, GLTF_FLOAT, "SCALAR", false, true);
+  const int out =
+    w.Add(std::vector<float>{ 0, 0, 0, 1, 0, 0, 0.38268343f, 0.92387953f }, GLTF_FLOAT, "VEC4");
+  w.Animations = "{\"samplers\": [{\"input\": " + std::to_string(in) +
+    ", \"output\": " + std::to_string(out) +
+    "}], \"channels\": [{\"sampler\": 0, \"target\": {\"node\": 1, \"path\": \"rotation\"}}]}";
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string file = std::string(tmp && *tmp ? tmp : "/tmp") + "/armature-bench-morph-" +
+    std::to_string(n) + ".gltf";
+  if (!w.Write(file, GLTFTestWriter::Container::External))
+  {
+    std::fprintf(stderr, "armature-bench: cannot write %s\n", file.c_str());
+    std::exit(1);
+  }
+
+  vtkNew<vtkGLTFCharacterReader> reader;
+  reader->SetFileName(file.c_str());
+  vtkNew<vtkSkinningFilter> skinning;
+  skinning->SetInputConnection(0, reader->GetOutputPort(0));
+  skinning->SetSkeletonConnection(reader->GetOutputPort(1));
+  const double firstTime = 0.37;
+  skinning->UpdateTimeStep(firstTime);
+  vtkPolyData* ours = FirstLeaf(skinning->GetOutputDataObject(0));
+  if (!ours || ours->GetNumberOfPoints() != n)
+  {
+    std::fprintf(stderr, "armature-bench: the morph + skin pipeline failed\n");
+    std::exit(1);
+  }
+  double best = 1e300;
+  for (int s = 0; s < steps; ++s)
+  {
+    const double t = 0.013 + 0.987 * std::fmod(0.0731 * (s + 1), 1.0);
+    const auto t0 = Clock::now();
+    skinning->UpdateTimeStep(t);
+    best = std::min(best, Seconds(t0, Clock::now()));
+  }
+  row.Ours = static_cast<double>(n) / best / 1e6;
+
+  // VTK: a fresh reader's first step is correct (later steps morph the morphed points again);
+  // its deformation is timed on further steps, after the file is loaded.
+  vtkNew<vtkGLTFReader> vtkReader;
+  vtkReader->SetFileName(file.c_str());
+  vtkReader->ApplyDeformationsToGeometryOn();
+  vtkReader->UpdateInformation();
+  vtkReader->EnableAnimation(0);
+  vtkReader->UpdateTimeStep(firstTime);
+  skinning->UpdateTimeStep(firstTime);
+  ours = FirstLeaf(skinning->GetOutputDataObject(0));
+  vtkPolyData* theirs = FirstLeaf(vtkReader->GetOutput());
+  if (theirs && theirs->GetNumberOfPoints() == n)
+  {
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      double a[3], b[3];
+      ours->GetPoint(v, a);
+      theirs->GetPoint(v, b);
+      for (int c = 0; c < 3; ++c)
+      {
+        row.FirstStepDifference = std::max(row.FirstStepDifference, std::abs(a[c] - b[c]));
+      }
+    }
+  }
+  double vtkBest = 1e300;
+  for (int r = 0; r < vtkRuns; ++r)
+  {
+    const auto t0 = Clock::now();
+    vtkReader->UpdateTimeStep(0.5 + 0.1 * r);
+    vtkBest = std::min(vtkBest, Seconds(t0, Clock::now()));
+  }
+  row.Vtk = static_cast<double>(n) / vtkBest / 1e6;
+  std::remove(file.c_str());
+  std::remove((file + ".bin").c_str());
+  return row;
+}
+
 int main(int argc, char* argv[])
 {
   bool quick = false, json = false;
@@ -799,6 +998,7 @@ int main(int argc, char* argv[])
     fk.push_back(MeasureFk(joints, fkRuns, rng));
   }
   const BlendRow blend = MeasureBlend(100, 4, fkRuns, rng);
+  const MorphRow morph = MeasureMorph(only ? only : 1000000, steps, vtkRuns + 1, memcpyRate);
   const PipelineRow pipeline = MeasurePipeline(pipelineVertices, pipelineSteps);
 
   if (json)
@@ -843,6 +1043,16 @@ int main(int argc, char* argv[])
       static_cast<long long>(pipeline.Vertices),
       pipeline.KernelBest,
       pipeline.UpdateBest);
+    std::printf(", \"morph\": {\"vertices\": %lld, \"targets\": %d, \"nonzero\": %d, "
+                "\"ours_mvps\": %.2f, \"vtk_mvps\": %.3f, \"memcpy_mvps\": %.2f, "
+                "\"first_step_difference\": %.3g}",
+      static_cast<long long>(morph.Vertices),
+      morph.Targets,
+      morph.NonZero,
+      morph.Ours,
+      morph.Vtk,
+      morph.Memcpy,
+      morph.FirstStepDifference);
     std::printf(", \"memcpy_gbps\": %.2f}\n", memcpyRate.TrafficBytesPerSecond / 1e9);
     return 0;
   }
@@ -858,6 +1068,27 @@ int main(int argc, char* argv[])
     blend.Layers);
   std::printf("%10s %14s %14s\n", "", "median (us)", "best (us)");
   std::printf("%10s %14.2f %14.2f\n", "blend", blend.Median, blend.Best);
+  std::printf("\nMorph + skin (%d float POSITION targets, %d non-zero; glTF reader -> "
+              "vtkSkinningFilter), M vertices/s, best step; memcpy bound at %.0f bytes/vertex\n",
+    morph.Targets,
+    morph.NonZero,
+    MorphBytesPerVertex);
+  std::printf("%10s %10s %10s %10s %8s %9s %12s\n",
+    "vertices",
+    "ours",
+    "vtk",
+    "memcpy",
+    "ours/vtk",
+    "ours/mem",
+    "|ours-vtk|");
+  std::printf("%10lld %10.1f %10.2f %10.1f %7.0fx %9.2f %12.2g\n",
+    static_cast<long long>(morph.Vertices),
+    morph.Ours,
+    morph.Vtk,
+    morph.Memcpy,
+    morph.Ours / morph.Vtk,
+    morph.Ours / morph.Memcpy,
+    morph.FirstStepDifference);
   std::printf(
     "\nOne time step through the pipeline (UpdateTimeStep: keyframes, FK, skinning) vs the "
     "bare kernel, %lld vertices, 4 influences, %d steps interleaved\n",

@@ -9,7 +9,9 @@ set_target_properties(armature-bench PROPERTIES OUTPUT_NAME armature-bench)
 target_link_libraries(armature-bench PRIVATE
   Armature::Filters ArmatureCore
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonTransforms
-  VTK::FiltersHybrid)
+  VTK::FiltersHybrid VTK::IOCore VTK::IOGeometry)
+# The morph row writes its glTF file with the tests' writer.
+target_include_directories(armature-bench PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx")
 if(BUILD_TESTING)
   # Smoke test only: it runs and prints one JSON object with the expected keys. No timing is
   # asserted (timings on shared machines are noise, not test results).
