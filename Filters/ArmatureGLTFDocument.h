@@ -82,6 +82,9 @@ struct Document
   std::vector<std::string> MorphNodes;
   std::vector<int> MorphNodeTargets;
   std::vector<int> MorphNodeOfNode;
+  /// Per mesh, its morph target names (LoadModel's targetNames), set before BuildDocument;
+  /// a mesh's names become its blocks' MorphTargetNames when there is one per target.
+  std::vector<std::vector<std::string>> MeshTargetNames;
   int UnskinnedMeshNodes = 0;        ///< mesh nodes left out of Mesh
   std::vector<std::string> Warnings; ///< for the reader to report, one line each
 };

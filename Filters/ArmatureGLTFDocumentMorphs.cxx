@@ -137,6 +137,17 @@ std::string BuildMorphTargets(const vtkGLTFDocumentLoader::Model& model,
     weights->SetValue(static_cast<vtkIdType>(k), w);
   }
   pd->GetFieldData()->AddArray(weights);
+  const std::size_t meshIndex = static_cast<std::size_t>(node.Mesh);
+  if (meshIndex < doc.MeshTargetNames.size() && doc.MeshTargetNames[meshIndex].size() == targets)
+  {
+    vtkNew<vtkStringArray> names;
+    names->SetName("MorphTargetNames");
+    for (const std::string& n : doc.MeshTargetNames[meshIndex])
+    {
+      names->InsertNextValue(n);
+    }
+    pd->GetFieldData()->AddArray(names);
+  }
 
   // The morph node: what weights channels animate and what the skeleton's MorphWeights_<name>
   // arrays are named after. The node's name when no other node has it, else "node<index>".

@@ -118,7 +118,9 @@ std::string FixedNumbers(const Json::Value& object, const char* key, Json::Array
 /// ('root'): matrix must be an array of 16 numbers, it has 12 values"). A document that does
 /// not parse, or a GLB container it cannot find the JSON chunk of, passes: the loader reports
 /// those.
-std::string CheckDocumentForLoader(const std::string& file, bool glb)
+std::string CheckDocumentForLoader(const std::string& file,
+  bool glb,
+  std::vector<std::vector<std::string>>* targetNames)
 {
   std::ifstream in(file, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -144,6 +146,32 @@ std::string CheckDocumentForLoader(const std::string& file, bool glb)
   if (!ParseJson(text, root) || !root.isObject())
   {
     return std::string(); // the loader reports a document that is not a JSON object
+  }
+  // Morph target names, as exporters (Blender) write them: mesh.extras.targetNames. Names that
+  // are not all strings are left out.
+  const Json::Value& meshes = root["meshes"];
+  if (targetNames && meshes.isArray())
+  {
+    targetNames->assign(meshes.size(), std::vector<std::string>());
+    for (Json::ArrayIndex m = 0; m < meshes.size(); ++m)
+    {
+      const Json::Value& mesh = meshes[m];
+      const Json::Value* names = nullptr;
+      if (mesh.isObject() && mesh["extras"].isObject() && mesh["extras"]["targetNames"].isArray())
+      {
+        names = &mesh["extras"]["targetNames"];
+      }
+      std::vector<std::string>& out = (*targetNames)[m];
+      for (Json::ArrayIndex k = 0; names && k < names->size(); ++k)
+      {
+        if (!(*names)[k].isString())
+        {
+          out.clear();
+          break;
+        }
+        out.push_back((*names)[k].asString());
+      }
+    }
   }
   const Json::Value& nodes = root["nodes"];
   if (!nodes.isArray())
@@ -239,9 +267,14 @@ std::string CheckEmbeddedBufferLengths(const Loader::Model& model)
 std::string LoadModel(const std::string& file,
   bool glb,
   std::shared_ptr<vtkGLTFDocumentLoader::Model>& model,
-  std::vector<std::string>& warnings)
+  std::vector<std::string>& warnings,
+  std::vector<std::vector<std::string>>* targetNames)
 {
   model.reset();
+  if (targetNames)
+  {
+    targetNames->clear();
+  }
   vtkNew<vtkGLTFDocumentLoader> loader;
   vtkNew<LoaderMessages> messages;
   loader->AddObserver(vtkCommand::ErrorEvent, messages);
@@ -271,7 +304,7 @@ std::string LoadModel(const std::string& file,
   if (!guarded(
         [&]
         {
-          documentError = CheckDocumentForLoader(file, glb);
+          documentError = CheckDocumentForLoader(file, glb, targetNames);
           return true;
         }))
   {

@@ -38,11 +38,13 @@ namespace gltf
 /// `warnings`; or returns what is wrong, without the file name ("not a valid glTF 2.0
 /// document (...)", "node 0 ('root'): matrix must be an array of 16 numbers, it has 12
 /// values", "buffer 0 declares a byteLength of ...", the loader's own messages), with `model`
-/// reset.
+/// reset. With `targetNames`, also the morph target names of each mesh (mesh.extras.targetNames,
+/// VTK's loader skips extras; empty for a mesh without them).
 VTKARMATUREFILTERS_EXPORT std::string LoadModel(const std::string& file,
   bool glb,
   std::shared_ptr<vtkGLTFDocumentLoader::Model>& model,
-  std::vector<std::string>& warnings);
+  std::vector<std::string>& warnings,
+  std::vector<std::vector<std::string>>* targetNames = nullptr);
 
 } // namespace gltf
 } // namespace armature

@@ -138,7 +138,9 @@ bool vtkGLTFCharacterReader::Load()
   };
   std::shared_ptr<vtkGLTFDocumentLoader::Model> model;
   std::vector<std::string> warnings;
-  const std::string loadError = armature::gltf::LoadModel(file, ext == ".glb", model, warnings);
+  std::vector<std::vector<std::string>> targetNames;
+  const std::string loadError =
+    armature::gltf::LoadModel(file, ext == ".glb", model, warnings, &targetNames);
   if (!loadError.empty())
   {
     return fail(loadError);
@@ -149,6 +151,7 @@ bool vtkGLTFCharacterReader::Load()
   }
 
   std::unique_ptr<Document> doc(new Document);
+  doc->MeshTargetNames = std::move(targetNames);
   const std::string error = armature::gltf::BuildDocument(*model, this->NormalizeWeights, *doc);
   if (!error.empty())
   {

@@ -26,6 +26,7 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkTestUtilities.h"
 #include "vtkXMLMultiBlockDataReader.h"
 #include "vtkXMLMultiBlockDataWriter.h"
@@ -195,8 +196,13 @@ bool WriteScene(const std::string& path, Scene& scene, unsigned seed)
     scene.MeshWeights.push_back(k % 4 == 1 ? 0.f : 1.2f * u(rng));
     scene.NodeWeightValues.push_back(k % 4 == 2 ? 0.f : 1.2f * u(rng));
   }
+  std::string names;
+  for (int k = 0; k < Targets; ++k)
+  {
+    names += std::string(k ? ", " : "") + "\"shape" + Str(k) + "\"";
+  }
   w.Meshes = "{\"name\": \"face\", \"primitives\": [" + primitives + "], \"weights\": [" +
-    List(scene.MeshWeights) + "]}";
+    List(scene.MeshWeights) + "], \"extras\": {\"targetNames\": [" + names + "]}}";
   const std::vector<float> ibm = { 1,
     0,
     0,
@@ -391,6 +397,9 @@ int CheckAgainstVTK(const std::string& tempDir)
   ARMATURE_CHECK(bind && bind->GetPointData()->GetArray("MorphPosition_9") &&
     bind->GetPointData()->GetArray("MorphNormal_9") &&
     !bind->GetPointData()->GetArray("MorphNormal_8"));
+  auto* names =
+    vtkStringArray::SafeDownCast(bind->GetFieldData()->GetAbstractArray("MorphTargetNames"));
+  ARMATURE_CHECK(names && names->GetNumberOfValues() == Targets && names->GetValue(7) == "shape7");
   vtkDataArray* weights = bind->GetFieldData()->GetArray("MorphWeights");
   ARMATURE_CHECK(weights && weights->GetNumberOfTuples() == Targets);
   for (int k = 0; k < Targets; ++k)
