@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Morph targets read by vtkGLTFCharacterReader and applied by vtkSkinningFilter (morph, then
 // skin), on files written here: 10 targets (more than 8) on two primitives of one mesh,
-// targets on normals, a node's weights overriding the mesh's, sparse targets, weights
-// channels (STEP, LINEAR, CUBICSPLINE) at exact key times and between them, and the
+// targets on normals (and tangents, read), a node's weights overriding the mesh's, sparse targets,
+// weights channels (STEP, LINEAR, CUBICSPLINE) at exact key times and between them, and the
 // .vtp/.vtm pair of the reader's outputs replaying the glTF.
 //
 // Oracles: VTK 9.1's vtkGLTFReader (ApplyDeformationsToGeometry) on the dense file while the
@@ -52,8 +52,8 @@ constexpr int Vertices = 7; // per primitive
 
 struct Primitive
 {
-  std::vector<float> Points, Normals;
-  std::vector<std::vector<float>> DP, DN; // per target, dense (#V x 3); DN empty: none
+  std::vector<float> Points, Normals, Tangents; // tangents: 4 components (w = +-1)
+  std::vector<std::vector<float>> DP, DN, DT;   // per target, dense (#V x 3); empty: none
 };
 
 struct Scene
@@ -143,6 +143,8 @@ bool WriteScene(const std::string& path, Scene& scene, unsigned seed)
         prim.Points.push_back(u(rng) + (c == 1 ? 1.f : 0.f));
         prim.Normals.push_back(n[c] / len);
       }
+      const float tangent[4] = { 1.f, 0.3f * u(rng), 0.3f * u(rng), v % 2 ? 1.f : -1.f };
+      prim.Tangents.insert(prim.Tangents.end(), tangent, tangent + 4);
       const float t = a(rng);
       joints.insert(joints.end(), { 0, 1, 0, 0 });
       weights.insert(weights.end(), { 1 - t, t, 0, 0 });
@@ -150,11 +152,12 @@ bool WriteScene(const std::string& path, Scene& scene, unsigned seed)
     std::string targets;
     for (int k = 0; k < Targets; ++k)
     {
-      std::vector<float> dp, dn;
+      std::vector<float> dp, dn, dt;
       for (int i = 0; i < 3 * Vertices; ++i)
       {
         dp.push_back(0.3f * u(rng));
         dn.push_back(0.2f * u(rng));
+        dt.push_back(0.2f * u(rng));
       }
       const bool sparse = scene.Sparse && k % 2 == 0;
       if (sparse)
@@ -165,6 +168,7 @@ bool WriteScene(const std::string& path, Scene& scene, unsigned seed)
           {
             dp[3 * v + c] = 0;
             dn[3 * v + c] = 0;
+            dt[3 * v + c] = 0;
           }
         }
       }
@@ -177,13 +181,23 @@ bool WriteScene(const std::string& path, Scene& scene, unsigned seed)
       {
         dn.clear();
       }
+      if (k % 5 == 0)
+      {
+        t += ", \"TANGENT\": " + Str(AddDeltas(w, dt, sparse));
+      }
+      else
+      {
+        dt.clear();
+      }
       targets += (k ? ", " : "") + t + "}";
       prim.DP.push_back(dp);
       prim.DN.push_back(dn);
+      prim.DT.push_back(dt);
     }
     primitives += std::string(p ? ", " : "") + "{\"attributes\": {\"POSITION\": " +
       Str(w.Add(prim.Points, GLTF_FLOAT, "VEC3", false, true)) +
       ", \"NORMAL\": " + Str(w.Add(prim.Normals, GLTF_FLOAT, "VEC3")) +
+      ", \"TANGENT\": " + Str(w.Add(prim.Tangents, GLTF_FLOAT, "VEC4")) +
       ", \"JOINTS_0\": " + Str(w.Add(joints, GLTF_UNSIGNED_SHORT, "VEC4")) +
       ", \"WEIGHTS_0\": " + Str(w.Add(weights, GLTF_FLOAT, "VEC4")) + "}, \"mode\": 0, " +
       "\"targets\": [" + targets + "]}";
@@ -467,11 +481,17 @@ int CheckSparse(const std::string& tempDir)
 
   // The deltas on the bind-pose block are the sparse values, zeros elsewhere.
   auto* bind = vtkPolyData::SafeDownCast(reader->GetMeshOutput()->GetBlock(1));
+  // So are the tangent deltas. (The skinned tangents themselves are not checked: the mesh
+  // stage drops glTF's 4-component TANGENT, vtkPointData::SetTangents taking 3 components only.)
   vtkDataArray* d0 = bind->GetPointData()->GetArray("MorphPosition_0");
-  ARMATURE_CHECK(d0 && d0->GetNumberOfTuples() == Vertices);
+  vtkDataArray* t0 = bind->GetPointData()->GetArray("MorphTangent_0");
+  ARMATURE_CHECK(
+    d0 && d0->GetNumberOfTuples() == Vertices && t0 && t0->GetNumberOfTuples() == Vertices);
+  ARMATURE_CHECK(!bind->GetPointData()->GetArray("MorphTangent_1"));
   for (int i = 0; i < 3 * Vertices; ++i)
   {
     ARMATURE_CHECK(d0->GetComponent(i / 3, i % 3) == scene.Primitives[1].DP[0][i]);
+    ARMATURE_CHECK(t0->GetComponent(i / 3, i % 3) == scene.Primitives[1].DT[0][i]);
   }
 
   // VTK 9.1 on the same file (for the record: it decodes sparse morph accessors wrongly).
