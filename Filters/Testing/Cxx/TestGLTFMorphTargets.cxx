@@ -420,6 +420,46 @@ int CheckAgainstVTK(const std::string& tempDir)
   {
     ARMATURE_CHECK(weights->GetComponent(k, 0) == scene.NodeWeightValues[k]); // node overrides
   }
+
+  // Dual quaternions morph first too: the same as skinning the mesh morphed here by hand
+  // (v + sum w d, without morph arrays) with the same skeleton.
+  vtkNew<vtkMultiBlockDataSet> premorphed;
+  premorphed->DeepCopy(reader->GetMeshOutput());
+  for (unsigned int b = 0; b < premorphed->GetNumberOfBlocks(); ++b)
+  {
+    auto* pd = vtkPolyData::SafeDownCast(premorphed->GetBlock(b));
+    const Primitive& prim = scene.Primitives[b];
+    for (int v = 0; v < Vertices; ++v)
+    {
+      double x[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        x[c] = prim.Points[3 * v + c];
+        for (int k = 0; k < Targets; ++k)
+        {
+          x[c] += scene.NodeWeightValues[k] * prim.DP[k][3 * v + c];
+        }
+      }
+      pd->GetPoints()->SetPoint(v, x);
+    }
+    pd->GetFieldData()->RemoveArray("MorphWeights");
+  }
+  vtkNew<vtkSkinningFilter> dq, dqByHand;
+  errors->Observe(dq);
+  errors->Observe(dqByHand);
+  dq->SetMethod(vtkSkinningFilter::DUAL_QUATERNION);
+  dq->SetInputConnection(0, reader->GetOutputPort(0));
+  dq->SetSkeletonConnection(reader->GetOutputPort(1));
+  dqByHand->SetMethod(vtkSkinningFilter::DUAL_QUATERNION);
+  dqByHand->SetInputData(0, premorphed);
+  dqByHand->SetSkeletonConnection(reader->GetOutputPort(1));
+  ARMATURE_CHECK(dq->UpdateTimeStep(1.4) && dqByHand->UpdateTimeStep(1.4));
+  ARMATURE_CHECK(errors->Errors.empty());
+  double diagonal = 0;
+  const double d = MaxDistance(
+    Leaves(dq->GetOutputDataObject(0)), Leaves(dqByHand->GetOutputDataObject(0)), diagonal);
+  std::cout << "dual quaternions: morph + skin vs skinning the morphed mesh " << d << "\n";
+  ARMATURE_CHECK(d >= 0 && d <= 1e-5 * diagonal);
   return EXIT_SUCCESS;
 }
 
