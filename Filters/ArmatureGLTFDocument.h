@@ -17,6 +17,7 @@
 #define ArmatureGLTFDocument_h
 
 #include "AnimationClip.h"
+#include "GLTFBindFrame.h"
 #include "GLTFSkeletonMapping.h"
 #include "Skeleton.h"
 
@@ -72,6 +73,9 @@ struct Document
   vtkNew<vtkPolyData> Skeleton; ///< the rest pose, GLTFNode array and the clips in field data
   armature::Skeleton Rest;
   GLTFSkeletonMapping Mapping; ///< nodes and skins onto the joints of Rest
+  /// Per skin: the frame its bind-pose mesh is moved into and its inverse binds rebased onto
+  /// (GLTFBindFrame.h), so that the mesh blocks and the skeleton at rest overlay.
+  std::vector<GLTFBindFrame> BindFrames;
   std::vector<AnimationClip> Clips;
   std::vector<ClipInfo> ClipInfos; ///< one per clip
   std::vector<AnimationInfo> Animations;
@@ -99,9 +103,10 @@ VTKARMATUREFILTERS_EXPORT std::string BuildDocument(const vtkGLTFDocumentLoader:
   Document& doc);
 
 /// The stages of BuildDocument, in their order; each returns "" or what is wrong.
-/// Rest, Mapping and Skins from the nodes and skins.
+/// Rest, Mapping, BindFrames and Skins from the nodes and skins.
 std::string BuildSkeleton(const vtkGLTFDocumentLoader::Model& model, Document& doc);
-/// Mesh, Primitives, UnskinnedMeshNodes (and warnings), after BuildSkeleton.
+/// Mesh, Primitives, UnskinnedMeshNodes (and warnings), after BuildSkeleton. Each block's
+/// positions, normals and tangents are moved into its skin's bind frame.
 std::string BuildMeshes(const vtkGLTFDocumentLoader::Model& model,
   bool normalizeWeights,
   Document& doc);
@@ -109,11 +114,15 @@ std::string BuildMeshes(const vtkGLTFDocumentLoader::Model& model,
 /// `primitive` of the mesh on node `node`, whose block `pd` has its points: the deltas as
 /// point arrays MorphPosition_k / MorphNormal_k / MorphTangent_k, the default weights (the
 /// node's, else the mesh's, else 0) as the field array MorphWeights and the node's name in
-/// the morph nodes (doc.MorphNodes) as MorphNode; sets info.MorphTargets.
+/// the morph nodes (doc.MorphNodes) as MorphNode; sets info.MorphTargets. Runs before the
+/// block is moved into its skin's `bindFrame`, and moves the deltas with it: positions by its
+/// linear part L, normals by L^-T and tangents by L, each scaled per vertex as the block's
+/// renormalised normal or tangent is, so the morphed direction is the moved one.
 std::string BuildMorphTargets(const vtkGLTFDocumentLoader::Model& model,
   int node,
   std::size_t primitive,
   const std::string& label,
+  const Mat4& bindFrame,
   vtkPolyData* pd,
   PrimitiveInfo& info,
   Document& doc);

@@ -10,6 +10,10 @@
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -48,10 +52,14 @@ std::string BuildMorphTargets(const vtkGLTFDocumentLoader::Model& model,
   int nodeIndex,
   std::size_t primitive,
   const std::string& label,
+  const Mat4& bindFrame,
   vtkPolyData* pd,
   PrimitiveInfo& info,
   Document& doc)
 {
+  const bool moved = bindFrame != Mat4(1.0);
+  const glm::dmat3 linear(bindFrame);
+  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
   const Loader::Node& node = model.Nodes[static_cast<std::size_t>(nodeIndex)];
   const Loader::Mesh& mesh = model.Meshes[static_cast<std::size_t>(node.Mesh)];
   const Loader::Primitive& prim = mesh.Primitives[primitive];
@@ -101,12 +109,33 @@ std::string BuildMorphTargets(const vtkGLTFDocumentLoader::Model& model,
       deltas->SetNumberOfComponents(3);
       deltas->SetNumberOfTuples(static_cast<vtkIdType>(nv));
       float* out = deltas->GetPointer(0);
-      for (std::size_t i = 0; i < 3 * nv; ++i)
+      const bool position = a.first == "POSITION";
+      const glm::dmat3& m = a.first == "NORMAL" ? normalMatrix : linear;
+      vtkDataArray* base = position ? nullptr
+        : a.first == "NORMAL"       ? pd->GetPointData()->GetNormals()
+                                    : pd->GetPointData()->GetArray("Tangents");
+      for (std::size_t i = 0; i < nv; ++i)
       {
-        out[i] = static_cast<float>(v.Values[i]);
-        if (!std::isfinite(out[i]))
+        glm::dvec3 d(v.Values[3 * i], v.Values[3 * i + 1], v.Values[3 * i + 2]);
+        if (moved)
         {
-          return what + " of vertex " + std::to_string(i / 3) + " is NaN or infinite";
+          d = m * d;
+          if (base && base->GetNumberOfTuples() == static_cast<vtkIdType>(nv))
+          {
+            const vtkIdType t = static_cast<vtkIdType>(i);
+            const double length = glm::length(m *
+              glm::dvec3(
+                base->GetComponent(t, 0), base->GetComponent(t, 1), base->GetComponent(t, 2)));
+            d = length > 0 ? d / length : d;
+          }
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          out[3 * i + static_cast<std::size_t>(c)] = static_cast<float>(d[c]);
+          if (!std::isfinite(out[3 * i + static_cast<std::size_t>(c)]))
+          {
+            return what + " of vertex " + std::to_string(i) + " is NaN or infinite";
+          }
         }
       }
       pd->GetPointData()->AddArray(deltas);

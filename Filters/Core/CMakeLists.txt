@@ -17,7 +17,9 @@ add_library(ArmatureCore OBJECT
   AnimationClip.cxx
   BVHParser.cxx
   Retarget.cxx
+  JointMapSearch.cxx
   GLTFSkeletonMapping.cxx
+  GLTFBindFrame.cxx
   JointLimits.cxx
   TwoBoneSolver.cxx
   CCDSolver.cxx

@@ -15,8 +15,11 @@ add_executable(ArmatureCoreTests
   TestKeyframeTrack.cxx
   TestBVHParser.cxx
   TestGLTFSkeletonMapping.cxx
+  TestGLTFBindFrame.cxx
   TestInverseKinematics.cxx
   TestBlendingJob.cxx
+  TestBlendingOzzCases.cxx
+  TestJointMapSearch.cxx
   TestRootMotion.cxx
   TestAimSolver.cxx
   TestMorphJob.cxx
