@@ -151,11 +151,21 @@ bool vtkSkinningFilter::vtkInternals::Run(vtkSkinningFilter* self,
       2048,
       [&job, morph](vtkIdType b, vtkIdType e)
       {
-        if (morph)
+        if (!morph)
         {
-          morph->Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+          job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+          return;
         }
-        job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+        // Morph and skin in sub-ranges small enough that the morphed vertices are still in
+        // cache when they are skinned (a backend may hand out far larger ranges).
+        constexpr vtkIdType fused = 4096;
+        for (vtkIdType s = b; s < e; s += fused)
+        {
+          const std::size_t first = static_cast<std::size_t>(s);
+          const std::size_t last = static_cast<std::size_t>(std::min(e, s + fused));
+          morph->Run(first, last);
+          job.Run(first, last);
+        }
       });
     this->PointsDone += end - begin;
     if (this->PointsTotal > 0)
