@@ -61,6 +61,7 @@ struct Scene
   bool Sparse = false;      // even targets sparse (POSITION and NORMAL), odd ones dense
   bool NodeWeights = false; // node 2 carries weights overriding the mesh's
   bool Animate = true;      // the tip joint turns (LINEAR), so skinning moves the morphed mesh
+  bool World = false;       // a non-joint root (turned, scaled unevenly) above joints and mesh node
   /// A weights channel on node 2 in the same animation ("" none): "STEP", "LINEAR" or
   /// "CUBICSPLINE", keys at WeightTimes, WeightKeys per key (in glTF's layout: CUBICSPLINE
   /// has in-tangents, values, out-tangents per key, `Targets` each).
@@ -256,6 +257,14 @@ bool WriteScene(const std::string& path, Scene& scene, unsigned seed)
             "{\"name\": \"body\", \"mesh\": 0, \"skin\": 0" +
     (scene.NodeWeights ? ", \"weights\": [" + List(scene.NodeWeightValues) + "]" : "") + "}";
   w.SceneNodes = "0, 2";
+  if (scene.World)
+  {
+    // The skin's bind frame is then this node's transform: the reader moves the mesh, and
+    // its deltas, into it.
+    w.Nodes += ",\n{\"name\": \"world\", \"children\": [0, 2], \"rotation\": [0.5, 0, 0, "
+               "0.8660254], \"scale\": [2, 1.5, 1]}";
+    w.SceneNodes = "3";
+  }
   std::string samplers, channels;
   if (!scene.WeightsInterpolation.empty())
   {
@@ -360,12 +369,15 @@ double MaxDistance(const std::vector<vtkPolyData*>& a,
   return worst;
 }
 
-/// Dense targets, node weights, an animated skeleton: against vtkGLTFReader off the keys.
-int CheckAgainstVTK(const std::string& tempDir)
+/// Dense targets, node weights, an animated skeleton: against vtkGLTFReader off the keys; with
+/// `world`, under a turned, unevenly scaled non-joint root (a bind frame that is not the
+/// identity).
+int CheckAgainstVTK(const std::string& tempDir, bool world)
 {
   Scene scene;
   scene.NodeWeights = true;
-  const std::string file = tempDir + "/morph_dense.gltf";
+  scene.World = world;
+  const std::string file = tempDir + (world ? "/morph_dense_world.gltf" : "/morph_dense.gltf");
   ARMATURE_CHECK(WriteScene(file, scene, 5));
 
   vtkNew<ErrorObserver> errors;
@@ -403,8 +415,12 @@ int CheckAgainstVTK(const std::string& tempDir)
     ARMATURE_CHECK(d >= 0 && d <= 1e-5 * diagonal);
     worst = std::max(worst, d / diagonal);
   }
-  std::cout << "10 dense targets, node weights, two primitives: max distance to vtkGLTFReader "
-            << worst << " of the diagonal\n";
+  std::cout << "10 dense targets, node weights, two primitives" << (world ? ", bind frame" : "")
+            << ": max distance to vtkGLTFReader " << worst << " of the diagonal\n";
+  if (world)
+  {
+    return EXIT_SUCCESS; // the checks below need the mesh as written
+  }
 
   // The block carries the deltas and the node's weights, which override the mesh's.
   auto* bind = vtkPolyData::SafeDownCast(reader->GetMeshOutput()->GetBlock(0));
@@ -924,7 +940,8 @@ int TestGLTFMorphTargets(int argc, char* argv[])
     vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
   const std::string tempDir = tempDirC;
   delete[] tempDirC;
-  if (CheckAgainstVTK(tempDir) != EXIT_SUCCESS || CheckSparse(tempDir) != EXIT_SUCCESS ||
+  if (CheckAgainstVTK(tempDir, false) != EXIT_SUCCESS ||
+    CheckAgainstVTK(tempDir, true) != EXIT_SUCCESS || CheckSparse(tempDir) != EXIT_SUCCESS ||
     CheckWeightChannels(tempDir) != EXIT_SUCCESS || CheckBadInput(tempDir) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
