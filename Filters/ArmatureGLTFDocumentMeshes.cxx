@@ -80,12 +80,19 @@ public:
           std::to_string(p);
         const std::string primitiveLabel = "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) +
           " primitive " + std::to_string(p);
+        const armature::Mat4& frame =
+          this->Doc.BindFrames[static_cast<std::size_t>(node.Skin)].Frame;
         std::string e =
           this->BuildPrimitive(mesh.Primitives[p], node.Skin, primitiveLabel, block, info);
         if (e.empty())
         {
-          e = MoveToBindFrame(
-            block, this->Doc.BindFrames[static_cast<std::size_t>(node.Skin)].Frame, primitiveLabel);
+          // Before the move: the deltas follow the frame by the normals and tangents at rest.
+          e = BuildMorphTargets(
+            m, static_cast<int>(n), p, primitiveLabel, frame, block, info, this->Doc);
+        }
+        if (e.empty())
+        {
+          e = MoveToBindFrame(block, frame, primitiveLabel);
         }
         if (!e.empty())
         {
@@ -367,7 +374,6 @@ private:
       }
     }
     info.Points = static_cast<vtkIdType>(nv);
-    info.MorphTargets = static_cast<int>(prim.Targets.size());
 
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();

@@ -6,6 +6,7 @@
 #include "ArmatureGLTFLoader.h"
 #include "ArmatureSkeletonIO.h"
 
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -137,7 +138,9 @@ bool vtkGLTFCharacterReader::Load()
   };
   std::shared_ptr<vtkGLTFDocumentLoader::Model> model;
   std::vector<std::string> warnings;
-  const std::string loadError = armature::gltf::LoadModel(file, ext == ".glb", model, warnings);
+  std::vector<std::vector<std::string>> targetNames;
+  const std::string loadError =
+    armature::gltf::LoadModel(file, ext == ".glb", model, warnings, &targetNames);
   if (!loadError.empty())
   {
     return fail(loadError);
@@ -148,6 +151,7 @@ bool vtkGLTFCharacterReader::Load()
   }
 
   std::unique_ptr<Document> doc(new Document);
+  doc->MeshTargetNames = std::move(targetNames);
   const std::string error = armature::gltf::BuildDocument(*model, this->NormalizeWeights, *doc);
   if (!error.empty())
   {
@@ -272,12 +276,21 @@ int vtkGLTFCharacterReader::RequestData(vtkInformation*,
     const double time = skeletonInfo->Has(timeKey) ? skeletonInfo->Get(timeKey)
       : meshInfo->Has(timeKey)                     ? meshInfo->Get(timeKey)
                                                    : range[0];
-    const std::string error = armature::vtk::PoseFromClip(c, time, pose);
+    std::string error = armature::vtk::PoseFromClip(c, time, pose);
+    // The morph weights at this time, in a field data of the output's own (the document's
+    // is shared).
+    vtkNew<vtkFieldData> fd;
+    fd->ShallowCopy(skeleton->GetFieldData());
+    if (error.empty())
+    {
+      error = armature::vtk::WriteMorphWeights(&c, time, fd);
+    }
     if (!error.empty())
     {
       vtkErrorMacro("'" << this->FileName << "': " << error);
       return 0;
     }
+    skeleton->SetFieldData(fd);
     skeleton->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   }
   armature::vtk::WriteSkeleton(pose, skeleton);
