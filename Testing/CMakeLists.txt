@@ -5,6 +5,8 @@
 add_subdirectory(Core)
 add_subdirectory(CommandLine)
 add_subdirectory(Fuzz)
+# The Khronos glTF-Validator on the written glTF files (when node and the package are found).
+add_subdirectory(Validator)
 # What the shared libraries export (hidden visibility).
 add_subdirectory(Exports)
 # Integration: Python package, pieces and MPI, find_package(Armature) from an install,

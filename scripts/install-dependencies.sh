@@ -10,6 +10,11 @@
 #   /usr/lib/python3/dist-packages/vtkmodules; installing it removes python3-vtk9 and
 #   libvtk9-dev), so it is not installed: its files are unpacked into
 #   /opt/armature/python3-paraview, which only the plugin tests put on PYTHONPATH.
+#
+# The Khronos glTF-Validator (npm package gltf-validator, pinned below) is installed with npm
+# into /opt/armature/gltf-validator (ARMATURE_GLTF_VALIDATOR_PREFIX to change it); the tests
+# that validate written glTF files run it with node and are registered only when CMake finds
+# node and that package.
 set -euo pipefail
 with_paraview="${ARMATURE_WITH_PARAVIEW:-0}"
 for arg in "$@"; do
@@ -28,6 +33,11 @@ packages=(
 if [ "$with_paraview" = 1 ]; then
   packages+=(paraview-dev)
 fi
+# node and npm for the glTF-Validator: Debian's, unless a node is already on PATH.
+command -v node > /dev/null || packages+=(nodejs)
+command -v npm > /dev/null || packages+=(npm)
+gltf_validator_version=2.0.0-dev.3.10
+gltf_validator_prefix="${ARMATURE_GLTF_VALIDATOR_PREFIX:-/opt/armature/gltf-validator}"
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 
@@ -63,4 +73,16 @@ else
 fi
 if [ "$with_paraview" = 1 ]; then
   unpack_paraview_python
+fi
+# The glTF-Validator at the pinned version, into its own prefix (not the build tree: a clean
+# clone's configure finds it there).
+installed_validator="$(sed -n 's/^ *"version": *"\(.*\)",*$/\1/p' \
+  "$gltf_validator_prefix/node_modules/gltf-validator/package.json" 2>/dev/null | head -n 1)"
+if [ "$installed_validator" = "$gltf_validator_version" ]; then
+  echo "install-dependencies: gltf-validator $gltf_validator_version is installed"
+else
+  echo "install-dependencies: installing gltf-validator $gltf_validator_version into $gltf_validator_prefix"
+  $SUDO mkdir -p "$gltf_validator_prefix"
+  $SUDO npm install --prefix "$gltf_validator_prefix" --no-audit --no-fund \
+    "gltf-validator@$gltf_validator_version"
 fi
