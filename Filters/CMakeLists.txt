@@ -7,6 +7,7 @@ set(classes
   vtkFABRIKInverseKinematics
   vtkForwardKinematics
   vtkGLTFCharacterReader
+  vtkGLTFCharacterWriter
   vtkInverseKinematicsBase
   vtkIterativeInverseKinematics
   vtkKeyframeAnimation
@@ -23,6 +24,7 @@ set(classes
 
 set(private_headers
   ArmatureGLTFAccessor.h
+  ArmatureGLTFBuilder.h
   ArmatureGLTFDocument.h
   ArmatureGLTFLoader.h
   ArmatureIKIO.h
@@ -34,6 +36,7 @@ set(private_headers
 
 set(sources
   ArmatureGLTFAccessor.cxx
+  ArmatureGLTFBuilder.cxx
   ArmatureGLTFDocument.cxx
   ArmatureGLTFDocumentClips.cxx
   ArmatureGLTFDocumentMeshes.cxx

@@ -27,6 +27,13 @@ add_test(NAME Armature::Validator-RejectsInvalid
   COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}" "${_data}/InvalidReference.gltf")
 set_tests_properties(Armature::Validator-RejectsInvalid PROPERTIES
   PASS_REGULAR_EXPRESSION "UNRESOLVED_REFERENCE")
-set_tests_properties(Armature::Validator-Samples Armature::Validator-RejectsInvalid PROPERTIES
+# Every file TestGLTFCharacterWriter writes (it sets up the fixture).
+add_test(NAME Armature::Validator-GLTFCharacterWriter
+  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/gltf-writer")
+set_tests_properties(Armature::Validator-GLTFCharacterWriter PROPERTIES
+  FIXTURES_REQUIRED ArmatureGLTFWriterFiles)
+set_tests_properties(Armature::Validator-Samples Armature::Validator-RejectsInvalid
+  Armature::Validator-GLTFCharacterWriter PROPERTIES
   ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
   LABELS "Armature::Validator")

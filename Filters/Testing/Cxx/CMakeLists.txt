@@ -13,6 +13,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestSkinWeightsFilter.cxx
   TestSkeletonBadInput.cxx
   TestGLTFCharacterReader.cxx
+  TestGLTFCharacterWriter.cxx
   TestGLTFInterpolation.cxx
   TestGLTFMoreInfluences.cxx
   TestGLTFBadInput.cxx
@@ -37,6 +38,10 @@ target_include_directories(vtkArmatureFiltersCxxTests PRIVATE
 target_compile_definitions(vtkArmatureFiltersCxxTests PRIVATE
   $<TARGET_PROPERTY:ArmatureCore,INTERFACE_COMPILE_DEFINITIONS>)
 target_link_libraries(vtkArmatureFiltersCxxTests PRIVATE glm::glm)
+# The files the writer test leaves in Testing/Temporary/gltf-writer are validated by
+# Armature::Validator-GLTFCharacterWriter (Testing/Validator) when the validator is found.
+set_tests_properties(Armature::FiltersCxx-TestGLTFCharacterWriter PROPERTIES
+  FIXTURES_SETUP ArmatureGLTFWriterFiles)
 
 # The same filter-level oracles (sample arm numbers, dual quaternions, vtkGLTFReader's skinning,
 # more than 4 influences) on each skinning kernel forced in turn: the SIMD kernels are chosen at run time,

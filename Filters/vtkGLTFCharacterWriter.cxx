@@ -1,0 +1,986 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGLTFCharacterWriter.h"
+
+#include "ArmatureGLTFBuilder.h"
+#include "ArmatureInfluenceIO.h"
+#include "ArmatureSkeletonIO.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <utility>
+
+vtkStandardNewMacro(vtkGLTFCharacterWriter);
+
+namespace
+{
+
+using armature::AnimationChannel;
+using armature::AnimationClip;
+using armature::Interpolation;
+using armature::Mat4;
+using armature::Quat;
+using armature::TrackPath;
+using armature::Vec3;
+namespace gltf = armature::gltf;
+
+const char* const PathNames[3] = { "translation", "rotation", "scale" };
+const char* const ModeNames[3] = { "STEP", "LINEAR", "CUBICSPLINE" };
+
+std::vector<float> ColumnMajor(const Mat4& m)
+{
+  std::vector<float> out(16);
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      out[4 * c + r] = static_cast<float>(m[c][r]);
+    }
+  }
+  return out;
+}
+
+Json::Value JsonArray(const double* v, int n)
+{
+  Json::Value a(Json::arrayValue);
+  for (int i = 0; i < n; ++i)
+  {
+    a.append(v[i]);
+  }
+  return a;
+}
+
+/// One block of the mesh input with the name it had (empty when none).
+struct Block
+{
+  vtkPolyData* Data = nullptr;
+  std::string Name;
+};
+
+/// The mesh's glTF name and the block's primitive index from a "<mesh>/<k>" block name.
+void SplitBlockName(const std::string& name, std::size_t block, std::string& mesh, int& primitive)
+{
+  const std::size_t slash = name.rfind('/');
+  if (slash != std::string::npos && slash + 1 < name.size() &&
+    name.find_first_not_of("0123456789", slash + 1) == std::string::npos)
+  {
+    mesh = name.substr(0, slash);
+    primitive = std::stoi(name.substr(slash + 1));
+    return;
+  }
+  mesh = name.empty() ? "mesh" + std::to_string(block) : name;
+  primitive = -1;
+}
+
+/// The active array of an attribute, else the array named `name`, with `components`
+/// components (any of them when the list is empty).
+vtkDataArray* FindAttribute(vtkDataArray* active, vtkPointData* pd, const char* name)
+{
+  if (active)
+  {
+    return active;
+  }
+  return pd->GetArray(name);
+}
+
+class DocumentWriter
+{
+public:
+  gltf::Builder Doc;
+  std::string Error;
+  std::vector<std::string> Warnings;
+
+  /// Nodes and the skin; returns the root nodes of the scene.
+  bool AddSkeleton(const armature::Skeleton& sk, Json::Value& sceneNodes)
+  {
+    const std::size_t n = sk.size();
+    Json::Value& nodes = this->Doc.Root["nodes"];
+    nodes = Json::Value(Json::arrayValue);
+    std::vector<int> roots;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      Json::Value node;
+      node["name"] = sk.Names[j];
+      Vec3 t, s;
+      Quat r;
+      if (armature::DecomposeTRS(sk.RestLocal[j], t, r, s))
+      {
+        r = glm::normalize(r);
+        double q[4];
+        armature::QuatToXYZW(r, q);
+        if (t != Vec3(0.0))
+        {
+          node["translation"] = JsonArray(&t[0], 3);
+        }
+        if (q[0] != 0 || q[1] != 0 || q[2] != 0 || q[3] != 1)
+        {
+          node["rotation"] = JsonArray(q, 4);
+        }
+        if (s != Vec3(1.0))
+        {
+          node["scale"] = JsonArray(&s[0], 3);
+        }
+      }
+      else
+      {
+        this->Matrix[j] = true;
+        Json::Value m(Json::arrayValue);
+        for (int c = 0; c < 4; ++c)
+        {
+          for (int r4 = 0; r4 < 4; ++r4)
+          {
+            m.append(sk.RestLocal[j][c][r4]);
+          }
+        }
+        node["matrix"] = m;
+      }
+      nodes.append(node);
+    }
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      if (sk.Parents[j] < 0)
+      {
+        roots.push_back(static_cast<int>(j));
+      }
+      else
+      {
+        nodes[sk.Parents[j]]["children"].append(static_cast<int>(j));
+      }
+    }
+    if (roots.size() == 1)
+    {
+      sceneNodes.append(roots[0]);
+    }
+    else
+    {
+      // glTF wants the joints of a skin under one root node.
+      Json::Value top;
+      for (int r : roots)
+      {
+        top["children"].append(r);
+      }
+      nodes.append(top);
+      sceneNodes.append(static_cast<int>(n));
+    }
+    std::vector<float> ibm;
+    ibm.reserve(16 * n);
+    Json::Value skin;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const std::vector<float> m = ColumnMajor(sk.InverseBind[j]);
+      ibm.insert(ibm.end(), m.begin(), m.end());
+      skin["joints"].append(static_cast<int>(j));
+    }
+    skin["inverseBindMatrices"] = this->Doc.AddFloats(ibm, "MAT4", 16, 0, false);
+    this->Doc.Root["skins"].append(skin);
+    return true;
+  }
+
+  std::vector<bool> Matrix;
+
+  /// One primitive (the JSON object) from a block, or false with Error set.
+  bool AddPrimitive(vtkPolyData* pd,
+    const std::string& label,
+    std::size_t joints,
+    Json::Value& primitive,
+    bool& skinned)
+  {
+    const vtkIdType np = pd->GetNumberOfPoints();
+    if (pd->GetNumberOfVerts() || pd->GetNumberOfLines() || pd->GetNumberOfStrips())
+    {
+      this->Error = label + " has vertex, line or strip cells; only polygons are written";
+      return false;
+    }
+    std::vector<std::uint32_t> indices;
+    indices.reserve(3 * pd->GetNumberOfPolys());
+    auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      it->GetCurrentCell(size, ids);
+      if (size < 3)
+      {
+        this->Error = label + " polygon " + std::to_string(it->GetCurrentCellId()) + " has " +
+          std::to_string(size) + " points";
+        return false;
+      }
+      for (vtkIdType k = 1; k + 1 < size; ++k)
+      {
+        indices.push_back(static_cast<std::uint32_t>(ids[0]));
+        indices.push_back(static_cast<std::uint32_t>(ids[k]));
+        indices.push_back(static_cast<std::uint32_t>(ids[k + 1]));
+      }
+    }
+    if (indices.empty())
+    {
+      this->Error = label + " has no polygons";
+      return false;
+    }
+    const int indexType =
+      np <= 65535 ? gltf::COMPONENT_UNSIGNED_SHORT : gltf::COMPONENT_UNSIGNED_INT;
+    primitive["indices"] = this->Doc.AddUnsigned(
+      indices, indexType, "SCALAR", 1, gltf::TARGET_ELEMENT_ARRAY_BUFFER, false);
+    primitive["mode"] = 4;
+    Json::Value& attributes = primitive["attributes"];
+
+    std::vector<float> f(3 * np);
+    for (vtkIdType v = 0; v < np; ++v)
+    {
+      double p[3];
+      pd->GetPoint(v, p);
+      for (int c = 0; c < 3; ++c)
+      {
+        if (!std::isfinite(p[c]))
+        {
+          this->Error = label + " point " + std::to_string(v) + " is not finite";
+          return false;
+        }
+        f[3 * v + c] = static_cast<float>(p[c]);
+      }
+    }
+    attributes["POSITION"] = this->Doc.AddFloats(f, "VEC3", 3, gltf::TARGET_ARRAY_BUFFER, true);
+
+    vtkPointData* point = pd->GetPointData();
+    if (vtkDataArray* normals = FindAttribute(point->GetNormals(), point, "Normals"))
+    {
+      if (this->UnitVectors(normals, label, "normals", 3, f))
+      {
+        attributes["NORMAL"] = this->Doc.AddFloats(f, "VEC3", 3, gltf::TARGET_ARRAY_BUFFER, false);
+      }
+    }
+    if (vtkDataArray* tangents = FindAttribute(point->GetTangents(), point, "Tangents"))
+    {
+      if (this->UnitVectors(tangents, label, "tangents", 4, f))
+      {
+        attributes["TANGENT"] = this->Doc.AddFloats(f, "VEC4", 4, gltf::TARGET_ARRAY_BUFFER, false);
+      }
+    }
+    bool texcoord0 = false;
+    for (int t = 0;; ++t)
+    {
+      const std::string name = "TEXCOORD_" + std::to_string(t);
+      vtkDataArray* a = point->GetArray(name.c_str());
+      if (!a && t == 0)
+      {
+        a = point->GetTCoords();
+      }
+      if (!a || a->GetNumberOfComponents() != 2)
+      {
+        break;
+      }
+      texcoord0 = true;
+      if (!this->Floats(a, label, name, f))
+      {
+        return false;
+      }
+      attributes[name] = this->Doc.AddFloats(f, "VEC2", 2, gltf::TARGET_ARRAY_BUFFER, false);
+    }
+    (void)texcoord0;
+    vtkDataArray* color = point->GetArray("COLOR_0");
+    if (!color)
+    {
+      color = point->GetScalars();
+    }
+    if (color && color->GetName() && std::string(color->GetName()).rfind("JOINTS_", 0) == 0)
+    {
+      color = nullptr;
+    }
+    if (color && (color->GetNumberOfComponents() == 3 || color->GetNumberOfComponents() == 4))
+    {
+      this->AddColor(color, label, attributes);
+    }
+
+    skinned = point->GetArray("JOINTS_0") || point->GetArray("WEIGHTS_0");
+    if (skinned)
+    {
+      return this->AddInfluences(pd, label, joints, attributes);
+    }
+    return true;
+  }
+
+  bool Floats(vtkDataArray* a,
+    const std::string& label,
+    const std::string& name,
+    std::vector<float>& f)
+  {
+    const int nc = a->GetNumberOfComponents();
+    f.resize(static_cast<std::size_t>(nc) * a->GetNumberOfTuples());
+    for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        const double x = a->GetComponent(v, c);
+        if (!std::isfinite(x))
+        {
+          this->Error = label + " " + name + " of point " + std::to_string(v) + " is not finite";
+          return false;
+        }
+        f[nc * v + c] = static_cast<float>(x);
+      }
+    }
+    return true;
+  }
+
+  /// Unit 3-vectors (and a w of +-1 for 4 components) into f; false (with a warning, the
+  /// attribute left out) when a vector is zero or not finite.
+  bool UnitVectors(vtkDataArray* a,
+    const std::string& label,
+    const char* what,
+    int out,
+    std::vector<float>& f)
+  {
+    const int nc = a->GetNumberOfComponents();
+    if (nc != 3 && !(out == 4 && nc == 4))
+    {
+      this->Warnings.push_back(
+        label + " " + what + " have " + std::to_string(nc) + " components; left out");
+      return false;
+    }
+    const vtkIdType n = a->GetNumberOfTuples();
+    f.resize(static_cast<std::size_t>(out) * n);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      double x[4] = { 0, 0, 0, 1 };
+      for (int c = 0; c < nc; ++c)
+      {
+        x[c] = a->GetComponent(v, c);
+      }
+      const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+      if (!(len > 0) || !std::isfinite(len) || !std::isfinite(x[3]))
+      {
+        this->Warnings.push_back(label + " " + what + " of point " + std::to_string(v) +
+          " is zero or not finite; the " + what + " are left out");
+        return false;
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        f[out * v + c] = static_cast<float>(x[c] / len);
+      }
+      if (out == 4)
+      {
+        f[out * v + 3] = x[3] < 0 ? -1.0f : 1.0f;
+      }
+    }
+    return true;
+  }
+
+  void AddColor(vtkDataArray* color, const std::string& label, Json::Value& attributes)
+  {
+    const int nc = color->GetNumberOfComponents();
+    const char* type = nc == 3 ? "VEC3" : "VEC4";
+    const vtkIdType n = color->GetNumberOfTuples();
+    if (color->GetDataType() == VTK_UNSIGNED_CHAR)
+    {
+      std::vector<std::uint32_t> u(static_cast<std::size_t>(nc) * n);
+      for (vtkIdType v = 0; v < n; ++v)
+      {
+        for (int c = 0; c < nc; ++c)
+        {
+          u[nc * v + c] = static_cast<std::uint32_t>(color->GetComponent(v, c));
+        }
+      }
+      attributes["COLOR_0"] = this->Doc.AddUnsigned(
+        u, gltf::COMPONENT_UNSIGNED_BYTE, type, nc, gltf::TARGET_ARRAY_BUFFER, true);
+      return;
+    }
+    std::vector<float> f(static_cast<std::size_t>(nc) * n);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        const double x = color->GetComponent(v, c);
+        if (!(x >= 0 && x <= 1))
+        {
+          this->Warnings.push_back(label + " colour of point " + std::to_string(v) +
+            " is outside [0, 1]; COLOR_0 is left out");
+          return;
+        }
+        f[nc * v + c] = static_cast<float>(x);
+      }
+    }
+    attributes["COLOR_0"] = this->Doc.AddFloats(f, type, nc, gltf::TARGET_ARRAY_BUFFER, false);
+  }
+
+  /// All of a vertex's influences gathered, merged, sorted, normalised; sets of 4.
+  bool AddInfluences(vtkPolyData* pd,
+    const std::string& label,
+    std::size_t joints,
+    Json::Value& attributes)
+  {
+    const vtkIdType np = pd->GetNumberOfPoints();
+    armature::vtk::InfluenceArrays arrays;
+    std::string e = armature::vtk::ReadInfluenceSets(pd->GetPointData(), np, arrays);
+    if (!e.empty())
+    {
+      this->Error = label + ": " + e;
+      return false;
+    }
+    std::vector<std::vector<std::pair<int, double>>> influences(np);
+    std::size_t widest = 1;
+    for (vtkIdType v = 0; v < np; ++v)
+    {
+      auto& list = influences[v];
+      for (std::size_t s = 0; s < arrays.Joints.size(); ++s)
+      {
+        vtkDataArray* ja = arrays.Joints[s];
+        vtkDataArray* wa = arrays.Weights[s];
+        for (int c = 0; c < wa->GetNumberOfComponents(); ++c)
+        {
+          const double w = wa->GetComponent(v, c);
+          if (!std::isfinite(w) || w < 0)
+          {
+            std::ostringstream m;
+            m << label << " WEIGHTS_" << s << " of point " << v << " is " << w
+              << " (weights must be finite and non-negative)";
+            this->Error = m.str();
+            return false;
+          }
+          if (w == 0)
+          {
+            continue;
+          }
+          const double j = ja->GetComponent(v, c);
+          if (!(j >= 0 && j < static_cast<double>(joints)))
+          {
+            std::ostringstream m;
+            m << label << " JOINTS_" << s << " of point " << v << " is " << j
+              << ", outside the skeleton's " << joints << " joints";
+            this->Error = m.str();
+            return false;
+          }
+          const int joint = static_cast<int>(j);
+          auto same = std::find_if(list.begin(),
+            list.end(),
+            [joint](const std::pair<int, double>& p) { return p.first == joint; });
+          if (same != list.end())
+          {
+            same->second += w;
+          }
+          else
+          {
+            list.emplace_back(joint, w);
+          }
+        }
+      }
+      if (list.empty())
+      {
+        this->Error = label + " point " + std::to_string(v) +
+          " has no influence (all its weights are 0); glTF requires weights summing to 1";
+        return false;
+      }
+      std::sort(list.begin(),
+        list.end(),
+        [](const std::pair<int, double>& a, const std::pair<int, double>& b)
+        { return a.second > b.second || (a.second == b.second && a.first < b.first); });
+      widest = std::max(widest, list.size());
+    }
+    const std::size_t sets = (widest + 3) / 4;
+    const int jointType =
+      joints <= 256 ? gltf::COMPONENT_UNSIGNED_BYTE : gltf::COMPONENT_UNSIGNED_SHORT;
+    std::vector<std::vector<std::uint32_t>> j(sets, std::vector<std::uint32_t>(4 * np, 0));
+    std::vector<std::vector<float>> w(sets, std::vector<float>(4 * np, 0.0f));
+    for (vtkIdType v = 0; v < np; ++v)
+    {
+      const auto& list = influences[v];
+      double sum = 0;
+      for (const auto& p : list)
+      {
+        sum += p.second;
+      }
+      double stored = 0;
+      for (std::size_t k = 0; k < list.size(); ++k)
+      {
+        j[k / 4][4 * v + k % 4] = static_cast<std::uint32_t>(list[k].first);
+        const float x = static_cast<float>(list[k].second / sum);
+        w[k / 4][4 * v + k % 4] = x;
+        stored += x;
+      }
+      // The float rounding of the sum goes to the largest weight, so the stored sum is 1.
+      w[0][4 * v] = static_cast<float>(w[0][4 * v] + (1.0 - stored));
+    }
+    for (std::size_t s = 0; s < sets; ++s)
+    {
+      attributes["JOINTS_" + std::to_string(s)] =
+        this->Doc.AddUnsigned(j[s], jointType, "VEC4", 4, gltf::TARGET_ARRAY_BUFFER, false);
+      attributes["WEIGHTS_" + std::to_string(s)] =
+        this->Doc.AddFloats(w[s], "VEC4", 4, gltf::TARGET_ARRAY_BUFFER, false);
+    }
+    return true;
+  }
+
+  /// A clip as one animation; false with Error set.
+  bool AddClip(const AnimationClip& clip, const armature::Skeleton& sk)
+  {
+    if (clip.Channels.empty())
+    {
+      this->Warnings.push_back("clip '" + clip.Name + "' has no channels; left out");
+      return true;
+    }
+    Json::Value animation;
+    animation["name"] = clip.Name;
+    std::map<std::vector<double>, int> inputs;
+    for (std::size_t c = 0; c < clip.Channels.size(); ++c)
+    {
+      const AnimationChannel& ch = clip.Channels[c];
+      const std::string label = "clip '" + clip.Name + "' channel " + std::to_string(c) + " (" +
+        PathNames[static_cast<int>(ch.Path)] + " of joint '" + sk.Names[ch.Joint] + "')";
+      if (this->Matrix[ch.Joint])
+      {
+        this->Error = label + ": the joint's RestLocal has shear, which glTF cannot animate";
+        return false;
+      }
+      auto found = inputs.find(ch.Times);
+      int input = 0;
+      if (found != inputs.end())
+      {
+        input = found->second;
+      }
+      else
+      {
+        std::vector<float> times(ch.Times.size());
+        for (std::size_t k = 0; k < times.size(); ++k)
+        {
+          times[k] = static_cast<float>(ch.Times[k]);
+          if (!(ch.Times[k] >= 0))
+          {
+            this->Error = label + " has a key at t = " + std::to_string(ch.Times[k]) +
+              "; glTF key times must not be negative";
+            return false;
+          }
+          if (k && !(times[k] > times[k - 1]))
+          {
+            this->Error = label + " has keys too close to stay increasing in float (t = " +
+              std::to_string(ch.Times[k]) + ")";
+            return false;
+          }
+        }
+        input = this->Doc.AddFloats(times, "SCALAR", 1, 0, true);
+        inputs.emplace(ch.Times, input);
+      }
+      const int nc = AnimationChannel::ComponentsOf(ch.Path);
+      std::vector<float> values(ch.Values.begin(), ch.Values.end());
+      if (ch.Path == TrackPath::Rotation)
+      {
+        const std::size_t stride = ch.Mode == Interpolation::CubicSpline ? 3 : 1;
+        const std::size_t first = ch.Mode == Interpolation::CubicSpline ? 1 : 0;
+        for (std::size_t k = first; 4 * k < values.size(); k += stride)
+        {
+          const double* q = &ch.Values[4 * k];
+          const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+          // Keys within 1e-3 of unit length (an exporter's rounding, well inside the
+          // validator's 0.00674) are kept as they are, so the clip round-trips exactly and
+          // plays the same in readers that interpolate the stored values.
+          if (std::abs(len - 1.0) <= 1e-3)
+          {
+            continue;
+          }
+          for (int i = 0; i < 4; ++i)
+          {
+            values[4 * k + i] = static_cast<float>(q[i] / len);
+          }
+        }
+      }
+      Json::Value sampler;
+      sampler["input"] = input;
+      sampler["output"] = this->Doc.AddFloats(values, nc == 4 ? "VEC4" : "VEC3", nc, 0, false);
+      sampler["interpolation"] = ModeNames[static_cast<int>(ch.Mode)];
+      animation["samplers"].append(sampler);
+      Json::Value channel;
+      channel["sampler"] = static_cast<int>(c);
+      channel["target"]["node"] = ch.Joint;
+      channel["target"]["path"] = PathNames[static_cast<int>(ch.Path)];
+      animation["channels"].append(channel);
+    }
+    this->Doc.Root["animations"].append(animation);
+    return true;
+  }
+};
+
+/// Samples `source`'s output `port` at `times` into one LINEAR clip of every joint property
+/// that moves (away from its rest value).
+std::string BakeClip(vtkAlgorithm* source,
+  int port,
+  const char* name,
+  const std::vector<double>& times,
+  const armature::Skeleton& sk,
+  std::vector<AnimationClip>& clips)
+{
+  const std::size_t n = sk.size();
+  // Per joint and time: T, R, S of PoseLocal.
+  std::vector<std::vector<Vec3>> t(n), s(n);
+  std::vector<std::vector<Quat>> r(n);
+  for (const double time : times)
+  {
+    if (!source->UpdateTimeStep(time))
+    {
+      return "the input failed to update at t = " + std::to_string(time);
+    }
+    auto* pose = vtkPolyData::SafeDownCast(source->GetOutputDataObject(port));
+    armature::Skeleton at;
+    std::string e = pose ? armature::vtk::ReadSkeleton(pose, at) : "no skeleton";
+    if (e.empty() && at.Names != sk.Names)
+    {
+      e = "the joints changed";
+    }
+    if (!e.empty())
+    {
+      return "baking at t = " + std::to_string(time) + ": " + e;
+    }
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      Vec3 tj, sj;
+      Quat rj;
+      if (!armature::DecomposeTRS(at.PoseLocal[j], tj, rj, sj))
+      {
+        return "baking at t = " + std::to_string(time) + ": PoseLocal of joint " +
+          std::to_string(j) + " ('" + sk.Names[j] + "') has shear or is singular (no T R S)";
+      }
+      rj = glm::normalize(rj);
+      if (!r[j].empty() && glm::dot(r[j].back(), rj) < 0)
+      {
+        rj = -rj;
+      }
+      t[j].push_back(tj);
+      r[j].push_back(rj);
+      s[j].push_back(sj);
+    }
+  }
+  AnimationClip clip;
+  clip.Name = name ? name : "";
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    Vec3 t0, s0;
+    Quat r0;
+    const bool rest = armature::DecomposeTRS(sk.RestLocal[j], t0, r0, s0);
+    const double scale = 1e-12 * (1.0 + glm::length(t0));
+    const auto add = [&](TrackPath path, const std::vector<double>& values)
+    {
+      AnimationChannel ch;
+      ch.Joint = static_cast<int>(j);
+      ch.Path = path;
+      ch.Mode = Interpolation::Linear;
+      ch.Times = times;
+      ch.Values = values;
+      clip.Channels.push_back(std::move(ch));
+    };
+    bool moves = !rest;
+    std::vector<double> v;
+    for (const Vec3& x : t[j])
+    {
+      moves = moves || glm::length(x - t0) > scale;
+      v.insert(v.end(), { x.x, x.y, x.z });
+    }
+    if (moves)
+    {
+      add(TrackPath::Translation, v);
+    }
+    moves = !rest;
+    v.clear();
+    for (const Quat& q : r[j])
+    {
+      moves = moves || std::abs(std::abs(glm::dot(q, glm::normalize(r0))) - 1.0) > 1e-12;
+      v.insert(v.end(), { q.x, q.y, q.z, q.w });
+    }
+    if (moves)
+    {
+      add(TrackPath::Rotation, v);
+    }
+    moves = !rest;
+    v.clear();
+    for (const Vec3& x : s[j])
+    {
+      moves = moves || glm::length(x - s0) > 1e-12 * glm::length(s0);
+      v.insert(v.end(), { x.x, x.y, x.z });
+    }
+    if (moves)
+    {
+      add(TrackPath::Scale, v);
+    }
+  }
+  if (clip.Channels.empty())
+  {
+    // Nothing moves: one rotation key keeps the clip (and its time range) in the file.
+    AnimationChannel ch;
+    ch.Joint = 0;
+    ch.Path = TrackPath::Rotation;
+    ch.Mode = Interpolation::Linear;
+    ch.Times = times;
+    for (const Quat& q : r[0])
+    {
+      ch.Values.insert(ch.Values.end(), { q.x, q.y, q.z, q.w });
+    }
+    clip.Channels.push_back(std::move(ch));
+  }
+  clips.assign(1, std::move(clip));
+  return std::string();
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkGLTFCharacterWriter::vtkGLTFCharacterWriter()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetBakedClipName("baked");
+}
+
+//------------------------------------------------------------------------------
+vtkGLTFCharacterWriter::~vtkGLTFCharacterWriter()
+{
+  this->SetFileName(nullptr);
+  this->SetBakedClipName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkGLTFCharacterWriter::SetMeshConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+//------------------------------------------------------------------------------
+void vtkGLTFCharacterWriter::SetMeshData(vtkDataObject* mesh)
+{
+  this->SetInputDataInternal(1, mesh);
+}
+
+//------------------------------------------------------------------------------
+int vtkGLTFCharacterWriter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkGLTFCharacterWriter::WriteData()
+{
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName.");
+    return;
+  }
+  const std::string path = this->FileName;
+  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0));
+  armature::Skeleton sk;
+  std::string e = input ? armature::vtk::ReadSkeleton(input, sk) : "no skeleton on port 0";
+  if (e.empty() && sk.size() == 0)
+  {
+    e = "the skeleton has no joints";
+  }
+  if (!e.empty())
+  {
+    vtkErrorMacro("Cannot write " << path << ": skeleton: " << e);
+    return;
+  }
+  std::vector<AnimationClip> clips;
+  e = armature::vtk::ReadClips(input->GetFieldData(), clips);
+  for (std::size_t c = 0; e.empty() && c < clips.size(); ++c)
+  {
+    e = clips[c].Validate(sk.size());
+    if (!e.empty())
+    {
+      e = "clip '" + clips[c].Name + "': " + e;
+    }
+  }
+  if (!e.empty())
+  {
+    vtkErrorMacro("Cannot write " << path << ": " << e);
+    return;
+  }
+
+  // A pose computed upstream is baked by sampling the input over time.
+  vtkInformation* inInfo = this->GetInputInformation(0, 0);
+  const bool hasSteps = inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  const bool hasRange = inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  const bool bake = this->Bake == BAKE_ALWAYS ||
+    (this->Bake == BAKE_AUTO && clips.empty() && (hasSteps || (hasRange && this->SampleRate > 0)));
+  if (bake)
+  {
+    std::vector<double> times;
+    if (this->SampleRate > 0 && hasRange)
+    {
+      double range[2];
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range);
+      const double dt = 1.0 / this->SampleRate;
+      for (long k = 0;; ++k)
+      {
+        const double t = range[0] + k * dt;
+        if (t >= range[1] - 1e-9 * dt)
+        {
+          break;
+        }
+        times.push_back(t);
+      }
+      times.push_back(range[1]);
+    }
+    else if (hasSteps)
+    {
+      const double* steps = inInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+      times.assign(steps, steps + inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+    }
+    if (times.empty())
+    {
+      vtkErrorMacro("Cannot write " << path
+                                    << ": baking needs an input with TIME_STEPS (or a TIME_RANGE "
+                                       "and a SampleRate); this one has neither");
+      return;
+    }
+    int port = 0;
+    vtkAlgorithm* source = this->GetInputAlgorithm(0, 0, port);
+    e = BakeClip(source, port, this->BakedClipName, times, sk, clips);
+    if (!e.empty())
+    {
+      vtkErrorMacro("Cannot write " << path << ": " << e);
+      return;
+    }
+  }
+
+  DocumentWriter w;
+  w.Matrix.assign(sk.size(), false);
+  Json::Value sceneNodes(Json::arrayValue);
+  w.AddSkeleton(sk, sceneNodes);
+
+  // The mesh blocks, grouped into meshes by their "<mesh>/<k>" names.
+  std::vector<Block> blocks;
+  vtkDataObject* mesh =
+    this->GetNumberOfInputConnections(1) ? this->GetInputDataObject(1, 0) : nullptr;
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(mesh))
+  {
+    auto it = vtk::TakeSmartPointer(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      Block b;
+      b.Data = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+      if (!b.Data)
+      {
+        vtkErrorMacro("Cannot write " << path << ": mesh block " << blocks.size() << " is a "
+                                      << it->GetCurrentDataObject()->GetClassName()
+                                      << ", not a vtkPolyData");
+        return;
+      }
+      if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
+      {
+        b.Name = it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME());
+      }
+      blocks.push_back(b);
+    }
+  }
+  else if (mesh)
+  {
+    Block b;
+    b.Data = vtkPolyData::SafeDownCast(mesh);
+    if (!b.Data)
+    {
+      vtkErrorMacro("Cannot write " << path << ": the mesh is a " << mesh->GetClassName()
+                                    << ", not a vtkPolyData or a composite of them");
+      return;
+    }
+    blocks.push_back(b);
+  }
+  std::string previous;
+  bool previousSkinned = false;
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    if (blocks[b].Data->GetNumberOfPoints() == 0)
+    {
+      w.Warnings.push_back("mesh block " + std::to_string(b) + " is empty; left out");
+      continue;
+    }
+    std::string meshName;
+    int primitiveIndex;
+    SplitBlockName(blocks[b].Name, b, meshName, primitiveIndex);
+    const std::string label = "mesh block " + std::to_string(b) +
+      (blocks[b].Name.empty() ? std::string() : " ('" + blocks[b].Name + "')");
+    Json::Value primitive;
+    bool skinned = false;
+    if (!w.AddPrimitive(blocks[b].Data, label, sk.size(), primitive, skinned))
+    {
+      vtkErrorMacro("Cannot write " << path << ": " << w.Error);
+      return;
+    }
+    Json::Value& meshes = w.Doc.Root["meshes"];
+    if (primitiveIndex > 0 && meshName == previous && skinned == previousSkinned)
+    {
+      meshes[meshes.size() - 1]["primitives"].append(primitive);
+      continue;
+    }
+    Json::Value m;
+    m["name"] = meshName;
+    m["primitives"].append(primitive);
+    meshes.append(m);
+    Json::Value node;
+    node["name"] = meshName;
+    node["mesh"] = static_cast<int>(meshes.size()) - 1;
+    if (skinned)
+    {
+      node["skin"] = 0;
+    }
+    Json::Value& nodes = w.Doc.Root["nodes"];
+    nodes.append(node);
+    sceneNodes.append(static_cast<int>(nodes.size()) - 1);
+    previous = meshName;
+    previousSkinned = skinned;
+  }
+
+  for (const AnimationClip& clip : clips)
+  {
+    if (!w.AddClip(clip, sk))
+    {
+      vtkErrorMacro("Cannot write " << path << ": " << w.Error);
+      return;
+    }
+  }
+  for (const std::string& warning : w.Warnings)
+  {
+    vtkWarningMacro(<< path << ": " << warning);
+  }
+
+  w.Doc.Root["scene"] = 0;
+  w.Doc.Root["scenes"][0]["nodes"] = sceneNodes;
+  const std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+  const bool glb = this->FileType == GLB || (this->FileType == AUTO && ext == ".glb");
+  const gltf::Container container = glb
+    ? gltf::Container::Binary
+    : (this->EmbedBuffers ? gltf::Container::Embedded : gltf::Container::Separate);
+  e = w.Doc.Write(path, container);
+  if (!e.empty())
+  {
+    vtkErrorMacro("Cannot write " << path << ": " << e);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkGLTFCharacterWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "FileType: " << this->FileType << "\n";
+  os << indent << "EmbedBuffers: " << this->EmbedBuffers << "\n";
+  os << indent << "SampleRate: " << this->SampleRate << "\n";
+  os << indent << "Bake: " << this->Bake << "\n";
+  os << indent << "BakedClipName: " << (this->BakedClipName ? this->BakedClipName : "(none)")
+     << "\n";
+}
