@@ -2,16 +2,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ArmatureGLTFBuilder.h"
 
+#include "ArmatureFileIO.h"
+
 #include "vtkBase64Utilities.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <limits>
-#include <memory>
 
 namespace armature
 {
@@ -27,38 +25,6 @@ void PutU32(std::vector<char>& out, std::uint32_t v)
   {
     out.push_back(static_cast<char>((v >> (8 * b)) & 0xFF));
   }
-}
-
-/// Writes `parts` one after the other to `path`; "" or why not.
-std::string WriteFile(const std::string& path,
-  const std::vector<std::pair<const char*, std::size_t>>& parts)
-{
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-  {
-    return "cannot create '" + path + "': " + std::strerror(errno);
-  }
-  for (const auto& p : parts)
-  {
-    out.write(p.first, static_cast<std::streamsize>(p.second));
-  }
-  out.close();
-  if (!out)
-  {
-    return "cannot write '" + path + "' (disk full?)";
-  }
-  return std::string();
-}
-
-std::string Rename(const std::string& from, const std::string& to)
-{
-  if (std::rename(from.c_str(), to.c_str()) != 0)
-  {
-    const std::string reason = std::strerror(errno);
-    std::remove(from.c_str());
-    return "cannot replace '" + to + "': " + reason;
-  }
-  return std::string();
 }
 
 } // namespace
@@ -167,15 +133,6 @@ int Builder::AddUnsigned(const std::vector<std::uint32_t>& values,
 
 std::string Builder::Write(const std::string& path, Container container)
 {
-  std::string folder = vtksys::SystemTools::GetFilenamePath(path);
-  if (folder.empty())
-  {
-    folder = ".";
-  }
-  if (!vtksys::SystemTools::FileIsDirectory(folder))
-  {
-    return "the folder of '" + path + "' does not exist";
-  }
   while (this->Bin.size() % 4)
   {
     this->Bin.push_back(0);
@@ -183,8 +140,9 @@ std::string Builder::Write(const std::string& path, Container container)
   Json::Value root = this->Root;
   Json::Value buffer;
   buffer["byteLength"] = static_cast<Json::UInt64>(this->Bin.size());
-  const std::string binPath =
-    folder + "/" + vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".bin";
+  std::string folder = vtksys::SystemTools::GetFilenamePath(path);
+  const std::string binPath = (folder.empty() ? std::string() : folder + "/") +
+    vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".bin";
   if (container == Container::Embedded)
   {
     std::string encoded(this->Bin.size() / 3 * 4 + 8, '\0');
@@ -207,61 +165,43 @@ std::string Builder::Write(const std::string& path, Container container)
   writer["indentation"] = "";
   writer["precision"] = 17;
   std::string json = Json::writeString(writer, root);
-
-  // The temporary files sit next to the destination (same file system, so rename replaces).
-  const std::string temp = path + ".armature-tmp";
-  std::string e;
-  if (container == Container::Binary)
+  const char* bin = reinterpret_cast<const char*>(this->Bin.data());
+  if (container != Container::Binary)
   {
-    while (json.size() % 4)
+    std::vector<std::pair<std::string, vtk::FilePieces>> files;
+    if (container == Container::Separate)
     {
-      json.push_back(' ');
+      // The .bin first: the .gltf that names it replaces the old one last.
+      files.push_back({ binPath, { { bin, this->Bin.size() } } });
     }
-    const std::size_t total = 12 + 8 + json.size() + (this->Bin.empty() ? 0 : 8 + this->Bin.size());
-    if (total > std::numeric_limits<std::uint32_t>::max())
-    {
-      return "'" + path + "' would exceed the 4 GiB limit of a .glb file";
-    }
-    std::vector<char> header;
-    PutU32(header, 0x46546C67u); // "glTF"
-    PutU32(header, 2u);
-    PutU32(header, static_cast<std::uint32_t>(total));
-    PutU32(header, static_cast<std::uint32_t>(json.size()));
-    PutU32(header, 0x4E4F534Au); // "JSON"
-    std::vector<char> binHeader;
-    PutU32(binHeader, static_cast<std::uint32_t>(this->Bin.size()));
-    PutU32(binHeader, 0x004E4942u); // "BIN\0"
-    std::vector<std::pair<const char*, std::size_t>> parts = { { header.data(), header.size() },
-      { json.data(), json.size() } };
-    if (!this->Bin.empty())
-    {
-      parts.emplace_back(binHeader.data(), binHeader.size());
-      parts.emplace_back(reinterpret_cast<const char*>(this->Bin.data()), this->Bin.size());
-    }
-    e = WriteFile(temp, parts);
+    files.push_back({ path, { { json.data(), json.size() } } });
+    return vtk::WriteFilesReplacing(files);
   }
-  else
+  while (json.size() % 4)
   {
-    e = WriteFile(temp, { { json.data(), json.size() } });
-    if (e.empty() && container == Container::Separate)
-    {
-      // Both files are complete before either replaces its destination.
-      const std::string binTemp = binPath + ".armature-tmp";
-      e = WriteFile(
-        binTemp, { { reinterpret_cast<const char*>(this->Bin.data()), this->Bin.size() } });
-      if (e.empty())
-      {
-        e = Rename(binTemp, binPath);
-      }
-      std::remove(binTemp.c_str());
-    }
+    json.push_back(' ');
   }
-  if (!e.empty())
+  const std::size_t total = 12 + 8 + json.size() + (this->Bin.empty() ? 0 : 8 + this->Bin.size());
+  if (total > std::numeric_limits<std::uint32_t>::max())
   {
-    std::remove(temp.c_str());
-    return e;
+    return "'" + path + "' would exceed the 4 GiB limit of a .glb file";
   }
-  return Rename(temp, path);
+  std::vector<char> header;
+  PutU32(header, 0x46546C67u); // "glTF"
+  PutU32(header, 2u);
+  PutU32(header, static_cast<std::uint32_t>(total));
+  PutU32(header, static_cast<std::uint32_t>(json.size()));
+  PutU32(header, 0x4E4F534Au); // "JSON"
+  std::vector<char> binHeader;
+  PutU32(binHeader, static_cast<std::uint32_t>(this->Bin.size()));
+  PutU32(binHeader, 0x004E4942u); // "BIN\0"
+  vtk::FilePieces pieces = { { header.data(), header.size() }, { json.data(), json.size() } };
+  if (!this->Bin.empty())
+  {
+    pieces.emplace_back(binHeader.data(), binHeader.size());
+    pieces.emplace_back(bin, this->Bin.size());
+  }
+  return vtk::WriteFilesReplacing({ { path, pieces } });
 }
 
 } // namespace gltf

@@ -3,6 +3,7 @@
 set(classes
   vtkAimInverseKinematics
   vtkBVHReader
+  vtkBVHWriter
   vtkCCDInverseKinematics
   vtkFABRIKInverseKinematics
   vtkForwardKinematics
@@ -23,6 +24,7 @@ set(classes
   )
 
 set(private_headers
+  ArmatureFileIO.h
   ArmatureGLTFAccessor.h
   ArmatureGLTFBuilder.h
   ArmatureGLTFDocument.h
@@ -35,6 +37,7 @@ set(private_headers
   )
 
 set(sources
+  ArmatureFileIO.cxx
   ArmatureGLTFAccessor.cxx
   ArmatureGLTFBuilder.cxx
   ArmatureGLTFDocument.cxx

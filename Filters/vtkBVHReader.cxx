@@ -6,13 +6,16 @@
 #include "BVHParser.h"
 
 #include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -390,6 +393,25 @@ int vtkBVHReader::RequestData(vtkInformation*,
   }
   output->Initialize();
   armature::vtk::WriteSkeleton(skeleton, output);
+  // What vtkBVHWriter needs to write the take back as it was: each joint's channels in file
+  // order ("" for an End Site) and the frame time.
+  vtkNew<vtkStringArray> channels;
+  channels->SetName("BVHChannels");
+  channels->SetNumberOfValues(static_cast<vtkIdType>(in.Take.Joints.size()));
+  for (std::size_t j = 0; j < in.Take.Joints.size(); ++j)
+  {
+    std::string list;
+    for (const armature::BVHChannel c : in.Take.Joints[j].Channels)
+    {
+      list += (list.empty() ? "" : " ") + std::string(armature::BVHChannelName(c));
+    }
+    channels->SetValue(static_cast<vtkIdType>(j), list);
+  }
+  output->GetPointData()->AddArray(channels);
+  vtkNew<vtkDoubleArray> frameTime;
+  frameTime->SetName("BVHFrameTime");
+  frameTime->InsertNextValue(in.Take.FrameTime);
+  output->GetFieldData()->AddArray(frameTime);
   armature::vtk::RemoveClips(output->GetFieldData());
   for (int a = 0; a < in.ClipArrays->GetNumberOfArrays(); ++a)
   {

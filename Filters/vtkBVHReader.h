@@ -42,6 +42,11 @@
  * samples with NearestFrame off. NearestFrame only changes this reader's own sampling, not
  * the stored clip.
  *
+ * The output also records what vtkBVHWriter needs to write the take back as it was: the point
+ * array "BVHChannels" (vtkStringArray, each joint's channels in file order separated by
+ * spaces, "Xposition Yposition Zposition Zrotation Xrotation Yrotation"; "" for an End Site)
+ * and the field array "BVHFrameTime" (the file's seconds per frame).
+ *
  * The file is read during RequestInformation and re-read only when FileName, the file's
  * modification time or size, Scale or UpAxis change.
  */

@@ -16,6 +16,7 @@ add_library(ArmatureCore OBJECT
   KeyframeTrack.cxx
   AnimationClip.cxx
   BVHParser.cxx
+  BVHWriter.cxx
   Retarget.cxx
   GLTFSkeletonMapping.cxx
   JointLimits.cxx

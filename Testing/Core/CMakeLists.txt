@@ -14,6 +14,7 @@ add_executable(ArmatureCoreTests
   TestSkinWeights.cxx
   TestKeyframeTrack.cxx
   TestBVHParser.cxx
+  TestBVHWriter.cxx
   TestGLTFSkeletonMapping.cxx
   TestInverseKinematics.cxx
   TestBlendingJob.cxx

@@ -20,6 +20,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFDocument.cxx
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
+  TestBVHWriter.cxx
   TestSkeletonRetarget.cxx
   TestInverseKinematicsFilters.cxx
   TestInverseKinematicsBadInput.cxx
