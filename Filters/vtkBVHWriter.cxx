@@ -75,7 +75,9 @@ bool IsRotation(BVHChannel c)
   return c == BVHChannel::Xrotation || c == BVHChannel::Yrotation || c == BVHChannel::Zrotation;
 }
 
-/// The common spacing of `times` when it is uniform (to 1e-9 of itself), else 0.
+/// The common spacing of `times` when it is uniform, else 0. Uniform to 1e-4 of the spacing:
+/// a take that went through glTF has float key times (a 120 fps take over 3 s is off by up to
+/// 3e-5 of its frame time).
 double UniformSpacing(const std::vector<double>& times)
 {
   if (times.size() < 2)
@@ -85,7 +87,7 @@ double UniformSpacing(const std::vector<double>& times)
   const double dt = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
   for (std::size_t k = 1; k < times.size(); ++k)
   {
-    if (!(std::abs(times[k] - times[k - 1] - dt) <= 1e-9 * dt))
+    if (!(std::abs(times[k] - times[k - 1] - dt) <= 1e-4 * dt))
     {
       return 0;
     }
@@ -354,7 +356,7 @@ void vtkBVHWriter::WriteData()
       return;
     }
   }
-  if (worstScale > 1e-6)
+  if (worstScale > 1e-4)
   {
     vtkWarningMacro(<< path << ": BVH has no scale; the scale of joint " << worstJoint << " ('"
                     << sk.Names[worstJoint] << "') is off 1 by up to " << worstScale

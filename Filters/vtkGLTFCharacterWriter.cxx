@@ -746,6 +746,7 @@ vtkGLTFCharacterWriter::~vtkGLTFCharacterWriter()
 {
   this->SetFileName(nullptr);
   this->SetBakedClipName(nullptr);
+  this->SetClipName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -802,6 +803,33 @@ void vtkGLTFCharacterWriter::WriteData()
     if (!e.empty())
     {
       e = "clip '" + clips[c].Name + "': " + e;
+    }
+  }
+  if (e.empty() && this->ClipName && *this->ClipName)
+  {
+    const auto named = std::find_if(clips.begin(),
+      clips.end(),
+      [this](const AnimationClip& c) { return c.Name == this->ClipName; });
+    if (named == clips.end())
+    {
+      e = "no clip named '" + std::string(this->ClipName) + "' (the skeleton has " +
+        std::to_string(clips.size()) + ")";
+    }
+    else
+    {
+      clips = { *named };
+    }
+  }
+  else if (e.empty() && this->ClipIndex >= 0)
+  {
+    if (this->ClipIndex >= static_cast<int>(clips.size()))
+    {
+      e = "no clip " + std::to_string(this->ClipIndex) + " (the skeleton has " +
+        std::to_string(clips.size()) + ")";
+    }
+    else
+    {
+      clips = { clips[this->ClipIndex] };
     }
   }
   if (!e.empty())
@@ -981,6 +1009,8 @@ void vtkGLTFCharacterWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmbedBuffers: " << this->EmbedBuffers << "\n";
   os << indent << "SampleRate: " << this->SampleRate << "\n";
   os << indent << "Bake: " << this->Bake << "\n";
+  os << indent << "ClipIndex: " << this->ClipIndex << "\n";
+  os << indent << "ClipName: " << (this->ClipName ? this->ClipName : "(none)") << "\n";
   os << indent << "BakedClipName: " << (this->BakedClipName ? this->BakedClipName : "(none)")
      << "\n";
 }

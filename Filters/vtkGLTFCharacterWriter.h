@@ -24,16 +24,16 @@
  * ceil(k / 4) sets of 4 (unsigned byte or short joints, float weights), each vertex's
  * weights summing to 1 as glTF requires.
  *
- * Animation: every clip of the skeleton's field data becomes one glTF animation of the same
- * name, each channel keeping its interpolation (STEP, LINEAR, CUBICSPLINE) and keys. A
- * skeleton without clips whose input publishes TIME_STEPS (a pose computed upstream: IK,
- * blending, retargeting) is baked into one clip named BakedClipName: the input is updated at
- * each of its time steps, or every 1 / SampleRate seconds over its TIME_RANGE when SampleRate
- * is positive, and each joint's PoseLocal becomes LINEAR translation, rotation and scale keys
- * (a channel whose value never changes is left out). Bake selects: BAKE_AUTO (the default, as
- * just described), BAKE_ALWAYS (bake even when the skeleton carries clips: an IK filter passes
- * its input's clips through although its pose differs), BAKE_NEVER (the clips, or the rest
- * pose only).
+ * Animation: every clip of the skeleton's field data (or the one ClipIndex or ClipName
+ * selects) becomes one glTF animation of the same name, each channel keeping its interpolation
+ * (STEP, LINEAR, CUBICSPLINE) and keys. A skeleton without clips whose input publishes TIME_STEPS
+ * (a pose computed upstream: IK, blending, retargeting) is baked into one clip named BakedClipName:
+ * the input is updated at each of its time steps, or every 1 / SampleRate seconds over its
+ * TIME_RANGE when SampleRate is positive, and each joint's PoseLocal becomes LINEAR translation,
+ * rotation and scale keys (a channel whose value never changes is left out). Bake selects:
+ * BAKE_AUTO (the default, as just described), BAKE_ALWAYS (bake even when the skeleton carries
+ * clips: an IK filter passes its input's clips through although its pose differs), BAKE_NEVER (the
+ * clips, or the rest pose only).
  *
  * Format: FileType AUTO (the default) writes .glb when the file name ends in ".glb" (any
  * case), else .gltf; GLTF and GLB force one. A .gltf embeds its buffer as a base64 data URI
@@ -130,6 +130,17 @@ public:
 
   ///@{
   /**
+   * Which clips to write: ClipIndex -1 (the default) writes every clip, k >= 0 only clip k;
+   * ClipName (when not empty) only the clip of that name. An unknown clip is an error.
+   */
+  vtkSetMacro(ClipIndex, int);
+  vtkGetMacro(ClipIndex, int);
+  vtkSetStringMacro(ClipName);
+  vtkGetStringMacro(ClipName);
+  ///@}
+
+  ///@{
+  /**
    * The mesh (input port 1, optional).
    */
   void SetMeshConnection(vtkAlgorithmOutput* output);
@@ -149,6 +160,8 @@ protected:
   double SampleRate = 0.0;
   int Bake = BAKE_AUTO;
   char* BakedClipName = nullptr;
+  int ClipIndex = -1;
+  char* ClipName = nullptr;
 
 private:
   vtkGLTFCharacterWriter(const vtkGLTFCharacterWriter&) = delete;

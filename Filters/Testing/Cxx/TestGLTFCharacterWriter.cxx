@@ -540,6 +540,18 @@ int CheckBadInput(const std::string& dir)
   write(MakeSkeleton(nan, true), good);
   ARMATURE_CHECK(errors->HasError("PoseLocal"));
 
+  // An unknown clip.
+  {
+    vtkNew<vtkGLTFCharacterWriter> writer;
+    errors->Observe(writer);
+    writer->SetInputData(MakeSkeleton(f, false));
+    writer->SetClipName("nope");
+    writer->SetFileName(good.c_str());
+    errors->Clear();
+    writer->Write();
+    ARMATURE_CHECK(errors->HasError("no clip named 'nope' (the skeleton has 0)"));
+  }
+
   // A vertex without influence (all weights 0): glTF has no unskinned vertex in a skin.
   {
     vtkSmartPointer<vtkPolyData> mesh = MakeMesh(rng, 3, 4, 1, true);
