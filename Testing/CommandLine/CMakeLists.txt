@@ -73,3 +73,12 @@ target_link_libraries(TestArmatureComposableCLI PRIVATE
 add_test(NAME Armature.CLI.Composable
   COMMAND TestArmatureComposableCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-composable-temp")
+# `armature convert`: formats round trip, units, exit codes (its glTF files are validated by
+# Armature::Validator-Convert when the glTF-Validator is found).
+add_executable(TestArmatureConvertCLI TestArmatureConvertCLI.cxx)
+target_link_libraries(TestArmatureConvertCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.Convert
+  COMMAND TestArmatureConvertCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-convert")
+set_tests_properties(Armature.CLI.Convert PROPERTIES FIXTURES_SETUP ArmatureConvertFiles)

@@ -109,7 +109,7 @@ int main(int argc, char* argv[])
   const std::string walk = data + "/walk.bvh";
 
   // --- -h and --help on every command.
-  for (const std::string command : { "info", "skin", "pose", "render", "ik" })
+  for (const std::string command : { "info", "skin", "pose", "render", "ik", "convert" })
   {
     for (const std::string flag : { "--help", "-h" })
     {

@@ -37,3 +37,11 @@ set_tests_properties(Armature::Validator-Samples Armature::Validator-RejectsInva
   Armature::Validator-GLTFCharacterWriter PROPERTIES
   ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
   LABELS "Armature::Validator")
+# Every glTF file the `armature convert` test writes.
+add_test(NAME Armature::Validator-Convert
+  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-convert")
+set_tests_properties(Armature::Validator-Convert PROPERTIES
+  FIXTURES_REQUIRED ArmatureConvertFiles
+  ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
+  LABELS "Armature::Validator")

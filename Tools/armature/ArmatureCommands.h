@@ -42,6 +42,8 @@ int Pose(int argc, char** argv);
 /// `ik SKELETON.vtp|CHARACTER.gltf ...`: CCD, FABRIK or two-bone IK (ArmatureIK.cxx).
 int IK(int argc, char** argv);
 
+/// `convert IN OUT`: one format into another (.gltf, .glb, .bvh, .vtp, .vtm; ArmatureConvert.cxx).
+int Convert(int argc, char** argv);
 /// Prints "armature <command>: error: message" to stderr; returns 1 (bad input, runtime error).
 int Fail(const std::string& command, const std::string& message);
 

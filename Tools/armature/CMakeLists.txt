@@ -1,12 +1,13 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 # SPDX-License-Identifier: BSD-3-Clause
-# The `armature` command-line tool (info, skin, pose, ik, render), installed to bin/. A product,
+# The `armature` command-line tool (info, skin, pose, ik, render, convert), installed to bin/. A product,
 # not an example: it uses the Armature libraries only, never the examples' headers.
 add_executable(armature
   armature.cxx
   ArmatureCommands.cxx
   ArmatureBVHCommands.cxx
   ArmatureCLIUtilities.cxx
+  ArmatureConvert.cxx
   ArmatureGLTFInfo.cxx
   ArmaturePose.cxx
   ArmatureIK.cxx

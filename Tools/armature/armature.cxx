@@ -53,6 +53,12 @@ void Usage(std::ostream& os)
        "      --tolerance is an absolute distance (default 1e-3); joint limit arrays are honoured\n"
        "      unless --no-limits. On a glTF character at time T (default: the clip's start), the\n"
        "      skinned mesh too (--mesh-out). Prints the distance and whether it was reached\n"
+       "  convert IN OUT [--clip K|NAME] [--fps N] [--scale S]\n"
+       "  convert MESH.vtp|.vtu|.vtm SKELETON.vtp OUT [--clip K|NAME] [--fps N]\n"
+       "      a glTF character (.gltf, .glb), a BVH take (.bvh), a skeleton .vtp with clips or\n"
+       "      a mesh and skeleton pair to .gltf, .glb, .bvh, .vtp (the skeleton) or .vtm (the\n"
+       "      mesh, the skeleton beside it), every clip unless --clip names one; --fps: the\n"
+       "      frame rate of a .bvh (or a glTF clip resampled), --scale: a BVH take's units\n"
        "\n"
        "Every command takes -h/--help (its usage on stdout). Errors and warnings go to stderr\n"
        "as 'armature <command>: error|warning: ...'; the exit code is 0 on success, 1 for bad\n"
@@ -89,6 +95,10 @@ int main(int argc, char** argv)
   if (command == "ik")
   {
     return armature::cli::IK(argc - 2, argv + 2);
+  }
+  if (command == "convert")
+  {
+    return armature::cli::Convert(argc - 2, argv + 2);
   }
   std::cerr << "armature: unknown command '" << command << "'\n\n";
   Usage(std::cerr);
