@@ -65,7 +65,7 @@ std::string WriteFilesReplacing(const std::vector<std::pair<std::string, FilePie
   for (const auto& f : files)
   {
     temps.push_back(f.first + TemporarySuffix);
-    const std::string e = WriteOne(temps.back(), f.second);
+    std::string e = WriteOne(temps.back(), f.second);
     if (!e.empty())
     {
       removeTemps();

@@ -728,7 +728,8 @@ std::string BakeClip(vtkAlgorithm* source,
     }
     clip.Channels.push_back(std::move(ch));
   }
-  clips.assign(1, std::move(clip));
+  clips.clear();
+  clips.push_back(std::move(clip));
   return std::string();
 }
 
