@@ -20,7 +20,12 @@ add_test(NAME Armature.Python.Example
           --out "${CMAKE_CURRENT_BINARY_DIR}/example-temp")
 add_test(NAME Armature.Python.Blend
   COMMAND "${ARMATURE_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureBlend.py")
-set_tests_properties(Armature.Python.Pipeline Armature.Python.Example Armature.Python.Blend PROPERTIES
+add_test(NAME Armature.Python.Writers
+  COMMAND "${ARMATURE_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureWriters.py")
+set_tests_properties(Armature.Python.Writers PROPERTIES
+  PASS_REGULAR_EXPRESSION "writers: all checks passed")
+set_tests_properties(Armature.Python.Pipeline Armature.Python.Example Armature.Python.Blend
+  Armature.Python.Writers PROPERTIES
   ENVIRONMENT "PYTHONPATH=${_armature_pythonpath}"
   TIMEOUT 120)
 # The example prints the hand's tip at each time; the last one is the elbow at 90 degrees
