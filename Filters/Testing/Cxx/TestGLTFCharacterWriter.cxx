@@ -9,7 +9,9 @@
 // - a pose baked from the input's time steps (Bake ALWAYS on the reader; by default on a
 //   vtkSkeletonBlend, which drops the clips; and at a SampleRate) skins like the source;
 // - sloppy weights (sums other than 1, repeated joints, unsorted, two sets) come out merged,
-//   sorted and summing to 1, against an independent normalisation;
+//   sorted and summing to 1, against an independent normalisation; normals and tangents
+//   renormalised (tangents checked through vtkGLTFReader), two texture coordinate sets and
+//   byte colours kept;
 // - a forest, a missing folder, duplicate names and non-finite poses.
 // Every file it writes lands in <temp>/gltf-writer, which the ctest
 // Armature::Validator-GLTFCharacterWriter then runs the Khronos glTF-Validator on (0 errors).
@@ -23,11 +25,14 @@
 
 #include "vtkCellArray.h"
 #include "vtkCompositeDataIterator.h"
+#include "vtkDoubleArray.h"
 #include "vtkGLTFReader.h"
 #include "vtkInformation.h"
+#include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTestUtilities.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -434,6 +439,35 @@ int CheckSloppyWeightsAndForest(const std::string& dir)
   w0->SetComponent(0, 2, 0.0);
   j0->SetComponent(0, 2, 999); // ignored: its weight is 0
 
+  // The other attributes: normals and tangents not of unit length (written normalised),
+  // two texture coordinate sets and byte colours.
+  std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
+  vtkNew<vtkDoubleArray> normals, tangents, uv0, uv1;
+  vtkNew<vtkUnsignedCharArray> colors;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  tangents->SetName("Tangents");
+  tangents->SetNumberOfComponents(4);
+  uv0->SetName("TEXCOORD_0");
+  uv0->SetNumberOfComponents(2);
+  uv1->SetName("TEXCOORD_1");
+  uv1->SetNumberOfComponents(2);
+  colors->SetName("COLOR_0");
+  colors->SetNumberOfComponents(4);
+  for (int v = 0; v < 60; ++v)
+  {
+    normals->InsertNextTuple3(u(rng) + 2, u(rng), u(rng));
+    tangents->InsertNextTuple4(u(rng), u(rng) + 2, u(rng), v % 2 ? 1.0 : -1.0);
+    uv0->InsertNextTuple2(unit(rng), unit(rng));
+    uv1->InsertNextTuple2(unit(rng), unit(rng));
+    colors->InsertNextTuple4(v, 2 * v, 255 - v, 128);
+  }
+  mesh->GetPointData()->SetNormals(normals);
+  mesh->GetPointData()->AddArray(tangents); // VTK 9.1 takes 3-component active tangents only
+  mesh->GetPointData()->SetTCoords(uv0);
+  mesh->GetPointData()->AddArray(uv1);
+  mesh->GetPointData()->SetScalars(colors);
+
   const std::string out = dir + "/forest.gltf";
   vtkNew<ErrorObserver> errors;
   vtkNew<vtkGLTFCharacterWriter> writer;
@@ -460,6 +494,43 @@ int CheckSloppyWeightsAndForest(const std::string& dir)
   }
   vtkPolyData* m = Leaves(back->GetMeshOutput()).at(0);
   ARMATURE_CHECK(m->GetNumberOfPoints() == 60);
+  ARMATURE_CHECK(m->GetNumberOfCells() == 20);
+  ARMATURE_CHECK(
+    SameArray(mesh->GetPoints()->GetData(), m->GetPoints()->GetData(), 1e-6, "points"));
+  vtkDataArray* n1 = Array(m, "Normals");
+  // Tangents through VTK's reader (ours sets 4-component tangents as the active ones, which
+  // VTK 9.1 refuses; VTK's reader keeps x, y, z as "TANGENT").
+  vtkNew<vtkGLTFReader> vtkReader;
+  vtkReader->SetFileName(out.c_str());
+  vtkReader->Update();
+  const auto vtkLeaves = Leaves(vtkReader->GetOutput());
+  ARMATURE_CHECK(vtkLeaves.size() == 1);
+  vtkDataArray* t1 = Array(vtkLeaves[0], "TANGENT");
+  ARMATURE_CHECK(n1 && t1 && t1->GetNumberOfTuples() == 60);
+  ARMATURE_CHECK(SameArray(uv0, Array(m, "TEXCOORD_0"), 1e-7, "TEXCOORD_0"));
+  ARMATURE_CHECK(SameArray(uv1, Array(m, "TEXCOORD_1"), 1e-7, "TEXCOORD_1"));
+  vtkDataArray* c1 = Array(m, "COLOR_0");
+  ARMATURE_CHECK(c1 && c1->GetNumberOfComponents() == 4);
+  // Byte colours come back as bytes or as their normalised value.
+  const double colorScale = c1->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 : 1.0 / 255.0;
+  for (vtkIdType v = 0; v < 60; ++v)
+  {
+    double a[3], b[3], ta[4], tb[4];
+    normals->GetTuple(v, a);
+    n1->GetTuple(v, b);
+    tangents->GetTuple(v, ta);
+    t1->GetTuple(v, tb);
+    const double na = vtkMath::Norm(a), nt = vtkMath::Norm(ta);
+    for (int c = 0; c < 3; ++c)
+    {
+      ARMATURE_CHECK_NEAR(b[c], a[c] / na, 1e-6);
+      ARMATURE_CHECK_NEAR(tb[c], ta[c] / nt, 1e-6);
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      ARMATURE_CHECK_NEAR(c1->GetComponent(v, c), colors->GetComponent(v, c) * colorScale, 1e-6);
+    }
+  }
   for (vtkIdType v = 0; v < 60; ++v)
   {
     // The independent oracle: the source's influences by joint name, divided by their sum.
