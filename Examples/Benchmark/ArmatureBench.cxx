@@ -17,7 +17,8 @@
 //    24 in + 24 out for points and normals, 8 for the indices, 16 for the weights).
 // Then forward kinematics (LocalToWorldJob + SkinningPaletteJob) of random 100- and 1000-joint
 // skeletons (median of many runs), and the cost of one time step through the pipeline on 1M
-// vertices against the bare kernel, measured interleaved step by step.
+// vertices against the bare kernel, measured interleaved step by step. And the time and peak
+// memory of writing a 1M-vertex character with a 10 s clip at 60 fps as .glb (issue 16).
 //
 // Usage: armature-bench [--quick] [--json] [--vertices N]
 //   --quick       100k and 1M vertices only, fewer repeats (well under a minute)
@@ -29,7 +30,9 @@
 #include "SkinningJob.h"
 #include "SkinningPaletteJob.h"
 
+#include "vtkCellArray.h"
 #include "vtkFloatArray.h"
+#include "vtkGLTFCharacterWriter.h"
 #include "vtkKeyframeAnimation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -50,6 +53,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <random>
 #include <string>
@@ -688,6 +693,97 @@ PipelineRow MeasurePipeline(vtkIdType n, int steps)
   return row;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Writing a character: vtkGLTFCharacterWriter on an n-vertex tube (triangles between rings,
+// Normals, 4 influences) skinned to the 64-joint chain, with one 10 s clip at 60 fps (a
+// rotation key per joint per frame), to a .glb; the time of Write() and the rise of the
+// process's peak resident memory during it (Linux: the peak is reset through
+// /proc/self/clear_refs first; -1 where that is not available).
+
+struct WriteRow
+{
+  vtkIdType Vertices = 0;
+  int Keys = 0;
+  double Seconds = 0;
+  double PeakMB = -1;
+  double FileMB = 0;
+};
+
+/// A field of /proc/self/status in kB ("VmRSS", "VmHWM"), -1 when unavailable.
+double StatusKB(const char* field)
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::string key = std::string(field) + ":";
+  while (std::getline(in, line))
+  {
+    if (line.compare(0, key.size(), key) == 0)
+    {
+      return std::atof(line.c_str() + key.size());
+    }
+  }
+  return -1;
+}
+
+WriteRow MeasureWrite(vtkIdType n)
+{
+  WriteRow row;
+  row.Vertices = n;
+  Mesh m = MakeMesh(n, 4);
+  vtkNew<vtkCellArray> triangles;
+  for (vtkIdType v = 0; v + RingVertices + 1 < n; ++v)
+  {
+    const vtkIdType a[3] = { v, v + 1, v + RingVertices };
+    const vtkIdType b[3] = { v + 1, v + RingVertices + 1, v + RingVertices };
+    triangles->InsertNextCell(3, a);
+    triangles->InsertNextCell(3, b);
+  }
+  m.Ours->SetPolys(triangles);
+  vtkSmartPointer<vtkSkeletonBuilder> chain = MakeChain();
+  vtkNew<vtkKeyframeAnimation> clip;
+  clip->SetInputConnection(chain->GetOutputPort());
+  row.Keys = 601;
+  for (int j = 0; j < ChainJoints; ++j)
+  {
+    const std::string name = "j" + std::to_string(j);
+    for (int k = 0; k < row.Keys; ++k)
+    {
+      clip->AddRotationKey(name.c_str(), k / 60.0, 10.0 * std::sin(0.05 * k + 0.3 * j), 1, 0.3, 0);
+    }
+  }
+  clip->Update();
+  const std::string path =
+    (std::filesystem::temp_directory_path() / ("armature-bench-" + std::to_string(n) + ".glb"))
+      .string();
+  vtkNew<vtkGLTFCharacterWriter> writer;
+  writer->SetInputConnection(clip->GetOutputPort());
+  writer->SetMeshData(m.Ours);
+  writer->SetFileName(path.c_str());
+  {
+    std::ofstream reset("/proc/self/clear_refs");
+    reset << "5";
+  }
+  const double before = StatusKB("VmRSS");
+  const double peakBefore = StatusKB("VmHWM");
+  const auto t0 = Clock::now();
+  const int ok = writer->Write();
+  row.Seconds = Seconds(t0, Clock::now());
+  const double peak = StatusKB("VmHWM");
+  if (before > 0 && peak > 0 && peakBefore <= before + 1024)
+  {
+    row.PeakMB = (peak - before) / 1024.0;
+  }
+  std::error_code ec;
+  row.FileMB = static_cast<double>(std::filesystem::file_size(path, ec)) / (1024.0 * 1024.0);
+  std::filesystem::remove(path, ec);
+  if (!ok || ec)
+  {
+    std::fprintf(stderr, "armature-bench: writing %s failed\n", path.c_str());
+    std::exit(1);
+  }
+  return row;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -736,6 +832,8 @@ int main(int argc, char* argv[])
   const int pipelineSteps = quick || only ? 20 : 100;
   const int fkRuns = quick || only ? 200 : 2000;
 
+  // First, so that the memory the other rows allocate does not hide its peak.
+  const WriteRow write = MeasureWrite(only ? only : 1000000);
   const MemcpyResult memcpyRate = MeasureMemcpy(5);
   if (!json)
   {
@@ -843,6 +941,13 @@ int main(int argc, char* argv[])
       static_cast<long long>(pipeline.Vertices),
       pipeline.KernelBest,
       pipeline.UpdateBest);
+    std::printf(", \"gltf_write\": {\"vertices\": %lld, \"keys\": %d, \"seconds\": %.3f, "
+                "\"peak_mb\": %.1f, \"file_mb\": %.1f}",
+      static_cast<long long>(write.Vertices),
+      write.Keys,
+      write.Seconds,
+      write.PeakMB,
+      write.FileMB);
     std::printf(", \"memcpy_gbps\": %.2f}\n", memcpyRate.TrafficBytesPerSecond / 1e9);
     return 0;
   }
@@ -871,5 +976,15 @@ int main(int argc, char* argv[])
     pipeline.UpdateBest / pipeline.KernelBest,
     pipeline.UpdateMedian / pipeline.KernelMedian,
     pipeline.ArraysReused ? "yes" : "NO");
+  std::printf("\nWriting a character (vtkGLTFCharacterWriter to .glb): %lld vertices, 4 "
+              "influences, %d joints, one clip of %d keys per joint (10 s at 60 fps)\n",
+    static_cast<long long>(write.Vertices),
+    ChainJoints,
+    write.Keys);
+  std::printf("%10s %12.3f s, peak memory +%.1f MB, file %.1f MB\n",
+    "write",
+    write.Seconds,
+    write.PeakMB,
+    write.FileMB);
   return 0;
 }
