@@ -18,7 +18,9 @@ add_library(ArmatureCore OBJECT
   BVHParser.cxx
   BVHWriter.cxx
   Retarget.cxx
+  JointMapSearch.cxx
   GLTFSkeletonMapping.cxx
+  GLTFBindFrame.cxx
   JointLimits.cxx
   TwoBoneSolver.cxx
   CCDSolver.cxx

@@ -16,8 +16,11 @@ add_executable(ArmatureCoreTests
   TestBVHParser.cxx
   TestBVHWriter.cxx
   TestGLTFSkeletonMapping.cxx
+  TestGLTFBindFrame.cxx
   TestInverseKinematics.cxx
   TestBlendingJob.cxx
+  TestBlendingOzzCases.cxx
+  TestJointMapSearch.cxx
   TestRootMotion.cxx
   TestAimSolver.cxx
   )

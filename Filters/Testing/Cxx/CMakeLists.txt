@@ -22,6 +22,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestBVHReaderBadInput.cxx
   TestBVHWriter.cxx
   TestSkeletonRetarget.cxx
+  TestRetargetAutomaticMap.cxx
   TestInverseKinematicsFilters.cxx
   TestInverseKinematicsBadInput.cxx
   TestInverseKinematicsAnimatedTarget.cxx
