@@ -324,7 +324,8 @@ int CheckSample(const char* file, const std::string& dir)
         1e-5,
         "PoseWorld"));
     }
-    // The mesh arrays.
+    // The mesh arrays (points to 1e-6: the reader moves the bind-pose mesh into the
+    // skeleton's frame, an identity up to rounding for what the writer wrote).
     const auto m0 = Leaves(reader->GetMeshOutput());
     const auto m1 = Leaves(back->GetMeshOutput());
     ARMATURE_CHECK(m0.size() == m1.size());
@@ -333,7 +334,7 @@ int CheckSample(const char* file, const std::string& dir)
       ARMATURE_CHECK(m0[b]->GetNumberOfPoints() == m1[b]->GetNumberOfPoints());
       ARMATURE_CHECK(m0[b]->GetNumberOfCells() == m1[b]->GetNumberOfCells());
       ARMATURE_CHECK(
-        SameArray(m0[b]->GetPoints()->GetData(), m1[b]->GetPoints()->GetData(), 0, "points"));
+        SameArray(m0[b]->GetPoints()->GetData(), m1[b]->GetPoints()->GetData(), 1e-6, "points"));
       for (const char* name : { "Normals", "Tangents", "TEXCOORD_0", "COLOR_0" })
       {
         ARMATURE_CHECK(!Array(m0[b], name) == !Array(m1[b], name));
