@@ -12,12 +12,16 @@
 //   sorted and summing to 1, against an independent normalisation; normals and tangents
 //   renormalised (tangents checked through vtkGLTFReader), two texture coordinate sets and
 //   byte colours kept;
+// - STEP, LINEAR and CUBICSPLINE channels keep their interpolation and pose as the source does
+//   through vtkSkeletonReader, at keys and between them;
 // - a forest, a missing folder, duplicate names and non-finite poses.
 // Every file it writes lands in <temp>/gltf-writer, which the ctest
 // Armature::Validator-GLTFCharacterWriter then runs the Khronos glTF-Validator on (0 errors).
 #include "vtkGLTFCharacterReader.h"
 #include "vtkGLTFCharacterWriter.h"
 #include "vtkSkeletonBlend.h"
+#include "vtkSkeletonBuilder.h"
+#include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
 
 #include "../../../Testing/Common/ArmatureTestReference.h"
@@ -27,12 +31,15 @@
 #include "vtkCompositeDataIterator.h"
 #include "vtkDoubleArray.h"
 #include "vtkGLTFReader.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTestUtilities.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkXMLPolyDataWriter.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -650,6 +657,145 @@ int CheckBadInput(const std::string& dir)
   return EXIT_SUCCESS;
 }
 
+/// Clips with STEP, LINEAR and CUBICSPLINE channels, written into the field data by hand (the
+/// data contract's layout), keep their interpolation: the written file's clips read back with
+/// the same channels and keys, and pose the skeleton as vtkSkeletonReader poses the source at
+/// keys and between them.
+int CheckInterpolations(const std::string& dir)
+{
+  vtkNew<vtkSkeletonBuilder> builder;
+  builder->AddJoint("root", nullptr, 0, 0, 0);
+  builder->AddJoint("spine", "root", 0, 1, 0);
+  builder->AddJoint("neck", "spine", 0, 1, 0);
+  builder->AddJoint("head", "neck", 0.2, 0.5, 0);
+  builder->Update();
+  vtkNew<vtkPolyData> skeleton;
+  skeleton->DeepCopy(builder->GetOutput());
+  vtkFieldData* fd = skeleton->GetFieldData();
+  vtkNew<vtkStringArray> names;
+  names->SetName("ClipNames");
+  names->InsertNextValue("steps");
+  names->InsertNextValue("spline");
+  vtkNew<vtkIntArray> channels;
+  channels->SetName("ClipChannels");
+  channels->SetNumberOfComponents(4);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetName("ClipChannelKeyOffsets");
+  vtkNew<vtkDoubleArray> times, values;
+  times->SetName("ClipKeyTimes");
+  values->SetName("ClipKeyValues");
+  offsets->InsertNextValue(0);
+  const auto channel = [&](int clip,
+                         int joint,
+                         int path,
+                         int mode,
+                         const std::vector<double>& t,
+                         const std::vector<double>& v)
+  {
+    channels->InsertNextTuple4(clip, joint, path, mode);
+    for (double x : t)
+    {
+      times->InsertNextValue(x);
+    }
+    offsets->InsertNextValue(times->GetNumberOfTuples());
+    for (double x : v)
+    {
+      values->InsertNextValue(x);
+    }
+  };
+  const double h = std::sqrt(0.5);
+  // Clip 0: STEP rotations of the spine (unit quaternions about z), LINEAR scale of the neck.
+  channel(0, 1, 1, 0, { 0.0, 0.5, 1.0 }, { 0, 0, 0, 1, 0, 0, h, h, 0, 0, 1, 0 });
+  channel(0, 2, 2, 1, { 0.0, 1.0 }, { 1, 1, 1, 2, 1, 0.5 });
+  // Clip 1: CUBICSPLINE translation of the head (in-tangent, value, out-tangent per key) and a
+  // CUBICSPLINE rotation of the neck.
+  channel(1,
+    3,
+    0,
+    2,
+    { 0.0, 0.4, 1.2 },
+    { 0,
+      0,
+      0,
+      0.2,
+      0.5,
+      0,
+      1,
+      0,
+      0,
+      /**/ -1,
+      2,
+      0,
+      0.8,
+      0.6,
+      0.1,
+      0.5,
+      0,
+      1,
+      /**/ 0,
+      0,
+      0,
+      0.2,
+      0.5,
+      0.3,
+      0,
+      0,
+      0 });
+  channel(1,
+    2,
+    1,
+    2,
+    { 0.0, 1.0 },
+    { 0, 0, 0, 0, 0, 0, 0, 1, 0.3, 0, 0, 0, /**/ 0, 0.2, 0, 0, 0, h, 0, h, 0, 0, 0, 0 });
+  for (vtkAbstractArray* a :
+    std::initializer_list<vtkAbstractArray*>{ names, channels, offsets, times, values })
+  {
+    fd->AddArray(a);
+  }
+  const std::string source = dir + "/interpolations-source.vtp";
+  vtkNew<vtkXMLPolyDataWriter> xml;
+  xml->SetInputData(skeleton);
+  xml->SetFileName(source.c_str());
+  ARMATURE_CHECK(xml->Write() == 1);
+  const std::string out = dir + "/interpolations.glb";
+  vtkNew<ErrorObserver> errors;
+  vtkNew<vtkGLTFCharacterWriter> writer;
+  errors->Observe(writer);
+  writer->SetInputData(skeleton);
+  writer->SetFileName(out.c_str());
+  ARMATURE_CHECK(writer->Write() == 1);
+  ARMATURE_CHECK(errors->Errors.empty());
+
+  vtkNew<vtkGLTFCharacterReader> back;
+  errors->Observe(back);
+  back->SetFileName(out.c_str());
+  back->Update();
+  ARMATURE_CHECK(errors->Errors.empty());
+  ARMATURE_CHECK(back->GetNumberOfClips() == 2);
+  vtkFieldData* fd1 = back->GetSkeletonOutput()->GetFieldData();
+  ARMATURE_CHECK(SameArray(channels, fd1->GetArray("ClipChannels"), 0, "ClipChannels"));
+  ARMATURE_CHECK(SameArray(offsets, fd1->GetArray("ClipChannelKeyOffsets"), 0, "offsets"));
+  ARMATURE_CHECK(SameArray(times, fd1->GetArray("ClipKeyTimes"), 1e-7, "ClipKeyTimes"));
+  ARMATURE_CHECK(SameArray(values, fd1->GetArray("ClipKeyValues"), 1e-7, "ClipKeyValues"));
+  vtkNew<vtkSkeletonReader> played;
+  played->SetFileName(source.c_str());
+  for (int clip = 0; clip < 2; ++clip)
+  {
+    played->SetActiveClip(clip);
+    back->SetActiveClip(clip);
+    for (const double t : { 0.0, 0.2, 0.45, 0.5, 0.7, 0.93, 1.0, 1.1, 1.2 })
+    {
+      ARMATURE_CHECK(played->UpdateTimeStep(t));
+      ARMATURE_CHECK(back->UpdateTimeStep(t));
+      ARMATURE_CHECK(SameArray(Array(played->GetOutput(), "PoseWorld"),
+        Array(back->GetSkeletonOutput(), "PoseWorld"),
+        1e-6,
+        "PoseWorld"));
+    }
+  }
+  return EXIT_SUCCESS;
+}
+
 } // namespace
 
 int TestGLTFCharacterWriter(int argc, char* argv[])
@@ -668,6 +814,7 @@ int TestGLTFCharacterWriter(int argc, char* argv[])
     }
   }
   ARMATURE_CHECK(CheckSloppyWeightsAndForest(dir) == EXIT_SUCCESS);
+  ARMATURE_CHECK(CheckInterpolations(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckBadInput(dir) == EXIT_SUCCESS);
   return EXIT_SUCCESS;
 }
