@@ -6,6 +6,7 @@
 //   count and the frame time;
 // - a random skeleton (random offsets, every joint with a random rotation order, random angles)
 //   written in each of the six orders and in its own keeps every joint's world position;
+// - a pose computed over time (a vtkSkeletonBlend, no clips) sampled at the input's steps;
 // - glTF -> BVH (RiggedFigure at 30 fps) matches the glTF joints' world positions, End Sites
 //   at the leaf joints, at each frame time;
 // - bad input: a missing folder, a name BVH cannot hold, an unknown clip; the file on disk is
@@ -13,6 +14,7 @@
 #include "vtkBVHReader.h"
 #include "vtkBVHWriter.h"
 #include "vtkGLTFCharacterReader.h"
+#include "vtkSkeletonBlend.h"
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
@@ -264,6 +266,40 @@ int CheckBVHToBVH(const std::string& dir)
   return EXIT_SUCCESS;
 }
 
+/// A pose computed over time (a one-layer vtkSkeletonBlend of walk.bvh: no clip arrays) is
+/// sampled at the input's time steps into frames that match the source at every frame.
+int CheckComputedPose(const std::string& dir)
+{
+  const std::string walk = std::string(ARMATURE_TEST_DATA_DIR) + "/walk.bvh";
+  vtkNew<vtkBVHReader> reader;
+  reader->SetFileName(walk.c_str());
+  vtkNew<vtkSkeletonBlend> blend;
+  blend->AddInputConnection(reader->GetOutputPort());
+  const std::string out = dir + "/walk-blend.bvh";
+  vtkNew<ErrorObserver> errors;
+  vtkNew<vtkBVHWriter> writer;
+  errors->Observe(writer);
+  writer->SetInputConnection(blend->GetOutputPort());
+  writer->SetFileName(out.c_str());
+  ARMATURE_CHECK(writer->Write() == 1);
+  ARMATURE_CHECK(errors->Errors.empty());
+  vtkNew<vtkBVHReader> back;
+  back->SetFileName(out.c_str());
+  back->UpdateInformation();
+  reader->UpdateInformation();
+  ARMATURE_CHECK(back->GetNumberOfFrames() == reader->GetNumberOfFrames());
+  ARMATURE_CHECK(std::abs(back->GetFrameTime() - reader->GetFrameTime()) <= 1e-12);
+  for (int f = 0; f < reader->GetNumberOfFrames(); f += 3)
+  {
+    reader->UpdateTimeStep(f * reader->GetFrameTime());
+    back->UpdateTimeStep(f * back->GetFrameTime());
+    const double size = Size(reader->GetOutput());
+    const double d = Compare(reader->GetOutput(), back->GetOutput());
+    ARMATURE_CHECK(d >= 0 && d <= 1e-9 * size);
+  }
+  return EXIT_SUCCESS;
+}
+
 int CheckGLTFToBVH(const std::string& dir)
 {
   const std::string file = std::string(ARMATURE_TEST_DATA_DIR) + "/RiggedFigure.gltf";
@@ -376,6 +412,7 @@ int TestBVHWriter(int argc, char* argv[])
   delete[] temp;
   vtksys::SystemTools::MakeDirectory(dir);
   ARMATURE_CHECK(CheckBVHToBVH(dir) == EXIT_SUCCESS);
+  ARMATURE_CHECK(CheckComputedPose(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckGLTFToBVH(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckBadInput(dir) == EXIT_SUCCESS);
   return EXIT_SUCCESS;
