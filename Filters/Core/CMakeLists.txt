@@ -23,6 +23,7 @@ add_library(ArmatureCore OBJECT
   GLTFBindFrame.cxx
   JointLimits.cxx
   TwoBoneSolver.cxx
+  IKChainSolver.cxx
   CCDSolver.cxx
   FABRIKSolver.cxx
   BlendingJob.cxx

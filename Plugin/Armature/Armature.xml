@@ -66,6 +66,14 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Joints the chain rotates when Root is empty (0: up to the root).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="UsePole" command="SetUsePole" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Pole" command="SetPole" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>World point the single goal's chain bends toward (with UsePole).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="Goals" command="AddGoal" clean_command="RemoveAllGoals"
                             repeat_command="1" number_of_elements_per_command="5"
                             element_types="2 2 1 1 1" number_of_elements="0">
@@ -492,6 +500,13 @@
         <BooleanDomain name="bool"/>
         <Documentation>Correct differing rest postures (a T-pose take on an A-pose character)
           by aligning the rest bone directions first.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AutomaticMapping" command="SetAutomaticMapping"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Without mappings, find the joint map from the two skeletons (the same
+          names, else hips, spine, chest, neck, head and each limb found from the hierarchy and
+          the rest positions) instead of pairing equal names only.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
         <TimeStepsInformationHelper/>

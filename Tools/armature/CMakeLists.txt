@@ -10,6 +10,7 @@ add_executable(armature
   ArmatureConvert.cxx
   ArmatureGLTFInfo.cxx
   ArmaturePose.cxx
+  ArmatureLayers.cxx
   ArmatureIK.cxx
   )
 target_link_libraries(armature PRIVATE
