@@ -12,8 +12,11 @@
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -24,6 +27,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -94,6 +98,8 @@ struct vtkSkinningFilter::vtkInternals
 
   // Progress over all blocks of one execution, and whether AbortExecute stopped it.
   vtkIdType PointsTotal = 0;
+  // The skeleton's time step of this execution (NaN without one), recorded on every block.
+  double SkinnedAtTime = 0;
   vtkIdType PointsDone = 0;
   bool Aborted = false;
 
@@ -258,10 +264,22 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self,
   Block& cache,
   const std::string& where)
 {
+  const char* const marker = vtkSkinningFilter::GetSkinnedAtTimeArrayName();
+  if (input->GetFieldData()->GetAbstractArray(marker))
+  {
+    vtkErrorWithObjectMacro(self,
+      << where << "the mesh is already posed (field array " << marker
+      << "): skinning it again would pose it twice; skin its bind-pose mesh");
+    return false;
+  }
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
   output->GetCellData()->PassData(input->GetCellData());
   output->GetFieldData()->PassData(input->GetFieldData());
+  vtkNew<vtkDoubleArray> skinnedAt;
+  skinnedAt->SetName(marker);
+  skinnedAt->InsertNextValue(this->SkinnedAtTime);
+  output->GetFieldData()->AddArray(skinnedAt);
 
   const vtkIdType n = input->GetNumberOfPoints();
   if (n == 0)
@@ -418,6 +436,11 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
     }
   }
 
+  vtkInformation* skeletonData = skeleton->GetInformation();
+  this->Internals->SkinnedAtTime = skeletonData->Has(vtkDataObject::DATA_TIME_STEP())
+    ? skeletonData->Get(vtkDataObject::DATA_TIME_STEP())
+    : std::numeric_limits<double>::quiet_NaN();
+
   // Progress counts skinned points over all blocks.
   this->Internals->PointsDone = 0;
   this->Internals->PointsTotal = 0;
@@ -491,7 +514,6 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
     vtkWarningMacro(<< this->NumberOfZeroWeightVertices
                     << " vertices have all-zero weights and keep their rest position");
   }
-  vtkInformation* skeletonData = skeleton->GetInformation();
   if (skeletonData->Has(vtkDataObject::DATA_TIME_STEP()))
   {
     output->GetInformation()->Set(

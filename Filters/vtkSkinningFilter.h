@@ -17,6 +17,12 @@
  * part and renormalised (w kept), every other array passed through and the topology shared.
  * The input is never modified.
  *
+ * Every skinned output block (each vtkPointSet, alone or in a composite) carries the field
+ * array `SkinnedAtTime` (GetSkinnedAtTimeArrayName(); one double): the skeleton's time step it
+ * was posed at, NaN when the skeleton had none. A mesh that carries it is already posed: it is
+ * refused as input (an error naming the array), so a mesh is never skinned twice; skin its bind
+ * pose instead.
+ *
  * Weights are normalised to sum to 1 when NormalizeWeights is on (the default, as VTK's glTF
  * reader does). A vertex whose weights are all zero keeps its rest position; such vertices
  * are counted in one warning per execution. Bad input (missing or mismatched arrays, joint
@@ -74,6 +80,11 @@ public:
    * Vertices whose weights were all zero in the last execution (kept at rest).
    */
   vtkGetMacro(NumberOfZeroWeightVertices, vtkIdType);
+
+  /**
+   * "SkinnedAtTime": the field array that marks a posed (skinned) mesh.
+   */
+  static const char* GetSkinnedAtTimeArrayName() { return "SkinnedAtTime"; }
 
   enum Methods
   {

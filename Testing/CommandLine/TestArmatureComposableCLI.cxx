@@ -3,6 +3,11 @@
 // Commands compose, run as a user would: a skeleton .vtp carries its pose, so the skeleton
 // that `ik` writes skins a mesh without --time in its IK pose (with --time, its clip is
 // sampled instead) and `pose` of it keeps that pose; `ik` and `render` read a .bvh directly.
+// A posed mesh (`ik --mesh-out`) says so (field array SkinnedAtTime) and is never skinned
+// twice: `render` draws it as is (its points compared with the in-process IK pipeline), with
+// its skeleton over it when given; `skin` of it is an error.
+#include "vtkFABRIKInverseKinematics.h"
+#include "vtkGLTFCharacterReader.h"
 #include "vtkKeyframeAnimation.h"
 #include "vtkSkeletonBuilder.h"
 #include "vtkSkinningFilter.h"
@@ -10,6 +15,12 @@
 #include "../Common/ArmatureTestUtilities.h"
 #include "ArmatureCLITestUtilities.h"
 
+#include "vtkAbstractArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkVariant.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -62,6 +73,159 @@ double MaxDistance(vtkPolyData* a, vtkPolyData* b)
   }
   return worst;
 }
+/// The largest distance between the points of `a` and those of `b`'s polydata blocks taken
+/// one after the other (what `ik --mesh-out MESH.vtp` appends); infinity when counts differ.
+double MaxDistance(vtkPolyData* a, vtkMultiBlockDataSet* b)
+{
+  vtkIdType offset = 0;
+  double worst = 0;
+  for (unsigned int k = 0; a && b && k < b->GetNumberOfBlocks(); ++k)
+  {
+    auto* block = vtkPolyData::SafeDownCast(b->GetBlock(k));
+    for (vtkIdType v = 0; block && v < block->GetNumberOfPoints(); ++v)
+    {
+      if (offset + v >= a->GetNumberOfPoints())
+      {
+        return std::numeric_limits<double>::infinity();
+      }
+      double p[3], q[3];
+      a->GetPoint(offset + v, p);
+      block->GetPoint(v, q);
+      worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+    }
+    offset += block ? block->GetNumberOfPoints() : 0;
+  }
+  return a && offset > 0 && offset == a->GetNumberOfPoints()
+    ? worst
+    : std::numeric_limits<double>::infinity();
+}
+
+double SkinnedAtTime(vtkPolyData* mesh)
+{
+  vtkDataArray* a = mesh ? mesh->GetFieldData()->GetArray("SkinnedAtTime") : nullptr;
+  return a && a->GetNumberOfTuples() == 1 ? a->GetTuple1(0)
+                                          : std::numeric_limits<double>::infinity();
+}
+
+/// The chain `ik -o ik.vtp --mesh-out ikm.vtp` -> render, pose, skin, as a user runs it.
+int PosedMeshChain(const std::string& data)
+{
+  const std::string figure = data + "/RiggedFigure.gltf";
+  const double t = 0.5;
+  vtkNew<vtkGLTFCharacterReader> reader;
+  reader->SetFileName(figure.c_str());
+  reader->UpdateInformation();
+  reader->GetOutputInformation(1)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), t);
+  reader->Update(1);
+  vtkPolyData* pose = reader->GetSkeletonOutput();
+  const vtkIdType
+    upper =
+      pose->GetPointData()->GetAbstractArray("JointName")->LookupValue(vtkVariant("arm_joint_L_1")),
+    hand =
+      pose->GetPointData()->GetAbstractArray("JointName")->LookupValue(vtkVariant("arm_joint_L_3"));
+  ARMATURE_CHECK(upper >= 0 && hand >= 0);
+  double a[3], b[3], target[3];
+  pose->GetPoint(upper, a);
+  pose->GetPoint(hand, b);
+  for (int k = 0; k < 3; ++k)
+  {
+    target[k] = a[k] + 0.8 * (b[k] - a[k]) + (k == 1 ? 0.05 : 0.0);
+  }
+  // The in-process reference: the same IK, and the bind-pose mesh skinned by it.
+  vtkNew<vtkFABRIKInverseKinematics> ik;
+  ik->SetInputConnection(reader->GetOutputPort(1));
+  ik->SetEffector("arm_joint_L_3");
+  ik->SetRoot("arm_joint_L_1");
+  ik->SetTarget(target);
+  ik->SetTolerance(1e-7);
+  vtkNew<vtkSkinningFilter> skinning;
+  skinning->SetInputConnection(0, reader->GetOutputPort(0));
+  skinning->SetSkeletonConnection(ik->GetOutputPort());
+  skinning->UpdateTimeStep(t);
+  auto* expected = vtkMultiBlockDataSet::SafeDownCast(skinning->GetOutputDataObject(0));
+  ARMATURE_CHECK(expected && expected->GetNumberOfBlocks() > 0);
+
+  const std::string ikSkeleton = Dir + "/ik-figure.vtp", ikMesh = Dir + "/ikm-figure.vtp";
+  std::ostringstream targetText;
+  targetText.precision(17);
+  targetText << target[0] << "," << target[1] << "," << target[2];
+  Result r = Run(Exe,
+    Dir,
+    "ik " + Quote(figure) +
+      " --effector arm_joint_L_3 --root arm_joint_L_1 --solver fabrik --tolerance 1e-7 --target " +
+      targetText.str() + " --time 0.5 -o " + Quote(ikSkeleton) + " --mesh-out " + Quote(ikMesh));
+  ARMATURE_CHECK(r.Code == 0);
+  vtkSmartPointer<vtkPolyData> posed = ReadPolyData(ikMesh);
+  ARMATURE_CHECK(MaxDistance(posed, expected) < 1e-6);
+  // The posed mesh says so, with the time it was skinned at.
+  ARMATURE_CHECK(SkinnedAtTime(posed) == t);
+  r = Run(Exe, Dir, "info " + Quote(ikMesh));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(Contains(r.Out, "posed by skinning (field array SkinnedAtTime = 0.5)"));
+
+  // `skin` refuses to pose it a second time, naming the array; nothing is written.
+  const std::string twice = Dir + "/twice.vtp";
+  vtksys::SystemTools::RemoveFile(twice);
+  r = Run(Exe, Dir, "skin " + Quote(ikMesh) + " " + Quote(ikSkeleton) + " -o " + Quote(twice));
+  ARMATURE_CHECK(r.Code == 1);
+  ARMATURE_CHECK(Contains(r.Err, "is already posed (field array SkinnedAtTime = 0.5)"));
+  ARMATURE_CHECK(!vtksys::SystemTools::FileExists(twice));
+
+  // `pose` of ik's skeleton keeps the IK pose (its hand on the target).
+  const std::string reposed = Dir + "/ik-figure-pose.vtp";
+  r = Run(Exe, Dir, "pose " + Quote(ikSkeleton) + " --skeleton-out " + Quote(reposed));
+  ARMATURE_CHECK(r.Code == 0);
+  double handAfter[3];
+  ReadPolyData(reposed)->GetPoint(hand, handAfter);
+  ARMATURE_CHECK(std::sqrt(vtkMath::Distance2BetweenPoints(handAfter, target)) < 1e-6);
+
+  if (!std::getenv("DISPLAY"))
+  {
+    return EXIT_SUCCESS;
+  }
+  // `render ikm.vtp`: drawn as is. The drawn mesh (--scene-out, the tests' view of what the
+  // picture holds) is the IK pose, not a second skinning of it.
+  const std::string alone = Dir + "/posed-alone", withSkeleton = Dir + "/posed-skeleton";
+  r = Run(Exe,
+    Dir,
+    "render " + Quote(ikMesh) + " --size 160x120 -o " + Quote(alone + ".png") + " --scene-out " +
+      Quote(alone));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(Contains(r.Out, "posed (field array SkinnedAtTime = 0.5)"));
+  ARMATURE_CHECK(MaxDistance(ReadPolyData(alone + "/mesh.vtp"), expected) < 1e-6);
+  ARMATURE_CHECK(!vtksys::SystemTools::FileExists(alone + "/skeleton.vtp"));
+
+  // `render ikm.vtp ik.vtp`: the same mesh, with ik's skeleton (its stored pose) over it.
+  r = Run(Exe,
+    Dir,
+    "render " + Quote(ikMesh) + " " + Quote(ikSkeleton) + " --size 160x120 -o " +
+      Quote(withSkeleton + ".png") + " --scene-out " + Quote(withSkeleton));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(MaxDistance(ReadPolyData(withSkeleton + "/mesh.vtp"), expected) < 1e-6);
+  vtkSmartPointer<vtkPolyData> drawnSkeleton = ReadPolyData(withSkeleton + "/skeleton.vtp");
+  ARMATURE_CHECK(MaxDistance(drawnSkeleton, ik->GetOutput()) < 1e-6);
+
+  // A posed mesh is one pose: options that sample or skin it are errors naming the array.
+  for (const char* option : { "--time 0.2", "--frames frames", "--clip 0", "--gpu" })
+  {
+    r = Run(Exe,
+      Dir,
+      "render " + Quote(ikMesh) + " " + Quote(ikSkeleton) + " " + option + " -o " +
+        Quote(Dir + "/never.png"));
+    ARMATURE_CHECK(r.Code == 1);
+    ARMATURE_CHECK(Contains(r.Err, "is already posed (field array SkinnedAtTime = 0.5)"));
+  }
+  r = Run(Exe, Dir, "render " + Quote(ikMesh) + " --skeleton -o " + Quote(Dir + "/never.png"));
+  ARMATURE_CHECK(r.Code == 1);
+  ARMATURE_CHECK(Contains(r.Err, "need the skeleton of the posed mesh"));
+  // A bind-pose mesh alone is neither a skeleton nor posed: nothing to draw it with.
+  r = Run(Exe, Dir, "render " + Quote(Dir + "/arm-mesh.vtp") + " -o " + Quote(Dir + "/never.png"));
+  ARMATURE_CHECK(r.Code == 1);
+  ARMATURE_CHECK(Contains(r.Err, "is neither a skeleton (no JointName array) nor a posed mesh"));
+  ARMATURE_CHECK(!vtksys::SystemTools::FileExists(Dir + "/never.png"));
+  return EXIT_SUCCESS;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -158,5 +322,6 @@ int main(int argc, char* argv[])
     Exe, Dir, "render " + Quote(walk) + " " + Quote(skeleton) + " -o " + Quote(Dir + "/never.png"));
   ARMATURE_CHECK(r.Code == 1);
   ARMATURE_CHECK(Contains(r.Err, "a BVH take is one skeleton with one clip"));
-  return EXIT_SUCCESS;
+
+  return PosedMeshChain(data);
 }

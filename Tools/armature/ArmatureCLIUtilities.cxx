@@ -7,6 +7,7 @@
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -181,15 +182,26 @@ vtkSmartPointer<vtkPolyData> AppendBlocks(vtkMultiBlockDataSet* blocks)
   vtkNew<vtkAppendPolyData> append;
   vtkSmartPointer<vtkCompositeDataIterator> it;
   it.TakeReference(blocks->NewIterator());
+  vtkAbstractArray* posed = nullptr;
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {
     if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
     {
       append->AddInputData(pd);
+      if (!posed)
+      {
+        posed =
+          pd->GetFieldData()->GetAbstractArray(vtkSkinningFilter::GetSkinnedAtTimeArrayName());
+      }
     }
   }
   append->Update();
   vtkSmartPointer<vtkPolyData> out = append->GetOutput();
+  if (posed)
+  {
+    // vtkAppendPolyData drops field data: the appended mesh is still posed, and says so.
+    out->GetFieldData()->AddArray(posed);
+  }
   return out;
 }
 
@@ -339,6 +351,35 @@ vtkSmartPointer<vtkPointSet> ReadPointSet(const std::string& path, std::string& 
   }
   error = "unsupported mesh file type '" + ext + "' for " + path + " (expected .vtp or .vtu)";
   return nullptr;
+}
+
+std::string PosedMeshNote(vtkDataObject* mesh)
+{
+  const char* const name = vtkSkinningFilter::GetSkinnedAtTimeArrayName();
+  vtkDataArray* marker = nullptr;
+  if (auto* cd = vtkCompositeDataSet::SafeDownCast(mesh))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cd->NewIterator());
+    for (it->InitTraversal(); !marker && !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        marker = ds->GetFieldData()->GetArray(name);
+      }
+    }
+  }
+  else if (mesh)
+  {
+    marker = mesh->GetFieldData()->GetArray(name);
+  }
+  if (!marker)
+  {
+    return std::string();
+  }
+  const double t = marker->GetNumberOfTuples() > 0 ? marker->GetTuple1(0) : std::nan("");
+  return std::string("field array ") + name + " = " +
+    (std::isnan(t) ? std::string("NaN, a pose without time") : HumanNumber(t));
 }
 
 bool IsSkeletonFile(const std::string& path)

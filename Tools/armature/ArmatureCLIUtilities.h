@@ -55,7 +55,7 @@ std::string HumanNumber(double value);
 std::string JsonString(const std::string& text);
 
 /// The polydata blocks of a multiblock (a skinned glTF character's primitives) appended into
-/// one polydata, in block order.
+/// one polydata, in block order; a posed mesh keeps its SkinnedAtTime field array.
 vtkSmartPointer<vtkPolyData> AppendBlocks(vtkMultiBlockDataSet* blocks);
 
 /// Where `time` lies outside `range` (a clip's start and end), warns on stderr ("armature
@@ -74,6 +74,11 @@ void RouteVTKMessages(const std::string& command);
 
 /// Lower-case extension with the dot (".vtp"), "" when none.
 std::string Extension(const std::string& path);
+
+/// Where `mesh` (a point set, or a block of a composite) is already posed (it carries
+/// vtkSkinningFilter's SkinnedAtTime field array), the note that says so ("field array
+/// SkinnedAtTime = 0.5"); "" for a mesh in bind pose.
+std::string PosedMeshNote(vtkDataObject* mesh);
 
 /// A .vtp whose point data has a JointName array.
 bool IsSkeletonFile(const std::string& path);

@@ -239,6 +239,7 @@ int MeshInfo(const std::string& file, bool json)
     return Fail("info", error);
   }
   const InfluenceStatistics st = ComputeInfluenceStatistics(mesh);
+  const std::string posed = PosedMeshNote(mesh);
   if (json)
   {
     std::cout << "{\"type\": \"mesh\", \"file\": " << JsonString(file)
@@ -249,7 +250,8 @@ int MeshInfo(const std::string& file, bool json)
               << ", \"max_joint_index\": " << st.MaxJoint << ", \"weight_sum_range\": ["
               << JsonNumber(st.MinSum) << ", " << JsonNumber(st.MaxSum)
               << "], \"zero_weight_vertices\": " << st.ZeroWeight
-              << ", \"has_normals\": " << (st.HasNormals ? "true" : "false");
+              << ", \"has_normals\": " << (st.HasNormals ? "true" : "false")
+              << ", \"posed\": " << (posed.empty() ? "false" : "true");
     if (!st.Error.empty())
     {
       std::cout << ", \"error\": " << JsonString(st.Error);
@@ -261,6 +263,10 @@ int MeshInfo(const std::string& file, bool json)
     std::cout << file << ": mesh (" << mesh->GetClassName() << "), " << mesh->GetNumberOfPoints()
               << " points, " << mesh->GetNumberOfCells() << " cells"
               << (st.HasNormals ? ", normals" : "") << "\n";
+    if (!posed.empty())
+    {
+      std::cout << "posed by skinning (" << posed << "): drawn as is, not skinned again\n";
+    }
     if (st.Sets == 0)
     {
       std::cout << "no JOINTS_0/WEIGHTS_0 arrays: not skinned\n";
@@ -358,6 +364,13 @@ int Skin(int argc, char** argv)
   if (!mesh)
   {
     return Fail("skin", error);
+  }
+  const std::string posed = PosedMeshNote(mesh);
+  if (!posed.empty())
+  {
+    return Fail("skin",
+      args.Positional[0] + " is already posed (" + posed +
+        "): skinning it again would pose it twice; skin its bind-pose mesh (or render it as is)");
   }
   if (!CanWrite(mesh, out, error))
   {

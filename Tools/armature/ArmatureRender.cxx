@@ -29,12 +29,14 @@
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTrivialProducer.h"
 #ifdef ARMATURE_HAVE_OGG_THEORA
 #include "vtkOggTheoraWriter.h"
 #endif
@@ -75,7 +77,8 @@ struct Scene
   vtkSmartPointer<vtkAlgorithm> SkeletonSource;
   int SkeletonPort = 0;
   vtkSmartPointer<vtkGLTFCharacterReader> Reader; ///< glTF input: hide the non-skin nodes
-  std::vector<vtkSmartPointer<vtkObject>> Keep;   ///< upstream objects kept alive
+  std::string Posed; ///< a mesh posed already (PosedMeshNote), drawn as is; "" otherwise
+  std::vector<vtkSmartPointer<vtkObject>> Keep; ///< upstream objects kept alive
 };
 
 /// The bundled character, found next to an installed binary or in the source tree.
@@ -209,12 +212,8 @@ std::string LoadScene(const std::vector<std::string>& files,
     // --time shows that pose, not its clip's first key.
     skeletonReader->SetActiveClip(-1);
   }
-  if (files.size() == 1)
+  if (files.size() == 1 && IsSkeletonFile(file))
   {
-    if (!IsSkeletonFile(file))
-    {
-      return file + " is not a skeleton (no JointName array); give a mesh and its skeleton";
-    }
     skeletonReader->SetFileName(file.c_str());
     scene.Description = vtksys::SystemTools::GetFilenameName(file);
     scene.TimeSource = skeletonReader;
@@ -226,6 +225,35 @@ std::string LoadScene(const std::vector<std::string>& files,
   if (!mesh)
   {
     return error;
+  }
+  scene.Posed = PosedMeshNote(mesh);
+  if (!scene.Posed.empty())
+  {
+    // Skinned already (`armature skin`, `ik --mesh-out`): drawn as is, never skinned twice;
+    // its skeleton, when given, is drawn over it in its stored pose.
+    auto producer = vtkSmartPointer<vtkTrivialProducer>::New();
+    producer->SetOutput(mesh);
+    scene.Description =
+      vtksys::SystemTools::GetFilenameName(file) + ", posed (" + scene.Posed + ")";
+    scene.TimeSource = producer;
+    scene.MeshSource = producer;
+    if (files.size() > 1)
+    {
+      if (!vtksys::SystemTools::FileExists(files[1], true) || !IsSkeletonFile(files[1]))
+      {
+        return files[1] + " is not a skeleton file (.vtp with a JointName array)";
+      }
+      skeletonReader->SetFileName(files[1].c_str());
+      scene.TimeSource = skeletonReader;
+      scene.SkeletonSource = skeletonReader;
+    }
+    return std::string();
+  }
+  if (files.size() == 1)
+  {
+    return file + " is neither a skeleton (no JointName array) nor a posed mesh (no " +
+      vtkSkinningFilter::GetSkinnedAtTimeArrayName() +
+      " field array); give a mesh and its skeleton";
   }
   if (!vtksys::SystemTools::FileExists(files[1], true) || !IsSkeletonFile(files[1]))
   {
@@ -282,7 +310,16 @@ int Render(int argc, char** argv)
   Arguments args;
   std::string error = args.Parse(argc,
     argv,
-    { "-o", "--time", "--frames", "--fps", "--movie", "--size", "--weights", "--clip", "--method" },
+    { "-o",
+      "--time",
+      "--frames",
+      "--fps",
+      "--movie",
+      "--size",
+      "--weights",
+      "--clip",
+      "--method",
+      "--scene-out" },
     { "--skeleton", "--labels", "--dominant", "--gpu" });
   if (args.Help)
   {
@@ -355,6 +392,28 @@ int Render(int argc, char** argv)
   {
     return Fail("render", error);
   }
+  if (!scene.Posed.empty())
+  {
+    // A posed mesh is one pose: nothing to sample, nothing to skin.
+    const char* const timeOptions[] = { "--time", "--frames", "--movie", "--clip", "--gpu" };
+    for (const char* option : timeOptions)
+    {
+      if (args.Has(option))
+      {
+        return Fail("render",
+          args.Positional[0] + " is already posed (" + scene.Posed + "): it is drawn as is, so " +
+            option + " does not apply; give its bind-pose mesh (or the glTF file) instead");
+      }
+    }
+    if (!scene.SkeletonSource &&
+      (args.Has("--skeleton") || args.Has("--labels") || args.Has("--weights") ||
+        args.Has("--dominant")))
+    {
+      return Fail("render",
+        "--skeleton, --labels, --weights and --dominant need the skeleton of the posed mesh: "
+        "give MESH.vtp SKELETON.vtp");
+    }
+  }
   const bool weights = args.Has("--weights") || args.Has("--dominant");
   if (weights && !scene.MeshSource)
   {
@@ -369,7 +428,9 @@ int Render(int argc, char** argv)
   {
     scene.Skinning->SetMethod(method); // every vtkSkinningFilter of the scene
   }
-  const bool drawSkeleton = args.Has("--skeleton") || args.Has("--labels") || !scene.MeshSource;
+  // A skeleton alone is drawn as bones; a posed mesh given with its skeleton shows both.
+  const bool drawSkeleton = args.Has("--skeleton") || args.Has("--labels") || !scene.MeshSource ||
+    (!scene.Posed.empty() && scene.SkeletonSource);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
@@ -617,8 +678,42 @@ int Render(int argc, char** argv)
     {
       return Fail("render", errors.Message("cannot write " + out));
     }
-    std::cout << "wrote " << out << " (" << scene.Description << " at t = " << HumanNumber(time)
-              << held << ")\n";
+    if (args.Has("--scene-out"))
+    {
+      // For the tests, not in the usage: what the picture drew (the mesh and the skeleton at
+      // the picture's time), so that its geometry can be compared, not only its pixels.
+      const std::string dir = args.Get("--scene-out");
+      vtksys::SystemTools::MakeDirectory(dir);
+      if (scene.MeshSource)
+      {
+        vtkSmartPointer<vtkDataObject> meshOut = bounded.front()->GetOutputDataObject(0);
+        if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(meshOut))
+        {
+          meshOut = AppendBlocks(blocks);
+        }
+        if (!WriteDataObject(meshOut, dir + "/mesh.vtp", error))
+        {
+          return Fail("render", error);
+        }
+      }
+      if (scene.SkeletonSource &&
+        !WriteDataObject(scene.SkeletonSource->GetOutputDataObject(scene.SkeletonPort),
+          dir + "/skeleton.vtp",
+          error))
+      {
+        return Fail("render", error);
+      }
+    }
+    std::cout << "wrote " << out << " (" << scene.Description;
+    if (scene.Posed.empty() && animated)
+    {
+      std::cout << " at t = " << HumanNumber(time) << held;
+    }
+    else if (scene.Posed.empty() && vtkSkeletonReader::SafeDownCast(scene.SkeletonSource))
+    {
+      std::cout << ", its stored pose"; // a skeleton .vtp without --time
+    }
+    std::cout << ")\n";
   }
   return 0;
 }

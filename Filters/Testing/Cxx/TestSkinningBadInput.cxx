@@ -150,6 +150,16 @@ int TestSkinningBadInput(int, char*[])
     { "skeleton without joints",
       [](vtkPolyData*, vtkPolyData* s) { s->Initialize(); },
       "no joints" },
+    { "already posed (skinned) mesh",
+      [](vtkPolyData* m, vtkPolyData* s)
+      {
+        vtkNew<vtkSkinningFilter> first;
+        first->SetInputData(m);
+        first->SetSkeletonData(s);
+        first->Update();
+        m->DeepCopy(first->GetOutput());
+      },
+      "the mesh is already posed (field array SkinnedAtTime)" },
     { "all-zero weights (warning, rest position)",
       [](vtkPolyData* m, vtkPolyData*)
       {

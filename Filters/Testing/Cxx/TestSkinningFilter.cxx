@@ -10,6 +10,7 @@
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
 #include "vtkCellArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -115,6 +116,11 @@ int TestSkinningFilter(int, char*[])
     ARMATURE_CHECK(skin->UpdateTimeStep(t));
     vtkPolyData* out = skin->GetPolyDataOutput();
     ARMATURE_CHECK(out->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == t);
+    // The posed mesh says so: SkinnedAtTime holds the skeleton's time step.
+    vtkDataArray* skinnedAt = out->GetFieldData()->GetArray("SkinnedAtTime");
+    ARMATURE_CHECK(skinnedAt && skinnedAt->GetNumberOfTuples() == 1 &&
+      skinnedAt->GetNumberOfComponents() == 1 && skinnedAt->GetTuple1(0) == t);
+    ARMATURE_CHECK(!mesh->GetFieldData()->GetArray("SkinnedAtTime"));
     ARMATURE_CHECK(out->GetPoints()->GetDataType() == VTK_DOUBLE);
     const double a = (t / 2) * M_PI / 2, b = -(t / 2) * M_PI / 3;
     vtkDataArray* w = mesh->GetPointData()->GetArray("WEIGHTS_0");
@@ -165,6 +171,9 @@ int TestSkinningFilter(int, char*[])
     vtkPolyData* out = s->GetPolyDataOutput();
     ARMATURE_CHECK(out->GetPoints()->GetDataType() == (floatPoints ? VTK_FLOAT : VTK_DOUBLE));
     const double err = MaxRelativeError(f, m, out);
+    // A skeleton without time: SkinnedAtTime is NaN.
+    vtkDataArray* untimed = out->GetFieldData()->GetArray("SkinnedAtTime");
+    ARMATURE_CHECK(untimed && std::isnan(untimed->GetTuple1(0)));
     ARMATURE_CHECK(err < (floatPoints ? 1e-6 : 1e-9));
 
     // The same mesh as an unstructured grid, and as two blocks of a multiblock.
@@ -188,6 +197,11 @@ int TestSkinningFilter(int, char*[])
     ARMATURE_CHECK(vtkUnstructuredGrid::SafeDownCast(blocksOut->GetBlock(1)) != nullptr);
     ARMATURE_CHECK(
       MaxRelativeError(f, m, vtkPointSet::SafeDownCast(blocksOut->GetBlock(1))) < 1e-6);
+    for (unsigned int k = 0; k < 2; ++k) // every block says it is posed
+    {
+      auto* block = vtkPointSet::SafeDownCast(blocksOut->GetBlock(k));
+      ARMATURE_CHECK(block && block->GetFieldData()->GetArray("SkinnedAtTime"));
+    }
   }
 
   // --- Weights that do not sum to one are normalised unless told otherwise.
