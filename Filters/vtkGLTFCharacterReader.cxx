@@ -10,9 +10,12 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -281,6 +284,23 @@ int vtkGLTFCharacterReader::RequestData(vtkInformation*,
     skeleton->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   }
   armature::vtk::WriteSkeleton(pose, skeleton);
+  // Which joints a skin uses (the others are nodes kept for their transforms, "Z_UP",
+  // "Armature"): the skeleton saved as .vtp still tells vtkSkeletonGlyphFilter what to hide.
+  vtkNew<vtkUnsignedCharArray> inSkin;
+  inSkin->SetName("JointInSkin");
+  inSkin->SetNumberOfTuples(skeleton->GetNumberOfPoints());
+  inSkin->FillValue(0);
+  for (const auto& skin : doc->Skins)
+  {
+    for (const int j : skin.Joints)
+    {
+      if (j >= 0 && j < skeleton->GetNumberOfPoints())
+      {
+        inSkin->SetValue(j, 1);
+      }
+    }
+  }
+  skeleton->GetPointData()->AddArray(inSkin);
   return 1;
 }
 

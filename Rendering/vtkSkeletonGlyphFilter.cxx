@@ -445,6 +445,20 @@ int vtkSkeletonGlyphFilter::RequestData(vtkInformation*,
       hidden[j] = 1;
     }
   }
+  // A glTF skeleton, also saved as .vtp, marks the joints its skins use: the other nodes
+  // ("Z_UP", "Armature") would draw a bone from the scene origin to the hips.
+  vtkDataArray* inSkin = input->GetPointData()->GetArray("JointInSkin");
+  if (inSkin && inSkin->GetNumberOfComponents() == 1 &&
+    inSkin->GetNumberOfTuples() == numberOfJoints)
+  {
+    for (int j = 0; j < joints; ++j)
+    {
+      if (inSkin->GetComponent(j, 0) == 0)
+      {
+        hidden[j] = 1;
+      }
+    }
+  }
 
   GlyphMesh mesh;
   if (this->GenerateBones)
@@ -561,6 +575,11 @@ int vtkSkeletonGlyphFilter::RequestData(vtkInformation*,
     {
       continue;
     }
+    const bool root = parent[j] < 0 || hidden[parent[j]];
+    if (this->LabeledJoints == MAJOR_JOINTS && !root && children[j] == 1)
+    {
+      continue; // a joint in the middle of a chain
+    }
     const vtkIdType id = jointPoints->InsertNextPoint(position[j].data());
     jointVerts->InsertNextCell(1, &id);
     jointIds->InsertNextValue(j);
@@ -593,6 +612,8 @@ void vtkSkeletonGlyphFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ThetaResolution: " << this->ThetaResolution << "\n";
   os << indent << "PhiResolution: " << this->PhiResolution << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "LabeledJoints: " << (this->LabeledJoints == MAJOR_JOINTS ? "MAJOR" : "ALL")
+     << "\n";
   os << indent << "HiddenJoints:";
   for (vtkIdType j : this->HiddenJoints)
   {

@@ -109,7 +109,9 @@ public:
   /**
    * Joints (point ids) drawn without their sphere and the bones they own, e.g. the non-joint
    * ancestors ("Armature", "Z_UP") that a glTF skeleton keeps for their transforms but that no
-   * vertex follows. Empty by default. The list is copied.
+   * vertex follows. Empty by default. The list is copied. Joints whose `JointInSkin` point
+   * array (written by vtkGLTFCharacterReader, kept in a skeleton saved as .vtp) is 0 are
+   * hidden as well.
    */
   void SetHiddenJoints(vtkIdList* joints);
   void GetHiddenJoints(vtkIdList* joints);
@@ -121,6 +123,24 @@ public:
    * Updates the reader's skeleton output. Does nothing without a reader.
    */
   void HideNonSkinJoints(vtkGLTFCharacterReader* reader);
+
+  enum LabeledJointsModes
+  {
+    ALL_JOINTS = 0,
+    MAJOR_JOINTS = 1
+  };
+
+  ///@{
+  /**
+   * Which drawn joints output 1 (the joints for labels) holds: ALL_JOINTS (default), or
+   * MAJOR_JOINTS, the roots (no drawn parent), the leaves and the joints with more than one
+   * child, so that labels do not pile up along fingers and spines.
+   */
+  vtkSetClampMacro(LabeledJoints, int, ALL_JOINTS, MAJOR_JOINTS);
+  vtkGetMacro(LabeledJoints, int);
+  void SetLabeledJointsToAll() { this->SetLabeledJoints(ALL_JOINTS); }
+  void SetLabeledJointsToMajor() { this->SetLabeledJoints(MAJOR_JOINTS); }
+  ///@}
 
   ///@{
   /**
@@ -166,6 +186,7 @@ protected:
   int ThetaResolution = 16;
   int PhiResolution = 12;
   int OutputPointsPrecision = DEFAULT_PRECISION;
+  int LabeledJoints = ALL_JOINTS;
   std::vector<vtkIdType> HiddenJoints;
 
 private:

@@ -255,6 +255,10 @@ void vtkSkinWeightRepresentation::UpdateColors()
     // At the right edge with the numbers on its left.
     this->ScalarBar->SetPosition(0.8, 0.08);
     this->ScalarBar->SetTextPositionToPrecedeScalarBar();
+    // The top label ("1.0") is centred on the bar's end, half of it above: the title keeps
+    // clear of it.
+    this->ScalarBar->SetVerticalTitleSeparation(
+      this->ScalarBar->GetLabelTextProperty()->GetFontSize());
   }
   else
   {
@@ -267,6 +271,7 @@ void vtkSkinWeightRepresentation::UpdateColors()
     // Joint names go right of the swatches: leave them room.
     this->ScalarBar->SetPosition(0.66, 0.08);
     this->ScalarBar->SetTextPositionToSucceedScalarBar();
+    this->ScalarBar->SetVerticalTitleSeparation(0);
   }
   this->ScalarBar->SetTitle(title.c_str());
   this->ColorsJointCount = joints;

@@ -73,3 +73,11 @@ target_link_libraries(TestArmatureComposableCLI PRIVATE
 add_test(NAME Armature.CLI.Composable
   COMMAND TestArmatureComposableCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-composable-temp")
+# Pictures (issue 18 item 4): --frames framing every frame, --follow, --view, --labels, checked
+# on the written PNGs' pixels (needs a display: ctest under xvfb-run).
+add_executable(TestArmatureRenderFramingCLI TestArmatureRenderFramingCLI.cxx)
+target_link_libraries(TestArmatureRenderFramingCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+add_test(NAME Armature.CLI.RenderFraming
+  COMMAND TestArmatureRenderFramingCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-framing-temp")

@@ -44,6 +44,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -61,9 +62,10 @@ namespace
 
 const char* const RenderUsage =
   "render [FILE | MESH.vtp|.vtu SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
-  "                       [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels]\n"
+  "                       [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels [all]]\n"
   "                       [--weights JOINT | --dominant] [--clip K|NAME]\n"
-  "                       [--method linear|dualquat] [--gpu] -o OUT.png";
+  "                       [--method linear|dualquat] [--gpu] [--view front|side|top|iso]\n"
+  "                       [--follow] -o OUT.png";
 
 /// What is drawn: a mesh (skinned, or none) and a skeleton, and where time comes from.
 struct Scene
@@ -295,6 +297,87 @@ void MergeBounds(vtkDataObject* data, vtkBoundingBox& box)
   }
 }
 
+/// Points the camera from `view` (front: +z, side: +x, top: +y, iso: the diagonal; "" the
+/// default, front a little from the side and above) at `bounds`, framing them: the default
+/// fits their bounding sphere, a named view their projected box, `fill` of the picture (a
+/// standing figure seen from the top fills the picture instead of a sphere as tall as it).
+void AimCamera(vtkRenderer* renderer, const std::string& view, const double bounds[6], double fill)
+{
+  if (view.empty())
+  {
+    vtkSkeletonAnimationPlayer::FrameCharacter(renderer, bounds, 0.95);
+    return;
+  }
+  double direction[3] = { 0, 0, 1 }, up[3] = { 0, 1, 0 };
+  if (view == "side")
+  {
+    direction[0] = 1;
+    direction[2] = 0;
+  }
+  else if (view == "top")
+  {
+    direction[1] = 1;
+    direction[2] = 0;
+    up[1] = 0;
+    up[2] = -1;
+  }
+  else if (view == "iso")
+  {
+    direction[0] = direction[1] = 1;
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(direction);
+  camera->SetViewUp(up);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCamera(bounds);
+  // Zoom until the box's corners fill the picture (a few steps: the perspective shifts them).
+  for (int step = 0; step < 4; ++step)
+  {
+    double reach = 0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      renderer->SetWorldPoint(
+        bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)], bounds[4 + ((corner >> 2) & 1)], 1);
+      renderer->WorldToView();
+      const double* v = renderer->GetViewPoint();
+      reach = std::max({ reach, std::abs(v[0]), std::abs(v[1]) });
+    }
+    if (!(reach > 0) || std::abs(reach - fill) < 1e-3)
+    {
+      break;
+    }
+    camera->Zoom(fill / reach);
+  }
+}
+
+/// --follow: the camera keeps its framing and moves with the figure, frame by frame.
+struct Follow
+{
+  vtkRenderer* Renderer = nullptr;
+  std::vector<std::array<double, 3>> Centers; ///< per frame, the centre of its bounds
+  double FocalPoint[3] = { 0, 0, 0 }, Position[3] = { 0, 0, 0 };
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< the union over the frames, for clipping
+
+  void Aim(int frame)
+  {
+    if (frame < 0 || frame >= static_cast<int>(this->Centers.size()))
+    {
+      return;
+    }
+    const std::array<double, 3>& c = this->Centers[static_cast<std::size_t>(frame)];
+    const std::array<double, 3>& c0 = this->Centers.front();
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetFocalPoint(this->FocalPoint[0] + c[0] - c0[0],
+      this->FocalPoint[1] + c[1] - c0[1],
+      this->FocalPoint[2] + c[2] - c0[2]);
+    camera->SetPosition(this->Position[0] + c[0] - c0[0],
+      this->Position[1] + c[1] - c0[1],
+      this->Position[2] + c[2] - c0[2]);
+    this->Renderer->ResetCameraClippingRange(this->Bounds);
+  }
+};
+
 bool ParseSize(const std::string& text, int& w, int& h)
 {
   char x = 0;
@@ -307,6 +390,19 @@ bool ParseSize(const std::string& text, int& w, int& h)
 
 int Render(int argc, char** argv)
 {
+  // `--labels all` (every joint) next to `--labels` (the major ones): the value is optional.
+  std::vector<char*> words(argv, argv + argc);
+  bool allLabels = false;
+  for (std::size_t i = 0; i + 1 < words.size(); ++i)
+  {
+    if (std::string(words[i]) == "--labels" && std::string(words[i + 1]) == "all")
+    {
+      allLabels = true;
+      words.erase(words.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+    }
+  }
+  argc = static_cast<int>(words.size());
+  argv = words.data();
   Arguments args;
   std::string error = args.Parse(argc,
     argv,
@@ -319,8 +415,9 @@ int Render(int argc, char** argv)
       "--weights",
       "--clip",
       "--method",
+      "--view",
       "--scene-out" },
-    { "--skeleton", "--labels", "--dominant", "--gpu" });
+    { "--skeleton", "--labels", "--dominant", "--gpu", "--follow" });
   if (args.Help)
   {
     return PrintUsage(RenderUsage);
@@ -345,6 +442,16 @@ int Render(int argc, char** argv)
   if (error.empty() && args.Has("--gpu") && (args.Has("--weights") || args.Has("--dominant")))
   {
     error = "--gpu draws the skin itself; --weights and --dominant colour the CPU-skinned mesh";
+  }
+  const std::string view = args.Get("--view");
+  if (error.empty() && args.Has("--view") && view != "front" && view != "side" && view != "top" &&
+    view != "iso")
+  {
+    error = "--view expects front, side, top or iso, got '" + view + "'";
+  }
+  if (error.empty() && args.Has("--follow") && !(args.Has("--frames") || args.Has("--movie")))
+  {
+    error = "--follow moves the camera from frame to frame: give --frames DIR or --movie OUT.ogv";
   }
   int method = vtkSkinningFilter::LINEAR;
   if (error.empty() && args.Has("--method"))
@@ -528,6 +635,10 @@ int Render(int argc, char** argv)
   {
     skeleton->SetInputConnection(scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
     skeleton->SetLabelVisibility(args.Has("--labels"));
+    if (!allLabels)
+    {
+      skeleton->GetGlyphFilter()->SetLabeledJointsToMajor(); // roots, leaves and branchings
+    }
     if (scene.Reader)
     {
       scene.Reader->UpdateInformation();
@@ -565,27 +676,31 @@ int Render(int argc, char** argv)
   }
   const std::string held = timed && animated ? CheckClipTime("render", time, range) : std::string();
 
-  // One camera for every frame: the bounds over the times shown (sampled when there are many),
-  // from the CPU-skinned mesh also with --gpu (exact, so both draw with the same camera),
-  // seen from the front (+z, y up, as glTF characters face) a little from the side and above.
+  // One camera for every frame: the union of the bounds of every frame shown, computed before
+  // rendering, from the CPU-skinned mesh also with --gpu (exact, so both draw with the same
+  // camera), seen from --view (default: the front, +z with y up as glTF characters face, a
+  // little from the side and above). --follow frames the largest frame instead and moves the
+  // camera with the centre of each frame's bounds.
   vtkBoundingBox box;
   const int frames = player->GetNumberOfFrames();
   std::vector<double> sampleTimes;
   if (allFrames)
   {
-    const int step = std::max(1, frames / 48);
-    for (int i = 0; i < frames; i += step)
+    for (int i = 0; i < frames; ++i)
     {
       sampleTimes.push_back(player->GetFrameTime(i));
     }
-    sampleTimes.push_back(player->GetFrameTime(frames - 1));
   }
   else
   {
     sampleTimes.push_back(time);
   }
+  Follow follow;
+  follow.Renderer = renderer;
+  double extent[3] = { 0, 0, 0 }; // the largest half-size over the frames
   for (double t : sampleTimes)
   {
+    vtkBoundingBox frameBox;
     for (vtkAlgorithm* a : bounded)
     {
       a->UpdateTimeStep(t);
@@ -593,7 +708,20 @@ int Render(int argc, char** argv)
       {
         return Fail("render", errors.Message("the pipeline failed"));
       }
-      MergeBounds(a->GetOutputDataObject(0), box);
+      MergeBounds(a->GetOutputDataObject(0), frameBox);
+    }
+    if (!frameBox.IsValid())
+    {
+      continue;
+    }
+    box.AddBox(frameBox);
+    double c[3], l[3];
+    frameBox.GetCenter(c);
+    frameBox.GetLengths(l);
+    follow.Centers.push_back({ c[0], c[1], c[2] });
+    for (int k = 0; k < 3; ++k)
+    {
+      extent[k] = std::max(extent[k], l[k] / 2);
     }
   }
   if (!box.IsValid())
@@ -602,7 +730,28 @@ int Render(int argc, char** argv)
   }
   double bounds[6];
   box.GetBounds(bounds);
-  vtkSkeletonAnimationPlayer::FrameCharacter(renderer, bounds, 0.95);
+  const bool following = args.Has("--follow") && follow.Centers.size() == sampleTimes.size();
+  const double fill = weights ? 0.7 : 0.95; // the legend takes the right of the picture
+  if (following)
+  {
+    const std::array<double, 3>& c0 = follow.Centers.front();
+    const double first[6] = { c0[0] - extent[0],
+      c0[0] + extent[0],
+      c0[1] - extent[1],
+      c0[1] + extent[1],
+      c0[2] - extent[2],
+      c0[2] + extent[2] };
+    AimCamera(renderer, view, first, fill);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->GetFocalPoint(follow.FocalPoint);
+    camera->GetPosition(follow.Position);
+    std::copy(bounds, bounds + 6, follow.Bounds);
+    follow.Aim(0);
+  }
+  else
+  {
+    AimCamera(renderer, view, bounds, fill);
+  }
   if (weights)
   {
     // The legend takes the right of the picture: draw the character left of centre.
@@ -633,6 +782,18 @@ int Render(int argc, char** argv)
       });
     player->AddObserver(vtkCommand::ProgressEvent, onProgress);
   }
+  vtkNew<vtkCallbackCommand> onFrame; // --follow: after frame i, aim at frame i + 1
+  if (following)
+  {
+    onFrame->SetClientData(&follow);
+    onFrame->SetCallback(
+      [](vtkObject* caller, unsigned long, void* data, void*)
+      {
+        const int frame = static_cast<vtkSkeletonAnimationPlayer*>(caller)->GetCurrentFrame();
+        static_cast<Follow*>(data)->Aim(frame + 1);
+      });
+    player->AddObserver(vtkCommand::ProgressEvent, onFrame);
+  }
   if (args.Has("--frames"))
   {
     const std::string dir = args.Get("--frames");
@@ -647,6 +808,10 @@ int Render(int argc, char** argv)
 #ifdef ARMATURE_HAVE_OGG_THEORA
   if (args.Has("--movie"))
   {
+    if (following)
+    {
+      follow.Aim(0);
+    }
     const std::string movie = args.Get("--movie");
     vtkNew<vtkOggTheoraWriter> writer;
     writer->SetFileName(movie.c_str());
@@ -672,6 +837,10 @@ int Render(int argc, char** argv)
     if (!folder.empty() && !vtksys::SystemTools::MakeDirectory(folder))
     {
       return Fail("render", "cannot create the folder " + folder);
+    }
+    if (following)
+    {
+      follow.Aim(0);
     }
     player->SetAnimationTime(time);
     if (errors.Failed() || !player->WriteImage(out.c_str()))

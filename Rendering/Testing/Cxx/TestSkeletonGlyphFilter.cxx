@@ -2,8 +2,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkSkeletonGlyphFilter on the sample arm: glyph counts and tags, sizes relative to bone
 // length, the leaf bone turning with the wrist, the octahedron's ring following a twist,
-// the tapered shape, time following through the pipeline, and bad input.
+// the tapered shape, time following through the pipeline, and bad input. RiggedFigure's
+// skeleton saved as .vtp (as `armature pose --skeleton-out` does) and read back draws no bone
+// from its non-joint nodes (Z_UP, Armature: a bone from the origin to the hips), exactly like
+// the reader's skeleton with HideNonSkinJoints.
+#include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonGlyphFilter.h"
+#include "vtkSkeletonReader.h"
 
 #include "../../../Examples/Common/ArmatureSampleArm.h"
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
@@ -12,9 +17,14 @@
 #include "vtkInformation.h"
 #include "vtkSphereSource.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTestUtilities.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <cmath>
 #include <cstdlib>
+#include <set>
+#include <string>
+#include <vector>
 
 using namespace armature_test;
 
@@ -78,7 +88,7 @@ double Extent(vtkPolyData* glyphs, int part, int joint, const double centre[3])
 }
 } // namespace
 
-int TestSkeletonGlyphFilter(int, char*[])
+int TestSkeletonGlyphFilter(int argc, char* argv[])
 {
   auto arm = armature::example::MakeArmSkeleton();
   vtkNew<vtkSkeletonGlyphFilter> glyphs;
@@ -236,6 +246,83 @@ int TestSkeletonGlyphFilter(int, char*[])
   badGlyphs->SetInputData(linesOnly);
   badGlyphs->Update();
   ARMATURE_CHECK(CountPart(badGlyphs->GetOutput(), vtkSkeletonGlyphFilter::BONE) == 3 * 8);
+
+  // A glTF skeleton saved as .vtp: the joints no skin uses are still hidden (JointInSkin).
+  vtkNew<vtkGLTFCharacterReader> figure;
+  figure->SetFileName((std::string(ARMATURE_TEST_DATA_DIR) + "/RiggedFigure.gltf").c_str());
+  figure->Update(1);
+  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string saved = std::string(temp) + "/TestSkeletonGlyphFilter_figure.vtp";
+  delete[] temp;
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputConnection(figure->GetOutputPort(1));
+  writer->SetFileName(saved.c_str());
+  ARMATURE_CHECK(writer->Write() == 1);
+  vtkNew<vtkSkeletonReader> reread;
+  reread->SetFileName(saved.c_str());
+  vtkNew<vtkSkeletonGlyphFilter> fromFile, fromReader;
+  fromFile->SetInputConnection(reread->GetOutputPort());
+  fromFile->Update();
+  fromReader->SetInputConnection(figure->GetOutputPort(1));
+  fromReader->HideNonSkinJoints(figure);
+  fromReader->Update();
+  // The independent oracle: the reader's own skin joint lists.
+  std::set<vtkIdType> skinJoints;
+  vtkNew<vtkIdList> ids;
+  for (int k = 0; k < figure->GetNumberOfSkins(); ++k)
+  {
+    figure->GetSkinJoints(k, ids);
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      skinJoints.insert(ids->GetId(i));
+    }
+  }
+  const vtkIdType figureJoints = figure->GetSkeletonOutput()->GetNumberOfPoints();
+  ARMATURE_CHECK(!skinJoints.empty() && static_cast<vtkIdType>(skinJoints.size()) < figureJoints);
+  vtkDataArray* owners = fromFile->GetOutput()->GetCellData()->GetArray("JointId");
+  ARMATURE_CHECK(owners && owners->GetNumberOfTuples() > 0);
+  for (vtkIdType c = 0; c < owners->GetNumberOfTuples(); ++c)
+  {
+    ARMATURE_CHECK(skinJoints.count(static_cast<vtkIdType>(owners->GetComponent(c, 0))) == 1);
+  }
+  ARMATURE_CHECK(
+    fromFile->GetOutput()->GetNumberOfCells() == fromReader->GetOutput()->GetNumberOfCells());
+  ARMATURE_CHECK(
+    fromFile->GetOutput(1)->GetNumberOfPoints() == static_cast<vtkIdType>(skinJoints.size()));
+
+  // Labels for the major joints only: roots among the drawn joints, leaves, branchings.
+  vtkPolyData* figureSkeleton = figure->GetSkeletonOutput();
+  vtkDataArray* parents = figureSkeleton->GetPointData()->GetArray("JointParent");
+  std::vector<int> childCount(static_cast<std::size_t>(figureJoints), 0);
+  for (vtkIdType j = 0; j < figureJoints; ++j)
+  {
+    const int p = static_cast<int>(parents->GetComponent(j, 0));
+    if (p >= 0)
+    {
+      ++childCount[static_cast<std::size_t>(p)];
+    }
+  }
+  std::set<vtkIdType> major;
+  for (vtkIdType j : skinJoints)
+  {
+    const int p = static_cast<int>(parents->GetComponent(j, 0));
+    if (p < 0 || skinJoints.count(p) == 0 || childCount[static_cast<std::size_t>(j)] != 1)
+    {
+      major.insert(j);
+    }
+  }
+  ARMATURE_CHECK(!major.empty() && major.size() < skinJoints.size());
+  fromFile->SetLabeledJointsToMajor();
+  fromFile->Update();
+  vtkPolyData* labeled = fromFile->GetOutput(1);
+  ARMATURE_CHECK(labeled->GetNumberOfPoints() == static_cast<vtkIdType>(major.size()));
+  for (vtkIdType i = 0; i < labeled->GetNumberOfPoints(); ++i)
+  {
+    ARMATURE_CHECK(major.count(static_cast<vtkIdType>(
+                     labeled->GetPointData()->GetArray("JointId")->GetComponent(i, 0))) == 1);
+  }
+  ARMATURE_CHECK(fromFile->GetOutput()->GetNumberOfCells() ==
+    fromReader->GetOutput()->GetNumberOfCells()); // the glyphs are all still drawn
 
   glyphs->Print(std::cout);
   return EXIT_SUCCESS;
