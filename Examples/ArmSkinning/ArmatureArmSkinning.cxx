@@ -7,8 +7,8 @@
 //          so the skin bends smoothly.
 // The skeleton is drawn inside the semi-transparent skin.
 //
-// usage: armature-arm-skinning [--out DIR] [--fps N] [--size WxH]
-//   (with --out, writes the frames as PNGs off screen; otherwise opens a window)
+// usage: armature-arm-skinning [--frames DIR] [--fps N] [--size WxH]
+//   (with --frames, writes the frames as PNGs off screen; otherwise opens a window)
 #include "ArmatureExampleUtilities.h"
 #include "ArmatureSampleArm.h"
 

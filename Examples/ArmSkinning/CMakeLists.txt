@@ -14,7 +14,7 @@ install(TARGETS armature-arm-skinning RUNTIME DESTINATION "${CMAKE_INSTALL_BINDI
 if(BUILD_TESTING)
   # Headless smoke test (needs a display for GLX: run ctest under xvfb-run).
   add_test(NAME Example.ArmSkinning
-    COMMAND armature-arm-skinning --out "${CMAKE_CURRENT_BINARY_DIR}/frames" --fps 4 --size 400x200)
+    COMMAND armature-arm-skinning --frames "${CMAKE_CURRENT_BINARY_DIR}/frames" --fps 4 --size 400x200)
   set_tests_properties(Example.ArmSkinning PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote 9 frames to")
 endif()

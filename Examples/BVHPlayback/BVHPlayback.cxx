@@ -3,8 +3,8 @@
 // armature-bvh-playback: plays a BVH motion-capture take (e.g. from the CMU database) with
 // the skeleton renderer.
 //
-//   armature-bvh-playback FILE.bvh [--scale S] [--up y|z] [--nearest] [--labels] [--fps F]
-//                         [--frames DIR] [--size W H]
+//   armature-bvh-playback FILE.bvh [--scale S] [--up y|z] [--nearest] [--labels] [--fps N]
+//                         [--frames DIR] [--size WxH]
 //
 // Interactive by default (drag to orbit while it plays, q to quit); with --frames DIR it
 // renders every frame off-screen into DIR/frame_NNNN.png instead. The pipeline is
@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -47,7 +48,7 @@ int Usage()
 {
   std::cerr
     << "usage: armature-bvh-playback FILE.bvh [--scale S] [--up y|z] [--nearest] [--labels] "
-       "[--fps F] [--frames DIR] [--size W H]\n";
+       "[--fps N] [--frames DIR] [--size WxH]\n";
   return 2;
 }
 
@@ -82,9 +83,16 @@ int main(int argc, char* argv[])
     {
       framesDir = argv[++i];
     }
+    else if (a == "--size" && i + 1 < argc &&
+      std::sscanf(argv[i + 1], "%lfx%lf", &width, &height) == 2)
+    {
+      ++i;
+    }
     else if (a == "--size" && i + 2 < argc && Number(argv[i + 1], width) &&
       Number(argv[i + 2], height))
     {
+      // The armature tool's spelling is --size WxH: the old one still works.
+      std::cerr << "armature-bvh-playback: warning: --size W H is deprecated, use --size WxH\n";
       i += 2;
     }
     else if (a == "--nearest")

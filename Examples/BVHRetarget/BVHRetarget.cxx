@@ -3,7 +3,7 @@
 // armature-bvh-retarget: a BVH take (CMU skeleton) drives a glTF character's skeleton
 // through a table of joint names, and the character's skin follows.
 //
-//   armature-bvh-retarget [TAKE.bvh] [CHARACTER.gltf] [--frames DIR] [--fps F] [--size W H]
+//   armature-bvh-retarget [TAKE.bvh] [CHARACTER.gltf] [--frames DIR] [--fps N] [--size WxH]
 //                         [--in-place] [--print]
 //
 // Defaults: Testing/Data/walk.bvh on Testing/Data/RiggedFigure.gltf. Interactive by default;
@@ -58,6 +58,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -210,8 +211,8 @@ double Heading(const std::map<std::string, P3>& p,
 
 int Usage()
 {
-  std::cerr << "usage: armature-bvh-retarget [TAKE.bvh] [CHARACTER.gltf] [--frames DIR] [--fps F] "
-               "[--size W H] [--in-place] [--print]\n";
+  std::cerr << "usage: armature-bvh-retarget [TAKE.bvh] [CHARACTER.gltf] [--frames DIR] [--fps N] "
+               "[--size WxH] [--in-place] [--print]\n";
   return 2;
 }
 
@@ -243,9 +244,16 @@ int main(int argc, char* argv[])
     {
       ++i;
     }
+    else if (a == "--size" && i + 1 < argc &&
+      std::sscanf(argv[i + 1], "%lfx%lf", &width, &height) == 2)
+    {
+      ++i;
+    }
     else if (a == "--size" && i + 2 < argc && Number(argv[i + 1], width) &&
       Number(argv[i + 2], height))
     {
+      // The armature tool's spelling is --size WxH: the old one still works.
+      std::cerr << "armature-bvh-retarget: warning: --size W H is deprecated, use --size WxH\n";
       i += 2;
     }
     else if (a == "--in-place")

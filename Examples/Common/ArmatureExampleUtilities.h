@@ -58,9 +58,9 @@ inline bool ParseExampleOptions(int argc,
   auto usage = [&](std::ostream& os)
   {
     os << "usage: " << name << (takesFile ? std::string(" [") + fileArgument + "]" : std::string())
-       << " [--out DIR] [--fps N] [--size WxH]\n"
+       << " [--frames DIR] [--fps N] [--size WxH]\n"
        << what << "\n"
-       << "  --out DIR   write every frame as DIR/" << name
+       << "  --frames DIR  write every frame as DIR/" << name
        << "_NNNN.png off screen (no window)\n"
           "  --fps N     frames per second of the clip to show or write (default "
        << options.FrameRate << ")\n"
@@ -76,8 +76,13 @@ inline bool ParseExampleOptions(int argc,
       exitCode = 0;
       return false;
     }
-    if (a == "--out" && hasValue)
+    if ((a == "--frames" || a == "--out") && hasValue)
     {
+      if (a == "--out")
+      {
+        // The armature tool's spelling is --frames DIR: the old one still works.
+        std::cerr << name << ": warning: --out is deprecated, use --frames DIR\n";
+      }
       options.OutDirectory = argv[++i];
     }
     else if (a == "--fps" && hasValue)

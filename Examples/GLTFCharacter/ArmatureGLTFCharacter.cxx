@@ -10,8 +10,8 @@
 // The reader poses the skeleton at whatever time the pipeline asks for; the player asks for
 // each frame's time on both mappers, so mesh and bones always show the same instant.
 //
-// usage: armature-gltf-character [FILE.gltf|.glb] [--out DIR] [--fps N] [--size WxH]
-//   (default file: the bundled RiggedFigure, CC-BY 4.0 Cesium; with --out, writes the frames
+// usage: armature-gltf-character [FILE.gltf|.glb] [--frames DIR] [--fps N] [--size WxH]
+//   (default file: the bundled RiggedFigure, CC-BY 4.0 Cesium; with --frames, writes the frames
 //   as PNGs off screen, otherwise opens a window)
 #include "ArmatureExampleUtilities.h"
 

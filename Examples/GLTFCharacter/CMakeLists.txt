@@ -16,7 +16,7 @@ install(TARGETS armature-gltf-character RUNTIME DESTINATION "${CMAKE_INSTALL_BIN
 if(BUILD_TESTING)
   # Headless smoke test: RiggedFigure's 1.25 s clip at 8 fps is 11 frames.
   add_test(NAME Example.GLTFCharacter
-    COMMAND armature-gltf-character --out "${CMAKE_CURRENT_BINARY_DIR}/frames" --fps 8 --size 240x300)
+    COMMAND armature-gltf-character --frames "${CMAKE_CURRENT_BINARY_DIR}/frames" --fps 8 --size 240x300)
   set_tests_properties(Example.GLTFCharacter PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote 11 frames to")
 endif()

@@ -5,7 +5,7 @@
 // every frame) versus in the vertex shader (vtkSkinnedPolyDataMapper: the bind pose uploaded
 // once, only the joint palette per frame), off screen, in one process and one window size.
 //
-//   armature-gpu-skinning-bench [--vertices N] [--joints J] [--frames F] [--size WxH]
+//   armature-gpu-skinning-bench [--vertices N] [--joints J] [--frame-count F] [--size WxH]
 //                               [--method linear|dualquat] [--quick]
 //
 // The character is the synthetic tentacle (Examples/Common/ArmatureSyntheticCharacter.h): J
@@ -44,7 +44,7 @@ namespace
 
 int Usage(const char* error)
 {
-  std::cerr << "usage: armature-gpu-skinning-bench [--vertices N] [--joints J] [--frames F] "
+  std::cerr << "usage: armature-gpu-skinning-bench [--vertices N] [--joints J] [--frame-count F] "
                "[--size WxH] [--method linear|dualquat] [--quick]\n";
   if (error)
   {
@@ -116,8 +116,14 @@ int main(int argc, char* argv[])
     {
       joints = std::atoi(argv[++i]);
     }
-    else if (a == "--frames" && value)
+    else if ((a == "--frame-count" || a == "--frames") && value)
     {
+      if (a == "--frames")
+      {
+        // --frames names a folder of frames elsewhere (armature render, the examples).
+        std::cerr << "armature-gpu-skinning-bench: warning: --frames N is deprecated, use "
+                     "--frame-count N\n";
+      }
       frames = std::atoi(argv[++i]);
     }
     else if (a == "--size" && value)
@@ -144,7 +150,7 @@ int main(int argc, char* argv[])
   if (!(vertices >= 1000) || joints < 2 || joints > 60000 || frames < 2 || width < 16 ||
     height < 16)
   {
-    return Usage("need --vertices >= 1000, --joints in [2, 60000], --frames >= 2");
+    return Usage("need --vertices >= 1000, --joints in [2, 60000], --frame-count >= 2");
   }
 
   // About `vertices` vertices: 64 sides, rings spread over the joints.

@@ -13,8 +13,8 @@
 //
 // The target publishes its time range, the IK filters pass it on, and the player walks it.
 //
-// usage: armature-ik-reach [--out DIR] [--fps N] [--size WxH]
-//   (with --out, writes the frames as PNGs off screen; otherwise opens a window)
+// usage: armature-ik-reach [--frames DIR] [--fps N] [--size WxH]
+//   (with --frames, writes the frames as PNGs off screen; otherwise opens a window)
 #include "ArmatureExampleUtilities.h"
 #include "ArmatureIKReachScene.h"
 

@@ -14,6 +14,6 @@ install(TARGETS armature-ik-reach RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 if(BUILD_TESTING)
   # Headless smoke test: the target's 4 s loop at 2 fps is 9 frames.
   add_test(NAME Example.IKReach
-    COMMAND armature-ik-reach --out "${CMAKE_CURRENT_BINARY_DIR}/frames" --fps 2 --size 450x170)
+    COMMAND armature-ik-reach --frames "${CMAKE_CURRENT_BINARY_DIR}/frames" --fps 2 --size 450x170)
   set_tests_properties(Example.IKReach PROPERTIES PASS_REGULAR_EXPRESSION "wrote 9 frames to")
 endif()

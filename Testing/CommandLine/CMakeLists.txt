@@ -81,3 +81,14 @@ target_link_libraries(TestArmatureRenderFramingCLI PRIVATE
 add_test(NAME Armature.CLI.RenderFraming
   COMMAND TestArmatureRenderFramingCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-framing-temp")
+# One option vocabulary (issue 18 item 5): every subcommand's and example's usage spells the
+# shared options one way; the tool's other spellings write the same files.
+add_executable(TestArmatureCLIVocabulary TestArmatureCLIVocabulary.cxx)
+target_link_libraries(TestArmatureCLIVocabulary PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.Vocabulary
+  COMMAND TestArmatureCLIVocabulary $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-vocabulary-temp"
+    $<TARGET_FILE:armature-arm-skinning> $<TARGET_FILE:armature-gltf-character>
+    $<TARGET_FILE:armature-ik-reach> $<TARGET_FILE:armature-bvh-playback>
+    $<TARGET_FILE:armature-bvh-retarget> $<TARGET_FILE:armature-gpu-skinning-bench>)

@@ -61,7 +61,7 @@ bool IsBVHFile(const std::string& path)
 
 const char* BVHPoseUsage()
 {
-  return "pose FILE.bvh --skeleton-out S.vtp [--time T] [--scale S] [--up y|z] "
+  return "pose FILE.bvh -o|--skeleton-out S.vtp [--time T] [--scale S] [--up y|z] "
          "[--nearest]";
 }
 
@@ -156,11 +156,15 @@ int BVHInfo(const std::string& file, bool json)
 int BVHPose(int argc, char** argv)
 {
   Arguments args;
-  std::string error =
-    args.Parse(argc, argv, { "--time", "--skeleton-out", "--scale", "--up" }, { "--nearest" });
+  std::string error = args.Parse(
+    argc, argv, { "-o", "--time", "--skeleton-out", "--scale", "--up" }, { "--nearest" });
   if (args.Help)
   {
     return PrintUsage(BVHPoseUsage());
+  }
+  if (error.empty())
+  {
+    error = args.Alias("-o", "--skeleton-out"); // the one output, as every command spells it
   }
   if (error.empty() && (args.Positional.size() != 1 || !IsBVHFile(args.Positional[0])))
   {

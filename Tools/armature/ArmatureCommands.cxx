@@ -70,6 +70,22 @@ std::string Arguments::Parse(int argc,
   return std::string();
 }
 
+std::string Arguments::Alias(const std::string& alias, const std::string& canonical)
+{
+  auto it = this->Options.find(alias);
+  if (it == this->Options.end())
+  {
+    return std::string();
+  }
+  if (this->Has(canonical))
+  {
+    return "give " + canonical + " or " + alias + " (the same output), not both";
+  }
+  this->Options[canonical] = it->second;
+  this->Options.erase(alias);
+  return std::string();
+}
+
 std::string Arguments::Get(const std::string& option, const std::string& fallback) const
 {
   auto it = this->Options.find(option);
@@ -328,13 +344,18 @@ int Info(int argc, char** argv)
 
 int Skin(int argc, char** argv)
 {
-  const char* const usage = "skin MESH.vtp|.vtu SKELETON.vtp -o OUT.vtp|.vtu [--time T] "
+  const char* const usage = "skin MESH.vtp|.vtu SKELETON.vtp -o|--mesh-out OUT.vtp|.vtu [--time T] "
                             "[--no-normalize] [--method linear|dualquat]";
   Arguments args;
-  std::string error = args.Parse(argc, argv, { "-o", "--time", "--method" }, { "--no-normalize" });
+  std::string error =
+    args.Parse(argc, argv, { "-o", "--mesh-out", "--time", "--method" }, { "--no-normalize" });
   if (args.Help)
   {
     return PrintUsage(usage);
+  }
+  if (error.empty())
+  {
+    error = args.Alias("--mesh-out", "-o"); // the posed mesh, as `ik` spells it
   }
   int method = vtkSkinningFilter::LINEAR;
   if (error.empty())

@@ -28,6 +28,9 @@ struct Arguments
     const std::vector<std::string>& valueOptions,
     const std::vector<std::string>& flags);
   bool Has(const std::string& option) const { return this->Options.count(option) > 0; }
+  /// `alias` is another spelling of `canonical` (`ik --skeleton-out` for its `-o`): its value
+  /// moves there. Returns "" or a usage error when both are given.
+  std::string Alias(const std::string& alias, const std::string& canonical);
   std::string Get(const std::string& option, const std::string& fallback = "") const;
   /// Parses a finite number; returns false with a message on error.
   bool GetNumber(const std::string& option, double& value, std::string& error) const;

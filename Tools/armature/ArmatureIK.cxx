@@ -41,7 +41,7 @@ namespace
 const char* IKUsageText =
   "ik SKELETON.vtp|.bvh|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME | "
   "--chain-length N] [--solver ccd|fabrik|two-bone] [--iterations N] [--tolerance E] "
-  "[--pole X,Y,Z] [--max-step DEGREES] [--no-limits] [--time T] [-o OUT.vtp] "
+  "[--pole X,Y,Z] [--max-step DEGREES] [--no-limits] [--time T] [-o|--skeleton-out S.vtp] "
   "[--mesh-out MESH.vtp|.vtm]";
 
 int IKUsage(const std::string& error)
@@ -101,8 +101,13 @@ int IK(int argc, char** argv)
       "--pole",
       "--max-step",
       "--time",
+      "--skeleton-out",
       "--mesh-out" },
     { "--no-limits" });
+  if (error.empty())
+  {
+    error = args.Alias("--skeleton-out", "-o"); // the skeleton, as `pose` spells it
+  }
   if (args.Help)
   {
     return PrintUsage(IKUsageText);

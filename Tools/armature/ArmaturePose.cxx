@@ -40,7 +40,7 @@ std::string InputFile(int argc, char** argv, bool (*isInput)(const std::string&)
   for (int i = 0; i < argc; ++i)
   {
     std::string a = argv[i];
-    if (a == "-o" || a == "--skeleton-out")
+    if (a == "-o" || a == "--skeleton-out" || a == "--mesh-out")
     {
       ++i;
     }
@@ -80,14 +80,18 @@ bool IsInteger(const std::string& s)
 }
 
 const char* const SkeletonPoseUsage =
-  "pose SKELETON.vtp --skeleton-out S.vtp [--time T] [--clip K]";
+  "pose SKELETON.vtp -o|--skeleton-out S.vtp [--time T] [--clip K]";
 
 /// `pose SKELETON.vtp`: the skeleton's own pose (what `ik` or `pose` wrote), or its clip at
 /// --time, written again (e.g. to pick one time out of a clip).
 int SkeletonPose(int argc, char** argv)
 {
   Arguments args;
-  std::string error = args.Parse(argc, argv, { "--time", "--clip", "--skeleton-out" }, {});
+  std::string error = args.Parse(argc, argv, { "-o", "--time", "--clip", "--skeleton-out" }, {});
+  if (error.empty())
+  {
+    error = args.Alias("-o", "--skeleton-out"); // the one output, as every command spells it
+  }
   if (args.Help)
   {
     return PrintUsage(SkeletonPoseUsage);
@@ -175,6 +179,7 @@ const std::vector<std::string> GLTFValueOptions = { "-o",
   "--time",
   "--clip",
   "--skeleton-out",
+  "--mesh-out",
   "--method" };
 
 int GLTFUsage(const std::string& error)
@@ -186,7 +191,8 @@ int GLTFUsage(const std::string& error)
 
 const char* GLTFPoseUsage()
 {
-  return "pose FILE.gltf|.glb [--time T] [--clip K|NAME] [-o OUT.vtp|.vtm] [--skeleton-out S.vtp] "
+  return "pose FILE.gltf|.glb [--time T] [--clip K|NAME] [-o|--mesh-out MESH.vtp|.vtm] "
+         "[--skeleton-out S.vtp] "
          "[--no-normalize] [--method linear|dualquat]";
 }
 
@@ -197,6 +203,10 @@ int GLTFPose(int argc, char** argv)
   if (args.Help)
   {
     return PrintUsage(GLTFPoseUsage());
+  }
+  if (error.empty())
+  {
+    error = args.Alias("--mesh-out", "-o"); // the mesh, as `ik` spells it
   }
   int method = vtkSkinningFilter::LINEAR;
   if (error.empty())
