@@ -13,6 +13,7 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSampleArmPoses.cxx
   TestSkinWeightDisplay.cxx
   TestRiggedFigureSkeleton.cxx
+  TestSkeletonFromFile.cxx
   TestIKReach.cxx
   TestInverseKinematicsCharacter.cxx
   TestSkinningDualQuaternionTwist.cxx
