@@ -147,6 +147,18 @@ int CheckInside(const std::vector<Figure>& frames, int expected, double& spread)
   return EXIT_SUCCESS;
 }
 
+/// Runs the tool; on failure, says what it printed (the test's log shows why).
+Result Render(const std::string& args)
+{
+  Result r = Run(Exe, Dir, args);
+  if (r.Code != 0)
+  {
+    std::cerr << "armature " << args << ": exit " << r.Code << " (signal " << r.Signal
+              << ")\nstdout: " << r.Out << "\nstderr: " << r.Err << "\n";
+  }
+  return r;
+}
+
 int FrameCount(const std::string& out)
 {
   // "wrote N frames (...)"
@@ -171,8 +183,7 @@ int main(int argc, char* argv[])
   // --- --frames: the camera frames every frame (the walker travels along the clip), from
   // the side, where the walk crosses the picture.
   const std::string fixed = Dir + "/fixed", followed = Dir + "/followed";
-  Result r = Run(Exe,
-    Dir,
+  Result r = Render(
     "render " + Quote(walk) + " --frames " + Quote(fixed) + " --fps 10 --size 160x120 --view side");
   ARMATURE_CHECK(r.Code == 0);
   const int frames = FrameCount(r.Out);
@@ -183,10 +194,8 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(fixedSpread > 40); // it walks across the picture
 
   // --- --follow: the camera moves with the walker; it stays near the centre, inside.
-  r = Run(Exe,
-    Dir,
-    "render " + Quote(walk) + " --frames " + Quote(followed) +
-      " --fps 10 --size 160x120 --view side --follow");
+  r = Render("render " + Quote(walk) + " --frames " + Quote(followed) +
+    " --fps 10 --size 160x120 --view side --follow");
   ARMATURE_CHECK(r.Code == 0);
   double followSpread = 0;
   const std::vector<Figure> followFrames = ReadFrames(followed);
@@ -203,8 +212,7 @@ int main(int argc, char* argv[])
   for (const char* view : { "front", "side", "top", "iso" })
   {
     const std::string png = Dir + "/view-" + view + ".png";
-    r = Run(Exe,
-      Dir,
+    r = Render(
       "render " + Quote(walk) + " --time 1 --size 160x120 --view " + view + " -o " + Quote(png));
     ARMATURE_CHECK(r.Code == 0);
     const Figure f = Read(png);
@@ -222,11 +230,9 @@ int main(int argc, char* argv[])
 
   // --- Labels: the major joints by default, every joint with `--labels all`.
   const std::string major = Dir + "/labels.png", all = Dir + "/labels-all.png";
-  r =
-    Run(Exe, Dir, "render " + Quote(walk) + " --time 1 --size 640x480 --labels -o " + Quote(major));
+  r = Render("render " + Quote(walk) + " --time 1 --size 640x480 --labels -o " + Quote(major));
   ARMATURE_CHECK(r.Code == 0);
-  r = Run(
-    Exe, Dir, "render " + Quote(walk) + " --time 1 --size 640x480 --labels all -o " + Quote(all));
+  r = Render("render " + Quote(walk) + " --time 1 --size 640x480 --labels all -o " + Quote(all));
   ARMATURE_CHECK(r.Code == 0);
   const long long majorText = Read(major).White, allText = Read(all).White;
   std::cout << "label pixels: major joints " << majorText << ", all joints " << allText << "\n";
