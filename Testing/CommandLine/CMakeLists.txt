@@ -89,3 +89,22 @@ add_test(NAME Armature.CLI.Convert
   COMMAND TestArmatureConvertCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-convert")
 set_tests_properties(Armature.CLI.Convert PROPERTIES FIXTURES_SETUP ArmatureConvertFiles)
+# Pictures (issue 18 item 4): --frames framing every frame, --follow, --view, --labels, checked
+# on the written PNGs' pixels (needs a display: ctest under xvfb-run).
+add_executable(TestArmatureRenderFramingCLI TestArmatureRenderFramingCLI.cxx)
+target_link_libraries(TestArmatureRenderFramingCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+add_test(NAME Armature.CLI.RenderFraming
+  COMMAND TestArmatureRenderFramingCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-framing-temp")
+# One option vocabulary (issue 18 item 5): every subcommand's and example's usage spells the
+# shared options one way; the tool's other spellings write the same files.
+add_executable(TestArmatureCLIVocabulary TestArmatureCLIVocabulary.cxx)
+target_link_libraries(TestArmatureCLIVocabulary PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.Vocabulary
+  COMMAND TestArmatureCLIVocabulary $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-vocabulary-temp"
+    $<TARGET_FILE:armature-arm-skinning> $<TARGET_FILE:armature-gltf-character>
+    $<TARGET_FILE:armature-ik-reach> $<TARGET_FILE:armature-bvh-playback>
+    $<TARGET_FILE:armature-bvh-retarget> $<TARGET_FILE:armature-gpu-skinning-bench>)

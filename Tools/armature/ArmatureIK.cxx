@@ -44,7 +44,7 @@ const char* IKUsageText =
   "ik SKELETON.vtp|.bvh|CHARACTER.gltf|.glb --effector NAME --target X,Y,Z [--root NAME | "
   "--chain-length N] [--solver ccd|fabrik|two-bone|aim] [--iterations N] [--tolerance E] "
   "[--pole X,Y,Z] [--max-step DEGREES] [--forward X,Y,Z] [--up X,Y,Z] [--weight W] "
-  "[--no-limits] [--time T] [-o OUT.vtp] [--mesh-out MESH.vtp|.vtm]";
+  "[--no-limits] [--time T] [-o|--skeleton-out S.vtp] [--mesh-out MESH.vtp|.vtm]";
 
 int IKUsage(const std::string& error)
 {
@@ -106,8 +106,13 @@ int IK(int argc, char** argv)
       "--up",
       "--weight",
       "--time",
+      "--skeleton-out",
       "--mesh-out" },
     { "--no-limits" });
+  if (error.empty())
+  {
+    error = args.Alias("--skeleton-out", "-o"); // the skeleton, as `pose` spells it
+  }
   if (args.Help)
   {
     return PrintUsage(IKUsageText);
