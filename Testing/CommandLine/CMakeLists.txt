@@ -108,3 +108,13 @@ add_test(NAME Armature.CLI.Vocabulary
     $<TARGET_FILE:armature-arm-skinning> $<TARGET_FILE:armature-gltf-character>
     $<TARGET_FILE:armature-ik-reach> $<TARGET_FILE:armature-bvh-playback>
     $<TARGET_FILE:armature-bvh-retarget> $<TARGET_FILE:armature-gpu-skinning-bench>)
+# `armature retarget`: the CMU walk onto RiggedFigure and Fox with the automatic map (printed,
+# read back), as .glb compared with the same retargeting in-process and as .bvh; bad maps,
+# inputs and outputs.
+add_executable(TestArmatureRetargetCLI TestArmatureRetargetCLI.cxx)
+target_link_libraries(TestArmatureRetargetCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.Retarget
+  COMMAND TestArmatureRetargetCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-retarget")
+set_tests_properties(Armature.CLI.Retarget PROPERTIES FIXTURES_SETUP ArmatureRetargetFiles)

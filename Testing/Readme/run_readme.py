@@ -3,7 +3,8 @@
 """Runs every shell and Python example of README.md against a build, so the README cannot rot.
 
 Each ```sh / ```python block runs in order, in a scratch folder whose `build` is the build
-under test (the README's paths are relative to the source root, with the build in `build/`).
+under test and whose `Testing/Data` is the source's bundled data (the README's paths are
+relative to the source root, with the build in `build/`).
 A block takes a marker on the line before its fence:
   <!-- readme-test: setup -->        a set-up block: its install and build steps (joined by
                                      &&) are left out, the existing build stands for them,
@@ -88,6 +89,10 @@ def main():
 
 def run_blocks(text, args, scratch):
     os.symlink(os.path.abspath(args.build), os.path.join(scratch, "build"))
+    # The bundled data, read-only, at the path the README gives (relative to the source root).
+    data = os.path.join(os.path.dirname(os.path.abspath(args.readme)), "Testing", "Data")
+    os.makedirs(os.path.join(scratch, "Testing"))
+    os.symlink(data, os.path.join(scratch, "Testing", "Data"))
     env = dict(os.environ)
     ok, ran, skipped = True, 0, []
     for line, language, marker, argument, body in blocks(text):

@@ -45,3 +45,11 @@ set_tests_properties(Armature::Validator-Convert PROPERTIES
   FIXTURES_REQUIRED ArmatureConvertFiles
   ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
   LABELS "Armature::Validator")
+# Every glTF file the `armature retarget` test writes.
+add_test(NAME Armature::Validator-Retarget
+  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-retarget")
+set_tests_properties(Armature::Validator-Retarget PROPERTIES
+  FIXTURES_REQUIRED ArmatureRetargetFiles
+  ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
+  LABELS "Armature::Validator")

@@ -50,6 +50,8 @@ int IK(int argc, char** argv);
 
 /// `convert IN OUT`: one format into another (.gltf, .glb, .bvh, .vtp, .vtm; ArmatureConvert.cxx).
 int Convert(int argc, char** argv);
+/// `retarget MOTION CHARACTER -o OUT`: a take drives a character (ArmatureRetarget.cxx).
+int Retarget(int argc, char** argv);
 /// Prints "armature <command>: error: message" to stderr; returns 1 (bad input, runtime error).
 int Fail(const std::string& command, const std::string& message);
 

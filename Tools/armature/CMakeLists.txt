@@ -1,6 +1,6 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 # SPDX-License-Identifier: BSD-3-Clause
-# The `armature` command-line tool (info, skin, pose, ik, render, convert), installed to bin/. A product,
+# The `armature` command-line tool (info, skin, pose, ik, render, convert, retarget), installed to bin/. A product,
 # not an example: it uses the Armature libraries only, never the examples' headers.
 add_executable(armature
   armature.cxx
@@ -8,6 +8,7 @@ add_executable(armature
   ArmatureBVHCommands.cxx
   ArmatureCLIUtilities.cxx
   ArmatureConvert.cxx
+  ArmatureRetarget.cxx
   ArmatureGLTFInfo.cxx
   ArmaturePose.cxx
   ArmatureLayers.cxx

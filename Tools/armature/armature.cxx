@@ -58,6 +58,15 @@ void Usage(std::ostream& os)
        "      --tolerance is an absolute distance (default 1e-3); joint limit arrays are honoured\n"
        "      unless --no-limits. On a glTF character at time T (default: the clip's start), the\n"
        "      skinned mesh too (--mesh-out). Prints the distance and whether it was reached\n"
+       "  retarget MOTION.bvh|.gltf|.glb|.vtp CHARACTER.gltf|.glb|.vtp -o OUT.glb|.gltf|.bvh\n"
+       "           [--map FILE] [--print-map] [--clip K|NAME] [--fps N] [--root-scale K |\n"
+       "           --in-place]\n"
+       "      the motion drives the character: the joint map is found from the two skeletons\n"
+       "      (the same names, else hips, spine, chest, neck, head and limbs from the hierarchy\n"
+       "      and rest positions) or read from --map (SOURCE -> TARGET lines; --print-map writes\n"
+       "      one to edit); the root travels scaled by the ratio of hip heights (--root-scale K,\n"
+       "      --in-place: 0), the take turned to the character's facing; an animated glTF with\n"
+       "      the character's mesh, or a BVH take, sampled at the motion's frames or --fps\n"
        "  convert IN OUT [--clip K|NAME] [--fps N] [--scale S]\n"
        "  convert MESH.vtp|.vtu|.vtm SKELETON.vtp OUT [--clip K|NAME] [--fps N]\n"
        "      a glTF character (.gltf, .glb), a BVH take (.bvh), a skeleton .vtp with clips or\n"
@@ -100,6 +109,10 @@ int main(int argc, char** argv)
   if (command == "ik")
   {
     return armature::cli::IK(argc - 2, argv + 2);
+  }
+  if (command == "retarget")
+  {
+    return armature::cli::Retarget(argc - 2, argv + 2);
   }
   if (command == "convert")
   {
