@@ -6,6 +6,7 @@
 #include "ArmatureSkeletonIO.h"
 #include "DualQuaternionSkinningJob.h"
 #include "SkinningJob.h"
+#include "vtkSkinningFilter.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
@@ -174,6 +175,15 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::CheckMesh(vtkPolyData* mesh,
       std::to_string(sets.size()) + " sets (JOINTS_0 has " + std::to_string(sets[0].Components) +
       " components); the GPU skins at most 8, in at most two sets of at most 4 components: " +
       "limit them with vtkSkinWeightTools (MaximumInfluences) or skin with vtkSkinningFilter";
+  }
+
+  // A posed mesh (vtkSkinningFilter's output) skinned again would move twice.
+  if (mesh->GetFieldData()->GetAbstractArray(vtkSkinningFilter::GetSkinnedAtTimeArrayName()))
+  {
+    return std::string("the mesh is already posed (") +
+      vtkSkinningFilter::GetSkinnedAtTimeArrayName() +
+      " field array: vtkSkinningFilter's output); give the mapper the bind-pose mesh, or draw "
+      "the posed one with vtkPolyDataMapper";
   }
 
   // Morph targets (docs/DataContract.md) are applied on the CPU only.

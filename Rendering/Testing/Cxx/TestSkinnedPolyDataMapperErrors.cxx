@@ -19,6 +19,7 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
@@ -259,6 +260,21 @@ int TestSkinnedPolyDataMapperErrors(int, char*[])
       m->SetSkeletonConnection(skeleton->GetOutputPort());
     },
     "the GPU mapper does not apply morph targets");
+  check(
+    "a mesh that is already posed",
+    [&](vtkSkinnedPolyDataMapper* m)
+    {
+      m->SetInputData(copy(
+        [](vtkPolyData* p)
+        {
+          vtkNew<vtkDoubleArray> marker;
+          marker->SetName("SkinnedAtTime");
+          marker->InsertNextValue(0.5);
+          p->GetFieldData()->AddArray(marker);
+        }));
+      m->SetSkeletonConnection(skeleton->GetOutputPort());
+    },
+    "is already posed (SkinnedAtTime");
   check(
     "cyclic skeleton",
     [&](vtkSkinnedPolyDataMapper* m)
