@@ -151,7 +151,9 @@ private:
       }
     };
     turn(pd->GetPointData()->GetNormals(), normalMatrix);
-    turn(pd->GetPointData()->GetTangents(), linear);
+    turn(pd->GetPointData()->GetTangents() ? pd->GetPointData()->GetTangents()
+                                           : pd->GetPointData()->GetArray("Tangents"),
+      linear);
     return std::string();
   }
 
@@ -426,7 +428,9 @@ private:
         {
           return label + " TANGENT must be VEC4";
         }
-        out->SetTangents(ToArray(a.second, "Tangents"));
+        // VTK 9.1 takes only 3-component arrays as the active tangents: the VEC4 tangents
+        // (w the handedness) are the array named "Tangents" (the data contract's fallback).
+        out->AddArray(ToArray(a.second, "Tangents"));
       }
       else if (name == "TEXCOORD_0")
       {

@@ -18,6 +18,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -40,7 +41,7 @@ using armature::TrackPath;
 using armature::Vec3;
 namespace gltf = armature::gltf;
 
-const char* const PathNames[3] = { "translation", "rotation", "scale" };
+const char* const PathNames[4] = { "translation", "rotation", "scale", "weights" };
 const char* const ModeNames[3] = { "STEP", "LINEAR", "CUBICSPLINE" };
 
 std::vector<float> ColumnMajor(const Mat4& m)
@@ -525,6 +526,119 @@ public:
     return true;
   }
 
+  /// A block's morph targets (it has #T when it has the field array MorphWeights): each
+  /// target's POSITION, NORMAL and TANGENT deltas (MorphPosition_k, MorphNormal_k,
+  /// MorphTangent_k) as float VEC3 accessors (POSITION with min and max), a target with none
+  /// of them a zero POSITION (glTF wants an attribute); `weights` the default weights and
+  /// `names` the MorphTargetNames (empty when absent). False with Error set.
+  bool AddTargets(vtkPolyData* pd,
+    const std::string& label,
+    Json::Value& primitive,
+    std::vector<double>& weights,
+    std::vector<std::string>& names,
+    std::string& morphNode)
+  {
+    weights.clear();
+    names.clear();
+    morphNode.clear();
+    vtkFieldData* fd = pd->GetFieldData();
+    vtkDataArray* w = fd->GetArray("MorphWeights");
+    if (!w)
+    {
+      return true;
+    }
+    if (w->GetNumberOfComponents() != 1)
+    {
+      this->Error = label + " MorphWeights has " + std::to_string(w->GetNumberOfComponents()) +
+        " components (1 expected)";
+      return false;
+    }
+    const vtkIdType targets = w->GetNumberOfTuples();
+    for (vtkIdType k = 0; k < targets; ++k)
+    {
+      weights.push_back(w->GetComponent(k, 0));
+      if (!std::isfinite(weights.back()))
+      {
+        this->Error = label + " MorphWeights value " + std::to_string(k) + " is not finite";
+        return false;
+      }
+    }
+    if (auto* n = vtkStringArray::SafeDownCast(fd->GetAbstractArray("MorphTargetNames")))
+    {
+      if (n->GetNumberOfValues() != targets)
+      {
+        this->Error = label + " has " + std::to_string(n->GetNumberOfValues()) +
+          " MorphTargetNames for " + std::to_string(targets) + " morph targets";
+        return false;
+      }
+      for (vtkIdType k = 0; k < targets; ++k)
+      {
+        names.push_back(n->GetValue(k));
+      }
+    }
+    if (auto* node = vtkStringArray::SafeDownCast(fd->GetAbstractArray("MorphNode")))
+    {
+      if (node->GetNumberOfValues() > 0)
+      {
+        morphNode = node->GetValue(0);
+      }
+    }
+    if (targets == 0)
+    {
+      return true;
+    }
+    const vtkIdType np = pd->GetNumberOfPoints();
+    Json::Value& list = primitive["targets"];
+    list = Json::Value(Json::arrayValue);
+    std::vector<float> f;
+    for (vtkIdType k = 0; k < targets; ++k)
+    {
+      Json::Value target(Json::objectValue);
+      static const char* const Prefix[3] = { "MorphPosition_", "MorphNormal_", "MorphTangent_" };
+      static const char* const Attribute[3] = { "POSITION", "NORMAL", "TANGENT" };
+      for (int a = 0; a < 3; ++a)
+      {
+        const std::string name = Prefix[a] + std::to_string(k);
+        vtkDataArray* d = pd->GetPointData()->GetArray(name.c_str());
+        if (!d)
+        {
+          continue;
+        }
+        if (a > 0 && !primitive["attributes"].isMember(Attribute[a]))
+        {
+          // glTF morphs only the attributes the primitive has.
+          this->Warnings.push_back(label + " has " + name + " but no " +
+            (a == 1 ? "normals" : "tangents") + " written; " + name + " is left out");
+          continue;
+        }
+        if (d->GetNumberOfComponents() != 3 || d->GetNumberOfTuples() != np)
+        {
+          this->Error = label + " " + name + " has " + std::to_string(d->GetNumberOfTuples()) +
+            " tuples of " + std::to_string(d->GetNumberOfComponents()) + " components (" +
+            std::to_string(np) + " of 3 expected)";
+          return false;
+        }
+        if (!this->Floats(d, label, name, f))
+        {
+          return false;
+        }
+        target[Attribute[a]] = this->Doc.AddFloats(f, "VEC3", 3, gltf::TARGET_ARRAY_BUFFER, a == 0);
+      }
+      if (target.empty())
+      {
+        f.assign(static_cast<std::size_t>(3 * np), 0.0f);
+        target["POSITION"] = this->Doc.AddFloats(f, "VEC3", 3, gltf::TARGET_ARRAY_BUFFER, true);
+      }
+      list.append(target);
+    }
+    return true;
+  }
+
+  /// Morph nodes (the skeleton's MorphNodes) -> the written node carrying their mesh, and
+  /// that mesh's number of targets.
+  std::vector<std::string> MorphNodeNames;
+  std::map<std::string, std::pair<int, std::size_t>> MorphNodeOf;
+
   /// A clip as one animation; false with Error set.
   bool AddClip(const AnimationClip& clip, const armature::Skeleton& sk)
   {
@@ -539,9 +653,41 @@ public:
     for (std::size_t c = 0; c < clip.Channels.size(); ++c)
     {
       const AnimationChannel& ch = clip.Channels[c];
+      const bool morph = ch.Path == TrackPath::Weights;
+      const std::string morphName =
+        morph && ch.Joint >= 0 && static_cast<std::size_t>(ch.Joint) < this->MorphNodeNames.size()
+        ? this->MorphNodeNames[static_cast<std::size_t>(ch.Joint)]
+        : std::string();
       const std::string label = "clip '" + clip.Name + "' channel " + std::to_string(c) + " (" +
-        PathNames[static_cast<int>(ch.Path)] + " of joint '" + sk.Names[ch.Joint] + "')";
-      if (this->Matrix[ch.Joint])
+        PathNames[static_cast<int>(ch.Path)] + " of " +
+        (morph ? "morph node '" + morphName : "joint '" + sk.Names[ch.Joint]) + "')";
+      int targetNode = ch.Joint;
+      if (morph)
+      {
+        if (morphName.empty() && this->MorphNodeNames.size() <= static_cast<std::size_t>(ch.Joint))
+        {
+          this->Error = label + ": the skeleton's MorphNodes has no name " +
+            std::to_string(ch.Joint) + " (it has " + std::to_string(this->MorphNodeNames.size()) +
+            ")";
+          return false;
+        }
+        const auto found = this->MorphNodeOf.find(morphName);
+        if (found == this->MorphNodeOf.end())
+        {
+          this->Warnings.push_back(
+            label + ": no mesh block has this MorphNode; the channel is left out");
+          continue;
+        }
+        if (static_cast<std::size_t>(ch.Components) != found->second.second)
+        {
+          this->Error = label + " has " + std::to_string(ch.Components) +
+            " weights per key but the mesh of morph node '" + morphName + "' has " +
+            std::to_string(found->second.second) + " morph targets";
+          return false;
+        }
+        targetNode = found->second.first;
+      }
+      else if (this->Matrix[ch.Joint])
       {
         this->Error = label + ": the joint's RestLocal has shear, which glTF cannot animate";
         return false;
@@ -574,7 +720,7 @@ public:
         input = this->Doc.AddFloats(times, "SCALAR", 1, 0, true);
         inputs.emplace(ch.Times, input);
       }
-      const int nc = AnimationChannel::ComponentsOf(ch.Path);
+      const int nc = ch.ValueComponents();
       std::vector<float> values(ch.Values.begin(), ch.Values.end());
       if (ch.Path == TrackPath::Rotation)
       {
@@ -599,14 +745,24 @@ public:
       }
       Json::Value sampler;
       sampler["input"] = input;
-      sampler["output"] = this->Doc.AddFloats(values, nc == 4 ? "VEC4" : "VEC3", nc, 0, false);
+      // Weights: one scalar per target and key (CUBICSPLINE: the in-tangents, values and
+      // out-tangents of a key one after the other, the contract's layout and glTF's).
+      sampler["output"] = morph
+        ? this->Doc.AddFloats(values, "SCALAR", 1, 0, false)
+        : this->Doc.AddFloats(values, nc == 4 ? "VEC4" : "VEC3", nc, 0, false);
       sampler["interpolation"] = ModeNames[static_cast<int>(ch.Mode)];
-      animation["samplers"].append(sampler);
+      Json::Value& samplers = animation["samplers"];
+      samplers.append(sampler);
       Json::Value channel;
-      channel["sampler"] = static_cast<int>(c);
-      channel["target"]["node"] = ch.Joint;
+      channel["sampler"] = static_cast<int>(samplers.size()) - 1;
+      channel["target"]["node"] = targetNode;
       channel["target"]["path"] = PathNames[static_cast<int>(ch.Path)];
       animation["channels"].append(channel);
+    }
+    if (animation["channels"].empty())
+    {
+      this->Warnings.push_back("clip '" + clip.Name + "' has no channel left; left out");
+      return true;
     }
     this->Doc.Root["animations"].append(animation);
     return true;
@@ -928,8 +1084,20 @@ void vtkGLTFCharacterWriter::WriteData()
     }
     blocks.push_back(b);
   }
+  if (auto* names =
+        vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("MorphNodes")))
+  {
+    for (vtkIdType m = 0; m < names->GetNumberOfValues(); ++m)
+    {
+      w.MorphNodeNames.push_back(names->GetValue(m));
+    }
+  }
   std::string previous;
   bool previousSkinned = false;
+  // The current glTF mesh's morph targets: what its first block had, and that block's label.
+  std::vector<double> meshWeights;
+  std::vector<std::string> meshTargetNames;
+  std::string meshMorphNode, meshFirstLabel;
   for (std::size_t b = 0; b < blocks.size(); ++b)
   {
     if (blocks[b].Data->GetNumberOfPoints() == 0)
@@ -944,7 +1112,11 @@ void vtkGLTFCharacterWriter::WriteData()
       (blocks[b].Name.empty() ? std::string() : " ('" + blocks[b].Name + "')");
     Json::Value primitive;
     bool skinned = false;
-    if (!w.AddPrimitive(blocks[b].Data, label, sk.size(), primitive, skinned))
+    std::vector<double> weights;
+    std::vector<std::string> targetNames;
+    std::string morphNode;
+    if (!w.AddPrimitive(blocks[b].Data, label, sk.size(), primitive, skinned) ||
+      !w.AddTargets(blocks[b].Data, label, primitive, weights, targetNames, morphNode))
     {
       vtkErrorMacro("Cannot write " << path << ": " << w.Error);
       return;
@@ -952,15 +1124,49 @@ void vtkGLTFCharacterWriter::WriteData()
     Json::Value& meshes = w.Doc.Root["meshes"];
     if (primitiveIndex > 0 && meshName == previous && skinned == previousSkinned)
     {
+      // glTF: the primitives of a mesh share its weights, so they have the same targets.
+      if (weights.size() != meshWeights.size())
+      {
+        vtkErrorMacro("Cannot write "
+          << path << ": " << label << " has " << weights.size() << " morph targets but "
+          << meshFirstLabel << " of the same glTF mesh '" << meshName << "' has "
+          << meshWeights.size() << " (every primitive of a mesh needs the same number)");
+        return;
+      }
+      if (weights != meshWeights || morphNode != meshMorphNode)
+      {
+        vtkErrorMacro("Cannot write " << path << ": " << label
+                                      << " has other default MorphWeights or another MorphNode "
+                                         "than "
+                                      << meshFirstLabel << " of the same glTF mesh '" << meshName
+                                      << "' (a glTF mesh has one set of weights)");
+        return;
+      }
       meshes[meshes.size() - 1]["primitives"].append(primitive);
       continue;
     }
     Json::Value m;
     m["name"] = meshName;
     m["primitives"].append(primitive);
+    if (!weights.empty())
+    {
+      m["weights"] = JsonArray(weights.data(), static_cast<int>(weights.size()));
+      if (!targetNames.empty())
+      {
+        for (const std::string& name : targetNames)
+        {
+          m["extras"]["targetNames"].append(name);
+        }
+      }
+    }
     meshes.append(m);
     Json::Value node;
-    node["name"] = meshName;
+    // The node is named after the block's morph node, so that it reads back as the same one.
+    node["name"] = morphNode.empty() ? meshName : morphNode;
+    meshWeights = weights;
+    meshTargetNames = targetNames;
+    meshMorphNode = morphNode;
+    meshFirstLabel = label;
     node["mesh"] = static_cast<int>(meshes.size()) - 1;
     if (skinned)
     {
@@ -969,6 +1175,10 @@ void vtkGLTFCharacterWriter::WriteData()
     Json::Value& nodes = w.Doc.Root["nodes"];
     nodes.append(node);
     sceneNodes.append(static_cast<int>(nodes.size()) - 1);
+    if (!morphNode.empty() && !weights.empty())
+    {
+      w.MorphNodeOf[morphNode] = { static_cast<int>(nodes.size()) - 1, weights.size() };
+    }
     previous = meshName;
     previousSkinned = skinned;
   }

@@ -26,6 +26,7 @@
 
 #include "../../../Testing/Common/ArmatureTestReference.h"
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
+#include "GLTFTestWriter.h"
 
 #include "vtkCellArray.h"
 #include "vtkCompositeDataIterator.h"
@@ -37,6 +38,7 @@
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkTestUtilities.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -796,6 +798,381 @@ int CheckInterpolations(const std::string& dir)
   return EXIT_SUCCESS;
 }
 
+/// A skinned mesh with morph targets, written by hand (GLTFTestWriter): joints root -> tip,
+/// node "face" with mesh "face" of two triangle primitives and 4 targets each (POSITION on
+/// all, NORMAL on the even ones, TANGENT on target 1), mesh weights and extras.targetNames,
+/// and three animations that turn the tip (LINEAR) and animate the face's weights with STEP,
+/// LINEAR and CUBICSPLINE. Returns false when the file cannot be written.
+bool WriteMorphSource(const std::string& path)
+{
+  constexpr int targets = 4, vertices = 6;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1, 1);
+  std::uniform_real_distribution<float> a(0, 1);
+  GLTFTestWriter w;
+  std::string primitives;
+  for (int p = 0; p < 2; ++p)
+  {
+    std::vector<float> points, normals, tangents, weights;
+    std::vector<std::uint16_t> joints;
+    for (int v = 0; v < vertices; ++v)
+    {
+      const float n[3] = { u(rng), u(rng), 1.5f };
+      const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (int c = 0; c < 3; ++c)
+      {
+        points.push_back(u(rng) + (c == 1 ? 1.f : 0.f));
+        normals.push_back(n[c] / len);
+      }
+      const float tx = 0.3f * u(rng), ty = 0.3f * u(rng);
+      const float tl = std::sqrt(1 + tx * tx + ty * ty);
+      tangents.insert(tangents.end(), { 1 / tl, tx / tl, ty / tl, v % 2 ? 1.f : -1.f });
+      const float t = a(rng);
+      joints.insert(joints.end(), { 0, 1, 0, 0 });
+      weights.insert(weights.end(), { 1 - t, t, 0, 0 });
+    }
+    std::string list;
+    for (int k = 0; k < targets; ++k)
+    {
+      std::vector<float> dp, dn, dt;
+      for (int i = 0; i < 3 * vertices; ++i)
+      {
+        dp.push_back(0.3f * u(rng));
+        dn.push_back(0.2f * u(rng));
+        dt.push_back(0.2f * u(rng));
+      }
+      std::string t =
+        "{\"POSITION\": " + std::to_string(w.Add(dp, GLTF_FLOAT, "VEC3", false, true));
+      if (k % 2 == 0)
+      {
+        t += ", \"NORMAL\": " + std::to_string(w.Add(dn, GLTF_FLOAT, "VEC3"));
+      }
+      if (k == 1)
+      {
+        t += ", \"TANGENT\": " + std::to_string(w.Add(dt, GLTF_FLOAT, "VEC3"));
+      }
+      list += (k ? ", " : "") + t + "}";
+    }
+    const std::vector<std::uint16_t> indices = { 0, 1, 2, 2, 3, 4, 4, 5, 0 };
+    primitives += std::string(p ? ", " : "") + "{\"attributes\": {\"POSITION\": " +
+      std::to_string(w.Add(points, GLTF_FLOAT, "VEC3", false, true)) +
+      ", \"NORMAL\": " + std::to_string(w.Add(normals, GLTF_FLOAT, "VEC3")) +
+      ", \"TANGENT\": " + std::to_string(w.Add(tangents, GLTF_FLOAT, "VEC4")) +
+      ", \"JOINTS_0\": " + std::to_string(w.Add(joints, GLTF_UNSIGNED_SHORT, "VEC4")) +
+      ", \"WEIGHTS_0\": " + std::to_string(w.Add(weights, GLTF_FLOAT, "VEC4")) +
+      "}, \"indices\": " + std::to_string(w.Add(indices, GLTF_UNSIGNED_SHORT, "SCALAR")) +
+      ", \"mode\": 4, \"targets\": [" + list + "]}";
+  }
+  w.Meshes = "{\"name\": \"face\", \"primitives\": [" + primitives +
+    "], \"weights\": [0.25, 0, -0.5, 0.75], \"extras\": {\"targetNames\": [\"smile\", "
+    "\"blink\", \"frown\", \"jaw\"]}}";
+  const std::vector<float> ibm = { 1,
+    0,
+    0,
+    0,
+    0,
+    1,
+    0,
+    0,
+    0,
+    0,
+    1,
+    0,
+    0,
+    0,
+    0,
+    1, //
+    1,
+    0,
+    0,
+    0,
+    0,
+    1,
+    0,
+    0,
+    0,
+    0,
+    1,
+    0,
+    0,
+    -1,
+    0,
+    1 };
+  w.Skins = "{\"joints\": [0, 1], \"inverseBindMatrices\": " +
+    std::to_string(w.Add(ibm, GLTF_FLOAT, "MAT4")) + "}";
+  w.Nodes = "{\"name\": \"root\", \"children\": [1]},\n"
+            "{\"name\": \"tip\", \"translation\": [0, 1, 0]},\n"
+            "{\"name\": \"face\", \"mesh\": 0, \"skin\": 0}";
+  w.SceneNodes = "0, 2";
+  const std::vector<float> times = { 0, 1, 2 };
+  const float s1 = std::sin(0.35f), c1 = std::cos(0.35f), s2 = std::sin(0.8f), c2 = std::cos(0.8f);
+  const std::vector<float> rotations = { 0, 0, 0, 1, 0, 0, s1, c1, 0, 0, s2, c2 };
+  const int rin = w.Add(times, GLTF_FLOAT, "SCALAR", false, true);
+  const int rout = w.Add(rotations, GLTF_FLOAT, "VEC4");
+  const std::vector<float> weightTimes = { 0.25f, 1.0f, 1.5f, 2.0f };
+  const int win = w.Add(weightTimes, GLTF_FLOAT, "SCALAR", false, true);
+  std::string animations;
+  for (const char* mode : { "STEP", "LINEAR", "CUBICSPLINE" })
+  {
+    const std::size_t perKey = std::string(mode) == "CUBICSPLINE" ? 3 : 1;
+    std::vector<float> keys;
+    for (std::size_t i = 0; i < perKey * weightTimes.size() * targets; ++i)
+    {
+      keys.push_back(1.5f * u(rng));
+    }
+    const int wout = w.Add(keys, GLTF_FLOAT, "SCALAR");
+    animations += std::string(animations.empty() ? "" : ",\n") + "{\"name\": \"" + mode +
+      "\", \"samplers\": [{\"input\": " + std::to_string(win) +
+      ", \"output\": " + std::to_string(wout) + ", \"interpolation\": \"" + mode +
+      "\"}, {\"input\": " + std::to_string(rin) + ", \"output\": " + std::to_string(rout) +
+      ", \"interpolation\": \"LINEAR\"}], \"channels\": [{\"sampler\": 0, \"target\": "
+      "{\"node\": 2, \"path\": \"weights\"}}, {\"sampler\": 1, \"target\": {\"node\": 1, "
+      "\"path\": \"rotation\"}}]}";
+  }
+  w.Animations = animations;
+  return w.Write(path);
+}
+
+/// A skinned, morphed character read by our reader, written by the writer and read back:
+/// every morph array, the default weights, the target names and morph node, the weights
+/// channels (keys, values) and the weights and skinned+morphed points at keys and between
+/// them are those of the source; VTK's vtkGLTFReader morphs and skins the written file as
+/// we do the source (LINEAR weights, off the keys); different target counts in one mesh and
+/// a weights channel of the wrong count are errors that write nothing.
+int CheckMorphTargets(const std::string& dir)
+{
+  // The hand-written source lies beside the validated folder (only the writer's files are in it).
+  const std::string source = dir + "-morph-source.gltf";
+  ARMATURE_CHECK(WriteMorphSource(source));
+  vtkNew<ErrorObserver> errors;
+  vtkNew<vtkGLTFCharacterReader> reader;
+  errors->Observe(reader);
+  reader->SetFileName(source.c_str());
+  reader->Update();
+  ARMATURE_CHECK(errors->Errors.empty());
+  ARMATURE_CHECK(reader->GetNumberOfClips() == 3);
+  const std::string out = dir + "/morph.glb";
+  {
+    vtkNew<vtkGLTFCharacterWriter> writer;
+    errors->Observe(writer);
+    writer->SetInputConnection(0, reader->GetOutputPort(1));
+    writer->SetMeshConnection(reader->GetOutputPort(0));
+    writer->SetFileName(out.c_str());
+    ARMATURE_CHECK(writer->Write() == 1);
+    ARMATURE_CHECK(errors->Errors.empty() && errors->Warnings.empty());
+  }
+  vtkNew<vtkGLTFCharacterReader> back;
+  errors->Observe(back);
+  back->SetFileName(out.c_str());
+  back->Update();
+  ARMATURE_CHECK(errors->Errors.empty());
+  ARMATURE_CHECK(back->GetNumberOfClips() == 3);
+
+  // Every morph array, the default weights, the names and the morph node.
+  const auto m0 = Leaves(reader->GetOutputDataObject(0));
+  const auto m1 = Leaves(back->GetOutputDataObject(0));
+  ARMATURE_CHECK(m0.size() == 2 && m1.size() == 2);
+  int arrays = 0;
+  for (std::size_t b = 0; b < 2; ++b)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      for (const char* prefix : { "MorphPosition_", "MorphNormal_", "MorphTangent_" })
+      {
+        const std::string name = prefix + std::to_string(k);
+        vtkDataArray* a = Array(m0[b], name.c_str());
+        ARMATURE_CHECK(!a == !Array(m1[b], name.c_str()));
+        if (a)
+        {
+          ARMATURE_CHECK(SameArray(a, Array(m1[b], name.c_str()), 0, name.c_str()));
+          ++arrays;
+        }
+      }
+    }
+    vtkFieldData* f0 = m0[b]->GetFieldData();
+    vtkFieldData* f1 = m1[b]->GetFieldData();
+    ARMATURE_CHECK(
+      SameArray(f0->GetArray("MorphWeights"), f1->GetArray("MorphWeights"), 0, "MorphWeights"));
+    ARMATURE_CHECK(f1->GetArray("MorphWeights")->GetComponent(2, 0) == -0.5);
+    for (const char* name : { "MorphTargetNames", "MorphNode" })
+    {
+      auto* s0 = vtkStringArray::SafeDownCast(f0->GetAbstractArray(name));
+      auto* s1 = vtkStringArray::SafeDownCast(f1->GetAbstractArray(name));
+      ARMATURE_CHECK(s0 && s1 && s0->GetNumberOfValues() == s1->GetNumberOfValues());
+      for (vtkIdType i = 0; i < s0->GetNumberOfValues(); ++i)
+      {
+        ARMATURE_CHECK(s0->GetValue(i) == s1->GetValue(i));
+      }
+    }
+  }
+  ARMATURE_CHECK(arrays == 2 * (4 + 2 + 1));
+  for (std::size_t b = 0; b < 2; ++b)
+  {
+    // The VEC4 tangents (the base of the TANGENT targets) are read and written too.
+    vtkDataArray* t = Array(m0[b], "Tangents");
+    ARMATURE_CHECK(t && t->GetNumberOfComponents() == 4);
+    ARMATURE_CHECK(SameArray(t, Array(m1[b], "Tangents"), 1e-7, "Tangents"));
+    ARMATURE_CHECK(SameArray(Array(m0[b], "Normals"), Array(m1[b], "Normals"), 1e-7, "Normals"));
+  }
+
+  // The clips' channels, keys and values (weights in glTF's CUBICSPLINE layout too).
+  vtkFieldData* k0 = reader->GetSkeletonOutput()->GetFieldData();
+  vtkFieldData* k1 = back->GetSkeletonOutput()->GetFieldData();
+  for (const char* name : { "ClipChannels",
+         "ClipChannelKeyOffsets",
+         "ClipKeyTimes",
+         "ClipKeyValues",
+         "MorphNodeTargets" })
+  {
+    ARMATURE_CHECK(SameArray(k0->GetArray(name), k1->GetArray(name), 0, name));
+  }
+  auto* nodes = vtkStringArray::SafeDownCast(k1->GetAbstractArray("MorphNodes"));
+  ARMATURE_CHECK(nodes && nodes->GetNumberOfValues() == 1 && nodes->GetValue(0) == "face");
+
+  // The weights and the skinned, morphed points at keys and between them, every clip.
+  vtkNew<vtkSkinningFilter> skin0, skin1;
+  skin0->SetInputConnection(0, reader->GetOutputPort(0));
+  skin0->SetSkeletonConnection(reader->GetOutputPort(1));
+  skin1->SetInputConnection(0, back->GetOutputPort(0));
+  skin1->SetSkeletonConnection(back->GetOutputPort(1));
+  double worst = 0;
+  for (int clip = 0; clip < 3; ++clip)
+  {
+    reader->SetActiveClip(clip);
+    back->SetActiveClip(clip);
+    for (const double t : { 0.0, 0.25, 0.4, 0.77, 1.0, 1.3, 1.5, 1.62, 1.99, 2.0 })
+    {
+      ARMATURE_CHECK(skin0->UpdateTimeStep(t) && skin1->UpdateTimeStep(t));
+      ARMATURE_CHECK(errors->Errors.empty());
+      vtkDataArray* w0 = reader->GetSkeletonOutput()->GetFieldData()->GetArray("MorphWeights_face");
+      vtkDataArray* w1 = back->GetSkeletonOutput()->GetFieldData()->GetArray("MorphWeights_face");
+      ARMATURE_CHECK(SameArray(w0, w1, 1e-6, "MorphWeights_face"));
+      const auto p0 = Leaves(skin0->GetOutputDataObject(0));
+      const auto p1 = Leaves(skin1->GetOutputDataObject(0));
+      const double diagonal = Diagonal(p0);
+      const double d = MaxDistance(p0, p1);
+      if (d < 0 || !(d <= 1e-6 * diagonal))
+      {
+        std::cerr << "clip " << clip << " t = " << t << ": morphed points " << d << " apart\n";
+        return EXIT_FAILURE;
+      }
+      worst = std::max(worst, d / diagonal);
+    }
+  }
+  std::cout << out << ": skinned + morphed points within " << worst << " of the diagonal\n";
+
+  // vtkGLTFReader (a fresh one per time: VTK 9.1 morphs its morphed points again on a second
+  // update) on the written file against our skinning of the source, LINEAR weights.
+  reader->SetActiveClip(1);
+  for (const double t : { 0.37, 1.21, 1.83 })
+  {
+    vtkNew<vtkGLTFReader> vtkReader;
+    vtkReader->SetFileName(out.c_str());
+    vtkReader->ApplyDeformationsToGeometryOn();
+    vtkReader->UpdateInformation();
+    vtkReader->EnableAnimation(1);
+    ARMATURE_CHECK(vtkReader->UpdateTimeStep(t) && skin0->UpdateTimeStep(t));
+    const auto p0 = Leaves(skin0->GetOutputDataObject(0));
+    const double diagonal = Diagonal(p0);
+    const double d = MaxDistance(p0, Leaves(vtkReader->GetOutput()));
+    std::cout << "vtkGLTFReader at t = " << t << ": " << d << " (diagonal " << diagonal << ")\n";
+    ARMATURE_CHECK(d >= 0 && d <= 1e-5 * diagonal);
+  }
+
+  // Tangent deltas without tangents: glTF morphs only the attributes a primitive has, so
+  // they are left out (a warning) and the file stays valid.
+  {
+    vtkNew<vtkMultiBlockDataSet> mesh;
+    mesh->DeepCopy(reader->GetOutputDataObject(0));
+    for (vtkPolyData* pd : Leaves(mesh))
+    {
+      pd->GetPointData()->RemoveArray("Tangents");
+    }
+    const std::string noTangents = dir + "/morph-no-tangents.gltf";
+    vtkNew<vtkGLTFCharacterWriter> writer;
+    errors->Observe(writer);
+    writer->SetInputConnection(0, reader->GetOutputPort(1));
+    writer->SetMeshData(mesh);
+    writer->SetFileName(noTangents.c_str());
+    errors->Clear();
+    ARMATURE_CHECK(writer->Write() == 1 && errors->Errors.empty());
+    ARMATURE_CHECK(errors->Warnings.find("MorphTangent_1 is left out") != std::string::npos);
+    vtkNew<vtkGLTFCharacterReader> again;
+    again->SetFileName(noTangents.c_str());
+    again->Update();
+    const auto m2 = Leaves(again->GetOutputDataObject(0));
+    ARMATURE_CHECK(m2.size() == 2 && !Array(m2[0], "MorphTangent_1") &&
+      SameArray(Array(m0[0], "MorphNormal_2"), Array(m2[0], "MorphNormal_2"), 0, "normals"));
+  }
+
+  // Bad input: nothing is written.
+  const std::string bad = dir + "/morph-bad.gltf";
+  const auto writeBad = [&](vtkDataObject* mesh, vtkPolyData* skeleton)
+  {
+    vtkNew<vtkGLTFCharacterWriter> writer;
+    errors->Observe(writer);
+    writer->SetInputData(skeleton);
+    writer->SetMeshData(mesh);
+    writer->SetFileName(bad.c_str());
+    errors->Clear();
+    return writer->Write();
+  };
+  vtkNew<vtkPolyData> skeleton;
+  skeleton->DeepCopy(reader->GetSkeletonOutput());
+  {
+    // Primitive 1 of "face" loses a target.
+    vtkNew<vtkMultiBlockDataSet> mesh;
+    mesh->DeepCopy(reader->GetOutputDataObject(0));
+    auto fewer = Leaves(mesh)[1];
+    vtkNew<vtkDoubleArray> three;
+    three->SetName("MorphWeights");
+    three->InsertNextValue(0.25);
+    three->InsertNextValue(0);
+    three->InsertNextValue(-0.5);
+    fewer->GetFieldData()->AddArray(three);
+    fewer->GetFieldData()->RemoveArray("MorphTargetNames");
+    writeBad(mesh, skeleton);
+    ARMATURE_CHECK(errors->HasError("has 3 morph targets but mesh block 0"));
+    ARMATURE_CHECK(errors->HasError("every primitive of a mesh needs the same number"));
+  }
+  {
+    // The skeleton says the face has 5 targets: its weights channels have 5 values a key.
+    vtkNew<vtkPolyData> five;
+    five->DeepCopy(skeleton);
+    vtkFieldData* fd = five->GetFieldData();
+    fd->GetArray("MorphNodeTargets")->SetComponent(0, 0, 5);
+    vtkDataArray* channels = fd->GetArray("ClipChannels");
+    vtkDataArray* offsets = fd->GetArray("ClipChannelKeyOffsets");
+    vtkNew<vtkDoubleArray> values;
+    values->SetName("ClipKeyValues");
+    vtkDataArray* old = fd->GetArray("ClipKeyValues");
+    vtkIdType at = 0;
+    for (vtkIdType c = 0; c < channels->GetNumberOfTuples(); ++c)
+    {
+      const vtkIdType keys =
+        static_cast<vtkIdType>(offsets->GetComponent(c + 1, 0) - offsets->GetComponent(c, 0));
+      const int path = static_cast<int>(channels->GetComponent(c, 2));
+      const vtkIdType per = channels->GetComponent(c, 3) == 2 ? 3 : 1;
+      const vtkIdType n = per * keys * (path == 3 ? 4 : path == 1 ? 4 : 3);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        values->InsertNextValue(old->GetComponent(at + i, 0));
+        if (path == 3 && i % 4 == 3)
+        {
+          values->InsertNextValue(0.5);
+        }
+      }
+      at += n;
+    }
+    fd->AddArray(values);
+    writeBad(reader->GetOutputDataObject(0), five);
+    ARMATURE_CHECK(
+      errors->HasError("has 5 weights per key but the mesh of morph node 'face' has 4"));
+  }
+  ARMATURE_CHECK(!vtksys::SystemTools::FileExists(bad));
+  return EXIT_SUCCESS;
+}
+
 } // namespace
 
 int TestGLTFCharacterWriter(int argc, char* argv[])
@@ -816,5 +1193,6 @@ int TestGLTFCharacterWriter(int argc, char* argv[])
   ARMATURE_CHECK(CheckSloppyWeightsAndForest(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckInterpolations(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckBadInput(dir) == EXIT_SUCCESS);
+  ARMATURE_CHECK(CheckMorphTargets(dir) == EXIT_SUCCESS);
   return EXIT_SUCCESS;
 }
