@@ -12,6 +12,7 @@
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -770,21 +771,34 @@ public:
 };
 
 /// Samples `source`'s output `port` at `times` into one LINEAR clip of every joint property
-/// that moves (away from its rest value).
+/// that moves (away from its rest value), and of the weights of each of `morphNodes` whose
+/// MorphWeights_<node> the posed skeleton has at every time.
 std::string BakeClip(vtkAlgorithm* source,
   int port,
   const char* name,
   const std::vector<double>& times,
   const armature::Skeleton& sk,
+  const std::vector<std::string>& morphNodes,
   std::vector<AnimationClip>& clips)
 {
   const std::size_t n = sk.size();
   // Per joint and time: T, R, S of PoseLocal.
   std::vector<std::vector<Vec3>> t(n), s(n);
   std::vector<std::vector<Quat>> r(n);
-  for (const double time : times)
+  // Per morph node (the skeleton's MorphNodes): its MorphWeights_<node> at each time, while
+  // the posed skeleton has that array at every time with the same number of weights.
+  std::vector<std::vector<double>> morph(morphNodes.size());
+  std::vector<bool> morphKept(morphNodes.size(), true);
+  for (std::size_t step = 0; step < times.size(); ++step)
   {
-    if (!source->UpdateTimeStep(time))
+    const double time = times[step];
+    // The time goes on the skeleton's own port: vtkAlgorithm::UpdateTimeStep asks port 0,
+    // and a source with several outputs (vtkGLTFCharacterReader: mesh, skeleton) may keep the
+    // skeleton at the time its port was last asked for.
+    source->UpdateInformation();
+    source->GetOutputInformation(port)->Set(
+      vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), time);
+    if (!source->GetExecutive()->Update(port))
     {
       return "the input failed to update at t = " + std::to_string(time);
     }
@@ -798,6 +812,20 @@ std::string BakeClip(vtkAlgorithm* source,
     if (!e.empty())
     {
       return "baking at t = " + std::to_string(time) + ": " + e;
+    }
+    for (std::size_t m = 0; m < morphNodes.size(); ++m)
+    {
+      vtkDataArray* w = pose->GetFieldData()->GetArray(("MorphWeights_" + morphNodes[m]).c_str());
+      const std::size_t count = w ? static_cast<std::size_t>(w->GetNumberOfTuples()) : 0;
+      if (!w || count == 0 || morph[m].size() != step * count)
+      {
+        morphKept[m] = false;
+        continue;
+      }
+      for (std::size_t k = 0; k < count; ++k)
+      {
+        morph[m].push_back(w->GetComponent(static_cast<vtkIdType>(k), 0));
+      }
     }
     for (std::size_t j = 0; j < n; ++j)
     {
@@ -868,6 +896,20 @@ std::string BakeClip(vtkAlgorithm* source,
     if (moves)
     {
       add(TrackPath::Scale, v);
+    }
+  }
+  for (std::size_t m = 0; m < morphNodes.size(); ++m)
+  {
+    if (morphKept[m] && !morph[m].empty())
+    {
+      AnimationChannel ch;
+      ch.Joint = static_cast<int>(m);
+      ch.Path = TrackPath::Weights;
+      ch.Components = static_cast<int>(morph[m].size() / times.size());
+      ch.Mode = Interpolation::Linear;
+      ch.Times = times;
+      ch.Values = morph[m];
+      clip.Channels.push_back(std::move(ch));
     }
   }
   if (clip.Channels.empty())
@@ -995,6 +1037,16 @@ void vtkGLTFCharacterWriter::WriteData()
     return;
   }
 
+  std::vector<std::string> morphNodes;
+  if (auto* names =
+        vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("MorphNodes")))
+  {
+    for (vtkIdType m = 0; m < names->GetNumberOfValues(); ++m)
+    {
+      morphNodes.push_back(names->GetValue(m));
+    }
+  }
+
   // A pose computed upstream is baked by sampling the input over time.
   vtkInformation* inInfo = this->GetInputInformation(0, 0);
   const bool hasSteps = inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
@@ -1034,7 +1086,7 @@ void vtkGLTFCharacterWriter::WriteData()
     }
     int port = 0;
     vtkAlgorithm* source = this->GetInputAlgorithm(0, 0, port);
-    e = BakeClip(source, port, this->BakedClipName, times, sk, clips);
+    e = BakeClip(source, port, this->BakedClipName, times, sk, morphNodes, clips);
     if (!e.empty())
     {
       vtkErrorMacro("Cannot write " << path << ": " << e);
@@ -1084,14 +1136,7 @@ void vtkGLTFCharacterWriter::WriteData()
     }
     blocks.push_back(b);
   }
-  if (auto* names =
-        vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("MorphNodes")))
-  {
-    for (vtkIdType m = 0; m < names->GetNumberOfValues(); ++m)
-    {
-      w.MorphNodeNames.push_back(names->GetValue(m));
-    }
-  }
+  w.MorphNodeNames = morphNodes;
   std::string previous;
   bool previousSkinned = false;
   // The current glTF mesh's morph targets: what its first block had, and that block's label.

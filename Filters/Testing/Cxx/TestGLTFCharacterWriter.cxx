@@ -1079,6 +1079,42 @@ int CheckMorphTargets(const std::string& dir)
     ARMATURE_CHECK(d >= 0 && d <= 1e-5 * diagonal);
   }
 
+  // A baked pose keeps the posed skeleton's MorphWeights_face as a LINEAR weights channel:
+  // sampled at the keys of the LINEAR clip, it plays as the clip at keys and between them.
+  {
+    const std::string baked = dir + "/morph-baked.glb";
+    vtkNew<vtkGLTFCharacterWriter> writer;
+    errors->Observe(writer);
+    writer->SetInputConnection(0, reader->GetOutputPort(1));
+    writer->SetMeshConnection(reader->GetOutputPort(0));
+    writer->SetFileName(baked.c_str());
+    writer->SetBake(vtkGLTFCharacterWriter::BAKE_ALWAYS);
+    errors->Clear();
+    ARMATURE_CHECK(writer->Write() == 1 && errors->Errors.empty());
+    vtkNew<vtkGLTFCharacterReader> again;
+    errors->Observe(again);
+    again->SetFileName(baked.c_str());
+    again->UpdateInformation();
+    ARMATURE_CHECK(
+      again->GetNumberOfClips() == 1 && again->GetClipNumberOfMorphWeightChannels(0) == 1);
+    vtkNew<vtkSkinningFilter> skin2;
+    skin2->SetInputConnection(0, again->GetOutputPort(0));
+    skin2->SetSkeletonConnection(again->GetOutputPort(1));
+    for (const double t : { 0.0, 0.1, 0.25, 0.6, 1.0, 1.3, 1.5, 1.8, 2.0 })
+    {
+      ARMATURE_CHECK(skin0->UpdateTimeStep(t) && skin2->UpdateTimeStep(t));
+      ARMATURE_CHECK(errors->Errors.empty());
+      ARMATURE_CHECK(
+        SameArray(reader->GetSkeletonOutput()->GetFieldData()->GetArray("MorphWeights_face"),
+          again->GetSkeletonOutput()->GetFieldData()->GetArray("MorphWeights_face"),
+          1e-6,
+          "baked MorphWeights_face"));
+      const auto p0 = Leaves(skin0->GetOutputDataObject(0));
+      const double d = MaxDistance(p0, Leaves(skin2->GetOutputDataObject(0)));
+      ARMATURE_CHECK(d >= 0 && d <= 1e-6 * Diagonal(p0));
+    }
+  }
+
   // Tangent deltas without tangents: glTF morphs only the attributes a primitive has, so
   // they are left out (a warning) and the file stays valid.
   {
