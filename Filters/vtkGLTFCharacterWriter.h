@@ -24,16 +24,30 @@
  * ceil(k / 4) sets of 4 (unsigned byte or short joints, float weights), each vertex's
  * weights summing to 1 as glTF requires.
  *
+ * Morph targets: a block with the field array MorphWeights (#T default weights) gets #T
+ * targets, target k holding the POSITION, NORMAL and TANGENT deltas of its point arrays
+ * MorphPosition_k, MorphNormal_k, MorphTangent_k (float VEC3; POSITION with min and max; a
+ * target with none of them a zero POSITION; normal or tangent deltas of a block written
+ * without normals or tangents are left out with a warning, as glTF morphs only attributes the
+ * primitive has). The mesh gets the block's MorphWeights as its "weights" and its
+ * MorphTargetNames as extras.targetNames (Blender's convention), and its node is named after
+ * the block's MorphNode, so the file reads back with the same morph node. Every block of one
+ * glTF mesh must have the same number of targets, default weights and MorphNode.
+ *
  * Animation: every clip of the skeleton's field data (or the one ClipIndex or ClipName
  * selects) becomes one glTF animation of the same name, each channel keeping its interpolation
- * (STEP, LINEAR, CUBICSPLINE) and keys. A skeleton without clips whose input publishes TIME_STEPS
- * (a pose computed upstream: IK, blending, retargeting) is baked into one clip named BakedClipName:
- * the input is updated at each of its time steps, or every 1 / SampleRate seconds over its
- * TIME_RANGE when SampleRate is positive, and each joint's PoseLocal becomes LINEAR translation,
- * rotation and scale keys (a channel whose value never changes is left out). Bake selects:
- * BAKE_AUTO (the default, as just described), BAKE_ALWAYS (bake even when the skeleton carries
- * clips: an IK filter passes its input's clips through although its pose differs), BAKE_NEVER (the
- * clips, or the rest pose only).
+ * (STEP, LINEAR, CUBICSPLINE) and keys. A weights channel (path 3, over the skeleton's
+ * MorphNodes) becomes a "weights" channel on the mesh node of the blocks whose MorphNode it
+ * names, one scalar per target and key (CUBICSPLINE: in-tangents, values, out-tangents of a
+ * key, glTF's layout); it is left out with a warning when no block has that MorphNode. A skeleton
+ * without clips whose input publishes TIME_STEPS (a pose computed upstream: IK, blending,
+ * retargeting) is baked into one clip named BakedClipName: the input is updated at each of its time
+ * steps, or every 1 / SampleRate seconds over its TIME_RANGE when SampleRate is positive, and each
+ * joint's PoseLocal becomes LINEAR translation, rotation and scale keys (a channel whose value
+ * never changes is left out), and the posed skeleton's MorphWeights_<node> arrays (present at every
+ * time) LINEAR weights keys. Bake selects: BAKE_AUTO (the default, as just described), BAKE_ALWAYS
+ * (bake even when the skeleton carries clips: an IK filter passes its input's clips through
+ * although its pose differs), BAKE_NEVER (the clips, or the rest pose only).
  *
  * Format: FileType AUTO (the default) writes .glb when the file name ends in ".glb" (any
  * case), else .gltf; GLTF and GLB force one. A .gltf embeds its buffer as a base64 data URI
@@ -46,7 +60,10 @@
  * transforms), a non-finite PoseLocal while baking, an invalid clip, key times below 0 (glTF
  * forbids them) or too close to stay increasing in float, a mesh block that is not polydata,
  * has cells other than polygons, or influences that are negative, non-finite, out of the
- * skeleton's range or all zero for a vertex (glTF has no unskinned vertex in a skinned mesh).
+ * skeleton's range or all zero for a vertex (glTF has no unskinned vertex in a skinned mesh),
+ * blocks of one glTF mesh with different numbers of morph targets (or other default weights or
+ * MorphNode), morph arrays of the wrong shape or non-finite, MorphTargetNames of another count,
+ * a weights channel whose number of weights per key is not its mesh's number of targets.
  */
 #ifndef vtkGLTFCharacterWriter_h
 #define vtkGLTFCharacterWriter_h
