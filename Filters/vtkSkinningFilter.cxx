@@ -545,7 +545,11 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self,
   if (outTangents)
   {
     outPD->AddArray(outTangents);
-    outPD->SetActiveTangents(outTangents->GetName());
+    if (outTangents->GetNumberOfComponents() == 3)
+    {
+      // VTK 9.1 takes only 3-component active tangents (glTF's VEC4 ones stay by name).
+      outPD->SetActiveTangents(outTangents->GetName());
+    }
   }
   self->NumberOfZeroWeightVertices += static_cast<vtkIdType>(cache.ZeroWeightVertices);
   return true;
