@@ -14,7 +14,13 @@
 //   byte colours kept;
 // - STEP, LINEAR and CUBICSPLINE channels keep their interpolation and pose as the source does
 //   through vtkSkeletonReader, at keys and between them;
-// - a forest, a missing folder, duplicate names and non-finite poses.
+// - a forest, a missing folder, duplicate names and non-finite poses;
+// - morph targets (CheckMorphTargets): a skinned, morphed file written by hand, read, written
+//   and read back keeps every morph array, the default weights, target names, morph node and
+//   STEP / LINEAR / CUBICSPLINE weights channels, and morphs and skins the same at keys and
+//   between them; vtkGLTFReader morphs the written file like the source; a baked pose keeps
+//   the weights; different target counts or weights in one mesh and a weights channel of the
+//   wrong count are errors that write nothing.
 // Every file it writes lands in <temp>/gltf-writer, which the ctest
 // Armature::Validator-GLTFCharacterWriter then runs the Khronos glTF-Validator on (0 errors).
 #include "vtkGLTFCharacterReader.h"
@@ -1170,6 +1176,14 @@ int CheckMorphTargets(const std::string& dir)
     writeBad(mesh, skeleton);
     ARMATURE_CHECK(errors->HasError("has 3 morph targets but mesh block 0"));
     ARMATURE_CHECK(errors->HasError("every primitive of a mesh needs the same number"));
+  }
+  {
+    // Primitive 1 of "face" with other default weights: a glTF mesh has one set.
+    vtkNew<vtkMultiBlockDataSet> mesh;
+    mesh->DeepCopy(reader->GetOutputDataObject(0));
+    Leaves(mesh)[1]->GetFieldData()->GetArray("MorphWeights")->SetComponent(3, 0, 0.5);
+    writeBad(mesh, skeleton);
+    ARMATURE_CHECK(errors->HasError("has other default MorphWeights or another MorphNode"));
   }
   {
     // The skeleton says the face has 5 targets: its weights channels have 5 values a key.
