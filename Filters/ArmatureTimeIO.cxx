@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ArmatureTimeIO.h"
 
+#include "vtkAlgorithm.h"
+#include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -88,6 +90,13 @@ void RequestWholeAtTime(vtkInformation* output, vtkInformation* input)
   input->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
   input->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
   input->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
+bool UpdatePortAtTime(vtkAlgorithm* source, int port, double t)
+{
+  source->UpdateInformation();
+  source->GetOutputInformation(port)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), t);
+  return source->GetExecutive()->Update(port) != 0;
 }
 
 } // namespace vtk

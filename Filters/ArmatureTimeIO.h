@@ -6,6 +6,7 @@
 
 #include <vector>
 
+class vtkAlgorithm;
 class vtkInformation;
 
 namespace armature
@@ -26,6 +27,12 @@ void PublishTimeUnion(const std::vector<vtkInformation*>& inputs,
 /// `output` (its UPDATE_TIME_STEP, or none): what a filter whose inputs are skeletons or
 /// targets, needed whole by every piece, requests of each of them.
 void RequestWholeAtTime(vtkInformation* output, vtkInformation* input);
+
+/// Updates output `port` of `source` at time `t` (what a writer sampling a pose over time
+/// does). vtkAlgorithm::UpdateTimeStep asks port 0 only, so a source with several outputs
+/// (vtkGLTFCharacterReader: mesh, skeleton) would keep its other ports at the time they were
+/// last asked for. False when the update fails.
+bool UpdatePortAtTime(vtkAlgorithm* source, int port, double t);
 
 } // namespace vtk
 } // namespace armature

@@ -4,6 +4,7 @@
 
 #include "ArmatureFileIO.h"
 #include "ArmatureSkeletonIO.h"
+#include "ArmatureTimeIO.h"
 #include "BVHParser.h"
 #include "BVHWriter.h"
 
@@ -252,7 +253,7 @@ void vtkBVHWriter::WriteData()
     }
     else if (sample)
     {
-      if (!source->UpdateTimeStep(t))
+      if (!armature::vtk::UpdatePortAtTime(source, port, t)) // the skeleton's own port
       {
         vtkErrorMacro("Cannot write " << path << ": the input failed to update at t = " << t);
         return;

@@ -5,6 +5,7 @@
 #include "ArmatureGLTFBuilder.h"
 #include "ArmatureInfluenceIO.h"
 #include "ArmatureSkeletonIO.h"
+#include "ArmatureTimeIO.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCellArray.h"
@@ -792,13 +793,7 @@ std::string BakeClip(vtkAlgorithm* source,
   for (std::size_t step = 0; step < times.size(); ++step)
   {
     const double time = times[step];
-    // The time goes on the skeleton's own port: vtkAlgorithm::UpdateTimeStep asks port 0,
-    // and a source with several outputs (vtkGLTFCharacterReader: mesh, skeleton) may keep the
-    // skeleton at the time its port was last asked for.
-    source->UpdateInformation();
-    source->GetOutputInformation(port)->Set(
-      vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), time);
-    if (!source->GetExecutive()->Update(port))
+    if (!armature::vtk::UpdatePortAtTime(source, port, time)) // the skeleton's own port
     {
       return "the input failed to update at t = " + std::to_string(time);
     }
