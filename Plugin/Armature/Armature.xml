@@ -835,4 +835,156 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <!-- File > Save Data for a skeleton: the glTF character and BVH writers. Their input is a
+       skeleton, which ParaView sees as polydata with 4x4 matrix (16 component) point arrays
+       (RestLocal, PoseWorld, InverseBind): ParaView's domains cannot ask for the JointName array
+       by name, and the writers refuse, with an error naming it, polydata without one. -->
+  <ProxyGroup name="writers">
+    <WriterProxy name="ArmatureGLTFCharacterWriter" class="vtkGLTFCharacterWriter"
+                 file_name_method="SetFileName" label="Armature glTF Character Writer">
+      <Documentation short_help="Writes a skeleton, its clips and optionally its mesh as glTF."
+                     long_help="Writes a skeleton (and its skinned mesh) as glTF 2.0 (.gltf, .glb).">
+        One node per joint, one skin, every clip of the skeleton as a glTF animation (or only
+        the one ClipIndex or ClipName selects); a pose computed upstream (IK, blending,
+        retargeting) is baked into one clip from the input's time steps. Mesh: the bind-pose
+        mesh (the glTF character reader's Mesh port), optional.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="matrices" attribute_type="point" number_of_components="16"/>
+        <Documentation>The skeleton.</Documentation>
+      </InputProperty>
+      <InputProperty name="Mesh" command="SetMeshConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+          <DataType value="vtkMultiBlockDataSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: the skeleton's bind-pose mesh, whose JOINTS_n index its
+          joints.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .gltf or .glb file.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="FileType" command="SetFileType" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="By extension"/>
+          <Entry value="1" text="glTF"/>
+          <Entry value="2" text="GLB"/>
+        </EnumerationDomain>
+        <Documentation>.glb when the name ends in ".glb", else .gltf; or one forced.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="EmbedBuffers" command="SetEmbedBuffers" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>For .gltf: embed the buffer (base64) or write "name.bin" beside it.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ClipIndex" command="SetClipIndex" number_of_elements="1"
+                         default_values="-1">
+        <IntRangeDomain name="range" min="-1"/>
+        <Documentation>The clip to write (-1: every clip).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ClipName" command="SetClipName" number_of_elements="1"
+                            default_values="">
+        <Documentation>The clip to write by name (empty: ClipIndex decides).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Bake" command="SetBake" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="When no clips"/>
+          <Entry value="1" text="Always"/>
+          <Entry value="2" text="Never"/>
+        </EnumerationDomain>
+        <Documentation>Bake the input's pose over time into a clip: when the skeleton carries
+          no clips, always (a filter that changes the pose passes its input's clips through), or
+          never.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SampleRate" command="SetSampleRate" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Baking: 0 samples the input's time steps, a positive rate its time
+          range every 1 / rate seconds.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="BakedClipName" command="SetBakedClipName"
+                            number_of_elements="1" default_values="baked">
+        <Documentation>The name of the baked clip.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="gltf glb" file_description="Armature glTF Character"/>
+      </Hints>
+    </WriterProxy>
+
+    <WriterProxy name="ArmatureBVHWriter" class="vtkBVHWriter" file_name_method="SetFileName"
+                 label="Armature BVH Writer">
+      <Documentation short_help="Writes a skeleton and one clip as a BVH take."
+                     long_help="Writes a skeleton and its motion as Biovision Hierarchy (.bvh).">
+        The clip ClipIndex (or ClipName), sampled every FrameTime seconds, or a pose computed
+        upstream, sampled over the input's time range. Units as given.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="matrices" attribute_type="point" number_of_components="16"/>
+        <Documentation>The skeleton.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .bvh file.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="RotationOrder" command="SetRotationOrder" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Source (the BVH's own, else ZXY)"/>
+          <Entry value="1" text="XYZ"/>
+          <Entry value="2" text="XZY"/>
+          <Entry value="3" text="YXZ"/>
+          <Entry value="4" text="YZX"/>
+          <Entry value="5" text="ZXY"/>
+          <Entry value="6" text="ZYX"/>
+        </EnumerationDomain>
+        <Documentation>The rotation channels' order.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FrameTime" command="SetFrameTime" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Seconds per frame (0: the source BVH's, else the keys' uniform spacing,
+          else 1/30 s).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ClipIndex" command="SetClipIndex" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>The clip to write.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ClipName" command="SetClipName" number_of_elements="1"
+                            default_values="">
+        <Documentation>The clip to write by name (empty: ClipIndex decides).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Bake" command="SetBake" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="When no clips"/>
+          <Entry value="1" text="Always"/>
+          <Entry value="2" text="Never"/>
+        </EnumerationDomain>
+        <Documentation>Sample the input's pose over time instead of a clip: when the skeleton
+          carries no clips, always, or never.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="bvh" file_description="Armature BVH"/>
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

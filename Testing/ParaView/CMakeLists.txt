@@ -67,3 +67,23 @@ set_tests_properties(Armature.ParaView.Character PROPERTIES
   ENVIRONMENT "${_armature_pv_env}"
   PASS_REGULAR_EXPRESSION "armature paraview character: all checks passed"
   TIMEOUT 300)
+
+# File > Save Data: the glTF character and BVH writer proxies are what the writer factory
+# picks for a skeleton (and not for other polydata); RiggedFigure.gltf (with its mesh) and
+# walk.bvh written through them read back with the plugin's readers to the same joints, clips
+# and joint positions; the written glTF files validated when the glTF-Validator is installed.
+set(_armature_pv_validator "")
+if(ARMATURE_NODE_EXECUTABLE AND ARMATURE_GLTF_VALIDATOR_MODULES)
+  set(_armature_pv_validator --validator "${ARMATURE_NODE_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Testing/Validator/validate.js" "${ARMATURE_GLTF_VALIDATOR_MODULES}")
+endif()
+add_test(NAME Armature.ParaView.Writers
+  COMMAND "${ARMATURE_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureParaViewWriters.py"
+          "${ARMATURE_PARAVIEW_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Testing/Data"
+          "${CMAKE_CURRENT_BINARY_DIR}/writers-temp" ${_armature_pv_validator})
+set_tests_properties(Armature.ParaView.Writers PROPERTIES
+  ENVIRONMENT "${_armature_pv_env}"
+  PASS_REGULAR_EXPRESSION "armature paraview writers: all checks passed"
+  FAIL_REGULAR_EXPRESSION "FAIL:"
+  TIMEOUT 300)
