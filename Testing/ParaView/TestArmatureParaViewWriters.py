@@ -262,11 +262,54 @@ def check_bvh():
         validate(glb)
 
 
+def check_baked():
+    """A pose computed in the pipeline (walk.bvh retargeted onto the figure) baked into one clip
+    named BakedClipName (Bake "Always"; the retarget drops the figure's own clips, so the
+    default would bake too, and "Never" writes no clip): the retarget's time range, and at its
+    time steps the retarget's joint positions."""
+    take = ArmatureBVHReader(FileName=WALK)  # noqa: F821
+    figure = ArmatureglTFCharacterReader(FileName=FIGURE, ActiveClip=-1)  # noqa: F821
+    retarget = ArmatureSkeletonRetarget(Input=servermanager.OutputPort(figure, 1),  # noqa: F821
+                                        Source=take, AutomaticMapping=1, AlignBoneDirections=1)
+    out = os.path.join(TEMP, "retargeted.glb")
+    if os.path.exists(out):
+        os.remove(out)
+    SaveData(out, proxy=retarget, Bake="Always", BakedClipName="walk")
+    if not check(os.path.exists(out), "SaveData wrote %s" % out):
+        return
+    copy = ArmatureglTFCharacterReader(FileName=out, ActiveClip=0)  # noqa: F821
+    retarget.UpdatePipelineInformation()
+    copy.UpdatePipelineInformation()
+    steps, got_steps = list(retarget.TimestepValues), list(copy.TimestepValues)
+    check(len(steps) >= 2 and len(got_steps) >= 2 and abs(steps[0] - got_steps[0]) < 1e-6
+          and abs(steps[-1] - got_steps[-1]) < 1e-6,
+          "baked: time range %s, want the retarget's %s" % (got_steps[::len(got_steps) - 1],
+                                                            steps[::len(steps) - 1]))
+    first = fetch_at(copy, steps[0], 1)
+    check(clip_names(first) == ["walk"], "baked: one clip 'walk' (%s)" % clip_names(first))
+    scale = size(fetch_at(figure, 0.0, 1))
+    worst, moved, start = 0.0, 0.0, None
+    for t in (steps[0], steps[len(steps) // 3], steps[len(steps) // 2], steps[-1]):
+        want, order = joints(fetch_at(retarget, t))
+        got, _ = joints(fetch_at(copy, t, 1))
+        start = start or want
+        for name, p in want.items():
+            q = got.get(name)
+            worst = max(worst, max(abs(p[i] - q[i]) for i in range(3)) if q else 1e300)
+            moved = max(moved, max(abs(p[i] - start[name][i]) for i in range(3)))
+    check(moved > 1e-2 * scale, "baked: the retargeted walk moves the joints (%g)" % moved)
+    check(worst < 1e-5 * scale, "baked: joint positions off by %g of the size" % (worst / scale))
+    print("retargeted walk baked: %d keys, worst joint offset %g of the size" %
+          (len(got_steps), worst / scale))
+    validate(out)
+
+
 def main():
     LoadPlugin(PLUGIN, ns=globals())
     check_factory()
     check_gltf()
     check_bvh()
+    check_baked()
     if FAILURES:
         print("%d check(s) failed" % len(FAILURES))
         sys.exit(1)
