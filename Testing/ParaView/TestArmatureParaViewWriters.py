@@ -16,7 +16,8 @@ import subprocess
 import sys
 
 from paraview import servermanager
-from paraview.simple import ForceTime, LoadPlugin, SaveData, Sphere
+from paraview.simple import ForceTime, LoadPlugin, ProgrammableSource, SaveData, Sphere
+from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 
 FAILURES = []
 
@@ -304,12 +305,50 @@ def check_baked():
     validate(out)
 
 
+NOT_A_SKELETON = """
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+out = self.GetPolyDataOutput()
+points = vtkPoints()
+points.InsertNextPoint(0, 0, 0)
+out.SetPoints(points)
+matrix = vtkDoubleArray()
+matrix.SetName("RestLocal")
+matrix.SetNumberOfComponents(16)
+matrix.InsertNextTuple([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])
+out.GetPointData().AddArray(matrix)
+"""
+
+
+def check_not_a_skeleton():
+    """Polydata with a matrix array but no JointName passes ParaView's domain; the writers
+    refuse it naming JointName, and an existing file of that name is left as it was."""
+    source = ProgrammableSource(OutputDataSetType="vtkPolyData", Script=NOT_A_SKELETON)
+    source.UpdatePipeline()
+    previous = vtkOutputWindow.GetInstance()  # the Python reference keeps it alive
+    try:
+        for name in ("kept.glb", "kept.bvh"):
+            path = os.path.join(TEMP, name)
+            with open(path, "wb") as f:
+                f.write(b"kept")
+            log = vtkStringOutputWindow()
+            vtkOutputWindow.SetInstance(log)
+            SaveData(path, proxy=source)
+            vtkOutputWindow.SetInstance(previous)
+            with open(path, "rb") as f:
+                check(f.read() == b"kept", "%s: a refused write leaves the file as it was" % name)
+            check("JointName" in log.GetOutput(),
+                  "%s: the writer names the missing JointName (%s)" % (name, log.GetOutput()))
+    finally:
+        vtkOutputWindow.SetInstance(previous)
+
+
 def main():
     LoadPlugin(PLUGIN, ns=globals())
     check_factory()
     check_gltf()
     check_bvh()
     check_baked()
+    check_not_a_skeleton()
     if FAILURES:
         print("%d check(s) failed" % len(FAILURES))
         sys.exit(1)
