@@ -856,7 +856,7 @@
         <InputArrayDomain name="matrices" attribute_type="point" number_of_components="16"/>
         <Documentation>The skeleton.</Documentation>
       </InputProperty>
-      <InputProperty name="Mesh" command="SetMeshConnection">
+      <InputProperty name="Mesh" command="SetMeshConnection" panel_widget="input_selector">
         <ProxyGroupDomain name="groups">
           <Group name="sources"/>
           <Group name="filters"/>
@@ -869,7 +869,8 @@
           <Optional/>
         </Hints>
         <Documentation>Optional: the skeleton's bind-pose mesh, whose JOINTS_n index its
-          joints.</Documentation>
+          joints (e.g. the glTF character reader's Mesh port); "(none)" writes the skeleton and
+          its clips only.</Documentation>
       </InputProperty>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
         <Documentation>The .gltf or .glb file.</Documentation>
