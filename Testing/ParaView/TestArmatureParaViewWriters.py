@@ -234,6 +234,23 @@ def check_gltf():
         copy.ActiveClip = -1
         check(len(mesh_points(fetch_at(copy, 0.0, 0))) == 0, "no mesh written without Mesh")
         validate(gltf)
+    # EmbedBuffers off: the buffer beside the .gltf (from a reader of its own: the one above
+    # has had its ActiveClip changed back and forth).
+    source = ArmatureglTFCharacterReader(FileName=FIGURE)  # noqa: F821
+    apart = os.path.join(TEMP, "figure_apart.gltf")
+    if os.path.exists(apart + ".bin"):
+        os.remove(apart + ".bin")
+    for old in (apart, os.path.join(TEMP, "figure_apart.bin")):
+        if os.path.exists(old):
+            os.remove(old)
+    SaveData(apart, proxy=servermanager.OutputPort(source, 1),
+             Mesh=servermanager.OutputPort(source, 0), EmbedBuffers=0)
+    beside = [f for f in os.listdir(TEMP) if f.startswith("figure_apart") and f.endswith(".bin")]
+    check(os.path.exists(apart) and beside, "EmbedBuffers off: %s and a .bin beside it (%s)"
+          % (apart, beside))
+    if beside:
+        copy = ArmatureglTFCharacterReader(FileName=apart)  # noqa: F821
+        compare_skeletons("RiggedFigure -> .gltf + .bin", source, 1, copy, 1, 1e-5, times)
 
 
 def check_bvh():
@@ -253,6 +270,17 @@ def check_bvh():
         check(len(a) == len(b), "BVH -> BVH: %d frames, want %d" % (len(b), len(a)))
         compare_skeletons("walk.bvh -> .bvh", source, 0, copy, 0, 1e-9,
                           (0.0, 0.1, 0.25, 0.5, 0.77, 1.0))
+    # The writer's properties reach it: another rotation order, the same motion.
+    os.makedirs(os.path.join(TEMP, "xyz"), exist_ok=True)
+    xyz = os.path.join(TEMP, "xyz", "walk.bvh")  # the reader names the clip after the file
+    SaveData(xyz, proxy=source, RotationOrder="XYZ")
+    if check(os.path.exists(xyz), "SaveData wrote %s" % xyz):
+        with open(xyz) as f:
+            channels = [line.split()[-3:] for line in f if line.strip().startswith("CHANNELS")]
+        check(channels and all(c == ["Xrotation", "Yrotation", "Zrotation"] for c in channels),
+              "RotationOrder XYZ: every joint's rotation channels are X Y Z (%s)" % channels[:2])
+        compare_skeletons("walk.bvh -> XYZ .bvh", source, 0, ArmatureBVHReader(FileName=xyz),  # noqa: F821
+                          0, 1e-9, (0.0, 0.25, 0.5, 1.0))
     glb = os.path.join(TEMP, "walk.glb")
     if os.path.exists(glb):
         os.remove(glb)
