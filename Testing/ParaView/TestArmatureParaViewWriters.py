@@ -279,8 +279,8 @@ def check_bvh():
             channels = [line.split()[-3:] for line in f if line.strip().startswith("CHANNELS")]
         check(channels and all(c == ["Xrotation", "Yrotation", "Zrotation"] for c in channels),
               "RotationOrder XYZ: every joint's rotation channels are X Y Z (%s)" % channels[:2])
-        compare_skeletons("walk.bvh -> XYZ .bvh", source, 0, ArmatureBVHReader(FileName=xyz),  # noqa: F821
-                          0, 1e-9, (0.0, 0.25, 0.5, 1.0))
+        copy = ArmatureBVHReader(FileName=xyz)  # noqa: F821
+        compare_skeletons("walk.bvh -> XYZ .bvh", source, 0, copy, 0, 1e-9, (0.0, 0.25, 0.5, 1.0))
     glb = os.path.join(TEMP, "walk.glb")
     if os.path.exists(glb):
         os.remove(glb)
