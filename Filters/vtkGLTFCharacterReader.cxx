@@ -6,6 +6,7 @@
 #include "ArmatureGLTFLoader.h"
 #include "ArmatureSkeletonIO.h"
 
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
@@ -241,7 +242,7 @@ int vtkGLTFCharacterReader::RequestInformation(vtkInformation*,
   return 1;
 }
 
-int vtkGLTFCharacterReader::RequestData(vtkInformation*,
+int vtkGLTFCharacterReader::RequestData(vtkInformation* request,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
@@ -276,9 +277,17 @@ int vtkGLTFCharacterReader::RequestData(vtkInformation*,
     const armature::AnimationClip& c = doc->Clips[static_cast<std::size_t>(clip)];
     double range[2];
     c.TimeRange(range);
-    const double time = skeletonInfo->Has(timeKey) ? skeletonInfo->Get(timeKey)
-      : meshInfo->Has(timeKey)                     ? meshInfo->Get(timeKey)
-                                                   : range[0];
+    // One execution fills both ports, asked for by one of them: its time poses the skeleton.
+    // The other port's request may be left over from an earlier update (a skeleton posed at it
+    // and stamped with the asked port's time would be stale, and the executive would not run
+    // again for the same time).
+    const bool fromMesh = request->Has(vtkExecutive::FROM_OUTPUT_PORT()) &&
+      request->Get(vtkExecutive::FROM_OUTPUT_PORT()) == 0;
+    vtkInformation* first = fromMesh ? meshInfo : skeletonInfo;
+    vtkInformation* second = fromMesh ? skeletonInfo : meshInfo;
+    const double time = first->Has(timeKey) ? first->Get(timeKey)
+      : second->Has(timeKey)                ? second->Get(timeKey)
+                                            : range[0];
     std::string error = armature::vtk::PoseFromClip(c, time, pose);
     // The morph weights at this time, in a field data of the output's own (the document's
     // is shared).

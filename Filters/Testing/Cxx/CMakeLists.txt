@@ -19,6 +19,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFMorphTargets.cxx
   TestGLTFBadInput.cxx
   TestGLTFDocument.cxx
+  TestGLTFReaderPortTimes.cxx
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestBVHWriter.cxx
