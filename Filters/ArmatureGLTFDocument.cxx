@@ -22,6 +22,38 @@ std::string NodeLabel(const vtkGLTFDocumentLoader::Model& model, int node)
   return "node " + std::to_string(node) + Quoted(model.Nodes[static_cast<std::size_t>(node)].Name);
 }
 
+std::vector<char> SceneNodes(const vtkGLTFDocumentLoader::Model& m)
+{
+  std::vector<char> in(m.Nodes.size(), m.Scenes.empty() ? 1 : 0);
+  if (m.Scenes.empty())
+  {
+    return in;
+  }
+  const std::size_t scene =
+    m.DefaultScene >= 0 && m.DefaultScene < static_cast<int>(m.Scenes.size()) ? m.DefaultScene : 0;
+  std::vector<int> stack;
+  for (const unsigned int root : m.Scenes[scene].Nodes)
+  {
+    stack.push_back(static_cast<int>(root));
+  }
+  while (!stack.empty())
+  {
+    const int node = stack.back();
+    stack.pop_back();
+    // Each node is visited once, so a cycle (reported by the skeleton stage) cannot loop here.
+    if (node < 0 || node >= static_cast<int>(in.size()) || in[static_cast<std::size_t>(node)])
+    {
+      continue;
+    }
+    in[static_cast<std::size_t>(node)] = 1;
+    for (const int c : m.Nodes[static_cast<std::size_t>(node)].Children)
+    {
+      stack.push_back(c);
+    }
+  }
+  return in;
+}
+
 std::string BuildDocument(const vtkGLTFDocumentLoader::Model& model,
   bool normalizeWeights,
   Document& doc)

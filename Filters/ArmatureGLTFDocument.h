@@ -7,7 +7,9 @@
 // The build runs in stages, one file each, every stage reading what the previous ones built:
 //   ArmatureGLTFDocumentSkeleton.cxx  nodes and skins -> the skeleton (GLTFSkeletonMapping)
 //   ArmatureGLTFDocumentMeshes.cxx    mesh nodes of the default scene -> one vtkPolyData block
-//                                     per primitive, influences mapped onto the skeleton
+//                                     per (node, primitive), influences mapped onto the
+//                                     skeleton; ArmatureGLTFDocumentRigid.cxx gives a mesh
+//                                     without a skin its one influence (weight 1, its node)
 //   ArmatureGLTFDocumentClips.cxx     animations -> clips of the skeleton's joints
 // and BuildDocument (ArmatureGLTFDocument.cxx) writes the skeleton and its clips into the
 // data contract once every stage has succeeded. Every accessor goes through ReadAccessor
@@ -34,10 +36,16 @@ namespace armature
 namespace gltf
 {
 
-/// One block of the mesh output.
+/// One block of the mesh output: one primitive of the mesh of one node.
 struct PrimitiveInfo
 {
-  std::string Name; ///< the block name, "<mesh name>/<primitive index>"
+  std::string Name; ///< the block name, "<node name>/<mesh name>/<primitive index>"
+  int Node = -1;
+  int Mesh = -1;
+  int Primitive = -1; ///< index in the mesh's primitives
+  int Skin = -1;      ///< the node's skin, -1 for a rigid block
+  int Joint = -1;     ///< a rigid block's joint (its node's), -1 for a skinned block
+  int Material = -1;  ///< glTF material index, -1 for none (glTF's default material)
   vtkIdType Points = 0;
   int Sets = 0;         ///< JOINTS_n / WEIGHTS_n pairs
   int MorphTargets = 0; ///< counted, not applied
@@ -76,7 +84,6 @@ struct Document
   std::vector<AnimationInfo> Animations;
   std::vector<SkinInfo> Skins;
   std::vector<PrimitiveInfo> Primitives; ///< one per block of Mesh
-  int UnskinnedMeshNodes = 0;            ///< mesh nodes left out of Mesh
   std::vector<std::string> Warnings;     ///< for the reader to report, one line each
 };
 
@@ -92,12 +99,24 @@ VTKARMATUREFILTERS_EXPORT std::string BuildDocument(const vtkGLTFDocumentLoader:
 /// The stages of BuildDocument, in their order; each returns "" or what is wrong.
 /// Rest, Mapping and Skins from the nodes and skins.
 std::string BuildSkeleton(const vtkGLTFDocumentLoader::Model& model, Document& doc);
-/// Mesh, Primitives, UnskinnedMeshNodes (and warnings), after BuildSkeleton.
+/// Mesh and Primitives (and warnings), after BuildSkeleton.
 std::string BuildMeshes(const vtkGLTFDocumentLoader::Model& model,
   bool normalizeWeights,
   Document& doc);
+/// Makes `block` (a primitive's points, normals and tangents in its node's frame) a rigid
+/// block of joint `joint`: points and directions through M_id = inverseBind^-1 into the bind
+/// pose, and one influence set (JOINTS_0 = joint, WEIGHTS_0 = 1; unsigned short indices, int
+/// beyond 65536 joints). Returns "" or what is wrong (a point beyond float range).
+std::string BuildRigidInfluence(const armature::Mat4& inverseBind,
+  int joint,
+  std::size_t numberOfJoints,
+  vtkPolyData* block);
 /// Clips, ClipInfos and Animations, after BuildSkeleton.
 std::string BuildClips(const vtkGLTFDocumentLoader::Model& model, Document& doc);
+
+/// Per node: 1 when it is reachable from the default scene (every node when the file has no
+/// scene). Out-of-range child indices are skipped and each node is visited once.
+std::vector<char> SceneNodes(const vtkGLTFDocumentLoader::Model& model);
 
 /// " ('name')", or "" for an empty name: how messages name glTF objects.
 std::string Quoted(const std::string& name);

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace armature
 {
@@ -28,8 +29,10 @@ namespace
 
 using Loader = vtkGLTFDocumentLoader;
 
-/// Mesh, Primitives and UnskinnedMeshNodes of a Document: one block per primitive of every
-/// skinned mesh node of the default scene, in node order, then primitive order.
+/// Mesh and Primitives of a Document: one block per (mesh node of the default scene,
+/// primitive of its mesh), in node order, then primitive order. A node with a skin gives
+/// skinned blocks (influences mapped onto the skeleton); a node without one gives rigid blocks,
+/// skinned with weight 1 to the node's joint (see BuildRigidInfluence).
 class MeshBuilder
 {
 public:
@@ -43,7 +46,8 @@ public:
   std::string Build()
   {
     const Loader::Model& m = this->Model;
-    const std::vector<char> inScene = this->SceneNodes();
+    const std::vector<char> inScene = SceneNodes(m);
+    std::set<std::string> usedNodeNames;
     for (std::size_t n = 0; n < m.Nodes.size(); ++n)
     {
       const Loader::Node& node = m.Nodes[n];
@@ -57,23 +61,32 @@ public:
         return label + " uses mesh " + std::to_string(node.Mesh) +
           ", which does not exist (the file has " + std::to_string(m.Meshes.size()) + " meshes)";
       }
-      if (node.Skin < 0)
-      {
-        ++this->Doc.UnskinnedMeshNodes;
-        continue;
-      }
       if (node.Skin >= static_cast<int>(m.Skins.size()))
       {
         return label + " uses skin " + std::to_string(node.Skin) +
           ", which does not exist (the file has " + std::to_string(m.Skins.size()) + " skins)";
       }
+      // Block names: "<node>/<mesh>/<primitive>"; a node name used by an earlier mesh node
+      // gets ".node<index>", so names are unique.
+      std::string nodeName = node.Name.empty() ? "node" + std::to_string(n) : node.Name;
+      if (!usedNodeNames.insert(nodeName).second)
+      {
+        nodeName += ".node" + std::to_string(n);
+        usedNodeNames.insert(nodeName);
+      }
       const Loader::Mesh& mesh = m.Meshes[static_cast<std::size_t>(node.Mesh)];
+      const std::string meshName =
+        mesh.Name.empty() ? "mesh" + std::to_string(node.Mesh) : mesh.Name;
       for (std::size_t p = 0; p < mesh.Primitives.size(); ++p)
       {
         vtkNew<vtkPolyData> block;
         PrimitiveInfo info;
-        info.Name = (mesh.Name.empty() ? "mesh" + std::to_string(node.Mesh) : mesh.Name) + "/" +
-          std::to_string(p);
+        info.Name = nodeName + "/" + meshName + "/" + std::to_string(p);
+        info.Node = static_cast<int>(n);
+        info.Mesh = node.Mesh;
+        info.Primitive = static_cast<int>(p);
+        info.Skin = node.Skin;
+        info.Material = mesh.Primitives[p].Material;
         std::string e = this->BuildPrimitive(mesh.Primitives[p],
           node.Skin,
           "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) + " primitive " +
@@ -83,6 +96,20 @@ public:
         if (!e.empty())
         {
           return e;
+        }
+        if (node.Skin < 0)
+        {
+          info.Joint = this->Doc.Mapping.NodeJoints[n].front();
+          info.Sets = 1;
+          e = BuildRigidInfluence(this->Doc.Rest.InverseBind[static_cast<std::size_t>(info.Joint)],
+            info.Joint,
+            this->Doc.Mapping.Names.size(),
+            block);
+          if (!e.empty())
+          {
+            return "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) + " primitive " +
+              std::to_string(p) + " (on " + label + ") " + e;
+          }
         }
         const unsigned int b = this->Doc.Mesh->GetNumberOfBlocks();
         this->Doc.Mesh->SetBlock(b, block);
@@ -94,41 +121,6 @@ public:
   }
 
 private:
-  /// Nodes reachable from the default scene (all nodes when the file has no scene).
-  std::vector<char> SceneNodes() const
-  {
-    const Loader::Model& m = this->Model;
-    std::vector<char> in(m.Nodes.size(), m.Scenes.empty() ? 1 : 0);
-    if (m.Scenes.empty())
-    {
-      return in;
-    }
-    const std::size_t scene =
-      m.DefaultScene >= 0 && m.DefaultScene < static_cast<int>(m.Scenes.size()) ? m.DefaultScene
-                                                                                : 0;
-    std::vector<int> stack;
-    for (const unsigned int root : m.Scenes[scene].Nodes)
-    {
-      stack.push_back(static_cast<int>(root));
-    }
-    while (!stack.empty())
-    {
-      const int node = stack.back();
-      stack.pop_back();
-      // The hierarchy was checked (no cycle, one parent), so each node is reached once.
-      if (node < 0 || node >= static_cast<int>(in.size()) || in[static_cast<std::size_t>(node)])
-      {
-        continue;
-      }
-      in[static_cast<std::size_t>(node)] = 1;
-      for (const int c : m.Nodes[static_cast<std::size_t>(node)].Children)
-      {
-        stack.push_back(c);
-      }
-    }
-    return in;
-  }
-
   static vtkSmartPointer<vtkDataArray> ToArray(const AccessorValues& v, const std::string& name)
   {
     vtkSmartPointer<vtkDataArray> a;
@@ -338,10 +330,13 @@ private:
       return e;
     }
 
-    e = this->BuildInfluences(attributes, skinIndex, label, pd, info);
-    if (!e.empty())
+    if (skinIndex >= 0)
     {
-      return e;
+      e = this->BuildInfluences(attributes, skinIndex, label, pd, info);
+      if (!e.empty())
+      {
+        return e;
+      }
     }
 
     vtkPointData* out = pd->GetPointData();

@@ -36,10 +36,13 @@ public:
       return "the file has no nodes, so there is no skeleton";
     }
     std::vector<armature::GLTFNode> nodes(m.Nodes.size());
+    const std::vector<char> inScene = SceneNodes(m);
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
       nodes[i].Name = m.Nodes[i].Name;
       nodes[i].Children = m.Nodes[i].Children;
+      // A mesh without a skin is rigidly attached to its node (the meshes stage checks indices).
+      nodes[i].RigidMesh = inScene[i] && m.Nodes[i].Mesh >= 0 && m.Nodes[i].Skin < 0;
       std::string e = this->NodeLocal(static_cast<int>(i), nodes[i].Local);
       if (!e.empty())
       {

@@ -37,6 +37,7 @@ set(sources
   ArmatureGLTFDocument.cxx
   ArmatureGLTFDocumentClips.cxx
   ArmatureGLTFDocumentMeshes.cxx
+  ArmatureGLTFDocumentRigid.cxx
   ArmatureGLTFDocumentSkeleton.cxx
   ArmatureGLTFLoader.cxx
   ArmatureIKIO.cxx

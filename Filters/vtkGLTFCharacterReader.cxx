@@ -157,12 +157,6 @@ bool vtkGLTFCharacterReader::Load()
   {
     vtkWarningMacro("'" << file << "': " << w);
   }
-  if (doc->UnskinnedMeshNodes > 0)
-  {
-    vtkWarningMacro("'" << file << "': " << doc->UnskinnedMeshNodes
-                        << " mesh node(s) without a skin are not part of the output (only skinned "
-                           "meshes are read)");
-  }
   in.Doc = std::move(doc);
   in.LoadedFile = file;
   in.LoadedTime = mtime;
@@ -436,10 +430,62 @@ int vtkGLTFCharacterReader::GetPrimitiveNumberOfMorphTargets(int index) const
     : 0;
 }
 
-int vtkGLTFCharacterReader::GetNumberOfUnskinnedMeshNodes() const
+namespace
+{
+/// A field of primitive `index`, or `fallback` out of range or before a read.
+template <class T>
+T PrimitiveField(const Document* doc,
+  int index,
+  T armature::gltf::PrimitiveInfo::*field,
+  T fallback)
+{
+  return doc && index >= 0 && index < static_cast<int>(doc->Primitives.size())
+    ? doc->Primitives[static_cast<std::size_t>(index)].*field
+    : fallback;
+}
+} // namespace
+
+int vtkGLTFCharacterReader::GetPrimitiveNode(int index) const
+{
+  return PrimitiveField(
+    this->Internals->Doc.get(), index, &armature::gltf::PrimitiveInfo::Node, -1);
+}
+
+int vtkGLTFCharacterReader::GetPrimitiveMesh(int index) const
+{
+  return PrimitiveField(
+    this->Internals->Doc.get(), index, &armature::gltf::PrimitiveInfo::Mesh, -1);
+}
+
+int vtkGLTFCharacterReader::GetPrimitiveIndexInMesh(int index) const
+{
+  return PrimitiveField(
+    this->Internals->Doc.get(), index, &armature::gltf::PrimitiveInfo::Primitive, -1);
+}
+
+int vtkGLTFCharacterReader::GetPrimitiveSkin(int index) const
+{
+  return PrimitiveField(
+    this->Internals->Doc.get(), index, &armature::gltf::PrimitiveInfo::Skin, -1);
+}
+
+bool vtkGLTFCharacterReader::GetPrimitiveIsRigid(int index) const
 {
   const Document* doc = this->Internals->Doc.get();
-  return doc ? doc->UnskinnedMeshNodes : 0;
+  return doc && index >= 0 && index < static_cast<int>(doc->Primitives.size()) &&
+    doc->Primitives[static_cast<std::size_t>(index)].Skin < 0;
+}
+
+int vtkGLTFCharacterReader::GetPrimitiveJoint(int index) const
+{
+  return PrimitiveField(
+    this->Internals->Doc.get(), index, &armature::gltf::PrimitiveInfo::Joint, -1);
+}
+
+int vtkGLTFCharacterReader::GetPrimitiveMaterial(int index) const
+{
+  return PrimitiveField(
+    this->Internals->Doc.get(), index, &armature::gltf::PrimitiveInfo::Material, -1);
 }
 
 void vtkGLTFCharacterReader::PrintSelf(ostream& os, vtkIndent indent)

@@ -5,27 +5,39 @@
  * @brief   Reads a skinned glTF 2.0 character (.gltf, .glb): bind-pose mesh, skeleton, clips.
  *
  * Output port 0: the mesh in bind pose, always a vtkMultiBlockDataSet with one vtkPolyData
- * block per primitive of every skinned mesh node of the default scene (node order, then
- * primitive order; block names "<mesh name>/<primitive index>"). Each block has float points,
+ * block per (mesh node of the default scene, primitive of its mesh): node index order, then
+ * primitive order, so a mesh instanced on several nodes gives blocks for each. Block names are
+ * "<node name>/<mesh name>/<primitive index>" ("node<i>" / "mesh<i>" for empty names; a node
+ * name already used by an earlier mesh node gets ".node<i>" appended, so names are unique).
+ * A node with a skin gives skinned blocks. A node without one gives rigid blocks: the mesh is
+ * rigidly attached to its node, which is a joint of the skeleton, so the block has one
+ * influence set (JOINTS_0 = that joint, WEIGHTS_0 = 1) and its points, normals and tangents
+ * are in the bind pose M_id v (M_id the joint's bind transform, the inverse of its
+ * InverseBind: the node's rest world transform, or the skin's bind pose when a skin uses the
+ * node as a joint too); skinning then moves it by the node's animated world transform, exactly
+ * like glTF. Each block has float points,
  * "Normals" (active normals), "Tangents" (4 components, active tangents), "TEXCOORD_n" (the
  * first active), "COLOR_n" (the first active scalars), any custom attribute under its glTF
  * name, and every JOINTS_n / WEIGHTS_n set: JOINTS_n as unsigned short (int beyond 65535
  * joints) indices into the skeleton of port 1, WEIGHTS_n as float, normalized-integer weights
- * decoded as glTF specifies. Meshes without a skin are skipped (with a warning). Port 0 is
+ * decoded as glTF specifies (a rigid mesh's own JOINTS_n / WEIGHTS_n, meaningless without a
+ * skin, are dropped). Port 0 is
  * always multiblock so that its type does not depend on the file; vtkSkinningFilter skins it
  * block by block and vtkCompositePolyDataMapper2 renders it.
  *
  * Output port 1: the skeleton in the Armature data contract (JointName, JointParent, RestLocal,
  * InverseBind, PoseLocal, PoseWorld, Skinning, plus "GLTFNode", the node index of each joint),
  * posed by the active clip at the UPDATE_TIME_STEP requested on port 1. Its joints are the
- * nodes that the skins use plus their non-joint ancestors, so PoseWorld is each node's glTF
+ * nodes that the skins use, the nodes of rigid meshes, plus their ancestors, so PoseWorld is
+ * each node's glTF
  * world transform and skinning port 0 with port 1 gives glTF's
  * jointGlobal * inverseBind * v; the transform of the skinned mesh's own node is ignored, as
  * glTF requires (see GLTFSkeletonMapping.h for the details, including skins that share nodes
  * with different inverse bind matrices). All clips are stored in the skeleton's field data, so
  * the saved .vtp replays with vtkSkeletonReader.
  *
- * Clips are the glTF animations that move at least one skeleton joint (animations of
+ * Clips are the glTF animations that move at least one skeleton joint, a rigid mesh's node
+ * included (animations of
  * morph-target weights only are counted in GetNumberOfAnimations but are not clips). The active
  * clip is chosen by index (ActiveClip, default 0, -1: none, bind pose) or by name
  * (SetActiveClipName). Its key times (the union over its channels) are published as
@@ -155,10 +167,22 @@ public:
   int GetPrimitiveNumberOfMorphTargets(int index) const;
   ///@}
 
+  ///@{
   /**
-   * Number of mesh nodes without a skin, left out of port 0 (after UpdateInformation).
+   * Where block `index` of port 0 comes from (after UpdateInformation; -1 / false out of
+   * range): its glTF node, mesh, primitive index within the mesh, skin (-1 for a rigid block)
+   * and material (-1: none, glTF's default material). A rigid block (a mesh on a node without
+   * a skin) is skinned with weight 1 to GetPrimitiveJoint, the joint of its node (-1 for a
+   * skinned block).
    */
-  int GetNumberOfUnskinnedMeshNodes() const;
+  int GetPrimitiveNode(int index) const;
+  int GetPrimitiveMesh(int index) const;
+  int GetPrimitiveIndexInMesh(int index) const;
+  int GetPrimitiveSkin(int index) const;
+  bool GetPrimitiveIsRigid(int index) const;
+  int GetPrimitiveJoint(int index) const;
+  int GetPrimitiveMaterial(int index) const;
+  ///@}
 
 protected:
   vtkGLTFCharacterReader();

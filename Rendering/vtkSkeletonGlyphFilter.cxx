@@ -268,6 +268,14 @@ void vtkSkeletonGlyphFilter::HideNonSkinJoints(vtkGLTFCharacterReader* reader)
       }
     }
   }
+  for (int b = 0; b < reader->GetNumberOfPrimitives(); ++b)
+  {
+    const int joint = reader->GetPrimitiveJoint(b);
+    if (joint >= 0 && joint < joints)
+    {
+      used[static_cast<std::size_t>(joint)] = 1;
+    }
+  }
   vtkNew<vtkIdList> hidden;
   for (vtkIdType j = 0; j < joints; ++j)
   {

@@ -116,8 +116,9 @@ public:
   ///@}
 
   /**
-   * Hides the joints that no skin of `reader` uses (the "Armature", "Z_UP"... nodes the reader
-   * keeps for their transforms), so that no bone is drawn from the scene origin to the hips.
+   * Hides the joints that no skin and no rigid block of `reader` uses (the "Armature", "Z_UP"...
+   * nodes the reader keeps for their transforms), so that no bone is drawn from the scene origin
+   * to the hips. The nodes of rigid meshes stay visible: they are what moves the mesh.
    * Updates the reader's skeleton output. Does nothing without a reader.
    */
   void HideNonSkinJoints(vtkGLTFCharacterReader* reader);

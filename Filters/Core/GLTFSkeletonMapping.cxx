@@ -173,10 +173,18 @@ std::string MapGLTFSkeleton(Span<const GLTFNode> nodes,
   {
     std::fill(included.begin(), included.end(), 1);
   }
+  // Nodes of rigid meshes: the mesh is skinned to the node's own joint (3: not a skin joint).
+  for (int i = 0; i < n; ++i)
+  {
+    if (nodes[static_cast<std::size_t>(i)].RigidMesh && !included[static_cast<std::size_t>(i)])
+    {
+      included[static_cast<std::size_t>(i)] = 3;
+    }
+  }
   // Ancestors of joints: their transforms are part of the joints' world transforms.
   for (int i = 0; i < n; ++i)
   {
-    if (included[static_cast<std::size_t>(i)] == 1)
+    if (included[static_cast<std::size_t>(i)] == 1 || included[static_cast<std::size_t>(i)] == 3)
     {
       for (int p = parent[static_cast<std::size_t>(i)];
            p >= 0 && !included[static_cast<std::size_t>(p)];

@@ -17,6 +17,11 @@
 //   their own rather than folded into their children: their transform may be animated, and a
 //   channel on a joint must override that joint's own T/R/S only). So PoseWorld of every joint
 //   is the node's glTF world transform, and RestLocal is the node's own matrix or T*R*S.
+// * Nodes that carry a mesh without a skin (RigidMesh) are joints too, with their ancestors:
+//   such a mesh is rigidly attached to its node, i.e. skinned with weight 1 to the node's
+//   joint, so it follows the node's animated world transform like every other vertex. Its
+//   InverseBind is the inverse of its bind-pose world transform (the rule of non-joint
+//   ancestors below) unless a skin uses the node too, in which case the skin's matrix wins.
 // * Joints are listed in node index order. Without skins every node becomes a joint (a bare
 //   node hierarchy still yields a skeleton to pose).
 // * InverseBind of a skin joint is the skin's inverse bind matrix (identity when the skin has
@@ -47,6 +52,7 @@ struct GLTFNode
   std::string Name;
   std::vector<int> Children; ///< node indices
   Mat4 Local = Mat4(1.0);    ///< node.matrix, or T * R * S
+  bool RigidMesh = false;    ///< the node carries a mesh without a skin: it becomes a joint
 };
 
 /// One glTF skin.
@@ -66,7 +72,8 @@ struct GLTFSkeletonMapping
   std::vector<Mat4> RestLocal;
   std::vector<Mat4> InverseBind;
   std::vector<int> JointNode;    ///< #J: the node each joint stands for
-  std::vector<bool> IsSkinJoint; ///< #J: false for non-joint ancestors (and bare-hierarchy nodes)
+  std::vector<bool> IsSkinJoint; ///< #J: false for non-joint ancestors, rigid mesh nodes (and
+                                 ///< bare-hierarchy nodes) that no skin uses
 
   /// Per skin, per entry of skin.joints: the skeleton joint that JOINTS_n values map to.
   std::vector<std::vector<int>> SkinJoints;

@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
 // `armature info` and `armature pose` on glTF characters, end to end: the Khronos samples and
-// small files written here (two primitives, a morph target and morph-weight channels, a mesh
-// node without a skin, a .glb, a bare skeleton). Posed files are compared with the same
+// small files written here (two primitives, a morph target and morph-weight channels, a rigid
+// mesh on a node without a skin, a .glb, a bare skeleton). Posed files are compared with the same
 // pipeline run in-process (vtkGLTFCharacterReader -> vtkSkinningFilter); bad input exits 1
 // with a message on stderr, usage errors exit 2.
 #include "vtkGLTFCharacterReader.h"
@@ -124,7 +124,8 @@ double Distance(vtkPolyData* a, vtkMultiBlockDataSet* b)
 }
 
 /// Two joints; mesh 0 has two skinned primitives (the second with a morph target), mesh 1 is
-/// on a node without a skin; animation 0 bends the tip and animates the morph weight,
+/// on a node without a skin (a rigid block, so node 3 is a third joint); animation 0 bends the
+/// tip and animates the morph weight,
 /// animation 1 animates the morph weight only.
 GLTFTestWriter TwoPrimitives()
 {
@@ -201,7 +202,10 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Out, "[0] Z_UP * (node 0)"));
   ARMATURE_CHECK(Contains(r.Out, "[1] torso_joint_1 (node 2)"));
   ARMATURE_CHECK(Contains(r.Out, "skin 0 'Armature': 19 joints"));
-  ARMATURE_CHECK(Contains(r.Out, "primitive 0 'Proxy/0': 370 points, 1 influence set(s)"));
+  // Node 1 'Proxy' holds mesh 0 'Proxy' (material 0) with skin 0.
+  ARMATURE_CHECK(Contains(r.Out,
+    "primitive 0 'Proxy/Proxy/0' (skinned by skin 0, node 1, mesh 0 primitive 0, material 0): "
+    "370 points, 1 influence set(s)"));
   ARMATURE_CHECK(
     Contains(r.Out, "clip 0 'animation0' (animation 0): 57 channels, 114 keys, time 0 to 1.25"));
   r = Run("info " + Q(figure) + " --json");
@@ -254,11 +258,15 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(two.Write(twoFile) && two.Write(twoGLB, GLTFTestWriter::Container::GLB));
   r = Run("info " + Q(twoFile));
   ARMATURE_CHECK(r.Code == 0);
-  ARMATURE_CHECK(Contains(r.Out, "2 joints (1 root), 1 skin, 2 primitives, 1 clip"));
+  ARMATURE_CHECK(Contains(r.Out, "3 joints (2 roots), 1 skin, 3 primitives (1 rigid), 1 clip"));
   ARMATURE_CHECK(Contains(r.Out,
-    "primitive 1 'body/1': 4 points, 1 influence set(s) (JOINTS_n/WEIGHTS_n), 1 morph targets (not "
+    "primitive 1 'Body/body/1' (skinned by skin 0, node 2, mesh 0 primitive 1, no material): 4 "
+    "points, 1 influence set(s) (JOINTS_n/WEIGHTS_n), 1 morph targets (not "
     "applied)"));
-  ARMATURE_CHECK(Contains(r.Out, "1 mesh node(s) without a skin (not read)"));
+  ARMATURE_CHECK(Contains(r.Out,
+    "primitive 2 'Prop/prop/0' (rigid on joint 2 'Prop', node 3, mesh 1 primitive 0, no "
+    "material): 3 points"));
+  ARMATURE_CHECK(Contains(r.Out, "[2] Prop * (node 3)"));
   ARMATURE_CHECK(Contains(r.Out,
     "clip 0 'bend' (animation 0): 1 channels, 2 keys, time 0 to 1, 1 morph-target weight "
     "channel(s) (not applied)"));
@@ -269,13 +277,18 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Out,
     "\"animations\": [{\"name\": \"bend\", \"clip\": 0, \"morph_weight_channels\": 1}, "
     "{\"name\": \"blink\", \"clip\": null, \"morph_weight_channels\": 1}]"));
-  ARMATURE_CHECK(Contains(r.Out, "\"morph_targets\": 1, \"unskinned_mesh_nodes\": 1}"));
+  ARMATURE_CHECK(Contains(r.Out, "\"morph_targets\": 1, \"rigid_primitives\": 1}"));
+  ARMATURE_CHECK(Contains(r.Out,
+    "{\"name\": \"Prop/prop/0\", \"points\": 3, \"influence_sets\": 1, \"morph_targets\": 0, "
+    "\"node\": 3, \"mesh\": 1, \"primitive\": 0, \"rigid\": true, \"skin\": null, \"joint\": 2, "
+    "\"material\": null}"));
 
   const std::string twoVtp = Dir + "/two.vtp", twoVtm = Dir + "/two.vtm";
   r = Run("pose " + Q(twoGLB) + " --time 0.5 -o " + Q(twoVtp));
   ARMATURE_CHECK(r.Code == 0);
   vtkSmartPointer<vtkPolyData> appended = ReadPolyData(twoVtp);
-  ARMATURE_CHECK(appended->GetNumberOfPoints() == 7 && appended->GetNumberOfCells() == 5);
+  // 3 + 4 skinned points and the rigid prop's 3; 1 + 4 skinned cells and the prop's triangle.
+  ARMATURE_CHECK(appended->GetNumberOfPoints() == 10 && appended->GetNumberOfCells() == 6);
   ARMATURE_CHECK(Distance(appended, Expected(twoFile, 0.5)) <= 1e-6);
   r = Run("pose " + Q(twoFile) + " --time 0.5 -o " + Q(twoVtm));
   ARMATURE_CHECK(r.Code == 0);
@@ -284,7 +297,7 @@ int main(int argc, char* argv[])
     reader->SetFileName(twoVtm.c_str());
     reader->Update();
     auto* blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput());
-    ARMATURE_CHECK(blocks && blocks->GetNumberOfBlocks() == 2);
+    ARMATURE_CHECK(blocks && blocks->GetNumberOfBlocks() == 3);
     ARMATURE_CHECK(Distance(appended, blocks) <= 1e-6);
   }
 
@@ -305,7 +318,7 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(r.Code == 0);
   ARMATURE_CHECK(ReadPolyData(skeleton)->GetNumberOfPoints() == 2);
   r = Run("info " + Q(bareFile));
-  ARMATURE_CHECK(r.Code == 0 && Contains(r.Out, "no skinned mesh (a bare skeleton)"));
+  ARMATURE_CHECK(r.Code == 0 && Contains(r.Out, "no mesh (a bare skeleton)"));
   r = Run("pose " + Q(bareFile) + " --time 1 -o " + Q(mesh));
   ARMATURE_CHECK(r.Code == 1 && Contains(r.Err, "has no skinned mesh (a bare skeleton)"));
 

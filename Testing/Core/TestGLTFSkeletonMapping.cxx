@@ -47,6 +47,35 @@ TEST(GLTFSkeletonMapping, KeepsAncestorsAndRemapsSkinJoints)
   EXPECT_EQ(m.InverseBind[3], glm::translate(Mat4(1.0), Vec3(-1, -3, -1)));
 }
 
+// A rigid prop under a non-joint node under the skeleton's root, a second rigid mesh in a
+// separate subtree, and a rigid mesh on a skin joint (which keeps the skin's inverse bind).
+TEST(GLTFSkeletonMapping, RigidMeshNodesAndTheirAncestorsBecomeJoints)
+{
+  std::vector<GLTFNode> nodes = { Node("Root", { 1 }),
+    Node("Hand", { 2 }, Vec3(0, 1, 0)),
+    Node("Grip", { 3 }, Vec3(0, 0, 2)),
+    Node("Sword", {}, Vec3(3, 0, 0)),
+    Node("World", { 5 }, Vec3(0, 0, 5)),
+    Node("Lamp", {}, Vec3(0, 7, 0)),
+    Node("Unused", {}) };
+  nodes[3].RigidMesh = true;
+  nodes[5].RigidMesh = true;
+  nodes[1].RigidMesh = true;
+  GLTFSkin skin;
+  skin.Joints = { 0, 1 };
+  skin.InverseBind = { Mat4(1.0), glm::translate(Mat4(1.0), Vec3(0, -4, 0)) };
+  GLTFSkeletonMapping m;
+  ASSERT_EQ(MapGLTFSkeleton(nodes, std::vector<GLTFSkin>{ skin }, m), "");
+  EXPECT_EQ(m.JointNode, (std::vector<int>{ 0, 1, 2, 3, 4, 5 }));
+  EXPECT_EQ(m.Parents, (std::vector<int>{ -1, 0, 1, 2, -1, 4 }));
+  EXPECT_EQ(m.IsSkinJoint, (std::vector<bool>{ true, true, false, false, false, false }));
+  EXPECT_TRUE(m.NodeJoints[6].empty());
+  // Not skin joints: the inverse of the bind-pose world transform; Hand keeps the skin's.
+  EXPECT_EQ(m.InverseBind[3], glm::translate(Mat4(1.0), Vec3(-3, -1, -2)));
+  EXPECT_EQ(m.InverseBind[5], glm::translate(Mat4(1.0), Vec3(0, -7, -5)));
+  EXPECT_EQ(m.InverseBind[1], glm::translate(Mat4(1.0), Vec3(0, -4, 0)));
+}
+
 TEST(GLTFSkeletonMapping, SharedNodeWithAnotherInverseBindGetsASecondJoint)
 {
   std::vector<GLTFNode> nodes = { Node("Root", { 1 }), Node("Arm", {}, Vec3(0, 1, 0)) };

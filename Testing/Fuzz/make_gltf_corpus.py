@@ -6,8 +6,9 @@ character as .gltf and .glb, and malformed variants of it (truncated, huge count
 bad accessors and views, bad GLB headers, type confusion in the JSON). The Khronos samples
 from Testing/Data are copied next to them. Run from anywhere; it rewrites the folder's
 generated files (names starting with "gen_"). Inputs the fuzzer found crashing are kept next to
-them as crash_*.gltf (regression inputs, replayed by Armature.Fuzz.FuzzGLTFCharacterReader.Corpus);
-this script leaves them alone."""
+them as crash_*.gltf (regression inputs, replayed by Armature.Fuzz.FuzzGLTFCharacterReader.Corpus),
+and files written by the reader tests as test_*.gltf (e.g. test_rigid_character.gltf, meshes on
+nodes without a skin, from TestGLTFRigidMeshes); this script leaves both alone."""
 import base64
 import copy
 import json

@@ -1,8 +1,9 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
 // `armature info FILE.gltf|.glb [--json]`: what vtkGLTFCharacterReader makes of a glTF
-// character: the skeleton (hierarchy, skin joints and the non-joint ancestors kept with them),
-// the skins, the primitives of the skinned meshes, the clips with their time ranges, and the
+// character: the skeleton (hierarchy, skin joints, rigid mesh nodes and the ancestors kept with
+// them), the skins, every block of the mesh output (skinned or rigid, its node, mesh, skin or
+// joint, material), the clips with their time ranges, and the
 // morph targets and morph-target weight channels, which are reported but not applied.
 #include "ArmatureGLTFCommands.h"
 
@@ -41,6 +42,12 @@ struct Joint
   bool InSkin = false;
   std::vector<int> Children;
 };
+
+/// A glTF index for JSON: the number, or null for -1.
+std::string OrNull(int index)
+{
+  return index < 0 ? std::string("null") : std::to_string(index);
+}
 
 } // namespace
 
@@ -112,9 +119,11 @@ int GLTFInfo(const std::string& file, bool json)
   }
   const int primitives = reader->GetNumberOfPrimitives();
   int morphTargets = 0;
+  int rigid = 0;
   for (int p = 0; p < primitives; ++p)
   {
     morphTargets += reader->GetPrimitiveNumberOfMorphTargets(p);
+    rigid += reader->GetPrimitiveIsRigid(p) ? 1 : 0;
   }
 
   if (json)
@@ -151,7 +160,14 @@ int GLTFInfo(const std::string& file, bool json)
       std::cout << (p ? ", " : "") << "{\"name\": " << JsonString(reader->GetPrimitiveName(p))
                 << ", \"points\": " << reader->GetPrimitiveNumberOfPoints(p)
                 << ", \"influence_sets\": " << reader->GetPrimitiveNumberOfInfluenceSets(p)
-                << ", \"morph_targets\": " << reader->GetPrimitiveNumberOfMorphTargets(p) << "}";
+                << ", \"morph_targets\": " << reader->GetPrimitiveNumberOfMorphTargets(p)
+                << ", \"node\": " << reader->GetPrimitiveNode(p)
+                << ", \"mesh\": " << reader->GetPrimitiveMesh(p)
+                << ", \"primitive\": " << reader->GetPrimitiveIndexInMesh(p)
+                << ", \"rigid\": " << (reader->GetPrimitiveIsRigid(p) ? "true" : "false")
+                << ", \"skin\": " << OrNull(reader->GetPrimitiveSkin(p))
+                << ", \"joint\": " << OrNull(reader->GetPrimitiveJoint(p))
+                << ", \"material\": " << OrNull(reader->GetPrimitiveMaterial(p)) << "}";
     }
     std::cout << "], \"clips\": [";
     for (int c = 0; c < clips; ++c)
@@ -177,17 +193,19 @@ int GLTFInfo(const std::string& file, bool json)
                 << ", \"morph_weight_channels\": "
                 << reader->GetAnimationNumberOfMorphWeightChannels(a) << "}";
     }
-    std::cout << "], \"morph_targets\": " << morphTargets
-              << ", \"unskinned_mesh_nodes\": " << reader->GetNumberOfUnskinnedMeshNodes() << "}\n";
+    std::cout << "], \"morph_targets\": " << morphTargets << ", \"rigid_primitives\": " << rigid
+              << "}\n";
     return 0;
   }
 
   std::cout << file << ": glTF character, " << n << " joints (" << roots.size()
             << (roots.size() == 1 ? " root" : " roots") << "), " << skins
             << (skins == 1 ? " skin, " : " skins, ") << primitives
-            << (primitives == 1 ? " primitive, " : " primitives, ") << clips
+            << (primitives == 1 ? " primitive" : " primitives")
+            << (rigid > 0 ? " (" + std::to_string(rigid) + " rigid), " : std::string(", ")) << clips
             << (clips == 1 ? " clip" : " clips") << "\n";
-  std::cout << "joints (* not used by a skin: an ancestor that the skin joints depend on):\n";
+  std::cout << "joints (* not used by a skin: a rigid mesh's node or an ancestor that joints "
+               "depend on):\n";
   std::vector<std::pair<int, int>> stack;
   for (auto r = roots.rbegin(); r != roots.rend(); ++r)
   {
@@ -214,8 +232,24 @@ int GLTFInfo(const std::string& file, bool json)
   }
   for (int p = 0; p < primitives; ++p)
   {
-    std::cout << "primitive " << p << " '" << reader->GetPrimitiveName(p)
-              << "': " << reader->GetPrimitiveNumberOfPoints(p) << " points, "
+    std::cout << "primitive " << p << " '" << reader->GetPrimitiveName(p) << "' (";
+    const int node = reader->GetPrimitiveNode(p);
+    if (reader->GetPrimitiveIsRigid(p))
+    {
+      const int joint = reader->GetPrimitiveJoint(p);
+      std::cout << "rigid on joint " << joint << " '"
+                << (joint >= 0 && joint < n ? joints[static_cast<std::size_t>(joint)].Name : "")
+                << "', node " << node;
+    }
+    else
+    {
+      std::cout << "skinned by skin " << reader->GetPrimitiveSkin(p) << ", node " << node;
+    }
+    const int material = reader->GetPrimitiveMaterial(p);
+    std::cout << ", mesh " << reader->GetPrimitiveMesh(p) << " primitive "
+              << reader->GetPrimitiveIndexInMesh(p) << ", "
+              << (material >= 0 ? "material " + std::to_string(material) : "no material")
+              << "): " << reader->GetPrimitiveNumberOfPoints(p) << " points, "
               << reader->GetPrimitiveNumberOfInfluenceSets(p)
               << " influence set(s) (JOINTS_n/WEIGHTS_n)";
     if (reader->GetPrimitiveNumberOfMorphTargets(p) > 0)
@@ -227,12 +261,7 @@ int GLTFInfo(const std::string& file, bool json)
   }
   if (primitives == 0)
   {
-    std::cout << "no skinned mesh (a bare skeleton)\n";
-  }
-  if (reader->GetNumberOfUnskinnedMeshNodes() > 0)
-  {
-    std::cout << reader->GetNumberOfUnskinnedMeshNodes()
-              << " mesh node(s) without a skin (not read)\n";
+    std::cout << "no mesh (a bare skeleton)\n";
   }
   if (clips == 0)
   {

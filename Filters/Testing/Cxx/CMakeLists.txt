@@ -17,6 +17,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFMoreInfluences.cxx
   TestGLTFBadInput.cxx
   TestGLTFDocument.cxx
+  TestGLTFRigidMeshes.cxx
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestSkeletonRetarget.cxx

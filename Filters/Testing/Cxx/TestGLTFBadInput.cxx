@@ -382,6 +382,20 @@ int TestGLTFBadInput(int argc, char* argv[])
           d + "nan_position.gltf", edited([&](Character& c) { c.Positions[4] = nan; }));
       },
       "mesh 0 primitive 0 POSITION of vertex 1 is NaN or infinite" },
+    { "rigid mesh whose bind pose leaves the float range",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "rigid_overflow.gltf",
+          json(
+            [](GLTFTestWriter& w)
+            {
+              w.Nodes += ", {\"name\": \"big\", \"scale\": [1e20, 1e20, 1e20], \"children\": "
+                         "[4]}, {\"name\": \"prop\", \"scale\": [1e20, 1e20, 1e20], "
+                         "\"mesh\": 0}";
+              w.SceneNodes = "0, 2, 3";
+            }));
+      },
+      "mesh 0 primitive 0 (on node 4 ('prop')) vertex 1 is NaN or infinite in the bind pose" },
     { "huge accessor count (fails before allocating)",
       [&](const std::string& d)
       {
@@ -455,6 +469,14 @@ int TestGLTFBadInput(int argc, char* argv[])
           json([](GLTFTestWriter& w) { Replace(w.Nodes, "\"mesh\": 0", "\"mesh\": 7"); }));
       },
       "node 2 ('m') uses mesh 7, which does not exist (the file has 1 meshes)" },
+    { "rigid mesh that does not exist",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "bad_rigid_mesh.gltf",
+          json([](GLTFTestWriter& w)
+            { Replace(w.Nodes, "\"mesh\": 0, \"skin\": 0", "\"mesh\": 9"); }));
+      },
+      "node 2 ('m') uses mesh 9, which does not exist (the file has 1 meshes)" },
   };
 
   int failures = 0;

@@ -182,13 +182,16 @@ int CheckValidDocument(const std::string& file)
   ARMATURE_CHECK(
     gltfNode->GetTuple1(0) == 0 && gltfNode->GetTuple1(1) == 2 && gltfNode->GetTuple1(2) == 3);
 
-  // Mesh: one block, named after the mesh, JOINTS_0 as skeleton joints, weights normalized.
+  // Mesh: one block, named after node and mesh, JOINTS_0 as skeleton joints, weights
+  // normalized.
   ARMATURE_CHECK(doc.Mesh->GetNumberOfBlocks() == 1);
   ARMATURE_CHECK(
-    std::string(doc.Mesh->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME())) == "body/0");
-  ARMATURE_CHECK(doc.Primitives.size() == 1 && doc.Primitives[0].Name == "body/0");
+    std::string(doc.Mesh->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME())) == "skinned/body/0");
+  ARMATURE_CHECK(doc.Primitives.size() == 1 && doc.Primitives[0].Name == "skinned/body/0");
   ARMATURE_CHECK(doc.Primitives[0].Points == 3 && doc.Primitives[0].Sets == 1);
-  ARMATURE_CHECK(doc.UnskinnedMeshNodes == 0 && doc.Warnings.empty());
+  ARMATURE_CHECK(doc.Primitives[0].Node == 1 && doc.Primitives[0].Skin == 0 &&
+    doc.Primitives[0].Joint == -1 && doc.Primitives[0].Mesh == 0);
+  ARMATURE_CHECK(doc.Warnings.empty());
   vtkPolyData* block = vtkPolyData::SafeDownCast(doc.Mesh->GetBlock(0));
   ARMATURE_CHECK(block && block->GetNumberOfPoints() == 3 && block->GetNumberOfPolys() == 1);
   vtkDataArray* joints = block->GetPointData()->GetArray("JOINTS_0");
