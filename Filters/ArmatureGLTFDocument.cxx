@@ -61,6 +61,7 @@ std::string BuildDocument(const vtkGLTFDocumentLoader::Model& model,
   std::string e = BuildSkeleton(model, doc);
   if (e.empty())
   {
+    BuildImages(model, doc);
     e = BuildMeshes(model, normalizeWeights, doc);
   }
   if (e.empty())

@@ -10,6 +10,9 @@
 //                                     per (node, primitive), influences mapped onto the
 //                                     skeleton; ArmatureGLTFDocumentRigid.cxx gives a mesh
 //                                     without a skin its one influence (weight 1, its node)
+//   ArmatureGLTFDocumentImages.cxx    images -> vtkImageData (PNG, JPEG through VTK's readers)
+//   ArmatureGLTFDocumentMaterials.cxx a block's material -> its field data (from the meshes
+//                                     stage)
 //   ArmatureGLTFDocumentClips.cxx     animations -> clips of the skeleton's joints
 // and BuildDocument (ArmatureGLTFDocument.cxx) writes the skeleton and its clips into the
 // data contract once every stage has succeeded. Every accessor goes through ReadAccessor
@@ -23,9 +26,11 @@
 
 #include "vtkArmatureFiltersModule.h" // For export macro
 #include "vtkGLTFDocumentLoader.h"    // For vtkGLTFDocumentLoader::Model
+#include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <string>
@@ -84,7 +89,10 @@ struct Document
   std::vector<AnimationInfo> Animations;
   std::vector<SkinInfo> Skins;
   std::vector<PrimitiveInfo> Primitives; ///< one per block of Mesh
-  std::vector<std::string> Warnings;     ///< for the reader to report, one line each
+  /// The file's images, decoded (PNG or JPEG; null for one that cannot be used), and names.
+  std::vector<vtkSmartPointer<vtkImageData>> Images;
+  std::vector<std::string> ImageNames;
+  std::vector<std::string> Warnings; ///< for the reader to report, one line each
 };
 
 /// Builds `doc` (a fresh Document) from `model`, whose Buffers are loaded. With
@@ -99,7 +107,19 @@ VTKARMATUREFILTERS_EXPORT std::string BuildDocument(const vtkGLTFDocumentLoader:
 /// The stages of BuildDocument, in their order; each returns "" or what is wrong.
 /// Rest, Mapping and Skins from the nodes and skins.
 std::string BuildSkeleton(const vtkGLTFDocumentLoader::Model& model, Document& doc);
-/// Mesh and Primitives (and warnings), after BuildSkeleton.
+/// Images and ImageNames: every image of the file decoded (embedded data URI, buffer view or
+/// external file next to the .gltf), a warning naming each one that cannot be used.
+void BuildImages(const vtkGLTFDocumentLoader::Model& model, Document& doc);
+/// Writes material `material` of a primitive (-1: glTF's default material) as field data of
+/// `block` (docs/DataContract.md, "glTF materials"), after BuildImages and after the block's
+/// point arrays exist: a texture slot is written only when its texture, its decoded image and
+/// its TEXCOORD_n set exist, else a warning naming the slot (the block is drawn without it).
+void BuildMaterial(const vtkGLTFDocumentLoader::Model& model,
+  Document& doc,
+  int material,
+  const std::string& label,
+  vtkPolyData* block);
+/// Mesh and Primitives (and warnings), after BuildSkeleton and BuildImages.
 std::string BuildMeshes(const vtkGLTFDocumentLoader::Model& model,
   bool normalizeWeights,
   Document& doc);

@@ -97,6 +97,7 @@ public:
         {
           return e;
         }
+        BuildMaterial(m, this->Doc, info.Material, "block '" + info.Name + "'", block);
         if (node.Skin < 0)
         {
           info.Joint = this->Doc.Mapping.NodeJoints[n].front();
@@ -361,7 +362,9 @@ private:
         {
           return label + " TANGENT must be VEC4";
         }
-        out->SetTangents(ToArray(a.second, "Tangents"));
+        // A named array: VTK 9.1 refuses 4-component active tangents (vtkDataSetAttributes
+        // accepts 3 only) and would drop it; the data contract finds it by name.
+        out->AddArray(ToArray(a.second, "Tangents"));
       }
       else if (name == "TEXCOORD_0")
       {

@@ -63,7 +63,8 @@ std::string BuildRigidInfluence(const armature::Mat4& inverseBind,
     }
   };
   direction(block->GetPointData()->GetNormals(), normalMatrix);
-  direction(block->GetPointData()->GetTangents(), linear);
+  vtkDataArray* tangents = block->GetPointData()->GetTangents();
+  direction(tangents ? tangents : block->GetPointData()->GetArray("Tangents"), linear);
 
   vtkSmartPointer<vtkDataArray> joints;
   if (numberOfJoints <= 65536)

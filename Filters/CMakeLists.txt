@@ -36,6 +36,8 @@ set(sources
   ArmatureGLTFAccessor.cxx
   ArmatureGLTFDocument.cxx
   ArmatureGLTFDocumentClips.cxx
+  ArmatureGLTFDocumentImages.cxx
+  ArmatureGLTFDocumentMaterials.cxx
   ArmatureGLTFDocumentMeshes.cxx
   ArmatureGLTFDocumentRigid.cxx
   ArmatureGLTFDocumentSkeleton.cxx

@@ -488,6 +488,28 @@ int vtkGLTFCharacterReader::GetPrimitiveMaterial(int index) const
     this->Internals->Doc.get(), index, &armature::gltf::PrimitiveInfo::Material, -1);
 }
 
+int vtkGLTFCharacterReader::GetNumberOfImages() const
+{
+  const Document* doc = this->Internals->Doc.get();
+  return doc ? static_cast<int>(doc->Images.size()) : 0;
+}
+
+const char* vtkGLTFCharacterReader::GetImageName(int index) const
+{
+  const Document* doc = this->Internals->Doc.get();
+  return doc && index >= 0 && index < static_cast<int>(doc->ImageNames.size())
+    ? doc->ImageNames[static_cast<std::size_t>(index)].c_str()
+    : nullptr;
+}
+
+vtkImageData* vtkGLTFCharacterReader::GetImage(int index) const
+{
+  const Document* doc = this->Internals->Doc.get();
+  return doc && index >= 0 && index < static_cast<int>(doc->Images.size())
+    ? doc->Images[static_cast<std::size_t>(index)].Get()
+    : nullptr;
+}
+
 void vtkGLTFCharacterReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -16,14 +16,14 @@
  * InverseBind: the node's rest world transform, or the skin's bind pose when a skin uses the
  * node as a joint too); skinning then moves it by the node's animated world transform, exactly
  * like glTF. Each block has float points,
- * "Normals" (active normals), "Tangents" (4 components, active tangents), "TEXCOORD_n" (the
- * first active), "COLOR_n" (the first active scalars), any custom attribute under its glTF
- * name, and every JOINTS_n / WEIGHTS_n set: JOINTS_n as unsigned short (int beyond 65535
- * joints) indices into the skeleton of port 1, WEIGHTS_n as float, normalized-integer weights
- * decoded as glTF specifies (a rigid mesh's own JOINTS_n / WEIGHTS_n, meaningless without a
- * skin, are dropped). Port 0 is
- * always multiblock so that its type does not depend on the file; vtkSkinningFilter skins it
- * block by block and vtkCompositePolyDataMapper2 renders it.
+ * "Normals" (active normals), "Tangents" (4 components, w the bitangent sign; a named array, as
+ * VTK 9.1's active tangents take 3 components only), "TEXCOORD_n" (the first active), "COLOR_n"
+ * (the first active scalars), any custom attribute under its glTF name, and every JOINTS_n /
+ * WEIGHTS_n set: JOINTS_n as unsigned short (int beyond 65535 joints) indices into the skeleton of
+ * port 1, WEIGHTS_n as float, normalized-integer weights decoded as glTF specifies (a rigid mesh's
+ * own JOINTS_n / WEIGHTS_n, meaningless without a skin, are dropped). Port 0 is always multiblock
+ * so that its type does not depend on the file; vtkSkinningFilter skins it block by block and
+ * vtkCompositePolyDataMapper2 renders it.
  *
  * Output port 1: the skeleton in the Armature data contract (JointName, JointParent, RestLocal,
  * InverseBind, PoseLocal, PoseWorld, Skinning, plus "GLTFNode", the node index of each joint),
@@ -65,6 +65,7 @@
 #include <memory> // For std::unique_ptr
 
 class vtkIdList;
+class vtkImageData;
 class vtkMultiBlockDataSet;
 class vtkPolyData;
 
@@ -182,6 +183,20 @@ public:
   bool GetPrimitiveIsRigid(int index) const;
   int GetPrimitiveJoint(int index) const;
   int GetPrimitiveMaterial(int index) const;
+  ///@}
+
+  ///@{
+  /**
+   * The images of the file (after UpdateInformation), decoded through VTK's PNG and JPEG
+   * readers whether embedded (data URI), in a buffer view (.glb) or in a file next to the
+   * .gltf. The texture slots of the blocks' material field data refer to them by index.
+   * GetImage gives nullptr out of range and for an image that cannot be used (missing,
+   * undecodable: a warning names it when the file is read, and the blocks that use it are
+   * drawn without it). The images are shared, not copied: do not modify them.
+   */
+  int GetNumberOfImages() const;
+  const char* GetImageName(int index) const;
+  vtkImageData* GetImage(int index) const;
   ///@}
 
 protected:

@@ -18,6 +18,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFBadInput.cxx
   TestGLTFDocument.cxx
   TestGLTFRigidMeshes.cxx
+  TestGLTFMaterials.cxx
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestSkeletonRetarget.cxx

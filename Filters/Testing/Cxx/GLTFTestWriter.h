@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace armature_test
@@ -37,6 +38,11 @@ public:
   std::string Meshes;
   std::string Skins;
   std::string Animations;
+  /// Materials, textures, images and samplers, as JSON arrays without the brackets.
+  std::string Materials;
+  std::string Textures;
+  std::string Images;
+  std::string Samplers;
   /// Root nodes of scene 0 ("0, 1").
   std::string SceneNodes = "0";
 
@@ -131,6 +137,17 @@ public:
     if (!this->Animations.empty())
     {
       j << ",\n\"animations\": [" << this->Animations << "]";
+    }
+    const std::pair<const char*, const std::string*> more[] = { { "materials", &this->Materials },
+      { "textures", &this->Textures },
+      { "images", &this->Images },
+      { "samplers", &this->Samplers } };
+    for (const auto& m : more)
+    {
+      if (!m.second->empty())
+      {
+        j << ",\n\"" << m.first << "\": [" << *m.second << "]";
+      }
     }
     j << ",\n\"accessors\": [" << Join(this->Accessors) << "],\n\"bufferViews\": ["
       << Join(this->Views) << "],\n\"buffers\": [{\"byteLength\": "
