@@ -40,7 +40,8 @@ endif()
 # Debian's VTK config pulls Qt5/MPI/HDF5 when no components are listed.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
-  FiltersCore FiltersGeneral FiltersGeometry FiltersSources FiltersHybrid IOGeometry IOXML IOLegacy
+  FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersSources FiltersHybrid
+  IOGeometry IOXML IOLegacy
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingLabel RenderingFreeType
   InteractionStyle IOImage IOMovie TestingCore TestingRendering
   OPTIONAL_COMPONENTS Python IOOggTheora ParallelCore ParallelMPI FiltersParallel IOParallelXML)

@@ -366,9 +366,27 @@ private:
         // accepts 3 only) and would drop it; the data contract finds it by name.
         out->AddArray(ToArray(a.second, "Tangents"));
       }
-      else if (name == "TEXCOORD_0")
+      else if (name.rfind("TEXCOORD_", 0) == 0)
       {
-        out->SetTCoords(ToArray(a.second, name));
+        if (a.second.Type != Loader::AccessorType::VEC2)
+        {
+          return label + " " + name + " must be VEC2, not " + TypeName(a.second.Type);
+        }
+        // glTF's (0, 0) is the image's top-left corner, VTK's (as its image readers load
+        // rows) the bottom-left: t = 1 - v, as vtkGLTFReader gives them.
+        vtkSmartPointer<vtkDataArray> uv = ToArray(a.second, name);
+        for (vtkIdType v = 0; v < uv->GetNumberOfTuples(); ++v)
+        {
+          uv->SetComponent(v, 1, 1.0 - uv->GetComponent(v, 1));
+        }
+        if (name == "TEXCOORD_0")
+        {
+          out->SetTCoords(uv);
+        }
+        else
+        {
+          out->AddArray(uv);
+        }
       }
       else if (name == "COLOR_0")
       {

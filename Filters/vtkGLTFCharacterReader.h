@@ -17,13 +17,13 @@
  * node as a joint too); skinning then moves it by the node's animated world transform, exactly
  * like glTF. Each block has float points,
  * "Normals" (active normals), "Tangents" (4 components, w the bitangent sign; a named array, as
- * VTK 9.1's active tangents take 3 components only), "TEXCOORD_n" (the first active), "COLOR_n"
- * (the first active scalars), any custom attribute under its glTF name, and every JOINTS_n /
- * WEIGHTS_n set: JOINTS_n as unsigned short (int beyond 65535 joints) indices into the skeleton of
- * port 1, WEIGHTS_n as float, normalized-integer weights decoded as glTF specifies (a rigid mesh's
- * own JOINTS_n / WEIGHTS_n, meaningless without a skin, are dropped). Port 0 is always multiblock
- * so that its type does not depend on the file; vtkSkinningFilter skins it block by block and
- * vtkCompositePolyDataMapper2 renders it.
+ * VTK 9.1's active tangents take 3 components only), "TEXCOORD_n" as (u, 1 - v), VTK's texture
+ * origin (the first active), "COLOR_n" (the first active scalars), any custom attribute under its
+ * glTF name, and every JOINTS_n / WEIGHTS_n set: JOINTS_n as unsigned short (int beyond 65535
+ * joints) indices into the skeleton of port 1, WEIGHTS_n as float, normalized-integer weights
+ * decoded as glTF specifies (a rigid mesh's own JOINTS_n / WEIGHTS_n, meaningless without a skin,
+ * are dropped). Port 0 is always multiblock so that its type does not depend on the file;
+ * vtkSkinningFilter skins it block by block and vtkCompositePolyDataMapper2 renders it.
  *
  * Output port 1: the skeleton in the Armature data contract (JointName, JointParent, RestLocal,
  * InverseBind, PoseLocal, PoseWorld, Skinning, plus "GLTFNode", the node index of each joint),

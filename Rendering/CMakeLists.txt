@@ -1,6 +1,7 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
+  vtkGLTFMaterial
   vtkSkeletonAnimationPlayer
   vtkSkeletonGlyphFilter
   vtkSkeletonRepresentation

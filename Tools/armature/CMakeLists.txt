@@ -26,7 +26,7 @@ if(TARGET X11::X11)
 endif()
 target_link_libraries(armature PRIVATE
   Armature::Rendering
-  VTK::FiltersGeometry VTK::IOImage VTK::InteractionStyle VTK::RenderingCore
+  VTK::FiltersExtraction VTK::FiltersGeometry VTK::IOImage VTK::InteractionStyle VTK::RenderingCore
   VTK::RenderingFreeType VTK::RenderingOpenGL2)
 if(TARGET VTK::IOOggTheora)
   # Debian's VTK has no FFMPEG writer; Ogg Theora is its movie writer.

@@ -469,6 +469,14 @@ int TestGLTFBadInput(int argc, char* argv[])
           json([](GLTFTestWriter& w) { Replace(w.Nodes, "\"mesh\": 0", "\"mesh\": 7"); }));
       },
       "node 2 ('m') uses mesh 7, which does not exist (the file has 1 meshes)" },
+    { "TEXCOORD_0 that is not VEC2",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "uv_vec3.gltf",
+          json([](GLTFTestWriter& w)
+            { Replace(w.Meshes, "\"JOINTS_0\": 1", "\"TEXCOORD_0\": 0, \"JOINTS_0\": 1"); }));
+      },
+      "mesh 0 primitive 0 TEXCOORD_0 must be VEC2, not VEC3" },
     { "rigid mesh that does not exist",
       [&](const std::string& d)
       {

@@ -302,7 +302,12 @@ int TestGLTFMaterials(int argc, char* argv[])
   auto* out = vtkPolyData::SafeDownCast(skinned->GetBlock(0));
   vtkPointData* pd = out->GetPointData();
   ARMATURE_CHECK(pd->GetTCoords() && std::string(pd->GetTCoords()->GetName()) == "TEXCOORD_0");
-  ARMATURE_CHECK(pd->GetArray("TEXCOORD_1") && pd->GetArray("TEXCOORD_1")->GetComponent(2, 1) == 1);
+  // (u, 1 - v): VTK's texture origin is the image's bottom-left, glTF's its top-left.
+  ARMATURE_CHECK(
+    pd->GetTCoords()->GetComponent(2, 1) == 0 && pd->GetTCoords()->GetComponent(1, 0) == 1);
+  ARMATURE_CHECK(pd->GetArray("TEXCOORD_1") &&
+    pd->GetArray("TEXCOORD_1")->GetComponent(2, 1) == 0 &&
+    pd->GetArray("TEXCOORD_1")->GetComponent(0, 1) == 0.5);
   ARMATURE_CHECK(pd->GetScalars() && pd->GetScalars()->GetNumberOfComponents() == 4 &&
     pd->GetScalars()->GetComponent(1, 1) == 1);
   // TANGENT as "Tangents", a named array (VTK 9.1's active tangents take 3 components only),
@@ -333,6 +338,16 @@ int TestGLTFMaterials(int argc, char* argv[])
     theirs = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
   }
   ARMATURE_CHECK(foxBlock && theirs);
+  // VTK's reader's texture coordinates with v flipped: vtkGLTFReader passes glTF's v as it is
+  // (its importer flips the texture image instead).
+  vtkDataArray* ourUV = foxBlock->GetPointData()->GetTCoords();
+  vtkDataArray* theirUV = theirs->GetPointData()->GetTCoords();
+  ARMATURE_CHECK(ourUV && theirUV && ourUV->GetNumberOfTuples() == theirUV->GetNumberOfTuples());
+  for (vtkIdType v = 0; v < ourUV->GetNumberOfTuples(); ++v)
+  {
+    ARMATURE_CHECK_NEAR(ourUV->GetComponent(v, 0), theirUV->GetComponent(v, 0), 1e-6);
+    ARMATURE_CHECK_NEAR(ourUV->GetComponent(v, 1), 1 - theirUV->GetComponent(v, 1), 1e-6);
+  }
   const std::vector<double> mr = Field(theirs, "MetallicRoughness"); // (0, metallic, roughness)
   ARMATURE_CHECK(
     mr.size() == 3 && Near(Field(foxBlock, "MetallicRoughnessFactor"), { mr[1], mr[2] }));

@@ -21,6 +21,7 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkinnedPolyDataMapperManyJoints.cxx
   TestSkinnedPolyDataMapperRiggedFigure.cxx
   TestGLTFRigidMechanism.cxx
+  TestGLTFMaterialRendering.cxx
   TestSkinnedPolyDataMapperErrors.cxx,NO_VALID
   TestSkinnedPolyDataMapperOptions.cxx,NO_VALID
   )

@@ -1,0 +1,199 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGLTFMaterial.h"
+
+#include "vtkGLTFCharacterReader.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkProperty.h"
+#include "vtkSmartPointer.h"
+#include "vtkTexture.h"
+
+#include <map>
+#include <vector>
+
+vtkStandardNewMacro(vtkGLTFMaterial);
+
+struct vtkGLTFMaterial::vtkInternals
+{
+  vtkSmartPointer<vtkGLTFCharacterReader> Reader;
+  /// (image, sRGB, wrap, mipmap) -> texture.
+  std::map<std::vector<int>, vtkSmartPointer<vtkTexture>> Textures;
+};
+
+namespace
+{
+
+std::vector<double> Values(vtkFieldData* fd, const char* name)
+{
+  std::vector<double> v;
+  vtkDataArray* a = fd->GetArray(name);
+  if (a && a->GetNumberOfTuples() > 0)
+  {
+    for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+    {
+      v.push_back(a->GetComponent(0, c));
+    }
+  }
+  return v;
+}
+
+} // namespace
+
+vtkGLTFMaterial::vtkGLTFMaterial()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkGLTFMaterial::~vtkGLTFMaterial() = default;
+
+void vtkGLTFMaterial::SetReader(vtkGLTFCharacterReader* reader)
+{
+  if (this->Internals->Reader != reader)
+  {
+    this->Internals->Reader = reader;
+    this->Internals->Textures.clear();
+    this->Modified();
+  }
+}
+
+vtkGLTFCharacterReader* vtkGLTFMaterial::GetReader()
+{
+  return this->Internals->Reader;
+}
+
+bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property, std::string* notes)
+{
+  vtkFieldData* fd = block ? block->GetFieldData() : nullptr;
+  if (notes)
+  {
+    notes->clear();
+  }
+  if (!fd || !property || !fd->GetArray("MaterialIndex"))
+  {
+    return false;
+  }
+  auto note = [notes](const std::string& line)
+  {
+    if (notes)
+    {
+      *notes += (notes->empty() ? "" : "\n") + line;
+    }
+  };
+  const std::vector<double> base = Values(fd, "BaseColorFactor");
+  const std::vector<double> mr = Values(fd, "MetallicRoughnessFactor");
+  const std::vector<double> emissive = Values(fd, "EmissiveFactor");
+  const std::vector<double> alphaMode = Values(fd, "AlphaMode");
+  const std::vector<double> doubleSided = Values(fd, "DoubleSided");
+  const std::vector<double> occlusion = Values(fd, "OcclusionStrength");
+
+  property->SetInterpolationToPBR();
+  if (base.size() == 4)
+  {
+    property->SetColor(base[0], base[1], base[2]);
+  }
+  const int mode = alphaMode.empty() ? 0 : static_cast<int>(alphaMode[0]);
+  property->SetOpacity(mode == 2 && base.size() == 4 ? base[3] : 1.0);
+  if (mode == 1)
+  {
+    note("alpha MASK is drawn opaque (VTK 9.1 has no alpha cutoff)");
+  }
+  if (mr.size() == 2)
+  {
+    property->SetMetallic(mr[0]);
+    property->SetRoughness(mr[1]);
+  }
+  if (emissive.size() == 3)
+  {
+    property->SetEmissiveFactor(emissive[0], emissive[1], emissive[2]);
+  }
+  property->SetBackfaceCulling(!doubleSided.empty() && doubleSided[0] == 0);
+  property->RemoveAllTextures();
+
+  // Texture slots: (image, texcoord set, wrapS, wrapT, minFilter, magFilter).
+  auto texture = [&](const char* slot, bool srgb) -> vtkTexture*
+  {
+    const std::vector<double> s = Values(fd, slot);
+    if (s.size() != 6)
+    {
+      return nullptr;
+    }
+    const int image = static_cast<int>(s[0]);
+    if (s[1] != 0)
+    {
+      note(std::string(slot) + " uses TEXCOORD_" + std::to_string(static_cast<int>(s[1])) +
+        ": drawn without it (a mapper draws TEXCOORD_0 only)");
+      return nullptr;
+    }
+    vtkImageData* data =
+      this->Internals->Reader ? this->Internals->Reader->GetImage(image) : nullptr;
+    if (!data)
+    {
+      note(std::string(slot) + ": image " + std::to_string(image) + " is not available");
+      return nullptr;
+    }
+    const int wrapS = static_cast<int>(s[2]);
+    const int wrap = wrapS == 33071 ? vtkTexture::ClampToEdge
+      : wrapS == 33648              ? vtkTexture::MirroredRepeat
+                                    : vtkTexture::Repeat;
+    const int minFilter = static_cast<int>(s[4]);
+    const bool mipmap = minFilter == 0 || (minFilter >= 9984 && minFilter <= 9987);
+    const std::vector<int> key = { image, srgb ? 1 : 0, wrap, mipmap ? 1 : 0 };
+    vtkSmartPointer<vtkTexture>& t = this->Internals->Textures[key];
+    if (!t)
+    {
+      t = vtkSmartPointer<vtkTexture>::New();
+      t->SetInputData(data);
+      t->SetUseSRGBColorSpace(srgb);
+      t->SetWrap(wrap);
+      t->SetInterpolate(static_cast<int>(s[5]) != 9728);
+      t->SetMipmap(mipmap);
+    }
+    return t;
+  };
+  if (vtkTexture* t = texture("BaseColorTexture", true))
+  {
+    property->SetBaseColorTexture(t);
+  }
+  if (vtkTexture* t = texture("EmissiveTexture", true))
+  {
+    property->SetEmissiveTexture(t);
+  }
+  if (vtkTexture* t = texture("MetallicRoughnessTexture", false))
+  {
+    // VTK's ORM texture reads occlusion from red: used only when glTF's occlusion texture is
+    // the same image (glTF's metallic-roughness texture leaves red undefined).
+    const std::vector<double> mrSlot = Values(fd, "MetallicRoughnessTexture");
+    const std::vector<double> oSlot = Values(fd, "OcclusionTexture");
+    const bool shared = oSlot.size() == 6 && oSlot[0] == mrSlot[0] && oSlot[1] == mrSlot[1];
+    property->SetOcclusionStrength(shared && !occlusion.empty() ? occlusion[0] : 0.0);
+    property->SetORMTexture(t);
+    // The texture's channels multiply the factors in glTF, replace them in VTK: keep the
+    // factors as strengths only when they are 1 (the common case) and say so otherwise.
+    if (mr.size() == 2 && (mr[0] != 1 || mr[1] != 1))
+    {
+      note("MetallicRoughnessTexture with factors other than 1 is drawn with the texture's "
+           "values");
+    }
+  }
+  else if (Values(fd, "OcclusionTexture").size() == 6)
+  {
+    note("OcclusionTexture without the same image as metallic-roughness is left out");
+  }
+  if (Values(fd, "NormalTexture").size() == 6)
+  {
+    note("NormalTexture is left out (VTK 9.1 needs 3-component active tangents)");
+  }
+  return true;
+}
+
+void vtkGLTFMaterial::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Reader: " << this->Internals->Reader.Get() << "\n";
+  os << indent << "CachedTextures: " << this->Internals->Textures.size() << "\n";
+}
