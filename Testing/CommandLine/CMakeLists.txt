@@ -37,6 +37,13 @@ target_link_libraries(TestArmatureRenderCLI PRIVATE
   Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::IOXML)
 add_test(NAME Armature.CLI.RenderGPUAndMethod
   COMMAND TestArmatureRenderCLI $<TARGET_FILE:armature> "${CMAKE_CURRENT_BINARY_DIR}/cli-render-temp")
+# glTF materials in `armature render`: textures, colours, --no-materials, unusable textures.
+add_executable(TestArmatureRenderMaterialsCLI TestArmatureRenderMaterialsCLI.cxx)
+target_link_libraries(TestArmatureRenderMaterialsCLI PRIVATE
+  VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOCore VTK::IOImage)
+add_test(NAME Armature.CLI.RenderMaterials
+  COMMAND TestArmatureRenderMaterialsCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-render-materials-temp")
 # The conventions of every command: --help, exit codes, times outside the clip, no display,
 # numbers and JSON, stderr free of VTK's raw output.
 add_executable(TestArmatureCLIConventions TestArmatureCLIConventions.cxx)

@@ -9,6 +9,7 @@
 
 #include "vtkBVHReader.h"
 #include "vtkGLTFCharacterReader.h"
+#include "vtkGLTFMaterial.h"
 #include "vtkSkeletonAnimationPlayer.h"
 #include "vtkSkeletonGlyphFilter.h"
 #include "vtkSkeletonReader.h"
@@ -29,6 +30,8 @@
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkExtractBlock.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
@@ -47,6 +50,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -61,7 +65,7 @@ const char* const RenderUsage =
   "render [FILE | MESH.vtp|.vtu SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
   "                       [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels]\n"
   "                       [--weights JOINT | --dominant] [--clip K|NAME]\n"
-  "                       [--method linear|dualquat] [--gpu] -o OUT.png";
+  "                       [--method linear|dualquat] [--gpu] [--no-materials] -o OUT.png";
 
 /// What is drawn: a mesh (skinned, or none) and a skeleton, and where time comes from.
 struct Scene
@@ -283,7 +287,7 @@ int Render(int argc, char** argv)
   std::string error = args.Parse(argc,
     argv,
     { "-o", "--time", "--frames", "--fps", "--movie", "--size", "--weights", "--clip", "--method" },
-    { "--skeleton", "--labels", "--dominant", "--gpu" });
+    { "--skeleton", "--labels", "--dominant", "--gpu", "--no-materials" });
   if (args.Help)
   {
     return PrintUsage(RenderUsage);
@@ -459,7 +463,78 @@ int Render(int argc, char** argv)
     {
       p->BackfaceCullingOn(); // one layer of skin over the bones
     }
-    renderer->AddActor(mesh);
+    // A glTF file's materials, one actor per block (each has its own textures), unless
+    // --no-materials asks for the plain look.
+    if (scene.Reader && !args.Has("--no-materials"))
+    {
+      scene.Reader->Update(0);
+      if (errors.Failed())
+      {
+        return Fail("render", errors.Message("cannot read the input"));
+      }
+      auto material = vtkSmartPointer<vtkGLTFMaterial>::New();
+      material->SetReader(scene.Reader);
+      scene.Keep.push_back(material);
+      vtkMultiBlockDataSet* blocks = scene.Reader->GetMeshOutput();
+      std::set<std::string> reported;
+      for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+      {
+        auto property = vtkSmartPointer<vtkProperty>::New();
+        std::string notes;
+        material->Apply(blocks->GetBlock(b), property, &notes);
+        for (std::size_t at = 0; !notes.empty() && at != std::string::npos;)
+        {
+          const std::size_t end = notes.find('\n', at);
+          const std::string line = "block '" +
+            std::string(scene.Reader->GetPrimitiveName(static_cast<int>(b))) +
+            "': " + notes.substr(at, end == std::string::npos ? end : end - at);
+          if (reported.insert(line).second)
+          {
+            std::cerr << "armature render: warning: " << line << "\n";
+          }
+          at = end == std::string::npos ? end : end + 1;
+        }
+        if (meshOpacity < 1)
+        {
+          property->SetOpacity(std::min(property->GetOpacity(), meshOpacity));
+          property->BackfaceCullingOn();
+        }
+        auto actor = vtkSmartPointer<vtkActor>::New();
+        actor->SetProperty(property);
+        if (gpu)
+        {
+          auto bind = vtkSmartPointer<vtkPolyData>::New();
+          bind->DeepCopy(vtkPolyData::SafeDownCast(blocks->GetBlock(b)));
+          auto blockMapper = vtkSmartPointer<vtkSkinnedPolyDataMapper>::New();
+          blockMapper->SetInputData(bind);
+          blockMapper->SetSkeletonConnection(
+            scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
+          blockMapper->SetMethod(gpuMapper->GetMethod());
+          blockMapper->ScalarVisibilityOff();
+          errors.Watch(blockMapper);
+          actor->SetMapper(blockMapper);
+          scene.Keep.insert(scene.Keep.end(), { bind, blockMapper });
+        }
+        else
+        {
+          auto extract = vtkSmartPointer<vtkExtractBlock>::New();
+          extract->SetInputConnection(scene.MeshSource->GetOutputPort(0));
+          extract->AddIndex(b + 1); // the flat index of block b
+          auto blockMapper = vtkSmartPointer<vtkCompositePolyDataMapper2>::New();
+          blockMapper->SetInputConnection(extract->GetOutputPort());
+          blockMapper->ScalarVisibilityOff();
+          actor->SetMapper(blockMapper);
+          scene.Keep.insert(scene.Keep.end(), { extract, blockMapper });
+        }
+        renderer->AddActor(actor);
+        scene.Keep.push_back(actor);
+      }
+      scene.Description += ", with its materials";
+    }
+    else
+    {
+      renderer->AddActor(mesh);
+    }
     bounded.push_back(surface);
   }
   vtkNew<vtkSkeletonRepresentation> skeleton;

@@ -20,7 +20,9 @@
 #include "vtkCamera.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCompositePolyDataMapper2.h"
+#include "vtkDoubleArray.h"
 #include "vtkExtractBlock.h"
+#include "vtkFieldData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
@@ -34,8 +36,68 @@
 #include <string>
 #include <vector>
 
+namespace
+{
+void AddField(vtkPolyData* pd, const char* name, std::vector<double> values)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(static_cast<int>(values.size()));
+  a->InsertNextTuple(values.data());
+  pd->GetFieldData()->AddArray(a);
+}
+
+/// Apply() on hand-made field data (the data contract's arrays): every property it sets, and
+/// the notes for what VTK 9.1 cannot show.
+bool CheckApply()
+{
+  vtkNew<vtkPolyData> block;
+  vtkNew<vtkProperty> property;
+  vtkNew<vtkGLTFMaterial> material;
+  std::string notes;
+  if (material->Apply(block, property, &notes))
+  {
+    std::printf("FAIL: Apply on a block without material data\n");
+    return false;
+  }
+  AddField(block, "MaterialIndex", { 0 });
+  AddField(block, "BaseColorFactor", { 0.1, 0.2, 0.3, 0.4 });
+  AddField(block, "MetallicRoughnessFactor", { 0.6, 0.7 });
+  AddField(block, "EmissiveFactor", { 0.5, 0.25, 0 });
+  AddField(block, "AlphaMode", { 2 });
+  AddField(block, "DoubleSided", { 0 });
+  AddField(block, "BaseColorTexture", { 0, 1, 10497, 10497, 0, 0 });
+  AddField(block, "NormalTexture", { 0, 0, 10497, 10497, 0, 0 });
+  double c[3], e[3];
+  const bool applied = material->Apply(block, property, &notes);
+  property->GetColor(c);
+  property->GetEmissiveFactor(e);
+  const bool ok = applied && property->GetInterpolation() == VTK_PBR && c[0] == 0.1 &&
+    c[1] == 0.2 && c[2] == 0.3 && property->GetOpacity() == 0.4 && property->GetMetallic() == 0.6 &&
+    property->GetRoughness() == 0.7 && e[0] == 0.5 && e[1] == 0.25 && e[2] == 0 &&
+    property->GetBackfaceCulling() && !property->GetTexture("albedoTex") &&
+    notes.find("BaseColorTexture uses TEXCOORD_1") != std::string::npos &&
+    notes.find("NormalTexture is left out") != std::string::npos;
+  AddField(block, "AlphaMode", { 1 });
+  AddField(block, "DoubleSided", { 1 });
+  material->Apply(block, property, &notes);
+  if (!ok || property->GetOpacity() != 1 || property->GetBackfaceCulling() ||
+    notes.find("alpha MASK is drawn opaque") == std::string::npos)
+  {
+    std::printf(
+      "FAIL: vtkGLTFMaterial::Apply on hand-made field data; notes:\n%s\n", notes.c_str());
+    return false;
+  }
+  return true;
+}
+} // namespace
+
 int TestGLTFMaterialRendering(int argc, char* argv[])
 {
+  if (!CheckApply())
+  {
+    return 1;
+  }
   vtkNew<vtkRenderWindow> window;
   window->SetSize(600, 360);
   window->SetMultiSamples(0);
