@@ -62,6 +62,10 @@ std::string BuildDocument(const vtkGLTFDocumentLoader::Model& model,
   if (e.empty())
   {
     BuildImages(model, doc);
+    for (const vtkGLTFDocumentLoader::Material& m : model.Materials)
+    {
+      doc.MaterialNames.push_back(m.Name);
+    }
     e = BuildMeshes(model, normalizeWeights, doc);
   }
   if (e.empty())

@@ -92,7 +92,8 @@ struct Document
   /// The file's images, decoded (PNG or JPEG; null for one that cannot be used), and names.
   std::vector<vtkSmartPointer<vtkImageData>> Images;
   std::vector<std::string> ImageNames;
-  std::vector<std::string> Warnings; ///< for the reader to report, one line each
+  std::vector<std::string> MaterialNames; ///< one per material of the file
+  std::vector<std::string> Warnings;      ///< for the reader to report, one line each
 };
 
 /// Builds `doc` (a fresh Document) from `model`, whose Buffers are loaded. With

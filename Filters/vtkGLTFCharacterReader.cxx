@@ -488,6 +488,20 @@ int vtkGLTFCharacterReader::GetPrimitiveMaterial(int index) const
     this->Internals->Doc.get(), index, &armature::gltf::PrimitiveInfo::Material, -1);
 }
 
+int vtkGLTFCharacterReader::GetNumberOfMaterials() const
+{
+  const Document* doc = this->Internals->Doc.get();
+  return doc ? static_cast<int>(doc->MaterialNames.size()) : 0;
+}
+
+const char* vtkGLTFCharacterReader::GetMaterialName(int index) const
+{
+  const Document* doc = this->Internals->Doc.get();
+  return doc && index >= 0 && index < static_cast<int>(doc->MaterialNames.size())
+    ? doc->MaterialNames[static_cast<std::size_t>(index)].c_str()
+    : nullptr;
+}
+
 int vtkGLTFCharacterReader::GetNumberOfImages() const
 {
   const Document* doc = this->Internals->Doc.get();

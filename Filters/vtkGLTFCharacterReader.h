@@ -187,6 +187,16 @@ public:
 
   ///@{
   /**
+   * The materials of the file (after UpdateInformation): their number and names (nullptr out
+   * of range). Each block's material is in its field data (GetPrimitiveMaterial gives its
+   * index).
+   */
+  int GetNumberOfMaterials() const;
+  const char* GetMaterialName(int index) const;
+  ///@}
+
+  ///@{
+  /**
    * The images of the file (after UpdateInformation), decoded through VTK's PNG and JPEG
    * readers whether embedded (data URI), in a buffer view (.glb) or in a file next to the
    * .gltf. The texture slots of the blocks' material field data refer to them by index.

@@ -202,10 +202,10 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Out, "[0] Z_UP * (node 0)"));
   ARMATURE_CHECK(Contains(r.Out, "[1] torso_joint_1 (node 2)"));
   ARMATURE_CHECK(Contains(r.Out, "skin 0 'Armature': 19 joints"));
-  // Node 1 'Proxy' holds mesh 0 'Proxy' (material 0) with skin 0.
+  // Node 1 'Proxy' holds mesh 0 'Proxy' (material 0 'Default-effect') with skin 0.
   ARMATURE_CHECK(Contains(r.Out,
-    "primitive 0 'Proxy/Proxy/0' (skinned by skin 0, node 1, mesh 0 primitive 0, material 0): "
-    "370 points, 1 influence set(s)"));
+    "primitive 0 'Proxy/Proxy/0' (skinned by skin 0, node 1, mesh 0 primitive 0, material 0 "
+    "'Default-effect'): 370 points, 1 influence set(s)"));
   ARMATURE_CHECK(
     Contains(r.Out, "clip 0 'animation0' (animation 0): 57 channels, 114 keys, time 0 to 1.25"));
   r = Run("info " + Q(figure) + " --json");
@@ -214,6 +214,17 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Out,
     "{\"index\": 0, \"name\": \"Z_UP\", \"parent\": -1, \"node\": 0, \"skin_joint\": false}"));
   ARMATURE_CHECK(Contains(r.Out, "\"time_range\": [0, 1.25], \"morph_weight_channels\": 0}"));
+
+  // --- Fox.glb: its material and its image (a 1024 x 1024 RGB PNG in a buffer view, as the
+  // PNG header in the file says).
+  r = Run("info " + Q(data + "/Fox.glb"));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(Contains(r.Out, "mesh 0 primitive 0, material 0 'fox_material'): 1728 points"));
+  ARMATURE_CHECK(Contains(r.Out, "image 0: 1024 x 1024, 3 channel(s)"));
+  r = Run("info " + Q(data + "/Fox.glb") + " --json");
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(Contains(
+    r.Out, "\"materials\": [\"fox_material\"], \"images\": [{\"name\": \"\", \"decoded\": true}]"));
 
   // --- pose a sample: the appended mesh and the skeleton at t, as the pipeline gives them.
   const std::string mesh = Dir + "/figure.vtp", skeleton = Dir + "/figure_skeleton.vtp";

@@ -15,6 +15,7 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkIdList.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -193,6 +194,17 @@ int GLTFInfo(const std::string& file, bool json)
                 << ", \"morph_weight_channels\": "
                 << reader->GetAnimationNumberOfMorphWeightChannels(a) << "}";
     }
+    std::cout << "], \"materials\": [";
+    for (int m = 0; m < reader->GetNumberOfMaterials(); ++m)
+    {
+      std::cout << (m ? ", " : "") << JsonString(reader->GetMaterialName(m));
+    }
+    std::cout << "], \"images\": [";
+    for (int i = 0; i < reader->GetNumberOfImages(); ++i)
+    {
+      std::cout << (i ? ", " : "") << "{\"name\": " << JsonString(reader->GetImageName(i))
+                << ", \"decoded\": " << (reader->GetImage(i) ? "true" : "false") << "}";
+    }
     std::cout << "], \"morph_targets\": " << morphTargets << ", \"rigid_primitives\": " << rigid
               << "}\n";
     return 0;
@@ -249,6 +261,10 @@ int GLTFInfo(const std::string& file, bool json)
     std::cout << ", mesh " << reader->GetPrimitiveMesh(p) << " primitive "
               << reader->GetPrimitiveIndexInMesh(p) << ", "
               << (material >= 0 ? "material " + std::to_string(material) : "no material")
+              << (material >= 0 && reader->GetMaterialName(material) &&
+                       *reader->GetMaterialName(material)
+                     ? " '" + std::string(reader->GetMaterialName(material)) + "'"
+                     : std::string())
               << "): " << reader->GetPrimitiveNumberOfPoints(p) << " points, "
               << reader->GetPrimitiveNumberOfInfluenceSets(p)
               << " influence set(s) (JOINTS_n/WEIGHTS_n)";
@@ -262,6 +278,22 @@ int GLTFInfo(const std::string& file, bool json)
   if (primitives == 0)
   {
     std::cout << "no mesh (a bare skeleton)\n";
+  }
+  for (int i = 0; i < reader->GetNumberOfImages(); ++i)
+  {
+    const std::string name = reader->GetImageName(i);
+    std::cout << "image " << i << (name.empty() ? "" : " '" + name + "'") << ": ";
+    if (vtkImageData* image = reader->GetImage(i))
+    {
+      int dims[3];
+      image->GetDimensions(dims);
+      std::cout << dims[0] << " x " << dims[1] << ", " << image->GetNumberOfScalarComponents()
+                << " channel(s)\n";
+    }
+    else
+    {
+      std::cout << "cannot be used (see the warning)\n";
+    }
   }
   if (clips == 0)
   {
