@@ -14,6 +14,7 @@
 #include "vtkTexture.h"
 
 #include <map>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkGLTFMaterial);
@@ -23,6 +24,7 @@ struct vtkGLTFMaterial::vtkInternals
   vtkSmartPointer<vtkGLTFCharacterReader> Reader;
   /// (image, sRGB, wrap, mipmap) -> texture.
   std::map<std::vector<int>, vtkSmartPointer<vtkTexture>> Textures;
+  std::string Notes; ///< of the last Apply
 };
 
 namespace
@@ -66,24 +68,21 @@ vtkGLTFCharacterReader* vtkGLTFMaterial::GetReader()
   return this->Internals->Reader;
 }
 
-bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property, std::string* notes)
+const char* vtkGLTFMaterial::GetNotes()
+{
+  return this->Internals->Notes.c_str();
+}
+
+bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property)
 {
   vtkFieldData* fd = block ? block->GetFieldData() : nullptr;
-  if (notes)
-  {
-    notes->clear();
-  }
+  std::string* notes = &this->Internals->Notes;
+  notes->clear();
   if (!fd || !property || !fd->GetArray("MaterialIndex"))
   {
     return false;
   }
-  auto note = [notes](const std::string& line)
-  {
-    if (notes)
-    {
-      *notes += (notes->empty() ? "" : "\n") + line;
-    }
-  };
+  auto note = [notes](const std::string& line) { *notes += (notes->empty() ? "" : "\n") + line; };
   const std::vector<double> base = Values(fd, "BaseColorFactor");
   const std::vector<double> mr = Values(fd, "MetallicRoughnessFactor");
   const std::vector<double> emissive = Values(fd, "EmissiveFactor");

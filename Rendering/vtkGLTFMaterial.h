@@ -14,7 +14,7 @@
  * the CPU-skinned block and for vtkSkinnedPolyDataMapper drawing the bind-pose block (the
  * field data and TEXCOORD_0 pass through vtkSkinningFilter).
  *
- * What VTK 9.1 cannot show is left out, and reported by Apply's return value: a texture on
+ * What VTK 9.1 cannot show is left out, and reported by GetNotes(): a texture on
  * another texcoord set than TEXCOORD_0 (a mapper draws the active texture coordinates only),
  * a normal texture (VTK needs 3-component active tangents, glTF's are 4-component), alpha
  * MASK's cutoff (drawn opaque). OPAQUE is opaque, BLEND uses the base colour's alpha.
@@ -28,7 +28,6 @@
 #include "vtkObject.h"
 
 #include <memory> // For std::unique_ptr
-#include <string> // For std::string
 
 class vtkDataObject;
 class vtkGLTFCharacterReader;
@@ -50,10 +49,15 @@ public:
   /**
    * Sets `property` from the material field data of `block` (a vtkPolyData block of the
    * reader's mesh output, skinned or not). Returns false, changing nothing, when the block has
-   * no material field data (no MaterialIndex). `notes` (optional) receives one line per part
-   * of the material that cannot be shown, "" when everything is.
+   * no material field data (no MaterialIndex). GetNotes() then says what of the material
+   * cannot be shown.
    */
-  bool Apply(vtkDataObject* block, vtkProperty* property, std::string* notes = nullptr);
+  bool Apply(vtkDataObject* block, vtkProperty* property);
+
+  /**
+   * What the last Apply() left out, one line each ("" when everything is shown).
+   */
+  const char* GetNotes();
 
 protected:
   vtkGLTFMaterial();

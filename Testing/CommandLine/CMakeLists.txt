@@ -44,6 +44,10 @@ target_link_libraries(TestArmatureRenderMaterialsCLI PRIVATE
 add_test(NAME Armature.CLI.RenderMaterials
   COMMAND TestArmatureRenderMaterialsCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-render-materials-temp")
+# Both render tests start many `armature render` processes on one X server; run side by side
+# they were seen to fail opening the display (":101"), so they take turns.
+set_tests_properties(Armature.CLI.RenderGPUAndMethod Armature.CLI.RenderMaterials PROPERTIES
+  RESOURCE_LOCK ArmatureRenderCLI)
 # The conventions of every command: --help, exit codes, times outside the clip, no display,
 # numbers and JSON, stderr free of VTK's raw output.
 add_executable(TestArmatureCLIConventions TestArmatureCLIConventions.cxx)

@@ -480,8 +480,8 @@ int Render(int argc, char** argv)
       for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
       {
         auto property = vtkSmartPointer<vtkProperty>::New();
-        std::string notes;
-        material->Apply(blocks->GetBlock(b), property, &notes);
+        material->Apply(blocks->GetBlock(b), property);
+        const std::string notes = material->GetNotes();
         for (std::size_t at = 0; !notes.empty() && at != std::string::npos;)
         {
           const std::size_t end = notes.find('\n', at);

@@ -55,7 +55,7 @@ bool CheckApply()
   vtkNew<vtkProperty> property;
   vtkNew<vtkGLTFMaterial> material;
   std::string notes;
-  if (material->Apply(block, property, &notes))
+  if (material->Apply(block, property))
   {
     std::printf("FAIL: Apply on a block without material data\n");
     return false;
@@ -69,7 +69,8 @@ bool CheckApply()
   AddField(block, "BaseColorTexture", { 0, 1, 10497, 10497, 0, 0 });
   AddField(block, "NormalTexture", { 0, 0, 10497, 10497, 0, 0 });
   double c[3], e[3];
-  const bool applied = material->Apply(block, property, &notes);
+  const bool applied = material->Apply(block, property);
+  notes = material->GetNotes();
   property->GetColor(c);
   property->GetEmissiveFactor(e);
   const bool ok = applied && property->GetInterpolation() == VTK_PBR && c[0] == 0.1 &&
@@ -80,7 +81,8 @@ bool CheckApply()
     notes.find("NormalTexture is left out") != std::string::npos;
   AddField(block, "AlphaMode", { 1 });
   AddField(block, "DoubleSided", { 1 });
-  material->Apply(block, property, &notes);
+  material->Apply(block, property);
+  notes = material->GetNotes();
   if (!ok || property->GetOpacity() != 1 || property->GetBackfaceCulling() ||
     notes.find("alpha MASK is drawn opaque") == std::string::npos)
   {
@@ -143,7 +145,9 @@ int TestGLTFMaterialRendering(int argc, char* argv[])
     {
       auto property = vtkSmartPointer<vtkProperty>::New();
       std::string notes;
-      if (!material->Apply(reader->GetMeshOutput()->GetBlock(b), property, &notes))
+      const bool applied = material->Apply(reader->GetMeshOutput()->GetBlock(b), property);
+      notes = material->GetNotes();
+      if (!applied)
       {
         std::printf("FAIL: %s block %u has no material\n", scenes[i].File, b);
         return 1;
