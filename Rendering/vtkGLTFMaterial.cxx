@@ -6,9 +6,11 @@
 
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkProperty.h"
 #include "vtkSmartPointer.h"
 #include "vtkTexture.h"
@@ -182,6 +184,11 @@ bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property)
   else if (Values(fd, "OcclusionTexture").size() == 6)
   {
     note("OcclusionTexture without the same image as metallic-roughness is left out");
+  }
+  auto* points = vtkDataSet::SafeDownCast(block);
+  if (points && points->GetPointData()->GetArray("COLOR_0"))
+  {
+    note("COLOR_0 (vertex colours, which multiply the base colour) is left out");
   }
   if (Values(fd, "NormalTexture").size() == 6)
   {

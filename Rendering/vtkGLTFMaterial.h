@@ -17,7 +17,8 @@
  * What VTK 9.1 cannot show is left out, and reported by GetNotes(): a texture on
  * another texcoord set than TEXCOORD_0 (a mapper draws the active texture coordinates only),
  * a normal texture (VTK needs 3-component active tangents, glTF's are 4-component), alpha
- * MASK's cutoff (drawn opaque). OPAQUE is opaque, BLEND uses the base colour's alpha.
+ * MASK's cutoff (drawn opaque), COLOR_0 vertex colours (PBR scalars would replace the base
+ * colour, not multiply it). OPAQUE is opaque, BLEND uses the base colour's alpha.
  *
  * Textures are cached per image, so blocks sharing an image share one vtkTexture.
  */

@@ -23,7 +23,9 @@
 #include "vtkDoubleArray.h"
 #include "vtkExtractBlock.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkPointData.h"
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
@@ -81,10 +83,15 @@ bool CheckApply()
     notes.find("NormalTexture is left out") != std::string::npos;
   AddField(block, "AlphaMode", { 1 });
   AddField(block, "DoubleSided", { 1 });
+  vtkNew<vtkFloatArray> colors;
+  colors->SetName("COLOR_0");
+  colors->SetNumberOfComponents(4);
+  block->GetPointData()->AddArray(colors);
   material->Apply(block, property);
   notes = material->GetNotes();
   if (!ok || property->GetOpacity() != 1 || property->GetBackfaceCulling() ||
-    notes.find("alpha MASK is drawn opaque") == std::string::npos)
+    notes.find("alpha MASK is drawn opaque") == std::string::npos ||
+    notes.find("COLOR_0 (vertex colours") == std::string::npos)
   {
     std::printf(
       "FAIL: vtkGLTFMaterial::Apply on hand-made field data; notes:\n%s\n", notes.c_str());
