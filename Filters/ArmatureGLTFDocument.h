@@ -10,6 +10,7 @@
 //                                     per (node, primitive), influences mapped onto the
 //                                     skeleton; ArmatureGLTFDocumentRigid.cxx gives a mesh
 //                                     without a skin its one influence (weight 1, its node)
+//   ArmatureGLTFDocumentMorphs.cxx    (part of the mesh stage) morph target deltas and weights
 //   ArmatureGLTFDocumentImages.cxx    images -> vtkImageData (PNG, JPEG through VTK's readers)
 //   ArmatureGLTFDocumentMaterials.cxx a block's material -> its field data (from the meshes
 //                                     stage)
@@ -21,6 +22,7 @@
 #define ArmatureGLTFDocument_h
 
 #include "AnimationClip.h"
+#include "GLTFBindFrame.h"
 #include "GLTFSkeletonMapping.h"
 #include "Skeleton.h"
 
@@ -53,7 +55,7 @@ struct PrimitiveInfo
   int Material = -1;  ///< glTF material index, -1 for none (glTF's default material)
   vtkIdType Points = 0;
   int Sets = 0;         ///< JOINTS_n / WEIGHTS_n pairs
-  int MorphTargets = 0; ///< counted, not applied
+  int MorphTargets = 0; ///< the primitive's morph targets (deltas on the block)
 };
 
 /// One animation of the file, a clip or not.
@@ -84,6 +86,9 @@ struct Document
   vtkNew<vtkPolyData> Skeleton; ///< the rest pose, GLTFNode array and the clips in field data
   armature::Skeleton Rest;
   GLTFSkeletonMapping Mapping; ///< nodes and skins onto the joints of Rest
+  /// Per skin: the frame its bind-pose mesh is moved into and its inverse binds rebased onto
+  /// (GLTFBindFrame.h), so that the mesh blocks and the skeleton at rest overlay.
+  std::vector<GLTFBindFrame> BindFrames;
   std::vector<AnimationClip> Clips;
   std::vector<ClipInfo> ClipInfos; ///< one per clip
   std::vector<AnimationInfo> Animations;
@@ -93,7 +98,15 @@ struct Document
   std::vector<vtkSmartPointer<vtkImageData>> Images;
   std::vector<std::string> ImageNames;
   std::vector<std::string> MaterialNames; ///< one per material of the file
-  std::vector<std::string> Warnings;      ///< for the reader to report, one line each
+  /// Mesh nodes with morph targets, in block order: their names (the blocks' MorphNode), their
+  /// number of targets, and each glTF node's index among them (-1: none).
+  std::vector<std::string> MorphNodes;
+  std::vector<int> MorphNodeTargets;
+  std::vector<int> MorphNodeOfNode;
+  /// Per mesh, its morph target names (LoadModel's targetNames), set before BuildDocument;
+  /// a mesh's names become its blocks' MorphTargetNames when there is one per target.
+  std::vector<std::vector<std::string>> MeshTargetNames;
+  std::vector<std::string> Warnings; ///< for the reader to report, one line each
 };
 
 /// Builds `doc` (a fresh Document) from `model`, whose Buffers are loaded. With
@@ -106,7 +119,7 @@ VTKARMATUREFILTERS_EXPORT std::string BuildDocument(const vtkGLTFDocumentLoader:
   Document& doc);
 
 /// The stages of BuildDocument, in their order; each returns "" or what is wrong.
-/// Rest, Mapping and Skins from the nodes and skins.
+/// Rest, Mapping, BindFrames and Skins from the nodes and skins.
 std::string BuildSkeleton(const vtkGLTFDocumentLoader::Model& model, Document& doc);
 /// Images and ImageNames: every image of the file decoded (embedded data URI, buffer view or
 /// external file next to the .gltf), a warning naming each one that cannot be used.
@@ -120,18 +133,33 @@ void BuildMaterial(const vtkGLTFDocumentLoader::Model& model,
   int material,
   const std::string& label,
   vtkPolyData* block);
-/// Mesh and Primitives (and warnings), after BuildSkeleton and BuildImages.
+/// Mesh and Primitives (and warnings), after BuildSkeleton and BuildImages. Each skinned
+/// block's positions, normals and tangents are moved into its skin's bind frame, each rigid
+/// block's into its joint's bind pose (inverseBind^-1).
 std::string BuildMeshes(const vtkGLTFDocumentLoader::Model& model,
   bool normalizeWeights,
   Document& doc);
-/// Makes `block` (a primitive's points, normals and tangents in its node's frame) a rigid
-/// block of joint `joint`: points and directions through M_id = inverseBind^-1 into the bind
-/// pose, and one influence set (JOINTS_0 = joint, WEIGHTS_0 = 1; unsigned short indices, int
-/// beyond 65536 joints). Returns "" or what is wrong (a point beyond float range).
-std::string BuildRigidInfluence(const armature::Mat4& inverseBind,
-  int joint,
-  std::size_t numberOfJoints,
-  vtkPolyData* block);
+/// Gives `block`, a rigid block already in its bind pose, its one influence set on joint
+/// `joint` (JOINTS_0 = joint, WEIGHTS_0 = 1; unsigned short indices, int beyond 65536
+/// joints).
+void BuildRigidInfluence(int joint, std::size_t numberOfJoints, vtkPolyData* block);
+/// Part of BuildMeshes (ArmatureGLTFDocumentMorphs.cxx): the morph targets of primitive
+/// `primitive` of the mesh on node `node`, whose block `pd` has its points: the deltas as
+/// point arrays MorphPosition_k / MorphNormal_k / MorphTangent_k, the default weights (the
+/// node's, else the mesh's, else 0) as the field array MorphWeights and the node's name in
+/// the morph nodes (doc.MorphNodes) as MorphNode; sets info.MorphTargets. Runs before the
+/// block is moved into its `bindFrame` (its skin's bind frame, or a rigid block's bind pose),
+/// and moves the deltas with it: positions by its linear part L, normals by L^-T and tangents
+/// by L, each scaled per vertex as the block's renormalised normal or tangent is, so the
+/// morphed direction is the moved one.
+std::string BuildMorphTargets(const vtkGLTFDocumentLoader::Model& model,
+  int node,
+  std::size_t primitive,
+  const std::string& label,
+  const Mat4& bindFrame,
+  vtkPolyData* pd,
+  PrimitiveInfo& info,
+  Document& doc);
 /// Clips, ClipInfos and Animations, after BuildSkeleton.
 std::string BuildClips(const vtkGLTFDocumentLoader::Model& model, Document& doc);
 

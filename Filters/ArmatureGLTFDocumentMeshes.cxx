@@ -14,6 +14,10 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -87,30 +91,46 @@ public:
         info.Primitive = static_cast<int>(p);
         info.Skin = node.Skin;
         info.Material = mesh.Primitives[p].Material;
-        std::string e = this->BuildPrimitive(mesh.Primitives[p],
-          node.Skin,
-          "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) + " primitive " +
-            std::to_string(p),
-          block,
-          info);
+        const std::string primitiveLabel = "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) +
+          " primitive " + std::to_string(p);
+        std::string e =
+          this->BuildPrimitive(mesh.Primitives[p], node.Skin, primitiveLabel, block, info);
         if (!e.empty())
         {
           return e;
         }
         BuildMaterial(m, this->Doc, info.Material, "block '" + info.Name + "'", block);
-        if (node.Skin < 0)
+        // A skinned block moves into its skin's bind frame; a rigid block, whose points are in
+        // its node's frame, into its joint's bind pose M_id = inverseBind^-1, so that skinning
+        // gives M_ia M_id^-1 M_id v = M_ia v, the node's animated world transform.
+        armature::Mat4 frame(1.0);
+        if (node.Skin >= 0)
+        {
+          frame = this->Doc.BindFrames[static_cast<std::size_t>(node.Skin)].Frame;
+        }
+        else
         {
           info.Joint = this->Doc.Mapping.NodeJoints[n].front();
+          frame = armature::AffineInverse(
+            this->Doc.Rest.InverseBind[static_cast<std::size_t>(info.Joint)]);
+        }
+        // Before the move: the deltas follow the frame by the normals and tangents at rest.
+        e = BuildMorphTargets(
+          m, static_cast<int>(n), p, primitiveLabel, frame, block, info, this->Doc);
+        if (e.empty())
+        {
+          e = node.Skin >= 0
+            ? MoveToBindFrame(block, frame, primitiveLabel, false)
+            : MoveToBindFrame(block, frame, primitiveLabel + " (on " + label + ")", true);
+        }
+        if (!e.empty())
+        {
+          return e;
+        }
+        if (node.Skin < 0)
+        {
           info.Sets = 1;
-          e = BuildRigidInfluence(this->Doc.Rest.InverseBind[static_cast<std::size_t>(info.Joint)],
-            info.Joint,
-            this->Doc.Mapping.Names.size(),
-            block);
-          if (!e.empty())
-          {
-            return "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) + " primitive " +
-              std::to_string(p) + " (on " + label + ") " + e;
-          }
+          BuildRigidInfluence(info.Joint, this->Doc.Mapping.Names.size(), block);
         }
         const unsigned int b = this->Doc.Mesh->GetNumberOfBlocks();
         this->Doc.Mesh->SetBlock(b, block);
@@ -122,6 +142,59 @@ public:
   }
 
 private:
+  /// Moves a block into its skin's bind frame (GLTFBindFrame.h), or a rigid block into its
+  /// bind pose: positions by the frame, normals by its inverse transpose and tangents (x, y, z;
+  /// w kept) by its linear part, both renormalised. Every position or direction attribute of a
+  /// block goes through here (the morph deltas through BuildMorphTargets).
+  static std::string MoveToBindFrame(vtkPolyData* pd,
+    const armature::Mat4& frame,
+    const std::string& label,
+    bool rigid)
+  {
+    if (frame == armature::Mat4(1.0))
+    {
+      return std::string();
+    }
+    vtkPoints* points = pd->GetPoints();
+    for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
+    {
+      double p[3];
+      points->GetPoint(v, p);
+      const glm::dvec4 q = frame * glm::dvec4(p[0], p[1], p[2], 1.0);
+      for (int c = 0; c < 3; ++c)
+      {
+        if (!std::isfinite(static_cast<float>(q[c])))
+        {
+          return rigid
+            ? label + " vertex " + std::to_string(v) + " is NaN or infinite in the bind pose"
+            : label + " POSITION of vertex " + std::to_string(v) +
+              " is not finite once moved into its skin's bind frame";
+        }
+      }
+      points->SetPoint(v, q.x, q.y, q.z);
+    }
+    const glm::dmat3 linear(frame);
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
+    auto turn = [](vtkDataArray* a, const glm::dmat3& m)
+    {
+      for (vtkIdType v = 0; a && v < a->GetNumberOfTuples(); ++v)
+      {
+        const glm::dvec3 d =
+          m * glm::dvec3(a->GetComponent(v, 0), a->GetComponent(v, 1), a->GetComponent(v, 2));
+        const double length = glm::length(d);
+        for (int c = 0; c < 3 && length > 0; ++c)
+        {
+          a->SetComponent(v, c, d[c] / length);
+        }
+      }
+    };
+    turn(pd->GetPointData()->GetNormals(), normalMatrix);
+    // TANGENT is the named "Tangents" array (VTK 9.1's active tangents take 3 components).
+    vtkDataArray* tangents = pd->GetPointData()->GetTangents();
+    turn(tangents ? tangents : pd->GetPointData()->GetArray("Tangents"), linear);
+    return std::string();
+  }
+
   static vtkSmartPointer<vtkDataArray> ToArray(const AccessorValues& v, const std::string& name)
   {
     vtkSmartPointer<vtkDataArray> a;
@@ -306,7 +379,6 @@ private:
       }
     }
     info.Points = static_cast<vtkIdType>(nv);
-    info.MorphTargets = static_cast<int>(prim.Targets.size());
 
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();

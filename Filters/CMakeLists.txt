@@ -27,6 +27,7 @@ set(private_headers
   ArmatureGLTFLoader.h
   ArmatureIKIO.h
   ArmatureInfluenceIO.h
+  ArmatureMorphIO.h
   ArmatureSkeletonIO.h
   ArmatureSkinWeightsIO.h
   ArmatureTimeIO.h
@@ -38,12 +39,14 @@ set(sources
   ArmatureGLTFDocumentClips.cxx
   ArmatureGLTFDocumentImages.cxx
   ArmatureGLTFDocumentMaterials.cxx
+  ArmatureGLTFDocumentMorphs.cxx
   ArmatureGLTFDocumentMeshes.cxx
   ArmatureGLTFDocumentRigid.cxx
   ArmatureGLTFDocumentSkeleton.cxx
   ArmatureGLTFLoader.cxx
   ArmatureIKIO.cxx
   ArmatureInfluenceIO.cxx
+  ArmatureMorphIO.cxx
   ArmatureSkeletonIO.cxx
   ArmatureSkinWeightsIO.cxx
   ArmatureTimeIO.cxx

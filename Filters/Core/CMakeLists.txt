@@ -17,14 +17,18 @@ add_library(ArmatureCore OBJECT
   AnimationClip.cxx
   BVHParser.cxx
   Retarget.cxx
+  JointMapSearch.cxx
   GLTFSkeletonMapping.cxx
+  GLTFBindFrame.cxx
   JointLimits.cxx
   TwoBoneSolver.cxx
+  IKChainSolver.cxx
   CCDSolver.cxx
   FABRIKSolver.cxx
   BlendingJob.cxx
   RootMotion.cxx
   AimSolver.cxx
+  MorphJob.cxx
   )
 set_target_properties(ArmatureCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ArmatureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -3,8 +3,8 @@
 // `armature info FILE.gltf|.glb [--json]`: what vtkGLTFCharacterReader makes of a glTF
 // character: the skeleton (hierarchy, skin joints, rigid mesh nodes and the ancestors kept with
 // them), the skins, every block of the mesh output (skinned or rigid, its node, mesh, skin or
-// joint, material), the clips with their time ranges, and the
-// morph targets and morph-target weight channels, which are reported but not applied.
+// joint, material, morph targets), the materials and images, the clips with their time ranges,
+// and the morph-target weight channels.
 #include "ArmatureGLTFCommands.h"
 
 #include "ArmatureCLIUtilities.h"
@@ -270,8 +270,7 @@ int GLTFInfo(const std::string& file, bool json)
               << " influence set(s) (JOINTS_n/WEIGHTS_n)";
     if (reader->GetPrimitiveNumberOfMorphTargets(p) > 0)
     {
-      std::cout << ", " << reader->GetPrimitiveNumberOfMorphTargets(p)
-                << " morph targets (not applied)";
+      std::cout << ", " << reader->GetPrimitiveNumberOfMorphTargets(p) << " morph targets";
     }
     std::cout << "\n";
   }
@@ -312,7 +311,7 @@ int GLTFInfo(const std::string& file, bool json)
     if (reader->GetClipNumberOfMorphWeightChannels(c) > 0)
     {
       std::cout << ", " << reader->GetClipNumberOfMorphWeightChannels(c)
-                << " morph-target weight channel(s) (not applied)";
+                << " of them morph-target weights";
     }
     std::cout << "\n";
   }
@@ -327,7 +326,7 @@ int GLTFInfo(const std::string& file, bool json)
   }
   if (morphTargets > 0)
   {
-    std::cout << "morph targets: " << morphTargets << " (not applied)\n";
+    std::cout << "morph targets: " << morphTargets << " (applied by the skinning filter)\n";
   }
   return 0;
 }

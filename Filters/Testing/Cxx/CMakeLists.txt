@@ -15,6 +15,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFCharacterReader.cxx
   TestGLTFInterpolation.cxx
   TestGLTFMoreInfluences.cxx
+  TestGLTFMorphTargets.cxx
   TestGLTFBadInput.cxx
   TestGLTFDocument.cxx
   TestGLTFRigidMeshes.cxx
@@ -22,6 +23,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestSkeletonRetarget.cxx
+  TestRetargetAutomaticMap.cxx
   TestInverseKinematicsFilters.cxx
   TestInverseKinematicsBadInput.cxx
   TestInverseKinematicsAnimatedTarget.cxx
