@@ -2,14 +2,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Morph targets read by vtkGLTFCharacterReader and applied by vtkSkinningFilter (morph, then
 // skin), on files written here: 10 targets (more than 8) on two primitives of one mesh,
-// targets on normals (and tangents, read), a node's weights overriding the mesh's, sparse targets,
+// targets on normals and tangents, a node's weights overriding the mesh's, sparse targets,
 // weights channels (STEP, LINEAR, CUBICSPLINE) at exact key times and between them, and the
 // .vtp/.vtm pair of the reader's outputs replaying the glTF.
 //
 // Oracles: VTK 9.1's vtkGLTFReader (ApplyDeformationsToGeometry) on the dense file while the
 // skeleton moves, at times off the keys; for sparse targets, the test's own reference
 // (v + sum w_k d_k in the bind pose, from the deltas the test wrote), because VTK 9.1 decodes
-// sparse morph accessors wrongly (printed below); and the bad inputs' errors.
+// sparse morph accessors wrongly (printed below); under a bind frame that is not the
+// identity, a skinned and a rigid block (a mesh node without a skin) morphed at rest against
+// glTF's result computed in the test (points by the frame, normals by L^-T, tangents by L,
+// renormalised), and the rigid one against vtkGLTFReader while the skeleton moves; and the
+// bad inputs' errors.
 #include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
@@ -62,6 +66,7 @@ struct Scene
   bool NodeWeights = false; // node 2 carries weights overriding the mesh's
   bool Animate = true;      // the tip joint turns (LINEAR), so skinning moves the morphed mesh
   bool World = false;       // a non-joint root (turned, scaled unevenly) above joints and mesh node
+  bool Rigid = false;       // node 2 has no skin: a rigid block on its node's joint
   /// A weights channel on node 2 in the same animation ("" none): "STEP", "LINEAR" or
   /// "CUBICSPLINE", keys at WeightTimes, WeightKeys per key (in glTF's layout: CUBICSPLINE
   /// has in-tangents, values, out-tangents per key, `Targets` each).
@@ -254,7 +259,8 @@ bool WriteScene(const std::string& path, Scene& scene, unsigned seed)
     "{\"joints\": [0, 1], \"inverseBindMatrices\": " + Str(w.Add(ibm, GLTF_FLOAT, "MAT4")) + "}";
   w.Nodes = "{\"name\": \"root\", \"children\": [1]},\n"
             "{\"name\": \"tip\", \"translation\": [0, 1, 0]},\n"
-            "{\"name\": \"body\", \"mesh\": 0, \"skin\": 0" +
+            "{\"name\": \"body\", \"mesh\": 0" +
+    std::string(scene.Rigid ? "" : ", \"skin\": 0") +
     (scene.NodeWeights ? ", \"weights\": [" + List(scene.NodeWeightValues) + "]" : "") + "}";
   w.SceneNodes = "0, 2";
   if (scene.World)
@@ -934,6 +940,128 @@ int CheckBadInput(const std::string& tempDir)
 
 } // namespace
 
+/// The block under the bind frame of CheckAgainstVTK's `world` root, skinned (its skin's bind
+/// frame) or rigid (its node's bind pose), at rest (t = 0: the tip not yet turned), against
+/// the glTF result computed here from the written data: points F (p + sum w dp), normals
+/// L^-T (n + sum w dn) and tangents L (t + sum w dt) renormalised (w kept), F = the root's
+/// transform, L its linear part. With `rigid`, the morphed and moved points are also compared
+/// with vtkGLTFReader while the skeleton moves (a rigid node follows its own world transform).
+int CheckBindFrameDirections(const std::string& tempDir, bool rigid)
+{
+  Scene scene;
+  scene.NodeWeights = true;
+  scene.World = true;
+  scene.Rigid = rigid;
+  const std::string file = tempDir + (rigid ? "/morph_rigid_world.gltf" : "/morph_world_dirs.gltf");
+  ARMATURE_CHECK(WriteScene(file, scene, 11));
+  vtkNew<ErrorObserver> errors;
+  vtkNew<vtkGLTFCharacterReader> reader;
+  errors->Observe(reader);
+  reader->SetFileName(file.c_str());
+  vtkNew<vtkSkinningFilter> skinning;
+  errors->Observe(skinning);
+  skinning->SetInputConnection(0, reader->GetOutputPort(0));
+  skinning->SetSkeletonConnection(reader->GetOutputPort(1));
+  ARMATURE_CHECK(skinning->UpdateTimeStep(0.0));
+  ARMATURE_CHECK(errors->Errors.empty());
+  ARMATURE_CHECK(reader->GetNumberOfPrimitives() == 2);
+  ARMATURE_CHECK(
+    reader->GetPrimitiveIsRigid(0) == rigid && reader->GetPrimitiveIsRigid(1) == rigid);
+  ARMATURE_CHECK(reader->GetPrimitiveNumberOfMorphTargets(0) == Targets);
+
+  // The root: rotation (0.5, 0, 0, 0.8660254) (60 degrees about x), scale (2, 1.5, 1).
+  const double c = 1 - 2 * 0.25, sn = 2 * 0.5 * 0.8660254;
+  const double r[3][3] = { { 1, 0, 0 }, { 0, c, -sn }, { 0, sn, c } };
+  const double scale[3] = { 2, 1.5, 1 };
+  auto apply = [&](const double v[3], bool inverseScale, double out[3])
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      out[i] = 0;
+      for (int j = 0; j < 3; ++j)
+      {
+        out[i] += r[i][j] * (inverseScale ? v[j] / scale[j] : v[j] * scale[j]);
+      }
+    }
+  };
+  auto normalize = [](double v[3])
+  {
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int i = 0; i < 3; ++i)
+    {
+      v[i] /= len;
+    }
+  };
+  const std::vector<float>& w = scene.NodeWeightValues;
+  std::vector<vtkPolyData*> out = Leaves(skinning->GetOutputDataObject(0));
+  ARMATURE_CHECK(out.size() == 2);
+  double worst[3] = { 0, 0, 0 };
+  for (std::size_t b = 0; b < out.size(); ++b)
+  {
+    const Primitive& prim = scene.Primitives[b];
+    vtkDataArray* normals = out[b]->GetPointData()->GetArray("Normals");
+    vtkDataArray* tangents = out[b]->GetPointData()->GetArray("Tangents");
+    ARMATURE_CHECK(normals && tangents && tangents->GetNumberOfComponents() == 4);
+    for (int v = 0; v < Vertices; ++v)
+    {
+      double p[3], n[3], t[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = prim.Points[3 * v + k];
+        n[k] = prim.Normals[3 * v + k];
+        t[k] = prim.Tangents[4 * v + k];
+        for (int m = 0; m < Targets; ++m)
+        {
+          p[k] += w[m] * prim.DP[m][3 * v + k];
+          n[k] += prim.DN[m].empty() ? 0.0 : w[m] * prim.DN[m][3 * v + k];
+          t[k] += prim.DT[m].empty() ? 0.0 : w[m] * prim.DT[m][3 * v + k];
+        }
+      }
+      double ep[3], en[3], et[3];
+      apply(p, false, ep);
+      apply(n, true, en);
+      apply(t, false, et);
+      normalize(en);
+      normalize(et);
+      double q[3];
+      out[b]->GetPoint(v, q);
+      for (int k = 0; k < 3; ++k)
+      {
+        worst[0] = std::max(worst[0], std::abs(q[k] - ep[k]));
+        worst[1] = std::max(worst[1], std::abs(normals->GetComponent(v, k) - en[k]));
+        worst[2] = std::max(worst[2], std::abs(tangents->GetComponent(v, k) - et[k]));
+      }
+      ARMATURE_CHECK(tangents->GetComponent(v, 3) == prim.Tangents[4 * v + 3]);
+    }
+  }
+  std::cout << (rigid ? "rigid" : "skinned")
+            << " block under a bind frame, morphed at rest: points, normals, tangents off by "
+            << worst[0] << ", " << worst[1] << ", " << worst[2] << "\n";
+  ARMATURE_CHECK(worst[0] <= 1e-5 && worst[1] <= 1e-5 && worst[2] <= 1e-5);
+  if (!rigid)
+  {
+    return EXIT_SUCCESS;
+  }
+  for (const double time : { 0.37, 1.83 })
+  {
+    vtkNew<vtkGLTFReader> vtkReader;
+    vtkReader->SetFileName(file.c_str());
+    vtkReader->ApplyDeformationsToGeometryOn();
+    vtkReader->UpdateInformation();
+    vtkReader->EnableAnimation(0);
+    ARMATURE_CHECK(skinning->UpdateTimeStep(time));
+    ARMATURE_CHECK(vtkReader->UpdateTimeStep(time));
+    ARMATURE_CHECK(errors->Errors.empty());
+    double diagonal = 0;
+    const double d = MaxDistance(
+      Leaves(skinning->GetOutputDataObject(0)), Leaves(vtkReader->GetOutput()), diagonal);
+    std::cout << "rigid, t = " << time << ": distance to vtkGLTFReader " << d << " (diagonal "
+              << diagonal << ")\n";
+    ARMATURE_CHECK(d >= 0 && d <= 1e-5 * diagonal);
+  }
+  return EXIT_SUCCESS;
+}
+
 int TestGLTFMorphTargets(int argc, char* argv[])
 {
   char* tempDirC =
@@ -941,8 +1069,11 @@ int TestGLTFMorphTargets(int argc, char* argv[])
   const std::string tempDir = tempDirC;
   delete[] tempDirC;
   if (CheckAgainstVTK(tempDir, false) != EXIT_SUCCESS ||
-    CheckAgainstVTK(tempDir, true) != EXIT_SUCCESS || CheckSparse(tempDir) != EXIT_SUCCESS ||
-    CheckWeightChannels(tempDir) != EXIT_SUCCESS || CheckBadInput(tempDir) != EXIT_SUCCESS)
+    CheckAgainstVTK(tempDir, true) != EXIT_SUCCESS ||
+    CheckBindFrameDirections(tempDir, false) != EXIT_SUCCESS ||
+    CheckBindFrameDirections(tempDir, true) != EXIT_SUCCESS ||
+    CheckSparse(tempDir) != EXIT_SUCCESS || CheckWeightChannels(tempDir) != EXIT_SUCCESS ||
+    CheckBadInput(tempDir) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
