@@ -3,10 +3,12 @@
 set(classes
   vtkAimInverseKinematics
   vtkBVHReader
+  vtkBVHWriter
   vtkCCDInverseKinematics
   vtkFABRIKInverseKinematics
   vtkForwardKinematics
   vtkGLTFCharacterReader
+  vtkGLTFCharacterWriter
   vtkInverseKinematicsBase
   vtkIterativeInverseKinematics
   vtkKeyframeAnimation
@@ -22,7 +24,9 @@ set(classes
   )
 
 set(private_headers
+  ArmatureFileIO.h
   ArmatureGLTFAccessor.h
+  ArmatureGLTFBuilder.h
   ArmatureGLTFDocument.h
   ArmatureGLTFLoader.h
   ArmatureIKIO.h
@@ -34,7 +38,9 @@ set(private_headers
   )
 
 set(sources
+  ArmatureFileIO.cxx
   ArmatureGLTFAccessor.cxx
+  ArmatureGLTFBuilder.cxx
   ArmatureGLTFDocument.cxx
   ArmatureGLTFDocumentClips.cxx
   ArmatureGLTFDocumentImages.cxx

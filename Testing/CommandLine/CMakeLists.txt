@@ -91,3 +91,41 @@ target_link_libraries(TestArmatureComposableCLI PRIVATE
 add_test(NAME Armature.CLI.Composable
   COMMAND TestArmatureComposableCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-composable-temp")
+# `armature convert`: formats round trip, units, exit codes (its glTF files are validated by
+# Armature::Validator-Convert when the glTF-Validator is found).
+add_executable(TestArmatureConvertCLI TestArmatureConvertCLI.cxx)
+target_link_libraries(TestArmatureConvertCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.Convert
+  COMMAND TestArmatureConvertCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-convert")
+set_tests_properties(Armature.CLI.Convert PROPERTIES FIXTURES_SETUP ArmatureConvertFiles)
+# Pictures (issue 18 item 4): --frames framing every frame, --follow, --view, --labels, checked
+# on the written PNGs' pixels (needs a display: ctest under xvfb-run).
+add_executable(TestArmatureRenderFramingCLI TestArmatureRenderFramingCLI.cxx)
+target_link_libraries(TestArmatureRenderFramingCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+add_test(NAME Armature.CLI.RenderFraming
+  COMMAND TestArmatureRenderFramingCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-framing-temp")
+# One option vocabulary (issue 18 item 5): every subcommand's and example's usage spells the
+# shared options one way; the tool's other spellings write the same files.
+add_executable(TestArmatureCLIVocabulary TestArmatureCLIVocabulary.cxx)
+target_link_libraries(TestArmatureCLIVocabulary PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.Vocabulary
+  COMMAND TestArmatureCLIVocabulary $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/cli-vocabulary-temp"
+    $<TARGET_FILE:armature-arm-skinning> $<TARGET_FILE:armature-gltf-character>
+    $<TARGET_FILE:armature-ik-reach> $<TARGET_FILE:armature-bvh-playback>
+    $<TARGET_FILE:armature-bvh-retarget> $<TARGET_FILE:armature-gpu-skinning-bench>)
+# `armature retarget`: the CMU walk onto RiggedFigure and Fox with the automatic map (printed,
+# read back), as .glb compared with the same retargeting in-process and as .bvh; bad maps,
+# inputs and outputs.
+add_executable(TestArmatureRetargetCLI TestArmatureRetargetCLI.cxx)
+target_link_libraries(TestArmatureRetargetCLI PRIVATE
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME Armature.CLI.Retarget
+  COMMAND TestArmatureRetargetCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-retarget")
+set_tests_properties(Armature.CLI.Retarget PROPERTIES FIXTURES_SETUP ArmatureRetargetFiles)

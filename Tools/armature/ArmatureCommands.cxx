@@ -71,6 +71,22 @@ std::string Arguments::Parse(int argc,
   return std::string();
 }
 
+std::string Arguments::Alias(const std::string& alias, const std::string& canonical)
+{
+  auto it = this->Options.find(alias);
+  if (it == this->Options.end())
+  {
+    return std::string();
+  }
+  if (this->Has(canonical))
+  {
+    return "give " + canonical + " or " + alias + " (the same output), not both";
+  }
+  this->Options[canonical] = it->second;
+  this->Options.erase(alias);
+  return std::string();
+}
+
 std::string Arguments::Get(const std::string& option, const std::string& fallback) const
 {
   auto it = this->Options.find(option);
@@ -240,6 +256,7 @@ int MeshInfo(const std::string& file, bool json)
     return Fail("info", error);
   }
   const InfluenceStatistics st = ComputeInfluenceStatistics(mesh);
+  const std::string posed = PosedMeshNote(mesh);
   if (json)
   {
     std::cout << "{\"type\": \"mesh\", \"file\": " << JsonString(file)
@@ -250,7 +267,8 @@ int MeshInfo(const std::string& file, bool json)
               << ", \"max_joint_index\": " << st.MaxJoint << ", \"weight_sum_range\": ["
               << JsonNumber(st.MinSum) << ", " << JsonNumber(st.MaxSum)
               << "], \"zero_weight_vertices\": " << st.ZeroWeight
-              << ", \"has_normals\": " << (st.HasNormals ? "true" : "false");
+              << ", \"has_normals\": " << (st.HasNormals ? "true" : "false")
+              << ", \"posed\": " << (posed.empty() ? "false" : "true");
     if (!st.Error.empty())
     {
       std::cout << ", \"error\": " << JsonString(st.Error);
@@ -262,6 +280,10 @@ int MeshInfo(const std::string& file, bool json)
     std::cout << file << ": mesh (" << mesh->GetClassName() << "), " << mesh->GetNumberOfPoints()
               << " points, " << mesh->GetNumberOfCells() << " cells"
               << (st.HasNormals ? ", normals" : "") << "\n";
+    if (!posed.empty())
+    {
+      std::cout << "posed by skinning (" << posed << "): drawn as is, not skinned again\n";
+    }
     if (st.Sets == 0)
     {
       std::cout << "no JOINTS_0/WEIGHTS_0 arrays: not skinned\n";
@@ -323,13 +345,18 @@ int Info(int argc, char** argv)
 
 int Skin(int argc, char** argv)
 {
-  const char* const usage = "skin MESH.vtp|.vtu SKELETON.vtp -o OUT.vtp|.vtu [--time T] "
+  const char* const usage = "skin MESH.vtp|.vtu SKELETON.vtp -o|--mesh-out OUT.vtp|.vtu [--time T] "
                             "[--no-normalize] [--method linear|dualquat]";
   Arguments args;
-  std::string error = args.Parse(argc, argv, { "-o", "--time", "--method" }, { "--no-normalize" });
+  std::string error =
+    args.Parse(argc, argv, { "-o", "--mesh-out", "--time", "--method" }, { "--no-normalize" });
   if (args.Help)
   {
     return PrintUsage(usage);
+  }
+  if (error.empty())
+  {
+    error = args.Alias("--mesh-out", "-o"); // the posed mesh, as `ik` spells it
   }
   int method = vtkSkinningFilter::LINEAR;
   if (error.empty())
@@ -359,6 +386,13 @@ int Skin(int argc, char** argv)
   if (!mesh)
   {
     return Fail("skin", error);
+  }
+  const std::string posed = PosedMeshNote(mesh);
+  if (!posed.empty())
+  {
+    return Fail("skin",
+      args.Positional[0] + " is already posed (" + posed +
+        "): skinning it again would pose it twice; skin its bind-pose mesh (or render it as is)");
   }
   if (!CanWrite(mesh, out, error))
   {

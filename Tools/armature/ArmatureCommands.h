@@ -31,6 +31,9 @@ struct Arguments
     const std::vector<std::string>& valueOptions,
     const std::vector<std::string>& flags);
   bool Has(const std::string& option) const { return this->Options.count(option) > 0; }
+  /// `alias` is another spelling of `canonical` (`ik --skeleton-out` for its `-o`): its value
+  /// moves there. Returns "" or a usage error when both are given.
+  std::string Alias(const std::string& alias, const std::string& canonical);
   std::string Get(const std::string& option, const std::string& fallback = "") const;
   /// Parses a finite number; returns false with a message on error.
   bool GetNumber(const std::string& option, double& value, std::string& error) const;
@@ -45,6 +48,10 @@ int Pose(int argc, char** argv);
 /// `ik SKELETON.vtp|CHARACTER.gltf ...`: CCD, FABRIK or two-bone IK (ArmatureIK.cxx).
 int IK(int argc, char** argv);
 
+/// `convert IN OUT`: one format into another (.gltf, .glb, .bvh, .vtp, .vtm; ArmatureConvert.cxx).
+int Convert(int argc, char** argv);
+/// `retarget MOTION CHARACTER -o OUT`: a take drives a character (ArmatureRetarget.cxx).
+int Retarget(int argc, char** argv);
 /// Prints "armature <command>: error: message" to stderr; returns 1 (bad input, runtime error).
 int Fail(const std::string& command, const std::string& message);
 

@@ -42,7 +42,7 @@ std::string InputFile(int argc, char** argv, bool (*isInput)(const std::string&)
   for (int i = 0; i < argc; ++i)
   {
     std::string a = argv[i];
-    if (a == "-o" || a == "--skeleton-out")
+    if (a == "-o" || a == "--skeleton-out" || a == "--mesh-out")
     {
       ++i;
     }
@@ -82,7 +82,8 @@ bool IsInteger(const std::string& s)
 }
 
 const char* const SkeletonPoseUsage =
-  "pose SKELETON.vtp --skeleton-out S.vtp [--time T] [--clip K | --layer CLIP[:WEIGHT[:additive]] "
+  "pose SKELETON.vtp -o|--skeleton-out S.vtp [--time T] [--clip K | --layer "
+  "CLIP[:WEIGHT[:additive]] "
   "[--mask JOINT[:VALUE]]... ...]";
 
 /// The names of a reader's clips (after UpdateInformation).
@@ -118,8 +119,12 @@ void LayersTime(vtkSkeletonBlend* blend, bool timed, double& time)
 int SkeletonPose(int argc, char** argv)
 {
   Arguments args;
-  std::string error =
-    args.Parse(argc, argv, { "--time", "--clip", "--skeleton-out", "--layer", "--mask" }, {});
+  std::string error = args.Parse(
+    argc, argv, { "-o", "--time", "--clip", "--skeleton-out", "--layer", "--mask" }, {});
+  if (error.empty())
+  {
+    error = args.Alias("-o", "--skeleton-out"); // the one output, as every command spells it
+  }
   if (args.Help)
   {
     return PrintUsage(SkeletonPoseUsage);
@@ -256,6 +261,7 @@ const std::vector<std::string> GLTFValueOptions = { "-o",
   "--time",
   "--clip",
   "--skeleton-out",
+  "--mesh-out",
   "--method",
   "--layer",
   "--mask" };
@@ -270,7 +276,7 @@ int GLTFUsage(const std::string& error)
 const char* GLTFPoseUsage()
 {
   return "pose FILE.gltf|.glb [--time T] [--clip K|NAME | --layer CLIP[:WEIGHT[:additive]] "
-         "[--mask JOINT[:VALUE]]... ...] [-o OUT.vtp|.vtm] [--skeleton-out S.vtp] "
+         "[--mask JOINT[:VALUE]]... ...] [-o|--mesh-out MESH.vtp|.vtm] [--skeleton-out S.vtp] "
          "[--no-normalize] [--method linear|dualquat]";
 }
 
@@ -281,6 +287,10 @@ int GLTFPose(int argc, char** argv)
   if (args.Help)
   {
     return PrintUsage(GLTFPoseUsage());
+  }
+  if (error.empty())
+  {
+    error = args.Alias("--mesh-out", "-o"); // the mesh, as `ik` spells it
   }
   int method = vtkSkinningFilter::LINEAR;
   if (error.empty())
