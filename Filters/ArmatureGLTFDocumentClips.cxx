@@ -113,7 +113,7 @@ private:
       {
         this->Doc.Warnings.push_back(label + " animates the morph weights of " +
           NodeLabel(this->Model, ch.TargetNode) +
-          ", which has no skinned mesh with morph targets: ignored");
+          ", which has no mesh with morph targets: ignored");
         return std::string();
       }
       targets.push_back(morphNode);

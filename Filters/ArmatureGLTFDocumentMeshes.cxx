@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace armature
 {
@@ -32,8 +33,10 @@ namespace
 
 using Loader = vtkGLTFDocumentLoader;
 
-/// Mesh, Primitives and UnskinnedMeshNodes of a Document: one block per primitive of every
-/// skinned mesh node of the default scene, in node order, then primitive order.
+/// Mesh and Primitives of a Document: one block per (mesh node of the default scene,
+/// primitive of its mesh), in node order, then primitive order. A node with a skin gives
+/// skinned blocks (influences mapped onto the skeleton); a node without one gives rigid blocks,
+/// skinned with weight 1 to the node's joint (see BuildRigidInfluence).
 class MeshBuilder
 {
 public:
@@ -47,7 +50,8 @@ public:
   std::string Build()
   {
     const Loader::Model& m = this->Model;
-    const std::vector<char> inScene = this->SceneNodes();
+    const std::vector<char> inScene = SceneNodes(m);
+    std::set<std::string> usedNodeNames;
     for (std::size_t n = 0; n < m.Nodes.size(); ++n)
     {
       const Loader::Node& node = m.Nodes[n];
@@ -61,42 +65,72 @@ public:
         return label + " uses mesh " + std::to_string(node.Mesh) +
           ", which does not exist (the file has " + std::to_string(m.Meshes.size()) + " meshes)";
       }
-      if (node.Skin < 0)
-      {
-        ++this->Doc.UnskinnedMeshNodes;
-        continue;
-      }
       if (node.Skin >= static_cast<int>(m.Skins.size()))
       {
         return label + " uses skin " + std::to_string(node.Skin) +
           ", which does not exist (the file has " + std::to_string(m.Skins.size()) + " skins)";
       }
+      // Block names: "<node>/<mesh>/<primitive>"; a node name used by an earlier mesh node
+      // gets ".node<index>", so names are unique.
+      std::string nodeName = node.Name.empty() ? "node" + std::to_string(n) : node.Name;
+      if (!usedNodeNames.insert(nodeName).second)
+      {
+        nodeName += ".node" + std::to_string(n);
+        usedNodeNames.insert(nodeName);
+      }
       const Loader::Mesh& mesh = m.Meshes[static_cast<std::size_t>(node.Mesh)];
+      const std::string meshName =
+        mesh.Name.empty() ? "mesh" + std::to_string(node.Mesh) : mesh.Name;
       for (std::size_t p = 0; p < mesh.Primitives.size(); ++p)
       {
         vtkNew<vtkPolyData> block;
         PrimitiveInfo info;
-        info.Name = (mesh.Name.empty() ? "mesh" + std::to_string(node.Mesh) : mesh.Name) + "/" +
-          std::to_string(p);
+        info.Name = nodeName + "/" + meshName + "/" + std::to_string(p);
+        info.Node = static_cast<int>(n);
+        info.Mesh = node.Mesh;
+        info.Primitive = static_cast<int>(p);
+        info.Skin = node.Skin;
+        info.Material = mesh.Primitives[p].Material;
         const std::string primitiveLabel = "mesh " + std::to_string(node.Mesh) + Quoted(mesh.Name) +
           " primitive " + std::to_string(p);
-        const armature::Mat4& frame =
-          this->Doc.BindFrames[static_cast<std::size_t>(node.Skin)].Frame;
         std::string e =
           this->BuildPrimitive(mesh.Primitives[p], node.Skin, primitiveLabel, block, info);
-        if (e.empty())
+        if (!e.empty())
         {
-          // Before the move: the deltas follow the frame by the normals and tangents at rest.
-          e = BuildMorphTargets(
-            m, static_cast<int>(n), p, primitiveLabel, frame, block, info, this->Doc);
+          return e;
         }
+        BuildMaterial(m, this->Doc, info.Material, "block '" + info.Name + "'", block);
+        // A skinned block moves into its skin's bind frame; a rigid block, whose points are in
+        // its node's frame, into its joint's bind pose M_id = inverseBind^-1, so that skinning
+        // gives M_ia M_id^-1 M_id v = M_ia v, the node's animated world transform.
+        armature::Mat4 frame(1.0);
+        if (node.Skin >= 0)
+        {
+          frame = this->Doc.BindFrames[static_cast<std::size_t>(node.Skin)].Frame;
+        }
+        else
+        {
+          info.Joint = this->Doc.Mapping.NodeJoints[n].front();
+          frame = armature::AffineInverse(
+            this->Doc.Rest.InverseBind[static_cast<std::size_t>(info.Joint)]);
+        }
+        // Before the move: the deltas follow the frame by the normals and tangents at rest.
+        e = BuildMorphTargets(
+          m, static_cast<int>(n), p, primitiveLabel, frame, block, info, this->Doc);
         if (e.empty())
         {
-          e = MoveToBindFrame(block, frame, primitiveLabel);
+          e = node.Skin >= 0
+            ? MoveToBindFrame(block, frame, primitiveLabel, false)
+            : MoveToBindFrame(block, frame, primitiveLabel + " (on " + label + ")", true);
         }
         if (!e.empty())
         {
           return e;
+        }
+        if (node.Skin < 0)
+        {
+          info.Sets = 1;
+          BuildRigidInfluence(info.Joint, this->Doc.Mapping.Names.size(), block);
         }
         const unsigned int b = this->Doc.Mesh->GetNumberOfBlocks();
         this->Doc.Mesh->SetBlock(b, block);
@@ -108,12 +142,14 @@ public:
   }
 
 private:
-  /// Moves a block into its skin's bind frame (GLTFBindFrame.h): positions by the frame,
-  /// normals by its inverse transpose and tangents (x, y, z; w kept) by its linear part, both
-  /// renormalised. Every position or direction attribute of a block goes through here.
+  /// Moves a block into its skin's bind frame (GLTFBindFrame.h), or a rigid block into its
+  /// bind pose: positions by the frame, normals by its inverse transpose and tangents (x, y, z;
+  /// w kept) by its linear part, both renormalised. Every position or direction attribute of a
+  /// block goes through here (the morph deltas through BuildMorphTargets).
   static std::string MoveToBindFrame(vtkPolyData* pd,
     const armature::Mat4& frame,
-    const std::string& label)
+    const std::string& label,
+    bool rigid)
   {
     if (frame == armature::Mat4(1.0))
     {
@@ -129,8 +165,10 @@ private:
       {
         if (!std::isfinite(static_cast<float>(q[c])))
         {
-          return label + " POSITION of vertex " + std::to_string(v) +
-            " is not finite once moved into its skin's bind frame";
+          return rigid
+            ? label + " vertex " + std::to_string(v) + " is NaN or infinite in the bind pose"
+            : label + " POSITION of vertex " + std::to_string(v) +
+              " is not finite once moved into its skin's bind frame";
         }
       }
       points->SetPoint(v, q.x, q.y, q.z);
@@ -151,45 +189,10 @@ private:
       }
     };
     turn(pd->GetPointData()->GetNormals(), normalMatrix);
-    turn(pd->GetPointData()->GetTangents() ? pd->GetPointData()->GetTangents()
-                                           : pd->GetPointData()->GetArray("Tangents"),
-      linear);
+    // TANGENT is the named "Tangents" array (VTK 9.1's active tangents take 3 components).
+    vtkDataArray* tangents = pd->GetPointData()->GetTangents();
+    turn(tangents ? tangents : pd->GetPointData()->GetArray("Tangents"), linear);
     return std::string();
-  }
-
-  /// Nodes reachable from the default scene (all nodes when the file has no scene).
-  std::vector<char> SceneNodes() const
-  {
-    const Loader::Model& m = this->Model;
-    std::vector<char> in(m.Nodes.size(), m.Scenes.empty() ? 1 : 0);
-    if (m.Scenes.empty())
-    {
-      return in;
-    }
-    const std::size_t scene =
-      m.DefaultScene >= 0 && m.DefaultScene < static_cast<int>(m.Scenes.size()) ? m.DefaultScene
-                                                                                : 0;
-    std::vector<int> stack;
-    for (const unsigned int root : m.Scenes[scene].Nodes)
-    {
-      stack.push_back(static_cast<int>(root));
-    }
-    while (!stack.empty())
-    {
-      const int node = stack.back();
-      stack.pop_back();
-      // The hierarchy was checked (no cycle, one parent), so each node is reached once.
-      if (node < 0 || node >= static_cast<int>(in.size()) || in[static_cast<std::size_t>(node)])
-      {
-        continue;
-      }
-      in[static_cast<std::size_t>(node)] = 1;
-      for (const int c : m.Nodes[static_cast<std::size_t>(node)].Children)
-      {
-        stack.push_back(c);
-      }
-    }
-    return in;
   }
 
   static vtkSmartPointer<vtkDataArray> ToArray(const AccessorValues& v, const std::string& name)
@@ -400,10 +403,13 @@ private:
       return e;
     }
 
-    e = this->BuildInfluences(attributes, skinIndex, label, pd, info);
-    if (!e.empty())
+    if (skinIndex >= 0)
     {
-      return e;
+      e = this->BuildInfluences(attributes, skinIndex, label, pd, info);
+      if (!e.empty())
+      {
+        return e;
+      }
     }
 
     vtkPointData* out = pd->GetPointData();
@@ -428,13 +434,31 @@ private:
         {
           return label + " TANGENT must be VEC4";
         }
-        // VTK 9.1 takes only 3-component arrays as the active tangents: the VEC4 tangents
-        // (w the handedness) are the array named "Tangents" (the data contract's fallback).
+        // A named array: VTK 9.1 refuses 4-component active tangents (vtkDataSetAttributes
+        // accepts 3 only) and would drop it; the data contract finds it by name.
         out->AddArray(ToArray(a.second, "Tangents"));
       }
-      else if (name == "TEXCOORD_0")
+      else if (name.rfind("TEXCOORD_", 0) == 0)
       {
-        out->SetTCoords(ToArray(a.second, name));
+        if (a.second.Type != Loader::AccessorType::VEC2)
+        {
+          return label + " " + name + " must be VEC2, not " + TypeName(a.second.Type);
+        }
+        // glTF's (0, 0) is the image's top-left corner, VTK's (as its image readers load
+        // rows) the bottom-left: t = 1 - v, as vtkGLTFReader gives them.
+        vtkSmartPointer<vtkDataArray> uv = ToArray(a.second, name);
+        for (vtkIdType v = 0; v < uv->GetNumberOfTuples(); ++v)
+        {
+          uv->SetComponent(v, 1, 1.0 - uv->GetComponent(v, 1));
+        }
+        if (name == "TEXCOORD_0")
+        {
+          out->SetTCoords(uv);
+        }
+        else
+        {
+          out->AddArray(uv);
+        }
       }
       else if (name == "COLOR_0")
       {

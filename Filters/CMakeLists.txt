@@ -43,8 +43,11 @@ set(sources
   ArmatureGLTFBuilder.cxx
   ArmatureGLTFDocument.cxx
   ArmatureGLTFDocumentClips.cxx
+  ArmatureGLTFDocumentImages.cxx
+  ArmatureGLTFDocumentMaterials.cxx
   ArmatureGLTFDocumentMorphs.cxx
   ArmatureGLTFDocumentMeshes.cxx
+  ArmatureGLTFDocumentRigid.cxx
   ArmatureGLTFDocumentSkeleton.cxx
   ArmatureGLTFLoader.cxx
   ArmatureIKIO.cxx

@@ -293,6 +293,12 @@ public:
       {
         return false;
       }
+      // The data contract's (u, 1 - v) (VTK's texture origin, as vtkGLTFCharacterReader gives
+      // them) back to glTF's v, whose origin is the image's top-left corner.
+      for (std::size_t i = 1; i < f.size(); i += 2)
+      {
+        f[i] = 1.0f - f[i];
+      }
       attributes[name] = this->Doc.AddFloats(f, "VEC2", 2, gltf::TARGET_ARRAY_BUFFER, false);
     }
     (void)texcoord0;

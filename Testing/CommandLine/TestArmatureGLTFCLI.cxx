@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
 // `armature info` and `armature pose` on glTF characters, end to end: the Khronos samples and
-// small files written here (two primitives, a morph target and morph-weight channels, a mesh
-// node without a skin, a .glb, a bare skeleton). Posed files are compared with the same
+// small files written here (two primitives, a morph target and morph-weight channels, a rigid
+// mesh on a node without a skin, a .glb, a bare skeleton). Posed files are compared with the same
 // pipeline run in-process (vtkGLTFCharacterReader -> vtkSkinningFilter); bad input exits 1
 // with a message on stderr, usage errors exit 2.
 #include "vtkGLTFCharacterReader.h"
@@ -123,8 +123,9 @@ double Distance(vtkPolyData* a, vtkMultiBlockDataSet* b)
   return offset == a->GetNumberOfPoints() ? worst : 1e300;
 }
 
-/// Two joints; mesh 0 has two skinned primitives (a morph target each), mesh 1 is
-/// on a node without a skin; animation 0 bends the tip and animates the morph weight,
+/// Two joints; mesh 0 has two skinned primitives (a morph target each), mesh 1 is on a node
+/// without a skin (a rigid block, so node 3 is a third joint); animation 0 bends the tip and
+/// animates the morph weight,
 /// animation 1 animates the morph weight only.
 GLTFTestWriter TwoPrimitives()
 {
@@ -204,7 +205,10 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Out, "[0] Z_UP * (node 0)"));
   ARMATURE_CHECK(Contains(r.Out, "[1] torso_joint_1 (node 2)"));
   ARMATURE_CHECK(Contains(r.Out, "skin 0 'Armature': 19 joints"));
-  ARMATURE_CHECK(Contains(r.Out, "primitive 0 'Proxy/0': 370 points, 1 influence set(s)"));
+  // Node 1 'Proxy' holds mesh 0 'Proxy' (material 0 'Default-effect') with skin 0.
+  ARMATURE_CHECK(Contains(r.Out,
+    "primitive 0 'Proxy/Proxy/0' (skinned by skin 0, node 1, mesh 0 primitive 0, material 0 "
+    "'Default-effect'): 370 points, 1 influence set(s)"));
   ARMATURE_CHECK(
     Contains(r.Out, "clip 0 'animation0' (animation 0): 57 channels, 114 keys, time 0 to 1.25"));
   r = Run("info " + Q(figure) + " --json");
@@ -213,6 +217,17 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Out,
     "{\"index\": 0, \"name\": \"Z_UP\", \"parent\": -1, \"node\": 0, \"skin_joint\": false}"));
   ARMATURE_CHECK(Contains(r.Out, "\"time_range\": [0, 1.25], \"morph_weight_channels\": 0}"));
+
+  // --- Fox.glb: its material and its image (a 1024 x 1024 RGB PNG in a buffer view, as the
+  // PNG header in the file says).
+  r = Run("info " + Q(data + "/Fox.glb"));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(Contains(r.Out, "mesh 0 primitive 0, material 0 'fox_material'): 1728 points"));
+  ARMATURE_CHECK(Contains(r.Out, "image 0: 1024 x 1024, 3 channel(s)"));
+  r = Run("info " + Q(data + "/Fox.glb") + " --json");
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(Contains(
+    r.Out, "\"materials\": [\"fox_material\"], \"images\": [{\"name\": \"\", \"decoded\": true}]"));
 
   // --- pose a sample: the appended mesh and the skeleton at t, as the pipeline gives them.
   const std::string mesh = Dir + "/figure.vtp", skeleton = Dir + "/figure_skeleton.vtp";
@@ -257,10 +272,14 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(two.Write(twoFile) && two.Write(twoGLB, GLTFTestWriter::Container::GLB));
   r = Run("info " + Q(twoFile));
   ARMATURE_CHECK(r.Code == 0);
-  ARMATURE_CHECK(Contains(r.Out, "2 joints (1 root), 1 skin, 2 primitives, 2 clips"));
+  ARMATURE_CHECK(Contains(r.Out, "3 joints (2 roots), 1 skin, 3 primitives (1 rigid), 2 clips"));
   ARMATURE_CHECK(Contains(r.Out,
-    "primitive 1 'body/1': 4 points, 1 influence set(s) (JOINTS_n/WEIGHTS_n), 1 morph targets\n"));
-  ARMATURE_CHECK(Contains(r.Out, "1 mesh node(s) without a skin (not read)"));
+    "primitive 1 'Body/body/1' (skinned by skin 0, node 2, mesh 0 primitive 1, no material): 4 "
+    "points, 1 influence set(s) (JOINTS_n/WEIGHTS_n), 1 morph targets\n"));
+  ARMATURE_CHECK(Contains(r.Out,
+    "primitive 2 'Prop/prop/0' (rigid on joint 2 'Prop', node 3, mesh 1 primitive 0, no "
+    "material): 3 points"));
+  ARMATURE_CHECK(Contains(r.Out, "[2] Prop * (node 3)"));
   ARMATURE_CHECK(Contains(r.Out,
     "clip 0 'bend' (animation 0): 2 channels, 4 keys, time 0 to 1, 1 of them morph-target "
     "weights"));
@@ -272,13 +291,18 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Out,
     "\"animations\": [{\"name\": \"bend\", \"clip\": 0, \"morph_weight_channels\": 1}, "
     "{\"name\": \"blink\", \"clip\": 1, \"morph_weight_channels\": 1}]"));
-  ARMATURE_CHECK(Contains(r.Out, "\"morph_targets\": 2, \"unskinned_mesh_nodes\": 1}"));
+  ARMATURE_CHECK(Contains(r.Out, "\"morph_targets\": 2, \"rigid_primitives\": 1}"));
+  ARMATURE_CHECK(Contains(r.Out,
+    "{\"name\": \"Prop/prop/0\", \"points\": 3, \"influence_sets\": 1, \"morph_targets\": 0, "
+    "\"node\": 3, \"mesh\": 1, \"primitive\": 0, \"rigid\": true, \"skin\": null, \"joint\": 2, "
+    "\"material\": null}"));
 
   const std::string twoVtp = Dir + "/two.vtp", twoVtm = Dir + "/two.vtm";
   r = Run("pose " + Q(twoGLB) + " --time 0.5 -o " + Q(twoVtp));
   ARMATURE_CHECK(r.Code == 0);
   vtkSmartPointer<vtkPolyData> appended = ReadPolyData(twoVtp);
-  ARMATURE_CHECK(appended->GetNumberOfPoints() == 7 && appended->GetNumberOfCells() == 5);
+  // 3 + 4 skinned points and the rigid prop's 3; 1 + 4 skinned cells and the prop's triangle.
+  ARMATURE_CHECK(appended->GetNumberOfPoints() == 10 && appended->GetNumberOfCells() == 6);
   ARMATURE_CHECK(Distance(appended, Expected(twoFile, 0.5)) <= 1e-6);
   r = Run("pose " + Q(twoFile) + " --time 0.5 -o " + Q(twoVtm));
   ARMATURE_CHECK(r.Code == 0);
@@ -287,7 +311,7 @@ int main(int argc, char* argv[])
     reader->SetFileName(twoVtm.c_str());
     reader->Update();
     auto* blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput());
-    ARMATURE_CHECK(blocks && blocks->GetNumberOfBlocks() == 2);
+    ARMATURE_CHECK(blocks && blocks->GetNumberOfBlocks() == 3);
     ARMATURE_CHECK(Distance(appended, blocks) <= 1e-6);
   }
 
@@ -308,7 +332,7 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(r.Code == 0);
   ARMATURE_CHECK(ReadPolyData(skeleton)->GetNumberOfPoints() == 2);
   r = Run("info " + Q(bareFile));
-  ARMATURE_CHECK(r.Code == 0 && Contains(r.Out, "no skinned mesh (a bare skeleton)"));
+  ARMATURE_CHECK(r.Code == 0 && Contains(r.Out, "no mesh (a bare skeleton)"));
   r = Run("pose " + Q(bareFile) + " --time 1 -o " + Q(mesh));
   ARMATURE_CHECK(r.Code == 1 && Contains(r.Err, "has no skinned mesh (a bare skeleton)"));
 

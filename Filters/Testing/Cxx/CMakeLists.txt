@@ -20,6 +20,8 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFBadInput.cxx
   TestGLTFDocument.cxx
   TestGLTFReaderPortTimes.cxx
+  TestGLTFRigidMeshes.cxx
+  TestGLTFMaterials.cxx
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestBVHWriter.cxx

@@ -190,15 +190,18 @@ int CheckValidDocument(const std::string& file)
   ARMATURE_CHECK(
     gltfNode->GetTuple1(0) == 0 && gltfNode->GetTuple1(1) == 2 && gltfNode->GetTuple1(2) == 3);
 
-  // Mesh: one block, named after the mesh, JOINTS_0 as skeleton joints, weights normalized.
+  // Mesh: one block, named after node and mesh, JOINTS_0 as skeleton joints, weights
+  // normalized.
   ARMATURE_CHECK(doc.Mesh->GetNumberOfBlocks() == 1);
   ARMATURE_CHECK(
-    std::string(doc.Mesh->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME())) == "body/0");
-  ARMATURE_CHECK(doc.Primitives.size() == 1 && doc.Primitives[0].Name == "body/0");
+    std::string(doc.Mesh->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME())) == "skinned/body/0");
+  ARMATURE_CHECK(doc.Primitives.size() == 1 && doc.Primitives[0].Name == "skinned/body/0");
   ARMATURE_CHECK(doc.Primitives[0].Points == 3 && doc.Primitives[0].Sets == 1);
+  ARMATURE_CHECK(doc.Primitives[0].Node == 1 && doc.Primitives[0].Skin == 0 &&
+    doc.Primitives[0].Joint == -1 && doc.Primitives[0].Mesh == 0);
   // One warning: "blink" animates the weights of a mesh without morph targets.
-  ARMATURE_CHECK(doc.UnskinnedMeshNodes == 0 && doc.Warnings.size() == 1 &&
-    doc.Warnings[0].find("no skinned mesh with morph targets: ignored") != std::string::npos);
+  ARMATURE_CHECK(doc.Warnings.size() == 1 &&
+    doc.Warnings[0].find("no mesh with morph targets: ignored") != std::string::npos);
   vtkPolyData* block = vtkPolyData::SafeDownCast(doc.Mesh->GetBlock(0));
   ARMATURE_CHECK(block && block->GetNumberOfPoints() == 3 && block->GetNumberOfPolys() == 1);
   // The vertices moved by B: (1, 0, 0) to (2, -2, 0).

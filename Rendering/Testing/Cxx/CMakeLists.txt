@@ -22,6 +22,8 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkinnedPolyDataMapper.cxx
   TestSkinnedPolyDataMapperManyJoints.cxx
   TestSkinnedPolyDataMapperRiggedFigure.cxx
+  TestGLTFRigidMechanism.cxx
+  TestGLTFMaterialRendering.cxx
   TestSkinnedPolyDataMapperErrors.cxx,NO_VALID
   TestSkinnedPolyDataMapperOptions.cxx,NO_VALID
   )
