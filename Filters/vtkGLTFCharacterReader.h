@@ -41,14 +41,17 @@
  * with different inverse bind matrices). All clips are stored in the skeleton's field data, so
  * the saved .vtp replays with vtkSkeletonReader.
  *
- * Clips are the glTF animations that move at least one skeleton joint, a rigid mesh's node
- * included (animations of
- * morph-target weights only are counted in GetNumberOfAnimations but are not clips). The active
+ * Clips are the glTF animations that move at least one skeleton joint (a rigid mesh's node
+ * included) or the morph-target weights of a mesh that has targets. The active
  * clip is chosen by index (ActiveClip, default 0, -1: none, bind pose) or by name
  * (SetActiveClipName). Its key times (the union over its channels) are published as
  * TIME_STEPS and its extent as TIME_RANGE on both ports; any time in between is sampled
  * exactly (STEP; LINEAR, with shortest-path slerp for rotations; CUBICSPLINE with glTF's
- * tangent scaling) and times outside are clamped. Morph-target weight channels are ignored.
+ * tangent scaling) and times outside are clamped. Morph-target weight channels are clip
+ * channels too (path 3 over the skeleton's MorphNodes): the posed skeleton carries the weights
+ * at the requested time as MorphWeights_<node>, which vtkSkinningFilter applies to the deltas
+ * of the mesh blocks (MorphPosition_k / MorphNormal_k / MorphTangent_k) before it skins; see
+ * the data contract.
  *
  * The file is parsed by VTK's vtkGLTFDocumentLoader (JSON, data URIs, external buffers, GLB
  * chunks); accessors are decoded and range-checked by the reader itself. Malformed files
@@ -135,7 +138,7 @@ public:
   void GetClipTimeRange(int index, double range[2]) const;
   /** Number of joint channels (one per animated node property). */
   int GetClipNumberOfChannels(int index) const;
-  /** Number of morph-target weight channels of the clip's animation (ignored). */
+  /** Number of morph-target weight channels of the clip's animation. */
   int GetClipNumberOfMorphWeightChannels(int index) const;
   /** Index of the clip's animation in the file. */
   int GetClipAnimationIndex(int index) const;
@@ -164,7 +167,7 @@ public:
   ///@{
   /**
    * The primitives of port 0 (after UpdateInformation): block name, vertex count, number of
-   * influence sets (JOINTS_n / WEIGHTS_n pairs) and of morph targets (not applied).
+   * influence sets (JOINTS_n / WEIGHTS_n pairs) and of morph targets.
    */
   int GetNumberOfPrimitives() const;
   const char* GetPrimitiveName(int index) const;
