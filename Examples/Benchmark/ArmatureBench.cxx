@@ -41,13 +41,13 @@
 
 #include "GLTFTestWriter.h"
 
+#include "vtkCellArray.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkGLTFCharacterReader.h"
-#include "vtkGLTFReader.h"
-#include "vtkCellArray.h"
 #include "vtkGLTFCharacterWriter.h"
+#include "vtkGLTFReader.h"
 #include "vtkKeyframeAnimation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"

@@ -119,8 +119,8 @@ void LayersTime(vtkSkeletonBlend* blend, bool timed, double& time)
 int SkeletonPose(int argc, char** argv)
 {
   Arguments args;
-  std::string error = args.Parse(
-    argc, argv, { "-o", "--time", "--clip", "--skeleton-out", "--layer", "--mask" }, {});
+  std::string error =
+    args.Parse(argc, argv, { "-o", "--time", "--clip", "--skeleton-out", "--layer", "--mask" }, {});
   if (error.empty())
   {
     error = args.Alias("-o", "--skeleton-out"); // the one output, as every command spells it
