@@ -87,7 +87,7 @@ set_tests_properties(Armature.CLI.Installed PROPERTIES
 # Commands compose: a skeleton .vtp carries its pose; .bvh takes as inputs.
 add_executable(TestArmatureComposableCLI TestArmatureComposableCLI.cxx)
 target_link_libraries(TestArmatureComposableCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOXML)
 add_test(NAME Armature.CLI.Composable
   COMMAND TestArmatureComposableCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-composable-temp")

@@ -161,7 +161,7 @@ int main(int argc, char* argv[])
     { "--fps", { "N" } },
     { "--frames", { "DIR" } },
     { "--skeleton-out", { "S.vtp" } },
-    { "--mesh-out", { "MESH.vtp|.vtm", "OUT.vtp|.vtu" } },
+    { "--mesh-out", { "MESH.vtp|.vtm", "OUT.vtp|.vtu|.vtm" } },
     { "--movie", { "OUT.ogv" } },
     { "--json", { "" } } };
   const std::set<std::string> retired = { "--out",

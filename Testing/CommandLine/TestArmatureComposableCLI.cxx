@@ -16,6 +16,7 @@
 #include "ArmatureCLITestUtilities.h"
 
 #include "vtkAbstractArray.h"
+#include "vtkAppendPolyData.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
@@ -226,6 +227,63 @@ int PosedMeshChain(const std::string& data)
   return EXIT_SUCCESS;
 }
 
+// Multi-block meshes (.vtm, one block per primitive, as `convert` and `pose -o X.vtm` write
+// them) go through `skin` and `render` like single meshes: skinned block by block, a posed one
+// drawn as is. Oracle: RiggedFigure skinned in-process at the same time.
+int MultiBlockMeshes(const std::string& data)
+{
+  const std::string figure = data + "/RiggedFigure.gltf";
+  const std::string bind = Dir + "/figure.vtm", skeleton = Dir + "/figure_skeleton.vtp";
+  Result r = Run(Exe, Dir, "convert " + Quote(figure) + " " + Quote(bind));
+  ARMATURE_CHECK(r.Code == 0);
+  vtkNew<vtkGLTFCharacterReader> reader;
+  reader->SetFileName(figure.c_str());
+  vtkNew<vtkSkinningFilter> skin;
+  skin->SetInputConnection(0, reader->GetOutputPort(0));
+  skin->SetInputConnection(1, reader->GetOutputPort(1));
+  skin->UpdateTimeStep(0.5);
+  // The blocks' points in block order, as the tool's --scene-out appends them.
+  vtkNew<vtkAppendPolyData> append;
+  auto* blocks = vtkMultiBlockDataSet::SafeDownCast(skin->GetOutputDataObject(0));
+  ARMATURE_CHECK(blocks && blocks->GetNumberOfBlocks() > 0);
+  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+  {
+    append->AddInputData(vtkPolyData::SafeDownCast(blocks->GetBlock(b)));
+  }
+  append->Update();
+  vtkPolyData* expected = append->GetOutput();
+
+  const std::string posed = Dir + "/figure-posed.vtm";
+  r =
+    Run(Exe, Dir, "skin " + Quote(bind) + " " + Quote(skeleton) + " --time 0.5 -o " + Quote(posed));
+  ARMATURE_CHECK(r.Code == 0);
+  const std::string drawn = Dir + "/vtm-posed", skinned = Dir + "/vtm-skinned";
+  r = Run(Exe,
+    Dir,
+    "render " + Quote(posed) + " --size 160x120 -o " + Quote(drawn + ".png") + " --scene-out " +
+      Quote(drawn));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(Contains(r.Out, "posed (field array SkinnedAtTime = 0.5)"));
+  ARMATURE_CHECK(MaxDistance(ReadPolyData(drawn + "/mesh.vtp"), expected) < 1e-5);
+  r = Run(Exe,
+    Dir,
+    "render " + Quote(bind) + " " + Quote(skeleton) + " --time 0.5 --size 160x120 -o " +
+      Quote(skinned + ".png") + " --scene-out " + Quote(skinned));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(MaxDistance(ReadPolyData(skinned + "/mesh.vtp"), expected) < 1e-5);
+  // Skinned twice, or a multi-block written as one polydata: errors, nothing written.
+  r =
+    Run(Exe, Dir, "skin " + Quote(posed) + " " + Quote(skeleton) + " -o " + Quote(Dir + "/x.vtm"));
+  ARMATURE_CHECK(r.Code == 1);
+  ARMATURE_CHECK(Contains(r.Err, "is already posed"));
+  r = Run(Exe, Dir, "skin " + Quote(bind) + " " + Quote(skeleton) + " -o " + Quote(Dir + "/x.vtp"));
+  ARMATURE_CHECK(r.Code == 1);
+  ARMATURE_CHECK(Contains(r.Err, "(use .vtm)"));
+  ARMATURE_CHECK(!vtksys::SystemTools::FileExists(Dir + "/x.vtm") &&
+    !vtksys::SystemTools::FileExists(Dir + "/x.vtp"));
+  return EXIT_SUCCESS;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -323,5 +381,9 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(r.Code == 1);
   ARMATURE_CHECK(Contains(r.Err, "a BVH take is one skeleton with one clip"));
 
-  return PosedMeshChain(data);
+  if (PosedMeshChain(data) != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
+  return MultiBlockMeshes(data);
 }

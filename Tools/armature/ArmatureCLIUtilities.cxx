@@ -25,6 +25,7 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLDataSetWriter.h"
+#include "vtkXMLMultiBlockDataReader.h"
 #include "vtkXMLMultiBlockDataWriter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -357,6 +358,51 @@ vtkSmartPointer<vtkPointSet> ReadPointSet(const std::string& path, std::string& 
   return nullptr;
 }
 
+vtkSmartPointer<vtkDataObject> ReadMesh(const std::string& path, std::string& error)
+{
+  if (Extension(path) != ".vtm")
+  {
+    return ReadPointSet(path, error);
+  }
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    error = "cannot open " + path;
+    return nullptr;
+  }
+  vtkNew<vtkXMLMultiBlockDataReader> reader;
+  ErrorCapture errors;
+  errors.Watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto* blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (errors.Failed() || reader->GetErrorCode() != 0 || !blocks)
+  {
+    error = "cannot read " + path + ": " + errors.Message("not a valid VTK XML multiblock file");
+    return nullptr;
+  }
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(blocks->NewIterator());
+  vtkIdType points = 0;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto* block = vtkPointSet::SafeDownCast(it->GetCurrentDataObject());
+    if (!block)
+    {
+      error = path + ": block " + std::to_string(it->GetCurrentFlatIndex()) +
+        " is not a mesh (polydata or unstructured grid)";
+      return nullptr;
+    }
+    points += block->GetNumberOfPoints();
+  }
+  if (points == 0)
+  {
+    error = path + " holds no mesh (no points in any block)";
+    return nullptr;
+  }
+  vtkSmartPointer<vtkDataObject> out = blocks;
+  return out;
+}
+
 std::string PosedMeshNote(vtkDataObject* mesh)
 {
   const char* const name = vtkSkinningFilter::GetSkinnedAtTimeArrayName();
@@ -398,7 +444,8 @@ bool CanWrite(vtkDataObject* data, const std::string& path, std::string& error)
   const std::string ext = Extension(path);
   if (ext == ".vtp" && !vtkPolyData::SafeDownCast(data))
   {
-    error = "cannot write a " + std::string(data->GetClassName()) + " to " + path + " (use .vtu)";
+    error = "cannot write a " + std::string(data->GetClassName()) + " to " + path +
+      (vtkCompositeDataSet::SafeDownCast(data) ? " (use .vtm)" : " (use .vtu)");
     return false;
   }
   if (ext == ".vtu" && !vtkPointSet::SafeDownCast(data))

@@ -85,6 +85,10 @@ bool IsSkeletonFile(const std::string& path);
 
 /// Reads a .vtp or .vtu mesh; nullptr with `error` set when it cannot.
 vtkSmartPointer<vtkPointSet> ReadPointSet(const std::string& path, std::string& error);
+/// Reads a mesh: a .vtp or .vtu (ReadPointSet), or a .vtm of point sets (what `pose -o X.vtm`
+/// and `ik --mesh-out X.vtm` write: one block per primitive); nullptr with `error` set when it
+/// cannot.
+vtkSmartPointer<vtkDataObject> ReadMesh(const std::string& path, std::string& error);
 
 /// Whether `data` can be written to `path` by its extension (.vtp: polydata, .vtu: any point
 /// set, .vtm: composite).

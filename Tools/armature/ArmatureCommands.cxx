@@ -345,8 +345,9 @@ int Info(int argc, char** argv)
 
 int Skin(int argc, char** argv)
 {
-  const char* const usage = "skin MESH.vtp|.vtu SKELETON.vtp -o|--mesh-out OUT.vtp|.vtu [--time T] "
-                            "[--no-normalize] [--method linear|dualquat]";
+  const char* const usage =
+    "skin MESH.vtp|.vtu|.vtm SKELETON.vtp -o|--mesh-out OUT.vtp|.vtu|.vtm [--time T] "
+    "[--no-normalize] [--method linear|dualquat]";
   Arguments args;
   std::string error =
     args.Parse(argc, argv, { "-o", "--mesh-out", "--time", "--method" }, { "--no-normalize" });
@@ -369,7 +370,7 @@ int Skin(int argc, char** argv)
   }
   if (error.empty() && !args.Has("-o"))
   {
-    error = "-o OUT.vtp|.vtu is required";
+    error = "-o OUT.vtp|.vtu|.vtm is required";
   }
   double time = 0.0;
   const bool timed = args.Has("--time");
@@ -382,7 +383,7 @@ int Skin(int argc, char** argv)
     return UsageError("skin", usage, error);
   }
   const std::string out = args.Get("-o");
-  vtkSmartPointer<vtkPointSet> mesh = ReadPointSet(args.Positional[0], error);
+  vtkSmartPointer<vtkDataObject> mesh = ReadMesh(args.Positional[0], error);
   if (!mesh)
   {
     return Fail("skin", error);

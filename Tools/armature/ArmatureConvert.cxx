@@ -25,7 +25,6 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
-#include "vtkXMLMultiBlockDataReader.h"
 
 #include <cctype>
 #include <iostream>
@@ -206,25 +205,10 @@ int Convert(int argc, char** argv)
   if (pair)
   {
     const std::string meshFile = args.Positional[0];
-    if (Extension(meshFile) == ".vtm")
+    mesh = ReadMesh(meshFile, error);
+    if (!mesh)
     {
-      vtkNew<vtkXMLMultiBlockDataReader> r;
-      errors.Watch(r);
-      r->SetFileName(meshFile.c_str());
-      r->Update();
-      mesh = r->GetOutputDataObject(0);
-      if (errors.Failed() || !vtkMultiBlockDataSet::SafeDownCast(mesh))
-      {
-        return Fail("convert", errors.Message("cannot read mesh " + meshFile));
-      }
-    }
-    else
-    {
-      mesh = ReadPointSet(meshFile, error);
-      if (!mesh)
-      {
-        return Fail("convert", error);
-      }
+      return Fail("convert", error);
     }
   }
   errors.Watch(skeletonSource);

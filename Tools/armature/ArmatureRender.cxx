@@ -64,7 +64,7 @@ namespace
 {
 
 const char* const RenderUsage =
-  "render [FILE | MESH.vtp|.vtu SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
+  "render [FILE | MESH.vtp|.vtu|.vtm SKELETON.vtp] [--time T | --frames DIR [--fps N]]\n"
   "                       [--movie OUT.ogv] [--size WxH] [--skeleton] [--labels [all]]\n"
   "                       [--weights JOINT | --dominant] [--clip K|NAME]\n"
   "                       [--method linear|dualquat] [--gpu] [--no-materials]\n"
@@ -197,9 +197,9 @@ std::string LoadScene(const std::vector<std::string>& files,
     scene.SkeletonSource = take;
     return std::string();
   }
-  if (ext != ".vtp" && ext != ".vtu")
+  if (ext != ".vtp" && ext != ".vtu" && ext != ".vtm")
   {
-    return "unsupported file type '" + ext + "' (expected .gltf, .glb, .bvh, .vtp or .vtu)";
+    return "unsupported file type '" + ext + "' (expected .gltf, .glb, .bvh, .vtp, .vtu or .vtm)";
   }
   auto skeletonReader = vtkSmartPointer<vtkSkeletonReader>::New();
   errors.Watch(skeletonReader);
@@ -226,7 +226,7 @@ std::string LoadScene(const std::vector<std::string>& files,
     return std::string();
   }
   std::string error;
-  vtkSmartPointer<vtkPointSet> mesh = ReadPointSet(file, error);
+  vtkSmartPointer<vtkDataObject> mesh = ReadMesh(file, error);
   if (!mesh)
   {
     return error;

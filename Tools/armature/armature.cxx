@@ -20,7 +20,7 @@ void Usage(std::ostream& os)
        "      (.bvh: channels, frames, frame time), or the influence statistics of a skinned\n"
        "      mesh (.vtp, .vtu); for a glTF character (.gltf, .glb): skins, joints, clips and\n"
        "      their time ranges, morph targets and morph-target weight channels\n"
-       "  skin MESH.vtp|.vtu SKELETON.vtp -o|--mesh-out OUT.vtp|.vtu [--time T]\n"
+       "  skin MESH.vtp|.vtu|.vtm SKELETON.vtp -o|--mesh-out OUT.vtp|.vtu|.vtm [--time T]\n"
        "       [--no-normalize] [--method linear|dualquat]\n"
        "      skins the mesh with the skeleton (posed at time T of its stored clip), by linear\n"
        "      blending (default) or dual quaternions\n"
