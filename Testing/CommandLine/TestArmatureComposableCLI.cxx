@@ -271,6 +271,16 @@ int MultiBlockMeshes(const std::string& data)
       Quote(skinned + ".png") + " --scene-out " + Quote(skinned));
   ARMATURE_CHECK(r.Code == 0);
   ARMATURE_CHECK(MaxDistance(ReadPolyData(skinned + "/mesh.vtp"), expected) < 1e-5);
+  // `info` reads both, block by block, and says which one is posed.
+  r = Run(Exe, Dir, "info " + Quote(bind));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(
+    Contains(r.Out, "multi-block mesh, " + std::to_string(blocks->GetNumberOfBlocks())));
+  ARMATURE_CHECK(Lacks(r.Out, "posed by skinning"));
+  r = Run(Exe, Dir, "info " + Quote(posed) + " --json");
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(Contains(r.Out, "\"type\": \"multiblock mesh\""));
+  ARMATURE_CHECK(Contains(r.Out, "\"posed\": true"));
   // Skinned twice, or a multi-block written as one polydata: errors, nothing written.
   r =
     Run(Exe, Dir, "skin " + Quote(posed) + " " + Quote(skeleton) + " -o " + Quote(Dir + "/x.vtm"));

@@ -9,11 +9,14 @@
 #include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
 
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
@@ -24,6 +27,7 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 namespace armature
 {
@@ -247,62 +251,126 @@ int SkeletonInfo(const std::string& file, bool json)
   return 0;
 }
 
-int MeshInfo(const std::string& file, bool json)
+// The JSON members of one mesh (after "file" or a block's "name").
+void MeshJson(vtkPointSet* mesh, const InfluenceStatistics& st, const std::string& posed)
 {
-  std::string error;
-  vtkSmartPointer<vtkPointSet> mesh = ReadPointSet(file, error);
-  if (!mesh)
+  std::cout << ", \"points\": " << mesh->GetNumberOfPoints()
+            << ", \"cells\": " << mesh->GetNumberOfCells() << ", \"influence_sets\": " << st.Sets
+            << ", \"influences_per_vertex\": " << st.Components
+            << ", \"max_nonzero_influences\": " << st.MaxNonZero
+            << ", \"max_joint_index\": " << st.MaxJoint << ", \"weight_sum_range\": ["
+            << JsonNumber(st.MinSum) << ", " << JsonNumber(st.MaxSum)
+            << "], \"zero_weight_vertices\": " << st.ZeroWeight
+            << ", \"has_normals\": " << (st.HasNormals ? "true" : "false")
+            << ", \"posed\": " << (posed.empty() ? "false" : "true");
+  if (!st.Error.empty())
   {
-    return Fail("info", error);
+    std::cout << ", \"error\": " << JsonString(st.Error);
   }
-  const InfluenceStatistics st = ComputeInfluenceStatistics(mesh);
-  const std::string posed = PosedMeshNote(mesh);
-  if (json)
+}
+
+// The text lines of one mesh, after its title line, each prefixed by `indent`.
+void MeshText(const std::string& indent, const InfluenceStatistics& st, const std::string& posed)
+{
+  if (!posed.empty())
   {
-    std::cout << "{\"type\": \"mesh\", \"file\": " << JsonString(file)
-              << ", \"points\": " << mesh->GetNumberOfPoints()
-              << ", \"cells\": " << mesh->GetNumberOfCells() << ", \"influence_sets\": " << st.Sets
-              << ", \"influences_per_vertex\": " << st.Components
-              << ", \"max_nonzero_influences\": " << st.MaxNonZero
-              << ", \"max_joint_index\": " << st.MaxJoint << ", \"weight_sum_range\": ["
-              << JsonNumber(st.MinSum) << ", " << JsonNumber(st.MaxSum)
-              << "], \"zero_weight_vertices\": " << st.ZeroWeight
-              << ", \"has_normals\": " << (st.HasNormals ? "true" : "false")
-              << ", \"posed\": " << (posed.empty() ? "false" : "true");
-    if (!st.Error.empty())
-    {
-      std::cout << ", \"error\": " << JsonString(st.Error);
-    }
-    std::cout << "}\n";
+    std::cout << indent << "posed by skinning (" << posed << "): drawn as is, not skinned again\n";
+  }
+  if (st.Sets == 0)
+  {
+    std::cout << indent << "no JOINTS_0/WEIGHTS_0 arrays: not skinned\n";
   }
   else
   {
-    std::cout << file << ": mesh (" << mesh->GetClassName() << "), " << mesh->GetNumberOfPoints()
-              << " points, " << mesh->GetNumberOfCells() << " cells"
-              << (st.HasNormals ? ", normals" : "") << "\n";
-    if (!posed.empty())
+    std::cout << indent << "influence sets: " << st.Sets << " (" << st.Components
+              << " influences per vertex), at most " << st.MaxNonZero << " non-zero per vertex\n"
+              << indent << "joint indices used: 0 to " << st.MaxJoint << "\n"
+              << indent << "weight sums: " << HumanNumber(st.MinSum) << " to "
+              << HumanNumber(st.MaxSum) << "\n"
+              << indent << "vertices with all-zero weights: " << st.ZeroWeight << "\n";
+  }
+  if (!st.Error.empty())
+  {
+    std::cout << indent << "problem: " << st.Error << "\n";
+  }
+}
+
+int MeshInfo(const std::string& file, bool json)
+{
+  std::string error;
+  vtkSmartPointer<vtkDataObject> data = ReadMesh(file, error);
+  if (!data)
+  {
+    return Fail("info", error);
+  }
+  if (auto* mesh = vtkPointSet::SafeDownCast(data))
+  {
+    const InfluenceStatistics st = ComputeInfluenceStatistics(mesh);
+    const std::string posed = PosedMeshNote(mesh);
+    if (json)
     {
-      std::cout << "posed by skinning (" << posed << "): drawn as is, not skinned again\n";
-    }
-    if (st.Sets == 0)
-    {
-      std::cout << "no JOINTS_0/WEIGHTS_0 arrays: not skinned\n";
+      std::cout << "{\"type\": \"mesh\", \"file\": " << JsonString(file);
+      MeshJson(mesh, st, posed);
+      std::cout << "}\n";
     }
     else
     {
-      std::cout << "influence sets: " << st.Sets << " (" << st.Components
-                << " influences per vertex), at most " << st.MaxNonZero << " non-zero per vertex\n"
-                << "joint indices used: 0 to " << st.MaxJoint << "\n"
-                << "weight sums: " << HumanNumber(st.MinSum) << " to " << HumanNumber(st.MaxSum)
-                << "\n"
-                << "vertices with all-zero weights: " << st.ZeroWeight << "\n";
+      std::cout << file << ": mesh (" << mesh->GetClassName() << "), " << mesh->GetNumberOfPoints()
+                << " points, " << mesh->GetNumberOfCells() << " cells"
+                << (st.HasNormals ? ", normals" : "") << "\n";
+      MeshText("", st, posed);
     }
-    if (!st.Error.empty())
+    return st.Error.empty() ? 0 : 1;
+  }
+  // A .vtm: each block (ReadMesh checked that every one is a point set).
+  auto* blocks = vtkMultiBlockDataSet::SafeDownCast(data);
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(blocks->NewIterator());
+  std::vector<vtkPointSet*> meshes;
+  std::vector<std::string> names;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    meshes.push_back(vtkPointSet::SafeDownCast(it->GetCurrentDataObject()));
+    const char* name = it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME())
+      ? it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME())
+      : nullptr;
+    names.emplace_back(name ? name : "");
+  }
+  bool ok = true;
+  if (json)
+  {
+    std::cout << "{\"type\": \"multiblock mesh\", \"file\": " << JsonString(file)
+              << ", \"blocks\": [";
+  }
+  else
+  {
+    std::cout << file << ": multi-block mesh, " << meshes.size() << " blocks\n";
+  }
+  for (std::size_t b = 0; b < meshes.size(); ++b)
+  {
+    const InfluenceStatistics st = ComputeInfluenceStatistics(meshes[b]);
+    const std::string posed = PosedMeshNote(meshes[b]);
+    ok = ok && st.Error.empty();
+    if (json)
     {
-      std::cout << "problem: " << st.Error << "\n";
+      std::cout << (b ? ", " : "") << "{\"name\": " << JsonString(names[b]);
+      MeshJson(meshes[b], st, posed);
+      std::cout << "}";
+    }
+    else
+    {
+      std::cout << "  block " << b << (names[b].empty() ? "" : " '" + names[b] + "'") << ": "
+                << meshes[b]->GetClassName() << ", " << meshes[b]->GetNumberOfPoints()
+                << " points, " << meshes[b]->GetNumberOfCells() << " cells"
+                << (st.HasNormals ? ", normals" : "") << "\n";
+      MeshText("    ", st, posed);
     }
   }
-  return st.Error.empty() ? 0 : 1;
+  if (json)
+  {
+    std::cout << "]}\n";
+  }
+  return ok ? 0 : 1;
 }
 
 } // namespace
@@ -335,12 +403,12 @@ int Info(int argc, char** argv)
   {
     return SkeletonInfo(file, json);
   }
-  if (ext == ".vtp" || ext == ".vtu")
+  if (ext == ".vtp" || ext == ".vtu" || ext == ".vtm")
   {
     return MeshInfo(file, json);
   }
   return Fail(
-    "info", "unsupported file type '" + ext + "' (expected .vtp, .vtu, .bvh, .gltf or .glb)");
+    "info", "unsupported file type '" + ext + "' (expected .vtp, .vtu, .vtm, .bvh, .gltf or .glb)");
 }
 
 int Skin(int argc, char** argv)
