@@ -61,7 +61,11 @@ if(ARMATURE_BUILD_FUZZERS)
     "${_armature_filters}/ArmatureGLTFAccessor.cxx"
     "${_armature_filters}/ArmatureGLTFDocument.cxx"
     "${_armature_filters}/ArmatureGLTFDocumentClips.cxx"
+    "${_armature_filters}/ArmatureGLTFDocumentImages.cxx"
+    "${_armature_filters}/ArmatureGLTFDocumentMaterials.cxx"
     "${_armature_filters}/ArmatureGLTFDocumentMeshes.cxx"
+    "${_armature_filters}/ArmatureGLTFDocumentMorphs.cxx"
+    "${_armature_filters}/ArmatureGLTFDocumentRigid.cxx"
     "${_armature_filters}/ArmatureGLTFDocumentSkeleton.cxx"
     "${_armature_filters}/ArmatureGLTFLoader.cxx"
     "${_armature_filters}/ArmatureSkeletonIO.cxx")
@@ -70,7 +74,7 @@ if(ARMATURE_BUILD_FUZZERS)
     "${_armature_filters}" "${PROJECT_BINARY_DIR}/Filters")
   target_link_libraries(ArmatureGLTFReaderFuzz PUBLIC ArmatureCoreFuzz
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
-    VTK::CommonTransforms VTK::IOGeometry VTK::vtksys)
+    VTK::CommonTransforms VTK::IOGeometry VTK::IOImage VTK::vtksys)
 endif()
 
 function(armature_add_fuzzer name corpus)
