@@ -165,7 +165,7 @@ std::string CheckPNG(const std::string& bytes)
     {
       return "it is a truncated PNG";
     }
-    const std::string type(bytes.data() + at + 4, 4);
+    const std::string type = bytes.substr(at + 4, 4);
     if (first && type != "IHDR")
     {
       return "it is not a valid PNG (no IHDR chunk first)";

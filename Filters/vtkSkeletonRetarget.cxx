@@ -134,7 +134,7 @@ std::string AutomaticMap(const armature::Skeleton& source,
   std::vector<std::string>& reasons,
   armature::JointMap& map)
 {
-  const std::string error = armature::FindJointMap(source, target, map);
+  std::string error = armature::FindJointMap(source, target, map);
   pairs.clear();
   reasons.clear();
   for (const armature::JointMapPair& p : map.Pairs)

@@ -70,7 +70,8 @@ int main(int argc, char* argv[])
     const std::string a = argv[i];
     const bool hasValue = i + 1 < argc;
     if ((a == "--scale" && hasValue && Number(argv[i + 1], scale) && scale > 0) ||
-      (a == "--fps" && hasValue && Number(argv[i + 1], fps) && fps > 0))
+      (a == "--fps" && hasValue && Number(argv[i + 1], fps) && fps > 0) ||
+      (a == "--size" && hasValue && std::sscanf(argv[i + 1], "%lfx%lf", &width, &height) == 2))
     {
       ++i;
     }
@@ -82,11 +83,6 @@ int main(int argc, char* argv[])
     else if (a == "--frames" && hasValue)
     {
       framesDir = argv[++i];
-    }
-    else if (a == "--size" && i + 1 < argc &&
-      std::sscanf(argv[i + 1], "%lfx%lf", &width, &height) == 2)
-    {
-      ++i;
     }
     else if (a == "--size" && i + 2 < argc && Number(argv[i + 1], width) &&
       Number(argv[i + 2], height))

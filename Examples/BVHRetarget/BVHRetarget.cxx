@@ -240,12 +240,8 @@ int main(int argc, char* argv[])
     {
       framesDir = argv[++i];
     }
-    else if (a == "--fps" && i + 1 < argc && Number(argv[i + 1], fps) && fps > 0)
-    {
-      ++i;
-    }
-    else if (a == "--size" && i + 1 < argc &&
-      std::sscanf(argv[i + 1], "%lfx%lf", &width, &height) == 2)
+    else if ((a == "--fps" && i + 1 < argc && Number(argv[i + 1], fps) && fps > 0) ||
+      (a == "--size" && i + 1 < argc && std::sscanf(argv[i + 1], "%lfx%lf", &width, &height) == 2))
     {
       ++i;
     }

@@ -189,7 +189,7 @@ std::string MorphJob::Validate() const
       {
         continue;
       }
-      const std::string e =
+      std::string e =
         CheckRawArray(d.first, this->NumberOfVertices, 3, this->Type, target + d.second);
       if (!e.empty())
       {
