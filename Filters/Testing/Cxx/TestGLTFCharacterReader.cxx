@@ -7,6 +7,7 @@
 // (non-joint ancestors kept, inverse binds from the skin), TIME_STEPS / TIME_RANGE, clip
 // selection by name and none, the bind-pose mesh of port 0 equal to VTK's reader at rest (in
 // the skeleton's frame), and the saved skeleton replaying through vtkSkeletonReader.
+#include "GLTFTestCompare.h"
 #include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
@@ -37,74 +38,9 @@ using namespace armature_test;
 namespace
 {
 
-std::vector<vtkPolyData*> Leaves(vtkDataObject* data)
-{
-  std::vector<vtkPolyData*> leaves;
-  if (auto* pd = vtkPolyData::SafeDownCast(data))
-  {
-    leaves.push_back(pd);
-    return leaves;
-  }
-  auto* composite = vtkCompositeDataSet::SafeDownCast(data);
-  if (!composite)
-  {
-    return leaves;
-  }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(composite->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-    {
-      leaves.push_back(pd);
-    }
-  }
-  return leaves;
-}
-
-double Diagonal(const std::vector<vtkPolyData*>& leaves)
-{
-  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
-  for (vtkPolyData* pd : leaves)
-  {
-    double b[6];
-    pd->GetBounds(b);
-    for (int c = 0; c < 3; ++c)
-    {
-      lo[c] = std::min(lo[c], b[2 * c]);
-      hi[c] = std::max(hi[c], b[2 * c + 1]);
-    }
-  }
-  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-    (hi[2] - lo[2]) * (hi[2] - lo[2]));
-}
-
-/// Max point distance between corresponding leaves; -1 when the structure differs.
-double MaxDistance(const std::vector<vtkPolyData*>& a, const std::vector<vtkPolyData*>& b)
-{
-  if (a.size() != b.size() || a.empty())
-  {
-    return -1;
-  }
-  double worst = 0;
-  for (std::size_t l = 0; l < a.size(); ++l)
-  {
-    if (a[l]->GetNumberOfPoints() != b[l]->GetNumberOfPoints())
-    {
-      return -1;
-    }
-    for (vtkIdType v = 0; v < a[l]->GetNumberOfPoints(); ++v)
-    {
-      double p[3], q[3];
-      a[l]->GetPoint(v, p);
-      b[l]->GetPoint(v, q);
-      worst = std::max(worst,
-        std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-          (p[2] - q[2]) * (p[2] - q[2])));
-    }
-  }
-  return worst;
-}
+using gltf_test::Diagonal;
+using gltf_test::Leaves;
+using gltf_test::MaxDistance;
 
 /// 20 times over the clip: 10 key times spread over its keys and 10 times strictly between
 /// consecutive keys (at uneven fractions, so not at a key and not at a midpoint).

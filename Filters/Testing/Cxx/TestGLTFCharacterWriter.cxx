@@ -32,6 +32,7 @@
 
 #include "../../../Testing/Common/ArmatureTestReference.h"
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
+#include "GLTFTestCompare.h"
 #include "GLTFTestWriter.h"
 
 #include "vtkCellArray.h"
@@ -70,71 +71,9 @@ using namespace armature_test;
 namespace
 {
 
-std::vector<vtkPolyData*> Leaves(vtkDataObject* data)
-{
-  std::vector<vtkPolyData*> leaves;
-  if (auto* pd = vtkPolyData::SafeDownCast(data))
-  {
-    leaves.push_back(pd);
-    return leaves;
-  }
-  auto* composite = vtkCompositeDataSet::SafeDownCast(data);
-  if (!composite)
-  {
-    return leaves;
-  }
-  auto it = vtk::TakeSmartPointer(composite->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-    {
-      leaves.push_back(pd);
-    }
-  }
-  return leaves;
-}
-
-double Diagonal(const std::vector<vtkPolyData*>& leaves)
-{
-  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
-  for (vtkPolyData* pd : leaves)
-  {
-    double b[6];
-    pd->GetBounds(b);
-    for (int c = 0; c < 3; ++c)
-    {
-      lo[c] = std::min(lo[c], b[2 * c]);
-      hi[c] = std::max(hi[c], b[2 * c + 1]);
-    }
-  }
-  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-    (hi[2] - lo[2]) * (hi[2] - lo[2]));
-}
-
-/// Max point distance between corresponding leaves; -1 when the structure differs.
-double MaxDistance(const std::vector<vtkPolyData*>& a, const std::vector<vtkPolyData*>& b)
-{
-  if (a.size() != b.size() || a.empty())
-  {
-    return -1;
-  }
-  double worst = 0;
-  for (std::size_t l = 0; l < a.size(); ++l)
-  {
-    if (a[l]->GetNumberOfPoints() != b[l]->GetNumberOfPoints())
-    {
-      return -1;
-    }
-    for (vtkIdType v = 0; v < a[l]->GetNumberOfPoints(); ++v)
-    {
-      double p[3], q[3];
-      a[l]->GetPoint(v, p);
-      b[l]->GetPoint(v, q);
-      worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-    }
-  }
-  return worst;
-}
+using gltf_test::Diagonal;
+using gltf_test::Leaves;
+using gltf_test::MaxDistance;
 
 /// 10 key times spread over the keys and 10 times strictly between consecutive keys.
 std::vector<double> SampleTimes(const std::vector<double>& keys)

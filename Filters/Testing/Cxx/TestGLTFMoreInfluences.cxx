@@ -16,6 +16,7 @@
 #include "vtkSkinningFilter.h"
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
+#include "GLTFTestCompare.h"
 #include "GLTFTestWriter.h"
 
 #include "vtkCompositeDataIterator.h"
@@ -36,6 +37,8 @@ using namespace armature_test;
 
 namespace
 {
+
+using gltf_test::Leaves;
 
 struct NodeSpec
 {
@@ -152,26 +155,6 @@ struct MeshSpec
   std::vector<std::vector<int>> Joints;     // per set, #V x 4 (indices into the skin)
   std::vector<std::vector<double>> Weights; // per set, #V x 4, decoded
 };
-
-std::vector<vtkPolyData*> Leaves(vtkDataObject* data)
-{
-  std::vector<vtkPolyData*> leaves;
-  auto* composite = vtkCompositeDataSet::SafeDownCast(data);
-  if (!composite)
-  {
-    return leaves;
-  }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(composite->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-    {
-      leaves.push_back(pd);
-    }
-  }
-  return leaves;
-}
 
 /// Max over vertices of |p - reference| / max(|reference|, 1).
 double Error(const MeshSpec& mesh,

@@ -19,6 +19,7 @@
 #include "vtkSkinningFilter.h"
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
+#include "GLTFTestCompare.h"
 #include "GLTFTestWriter.h"
 
 #include "vtkCompositeDataIterator.h"
@@ -50,6 +51,8 @@ using namespace armature_test;
 
 namespace
 {
+
+using gltf_test::Leaves;
 
 constexpr int Targets = 10;
 constexpr int Vertices = 7; // per primitive
@@ -316,26 +319,6 @@ bool WriteScene(const std::string& path, Scene& scene, unsigned seed)
       "{\"name\": \"bend\", \"samplers\": [" + samplers + "], \"channels\": [" + channels + "]}";
   }
   return w.Write(path);
-}
-
-std::vector<vtkPolyData*> Leaves(vtkDataObject* data)
-{
-  std::vector<vtkPolyData*> leaves;
-  auto* composite = vtkCompositeDataSet::SafeDownCast(data);
-  if (!composite)
-  {
-    return leaves;
-  }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(composite->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-    {
-      leaves.push_back(pd);
-    }
-  }
-  return leaves;
 }
 
 /// Max point distance between corresponding leaves, and the diagonal of b's bounds; -1 when

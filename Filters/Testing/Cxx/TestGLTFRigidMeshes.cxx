@@ -16,6 +16,7 @@
 #include "vtkSkinningFilter.h"
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
+#include "GLTFTestCompare.h"
 #include "GLTFTestWriter.h"
 
 #include "vtkCompositeDataIterator.h"
@@ -44,42 +45,8 @@ using namespace armature_test;
 namespace
 {
 
-std::vector<vtkPolyData*> Leaves(vtkDataObject* data)
-{
-  std::vector<vtkPolyData*> leaves;
-  auto* composite = vtkCompositeDataSet::SafeDownCast(data);
-  if (!composite)
-  {
-    return leaves;
-  }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(composite->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-    {
-      leaves.push_back(pd);
-    }
-  }
-  return leaves;
-}
-
-double Diagonal(const std::vector<vtkPolyData*>& leaves)
-{
-  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
-  for (vtkPolyData* pd : leaves)
-  {
-    double b[6];
-    pd->GetBounds(b);
-    for (int c = 0; c < 3; ++c)
-    {
-      lo[c] = std::min(lo[c], b[2 * c]);
-      hi[c] = std::max(hi[c], b[2 * c + 1]);
-    }
-  }
-  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-    (hi[2] - lo[2]) * (hi[2] - lo[2]));
-}
+using gltf_test::Diagonal;
+using gltf_test::Leaves;
 
 double Distance3(const double* p, const double* q)
 {
