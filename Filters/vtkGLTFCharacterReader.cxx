@@ -487,6 +487,23 @@ T PrimitiveField(const Document* doc,
 }
 } // namespace
 
+const char* vtkGLTFCharacterReader::GetPrimitiveMorphTargetName(int index, int target) const
+{
+  const Document* doc = this->Internals->Doc.get();
+  const int mesh = PrimitiveField(doc, index, &armature::gltf::PrimitiveInfo::Mesh, -1);
+  const int targets = this->GetPrimitiveNumberOfMorphTargets(index);
+  if (mesh < 0 || static_cast<std::size_t>(mesh) >= doc->MeshTargetNames.size() || target < 0 ||
+    target >= targets)
+  {
+    return "";
+  }
+  // The names count only when there is one per target (as for MorphTargetNames).
+  const std::vector<std::string>& names = doc->MeshTargetNames[static_cast<std::size_t>(mesh)];
+  return names.size() == static_cast<std::size_t>(targets)
+    ? names[static_cast<std::size_t>(target)].c_str()
+    : "";
+}
+
 int vtkGLTFCharacterReader::GetPrimitiveNode(int index) const
 {
   return PrimitiveField(

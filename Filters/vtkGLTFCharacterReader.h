@@ -176,6 +176,14 @@ public:
   int GetPrimitiveNumberOfMorphTargets(int index) const;
   ///@}
 
+  /**
+   * The name of morph target `target` of primitive `index` (after UpdateInformation): its
+   * mesh's `extras.targetNames` entry, as Blender writes them, or "" when the mesh has no
+   * name per target, and out of range (the block's MorphTargetNames field array holds the
+   * same names).
+   */
+  const char* GetPrimitiveMorphTargetName(int index, int target) const;
+
   ///@{
   /**
    * Where block `index` of port 0 comes from (after UpdateInformation; -1 / false out of

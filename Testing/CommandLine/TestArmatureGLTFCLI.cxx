@@ -155,7 +155,10 @@ GLTFTestWriter TwoPrimitives()
     "{\"name\": \"Bone\", \"children\": [1]}, {\"name\": \"Tip\", \"translation\": [0, 1, 0]},"
     "{\"name\": \"Body\", \"mesh\": 0, \"skin\": 0}, {\"name\": \"Prop\", \"mesh\": 1}";
   w.SceneNodes = "0, 2, 3";
-  w.Meshes = "{\"name\": \"body\", \"weights\": [0], \"primitives\": ["
+  // The body's one target is named (extras.targetNames, Blender's convention); the names
+  // show in `armature info`.
+  w.Meshes = "{\"name\": \"body\", \"weights\": [0], \"extras\": {\"targetNames\": "
+             "[\"bend \\\"out\\\"\"]}, \"primitives\": ["
              "{\"attributes\": {\"POSITION\": " +
     s(p0) + ", \"JOINTS_0\": " + s(j0) + ", \"WEIGHTS_0\": " + s(w0) +
     "}, \"targets\": [{\"POSITION\": " + s(target0) +
@@ -275,7 +278,7 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Out, "3 joints (2 roots), 1 skin, 3 primitives (1 rigid), 2 clips"));
   ARMATURE_CHECK(Contains(r.Out,
     "primitive 1 'Body/body/1' (skinned by skin 0, node 2, mesh 0 primitive 1, no material): 4 "
-    "points, 1 influence set(s) (JOINTS_n/WEIGHTS_n), 1 morph targets\n"));
+    "points, 1 influence set(s) (JOINTS_n/WEIGHTS_n), 1 morph targets ('bend \"out\"')\n"));
   ARMATURE_CHECK(Contains(r.Out,
     "primitive 2 'Prop/prop/0' (rigid on joint 2 'Prop', node 3, mesh 1 primitive 0, no "
     "material): 3 points"));
@@ -295,7 +298,11 @@ int main(int argc, char* argv[])
   ARMATURE_CHECK(Contains(r.Out,
     "{\"name\": \"Prop/prop/0\", \"points\": 3, \"influence_sets\": 1, \"morph_targets\": 0, "
     "\"node\": 3, \"mesh\": 1, \"primitive\": 0, \"rigid\": true, \"skin\": null, \"joint\": 2, "
-    "\"material\": null}"));
+    "\"material\": null, \"morph_target_names\": []}"));
+  ARMATURE_CHECK(Contains(r.Out,
+    "\"morph_targets\": 1, \"node\": 2, \"mesh\": 0, \"primitive\": 1, \"rigid\": false, "
+    "\"skin\": 0, \"joint\": null, \"material\": null, \"morph_target_names\": "
+    "[\"bend \\\"out\\\"\"]}"));
 
   const std::string twoVtp = Dir + "/two.vtp", twoVtm = Dir + "/two.vtm";
   r = Run("pose " + Q(twoGLB) + " --time 0.5 -o " + Q(twoVtp));

@@ -168,7 +168,14 @@ int GLTFInfo(const std::string& file, bool json)
                 << ", \"rigid\": " << (reader->GetPrimitiveIsRigid(p) ? "true" : "false")
                 << ", \"skin\": " << OrNull(reader->GetPrimitiveSkin(p))
                 << ", \"joint\": " << OrNull(reader->GetPrimitiveJoint(p))
-                << ", \"material\": " << OrNull(reader->GetPrimitiveMaterial(p)) << "}";
+                << ", \"material\": " << OrNull(reader->GetPrimitiveMaterial(p))
+                << ", \"morph_target_names\": [";
+      for (int t = 0; t < reader->GetPrimitiveNumberOfMorphTargets(p); ++t)
+      {
+        const std::string name = reader->GetPrimitiveMorphTargetName(p, t);
+        std::cout << (t ? ", " : "") << (name.empty() ? "null" : JsonString(name));
+      }
+      std::cout << "]}";
     }
     std::cout << "], \"clips\": [";
     for (int c = 0; c < clips; ++c)
@@ -271,6 +278,17 @@ int GLTFInfo(const std::string& file, bool json)
     if (reader->GetPrimitiveNumberOfMorphTargets(p) > 0)
     {
       std::cout << ", " << reader->GetPrimitiveNumberOfMorphTargets(p) << " morph targets";
+      // Their names (mesh.extras.targetNames), when the mesh has one per target.
+      std::string names;
+      for (int t = 0; t < reader->GetPrimitiveNumberOfMorphTargets(p); ++t)
+      {
+        const std::string name = reader->GetPrimitiveMorphTargetName(p, t);
+        names += (t ? ", '" : "'") + name + "'";
+      }
+      if (*reader->GetPrimitiveMorphTargetName(p, 0))
+      {
+        std::cout << " (" << names << ")";
+      }
     }
     std::cout << "\n";
   }
