@@ -4,18 +4,23 @@
 
 #include "vtkGLTFCharacterReader.h"
 
+#include "vtkActor.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkMapper.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkProperty.h"
+#include "vtkShaderProperty.h"
 #include "vtkSmartPointer.h"
 #include "vtkTexture.h"
 
+#include <iomanip>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -46,7 +51,44 @@ std::vector<double> Values(vtkFieldData* fd, const char* name)
   return v;
 }
 
+// The texture slots, the base colour's first (its set is the one drawn).
+const char* const Slots[] = { "BaseColorTexture",
+  "MetallicRoughnessTexture",
+  "NormalTexture",
+  "OcclusionTexture",
+  "EmissiveTexture" };
+
+// The fragment-shader code the alpha mode and COLOR_0 add (see Apply(block, actor)).
+const char* const ColorTag = "//VTK::Color::Impl";
+const char* const LightTag = "//VTK::Light::Impl";
+const char* const TextureAlpha = "opacity = albedoSample.a;";
+
+std::string Float(double v)
+{
+  std::ostringstream s;
+  s << std::setprecision(9) << std::showpoint << v;
+  return s.str();
+}
+
 } // namespace
+
+int vtkGLTFMaterial::GetTexCoordSet(vtkDataObject* block)
+{
+  vtkFieldData* fd = block ? block->GetFieldData() : nullptr;
+  if (!fd)
+  {
+    return -1;
+  }
+  for (const char* slot : Slots)
+  {
+    const std::vector<double> s = Values(fd, slot);
+    if (s.size() == 6)
+    {
+      return static_cast<int>(s[1]);
+    }
+  }
+  return -1;
+}
 
 vtkGLTFMaterial::vtkGLTFMaterial()
   : Internals(new vtkInternals)
@@ -77,6 +119,81 @@ const char* vtkGLTFMaterial::GetNotes()
 
 bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property)
 {
+  return this->ApplyProperty(block, property, false);
+}
+
+bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkActor* actor)
+{
+  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+  if (!mapper)
+  {
+    this->Internals->Notes.clear();
+    return false;
+  }
+  if (!this->ApplyProperty(block, actor->GetProperty(), true))
+  {
+    return false;
+  }
+  vtkFieldData* fd = block->GetFieldData();
+  const std::vector<double> base = Values(fd, "BaseColorFactor");
+  const std::vector<double> alphaMode = Values(fd, "AlphaMode");
+  const std::vector<double> cutoff = Values(fd, "AlphaCutoff");
+  const int mode = alphaMode.empty() ? 0 : static_cast<int>(alphaMode[0]);
+  vtkShaderProperty* shaders = actor->GetShaderProperty();
+  shaders->ClearFragmentShaderReplacement(ColorTag, true);
+  shaders->ClearFragmentShaderReplacement(LightTag, false);
+  shaders->ClearFragmentShaderReplacement(TextureAlpha, false);
+
+  // COLOR_0: VTK's vertex colours replace the base colour; multiply the factor back in.
+  auto* points = vtkDataSet::SafeDownCast(block);
+  const bool colors = points && points->GetPointData()->GetArray("COLOR_0");
+  mapper->SetScalarVisibility(colors);
+  if (colors)
+  {
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray("COLOR_0");
+    mapper->SetColorModeToDirectScalars();
+    const std::string factor = "vec3(" + Float(base.size() == 4 ? base[0] : 1.0) + ", " +
+      Float(base.size() == 4 ? base[1] : 1.0) + ", " + Float(base.size() == 4 ? base[2] : 1.0) +
+      ")";
+    shaders->AddFragmentShaderReplacement(ColorTag,
+      true,
+      std::string(ColorTag) + "\n  ambientColor *= " + factor + ";\n  diffuseColor *= " + factor +
+        "; // glTF COLOR_0 x baseColorFactor\n",
+      false);
+  }
+
+  // The alpha mode, after VTK's PBR code has written the fragment.
+  if (mode != 0)
+  {
+    // glTF's alpha is factor x texture x COLOR_0; VTK 9.1 keeps the texture's alone.
+    shaders->AddFragmentShaderReplacement(
+      TextureAlpha, false, "opacity = opacity * albedoSample.a;", false);
+  }
+  std::string alpha;
+  if (mode == 1)
+  {
+    alpha = "  if (gl_FragData[0].a < " + Float(cutoff.empty() ? 0.5 : cutoff[0]) +
+      ") { discard; } // glTF alpha MASK\n  gl_FragData[0].a = 1.0;\n";
+  }
+  else if (mode == 0)
+  {
+    // The property's opacity (1 for OPAQUE: see-through when a caller lowers it), not the
+    // texture's alpha.
+    alpha = "  gl_FragData[0].a = opacityUniform; // glTF alpha OPAQUE\n";
+  }
+  if (!alpha.empty())
+  {
+    shaders->AddFragmentShaderReplacement(
+      LightTag, false, std::string(LightTag) + "\n" + alpha, false);
+  }
+  actor->SetForceOpaque(mode != 2);
+  actor->SetForceTranslucent(mode == 2);
+  return true;
+}
+
+bool vtkGLTFMaterial::ApplyProperty(vtkDataObject* block, vtkProperty* property, bool withActor)
+{
   vtkFieldData* fd = block ? block->GetFieldData() : nullptr;
   std::string* notes = &this->Internals->Notes;
   notes->clear();
@@ -98,10 +215,11 @@ bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property)
     property->SetColor(base[0], base[1], base[2]);
   }
   const int mode = alphaMode.empty() ? 0 : static_cast<int>(alphaMode[0]);
-  property->SetOpacity(mode == 2 && base.size() == 4 ? base[3] : 1.0);
-  if (mode == 1)
+  // With an actor, MASK's alpha is the factor's too (the shader compares it to the cutoff).
+  property->SetOpacity((mode == 2 || (mode == 1 && withActor)) && base.size() == 4 ? base[3] : 1.0);
+  if (mode == 1 && !withActor)
   {
-    note("alpha MASK is drawn opaque (VTK 9.1 has no alpha cutoff)");
+    note("alpha MASK is drawn opaque (its cutoff needs Apply(block, actor))");
   }
   if (mr.size() == 2)
   {
@@ -115,7 +233,9 @@ bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property)
   property->SetBackfaceCulling(!doubleSided.empty() && doubleSided[0] == 0);
   property->RemoveAllTextures();
 
-  // Texture slots: (image, texcoord set, wrapS, wrapT, minFilter, magFilter).
+  // Texture slots: (image, texcoord set, wrapS, wrapT, minFilter, magFilter). VTK 9.1 samples
+  // all with the active texture coordinates: those of the set drawn (vtkGLTFMaterialArrays).
+  const int drawnSet = vtkGLTFMaterial::GetTexCoordSet(block);
   auto texture = [&](const char* slot, bool srgb) -> vtkTexture*
   {
     const std::vector<double> s = Values(fd, slot);
@@ -124,10 +244,12 @@ bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property)
       return nullptr;
     }
     const int image = static_cast<int>(s[0]);
-    if (s[1] != 0)
+    if (static_cast<int>(s[1]) != drawnSet)
     {
       note(std::string(slot) + " uses TEXCOORD_" + std::to_string(static_cast<int>(s[1])) +
-        ": drawn without it (a mapper draws TEXCOORD_0 only)");
+        ", the material is drawn with TEXCOORD_" + std::to_string(drawnSet) +
+        " (its base colour's set): drawn without it (VTK 9.1 samples every texture with one "
+        "set)");
       return nullptr;
     }
     vtkImageData* data =
@@ -186,13 +308,17 @@ bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property)
     note("OcclusionTexture without the same image as metallic-roughness is left out");
   }
   auto* points = vtkDataSet::SafeDownCast(block);
-  if (points && points->GetPointData()->GetArray("COLOR_0"))
+  if (points && points->GetPointData()->GetArray("COLOR_0") && !withActor)
   {
-    note("COLOR_0 (vertex colours, which multiply the base colour) is left out");
+    note("COLOR_0 (vertex colours, which multiply the base colour) is left out (it needs "
+         "Apply(block, actor))");
   }
-  if (Values(fd, "NormalTexture").size() == 6)
+  // Drawn where the block has 3-component active tangents (vtkGLTFMaterialArrays).
+  if (vtkTexture* t = texture("NormalTexture", false))
   {
-    note("NormalTexture is left out (VTK 9.1 needs 3-component active tangents)");
+    const std::vector<double> scale = Values(fd, "NormalScale");
+    property->SetNormalTexture(t);
+    property->SetNormalScale(scale.empty() ? 1.0 : scale[0]);
   }
   return true;
 }

@@ -9,16 +9,27 @@
  * vtkProperty from them: PBR interpolation, base colour and opacity from BaseColorFactor,
  * metallic and roughness, emissive factor, back-face culling unless DoubleSided, and the
  * textures (base colour and emissive in sRGB, metallic-roughness as VTK's ORM texture with the
- * occlusion texture's strength when both use the same image, else none), each with its
- * sampler's wrap mode and mipmaps for mipmap filters. It works the same for a mapper drawing
- * the CPU-skinned block and for vtkSkinnedPolyDataMapper drawing the bind-pose block (the
- * field data and TEXCOORD_0 pass through vtkSkinningFilter).
+ * occlusion texture's strength when both use the same image, else none, the normal texture
+ * with its scale), each with its sampler's wrap mode and mipmaps for mipmap filters. It works
+ * the same for a mapper drawing the CPU-skinned block and for vtkSkinnedPolyDataMapper drawing
+ * the bind-pose block (the field data and the point arrays pass through vtkSkinningFilter).
  *
- * What VTK 9.1 cannot show is left out, and reported by GetNotes(): a texture on
- * another texcoord set than TEXCOORD_0 (a mapper draws the active texture coordinates only),
- * a normal texture (VTK needs 3-component active tangents, glTF's are 4-component), alpha
- * MASK's cutoff (drawn opaque), COLOR_0 vertex colours (PBR scalars would replace the base
- * colour, not multiply it). OPAQUE is opaque, BLEND uses the base colour's alpha.
+ * VTK 9.1 samples every texture with the active texture coordinates and draws a normal
+ * texture only with 3-component active tangents: draw each block through
+ * vtkGLTFMaterialArrays, which makes the material's texcoord set (GetTexCoordSet) and
+ * 3-component tangents active. The textures drawn are those on GetTexCoordSet (the base
+ * colour's set); a texture on another set is left out, and reported.
+ *
+ * Apply(block, actor) sets the actor's property and also what a property cannot hold, with
+ * fragment-shader replacements on the actor's shader property (for any OpenGL polydata
+ * mapper, vtkSkinnedPolyDataMapper included) and the mapper's colouring:
+ * - alphaMode OPAQUE: drawn opaque (a texture's alpha ignored); MASK: fragments whose alpha
+ *   (factor x texture x COLOR_0) is below AlphaCutoff are discarded, the others opaque; BLEND:
+ *   blended with that alpha (VTK 9.1 alone takes the texture's alpha for the fragment's).
+ * - COLOR_0: the mapper colours by it (direct scalars) and the fragment shader multiplies the
+ *   base colour factor in, so the base colour is factor x texture x COLOR_0 as in glTF.
+ * Apply(block, property) cannot do these: it draws MASK opaque and leaves COLOR_0 out, and
+ * says so in GetNotes().
  *
  * Textures are cached per image, so blocks sharing an image share one vtkTexture.
  */
@@ -30,6 +41,7 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkActor;
 class vtkDataObject;
 class vtkGLTFCharacterReader;
 class vtkProperty;
@@ -56,6 +68,21 @@ public:
   bool Apply(vtkDataObject* block, vtkProperty* property);
 
   /**
+   * Apply(block, actor->GetProperty()), and the alpha mode and COLOR_0 on the actor's shader
+   * property, ForceOpaque / ForceTranslucent and the colouring of its mapper (set it first;
+   * scalar colouring is turned off for a block without COLOR_0). Returns false, changing
+   * nothing, without material field data or without a mapper.
+   */
+  bool Apply(vtkDataObject* block, vtkActor* actor);
+
+  /**
+   * The texcoord set the material of `block` is drawn with: its base colour texture's, else
+   * that of its first texture slot (metallic-roughness, normal, occlusion, emissive); -1 when
+   * it has no texture. Textures on other sets are left out.
+   */
+  static int GetTexCoordSet(vtkDataObject* block);
+
+  /**
    * What the last Apply() left out, one line each ("" when everything is shown).
    */
   const char* GetNotes();
@@ -67,6 +94,8 @@ protected:
 private:
   vtkGLTFMaterial(const vtkGLTFMaterial&) = delete;
   void operator=(const vtkGLTFMaterial&) = delete;
+
+  bool ApplyProperty(vtkDataObject* block, vtkProperty* property, bool withActor);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

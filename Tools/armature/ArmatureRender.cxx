@@ -10,6 +10,7 @@
 #include "vtkBVHReader.h"
 #include "vtkGLTFCharacterReader.h"
 #include "vtkGLTFMaterial.h"
+#include "vtkGLTFMaterialArrays.h"
 #include "vtkSkeletonAnimationPlayer.h"
 #include "vtkSkeletonGlyphFilter.h"
 #include "vtkSkeletonReader.h"
@@ -646,8 +647,43 @@ int Render(int argc, char** argv)
       std::set<std::string> reported;
       for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
       {
+        // The block's mapper first: Apply(block, actor) sets its colouring (COLOR_0). Each
+        // block goes through vtkGLTFMaterialArrays (its material's texcoord set and tangents
+        // active, as VTK 9.1 draws them).
+        auto arrays = vtkSmartPointer<vtkGLTFMaterialArrays>::New();
+        errors.Watch(arrays);
+        auto actor = vtkSmartPointer<vtkActor>::New();
+        if (gpu)
+        {
+          auto bind = vtkSmartPointer<vtkPolyData>::New();
+          bind->DeepCopy(vtkPolyData::SafeDownCast(blocks->GetBlock(b)));
+          arrays->SetInputData(bind);
+          auto blockMapper = vtkSmartPointer<vtkSkinnedPolyDataMapper>::New();
+          blockMapper->SetInputConnection(arrays->GetOutputPort());
+          blockMapper->SetSkeletonConnection(
+            scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
+          blockMapper->SetMethod(gpuMapper->GetMethod());
+          blockMapper->ScalarVisibilityOff();
+          errors.Watch(blockMapper);
+          actor->SetMapper(blockMapper);
+          scene.Keep.insert(scene.Keep.end(), { bind, blockMapper });
+        }
+        else
+        {
+          auto extract = vtkSmartPointer<vtkExtractBlock>::New();
+          extract->SetInputConnection(scene.MeshSource->GetOutputPort(0));
+          extract->AddIndex(b + 1); // the flat index of block b
+          arrays->SetInputConnection(extract->GetOutputPort());
+          auto blockMapper = vtkSmartPointer<vtkCompositePolyDataMapper2>::New();
+          blockMapper->SetInputConnection(arrays->GetOutputPort());
+          blockMapper->ScalarVisibilityOff();
+          actor->SetMapper(blockMapper);
+          scene.Keep.insert(scene.Keep.end(), { extract, blockMapper });
+        }
+        scene.Keep.push_back(arrays);
         auto property = vtkSmartPointer<vtkProperty>::New();
-        material->Apply(blocks->GetBlock(b), property);
+        actor->SetProperty(property);
+        material->Apply(blocks->GetBlock(b), actor);
         const std::string notes = material->GetNotes();
         for (std::size_t at = 0; !notes.empty() && at != std::string::npos;)
         {
@@ -665,33 +701,8 @@ int Render(int argc, char** argv)
         {
           property->SetOpacity(std::min(property->GetOpacity(), meshOpacity));
           property->BackfaceCullingOn();
-        }
-        auto actor = vtkSmartPointer<vtkActor>::New();
-        actor->SetProperty(property);
-        if (gpu)
-        {
-          auto bind = vtkSmartPointer<vtkPolyData>::New();
-          bind->DeepCopy(vtkPolyData::SafeDownCast(blocks->GetBlock(b)));
-          auto blockMapper = vtkSmartPointer<vtkSkinnedPolyDataMapper>::New();
-          blockMapper->SetInputData(bind);
-          blockMapper->SetSkeletonConnection(
-            scene.SkeletonSource->GetOutputPort(scene.SkeletonPort));
-          blockMapper->SetMethod(gpuMapper->GetMethod());
-          blockMapper->ScalarVisibilityOff();
-          errors.Watch(blockMapper);
-          actor->SetMapper(blockMapper);
-          scene.Keep.insert(scene.Keep.end(), { bind, blockMapper });
-        }
-        else
-        {
-          auto extract = vtkSmartPointer<vtkExtractBlock>::New();
-          extract->SetInputConnection(scene.MeshSource->GetOutputPort(0));
-          extract->AddIndex(b + 1); // the flat index of block b
-          auto blockMapper = vtkSmartPointer<vtkCompositePolyDataMapper2>::New();
-          blockMapper->SetInputConnection(extract->GetOutputPort());
-          blockMapper->ScalarVisibilityOff();
-          actor->SetMapper(blockMapper);
-          scene.Keep.insert(scene.Keep.end(), { extract, blockMapper });
+          actor->ForceOpaqueOff();
+          actor->ForceTranslucentOn();
         }
         renderer->AddActor(actor);
         scene.Keep.push_back(actor);

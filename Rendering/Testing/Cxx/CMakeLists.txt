@@ -24,6 +24,7 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkinnedPolyDataMapperRiggedFigure.cxx
   TestGLTFRigidMechanism.cxx
   TestGLTFMaterialRendering.cxx
+  TestGLTFMaterialFeatures.cxx
   TestSkinnedPolyDataMapperErrors.cxx,NO_VALID
   TestSkinnedPolyDataMapperOptions.cxx,NO_VALID
   )

@@ -50,7 +50,8 @@ void AddField(vtkPolyData* pd, const char* name, std::vector<double> values)
 }
 
 /// Apply() on hand-made field data (the data contract's arrays): every property it sets, and
-/// the notes for what VTK 9.1 cannot show.
+/// the notes for what it cannot show (a texture on another set than the base colour's, an image
+/// that is not available; with a property alone, MASK's cutoff and COLOR_0).
 bool CheckApply()
 {
   vtkNew<vtkPolyData> block;
@@ -79,8 +80,9 @@ bool CheckApply()
     c[1] == 0.2 && c[2] == 0.3 && property->GetOpacity() == 0.4 && property->GetMetallic() == 0.6 &&
     property->GetRoughness() == 0.7 && e[0] == 0.5 && e[1] == 0.25 && e[2] == 0 &&
     property->GetBackfaceCulling() && !property->GetTexture("albedoTex") &&
-    notes.find("BaseColorTexture uses TEXCOORD_1") != std::string::npos &&
-    notes.find("NormalTexture is left out") != std::string::npos;
+    notes.find("BaseColorTexture: image 0 is not available") != std::string::npos &&
+    notes.find("NormalTexture uses TEXCOORD_0, the material is drawn with TEXCOORD_1") !=
+      std::string::npos;
   AddField(block, "AlphaMode", { 1 });
   AddField(block, "DoubleSided", { 1 });
   vtkNew<vtkFloatArray> colors;
