@@ -68,6 +68,19 @@ set_tests_properties(Armature.ParaView.Character PROPERTIES
   PASS_REGULAR_EXPRESSION "armature paraview character: all checks passed"
   TIMEOUT 300)
 
+# A scene as glTF files hold them (written by the script): a rigid mesh on an animated node and
+# a morphing mesh, through the plugin's reader and skinning filter, against the closed form and
+# VTK's own vtkGLTFReader outside ParaView's pipeline.
+add_test(NAME Armature.ParaView.Scene
+  COMMAND "${ARMATURE_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureParaViewScene.py"
+          "${ARMATURE_PARAVIEW_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/scene-temp")
+set_tests_properties(Armature.ParaView.Scene PROPERTIES
+  ENVIRONMENT "${_armature_pv_env}"
+  PASS_REGULAR_EXPRESSION "armature paraview scene: all checks passed"
+  FAIL_REGULAR_EXPRESSION "FAIL:"
+  TIMEOUT 300)
+
 # File > Save Data: the glTF character and BVH writer proxies are what the writer factory
 # picks for a skeleton (and not for other polydata); RiggedFigure.gltf (with its mesh) and
 # walk.bvh written through them read back with the plugin's readers to the same joints, clips
