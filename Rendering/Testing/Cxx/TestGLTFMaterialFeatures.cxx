@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
 // What VTK 9.1 does not draw of a glTF material by itself, drawn through vtkGLTFMaterialArrays
-// and vtkGLTFMaterial::Apply(block, actor), on a GLTFTestWriter file of four rigid quads lit by
+// and vtkGLTFMaterial::Apply(block, actor), on a GLTFTestWriter file of six rigid quads lit by
 // one directional light from the right (+x) and the front, seen along -z (parallel projection):
 //
 // - top left: a normal texture (left half of the texture tilted towards +u, right half towards
@@ -17,7 +17,10 @@
 //   (discarded): the background shows where alpha is below the cutoff;
 // - bottom right: COLOR_0 red, green, blue, white at the corners times baseColorFactor
 //   (1, 0.5, 1): red, green and blue dominate at their corners, and the white corner is
-//   magenta (the factor halves green).
+//   magenta (the factor halves green);
+// - right column: a texture whose left half has alpha 1 and right half 0.5, under
+//   baseColorFactor alpha 0.5: BLEND (top) blends the glass with alpha 0.5 and 0.25 over the
+//   background, OPAQUE (bottom) ignores the alpha (both halves the colour the blend uses).
 //
 // Each quad is drawn skinned on the CPU (vtkSkinningFilter -> vtkExtractBlock ->
 // vtkGLTFMaterialArrays -> vtkCompositePolyDataMapper2) and on the GPU (vtkGLTFMaterialArrays
@@ -73,8 +76,9 @@ using armature_test::GLTF_UNSIGNED_BYTE;
 using armature_test::GLTF_UNSIGNED_SHORT;
 using armature_test::GLTFTestWriter;
 
-constexpr int Size = 400;      // window pixels
-constexpr double Scale = 1.25; // parallel scale: the window spans [-1.25, 1.25]^2
+constexpr int Width = 600, Height = 400; // window pixels
+constexpr double Scale = 1.25;           // parallel scale: the window spans y in [-1.25, 1.25]
+constexpr double CentreX = 0.6;          // and x in CentreX +- 1.875
 const double Background[3] = { 0.1, 0.1, 0.15 };
 
 /// A w x h image whose pixels are f(x, y) (x right, y up from the bottom row, VTK's order).
@@ -112,7 +116,7 @@ std::string PNGBytes(vtkImageData* image)
     static_cast<std::size_t>(bytes->GetNumberOfTuples()));
 }
 
-/// The four quads' file (see the top of the file).
+/// The six quads' file (see the top of the file).
 GLTFTestWriter Quads()
 {
   GLTFTestWriter w;
@@ -166,15 +170,22 @@ GLTFTestWriter Quads()
       const int alpha = dx * dx + dy * dy <= 1 ? 255 : (x < 2 ? 204 : (x >= 14 ? 102 : 0));
       return std::vector<int>{ 40, 170, 40, alpha };
     });
+  vtkSmartPointer<vtkImageData> glass = Image(2,
+    1,
+    4,
+    [](int x, int) {
+      return std::vector<int>{ 255, 255, 255, x == 0 ? 255 : 128 };
+    });
   w.Images = "{\"name\": \"normals\", \"mimeType\": \"image/png\", \"bufferView\": " +
     view(PNGBytes(normals)) +
     "}, {\"name\": \"checker\", \"mimeType\": \"image/png\", \"bufferView\": " +
     view(PNGBytes(checker)) +
     "}, {\"name\": \"leaf\", \"mimeType\": \"image/png\", \"bufferView\": " + view(PNGBytes(leaf)) +
-    "}";
+    "}, {\"name\": \"glass\", \"mimeType\": \"image/png\", \"bufferView\": " +
+    view(PNGBytes(glass)) + "}";
   w.Samplers = "{\"minFilter\": 9728, \"magFilter\": 9728, \"wrapS\": 33071, \"wrapT\": 33071}";
   w.Textures = "{\"source\": 0, \"sampler\": 0}, {\"source\": 1, \"sampler\": 0}, "
-               "{\"source\": 2, \"sampler\": 0}";
+               "{\"source\": 2, \"sampler\": 0}, {\"source\": 3, \"sampler\": 0}";
   w.Materials =
     "{\"name\": \"bumps\", \"pbrMetallicRoughness\": {\"baseColorFactor\": [0.8, 0.8, 0.8, 1], "
     "\"metallicFactor\": 0, \"roughnessFactor\": 0.6}, \"normalTexture\": {\"index\": 0}},"
@@ -185,7 +196,13 @@ GLTFTestWriter Quads()
     "\"metallicFactor\": 0, \"roughnessFactor\": 0.6}, \"alphaMode\": \"MASK\", "
     "\"alphaCutoff\": 0.5},"
     "{\"name\": \"colors\", \"pbrMetallicRoughness\": {\"baseColorFactor\": [1, 0.5, 1, 1], "
-    "\"metallicFactor\": 0, \"roughnessFactor\": 0.6}}";
+    "\"metallicFactor\": 0, \"roughnessFactor\": 0.6}},"
+    "{\"name\": \"glass\", \"pbrMetallicRoughness\": {\"baseColorFactor\": [0.9, 0.6, 0.2, "
+    "0.5], \"baseColorTexture\": {\"index\": 3}, \"metallicFactor\": 0, \"roughnessFactor\": "
+    "0.6}, \"alphaMode\": \"BLEND\"},"
+    "{\"name\": \"glass, opaque\", \"pbrMetallicRoughness\": {\"baseColorFactor\": [0.9, 0.6, "
+    "0.2, 0.5], \"baseColorTexture\": {\"index\": 3}, \"metallicFactor\": 0, "
+    "\"roughnessFactor\": 0.6}}";
   const std::string common = "\"POSITION\": " + s(pos) + ", \"NORMAL\": " + s(nrm);
   w.Meshes = "{\"name\": \"bumps\", \"primitives\": [{\"attributes\": {" + common +
     ", \"TANGENT\": " + s(tan) + ", \"TEXCOORD_0\": " + s(uv) + "}, \"indices\": " + s(idx) +
@@ -198,12 +215,20 @@ GLTFTestWriter Quads()
     common + ", \"TEXCOORD_0\": " + s(uv) + "}, \"indices\": " + s(idx) +
     ", \"material\": 2}]},"
     "{\"name\": \"colors\", \"primitives\": [{\"attributes\": {" +
-    common + ", \"COLOR_0\": " + s(color) + "}, \"indices\": " + s(idx) + ", \"material\": 3}]}";
+    common + ", \"COLOR_0\": " + s(color) + "}, \"indices\": " + s(idx) +
+    ", \"material\": 3}]},"
+    "{\"name\": \"glass\", \"primitives\": [{\"attributes\": {" +
+    common + ", \"TEXCOORD_0\": " + s(uv) + "}, \"indices\": " + s(idx) +
+    ", \"material\": 4}]},"
+    "{\"name\": \"opaque\", \"primitives\": [{\"attributes\": {" +
+    common + ", \"TEXCOORD_0\": " + s(uv) + "}, \"indices\": " + s(idx) + ", \"material\": 5}]}";
   w.Nodes = "{\"name\": \"Bumps\", \"mesh\": 0, \"translation\": [-0.6, 0.6, 0]},"
             "{\"name\": \"Checker\", \"mesh\": 1, \"translation\": [0.6, 0.6, 0]},"
             "{\"name\": \"Leaf\", \"mesh\": 2, \"translation\": [-0.6, -0.6, 0]},"
-            "{\"name\": \"Colors\", \"mesh\": 3, \"translation\": [0.6, -0.6, 0]}";
-  w.SceneNodes = "0, 1, 2, 3";
+            "{\"name\": \"Colors\", \"mesh\": 3, \"translation\": [0.6, -0.6, 0]},"
+            "{\"name\": \"Glass\", \"mesh\": 4, \"translation\": [1.8, 0.6, 0]},"
+            "{\"name\": \"Opaque\", \"mesh\": 5, \"translation\": [1.8, -0.6, 0]}";
+  w.SceneNodes = "0, 1, 2, 3, 4, 5";
   w.Animations = "{\"name\": \"turn\", \"channels\": [{\"sampler\": 0, \"target\": {\"node\": 0, "
                  "\"path\": \"rotation\"}}], \"samplers\": [{\"input\": " +
     s(times) + ", \"output\": " + s(turn) + ", \"interpolation\": \"LINEAR\"}]}";
@@ -213,8 +238,9 @@ GLTFTestWriter Quads()
 /// The RGB of the picture at world point (x, y) (0..1).
 std::vector<double> Pixel(vtkImageData* image, double x, double y)
 {
-  const int px = static_cast<int>((x + Scale) / (2 * Scale) * Size);
-  const int py = static_cast<int>((y + Scale) / (2 * Scale) * Size);
+  const double halfWidth = Scale * Width / Height;
+  const int px = static_cast<int>((x - CentreX + halfWidth) / (2 * halfWidth) * Width);
+  const int py = static_cast<int>((y + Scale) / (2 * Scale) * Height);
   const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer(px, py, 0));
   return { p[0] / 255.0, p[1] / 255.0, p[2] / 255.0 };
 }
@@ -244,7 +270,7 @@ bool Check(bool ok, const char* what, const std::vector<double>& a, const std::v
   return ok;
 }
 
-/// The pixel checks of the four quads (see the top of the file) on one picture.
+/// The pixel checks of the six quads (see the top of the file) on one picture.
 bool CheckPicture(vtkImageData* image, const char* path)
 {
   std::printf("-- %s picture\n", path);
@@ -292,6 +318,25 @@ bool CheckPicture(vtkImageData* image, const char* path)
     "COLOR_0 white x factor is magenta",
     white,
     red);
+  // OPAQUE ignores the texture's alpha: both halves alike (the colour c of the glass). BLEND
+  // blends with factor x texture alpha: 0.5 on the left, 0.25 on the right.
+  const std::vector<double> c = Pixel(image, 1.8 - 0.25, -0.6);
+  const std::vector<double> c2 = Pixel(image, 1.8 + 0.25, -0.6);
+  bool same = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    same &= std::abs(c[k] - c2[k]) < 0.02;
+  }
+  ok &= Check(same && !IsBackground(c), "OPAQUE ignores the texture's alpha", c, c2);
+  const std::vector<double> half = Pixel(image, 1.8 - 0.25, 0.6);
+  const std::vector<double> quarter = Pixel(image, 1.8 + 0.25, 0.6);
+  bool blended = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    blended &= std::abs(half[k] - (0.5 * c[k] + 0.5 * Background[k])) < 0.025 &&
+      std::abs(quarter[k] - (0.25 * c[k] + 0.75 * Background[k])) < 0.025;
+  }
+  ok &= Check(blended, "BLEND alpha 0.5 x 1 and 0.5 x 0.5", half, quarter);
   return ok;
 }
 
@@ -477,7 +522,7 @@ int TestGLTFMaterialFeatures(int argc, char* argv[])
   material->SetReader(reader);
 
   vtkNew<vtkRenderWindow> window;
-  window->SetSize(Size, Size);
+  window->SetSize(Width, Height);
   window->SetMultiSamples(0);
   vtkNew<vtkRenderWindowInteractor> interactor;
   interactor->SetRenderWindow(window);
@@ -497,12 +542,12 @@ int TestGLTFMaterialFeatures(int argc, char* argv[])
   std::vector<vtkSmartPointer<vtkObject>> keep;
   bool ok = true;
   vtkMultiBlockDataSet* blocks = reader->GetMeshOutput();
-  if (blocks->GetNumberOfBlocks() != 4)
+  if (blocks->GetNumberOfBlocks() != 6)
   {
-    std::printf("FAIL: %u blocks, expected 4\n", blocks->GetNumberOfBlocks());
+    std::printf("FAIL: %u blocks, expected 6\n", blocks->GetNumberOfBlocks());
     return 1;
   }
-  for (unsigned int b = 0; b < 4; ++b)
+  for (unsigned int b = 0; b < 6; ++b)
   {
     auto extract = vtkSmartPointer<vtkExtractBlock>::New();
     extract->SetInputConnection(skinning->GetOutputPort());
@@ -560,10 +605,10 @@ int TestGLTFMaterialFeatures(int argc, char* argv[])
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetParallelScale(Scale);
-  camera->SetPosition(0, 0, 10);
-  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(CentreX, 0, 10);
+  camera->SetFocalPoint(CentreX, 0, 0);
   camera->SetViewUp(0, 1, 0);
-  renderer->ResetCameraClippingRange(-2, 2, -2, 2, -1, 1);
+  renderer->ResetCameraClippingRange(-2, 3, -2, 2, -1, 1);
 
   comparison.Show(false);
   vtkSmartPointer<vtkImageData> cpuPicture = armature_test::Snapshot(window);
