@@ -4,7 +4,9 @@
 // differs from its --no-materials picture and equals its --gpu picture within the regression
 // threshold; RiggedSimple.gltf is drawn green (its base colour factor) by default and not with
 // --no-materials; a file whose image is missing and one whose texture asks for a texcoord set
-// the mesh lacks are drawn untextured, exit 0, with a warning naming the image or the set.
+// the mesh lacks are drawn untextured, exit 0, with a warning naming the image or the set; a
+// base colour texture on TEXCOORD_1 is drawn (CPU and GPU alike), a texture on another set
+// than the base colour's is named in a warning.
 // Needs a display (ctest under xvfb-run).
 #include "../../Filters/Testing/Cxx/GLTFTestWriter.h"
 
@@ -12,6 +14,7 @@
 #include "vtkImageDifference.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
 #include "vtkSmartPointer.h"
 
 #include <vtksys/SystemTools.hxx>
@@ -107,21 +110,30 @@ int GreenPixels(const std::string& file)
 }
 
 /// A textured quad on a node without a skin: `image` is the images entry, `texCoord` the
-/// base colour texture's set (the quad has TEXCOORD_0 only).
-bool WriteQuad(const std::string& path, const std::string& image, int texCoord)
+/// base colour texture's set (the quad has TEXCOORD_0 only). With `twoSets`, the quad's
+/// TEXCOORD_1 maps the image and its TEXCOORD_0 is one point of it, and the material's
+/// emissive texture is on TEXCOORD_0.
+bool WriteQuad(const std::string& path,
+  const std::string& image,
+  int texCoord,
+  bool twoSets = false)
 {
   GLTFTestWriter w;
   const int pos = w.Add(
     std::vector<float>{ 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0 }, GLTF_FLOAT, "VEC3", false, true);
   const int uv = w.Add(std::vector<float>{ 0, 1, 1, 1, 1, 0, 0, 0 }, GLTF_FLOAT, "VEC2");
+  const int flat = w.Add(std::vector<float>(8, 0.1f), GLTF_FLOAT, "VEC2");
   const int idx =
     w.Add(std::vector<std::uint16_t>{ 0, 1, 2, 0, 2, 3 }, GLTF_UNSIGNED_SHORT, "SCALAR");
   w.Nodes = "{\"name\": \"Sign\", \"mesh\": 0}";
-  w.Meshes = "{\"primitives\": [{\"attributes\": {\"POSITION\": " + std::to_string(pos) +
-    ", \"TEXCOORD_0\": " + std::to_string(uv) + "}, \"indices\": " + std::to_string(idx) +
-    ", \"material\": 0}]}";
+  const std::string sets = twoSets
+    ? "\"TEXCOORD_0\": " + std::to_string(flat) + ", \"TEXCOORD_1\": " + std::to_string(uv)
+    : "\"TEXCOORD_0\": " + std::to_string(uv);
+  w.Meshes = "{\"primitives\": [{\"attributes\": {\"POSITION\": " + std::to_string(pos) + ", " +
+    sets + "}, \"indices\": " + std::to_string(idx) + ", \"material\": 0}]}";
   w.Materials = "{\"pbrMetallicRoughness\": {\"baseColorTexture\": {\"index\": 0, \"texCoord\": " +
-    std::to_string(texCoord) + "}}}";
+    std::to_string(texCoord) + "}}" +
+    (twoSets ? ", \"emissiveTexture\": {\"index\": 0, \"texCoord\": 0}" : "") + "}";
   w.Textures = "{\"source\": 0}";
   w.Images = image;
   return w.Write(path);
@@ -171,5 +183,32 @@ int main(int argc, char* argv[])
   CHECK(r.Code == 0 &&
     r.Err.find("uses TEXCOORD_1, which the primitive does not have") != std::string::npos);
   CHECK(Difference(file("lost"), file("set")) <= Threshold);
+  // The base colour on TEXCOORD_1, the emissive texture on TEXCOORD_0: drawn textured with
+  // TEXCOORD_1 (unlike the untextured quad) on both paths; a warning names the emissive slot.
+  const std::string two = Dir + "/two_sets.gltf";
+  {
+    vtkNew<vtkImageData> green;
+    green->SetDimensions(4, 4, 1);
+    green->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    auto* p = static_cast<unsigned char*>(green->GetScalarPointer());
+    for (int i = 0; i < 16; ++i)
+    {
+      p[3 * i] = 20;
+      p[3 * i + 1] = 220;
+      p[3 * i + 2] = 20;
+    }
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(green);
+    writer->SetFileName((Dir + "/green.png").c_str());
+    writer->Write();
+  }
+  CHECK(WriteQuad(two, "{\"name\": \"green\", \"uri\": \"green.png\"}", 1, true));
+  r = Run("render \"" + two + "\" --size 160x120 -o " + png("two"));
+  CHECK(r.Code == 0 &&
+    r.Err.find("EmissiveTexture uses TEXCOORD_0, the material is drawn with TEXCOORD_1") !=
+      std::string::npos);
+  CHECK(Run("render \"" + two + "\" --size 160x120 --gpu -o " + png("two-gpu")).Code == 0);
+  CHECK(GreenPixels(file("two")) > 1000 && GreenPixels(file("lost")) == 0);
+  CHECK(Difference(file("two"), file("two-gpu")) <= Threshold);
   return EXIT_SUCCESS;
 }
