@@ -62,6 +62,7 @@ const char* const Slots[] = { "BaseColorTexture",
 const char* const ColorTag = "//VTK::Color::Impl";
 const char* const LightTag = "//VTK::Light::Impl";
 const char* const TextureAlpha = "opacity = albedoSample.a;";
+const char* const Bitangent = "vec3 bitangentVC = cross(normalVCVSOutput, tangentVC);";
 
 std::string Float(double v)
 {
@@ -143,6 +144,30 @@ bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkActor* actor)
   shaders->ClearFragmentShaderReplacement(ColorTag, true);
   shaders->ClearFragmentShaderReplacement(LightTag, false);
   shaders->ClearFragmentShaderReplacement(TextureAlpha, false);
+  shaders->ClearFragmentShaderReplacement(Bitangent, false);
+
+  // The normal texture's bitangent: glTF's is cross(N, T) * w, VTK 9.1's cross(N, T). The sign
+  // w gives is the orientation of the texture coordinates on the surface (w = -1 where they
+  // are mirrored), which the fragment shader reads from their screen-space derivatives: the
+  // bitangent is turned to where v increases, as glTF's points.
+  const std::vector<double> normalSlot = Values(fd, "NormalTexture");
+  if (normalSlot.size() == 6 &&
+    static_cast<int>(normalSlot[1]) == vtkGLTFMaterial::GetTexCoordSet(block))
+  {
+    shaders->AddFragmentShaderReplacement(Bitangent,
+      false,
+      std::string(Bitangent) +
+        "\n  { // glTF's handedness (TANGENT.w): the bitangent along increasing v\n"
+        "    vec2 armDuv1 = dFdx(tcoordVCVSOutput.st), armDuv2 = dFdy(tcoordVCVSOutput.st);\n"
+        "    vec3 armDp1 = dFdx(vertexVC.xyz), armDp2 = dFdy(vertexVC.xyz);\n"
+        "    float armDet = armDuv1.x * armDuv2.y - armDuv1.y * armDuv2.x;\n"
+        "    if (dot(bitangentVC, armDp2 * armDuv1.x - armDp1 * armDuv2.x) * armDet < 0.0)\n"
+        "    {\n"
+        "      bitangentVC = -bitangentVC;\n"
+        "    }\n"
+        "  }\n",
+      false);
+  }
 
   // COLOR_0: VTK's vertex colours replace the base colour; multiply the factor back in.
   auto* points = vtkDataSet::SafeDownCast(block);
@@ -319,6 +344,11 @@ bool vtkGLTFMaterial::ApplyProperty(vtkDataObject* block, vtkProperty* property,
     const std::vector<double> scale = Values(fd, "NormalScale");
     property->SetNormalTexture(t);
     property->SetNormalScale(scale.empty() ? 1.0 : scale[0]);
+    if (!withActor)
+    {
+      note("NormalTexture is drawn with VTK's bitangent cross(N, T), not glTF's cross(N, T) * w "
+           "(mirrored texture coordinates need Apply(block, actor))");
+    }
   }
   return true;
 }

@@ -27,9 +27,13 @@
  *   (factor x texture x COLOR_0) is below AlphaCutoff are discarded, the others opaque; BLEND:
  *   blended with that alpha (VTK 9.1 alone takes the texture's alpha for the fragment's).
  * - COLOR_0: the mapper colours by it (direct scalars) and the fragment shader multiplies the
- *   base colour factor in, so the base colour is factor x texture x COLOR_0 as in glTF.
- * Apply(block, property) cannot do these: it draws MASK opaque and leaves COLOR_0 out, and
- * says so in GetNotes().
+ *   base colour factor in, so the base colour is factor x texture x COLOR_0 as in glTF;
+ * - the normal texture's handedness: glTF's bitangent is cross(N, T) * w, VTK 9.1's
+ *   cross(N, T); w is the orientation of the texture coordinates on the surface (-1 where they
+ *   are mirrored), so the fragment shader turns the bitangent to where v increases, reading
+ *   that orientation from the texture coordinates' screen-space derivatives.
+ * Apply(block, property) cannot do these: it draws MASK opaque, leaves COLOR_0 out and draws
+ * a normal texture with VTK's bitangent, and says so in GetNotes().
  *
  * Textures are cached per image, so blocks sharing an image share one vtkTexture.
  */

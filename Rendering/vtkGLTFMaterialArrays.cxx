@@ -67,23 +67,16 @@ int vtkGLTFMaterialArrays::RequestData(vtkInformation*,
       xyz->SetName(vtkGLTFMaterialArrays::GetTangentsArrayName());
       xyz->SetNumberOfComponents(3);
       xyz->SetNumberOfTuples(n);
-      vtkIdType mirrored = 0;
-      const bool w = tangents->GetNumberOfComponents() == 4;
+      // w is not needed: it is the orientation of the texture coordinates on the surface,
+      // which vtkGLTFMaterial::Apply(block, actor) has the fragment shader read.
       for (vtkIdType i = 0; i < n; ++i)
       {
         for (int c = 0; c < 3; ++c)
         {
           xyz->SetTypedComponent(i, c, static_cast<float>(tangents->GetComponent(i, c)));
         }
-        mirrored += (w && tangents->GetComponent(i, 3) < 0) ? 1 : 0;
       }
       pd->SetTangents(xyz);
-      if (mirrored > 0)
-      {
-        warning += block + ": " + std::to_string(mirrored) +
-          " vertices have tangent w = -1 (mirrored texture coordinates); VTK 9.1 builds the "
-          "bitangent as cross(N, T), so the normal texture's green channel is inverted there\n";
-      }
     }
     else if (this->GenerateTangents && pd->GetNormals() && pd->GetTCoords() &&
       output->GetNumberOfPolys() > 0)

@@ -16,10 +16,9 @@
  *   the CPU path, skinned in the vertex shader by vtkSkinnedPolyDataMapper), or, without them,
  *   tangents generated from the normals and the texture coordinates (vtkPolyDataTangents, as
  *   glTF asks of a client when TANGENT is absent; a warning) when GenerateTangents is on.
- *   VTK 9.1 builds the bitangent as cross(N, T) (glTF: cross(N, T) * w), so at vertices with
- *   w = -1 (mirrored texture coordinates) the normal texture's green channel is inverted: a
- *   warning counts them. Without tangents, normals or texture coordinates the normal texture is
- *   not drawn (a warning).
+ *   The handedness w is drawn by vtkGLTFMaterial::Apply(block, actor) (VTK 9.1 alone builds
+ *   the bitangent as cross(N, T), glTF as cross(N, T) * w). Without tangents, normals or
+ *   texture coordinates the normal texture is not drawn (a warning).
  *
  * Blocks without material field data pass unchanged. Place it after vtkSkinningFilter (CPU
  * path) or before vtkSkinnedPolyDataMapper (GPU path); composite inputs are processed block by

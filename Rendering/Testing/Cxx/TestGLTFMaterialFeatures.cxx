@@ -1,33 +1,40 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
 // What VTK 9.1 does not draw of a glTF material by itself, drawn through vtkGLTFMaterialArrays
-// and vtkGLTFMaterial::Apply(block, actor), on a GLTFTestWriter file of six rigid quads lit by
-// one directional light from the right (+x) and the front, seen along -z (parallel projection):
+// and vtkGLTFMaterial::Apply(block, actor), on a GLTFTestWriter file of eight rigid quads in
+// four columns, lit by one directional light from the right (+x), above (+y) and the front,
+// seen along -z (parallel projection):
 //
-// - top left: a normal texture (left half of the texture tilted towards +u, right half towards
-//   -u) on a quad whose node turns 180 degrees about z (animated, drawn at t = 1): its skinned
-//   tangents run along -x, so the texture's right half is on the left of the picture, facing
-//   the light, and brighter than the right of the picture (unskinned tangents: the reverse;
-//   no normal texture: both alike);
-// - top right: the base colour texture (a 4 x 4 black and white checker) on TEXCOORD_1, the
-//   emissive texture on TEXCOORD_0, which is constant: the checker shows (TEXCOORD_0 would
-//   give one colour), the emissive texture is left out and named in the notes;
-// - bottom left: alpha MASK (cutoff 0.5): a leaf (an ellipse of alpha 1) in a texture of alpha
-//   0, with a column of alpha 0.8 on the left (kept) and one of alpha 0.4 on the right
+// - first column, top: a normal texture (left half of the texture tilted towards +u, right
+//   half towards -u) on a quad whose node turns 180 degrees about z (animated, drawn at
+//   t = 1): its skinned tangents run along -x, so the texture's right half is on the left of
+//   the picture, facing the light, and brighter than the right of the picture (unskinned
+//   tangents: the reverse; no normal texture: both alike);
+// - first column, bottom: alpha MASK (cutoff 0.5): a leaf (an ellipse of alpha 1) in a texture
+//   of alpha 0, with a column of alpha 0.8 on the left (kept) and one of alpha 0.4 on the right
 //   (discarded): the background shows where alpha is below the cutoff;
-// - bottom right: COLOR_0 red, green, blue, white at the corners times baseColorFactor
-//   (1, 0.5, 1): red, green and blue dominate at their corners, and the white corner is
-//   magenta (the factor halves green);
-// - right column: a texture whose left half has alpha 1 and right half 0.5, under
+// - second column, top: the base colour texture (a 4 x 4 black and white checker) on
+//   TEXCOORD_1, the emissive texture on TEXCOORD_0, which is constant: the checker shows
+//   (TEXCOORD_0 would give one colour), the emissive texture is left out and named in the
+//   notes;
+// - second column, bottom: COLOR_0 red, green, blue, white at the corners times
+//   baseColorFactor (1, 0.5, 1): red, green and blue dominate at their corners, and the white
+//   corner is magenta (the factor halves green);
+// - third column: a texture whose left half has alpha 1 and right half 0.5, under
 //   baseColorFactor alpha 0.5: BLEND (top) blends the glass with alpha 0.5 and 0.25 over the
-//   background, OPAQUE (bottom) ignores the alpha (both halves the colour the blend uses).
+//   background, OPAQUE (bottom) ignores the alpha (both halves the colour the blend uses);
+// - fourth column, top: mirrored texture coordinates (u along -x, TANGENT -x with w = -1) under
+//   a normal texture whose upper half tilts towards +v: glTF's bitangent cross(N, T) * w is
+//   +y, so the upper half faces the light (VTK's cross(N, T) alone: the lower half);
+// - fourth column, bottom: a normal texture without TANGENT: tangents generated, the left half
+//   (tilted towards +u) brighter.
 //
 // Each quad is drawn skinned on the CPU (vtkSkinningFilter -> vtkExtractBlock ->
 // vtkGLTFMaterialArrays -> vtkCompositePolyDataMapper2) and on the GPU (vtkGLTFMaterialArrays
 // -> vtkSkinnedPolyDataMapper on the bind-pose block); the pixel checks run on both pictures,
 // the GPU picture must equal the CPU one within the regression threshold, and is compared to
-// the baseline. vtkGLTFMaterialArrays alone: tangents generated when TANGENT is absent, the
-// count of mirrored (w = -1) tangents, the texcoord set made active.
+// the baseline. vtkGLTFMaterialArrays alone: tangents generated when TANGENT is absent, glTF's
+// 4-component tangents as their xyz, the texcoord set made active, its warnings.
 #include "ArmatureGPUSkinningTest.h"
 
 #include "vtkGLTFCharacterReader.h"
@@ -76,9 +83,9 @@ using armature_test::GLTF_UNSIGNED_BYTE;
 using armature_test::GLTF_UNSIGNED_SHORT;
 using armature_test::GLTFTestWriter;
 
-constexpr int Width = 600, Height = 400; // window pixels
+constexpr int Width = 800, Height = 400; // window pixels
 constexpr double Scale = 1.25;           // parallel scale: the window spans y in [-1.25, 1.25]
-constexpr double CentreX = 0.6;          // and x in CentreX +- 1.875
+constexpr double CentreX = 1.2;          // and x in CentreX +- 2.5
 const double Background[3] = { 0.1, 0.1, 0.15 };
 
 /// A w x h image whose pixels are f(x, y) (x right, y up from the bottom row, VTK's order).
@@ -133,6 +140,12 @@ GLTFTestWriter Quads()
     w.Add(std::vector<float>{ 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1 }, GLTF_FLOAT, "VEC4");
   // glTF's v runs down the image: the bottom-left corner has v = 1.
   const int uv = w.Add(std::vector<float>{ 0, 1, 1, 1, 1, 0, 0, 0 }, GLTF_FLOAT, "VEC2");
+  // Mirrored: u runs along -x, so TANGENT is -x with w = -1 (the bitangent stays +y).
+  const int mirrorUV = w.Add(std::vector<float>{ 1, 1, 0, 1, 0, 0, 1, 0 }, GLTF_FLOAT, "VEC2");
+  const int mirrorTangent =
+    w.Add(std::vector<float>{ -1, 0, 0, -1, -1, 0, 0, -1, -1, 0, 0, -1, -1, 0, 0, -1 },
+      GLTF_FLOAT,
+      "VEC4");
   const int flat =
     w.Add(std::vector<float>{ 0.1f, 0.1f, 0.1f, 0.1f, 0.1f, 0.1f, 0.1f, 0.1f }, GLTF_FLOAT, "VEC2");
   const int color =
@@ -176,16 +189,25 @@ GLTFTestWriter Quads()
     [](int x, int) {
       return std::vector<int>{ 255, 255, 255, x == 0 ? 255 : 128 };
     });
+  vtkSmartPointer<vtkImageData> normalsV = Image(8,
+    8,
+    3,
+    [](int, int y) {
+      return y >= 4 ? std::vector<int>{ 128, 204, 230 } : std::vector<int>{ 128, 51, 230 };
+    });
   w.Images = "{\"name\": \"normals\", \"mimeType\": \"image/png\", \"bufferView\": " +
     view(PNGBytes(normals)) +
     "}, {\"name\": \"checker\", \"mimeType\": \"image/png\", \"bufferView\": " +
     view(PNGBytes(checker)) +
     "}, {\"name\": \"leaf\", \"mimeType\": \"image/png\", \"bufferView\": " + view(PNGBytes(leaf)) +
     "}, {\"name\": \"glass\", \"mimeType\": \"image/png\", \"bufferView\": " +
-    view(PNGBytes(glass)) + "}";
+    view(PNGBytes(glass)) +
+    "}, {\"name\": \"normals along v\", \"mimeType\": \"image/png\", \"bufferView\": " +
+    view(PNGBytes(normalsV)) + "}";
   w.Samplers = "{\"minFilter\": 9728, \"magFilter\": 9728, \"wrapS\": 33071, \"wrapT\": 33071}";
   w.Textures = "{\"source\": 0, \"sampler\": 0}, {\"source\": 1, \"sampler\": 0}, "
-               "{\"source\": 2, \"sampler\": 0}, {\"source\": 3, \"sampler\": 0}";
+               "{\"source\": 2, \"sampler\": 0}, {\"source\": 3, \"sampler\": 0}, "
+               "{\"source\": 4, \"sampler\": 0}";
   w.Materials =
     "{\"name\": \"bumps\", \"pbrMetallicRoughness\": {\"baseColorFactor\": [0.8, 0.8, 0.8, 1], "
     "\"metallicFactor\": 0, \"roughnessFactor\": 0.6}, \"normalTexture\": {\"index\": 0}},"
@@ -202,7 +224,11 @@ GLTFTestWriter Quads()
     "0.6}, \"alphaMode\": \"BLEND\"},"
     "{\"name\": \"glass, opaque\", \"pbrMetallicRoughness\": {\"baseColorFactor\": [0.9, 0.6, "
     "0.2, 0.5], \"baseColorTexture\": {\"index\": 3}, \"metallicFactor\": 0, "
-    "\"roughnessFactor\": 0.6}}";
+    "\"roughnessFactor\": 0.6}},"
+    "{\"name\": \"mirror\", \"pbrMetallicRoughness\": {\"baseColorFactor\": [0.8, 0.8, 0.8, 1], "
+    "\"metallicFactor\": 0, \"roughnessFactor\": 0.6}, \"normalTexture\": {\"index\": 4}},"
+    "{\"name\": \"generated\", \"pbrMetallicRoughness\": {\"baseColorFactor\": [0.8, 0.8, 0.8, "
+    "1], \"metallicFactor\": 0, \"roughnessFactor\": 0.6}, \"normalTexture\": {\"index\": 0}}";
   const std::string common = "\"POSITION\": " + s(pos) + ", \"NORMAL\": " + s(nrm);
   w.Meshes = "{\"name\": \"bumps\", \"primitives\": [{\"attributes\": {" + common +
     ", \"TANGENT\": " + s(tan) + ", \"TEXCOORD_0\": " + s(uv) + "}, \"indices\": " + s(idx) +
@@ -221,14 +247,23 @@ GLTFTestWriter Quads()
     common + ", \"TEXCOORD_0\": " + s(uv) + "}, \"indices\": " + s(idx) +
     ", \"material\": 4}]},"
     "{\"name\": \"opaque\", \"primitives\": [{\"attributes\": {" +
-    common + ", \"TEXCOORD_0\": " + s(uv) + "}, \"indices\": " + s(idx) + ", \"material\": 5}]}";
+    common + ", \"TEXCOORD_0\": " + s(uv) + "}, \"indices\": " + s(idx) +
+    ", \"material\": 5}]},"
+    "{\"name\": \"mirror\", \"primitives\": [{\"attributes\": {" +
+    common + ", \"TANGENT\": " + s(mirrorTangent) + ", \"TEXCOORD_0\": " + s(mirrorUV) +
+    "}, \"indices\": " + s(idx) +
+    ", \"material\": 6}]},"
+    "{\"name\": \"generated\", \"primitives\": [{\"attributes\": {" +
+    common + ", \"TEXCOORD_0\": " + s(uv) + "}, \"indices\": " + s(idx) + ", \"material\": 7}]}";
   w.Nodes = "{\"name\": \"Bumps\", \"mesh\": 0, \"translation\": [-0.6, 0.6, 0]},"
             "{\"name\": \"Checker\", \"mesh\": 1, \"translation\": [0.6, 0.6, 0]},"
             "{\"name\": \"Leaf\", \"mesh\": 2, \"translation\": [-0.6, -0.6, 0]},"
             "{\"name\": \"Colors\", \"mesh\": 3, \"translation\": [0.6, -0.6, 0]},"
             "{\"name\": \"Glass\", \"mesh\": 4, \"translation\": [1.8, 0.6, 0]},"
-            "{\"name\": \"Opaque\", \"mesh\": 5, \"translation\": [1.8, -0.6, 0]}";
-  w.SceneNodes = "0, 1, 2, 3, 4, 5";
+            "{\"name\": \"Opaque\", \"mesh\": 5, \"translation\": [1.8, -0.6, 0]},"
+            "{\"name\": \"Mirror\", \"mesh\": 6, \"translation\": [3.0, 0.6, 0]},"
+            "{\"name\": \"Generated\", \"mesh\": 7, \"translation\": [3.0, -0.6, 0]}";
+  w.SceneNodes = "0, 1, 2, 3, 4, 5, 6, 7";
   w.Animations = "{\"name\": \"turn\", \"channels\": [{\"sampler\": 0, \"target\": {\"node\": 0, "
                  "\"path\": \"rotation\"}}], \"samplers\": [{\"input\": " +
     s(times) + ", \"output\": " + s(turn) + ", \"interpolation\": \"LINEAR\"}]}";
@@ -337,6 +372,19 @@ bool CheckPicture(vtkImageData* image, const char* path)
       std::abs(quarter[k] - (0.25 * c[k] + 0.75 * Background[k])) < 0.025;
   }
   ok &= Check(blended, "BLEND alpha 0.5 x 1 and 0.5 x 0.5", half, quarter);
+  // Mirrored texture coordinates (w = -1): the texture's upper half, tilted towards +v, faces
+  // the light (up, +y) as glTF's bitangent says (VTK's cross(N, T) would point down).
+  const std::vector<double> top = Pixel(image, 3.0, 0.6 + 0.25);
+  const std::vector<double> bottom = Pixel(image, 3.0, 0.6 - 0.25);
+  ok &=
+    Check(Luminance(top) > 1.5 * Luminance(bottom), "w = -1: the upper half brighter", top, bottom);
+  // Generated tangents (no TANGENT): as the first quad unturned, the left half brighter.
+  const std::vector<double> genLeft = Pixel(image, 3.0 - 0.25, -0.6);
+  const std::vector<double> genRight = Pixel(image, 3.0 + 0.25, -0.6);
+  ok &= Check(Luminance(genLeft) > 1.5 * Luminance(genRight),
+    "generated tangents: the left half brighter",
+    genLeft,
+    genRight);
   return ok;
 }
 
@@ -470,7 +518,7 @@ bool CheckArrays()
   }
   ok &= tangents && tangents->GetNumberOfComponents() == 3 && std::abs(t[0] - 0.6) < 1e-6 &&
     std::abs(t[1] - 0.8) < 1e-6 && t[2] == 0;
-  ok &= warned("2 vertices have tangent w = -1");
+  ok &= warnings.empty(); // w is the texture's orientation, which the shader reads
   // Without tangents, normals or texcoords to make them, and GenerateTangents off: none.
   quad->GetPointData()->RemoveArray("Tangents");
   arrays->Modified();
@@ -532,7 +580,7 @@ int TestGLTFMaterialFeatures(int argc, char* argv[])
   vtkNew<vtkLight> light;
   light->SetLightTypeToSceneLight();
   light->SetPositional(false);
-  light->SetPosition(1, 0, 1);
+  light->SetPosition(1, 1, 1.2);
   light->SetFocalPoint(0, 0, 0);
   light->SetIntensity(3.0);
   renderer->AddLight(light);
@@ -542,12 +590,12 @@ int TestGLTFMaterialFeatures(int argc, char* argv[])
   std::vector<vtkSmartPointer<vtkObject>> keep;
   bool ok = true;
   vtkMultiBlockDataSet* blocks = reader->GetMeshOutput();
-  if (blocks->GetNumberOfBlocks() != 6)
+  if (blocks->GetNumberOfBlocks() != 8)
   {
-    std::printf("FAIL: %u blocks, expected 6\n", blocks->GetNumberOfBlocks());
+    std::printf("FAIL: %u blocks, expected 8\n", blocks->GetNumberOfBlocks());
     return 1;
   }
-  for (unsigned int b = 0; b < 6; ++b)
+  for (unsigned int b = 0; b < 8; ++b)
   {
     auto extract = vtkSmartPointer<vtkExtractBlock>::New();
     extract->SetInputConnection(skinning->GetOutputPort());
@@ -608,7 +656,7 @@ int TestGLTFMaterialFeatures(int argc, char* argv[])
   camera->SetPosition(CentreX, 0, 10);
   camera->SetFocalPoint(CentreX, 0, 0);
   camera->SetViewUp(0, 1, 0);
-  renderer->ResetCameraClippingRange(-2, 3, -2, 2, -1, 1);
+  renderer->ResetCameraClippingRange(-2, 4, -2, 2, -1, 1);
 
   comparison.Show(false);
   vtkSmartPointer<vtkImageData> cpuPicture = armature_test::Snapshot(window);
