@@ -46,8 +46,7 @@
  * joint's PoseLocal becomes LINEAR translation, rotation and scale keys (a channel whose value
  * never changes is left out), and the posed skeleton's MorphWeights_<node> arrays (present at every
  * time) LINEAR weights keys. Bake selects: BAKE_AUTO (the default, as just described), BAKE_ALWAYS
- * (bake even when the skeleton carries clips: an IK filter passes its input's clips through
- * although its pose differs), BAKE_NEVER (the clips, or the rest pose only).
+ * (bake even when the skeleton carries clips, e.g. to resample a clip at SampleRate), BAKE_NEVER (the clips, or the rest pose only).
  *
  * Format: FileType AUTO (the default) writes .glb when the file name ends in ".glb" (any
  * case), else .gltf; GLTF and GLB force one. A .gltf embeds its buffer as a base64 data URI

@@ -172,6 +172,9 @@ int vtkInverseKinematicsBase::RequestData(vtkInformation*,
   output->ShallowCopy(input);
   armature::vtk::WriteSkeleton(problem.Skeleton, output);
   vtkFieldData* fd = output->GetFieldData();
+  // The solved pose is no longer the clips' pose (as after vtkSkeletonBlend and
+  // vtkSkeletonRetarget): without them a writer bakes the pose instead of writing stale clips.
+  armature::vtk::RemoveClips(fd);
   for (const char* name : { "IKIterations", "IKDistance", "IKReached" })
   {
     fd->RemoveArray(name);

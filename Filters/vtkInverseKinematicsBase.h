@@ -16,7 +16,10 @@
  *
  * Output: the skeleton with PoseLocal changed only for the joints of the solved chains (their
  * rotations; translations and scales, hence bone lengths, are kept), and PoseWorld, Skinning,
- * the points and the lines recomputed from it. Other point and field arrays pass through.
+ * the points and the lines recomputed from it. The clips (ClipNames and the other clip arrays)
+ * are removed, as vtkSkeletonBlend and vtkSkeletonRetarget do: they no longer describe the
+ * pose, and without them vtkGLTFCharacterWriter and vtkBVHWriter bake the solved pose over
+ * time. Other point and field arrays pass through.
  * Field data added (replacing any from an upstream IK filter, see docs/DataContract.md):
  *   - `IKIterations` (int, 1 value): the iterations the solve used (1 for two-bone).
  *   - `IKDistance` (double, one value per goal, in goal order): the final distance from the

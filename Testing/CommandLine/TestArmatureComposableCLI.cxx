@@ -346,10 +346,13 @@ int main(int argc, char* argv[])
   const double stored = MaxDistance(ReadPolyData(skinned), reference->GetPolyDataOutput());
   std::cout << "skin with ik's skeleton, without --time: " << stored << " from its PoseLocal\n";
   ARMATURE_CHECK(stored < 1e-12);
+  // ik's output has no clips (they no longer describe its pose), so a time keeps the solved
+  // pose instead of replaying the wave over it.
+  ARMATURE_CHECK(solved->GetFieldData()->GetAbstractArray("ClipNames") == nullptr);
   r =
     Run(Exe, Dir, "skin " + Quote(mesh) + " " + Quote(ik) + " -o " + Quote(skinned) + " --time 1");
   ARMATURE_CHECK(r.Code == 0);
-  ARMATURE_CHECK(MaxDistance(ReadPolyData(skinned), reference->GetPolyDataOutput()) > 1e-3);
+  ARMATURE_CHECK(MaxDistance(ReadPolyData(skinned), reference->GetPolyDataOutput()) < 1e-12);
 
   // `pose` of that skeleton keeps its pose.
   const std::string reposed = Dir + "/ik-pose.vtp";

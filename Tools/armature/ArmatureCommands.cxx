@@ -236,7 +236,7 @@ int SkeletonInfo(const std::string& file, bool json)
   }
   if (clips.empty())
   {
-    std::cout << "clips: none (bind pose)\n";
+    std::cout << "clips: none (the stored pose)\n";
   }
   for (std::size_t c = 0; c < clips.size(); ++c)
   {

@@ -12,9 +12,13 @@
 //     At every time step the hand lands on the target, the hand-shoulder offset is the one of
 //     that time (both ports at the same time), and the skinned mesh matches linear blend
 //     skinning recomputed here from the IK output's PoseLocal and InverseBind.
+//  4. The IK output carries no clips (they no longer describe its pose), so
+//     vtkGLTFCharacterWriter bakes the solved pose by default: read back, the written file
+//     puts every joint where the IK output put it at each time step.
 #include "vtkCCDInverseKinematics.h"
 #include "vtkFABRIKInverseKinematics.h"
 #include "vtkGLTFCharacterReader.h"
+#include "vtkGLTFCharacterWriter.h"
 #include "vtkKeyframeAnimation.h"
 #include "vtkSkeletonBuilder.h"
 #include "vtkSkinningFilter.h"
@@ -30,6 +34,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTestUtilities.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -330,7 +335,7 @@ double SkinningError(vtkPolyData* bind, vtkPolyData* skinned, vtkPolyData* skele
   return worst;
 }
 
-int TestGLTFCharacterArm()
+int TestGLTFCharacterArm(const std::string& dir)
 {
   const std::string file = std::string(ARMATURE_TEST_DATA_DIR) + "/RiggedFigure.gltf";
   vtkNew<vtkGLTFCharacterReader> reader;
@@ -440,14 +445,50 @@ int TestGLTFCharacterArm()
         }
       }
     }
+
+    // 4. No clips downstream of IK; the default writer bakes the solved pose at the input's
+    // time steps, which the written file reproduces at those times.
+    ARMATURE_CHECK(ik->GetOutput()->GetFieldData()->GetAbstractArray("ClipNames") == nullptr);
+    const std::string out = dir + "/ik-baked-" + std::to_string(kind) + ".glb";
+    vtkNew<vtkGLTFCharacterWriter> writer;
+    errors->Observe(writer.Get());
+    writer->SetInputConnection(ik->GetOutputPort());
+    writer->SetFileName(out.c_str());
+    ARMATURE_CHECK(writer->Write() == 1);
+    ARMATURE_CHECK(errors->Errors.empty());
+    vtkNew<vtkGLTFCharacterReader> back;
+    back->SetFileName(out.c_str());
+    back->UpdateInformation();
+    ARMATURE_CHECK(back->GetNumberOfClips() == 1);
+    for (std::size_t k = 0; k < readerSteps.size(); k += 7)
+    {
+      const double t = readerSteps[k];
+      ik->UpdateTimeStep(t);
+      const std::vector<V3> solved = Positions(ik->GetOutput());
+      back->UpdateTimeStep(t);
+      const std::vector<V3> written = Positions(back->GetSkeletonOutput());
+      ARMATURE_CHECK(written.size() == solved.size());
+      for (std::size_t j = 0; j < solved.size(); ++j)
+      {
+        if (!(Dist(written[j], solved[j]) <= 1e-5 * reach))
+        {
+          std::cerr << ik->GetClassName() << " baked: joint " << j << " at t = " << t << " is "
+                    << Dist(written[j], solved[j]) << " off the solved pose\n";
+          return EXIT_FAILURE;
+        }
+      }
+    }
   }
   return EXIT_SUCCESS;
 }
 
 } // namespace
 
-int TestInverseKinematicsAnimatedTarget(int, char*[])
+int TestInverseKinematicsAnimatedTarget(int argc, char* argv[])
 {
+  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string dir = temp;
+  delete[] temp;
   int failed = 0;
   if (TestStaticArmMovingTarget() != EXIT_SUCCESS)
   {
@@ -459,7 +500,7 @@ int TestInverseKinematicsAnimatedTarget(int, char*[])
     std::cerr << "FAILED: AnimatedArmUnionOfTimes\n";
     ++failed;
   }
-  if (TestGLTFCharacterArm() != EXIT_SUCCESS)
+  if (TestGLTFCharacterArm(dir) != EXIT_SUCCESS)
   {
     std::cerr << "FAILED: GLTFCharacterArm\n";
     ++failed;
