@@ -24,7 +24,7 @@ Mat4 World(const IKSkeleton& s, int joint)
 {
   Mat4 parent;
   ik_detail::ParentWorld(s, joint, parent);
-  return ik_detail::AffineMultiply(parent, s.PoseLocal[static_cast<std::size_t>(joint)]);
+  return AffineMultiply(parent, s.PoseLocal[static_cast<std::size_t>(joint)]);
 }
 
 Vec3 Direction(const Mat4& m, const Vec3& v)
@@ -189,17 +189,11 @@ bool AimSolver::Run()
     x.R = glm::normalize(turn * x.R);
     if (c == this->Joint && this->UsePole)
     {
+      // Twist about the aimed axis until Up points at the pole (the plane math of every pole).
       const Vec3 d = glm::normalize(toTarget);
       const Vec3 up = x.R * (x.S * this->Up);
       const Vec3 pole = ik_detail::TransformPoint(toParent, this->Pole) - origin;
-      const Vec3 upPerp = up - glm::dot(up, d) * d;
-      const Vec3 polePerp = pole - glm::dot(pole, d) * d;
-      const double scale = glm::length(up) * glm::length(pole);
-      if (glm::length(upPerp) > 1e-9 * glm::length(up) &&
-        glm::length(polePerp) > 1e-9 * glm::length(pole) && scale > 0.0)
-      {
-        x.R = glm::normalize(MinimalRotation(upPerp, polePerp, &d) * x.R);
-      }
+      x.R = glm::normalize(ik_detail::PoleTwist(d, up, pole, 1e-9 * glm::length(up)) * x.R);
     }
     s.PoseLocal[static_cast<std::size_t>(c)] = ComposeTRS(x.T, x.R, x.S);
   }

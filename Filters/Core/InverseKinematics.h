@@ -42,6 +42,7 @@
 #include "ArmatureMath.h"
 #include "ArmatureSpan.h"
 #include "JointLimits.h"
+#include "LocalToWorldJob.h" // AffineMultiply
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -121,19 +122,6 @@ inline Vec3 TransformPoint(const Mat4& m, const Vec3& p)
 {
   return Vec3(m[0]) * p.x + Vec3(m[1]) * p.y + Vec3(m[2]) * p.z + Vec3(m[3]);
 }
-/// Product of two affine matrices (bottom rows (0,0,0,1) assumed and kept); only the
-/// upper 3x4 block is computed.
-inline Mat4 AffineMultiply(const Mat4& a, const Mat4& b)
-{
-  const Vec3 a0(a[0]), a1(a[1]), a2(a[2]), a3(a[3]);
-  Mat4 r;
-  r[0] = glm::dvec4(a0 * b[0].x + a1 * b[0].y + a2 * b[0].z, 0.0);
-  r[1] = glm::dvec4(a0 * b[1].x + a1 * b[1].y + a2 * b[1].z, 0.0);
-  r[2] = glm::dvec4(a0 * b[2].x + a1 * b[2].y + a2 * b[2].z, 0.0);
-  r[3] = glm::dvec4(a0 * b[3].x + a1 * b[3].y + a2 * b[3].z + a3, 1.0);
-  return r;
-}
-
 /// The twist about the unit axis d that takes the part of `bend` perpendicular to d into
 /// the half plane of d and `pole` (both offsets from a point on the axis): the plane math of
 /// every pole target (two-bone, CCD, FABRIK). Identity when either part is no longer than
