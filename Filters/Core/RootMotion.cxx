@@ -269,42 +269,51 @@ std::string ApplyRootMotion(const AnimationClip& inPlace,
   const Vec3 start = path.Positions.front();
   const double startYaw = path.Yaw.empty() ? 0.0 : path.Yaw.front();
 
-  AnimationChannel translation;
-  translation.Joint = options.Joint;
-  translation.Path = TrackPath::Translation;
-  translation.Mode = Interpolation::Linear;
-  translation.Times =
-    UnionTimes(tc >= 0 ? inPlace.Channels[static_cast<std::size_t>(tc)].Times : none, path.Times);
-  for (const double t : translation.Times)
+  // Each replaced channel is LINEAR over the union of its own keys and the path's times: the
+  // in-place value there (the rest value without a channel), edited by the path at that time.
+  const auto resample = [&](
+                          TrackPath channelPath, int channel, const double* rest, int n, auto edit)
   {
-    double v[3];
-    Sample(inPlace, tc, t, restTv, 3, v);
-    Vec3 p;
-    double yaw;
-    SamplePath(path, t, p, yaw);
-    for (int a = 0; a < 3; ++a)
+    AnimationChannel c;
+    c.Joint = options.Joint;
+    c.Path = channelPath;
+    c.Mode = Interpolation::Linear;
+    c.Times = UnionTimes(
+      channel >= 0 ? inPlace.Channels[static_cast<std::size_t>(channel)].Times : none, path.Times);
+    for (const double t : c.Times)
     {
-      translation.Values.push_back(a == up ? v[a] : v[a] + (p[a] - start[a]));
-    }
-  }
-  AnimationChannel rotation;
-  if (!path.Yaw.empty())
-  {
-    rotation.Joint = options.Joint;
-    rotation.Path = TrackPath::Rotation;
-    rotation.Mode = Interpolation::Linear;
-    rotation.Times =
-      UnionTimes(rc >= 0 ? inPlace.Channels[static_cast<std::size_t>(rc)].Times : none, path.Times);
-    for (const double t : rotation.Times)
-    {
-      double q[4];
-      Sample(inPlace, rc, t, restRv, 4, q);
+      double v[4];
+      Sample(inPlace, channel, t, rest, n, v);
       Vec3 p;
       double yaw;
       SamplePath(path, t, p, yaw);
-      Turn(yaw - startYaw, up, q);
-      rotation.Values.insert(rotation.Values.end(), q, q + 4);
+      edit(v, p, yaw);
+      c.Values.insert(c.Values.end(), v, v + n);
     }
+    return c;
+  };
+  AnimationChannel translation = resample(TrackPath::Translation,
+    tc,
+    restTv,
+    3,
+    [&](double* v, const Vec3& p, double)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        if (a != up)
+        {
+          v[a] += p[a] - start[a];
+        }
+      }
+    });
+  AnimationChannel rotation;
+  if (!path.Yaw.empty())
+  {
+    rotation = resample(TrackPath::Rotation,
+      rc,
+      restRv,
+      4,
+      [&](double* q, const Vec3&, double yaw) { Turn(yaw - startYaw, up, q); });
   }
 
   AnimationClip result;
