@@ -5,6 +5,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -90,6 +91,17 @@ void RequestWholeAtTime(vtkInformation* output, vtkInformation* input)
   input->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
   input->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
   input->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
+void RequestWholeAtTime(vtkInformation* output, vtkInformationVector** inputs, int numberOfPorts)
+{
+  for (int port = 0; port < numberOfPorts; ++port)
+  {
+    for (int i = 0; i < inputs[port]->GetNumberOfInformationObjects(); ++i)
+    {
+      RequestWholeAtTime(output, inputs[port]->GetInformationObject(i));
+    }
+  }
 }
 
 bool UpdatePortAtTime(vtkAlgorithm* source, int port, double t)

@@ -8,6 +8,7 @@
 
 class vtkAlgorithm;
 class vtkInformation;
+class vtkInformationVector;
 
 namespace armature
 {
@@ -27,6 +28,11 @@ void PublishTimeUnion(const std::vector<vtkInformation*>& inputs,
 /// `output` (its UPDATE_TIME_STEP, or none): what a filter whose inputs are skeletons or
 /// targets, needed whole by every piece, requests of each of them.
 void RequestWholeAtTime(vtkInformation* output, vtkInformation* input);
+
+/// The same for every connection of the first `numberOfPorts` input ports: the pose, the
+/// targets or the layers of one time step, solved together (a time filter in front of one
+/// input shifts that input alone).
+void RequestWholeAtTime(vtkInformation* output, vtkInformationVector** inputs, int numberOfPorts);
 
 /// Updates output `port` of `source` at time `t` (what a writer sampling a pose over time
 /// does). vtkAlgorithm::UpdateTimeStep asks port 0 only, so a source with several outputs

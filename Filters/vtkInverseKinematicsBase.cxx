@@ -69,17 +69,8 @@ int vtkInverseKinematicsBase::RequestUpdateExtent(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  for (int port = 0; port < 2; ++port)
-  {
-    vtkInformation* in = inputVector[port]->GetInformationObject(0);
-    if (!in)
-    {
-      continue;
-    }
-    // The same time on both ports: the pose and the target of one time step.
-    armature::vtk::RequestWholeAtTime(outInfo, in);
-  }
+  // The same time on both ports: the pose and the target of one time step.
+  armature::vtk::RequestWholeAtTime(outputVector->GetInformationObject(0), inputVector, 2);
   return 1;
 }
 

@@ -311,13 +311,8 @@ int vtkSkeletonBlend::RequestUpdateExtent(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
-  {
-    vtkInformation* in = inputVector[0]->GetInformationObject(i);
-    // Every layer at the output's time: a time filter in front of one shifts that layer alone.
-    armature::vtk::RequestWholeAtTime(outInfo, in);
-  }
+  // Every layer at the output's time: a time filter in front of one shifts that layer alone.
+  armature::vtk::RequestWholeAtTime(outputVector->GetInformationObject(0), inputVector, 1);
   return 1;
 }
 

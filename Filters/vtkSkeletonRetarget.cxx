@@ -234,16 +234,7 @@ int vtkSkeletonRetarget::RequestUpdateExtent(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  for (int port = 0; port < 2; ++port)
-  {
-    vtkInformation* in = inputVector[port]->GetInformationObject(0);
-    if (!in)
-    {
-      continue;
-    }
-    armature::vtk::RequestWholeAtTime(outInfo, in);
-  }
+  armature::vtk::RequestWholeAtTime(outputVector->GetInformationObject(0), inputVector, 2);
   return 1;
 }
 
