@@ -5,6 +5,7 @@
 // time; the written skeleton equals vtkBVHReader's output at T (also with --scale, --up z and
 // --nearest) and replays the take through vtkSkeletonReader; bad input exits 1 with the
 // reader's message, usage errors exit 2.
+#include "ArmatureCLITestUtilities.h"
 #include "vtkBVHReader.h"
 #include "vtkSkeletonReader.h"
 
@@ -17,49 +18,19 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 using namespace armature_test;
+
+using namespace armature_cli_test;
 
 namespace
 {
 std::string Exe;
 std::string Dir;
 
-struct Result
-{
-  int Code = -1;
-  std::string Out, Err;
-};
-
-std::string Slurp(const std::string& path)
-{
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 Result Run(const std::string& args)
 {
-  const std::string out = Dir + "/bvh-stdout.txt", err = Dir + "/bvh-stderr.txt";
-  const std::string cmd = "\"" + Exe + "\" " + args + " > \"" + out + "\" 2> \"" + err + "\"";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.Out = Slurp(out);
-  r.Err = Slurp(err);
-  return r;
-}
-
-bool Contains(const std::string& text, const std::string& what)
-{
-  if (text.find(what) == std::string::npos)
-  {
-    std::cerr << "expected to find '" << what << "' in:\n" << text << "\n";
-    return false;
-  }
-  return true;
+  return armature_cli_test::Run(Exe, Dir, args);
 }
 
 // Max |a - b| over the points, or 1e300 when the counts differ.

@@ -5,6 +5,7 @@
 // compared with the independent double-precision reference (1e-9 relative for double points,
 // 1e-6 for float points); stored clips sampled with --time; bad input gives exit 1 and a
 // message on stderr naming the problem, usage errors exit 2.
+#include "ArmatureCLITestUtilities.h"
 #include "vtkKeyframeAnimation.h"
 #include "vtkSkeletonBuilder.h"
 #include "vtkSkinningFilter.h"
@@ -22,39 +23,19 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 using namespace armature_test;
+
+using namespace armature_cli_test;
 
 namespace
 {
 std::string Exe;
 std::string Dir;
 
-struct Result
-{
-  int Code = -1;
-  std::string Out, Err;
-};
-
-std::string Slurp(const std::string& path)
-{
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 Result Run(const std::string& args)
 {
-  const std::string out = Dir + "/stdout.txt", err = Dir + "/stderr.txt";
-  const std::string cmd = "\"" + Exe + "\" " + args + " > \"" + out + "\" 2> \"" + err + "\"";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.Out = Slurp(out);
-  r.Err = Slurp(err);
-  return r;
+  return armature_cli_test::Run(Exe, Dir, args);
 }
 
 template <class Writer>
@@ -66,15 +47,6 @@ void Write(vtkDataObject* data, const std::string& path)
   w->Write();
 }
 
-bool Contains(const std::string& text, const std::string& what)
-{
-  if (text.find(what) == std::string::npos)
-  {
-    std::cerr << "expected to find '" << what << "' in:\n" << text << "\n";
-    return false;
-  }
-  return true;
-}
 } // namespace
 
 int main(int argc, char* argv[])

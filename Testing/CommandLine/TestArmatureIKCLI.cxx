@@ -5,6 +5,7 @@
 // --time, and RiggedFigure.gltf at a time with the skinned mesh (--mesh-out) compared with the
 // same pipeline run in-process. Results are checked by FK written here on the written
 // PoseLocal; bad input exits 1 with a message, usage errors exit 2.
+#include "ArmatureCLITestUtilities.h"
 #include "vtkFABRIKInverseKinematics.h"
 #include "vtkGLTFCharacterReader.h"
 #include "vtkKeyframeAnimation.h"
@@ -28,51 +29,21 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
-#include <sys/wait.h>
 
 using namespace armature_test;
+
+using namespace armature_cli_test;
 
 namespace
 {
 std::string Exe;
 std::string Dir;
-using V3 = std::array<double, 3>;
-
-struct Result
-{
-  int Code = -1;
-  std::string Out, Err;
-};
-
-std::string Slurp(const std::string& path)
-{
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 Result Run(const std::string& args)
 {
-  const std::string out = Dir + "/stdout.txt", err = Dir + "/stderr.txt";
-  const std::string cmd = "\"" + Exe + "\" " + args + " > \"" + out + "\" 2> \"" + err + "\"";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.Out = Slurp(out);
-  r.Err = Slurp(err);
-  return r;
+  return armature_cli_test::Run(Exe, Dir, args);
 }
-
-bool Contains(const std::string& text, const std::string& what)
-{
-  if (text.find(what) == std::string::npos)
-  {
-    std::cerr << "expected to find '" << what << "' in:\n" << text << "\n";
-    return false;
-  }
-  return true;
-}
+using V3 = std::array<double, 3>;
 
 std::string Q(const std::string& path)
 {

@@ -7,6 +7,7 @@
 // threshold (vtkImageDifference); the same for the bundled character, opaque and with its
 // skeleton over the semi-transparent skin; a bad method and --gpu with --weights are usage
 // errors (exit 2) naming the problem, writing nothing. Needs a display (ctest under xvfb-run).
+#include "ArmatureCLITestUtilities.h"
 #include "vtkSkeletonBuilder.h"
 
 #include "../Common/ArmatureTestUtilities.h"
@@ -22,40 +23,24 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
+
+using namespace armature_cli_test;
 
 namespace
 {
 std::string Exe;
 std::string Dir;
-constexpr double Threshold = 0.15; // vtkRegressionTestImage's
-
-struct Result
-{
-  int Code = -1;
-  std::string Out, Err;
-};
 
 Result Run(const std::string& args)
 {
-  const std::string out = Dir + "/stdout.txt", err = Dir + "/stderr.txt";
-  const std::string cmd = "\"" + Exe + "\" " + args + " > \"" + out + "\" 2> \"" + err + "\"";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  for (auto* item : { &r.Out, &r.Err })
-  {
-    std::ifstream f(item == &r.Out ? out : err);
-    std::stringstream s;
-    s << f.rdbuf();
-    *item = s.str();
-  }
+  Result r = armature_cli_test::Run(Exe, Dir, args);
   if (r.Code != 0)
   {
     std::cout << "armature " << args << ": exit " << r.Code << ": " << r.Err;
   }
   return r;
 }
+constexpr double Threshold = 0.15; // vtkRegressionTestImage's
 
 double Difference(const std::string& a, const std::string& b)
 {

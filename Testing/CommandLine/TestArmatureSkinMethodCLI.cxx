@@ -6,6 +6,7 @@
 // vtkSkinningFilter's; a bad method is a usage error (exit 2) naming the value. Then
 // `armature pose FILE.gltf --method dualquat` on the Khronos RiggedSimple sample: it runs, and
 // differs from linear where the weights blend but not where they do not.
+#include "ArmatureCLITestUtilities.h"
 #include "vtkSkeletonBuilder.h"
 #include "vtkSkinningFilter.h"
 
@@ -19,36 +20,22 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 using namespace armature_test;
+
+using namespace armature_cli_test;
 
 namespace
 {
 std::string Exe;
 std::string Dir;
-constexpr int Rings = 33;
-constexpr int Sides = 32;
-
-struct Result
-{
-  int Code = -1;
-  std::string Err;
-};
 
 Result Run(const std::string& args)
 {
-  const std::string err = Dir + "/stderr.txt";
-  const std::string cmd = "\"" + Exe + "\" " + args + " > /dev/null 2> \"" + err + "\"";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream f(err);
-  std::stringstream s;
-  s << f.rdbuf();
-  r.Err = s.str();
-  return r;
+  return armature_cli_test::Run(Exe, Dir, args);
 }
+constexpr int Rings = 33;
+constexpr int Sides = 32;
 
 vtkSmartPointer<vtkPolyData> Read(const std::string& path)
 {
