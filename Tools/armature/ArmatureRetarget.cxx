@@ -436,7 +436,7 @@ int Retarget(int argc, char** argv)
             << (args.Has("--map") ? "from " + args.Get("--map") : std::string("automatic"))
             << "), root scale " << HumanNumber(scale) << ", "
             << (fps > 0.0 ? "sampled at " + HumanNumber(fps) + " fps"
-                          : std::to_string(frames) + " time steps")
+                          : std::to_string(frames) + (frames == 1 ? " time step" : " time steps"))
             << " -> " << out << "\n";
   return 0;
 }
