@@ -19,16 +19,17 @@ const char* const TemporarySuffix = ".armature-tmp";
 namespace
 {
 
-std::string WriteOne(const std::string& path, const FilePieces& pieces)
+std::string WriteOne(const std::string& path, const FileProducer& produce)
 {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out)
   {
     return "cannot create '" + path + "': " + std::strerror(errno);
   }
-  for (const auto& p : pieces)
+  const std::string e = produce(out);
+  if (!e.empty())
   {
-    out.write(p.first, static_cast<std::streamsize>(p.second));
+    return e;
   }
   out.close();
   if (!out)
@@ -41,6 +42,25 @@ std::string WriteOne(const std::string& path, const FilePieces& pieces)
 } // namespace
 
 std::string WriteFilesReplacing(const std::vector<std::pair<std::string, FilePieces>>& files)
+{
+  std::vector<std::pair<std::string, FileProducer>> producers;
+  for (const auto& f : files)
+  {
+    const FilePieces* pieces = &f.second;
+    producers.emplace_back(f.first,
+      [pieces](std::ostream& out)
+      {
+        for (const auto& p : *pieces)
+        {
+          out.write(p.first, static_cast<std::streamsize>(p.second));
+        }
+        return std::string();
+      });
+  }
+  return WriteFilesStreaming(producers);
+}
+
+std::string WriteFilesStreaming(const std::vector<std::pair<std::string, FileProducer>>& files)
 {
   for (const auto& f : files)
   {

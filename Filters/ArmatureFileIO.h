@@ -8,6 +8,8 @@
 #define ArmatureFileIO_h
 
 #include <cstddef>
+#include <functional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +29,14 @@ extern const char* const TemporarySuffix;
 /// Returns "" or a message naming the file: its folder does not exist, it cannot be created
 /// or written (the system's reason), or it cannot be replaced.
 std::string WriteFilesReplacing(const std::vector<std::pair<std::string, FilePieces>>& files);
+
+/// Produces a file's bytes into `out` as it goes (a writer that streams instead of holding the
+/// whole file); returns "" or a message (the stream's failure is checked by the caller).
+using FileProducer = std::function<std::string(std::ostream& out)>;
+
+/// The same for files whose bytes are produced while they are written: each producer runs on
+/// its temporary file, and the files are renamed in order once all are complete.
+std::string WriteFilesStreaming(const std::vector<std::pair<std::string, FileProducer>>& files);
 
 } // namespace vtk
 } // namespace armature

@@ -27,6 +27,82 @@ void PutU32(std::vector<char>& out, std::uint32_t v)
   }
 }
 
+std::size_t ComponentBytes(int componentType)
+{
+  switch (componentType)
+  {
+    case COMPONENT_UNSIGNED_BYTE:
+      return 1;
+    case COMPONENT_UNSIGNED_SHORT:
+      return 2;
+    default:
+      return 4;
+  }
+}
+
+std::size_t Aligned(std::size_t n)
+{
+  return (n + 3) / 4 * 4;
+}
+
+std::string Base64(const unsigned char* data, std::size_t n)
+{
+  std::string encoded((n + 2) / 3 * 4 + 4, '\0');
+  const unsigned long k = vtkBase64Utilities::Encode(
+    data, static_cast<unsigned long>(n), reinterpret_cast<unsigned char*>(&encoded[0]));
+  encoded.resize(k);
+  return encoded;
+}
+
+/// Base64 of a byte stream given in pieces: whole triplets are encoded as they come, the
+/// 0 to 2 bytes left over wait for the next piece (or Finish, which pads them).
+class Base64Stream
+{
+public:
+  explicit Base64Stream(std::ostream& out)
+    : Out(out)
+  {
+  }
+  bool Put(const unsigned char* data, std::size_t n)
+  {
+    while (n > 0 && this->Carry.size() % 3 != 0)
+    {
+      this->Carry.push_back(*data++);
+      --n;
+    }
+    if (this->Carry.size() == 3)
+    {
+      this->Emit(this->Carry.data(), 3);
+      this->Carry.clear();
+    }
+    const std::size_t whole = n / 3 * 3;
+    if (whole)
+    {
+      this->Emit(data, whole);
+    }
+    this->Carry.insert(this->Carry.end(), data + whole, data + n);
+    return static_cast<bool>(this->Out);
+  }
+  bool Finish()
+  {
+    if (!this->Carry.empty())
+    {
+      this->Emit(this->Carry.data(), this->Carry.size());
+      this->Carry.clear();
+    }
+    return static_cast<bool>(this->Out);
+  }
+
+private:
+  void Emit(const unsigned char* data, std::size_t n)
+  {
+    const std::string e = Base64(data, n);
+    this->Out.write(e.data(), static_cast<std::streamsize>(e.size()));
+  }
+  std::ostream& Out;
+  std::vector<unsigned char> Carry;
+};
+
 } // namespace
 
 Builder::Builder()
@@ -35,18 +111,10 @@ Builder::Builder()
   this->Root["asset"]["generator"] = "Armature vtkGLTFCharacterWriter";
 }
 
-int Builder::AddView(const void* data, std::size_t bytes, int target)
+int Builder::AddView(std::size_t bytes, int target)
 {
-  while (this->Bin.size() % 4)
-  {
-    this->Bin.push_back(0);
-  }
-  const std::size_t offset = this->Bin.size();
-  this->Bin.resize(offset + bytes);
-  if (bytes)
-  {
-    std::memcpy(this->Bin.data() + offset, data, bytes);
-  }
+  const std::size_t offset = Aligned(this->Size);
+  this->Size = offset + bytes;
   Json::Value view;
   view["buffer"] = 0;
   view["byteOffset"] = static_cast<Json::UInt64>(offset);
@@ -60,31 +128,39 @@ int Builder::AddView(const void* data, std::size_t bytes, int target)
   return static_cast<int>(views.size()) - 1;
 }
 
-int Builder::AddFloats(const std::vector<float>& values,
+int Builder::AddStream(std::size_t count,
+  int componentType,
   const char* type,
   int components,
   int target,
-  bool bounds)
+  bool normalized,
+  ElementFill fill,
+  const std::vector<double>& min,
+  const std::vector<double>& max)
 {
+  View v;
+  v.Count = count;
+  v.ElementBytes = ComponentBytes(componentType) * static_cast<std::size_t>(components);
+  v.Fill = std::move(fill);
+  const int index = this->AddView(count * v.ElementBytes, target);
+  v.Offset = Aligned(this->Size - count * v.ElementBytes);
+  this->Views.push_back(std::move(v));
   Json::Value accessor;
-  accessor["bufferView"] = this->AddView(values.data(), values.size() * sizeof(float), target);
-  accessor["componentType"] = COMPONENT_FLOAT;
-  accessor["count"] = static_cast<Json::UInt64>(values.size() / components);
+  accessor["bufferView"] = index;
+  accessor["componentType"] = componentType;
+  accessor["count"] = static_cast<Json::UInt64>(count);
   accessor["type"] = type;
-  if (bounds && !values.empty())
+  if (normalized)
+  {
+    accessor["normalized"] = true;
+  }
+  if (!min.empty() && !max.empty())
   {
     Json::Value lo(Json::arrayValue), hi(Json::arrayValue);
-    for (int c = 0; c < components; ++c)
+    for (std::size_t c = 0; c < min.size() && c < max.size(); ++c)
     {
-      float a = std::numeric_limits<float>::max(), b = -std::numeric_limits<float>::max();
-      for (std::size_t i = c; i < values.size(); i += components)
-      {
-        a = std::min(a, values[i]);
-        b = std::max(b, values[i]);
-      }
-      // A float printed with 9 significant digits reads back as the same float.
-      lo.append(static_cast<double>(a));
-      hi.append(static_cast<double>(b));
+      lo.append(min[c]);
+      hi.append(max[c]);
     }
     accessor["min"] = lo;
     accessor["max"] = hi;
@@ -94,6 +170,43 @@ int Builder::AddFloats(const std::vector<float>& values,
   return static_cast<int>(accessors.size()) - 1;
 }
 
+int Builder::AddFloats(const std::vector<float>& values,
+  const char* type,
+  int components,
+  int target,
+  bool bounds)
+{
+  std::vector<double> lo, hi;
+  if (bounds && !values.empty())
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      float a = std::numeric_limits<float>::max(), b = -std::numeric_limits<float>::max();
+      for (std::size_t i = c; i < values.size(); i += components)
+      {
+        a = std::min(a, values[i]);
+        b = std::max(b, values[i]);
+      }
+      // A float printed with 17 significant digits reads back as the same float.
+      lo.push_back(static_cast<double>(a));
+      hi.push_back(static_cast<double>(b));
+    }
+  }
+  auto kept = std::make_shared<const std::vector<float>>(values);
+  const std::size_t nc = static_cast<std::size_t>(components);
+  return this->AddStream(
+    values.size() / nc,
+    COMPONENT_FLOAT,
+    type,
+    components,
+    target,
+    false,
+    [kept, nc](std::size_t first, std::size_t count, unsigned char* out)
+    { std::memcpy(out, kept->data() + first * nc, count * nc * sizeof(float)); },
+    lo,
+    hi);
+}
+
 int Builder::AddUnsigned(const std::vector<std::uint32_t>& values,
   int componentType,
   const char* type,
@@ -101,87 +214,212 @@ int Builder::AddUnsigned(const std::vector<std::uint32_t>& values,
   int target,
   bool normalized)
 {
-  int view = 0;
-  if (componentType == COMPONENT_UNSIGNED_BYTE)
-  {
-    std::vector<std::uint8_t> v(values.begin(), values.end());
-    view = this->AddView(v.data(), v.size(), target);
-  }
-  else if (componentType == COMPONENT_UNSIGNED_SHORT)
-  {
-    std::vector<std::uint16_t> v(values.begin(), values.end());
-    view = this->AddView(v.data(), v.size() * sizeof(std::uint16_t), target);
-  }
-  else
+  if (componentType != COMPONENT_UNSIGNED_BYTE && componentType != COMPONENT_UNSIGNED_SHORT)
   {
     componentType = COMPONENT_UNSIGNED_INT;
-    view = this->AddView(values.data(), values.size() * sizeof(std::uint32_t), target);
   }
-  Json::Value accessor;
-  accessor["bufferView"] = view;
-  accessor["componentType"] = componentType;
-  accessor["count"] = static_cast<Json::UInt64>(values.size() / components);
-  accessor["type"] = type;
-  if (normalized)
+  auto kept = std::make_shared<const std::vector<std::uint32_t>>(values);
+  const std::size_t nc = static_cast<std::size_t>(components);
+  const std::size_t size = ComponentBytes(componentType);
+  return this->AddStream(values.size() / nc,
+    componentType,
+    type,
+    components,
+    target,
+    normalized,
+    [kept, nc, size](std::size_t first, std::size_t count, unsigned char* out)
+    {
+      for (std::size_t i = first * nc; i < (first + count) * nc; ++i, out += size)
+      {
+        const std::uint32_t v = (*kept)[i];
+        if (size == 1)
+        {
+          *out = static_cast<std::uint8_t>(v);
+        }
+        else if (size == 2)
+        {
+          const std::uint16_t s = static_cast<std::uint16_t>(v);
+          std::memcpy(out, &s, 2);
+        }
+        else
+        {
+          std::memcpy(out, &v, 4);
+        }
+      }
+    });
+}
+
+int Builder::AddImage(std::string bytes, const char* mimeType, const std::string& name)
+{
+  Image image;
+  image.Bytes = std::move(bytes);
+  image.MimeType = mimeType;
+  image.Name = name;
+  this->Images.push_back(std::move(image));
+  return static_cast<int>(this->Images.size()) - 1;
+}
+
+std::string Builder::StreamBuffer(const std::vector<View>& views,
+  std::size_t size,
+  const std::function<bool(const unsigned char*, std::size_t)>& emit) const
+{
+  static const unsigned char Zeros[4] = { 0, 0, 0, 0 };
+  std::vector<unsigned char> chunk;
+  std::size_t at = 0;
+  for (const View& v : views)
   {
-    accessor["normalized"] = true;
+    if (!emit(Zeros, v.Offset - at))
+    {
+      return "write error";
+    }
+    const std::size_t per =
+      std::max<std::size_t>(1, ChunkBytes / std::max<std::size_t>(1, v.ElementBytes));
+    chunk.resize(std::min(per, v.Count) * v.ElementBytes);
+    for (std::size_t first = 0; first < v.Count; first += per)
+    {
+      const std::size_t n = std::min(per, v.Count - first);
+      v.Fill(first, n, chunk.data());
+      if (!emit(chunk.data(), n * v.ElementBytes))
+      {
+        return "write error";
+      }
+    }
+    at = v.Offset + v.Count * v.ElementBytes;
   }
-  Json::Value& accessors = this->Root["accessors"];
-  accessors.append(accessor);
-  return static_cast<int>(accessors.size()) - 1;
+  if (!emit(Zeros, size - at))
+  {
+    return "write error";
+  }
+  return std::string();
 }
 
 std::string Builder::Write(const std::string& path, Container container)
 {
-  while (this->Bin.size() % 4)
-  {
-    this->Bin.push_back(0);
-  }
   Json::Value root = this->Root;
-  Json::Value buffer;
-  buffer["byteLength"] = static_cast<Json::UInt64>(this->Bin.size());
-  std::string folder = vtksys::SystemTools::GetFilenamePath(path);
-  const std::string binPath = (folder.empty() ? std::string() : folder + "/") +
-    vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".bin";
-  if (container == Container::Embedded)
+  std::vector<View> views = this->Views;
+  std::size_t size = this->Size;
+  for (const Image& image : this->Images)
   {
-    std::string encoded(this->Bin.size() / 3 * 4 + 8, '\0');
-    const unsigned long n = vtkBase64Utilities::Encode(this->Bin.data(),
-      static_cast<unsigned long>(this->Bin.size()),
-      reinterpret_cast<unsigned char*>(&encoded[0]));
-    encoded.resize(n);
-    buffer["uri"] = "data:application/octet-stream;base64," + encoded;
+    Json::Value json;
+    if (!image.Name.empty())
+    {
+      json["name"] = image.Name;
+    }
+    if (container == Container::Embedded)
+    {
+      json["uri"] = "data:" + image.MimeType + ";base64," +
+        Base64(reinterpret_cast<const unsigned char*>(image.Bytes.data()), image.Bytes.size());
+    }
+    else
+    {
+      View v;
+      v.Offset = Aligned(size);
+      v.Count = image.Bytes.size();
+      v.ElementBytes = 1;
+      const std::string* bytes = &image.Bytes;
+      v.Fill = [bytes](std::size_t first, std::size_t count, unsigned char* out)
+      { std::memcpy(out, bytes->data() + first, count); };
+      Json::Value view;
+      view["buffer"] = 0;
+      view["byteOffset"] = static_cast<Json::UInt64>(v.Offset);
+      view["byteLength"] = static_cast<Json::UInt64>(v.Count);
+      root["bufferViews"].append(view);
+      size = v.Offset + v.Count;
+      views.push_back(std::move(v));
+      json["bufferView"] = static_cast<int>(root["bufferViews"].size()) - 1;
+      json["mimeType"] = image.MimeType;
+    }
+    root["images"].append(json);
   }
-  else if (container == Container::Separate)
-  {
-    buffer["uri"] = vtksys::SystemTools::GetFilenameName(binPath);
-  }
-  if (!this->Bin.empty())
-  {
-    root["buffers"].append(buffer);
-  }
+  size = Aligned(size);
 
   Json::StreamWriterBuilder writer;
   writer["indentation"] = "";
   writer["precision"] = 17;
-  std::string json = Json::writeString(writer, root);
-  const char* bin = reinterpret_cast<const char*>(this->Bin.data());
-  if (container != Container::Binary)
+  std::string folder = vtksys::SystemTools::GetFilenamePath(path);
+  const std::string binPath = (folder.empty() ? std::string() : folder + "/") +
+    vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".bin";
+  // The embedded buffer's data URI is streamed in place of this value.
+  const std::string placeholder = "data:application/octet-stream;base64,@armature-buffer@";
+  if (size > 0)
   {
-    std::vector<std::pair<std::string, vtk::FilePieces>> files;
-    if (container == Container::Separate)
+    Json::Value buffer;
+    buffer["byteLength"] = static_cast<Json::UInt64>(size);
+    if (container == Container::Embedded)
+    {
+      buffer["uri"] = placeholder;
+    }
+    else if (container == Container::Separate)
+    {
+      buffer["uri"] = vtksys::SystemTools::GetFilenameName(binPath);
+    }
+    root["buffers"].append(buffer);
+  }
+  std::string json = Json::writeString(writer, root);
+
+  const auto stream = [this, &views, size, &binPath](std::ostream& out)
+  {
+    const std::string e = this->StreamBuffer(views,
+      size,
+      [&out](const unsigned char* p, std::size_t n)
+      {
+        out.write(reinterpret_cast<const char*>(p), static_cast<std::streamsize>(n));
+        return static_cast<bool>(out);
+      });
+    return e.empty() ? e : "cannot write '" + binPath + "' (disk full?)";
+  };
+  if (container == Container::Separate)
+  {
+    std::vector<std::pair<std::string, vtk::FileProducer>> files;
+    if (size > 0)
     {
       // The .bin first: the .gltf that names it replaces the old one last.
-      files.push_back({ binPath, { { bin, this->Bin.size() } } });
+      files.emplace_back(binPath, stream);
     }
-    files.push_back({ path, { { json.data(), json.size() } } });
-    return vtk::WriteFilesReplacing(files);
+    files.emplace_back(path,
+      [&json](std::ostream& out)
+      {
+        out.write(json.data(), static_cast<std::streamsize>(json.size()));
+        return std::string();
+      });
+    return vtk::WriteFilesStreaming(files);
+  }
+  if (container == Container::Embedded)
+  {
+    Json::Value marker;
+    marker["uri"] = placeholder;
+    std::string key = Json::writeString(writer, marker);
+    key = key.substr(1, key.size() - 2); // "uri":"data:...@armature-buffer@"
+    const std::size_t at = size > 0 ? json.find(key) : std::string::npos;
+    return vtk::WriteFilesStreaming({ { path,
+      [&](std::ostream& out) -> std::string
+      {
+        if (at == std::string::npos)
+        {
+          out.write(json.data(), static_cast<std::streamsize>(json.size()));
+          return std::string();
+        }
+        // Up to and with the URI's "base64," then the buffer, then the rest of the JSON.
+        const std::size_t data = at + key.size() - std::strlen("@armature-buffer@") - 1;
+        out.write(json.data(), static_cast<std::streamsize>(data));
+        Base64Stream encoder(out);
+        const std::string e = this->StreamBuffer(views,
+          size,
+          [&encoder](const unsigned char* p, std::size_t n) { return encoder.Put(p, n); });
+        if (!e.empty() || !encoder.Finish())
+        {
+          return "cannot write '" + path + "' (disk full?)";
+        }
+        const std::size_t rest = at + key.size() - 1;
+        out.write(json.data() + rest, static_cast<std::streamsize>(json.size() - rest));
+        return std::string();
+      } } });
   }
   while (json.size() % 4)
   {
     json.push_back(' ');
   }
-  const std::size_t total = 12 + 8 + json.size() + (this->Bin.empty() ? 0 : 8 + this->Bin.size());
+  const std::size_t total = 12 + 8 + json.size() + (size == 0 ? 0 : 8 + size);
   if (total > std::numeric_limits<std::uint32_t>::max())
   {
     return "'" + path + "' would exceed the 4 GiB limit of a .glb file";
@@ -193,15 +431,31 @@ std::string Builder::Write(const std::string& path, Container container)
   PutU32(header, static_cast<std::uint32_t>(json.size()));
   PutU32(header, 0x4E4F534Au); // "JSON"
   std::vector<char> binHeader;
-  PutU32(binHeader, static_cast<std::uint32_t>(this->Bin.size()));
+  PutU32(binHeader, static_cast<std::uint32_t>(size));
   PutU32(binHeader, 0x004E4942u); // "BIN\0"
-  vtk::FilePieces pieces = { { header.data(), header.size() }, { json.data(), json.size() } };
-  if (!this->Bin.empty())
-  {
-    pieces.emplace_back(binHeader.data(), binHeader.size());
-    pieces.emplace_back(bin, this->Bin.size());
-  }
-  return vtk::WriteFilesReplacing({ { path, pieces } });
+  return vtk::WriteFilesStreaming({ { path,
+    [&](std::ostream& out) -> std::string
+    {
+      out.write(header.data(), static_cast<std::streamsize>(header.size()));
+      out.write(json.data(), static_cast<std::streamsize>(json.size()));
+      if (size > 0)
+      {
+        out.write(binHeader.data(), static_cast<std::streamsize>(binHeader.size()));
+        if (!this
+               ->StreamBuffer(views,
+                 size,
+                 [&out](const unsigned char* p, std::size_t n)
+                 {
+                   out.write(reinterpret_cast<const char*>(p), static_cast<std::streamsize>(n));
+                   return static_cast<bool>(out);
+                 })
+               .empty())
+        {
+          return "cannot write '" + path + "' (disk full?)";
+        }
+      }
+      return std::string();
+    } } });
 }
 
 } // namespace gltf

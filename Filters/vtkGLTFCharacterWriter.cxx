@@ -25,7 +25,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <functional>
+#include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -197,7 +201,8 @@ public:
 
   std::vector<bool> Matrix;
 
-  /// One primitive (the JSON object) from a block, or false with Error set.
+  /// One primitive (the JSON object) from a block, or false with Error set. Every array is
+  /// checked here; the accessors' bytes are produced from the block when the file is written.
   bool AddPrimitive(vtkPolyData* pd,
     const std::string& label,
     std::size_t joints,
@@ -210,40 +215,40 @@ public:
       this->Error = label + " has vertex, line or strip cells; only polygons are written";
       return false;
     }
-    std::vector<std::uint32_t> indices;
-    indices.reserve(3 * pd->GetNumberOfPolys());
-    auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    std::size_t triangles = 0;
     {
-      vtkIdType size;
-      const vtkIdType* ids;
-      it->GetCurrentCell(size, ids);
-      if (size < 3)
+      auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
       {
-        this->Error = label + " polygon " + std::to_string(it->GetCurrentCellId()) + " has " +
-          std::to_string(size) + " points";
-        return false;
-      }
-      for (vtkIdType k = 1; k + 1 < size; ++k)
-      {
-        indices.push_back(static_cast<std::uint32_t>(ids[0]));
-        indices.push_back(static_cast<std::uint32_t>(ids[k]));
-        indices.push_back(static_cast<std::uint32_t>(ids[k + 1]));
+        vtkIdType size;
+        const vtkIdType* ids;
+        it->GetCurrentCell(size, ids);
+        if (size < 3)
+        {
+          this->Error = label + " polygon " + std::to_string(it->GetCurrentCellId()) + " has " +
+            std::to_string(size) + " points";
+          return false;
+        }
+        triangles += static_cast<std::size_t>(size - 2);
       }
     }
-    if (indices.empty())
+    if (triangles == 0)
     {
       this->Error = label + " has no polygons";
       return false;
     }
     const int indexType =
       np <= 65535 ? gltf::COMPONENT_UNSIGNED_SHORT : gltf::COMPONENT_UNSIGNED_INT;
-    primitive["indices"] = this->Doc.AddUnsigned(
-      indices, indexType, "SCALAR", 1, gltf::TARGET_ELEMENT_ARRAY_BUFFER, false);
+    primitive["indices"] = this->Doc.AddStream(3 * triangles,
+      indexType,
+      "SCALAR",
+      1,
+      gltf::TARGET_ELEMENT_ARRAY_BUFFER,
+      false,
+      FanIndices(pd->GetPolys(), indexType == gltf::COMPONENT_UNSIGNED_SHORT ? 2 : 4));
     primitive["mode"] = 4;
     Json::Value& attributes = primitive["attributes"];
 
-    std::vector<float> f(3 * np);
     for (vtkIdType v = 0; v < np; ++v)
     {
       double p[3];
@@ -255,27 +260,37 @@ public:
           this->Error = label + " point " + std::to_string(v) + " is not finite";
           return false;
         }
-        f[3 * v + c] = static_cast<float>(p[c]);
       }
     }
-    attributes["POSITION"] = this->Doc.AddFloats(f, "VEC3", 3, gltf::TARGET_ARRAY_BUFFER, true);
+    attributes["POSITION"] = this->AddFloatStream(np,
+      3,
+      "VEC3",
+      true,
+      [pd](vtkIdType v, float* out)
+      {
+        double p[3];
+        pd->GetPoint(v, p);
+        for (int c = 0; c < 3; ++c)
+        {
+          out[c] = static_cast<float>(p[c]);
+        }
+      });
 
     vtkPointData* point = pd->GetPointData();
     if (vtkDataArray* normals = FindAttribute(point->GetNormals(), point, "Normals"))
     {
-      if (this->UnitVectors(normals, label, "normals", 3, f))
+      if (this->UnitVectors(normals, label, "normals", 3))
       {
-        attributes["NORMAL"] = this->Doc.AddFloats(f, "VEC3", 3, gltf::TARGET_ARRAY_BUFFER, false);
+        attributes["NORMAL"] = this->AddFloatStream(np, 3, "VEC3", false, UnitVector(normals, 3));
       }
     }
     if (vtkDataArray* tangents = FindAttribute(point->GetTangents(), point, "Tangents"))
     {
-      if (this->UnitVectors(tangents, label, "tangents", 4, f))
+      if (this->UnitVectors(tangents, label, "tangents", 4))
       {
-        attributes["TANGENT"] = this->Doc.AddFloats(f, "VEC4", 4, gltf::TARGET_ARRAY_BUFFER, false);
+        attributes["TANGENT"] = this->AddFloatStream(np, 4, "VEC4", false, UnitVector(tangents, 4));
       }
     }
-    bool texcoord0 = false;
     for (int t = 0;; ++t)
     {
       const std::string name = "TEXCOORD_" + std::to_string(t);
@@ -288,20 +303,22 @@ public:
       {
         break;
       }
-      texcoord0 = true;
-      if (!this->Floats(a, label, name, f))
+      if (!this->Finite(a, label, name))
       {
         return false;
       }
       // The data contract's (u, 1 - v) (VTK's texture origin, as vtkGLTFCharacterReader gives
       // them) back to glTF's v, whose origin is the image's top-left corner.
-      for (std::size_t i = 1; i < f.size(); i += 2)
-      {
-        f[i] = 1.0f - f[i];
-      }
-      attributes[name] = this->Doc.AddFloats(f, "VEC2", 2, gltf::TARGET_ARRAY_BUFFER, false);
+      attributes[name] = this->AddFloatStream(np,
+        2,
+        "VEC2",
+        false,
+        [a](vtkIdType v, float* out)
+        {
+          out[0] = static_cast<float>(a->GetComponent(v, 0));
+          out[1] = 1.0f - static_cast<float>(a->GetComponent(v, 1));
+        });
     }
-    (void)texcoord0;
     vtkDataArray* color = point->GetArray("COLOR_0");
     if (!color)
     {
@@ -324,36 +341,157 @@ public:
     return true;
   }
 
-  bool Floats(vtkDataArray* a,
-    const std::string& label,
-    const std::string& name,
-    std::vector<float>& f)
+  /// A float accessor of `n` elements of `nc` components, each produced by `tuple` (called
+  /// once more per element for `bounds`, the min and max of the stored values).
+  int AddFloatStream(vtkIdType n,
+    int nc,
+    const char* type,
+    bool bounds,
+    std::function<void(vtkIdType, float*)> tuple)
+  {
+    std::vector<double> lo, hi;
+    if (bounds && n > 0)
+    {
+      float a[4], b[4], x[4];
+      std::fill(a, a + 4, std::numeric_limits<float>::max());
+      std::fill(b, b + 4, -std::numeric_limits<float>::max());
+      for (vtkIdType v = 0; v < n; ++v)
+      {
+        tuple(v, x);
+        for (int c = 0; c < nc; ++c)
+        {
+          a[c] = std::min(a[c], x[c]);
+          b[c] = std::max(b[c], x[c]);
+        }
+      }
+      lo.assign(a, a + nc);
+      hi.assign(b, b + nc);
+    }
+    const std::size_t bytes = sizeof(float) * static_cast<std::size_t>(nc);
+    return this->Doc.AddStream(
+      static_cast<std::size_t>(n),
+      gltf::COMPONENT_FLOAT,
+      type,
+      nc,
+      gltf::TARGET_ARRAY_BUFFER,
+      false,
+      [tuple, bytes](std::size_t first, std::size_t count, unsigned char* out)
+      {
+        float x[4];
+        for (std::size_t i = 0; i < count; ++i, out += bytes)
+        {
+          tuple(static_cast<vtkIdType>(first + i), x);
+          std::memcpy(out, x, bytes);
+        }
+      },
+      lo,
+      hi);
+  }
+
+  /// The triangle fans of `polys` as glTF indices of `size` bytes, produced in order.
+  static gltf::ElementFill FanIndices(vtkCellArray* polys, int size)
+  {
+    struct State
+    {
+      vtkSmartPointer<vtkCellArrayIterator> It;
+      vtkIdType Size = 0;
+      const vtkIdType* Ids = nullptr;
+      vtkIdType K = 1;
+      int Corner = 0;
+    };
+    auto state = std::make_shared<State>();
+    state->It = vtk::TakeSmartPointer(polys->NewIterator());
+    state->It->GoToFirstCell();
+    state->It->GetCurrentCell(state->Size, state->Ids);
+    return [state, size](std::size_t, std::size_t count, unsigned char* out)
+    {
+      State& s = *state;
+      for (std::size_t i = 0; i < count; ++i, out += size)
+      {
+        const vtkIdType id = s.Corner == 0 ? s.Ids[0] : s.Ids[s.K + s.Corner - 1];
+        if (size == 2)
+        {
+          const std::uint16_t x = static_cast<std::uint16_t>(id);
+          std::memcpy(out, &x, 2);
+        }
+        else
+        {
+          const std::uint32_t x = static_cast<std::uint32_t>(id);
+          std::memcpy(out, &x, 4);
+        }
+        if (++s.Corner == 3)
+        {
+          s.Corner = 0;
+          if (++s.K + 1 >= s.Size)
+          {
+            s.K = 1;
+            s.It->GoToNextCell();
+            if (!s.It->IsDoneWithTraversal())
+            {
+              s.It->GetCurrentCell(s.Size, s.Ids);
+            }
+          }
+        }
+      }
+    };
+  }
+
+  /// False with Error set when a value of `a` is not finite.
+  bool Finite(vtkDataArray* a, const std::string& label, const std::string& name)
   {
     const int nc = a->GetNumberOfComponents();
-    f.resize(static_cast<std::size_t>(nc) * a->GetNumberOfTuples());
     for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
     {
       for (int c = 0; c < nc; ++c)
       {
-        const double x = a->GetComponent(v, c);
-        if (!std::isfinite(x))
+        if (!std::isfinite(a->GetComponent(v, c)))
         {
           this->Error = label + " " + name + " of point " + std::to_string(v) + " is not finite";
           return false;
         }
-        f[nc * v + c] = static_cast<float>(x);
       }
     }
     return true;
   }
 
-  /// Unit 3-vectors (and a w of +-1 for 4 components) into f; false (with a warning, the
-  /// attribute left out) when a vector is zero or not finite.
-  bool UnitVectors(vtkDataArray* a,
-    const std::string& label,
-    const char* what,
-    int out,
-    std::vector<float>& f)
+  /// Each tuple of `a` as a float 3-vector, unchanged (morph deltas).
+  static std::function<void(vtkIdType, float*)> Vector3(vtkDataArray* a)
+  {
+    return [a](vtkIdType v, float* out)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out[c] = static_cast<float>(a->GetComponent(v, c));
+      }
+    };
+  }
+
+  /// Each tuple of `a` as a unit 3-vector (and a w of +-1 for `out` 4).
+  static std::function<void(vtkIdType, float*)> UnitVector(vtkDataArray* a, int out)
+  {
+    return [a, out](vtkIdType v, float* f)
+    {
+      const int nc = a->GetNumberOfComponents();
+      double x[4] = { 0, 0, 0, 1 };
+      for (int c = 0; c < nc; ++c)
+      {
+        x[c] = a->GetComponent(v, c);
+      }
+      const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+      for (int c = 0; c < 3; ++c)
+      {
+        f[c] = static_cast<float>(x[c] / len);
+      }
+      if (out == 4)
+      {
+        f[3] = x[3] < 0 ? -1.0f : 1.0f;
+      }
+    };
+  }
+
+  /// Whether `a` can be written as unit vectors (`out` components); false (with a warning,
+  /// the attribute left out) when a vector is zero or not finite.
+  bool UnitVectors(vtkDataArray* a, const std::string& label, const char* what, int out)
   {
     const int nc = a->GetNumberOfComponents();
     if (nc != 3 && !(out == 4 && nc == 4))
@@ -363,7 +501,6 @@ public:
       return false;
     }
     const vtkIdType n = a->GetNumberOfTuples();
-    f.resize(static_cast<std::size_t>(out) * n);
     for (vtkIdType v = 0; v < n; ++v)
     {
       double x[4] = { 0, 0, 0, 1 };
@@ -378,14 +515,6 @@ public:
           " is zero or not finite; the " + what + " are left out");
         return false;
       }
-      for (int c = 0; c < 3; ++c)
-      {
-        f[out * v + c] = static_cast<float>(x[c] / len);
-      }
-      if (out == 4)
-      {
-        f[out * v + 3] = x[3] < 0 ? -1.0f : 1.0f;
-      }
     }
     return true;
   }
@@ -397,19 +526,25 @@ public:
     const vtkIdType n = color->GetNumberOfTuples();
     if (color->GetDataType() == VTK_UNSIGNED_CHAR)
     {
-      std::vector<std::uint32_t> u(static_cast<std::size_t>(nc) * n);
-      for (vtkIdType v = 0; v < n; ++v)
-      {
-        for (int c = 0; c < nc; ++c)
+      attributes["COLOR_0"] = this->Doc.AddStream(static_cast<std::size_t>(n),
+        gltf::COMPONENT_UNSIGNED_BYTE,
+        type,
+        nc,
+        gltf::TARGET_ARRAY_BUFFER,
+        true,
+        [color, nc](std::size_t first, std::size_t count, unsigned char* out)
         {
-          u[nc * v + c] = static_cast<std::uint32_t>(color->GetComponent(v, c));
-        }
-      }
-      attributes["COLOR_0"] = this->Doc.AddUnsigned(
-        u, gltf::COMPONENT_UNSIGNED_BYTE, type, nc, gltf::TARGET_ARRAY_BUFFER, true);
+          for (std::size_t i = 0; i < count; ++i)
+          {
+            for (int c = 0; c < nc; ++c)
+            {
+              *out++ = static_cast<unsigned char>(
+                static_cast<std::uint32_t>(color->GetComponent(first + i, c)));
+            }
+          }
+        });
       return;
     }
-    std::vector<float> f(static_cast<std::size_t>(nc) * n);
     for (vtkIdType v = 0; v < n; ++v)
     {
       for (int c = 0; c < nc; ++c)
@@ -421,10 +556,85 @@ public:
             " is outside [0, 1]; COLOR_0 is left out");
           return;
         }
-        f[nc * v + c] = static_cast<float>(x);
       }
     }
-    attributes["COLOR_0"] = this->Doc.AddFloats(f, type, nc, gltf::TARGET_ARRAY_BUFFER, false);
+    attributes["COLOR_0"] = this->AddFloatStream(n,
+      nc,
+      type,
+      false,
+      [color, nc](vtkIdType v, float* out)
+      {
+        for (int c = 0; c < nc; ++c)
+        {
+          out[c] = static_cast<float>(color->GetComponent(v, c));
+        }
+      });
+  }
+
+  /// A vertex's influences over all sets: zero weights dropped, a repeated joint's weights
+  /// added, sorted by decreasing weight. With `error`, the weights and joints are checked
+  /// (false with *error set); without, they are known to be valid.
+  static bool Gather(const armature::vtk::InfluenceArrays& arrays,
+    vtkIdType v,
+    std::size_t joints,
+    std::vector<std::pair<int, double>>& list,
+    const std::string& label,
+    std::string* error)
+  {
+    list.clear();
+    for (std::size_t s = 0; s < arrays.Joints.size(); ++s)
+    {
+      vtkDataArray* ja = arrays.Joints[s];
+      vtkDataArray* wa = arrays.Weights[s];
+      for (int c = 0; c < wa->GetNumberOfComponents(); ++c)
+      {
+        const double w = wa->GetComponent(v, c);
+        if (error && (!std::isfinite(w) || w < 0))
+        {
+          std::ostringstream m;
+          m << label << " WEIGHTS_" << s << " of point " << v << " is " << w
+            << " (weights must be finite and non-negative)";
+          *error = m.str();
+          return false;
+        }
+        if (w == 0)
+        {
+          continue;
+        }
+        const double j = ja->GetComponent(v, c);
+        if (error && !(j >= 0 && j < static_cast<double>(joints)))
+        {
+          std::ostringstream m;
+          m << label << " JOINTS_" << s << " of point " << v << " is " << j
+            << ", outside the skeleton's " << joints << " joints";
+          *error = m.str();
+          return false;
+        }
+        const int joint = static_cast<int>(j);
+        auto same = std::find_if(list.begin(),
+          list.end(),
+          [joint](const std::pair<int, double>& p) { return p.first == joint; });
+        if (same != list.end())
+        {
+          same->second += w;
+        }
+        else
+        {
+          list.emplace_back(joint, w);
+        }
+      }
+    }
+    if (error && list.empty())
+    {
+      *error = label + " point " + std::to_string(v) +
+        " has no influence (all its weights are 0); glTF requires weights summing to 1";
+      return false;
+    }
+    std::sort(list.begin(),
+      list.end(),
+      [](const std::pair<int, double>& a, const std::pair<int, double>& b)
+      { return a.second > b.second || (a.second == b.second && a.first < b.first); });
+    return true;
   }
 
   /// All of a vertex's influences gathered, merged, sorted, normalised; sets of 4.
@@ -441,95 +651,104 @@ public:
       this->Error = label + ": " + e;
       return false;
     }
-    std::vector<std::vector<std::pair<int, double>>> influences(np);
+    std::vector<std::pair<int, double>> list;
     std::size_t widest = 1;
     for (vtkIdType v = 0; v < np; ++v)
     {
-      auto& list = influences[v];
-      for (std::size_t s = 0; s < arrays.Joints.size(); ++s)
+      if (!Gather(arrays, v, joints, list, label, &this->Error))
       {
-        vtkDataArray* ja = arrays.Joints[s];
-        vtkDataArray* wa = arrays.Weights[s];
-        for (int c = 0; c < wa->GetNumberOfComponents(); ++c)
-        {
-          const double w = wa->GetComponent(v, c);
-          if (!std::isfinite(w) || w < 0)
-          {
-            std::ostringstream m;
-            m << label << " WEIGHTS_" << s << " of point " << v << " is " << w
-              << " (weights must be finite and non-negative)";
-            this->Error = m.str();
-            return false;
-          }
-          if (w == 0)
-          {
-            continue;
-          }
-          const double j = ja->GetComponent(v, c);
-          if (!(j >= 0 && j < static_cast<double>(joints)))
-          {
-            std::ostringstream m;
-            m << label << " JOINTS_" << s << " of point " << v << " is " << j
-              << ", outside the skeleton's " << joints << " joints";
-            this->Error = m.str();
-            return false;
-          }
-          const int joint = static_cast<int>(j);
-          auto same = std::find_if(list.begin(),
-            list.end(),
-            [joint](const std::pair<int, double>& p) { return p.first == joint; });
-          if (same != list.end())
-          {
-            same->second += w;
-          }
-          else
-          {
-            list.emplace_back(joint, w);
-          }
-        }
-      }
-      if (list.empty())
-      {
-        this->Error = label + " point " + std::to_string(v) +
-          " has no influence (all its weights are 0); glTF requires weights summing to 1";
         return false;
       }
-      std::sort(list.begin(),
-        list.end(),
-        [](const std::pair<int, double>& a, const std::pair<int, double>& b)
-        { return a.second > b.second || (a.second == b.second && a.first < b.first); });
       widest = std::max(widest, list.size());
     }
     const std::size_t sets = (widest + 3) / 4;
     const int jointType =
       joints <= 256 ? gltf::COMPONENT_UNSIGNED_BYTE : gltf::COMPONENT_UNSIGNED_SHORT;
-    std::vector<std::vector<std::uint32_t>> j(sets, std::vector<std::uint32_t>(4 * np, 0));
-    std::vector<std::vector<float>> w(sets, std::vector<float>(4 * np, 0.0f));
-    for (vtkIdType v = 0; v < np; ++v)
+    // Set s of a vertex: its joints and its weights divided by their sum, the float rounding
+    // of the sum going to the largest weight, so the stored sum is 1.
+    const auto set = [arrays, joints](vtkIdType v,
+                       std::size_t s,
+                       std::vector<std::pair<int, double>>& influences,
+                       std::uint32_t j[4],
+                       float w[4])
     {
-      const auto& list = influences[v];
+      Gather(arrays, v, joints, influences, std::string(), nullptr);
       double sum = 0;
-      for (const auto& p : list)
+      for (const auto& p : influences)
       {
         sum += p.second;
       }
       double stored = 0;
-      for (std::size_t k = 0; k < list.size(); ++k)
+      float first = 0;
+      std::fill(j, j + 4, 0u);
+      std::fill(w, w + 4, 0.0f);
+      for (std::size_t k = 0; k < influences.size(); ++k)
       {
-        j[k / 4][4 * v + k % 4] = static_cast<std::uint32_t>(list[k].first);
-        const float x = static_cast<float>(list[k].second / sum);
-        w[k / 4][4 * v + k % 4] = x;
+        const float x = static_cast<float>(influences[k].second / sum);
         stored += x;
+        if (k == 0)
+        {
+          first = x;
+        }
+        if (k / 4 == s)
+        {
+          j[k % 4] = static_cast<std::uint32_t>(influences[k].first);
+          w[k % 4] = x;
+        }
       }
-      // The float rounding of the sum goes to the largest weight, so the stored sum is 1.
-      w[0][4 * v] = static_cast<float>(w[0][4 * v] + (1.0 - stored));
-    }
+      if (s == 0)
+      {
+        w[0] = static_cast<float>(first + (1.0 - stored));
+      }
+    };
+    const std::size_t jointBytes = jointType == gltf::COMPONENT_UNSIGNED_BYTE ? 1 : 2;
     for (std::size_t s = 0; s < sets; ++s)
     {
-      attributes["JOINTS_" + std::to_string(s)] =
-        this->Doc.AddUnsigned(j[s], jointType, "VEC4", 4, gltf::TARGET_ARRAY_BUFFER, false);
-      attributes["WEIGHTS_" + std::to_string(s)] =
-        this->Doc.AddFloats(w[s], "VEC4", 4, gltf::TARGET_ARRAY_BUFFER, false);
+      attributes["JOINTS_" + std::to_string(s)] = this->Doc.AddStream(static_cast<std::size_t>(np),
+        jointType,
+        "VEC4",
+        4,
+        gltf::TARGET_ARRAY_BUFFER,
+        false,
+        [set, s, jointBytes](std::size_t first, std::size_t count, unsigned char* out)
+        {
+          std::vector<std::pair<int, double>> influences;
+          std::uint32_t j[4];
+          float w[4];
+          for (std::size_t i = 0; i < count; ++i)
+          {
+            set(static_cast<vtkIdType>(first + i), s, influences, j, w);
+            for (int c = 0; c < 4; ++c, out += jointBytes)
+            {
+              if (jointBytes == 1)
+              {
+                *out = static_cast<std::uint8_t>(j[c]);
+              }
+              else
+              {
+                const std::uint16_t x = static_cast<std::uint16_t>(j[c]);
+                std::memcpy(out, &x, 2);
+              }
+            }
+          }
+        });
+      attributes["WEIGHTS_" + std::to_string(s)] = this->Doc.AddStream(static_cast<std::size_t>(np),
+        gltf::COMPONENT_FLOAT,
+        "VEC4",
+        4,
+        gltf::TARGET_ARRAY_BUFFER,
+        false,
+        [set, s](std::size_t first, std::size_t count, unsigned char* out)
+        {
+          std::vector<std::pair<int, double>> influences;
+          std::uint32_t j[4];
+          float w[4];
+          for (std::size_t i = 0; i < count; ++i, out += sizeof(w))
+          {
+            set(static_cast<vtkIdType>(first + i), s, influences, j, w);
+            std::memcpy(out, w, sizeof(w));
+          }
+        });
     }
     return true;
   }
@@ -598,7 +817,6 @@ public:
     const vtkIdType np = pd->GetNumberOfPoints();
     Json::Value& list = primitive["targets"];
     list = Json::Value(Json::arrayValue);
-    std::vector<float> f;
     for (vtkIdType k = 0; k < targets; ++k)
     {
       Json::Value target(Json::objectValue);
@@ -626,16 +844,16 @@ public:
             std::to_string(np) + " of 3 expected)";
           return false;
         }
-        if (!this->Floats(d, label, name, f))
+        if (!this->Finite(d, label, name))
         {
           return false;
         }
-        target[Attribute[a]] = this->Doc.AddFloats(f, "VEC3", 3, gltf::TARGET_ARRAY_BUFFER, a == 0);
+        target[Attribute[a]] = this->AddFloatStream(np, 3, "VEC3", a == 0, Vector3(d));
       }
       if (target.empty())
       {
-        f.assign(static_cast<std::size_t>(3 * np), 0.0f);
-        target["POSITION"] = this->Doc.AddFloats(f, "VEC3", 3, gltf::TARGET_ARRAY_BUFFER, true);
+        target["POSITION"] = this->AddFloatStream(
+          np, 3, "VEC3", true, [](vtkIdType, float* out) { std::fill(out, out + 3, 0.0f); });
       }
       list.append(target);
     }

@@ -35,6 +35,7 @@
 #include "GLTFTestCompare.h"
 #include "GLTFTestWriter.h"
 
+#include "vtkBase64Utilities.h"
 #include "vtkCellArray.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkDoubleArray.h"
@@ -1162,6 +1163,161 @@ int CheckMorphTargets(const std::string& dir)
   return EXIT_SUCCESS;
 }
 
+/// The JSON and BIN chunks of a .glb (empty when it is not one).
+bool SplitGLB(const std::string& glb, std::string& json, std::string& bin)
+{
+  const auto u32 = [&glb](std::size_t at)
+  {
+    std::uint32_t v = 0;
+    for (int b = 3; b >= 0; --b)
+    {
+      v = (v << 8) | static_cast<unsigned char>(glb[at + b]);
+    }
+    return static_cast<std::size_t>(v);
+  };
+  if (glb.size() < 20 || glb.compare(0, 4, "glTF") != 0 || u32(8) != glb.size())
+  {
+    return false;
+  }
+  const std::size_t jsonLength = u32(12);
+  json = glb.substr(20, jsonLength);
+  const std::size_t at = 20 + jsonLength;
+  bin.clear();
+  if (at + 8 <= glb.size())
+  {
+    bin = glb.substr(at + 8, u32(at));
+    return at + 8 + bin.size() == glb.size();
+  }
+  return at == glb.size();
+}
+
+/// Streaming: the files the other checks wrote are byte for byte those the writer wrote
+/// before it streamed (Testing/Data/WriterReference, written by the in-memory writer from the
+/// same inputs); and a mesh of 150k vertices (its accessors several chunks each) written as
+/// .glb, .gltf + .bin and embedded .gltf has one buffer: the .glb's BIN chunk, the .bin file
+/// and the data URI decoded in one piece by VTK's base64 decoder are the same bytes, and the
+/// JSON is the same but for the buffer's uri; our reader reads the points back.
+int CheckStreaming(const std::string& dir)
+{
+  const std::string reference = std::string(ARMATURE_TEST_DATA_DIR) + "/WriterReference/";
+  for (const char* file : { "SimpleSkin.glb",
+         "SimpleSkin.gltf",
+         "SimpleSkin-bin.gltf",
+         "SimpleSkin-bin.bin",
+         "forest.gltf",
+         "morph.glb" })
+  {
+    const std::string expected = Slurp(reference + file);
+    ARMATURE_CHECK(!expected.empty());
+    if (Slurp(dir + "/" + file) != expected)
+    {
+      std::cerr << dir << "/" << file << " differs from " << reference << file << "\n";
+      return EXIT_FAILURE;
+    }
+  }
+
+  std::mt19937 rng(160);
+  const Forest f = RandomForest(rng, 12, 3);
+  vtkSmartPointer<vtkPolyData> skeleton = MakeSkeleton(f, false);
+  const int n = 150000;
+  vtkSmartPointer<vtkPolyData> mesh = MakeMesh(rng, n, 12, 2, true);
+  vtkNew<vtkCellArray> polygons;
+  for (vtkIdType v = 0; v + 4 < n; v += 5)
+  {
+    // Quads and pentagons (fanned into 2 and 3 triangles) across the chunk boundaries.
+    const vtkIdType p[5] = { v, v + 1, v + 2, v + 3, v + 4 };
+    polygons->InsertNextCell(v % 2 ? 4 : 5, p);
+  }
+  mesh->SetVerts(nullptr);
+  mesh->SetPolys(polygons);
+  std::string bins[3], jsons[3];
+  const char* suffixes[3] = { ".glb", "-bin.gltf", ".gltf" };
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::string out = dir + "/streamed" + suffixes[k];
+    vtkNew<ErrorObserver> errors;
+    vtkNew<vtkGLTFCharacterWriter> writer;
+    errors->Observe(writer);
+    writer->SetInputData(skeleton);
+    writer->SetMeshData(mesh);
+    writer->SetFileName(out.c_str());
+    writer->SetEmbedBuffers(k != 1);
+    ARMATURE_CHECK(writer->Write() == 1);
+    ARMATURE_CHECK(errors->Errors.empty());
+    ARMATURE_CHECK(!vtksys::SystemTools::FileExists(out + ".armature-tmp"));
+  }
+  ARMATURE_CHECK(SplitGLB(Slurp(dir + "/streamed.glb"), jsons[0], bins[0]));
+  bins[1] = Slurp(dir + "/streamed-bin.bin");
+  jsons[1] = Slurp(dir + "/streamed-bin.gltf");
+  jsons[2] = Slurp(dir + "/streamed.gltf");
+  const std::string prefix = "\"uri\":\"data:application/octet-stream;base64,";
+  const std::size_t uri = jsons[2].find(prefix);
+  ARMATURE_CHECK(uri != std::string::npos);
+  const std::size_t begin = uri + prefix.size();
+  const std::size_t end = jsons[2].find('"', begin);
+  ARMATURE_CHECK(end != std::string::npos);
+  bins[2].assign((end - begin) / 4 * 3 + 3, '\0');
+  const std::size_t decoded = vtkBase64Utilities::DecodeSafely(
+    reinterpret_cast<const unsigned char*>(jsons[2].data() + begin),
+    end - begin,
+    reinterpret_cast<unsigned char*>(&bins[2][0]),
+    bins[2].size());
+  bins[2].resize(decoded);
+  ARMATURE_CHECK(bins[0].size() > 6u * (1u << 20)); // several chunks of 1 MiB
+  ARMATURE_CHECK(bins[0] == bins[1]);
+  ARMATURE_CHECK(bins[0] == bins[2]);
+  // The JSON: the same text but for the buffer's uri (and the .glb's padding spaces).
+  while (!jsons[0].empty() && jsons[0].back() == ' ')
+  {
+    jsons[0].pop_back();
+  }
+  std::string withoutUri = jsons[2].substr(0, uri) + jsons[2].substr(end + 1);
+  const std::string binUri = "\"uri\":\"streamed-bin.bin\"";
+  std::string separate = jsons[1];
+  const std::size_t at = separate.find(binUri);
+  ARMATURE_CHECK(at != std::string::npos);
+  separate.erase(at, binUri.size());
+  ARMATURE_CHECK(separate == withoutUri);
+  // The .glb has no uri at all: its buffer object is {"byteLength":N}; the others' uri
+  // removal leaves a comma where it was.
+  std::string glb = jsons[0];
+  ARMATURE_CHECK(glb.find("\"uri\"") == std::string::npos);
+  withoutUri.erase(std::remove(withoutUri.begin(), withoutUri.end(), ','), withoutUri.end());
+  glb.erase(std::remove(glb.begin(), glb.end(), ','), glb.end());
+  ARMATURE_CHECK(glb == withoutUri);
+
+  vtkNew<vtkGLTFCharacterReader> back;
+  back->SetFileName((dir + "/streamed.glb").c_str());
+  back->NormalizeWeightsOff();
+  back->Update();
+  vtkPolyData* m = Leaves(back->GetMeshOutput()).at(0);
+  ARMATURE_CHECK(m->GetNumberOfPoints() == n);
+  ARMATURE_CHECK(
+    SameArray(mesh->GetPoints()->GetData(), m->GetPoints()->GetData(), 1e-6, "points"));
+  vtkIdType triangles = 0;
+  for (vtkIdType c = 0; c < polygons->GetNumberOfCells(); ++c)
+  {
+    triangles += c % 2 ? 3 : 2;
+  }
+  ARMATURE_CHECK(m->GetNumberOfPolys() == triangles);
+  // The last triangle of the last polygon fanned from its first point.
+  vtkIdType size;
+  const vtkIdType* ids;
+  m->GetPolys()->GetCellAtId(triangles - 1, size, ids);
+  const vtkIdType last = (polygons->GetNumberOfCells() - 1) * 5;
+  ARMATURE_CHECK(size == 3 && ids[0] == last &&
+    ids[2] == last + ((polygons->GetNumberOfCells() - 1) % 2 ? 3 : 4));
+  for (const char* suffix : { ".glb", "-bin.gltf", "-bin.bin", ".gltf" })
+  {
+    // Too large to keep for the validator (run on the 150k-vertex file by hand: 0 errors).
+    if (!std::getenv("ARMATURE_KEEP_STREAMED"))
+    {
+      vtksys::SystemTools::RemoveFile(dir + "/streamed" + suffix);
+    }
+  }
+  return EXIT_SUCCESS;
+}
+
 } // namespace
 
 int TestGLTFCharacterWriter(int argc, char* argv[])
@@ -1183,5 +1339,6 @@ int TestGLTFCharacterWriter(int argc, char* argv[])
   ARMATURE_CHECK(CheckInterpolations(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckBadInput(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckMorphTargets(dir) == EXIT_SUCCESS);
+  ARMATURE_CHECK(CheckStreaming(dir) == EXIT_SUCCESS);
   return EXIT_SUCCESS;
 }
