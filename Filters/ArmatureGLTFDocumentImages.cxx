@@ -4,15 +4,18 @@
 
 #include "vtkBase64Utilities.h"
 #include "vtkCommand.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
 #include "vtkJPEGReader.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -236,6 +239,13 @@ vtkSmartPointer<vtkImageData> Decode(const std::string& bytes, std::string& why)
   }
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->ShallowCopy(out);
+  // The encoded bytes go with the pixels, so that a writer keeps them instead of encoding the
+  // image again (a JPEG would lose more each time).
+  vtkNew<vtkUnsignedCharArray> encoded;
+  encoded->SetName("EncodedImage");
+  encoded->SetNumberOfValues(static_cast<vtkIdType>(bytes.size()));
+  std::copy(bytes.begin(), bytes.end(), encoded->GetPointer(0));
+  image->GetFieldData()->AddArray(encoded);
   return image;
 }
 

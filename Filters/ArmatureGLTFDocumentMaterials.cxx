@@ -141,11 +141,17 @@ void BuildMaterial(const vtkGLTFDocumentLoader::Model& model,
   AddDoubles(
     fd, "AlphaCutoff", { Factor(m.AlphaCutoff, 0, 1e30, 0.5, what + " alphaCutoff", warnings) });
   AddInts(fd, "DoubleSided", { m.DoubleSided ? 1 : 0 });
-  AddDoubles(
-    fd, "NormalScale", { std::isfinite(m.NormalTextureScale) ? m.NormalTextureScale : 1.0 });
+  // VTK 9.1's loader sets the scale and strength only for a material with that texture (they
+  // are uninitialised otherwise): glTF's default 1 without one.
+  AddDoubles(fd,
+    "NormalScale",
+    { m.NormalTexture.Index >= 0 && std::isfinite(m.NormalTextureScale) ? m.NormalTextureScale
+                                                                        : 1.0 });
   AddDoubles(fd,
     "OcclusionStrength",
-    { Factor(m.OcclusionTextureStrength, 0, 1, 1, what + " occlusion strength", warnings) });
+    { m.OcclusionTexture.Index >= 0
+        ? Factor(m.OcclusionTextureStrength, 0, 1, 1, what + " occlusion strength", warnings)
+        : 1.0 });
 
   // Texture slots: only those whose texture, image and texcoord set are all usable.
   const struct

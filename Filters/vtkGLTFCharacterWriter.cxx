@@ -14,16 +14,21 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
+#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -753,6 +758,371 @@ public:
     return true;
   }
 
+  /// The images texture slots refer to (the writer's), their names, and the glTF image of
+  /// each that is written.
+  std::vector<vtkImageData*> Images;
+  std::vector<std::string> ImageNames;
+  std::map<int, int> WrittenImages;
+  std::map<std::array<int, 4>, int> Samplers;
+  std::map<std::pair<int, int>, int> Textures;
+  std::map<std::string, int> Materials;
+
+  /// The glTF image of image k (encoded on first use), or -1 with Error set.
+  int Image(int k)
+  {
+    const auto found = this->WrittenImages.find(k);
+    if (found != this->WrittenImages.end())
+    {
+      return found->second;
+    }
+    vtkImageData* image = this->Images[static_cast<std::size_t>(k)];
+    const std::string what = "image " + std::to_string(k) +
+      (this->ImageNames[k].empty() ? std::string() : " ('" + this->ImageNames[k] + "')");
+    std::string bytes;
+    const char* mime = "image/png";
+    if (auto* encoded = vtkUnsignedCharArray::SafeDownCast(
+          image->GetFieldData()->GetAbstractArray("EncodedImage")))
+    {
+      const unsigned char* u = encoded->GetPointer(0);
+      const vtkIdType n = encoded->GetNumberOfValues();
+      if (n >= 8 && u[0] == 0x89 && u[1] == 'P' && u[2] == 'N' && u[3] == 'G')
+      {
+        bytes.assign(reinterpret_cast<const char*>(u), static_cast<std::size_t>(n));
+      }
+      else if (n >= 3 && u[0] == 0xFF && u[1] == 0xD8 && u[2] == 0xFF)
+      {
+        bytes.assign(reinterpret_cast<const char*>(u), static_cast<std::size_t>(n));
+        mime = "image/jpeg";
+      }
+    }
+    if (bytes.empty())
+    {
+      int dims[3];
+      image->GetDimensions(dims);
+      vtkDataArray* scalars = image->GetPointData()->GetScalars();
+      const int type = scalars ? scalars->GetDataType() : VTK_VOID;
+      const int nc = scalars ? scalars->GetNumberOfComponents() : 0;
+      if (dims[0] < 1 || dims[1] < 1 || dims[2] != 1 || !scalars ||
+        (type != VTK_UNSIGNED_CHAR && type != VTK_UNSIGNED_SHORT) || nc < 1 || nc > 4)
+      {
+        std::ostringstream m;
+        m << what << " cannot be encoded as PNG: it is " << dims[0] << " x " << dims[1] << " x "
+          << dims[2] << " with "
+          << (scalars ? std::to_string(nc) + " components of " + scalars->GetDataTypeAsString()
+                      : std::string("no scalars"))
+          << " (PNG takes a 2D image of 1 to 4 unsigned char or unsigned short components)";
+        this->Error = m.str();
+        return -1;
+      }
+      vtkNew<vtkPNGWriter> png;
+      png->SetInputData(image);
+      png->WriteToMemoryOn();
+      png->Write();
+      vtkUnsignedCharArray* result = png->GetResult();
+      if (!result || result->GetNumberOfValues() == 0)
+      {
+        this->Error = what + " cannot be encoded as PNG (vtkPNGWriter failed)";
+        return -1;
+      }
+      bytes.assign(reinterpret_cast<const char*>(result->GetPointer(0)),
+        static_cast<std::size_t>(result->GetNumberOfValues()));
+    }
+    const int index = this->Doc.AddImage(std::move(bytes), mime, this->ImageNames[k]);
+    this->WrittenImages.emplace(k, index);
+    return index;
+  }
+
+  /// The glTF texture of image k (already checked) with a sampler, or -1 with Error set.
+  int Texture(int k, int wrapS, int wrapT, int minFilter, int magFilter)
+  {
+    const int image = this->Image(k);
+    if (image < 0)
+    {
+      return -1;
+    }
+    int sampler = -1;
+    // glTF's defaults (REPEAT, the filters left to the renderer) need no sampler: the reader
+    // gives them for a texture without one.
+    if (wrapS != 10497 || wrapT != 10497 || minFilter != 0 || magFilter != 0)
+    {
+      const std::array<int, 4> key = { wrapS, wrapT, minFilter, magFilter };
+      const auto found = this->Samplers.find(key);
+      if (found != this->Samplers.end())
+      {
+        sampler = found->second;
+      }
+      else
+      {
+        Json::Value s(Json::objectValue);
+        s["wrapS"] = wrapS;
+        s["wrapT"] = wrapT;
+        if (minFilter)
+        {
+          s["minFilter"] = minFilter;
+        }
+        if (magFilter)
+        {
+          s["magFilter"] = magFilter;
+        }
+        Json::Value& samplers = this->Doc.Root["samplers"];
+        samplers.append(s);
+        sampler = static_cast<int>(samplers.size()) - 1;
+        this->Samplers.emplace(key, sampler);
+      }
+    }
+    const auto key = std::make_pair(image, sampler);
+    const auto found = this->Textures.find(key);
+    if (found != this->Textures.end())
+    {
+      return found->second;
+    }
+    Json::Value t(Json::objectValue);
+    t["source"] = image;
+    if (sampler >= 0)
+    {
+      t["sampler"] = sampler;
+    }
+    Json::Value& textures = this->Doc.Root["textures"];
+    textures.append(t);
+    this->Textures.emplace(key, static_cast<int>(textures.size()) - 1);
+    return static_cast<int>(textures.size()) - 1;
+  }
+
+  /// Component c of the first tuple of field array `name`, else `fallback`.
+  static double FieldValue(vtkFieldData* fd, const char* name, int c, double fallback)
+  {
+    vtkDataArray* a = fd->GetArray(name);
+    return a && a->GetNumberOfTuples() > 0 && c < a->GetNumberOfComponents() ? a->GetComponent(0, c)
+                                                                             : fallback;
+  }
+
+  /// A factor of the material in [lo, hi], else `fallback` with a warning.
+  double Factor(vtkFieldData* fd,
+    const char* name,
+    int c,
+    double fallback,
+    double lo,
+    double hi,
+    const std::string& label)
+  {
+    const double v = FieldValue(fd, name, c, fallback);
+    if (std::isfinite(v) && v >= lo && v <= hi)
+    {
+      return v;
+    }
+    this->Warnings.push_back(label + " " + name + "[" + std::to_string(c) + "] is " +
+      std::to_string(v) + ", outside glTF's range; " + std::to_string(fallback) + " is written");
+    return fallback;
+  }
+
+  /// The block's material (its field data) as the primitive's "material"; false with Error
+  /// set (an image that cannot be encoded).
+  bool AddMaterial(vtkPolyData* pd, const std::string& label, Json::Value& primitive)
+  {
+    vtkFieldData* fd = pd->GetFieldData();
+    static const char* const Arrays[] = { "MaterialName",
+      "BaseColorFactor",
+      "MetallicRoughnessFactor",
+      "EmissiveFactor",
+      "AlphaMode",
+      "AlphaCutoff",
+      "DoubleSided",
+      "NormalScale",
+      "OcclusionStrength",
+      "BaseColorTexture",
+      "MetallicRoughnessTexture",
+      "NormalTexture",
+      "OcclusionTexture",
+      "EmissiveTexture" };
+    bool any = false;
+    for (const char* name : Arrays)
+    {
+      any = any || fd->GetAbstractArray(name);
+    }
+    vtkDataArray* index = fd->GetArray("MaterialIndex");
+    if (index ? !(index->GetNumberOfTuples() > 0 && index->GetComponent(0, 0) >= 0) : !any)
+    {
+      return true;
+    }
+    Json::Value m(Json::objectValue);
+    auto* name = vtkStringArray::SafeDownCast(fd->GetAbstractArray("MaterialName"));
+    if (name && name->GetNumberOfValues() > 0 && !name->GetValue(0).empty())
+    {
+      m["name"] = name->GetValue(0);
+    }
+    Json::Value pbr(Json::objectValue);
+    double base[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      base[c] = this->Factor(fd, "BaseColorFactor", c, 1, 0, 1, label);
+    }
+    if (base[0] != 1 || base[1] != 1 || base[2] != 1 || base[3] != 1)
+    {
+      pbr["baseColorFactor"] = JsonArray(base, 4);
+    }
+    const double metallic = this->Factor(fd, "MetallicRoughnessFactor", 0, 1, 0, 1, label);
+    const double roughness = this->Factor(fd, "MetallicRoughnessFactor", 1, 1, 0, 1, label);
+    if (metallic != 1)
+    {
+      pbr["metallicFactor"] = metallic;
+    }
+    if (roughness != 1)
+    {
+      pbr["roughnessFactor"] = roughness;
+    }
+    double emissive[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      emissive[c] = this->Factor(fd, "EmissiveFactor", c, 0, 0, 1, label);
+    }
+    if (emissive[0] != 0 || emissive[1] != 0 || emissive[2] != 0)
+    {
+      m["emissiveFactor"] = JsonArray(emissive, 3);
+    }
+    const int alphaMode = static_cast<int>(FieldValue(fd, "AlphaMode", 0, 0));
+    if (alphaMode == 1)
+    {
+      m["alphaMode"] = "MASK";
+      const double cutoff = this->Factor(fd, "AlphaCutoff", 0, 0.5, 0, 1e30, label);
+      if (cutoff != 0.5)
+      {
+        m["alphaCutoff"] = cutoff;
+      }
+    }
+    else if (alphaMode == 2)
+    {
+      m["alphaMode"] = "BLEND";
+    }
+    if (FieldValue(fd, "DoubleSided", 0, 0) != 0)
+    {
+      m["doubleSided"] = true;
+    }
+    const struct
+    {
+      const char* Name;
+      const char* Json;
+    } slots[] = { { "BaseColorTexture", "baseColorTexture" },
+      { "MetallicRoughnessTexture", "metallicRoughnessTexture" },
+      { "NormalTexture", "normalTexture" },
+      { "OcclusionTexture", "occlusionTexture" },
+      { "EmissiveTexture", "emissiveTexture" } };
+    for (const auto& slot : slots)
+    {
+      vtkDataArray* a = fd->GetArray(slot.Name);
+      if (!a)
+      {
+        continue;
+      }
+      const std::string where = label + " " + slot.Name;
+      if (a->GetNumberOfTuples() < 1 || a->GetNumberOfComponents() != 6)
+      {
+        this->Warnings.push_back(where + " has " + std::to_string(a->GetNumberOfComponents()) +
+          " components (6 expected: image, texcoord set, wrapS, wrapT, minFilter, magFilter); "
+          "the texture is left out");
+        continue;
+      }
+      int v[6];
+      for (int c = 0; c < 6; ++c)
+      {
+        v[c] = static_cast<int>(a->GetComponent(0, c));
+      }
+      if (v[0] < 0 || v[0] >= static_cast<int>(this->Images.size()) ||
+        !this->Images[static_cast<std::size_t>(v[0])])
+      {
+        this->Warnings.push_back(where + " uses image " + std::to_string(v[0]) +
+          ", which the writer was not given (it has " + std::to_string(this->Images.size()) +
+          " images, see AddImage); the texture is left out");
+        continue;
+      }
+      const std::string set = "TEXCOORD_" + std::to_string(v[1]);
+      if (v[1] < 0 || !primitive["attributes"].isMember(set))
+      {
+        this->Warnings.push_back(
+          where + " uses " + set + ", which the block does not have; the texture is left out");
+        continue;
+      }
+      const auto wrap = [&](int& w, const char* what)
+      {
+        if (w != 33071 && w != 33648 && w != 10497)
+        {
+          this->Warnings.push_back(where + " " + what + " " + std::to_string(w) +
+            " is not a glTF wrap mode; REPEAT (10497) is written");
+          w = 10497;
+        }
+      };
+      const auto filter = [&](int& f, bool min, const char* what)
+      {
+        const bool ok = f == 0 || f == 9728 || f == 9729 || (min && f >= 9984 && f <= 9987);
+        if (!ok)
+        {
+          this->Warnings.push_back(where + " " + what + " " + std::to_string(f) +
+            " is not a glTF filter; it is left to the renderer");
+          f = 0;
+        }
+      };
+      wrap(v[2], "wrapS");
+      wrap(v[3], "wrapT");
+      filter(v[4], true, "minFilter");
+      filter(v[5], false, "magFilter");
+      const int texture = this->Texture(v[0], v[2], v[3], v[4], v[5]);
+      if (texture < 0)
+      {
+        this->Error = label + " " + slot.Name + ": " + this->Error;
+        return false;
+      }
+      Json::Value info(Json::objectValue);
+      info["index"] = texture;
+      if (v[1] != 0)
+      {
+        info["texCoord"] = v[1];
+      }
+      const std::string json = slot.Json;
+      if (json == "normalTexture")
+      {
+        const double scale = FieldValue(fd, "NormalScale", 0, 1);
+        if (std::isfinite(scale) && scale != 1)
+        {
+          info["scale"] = scale;
+        }
+      }
+      else if (json == "occlusionTexture")
+      {
+        const double strength = this->Factor(fd, "OcclusionStrength", 0, 1, 0, 1, label);
+        if (strength != 1)
+        {
+          info["strength"] = strength;
+        }
+      }
+      if (json == "baseColorTexture" || json == "metallicRoughnessTexture")
+      {
+        pbr[json] = info;
+      }
+      else
+      {
+        m[json] = info;
+      }
+    }
+    if (!pbr.empty())
+    {
+      m["pbrMetallicRoughness"] = pbr;
+    }
+    Json::StreamWriterBuilder writer;
+    writer["indentation"] = "";
+    const std::string key = Json::writeString(writer, m);
+    const auto found = this->Materials.find(key);
+    if (found != this->Materials.end())
+    {
+      primitive["material"] = found->second;
+      return true;
+    }
+    Json::Value& materials = this->Doc.Root["materials"];
+    materials.append(m);
+    const int at = static_cast<int>(materials.size()) - 1;
+    this->Materials.emplace(key, at);
+    primitive["material"] = at;
+    return true;
+  }
+
   /// A block's morph targets (it has #T when it has the field array MorphWeights): each
   /// target's POSITION, NORMAL and TANGENT deltas (MorphPosition_k, MorphNormal_k,
   /// MorphTangent_k) as float VEC3 accessors (POSITION with min and max), a target with none
@@ -1180,6 +1550,53 @@ void vtkGLTFCharacterWriter::SetMeshData(vtkDataObject* mesh)
 }
 
 //------------------------------------------------------------------------------
+void vtkGLTFCharacterWriter::AddImage(vtkImageData* image, const char* name)
+{
+  this->Images.emplace_back(image);
+  this->ImageNames.emplace_back(name ? name : "");
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkGLTFCharacterWriter::RemoveAllImages()
+{
+  if (!this->Images.empty())
+  {
+    this->Images.clear();
+    this->ImageNames.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkGLTFCharacterWriter::GetNumberOfImages() const
+{
+  return static_cast<int>(this->Images.size());
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkGLTFCharacterWriter::GetImage(int index) const
+{
+  return index >= 0 && index < this->GetNumberOfImages()
+    ? this->Images[static_cast<std::size_t>(index)].Get()
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkGLTFCharacterWriter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  for (const auto& image : this->Images)
+  {
+    if (image)
+    {
+      t = std::max(t, image->GetMTime());
+    }
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
 int vtkGLTFCharacterWriter::FillInputPortInformation(int port, vtkInformation* info)
 {
   if (port == 0)
@@ -1356,6 +1773,11 @@ void vtkGLTFCharacterWriter::WriteData()
     blocks.push_back(b);
   }
   w.MorphNodeNames = morphNodes;
+  for (std::size_t k = 0; k < this->Images.size(); ++k)
+  {
+    w.Images.push_back(this->Images[k]);
+    w.ImageNames.push_back(this->ImageNames[k]);
+  }
   std::string previous;
   bool previousSkinned = false;
   // The current glTF mesh's morph targets: what its first block had, and that block's label.
@@ -1380,7 +1802,8 @@ void vtkGLTFCharacterWriter::WriteData()
     std::vector<std::string> targetNames;
     std::string morphNode;
     if (!w.AddPrimitive(blocks[b].Data, label, sk.size(), primitive, skinned) ||
-      !w.AddTargets(blocks[b].Data, label, primitive, weights, targetNames, morphNode))
+      !w.AddTargets(blocks[b].Data, label, primitive, weights, targetNames, morphNode) ||
+      !w.AddMaterial(blocks[b].Data, label, primitive))
     {
       vtkErrorMacro("Cannot write " << path << ": " << w.Error);
       return;
@@ -1486,6 +1909,7 @@ void vtkGLTFCharacterWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Bake: " << this->Bake << "\n";
   os << indent << "ClipIndex: " << this->ClipIndex << "\n";
   os << indent << "ClipName: " << (this->ClipName ? this->ClipName : "(none)") << "\n";
+  os << indent << "Images: " << this->Images.size() << "\n";
   os << indent << "BakedClipName: " << (this->BakedClipName ? this->BakedClipName : "(none)")
      << "\n";
 }

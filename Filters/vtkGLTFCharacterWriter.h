@@ -49,6 +49,19 @@
  * (bake even when the skeleton carries clips: an IK filter passes its input's clips through
  * although its pose differs), BAKE_NEVER (the clips, or the rest pose only).
  *
+ * Materials: a block's material field data (vtkGLTFCharacterReader's: MaterialIndex,
+ * MaterialName, BaseColorFactor, MetallicRoughnessFactor, EmissiveFactor, AlphaMode,
+ * AlphaCutoff, DoubleSided, NormalScale, OcclusionStrength and the texture slots
+ * BaseColorTexture, MetallicRoughnessTexture, NormalTexture, OcclusionTexture, EmissiveTexture
+ * of (image, texcoord set, wrapS, wrapT, minFilter, magFilter)) becomes the primitive's glTF
+ * material; MaterialIndex -1 (the reader's "no material") or no material arrays at all write
+ * none. Identical materials, samplers and textures are written once. A slot's image is one of
+ * the images added with AddImage, written in a buffer view (.glb, .bin) or as a data URI
+ * (embedded .gltf). A slot whose image was not given (or is nullptr), or whose texcoord set
+ * the written primitive lacks, is left out with a warning, as is a factor outside glTF's
+ * range (the default is written); an image that cannot be encoded as PNG (not 2D, or other
+ * than 1 to 4 components of unsigned char or short) is an error.
+ *
  * Format: FileType AUTO (the default) writes .glb when the file name ends in ".glb" (any
  * case), else .gltf; GLTF and GLB force one. A .gltf embeds its buffer as a base64 data URI
  * unless EmbedBuffers is off, then the buffer goes to "<name>.bin" beside it. The file is
@@ -63,7 +76,12 @@
  * skeleton's range or all zero for a vertex (glTF has no unskinned vertex in a skinned mesh),
  * blocks of one glTF mesh with different numbers of morph targets (or other default weights or
  * MorphNode), morph arrays of the wrong shape or non-finite, MorphTargetNames of another count,
- * a weights channel whose number of weights per key is not its mesh's number of targets.
+ * a weights channel whose number of weights per key is not its mesh's number of targets, an
+ * image that cannot be encoded.
+ *
+ * The buffer is not held in memory: the accessors are laid out (and checked) first, then the
+ * JSON is written and the binary data streamed accessor by accessor in chunks of 1 MiB, so a
+ * write needs about the memory of the clips and images, not that of the file.
  */
 #ifndef vtkGLTFCharacterWriter_h
 #define vtkGLTFCharacterWriter_h
@@ -71,8 +89,14 @@
 #include "vtkArmatureFiltersModule.h" // For export macro
 #include "vtkWriter.h"
 
+#include "vtkSmartPointer.h" // For the images
+
+#include <string> // For the image names
+#include <vector> // For the images
+
 class vtkAlgorithmOutput;
 class vtkDataObject;
+class vtkImageData;
 
 class VTKARMATUREFILTERS_EXPORT vtkGLTFCharacterWriter : public vtkWriter
 {
@@ -164,6 +188,23 @@ public:
   void SetMeshData(vtkDataObject* mesh);
   ///@}
 
+  ///@{
+  /**
+   * The images the blocks' texture slots index (image k of a slot is the k-th image added;
+   * vtkGLTFCharacterReader's GetImage(k) in the same order, nullptr included, keeps the
+   * indices): AddImage appends one with an optional name. Only the images a written texture
+   * uses are written, as their "EncodedImage" bytes when they are PNG or JPEG (what the
+   * reader keeps), else encoded as PNG. The images are not copied: do not modify them before
+   * Write().
+   */
+  void AddImage(vtkImageData* image, const char* name = nullptr);
+  void RemoveAllImages();
+  int GetNumberOfImages() const;
+  vtkImageData* GetImage(int index) const;
+  ///@}
+
+  vtkMTimeType GetMTime() override;
+
 protected:
   vtkGLTFCharacterWriter();
   ~vtkGLTFCharacterWriter() override;
@@ -179,6 +220,8 @@ protected:
   char* BakedClipName = nullptr;
   int ClipIndex = -1;
   char* ClipName = nullptr;
+  std::vector<vtkSmartPointer<vtkImageData>> Images;
+  std::vector<std::string> ImageNames;
 
 private:
   vtkGLTFCharacterWriter(const vtkGLTFCharacterWriter&) = delete;

@@ -33,8 +33,14 @@ add_test(NAME Armature::Validator-GLTFCharacterWriter
     "${CMAKE_BINARY_DIR}/Testing/Temporary/gltf-writer")
 set_tests_properties(Armature::Validator-GLTFCharacterWriter PROPERTIES
   FIXTURES_REQUIRED ArmatureGLTFWriterFiles)
+# Every file TestGLTFWriterMaterials writes (materials, textures, samplers, images).
+add_test(NAME Armature::Validator-GLTFWriterMaterials
+  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/gltf-writer-materials")
+set_tests_properties(Armature::Validator-GLTFWriterMaterials PROPERTIES
+  FIXTURES_REQUIRED ArmatureGLTFWriterMaterialFiles)
 set_tests_properties(Armature::Validator-Samples Armature::Validator-RejectsInvalid
-  Armature::Validator-GLTFCharacterWriter PROPERTIES
+  Armature::Validator-GLTFCharacterWriter Armature::Validator-GLTFWriterMaterials PROPERTIES
   ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
   LABELS "Armature::Validator")
 # Every glTF file the `armature convert` test writes.

@@ -275,6 +275,14 @@ int Convert(int argc, char** argv)
     {
       writer->SetMeshData(mesh);
     }
+    if (gltf && mesh)
+    {
+      // The images the blocks' materials use, in the reader's order (their original bytes).
+      for (int i = 0; i < gltf->GetNumberOfImages(); ++i)
+      {
+        writer->AddImage(gltf->GetImage(i), gltf->GetImageName(i));
+      }
+    }
     writer->SetFileName(out.c_str());
     writer->SetClipIndex(clip);
     if (fps > 0)

@@ -416,6 +416,15 @@ int Retarget(int argc, char** argv)
     if (characterMesh)
     {
       writer->SetMeshConnection(characterMesh);
+      if (auto* g = vtkGLTFCharacterReader::SafeDownCast(characterReader))
+      {
+        // The images the character's materials use, in the reader's order.
+        g->UpdateInformation();
+        for (int i = 0; i < g->GetNumberOfImages(); ++i)
+        {
+          writer->AddImage(g->GetImage(i), g->GetImageName(i));
+        }
+      }
     }
     writer->SetBakedClipName("retargeted");
     writer->SetSampleRate(fps);

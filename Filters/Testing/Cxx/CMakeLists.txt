@@ -22,6 +22,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFReaderPortTimes.cxx
   TestGLTFRigidMeshes.cxx
   TestGLTFMaterials.cxx
+  TestGLTFWriterMaterials.cxx
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestBVHWriter.cxx
@@ -48,6 +49,9 @@ target_link_libraries(vtkArmatureFiltersCxxTests PRIVATE glm::glm)
 # Armature::Validator-GLTFCharacterWriter (Testing/Validator) when the validator is found.
 set_tests_properties(Armature::FiltersCxx-TestGLTFCharacterWriter PROPERTIES
   FIXTURES_SETUP ArmatureGLTFWriterFiles)
+# The same for the files of the writer's materials test (Testing/Temporary/gltf-writer-materials).
+set_tests_properties(Armature::FiltersCxx-TestGLTFWriterMaterials PROPERTIES
+  FIXTURES_SETUP ArmatureGLTFWriterMaterialFiles)
 
 # The same filter-level oracles (sample arm numbers, dual quaternions, vtkGLTFReader's skinning,
 # more than 4 influences) on each skinning kernel forced in turn: the SIMD kernels are chosen at run time,

@@ -24,6 +24,7 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkinnedPolyDataMapperRiggedFigure.cxx
   TestGLTFRigidMechanism.cxx
   TestGLTFMaterialRendering.cxx
+  TestGLTFWrittenMaterialRendering.cxx,NO_VALID
   TestSkinnedPolyDataMapperErrors.cxx,NO_VALID
   TestSkinnedPolyDataMapperOptions.cxx,NO_VALID
   )
