@@ -4,8 +4,9 @@
 // joints posed alike at the clip's times and the same mesh), walk.bvh -> .gltf -> .bvh (the
 // joints' world positions of the source at every frame, in the file's units; --scale 0.01
 // scales them), a mesh + skeleton pair (.vtm + _skeleton.vtp) back to glTF, --clip on a .vtp
-// output; exit codes 2 for usage and 1 for input, and no file left by a failure. The glTF
-// files it writes are validated by Armature::Validator-Convert (Testing/Validator).
+// output, Fox.glb's material and texture kept (same pixels); exit codes 2 for usage and 1 for
+// input, and no file left by a failure. The glTF files it writes are validated by
+// Armature::Validator-Convert (Testing/Validator).
 #include "vtkBVHReader.h"
 #include "vtkGLTFCharacterReader.h"
 #include "vtkSkeletonReader.h"
@@ -13,8 +14,13 @@
 #include "../Common/ArmatureTestUtilities.h"
 #include "ArmatureCLITestUtilities.h"
 
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <vtksys/SystemTools.hxx>
@@ -210,6 +216,37 @@ int CheckErrors(const std::string& data)
 
 } // namespace
 
+/// Fox.glb (a textured character) to an embedded .gltf: the material and its texture come
+/// with it, the image's pixels and encoded bytes the same, without a warning.
+int CheckTextured(const std::string& data)
+{
+  const std::string fox = data + "/Fox.glb";
+  const std::string out = Dir + "/fox.gltf";
+  Result r = Armature("convert " + Quote(fox) + " " + Quote(out));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(!Contains(r.Err, "left out"));
+  vtkNew<vtkGLTFCharacterReader> source, back;
+  source->SetFileName(fox.c_str());
+  back->SetFileName(out.c_str());
+  source->Update();
+  back->Update();
+  ARMATURE_CHECK(back->GetNumberOfImages() == 1 && back->GetNumberOfMaterials() == 1);
+  ARMATURE_CHECK(std::string(back->GetMaterialName(0)) == source->GetMaterialName(0));
+  vtkImageData* a = source->GetImage(0);
+  vtkImageData* b = back->GetImage(0);
+  ARMATURE_CHECK(a && b);
+  vtkDataArray* pa = a->GetPointData()->GetScalars();
+  vtkDataArray* pb = b->GetPointData()->GetScalars();
+  ARMATURE_CHECK(pa->GetNumberOfValues() == pb->GetNumberOfValues());
+  for (vtkIdType i = 0; i < pa->GetNumberOfValues(); ++i)
+  {
+    ARMATURE_CHECK(pa->GetVariantValue(i) == pb->GetVariantValue(i));
+  }
+  auto* block = vtkPolyData::SafeDownCast(back->GetMeshOutput()->GetBlock(0));
+  ARMATURE_CHECK(block && block->GetFieldData()->GetArray("BaseColorTexture"));
+  return EXIT_SUCCESS;
+}
+
 int main(int argc, char* argv[])
 {
   if (argc != 4)
@@ -223,6 +260,7 @@ int main(int argc, char* argv[])
   vtksys::SystemTools::RemoveADirectory(Dir);
   vtksys::SystemTools::MakeDirectory(Dir);
   ARMATURE_CHECK(CheckGLTF(data) == EXIT_SUCCESS);
+  ARMATURE_CHECK(CheckTextured(data) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckBVH(data) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckErrors(data) == EXIT_SUCCESS);
   std::cout << "convert: all checks passed\n";
