@@ -5,7 +5,8 @@
 // - Fox.glb (its reader's images added to the writer): every block's material field data the
 //   same, the image the same pixel for pixel and the same encoded bytes (the PNG is kept, not
 //   encoded again), the same TEXCOORD_0; VTK 9.1's own glTF loader (vtkGLTFDocumentLoader)
-//   finds the material's base colour texture and decodes the same pixels;
+//   finds the material's base colour texture and decodes the same pixels, and vtkGLTFReader
+//   reads the same number of points and that texture;
 // - a file written here with GLTFTestWriter: four materials (every factor and texture slot, a
 //   normal scale, an occlusion strength, an emissive texture, alpha MASK and BLEND, double
 //   sided, a sampler with wrap modes and filters, a texCoord set 1), a primitive without one,
@@ -28,6 +29,7 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkGLTFDocumentLoader.h"
+#include "vtkGLTFReader.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPNGWriter.h"
@@ -276,6 +278,19 @@ int CheckFox(const std::string& dir)
     const int texture = model->Materials[0].PbrMetallicRoughness.BaseColorTexture.Index;
     ARMATURE_CHECK(texture == 0 && model->Textures[0].Source == 0);
     ARMATURE_CHECK(SameImage(model->Images[0].ImageData, reader->GetImage(0)));
+
+    // And VTK's reader: the geometry of the original (as many points) and its one texture.
+    vtkNew<vtkGLTFReader> vtkOriginal, vtkWritten;
+    errors->Observe(vtkWritten);
+    vtkOriginal->SetFileName(source.c_str());
+    vtkWritten->SetFileName(out.c_str());
+    vtkOriginal->Update();
+    vtkWritten->Update();
+    ARMATURE_CHECK(errors->Errors.empty());
+    ARMATURE_CHECK(vtkWritten->GetOutput()->GetNumberOfPoints() ==
+      vtkOriginal->GetOutput()->GetNumberOfPoints());
+    ARMATURE_CHECK(vtkWritten->GetNumberOfTextures() == 1);
+    ARMATURE_CHECK(SameImage(vtkWritten->GetGLTFTexture(0).Image, reader->GetImage(0)));
   }
   return EXIT_SUCCESS;
 }
