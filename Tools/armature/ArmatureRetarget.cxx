@@ -416,6 +416,15 @@ int Retarget(int argc, char** argv)
     if (characterMesh)
     {
       writer->SetMeshConnection(characterMesh);
+      if (auto* g = vtkGLTFCharacterReader::SafeDownCast(characterReader))
+      {
+        // The images the character's materials use, in the reader's order.
+        g->UpdateInformation();
+        for (int i = 0; i < g->GetNumberOfImages(); ++i)
+        {
+          writer->AddImage(g->GetImage(i), g->GetImageName(i));
+        }
+      }
     }
     writer->SetBakedClipName("retargeted");
     writer->SetSampleRate(fps);
@@ -436,7 +445,7 @@ int Retarget(int argc, char** argv)
             << (args.Has("--map") ? "from " + args.Get("--map") : std::string("automatic"))
             << "), root scale " << HumanNumber(scale) << ", "
             << (fps > 0.0 ? "sampled at " + HumanNumber(fps) + " fps"
-                          : std::to_string(frames) + " time steps")
+                          : std::to_string(frames) + (frames == 1 ? " time step" : " time steps"))
             << " -> " << out << "\n";
   return 0;
 }
