@@ -507,6 +507,15 @@ bool vtkSkinningFilter::vtkInternals::Skin(vtkSkinningFilter* self,
     return false;
   }
 
+  // The input points' box (cached by vtkPoints) lets the job choose the single-precision blend
+  // under SkinningJob's precision rule; morphed points may leave it, so they keep double.
+  double bounds[6];
+  if (!morphed)
+  {
+    input->GetPoints()->GetBounds(bounds);
+    job.PointBounds = armature::Span<const double>(bounds, 6);
+  }
+
   const std::string error = job.Validate();
   if (!error.empty())
   {

@@ -314,6 +314,7 @@ struct FastConstants
   std::size_t NumberOfSets = 0;
   bool Normalize = true;
   int TangentComponents = 3;
+  float Centre[3] = { 0, 0, 0 }; ///< single-precision blend: the origin of its palette
 };
 
 // The kernels prepare the influences of this many vertices at a time (a whole number of

@@ -9,6 +9,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <type_traits>
 
@@ -317,16 +318,152 @@ const double* LayOutPalette(Span<const Affine34<double>> palette, std::vector<do
   return out;
 }
 
+// The precision rule's bound (see the header): E, the box diagonal D and the float centre c.
+void PrecisionBound(const SkinningJob& job, double& bound, double& diagonal, float centre[3])
+{
+  bound = 0;
+  diagonal = 0;
+  std::fill(centre, centre + 3, 0.0f);
+  const Span<const double> box = job.PointBounds;
+  if (box.size() != 6)
+  {
+    return;
+  }
+  double h[3], d2 = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double lo = box[2 * i], hi = box[2 * i + 1];
+    if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi))
+    {
+      bound = std::numeric_limits<double>::infinity();
+      return;
+    }
+    d2 += (hi - lo) * (hi - lo);
+    centre[i] = static_cast<float>(0.5 * lo + 0.5 * hi);
+    h[i] = std::max(hi - static_cast<double>(centre[i]), static_cast<double>(centre[i]) - lo);
+  }
+  diagonal = std::sqrt(d2);
+  double a[3] = { 0, 0, 0 };
+  for (const Affine34<double>& joint : job.Palette)
+  {
+    const double* m = joint.m;
+    for (int i = 0; i < 3; ++i)
+    {
+      double t = m[4 * i + 3], l = 0;
+      for (int j = 0; j < 3; ++j)
+      {
+        t += m[4 * i + j] * static_cast<double>(centre[j]);
+        l += std::abs(m[4 * i + j]) * h[j];
+      }
+      const double ai = l + std::abs(t);
+      // Not finite (or beyond what float holds with room to sum): never single precision.
+      a[i] = ai < 1e30 ? std::max(a[i], ai) : std::numeric_limits<double>::infinity();
+    }
+  }
+  const double u = std::ldexp(1.0, -24);
+  const double roundings = static_cast<double>(job.Influences.size() + 8);
+  bound = roundings * u * std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
+
+// Whether the job may use the single-precision blend (AVX-512 kernel, float data, normalised
+// weights, the bound within 1e-6 of the diagonal); the centre goes to `centre`.
+bool SingleAdmitted(const SkinningJob& job, SkinningKernel kernel, float centre[3])
+{
+  if (kernel != SkinningKernel::AVX512 || !job.AllowSinglePrecision || !job.NormalizeWeights ||
+    job.Points.Type != ScalarType::Float32 || job.PointBounds.size() != 6)
+  {
+    return false;
+  }
+  double bound = 0, diagonal = 0;
+  PrecisionBound(job, bound, diagonal, centre);
+  return diagonal > 0 && 1.01 * bound <= 1e-6 * diagonal;
+}
+
+// The palette for the single-precision blend: joint j at 16 j floats from a 64-byte boundary
+// (rows 0..2 of [L_j | L_j c + t_j], then 4 zeros: one cache line), then an all-zero joint.
+const float* LayOutSinglePalette(Span<const Affine34<double>> palette,
+  const float centre[3],
+  std::vector<double>& storage)
+{
+  const std::size_t n = palette.size();
+  storage.resize(8 * (n + 1) + 8);
+  const std::size_t misalignment = reinterpret_cast<std::uintptr_t>(storage.data()) % 64;
+  float* out = reinterpret_cast<float*>(storage.data() + (64 - misalignment) % 64 / sizeof(double));
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    const double* m = palette[j].m;
+    float* o = out + 16 * j;
+    for (int i = 0; i < 3; ++i)
+    {
+      double t = m[4 * i + 3];
+      for (int k = 0; k < 3; ++k)
+      {
+        o[4 * i + k] = static_cast<float>(m[4 * i + k]);
+        t += m[4 * i + k] * static_cast<double>(centre[k]);
+      }
+      o[4 * i + 3] = static_cast<float>(t);
+    }
+    std::fill(o + 12, o + 16, 0.0f);
+  }
+  std::fill(out + 16 * n, out + 16 * n + 16, 0.0f);
+  return out;
+}
+
+bool PreparedMatches(const SkinningJob& job)
+{
+  const PreparedPalette* p = job.Prepared;
+  return p && p->Data && p->Source == job.Palette.data() && p->NumberOfJoints == job.Palette.size();
+}
+
+// The job's precision on `kernel`: the prepared palette's when it matches, else the rule's.
+SkinningPrecision PrecisionOf(const SkinningJob& job, SkinningKernel kernel)
+{
+  if (kernel != SkinningKernel::AVX512)
+  {
+    return SkinningPrecision::Double;
+  }
+  if (PreparedMatches(job))
+  {
+    return job.Prepared->Precision;
+  }
+  float centre[3];
+  return SingleAdmitted(job, kernel, centre) ? SkinningPrecision::Single
+                                             : SkinningPrecision::Double;
+}
+
 // The job's prepared palette when it matches, else a per-thread copy made now.
 const char* PaddedPalette(const SkinningJob& job)
 {
-  const PreparedPalette* p = job.Prepared;
-  if (p && p->Data && p->Source == job.Palette.data() && p->NumberOfJoints == job.Palette.size())
+  if (PreparedMatches(job))
   {
-    return reinterpret_cast<const char*>(p->Data);
+    return reinterpret_cast<const char*>(job.Prepared->Data);
   }
   thread_local std::vector<double> storage;
   return reinterpret_cast<const char*>(LayOutPalette(job.Palette, storage));
+}
+
+// The constants of the single-precision kernel: the prepared float palette when it matches,
+// else a per-thread copy made now.
+FastConstants MakeSingleConstants(const SkinningJob& job)
+{
+  FastConstants c;
+  if (PreparedMatches(job))
+  {
+    c.Palette = reinterpret_cast<const char*>(job.Prepared->Data);
+    std::copy(job.Prepared->Centre, job.Prepared->Centre + 3, c.Centre);
+  }
+  else
+  {
+    double bound = 0, diagonal = 0;
+    PrecisionBound(job, bound, diagonal, c.Centre);
+    thread_local std::vector<double> storage;
+    c.Palette = reinterpret_cast<const char*>(LayOutSinglePalette(job.Palette, c.Centre, storage));
+  }
+  c.NumberOfJoints = static_cast<std::uint32_t>(job.Palette.size());
+  c.NumberOfSets = job.Influences.size();
+  c.Normalize = job.NormalizeWeights;
+  c.TangentComponents = job.Tangents.Components;
+  return c;
 }
 
 FastConstants MakeFastConstants(const SkinningJob& job)
@@ -658,6 +795,419 @@ struct LinearKernel
 
 } // namespace avx512
 
+// ---------------------------------------------------------------------------------------------
+// The single-precision blend (AVX-512, float data, where the precision rule admits it; see the
+// header). The same steps as the double kernel, a quarter of the arithmetic:
+//  1. Prepare: the weights are normalised here, in double (w / sum, then rounded to float),
+//     so the blend needs no division; the offsets are 64 bytes per joint.
+//  2. Blend: per vertex, a joint is one 16-float vector (3 rows of 4, then 4 of padding: one
+//     cache line) and each influence one fused multiply-add: influences 0, 1 and 2, 3 of a set
+//     as two pairs, then the pairs and the sets added in order.
+//  3. The 8 blended vectors are transposed (two 8x8 transposes) into 12 vectors of 8 vertices.
+//  4. Apply: q = p - c (c the palette's origin, the box centre), then transforms, cofactor and
+//     renormalisation in float.
+
+namespace single
+{
+using namespace ::armature::simd::avx512;
+using simd::InfluenceArrays;
+using simd::StreamPointers;
+
+struct PreparedGroup
+{
+  alignas(64) std::uint32_t Offsets[MaxFastSets][32]; ///< bytes in the float palette
+  alignas(64) float Weights[MaxFastSets][32];         ///< normalised; rejected influences +0
+  __mmask8 Zero;                                      ///< vertices whose weights are all zero
+};
+
+template <std::size_t Sets, class J, class W>
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const FastConstants& c,
+  const InfluencePointers<J, W>& p,
+  PreparedGroup& out)
+{
+  const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
+  const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
+  __m512d total = _mm512_setzero_pd();
+  __m512d ws[MaxFastSets][4];
+  for (std::size_t s = 0; s < numberOfSets; ++s)
+  {
+    __m512d* w = ws[s]; // w[m]: the 4 masked weights of vertices 2m (lanes 0-3) and 2m+1 (4-7)
+    for (int q = 0; q < 2; ++q)
+    {
+      const __m512i j = Joints16(p.Joints[s] + 16 * q);
+      __m512d lo, hi;
+      const __mmask16 nonZero = Weights16(p.Weights[s] + 16 * q, lo, hi);
+      const __mmask16 keep = _mm512_mask_cmplt_epu32_mask(nonZero, j, limit);
+      w[2 * q] = _mm512_maskz_mov_pd(static_cast<__mmask8>(keep), lo);
+      w[2 * q + 1] = _mm512_maskz_mov_pd(static_cast<__mmask8>(keep >> 8), hi);
+      // Byte offsets in the float palette (64 bytes per joint).
+      _mm512_store_si512(
+        out.Offsets[s] + 16 * q, _mm512_slli_epi32(_mm512_mask_mov_epi32(limit, keep, j), 6));
+    }
+    const __m512i i01 = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13);
+    const __m512i i23 = _mm512_setr_epi64(2, 6, 10, 14, 3, 7, 11, 15);
+    const __m512d t01 = _mm512_permutex2var_pd(w[0], i01, w[1]);
+    const __m512d t23 = _mm512_permutex2var_pd(w[0], i23, w[1]);
+    const __m512d u01 = _mm512_permutex2var_pd(w[2], i01, w[3]);
+    const __m512d u23 = _mm512_permutex2var_pd(w[2], i23, w[3]);
+    const __m512d w0 = _mm512_shuffle_f64x2(t01, u01, 0x44);
+    const __m512d w1 = _mm512_shuffle_f64x2(t01, u01, 0xEE);
+    const __m512d w2 = _mm512_shuffle_f64x2(t23, u23, 0x44);
+    const __m512d w3 = _mm512_shuffle_f64x2(t23, u23, 0xEE);
+    total = _mm512_add_pd(total, _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(w0, w1), w2), w3));
+  }
+  const __m512d one = _mm512_set1_pd(1.0);
+  const __mmask8 zeroSum = _mm512_cmp_pd_mask(total, _mm512_setzero_pd(), _CMP_EQ_OQ);
+  const __mmask8 scale = c.Normalize ? static_cast<__mmask8>(~zeroSum) : __mmask8(0);
+  const __m512d inv = _mm512_mask_div_pd(one, scale, one, total);
+  for (std::size_t s = 0; s < numberOfSets; ++s)
+  {
+    for (int m = 0; m < 4; ++m)
+    {
+      const __m512i spread = _mm512_setr_epi64(0, 0, 0, 0, 1, 1, 1, 1);
+      const __m512d f =
+        _mm512_permutexvar_pd(_mm512_add_epi64(spread, _mm512_set1_epi64(2 * m)), inv);
+      _mm256_store_ps(out.Weights[s] + 8 * m, _mm512_cvtpd_ps(_mm512_mul_pd(ws[s][m], f)));
+    }
+  }
+  out.Zero = zeroSum;
+}
+
+ARMATURE_TARGET_AVX512 inline void Transpose8x8(__m256 r[8])
+{
+  __m256 t[8], u[8];
+  for (int i = 0; i < 4; ++i)
+  {
+    t[2 * i] = _mm256_unpacklo_ps(r[2 * i], r[2 * i + 1]);
+    t[2 * i + 1] = _mm256_unpackhi_ps(r[2 * i], r[2 * i + 1]);
+  }
+  for (int h = 0; h < 2; ++h)
+  {
+    u[4 * h] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(1, 0, 1, 0));
+    u[4 * h + 1] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(3, 2, 3, 2));
+    u[4 * h + 2] = _mm256_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(1, 0, 1, 0));
+    u[4 * h + 3] = _mm256_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(3, 2, 3, 2));
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    r[i] = _mm256_permute2f128_ps(u[i], u[4 + i], 0x20);
+    r[4 + i] = _mm256_permute2f128_ps(u[i], u[4 + i], 0x31);
+  }
+}
+
+// b[e] = entry e of the blended 3x4 matrices of the 8 vertices prepared in `in` (identity for
+// those whose weights are all zero); returns their mask.
+template <std::size_t Sets>
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 Blend(const FastConstants& c,
+  const PreparedGroup& in,
+  __m256 b[12])
+{
+  const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
+  __m512 r[8];
+  for (int v = 0; v < 8; ++v)
+  {
+    __m512 sum = _mm512_setzero_ps();
+    for (std::size_t s = 0; s < numberOfSets; ++s)
+    {
+      const std::uint32_t* o = in.Offsets[s] + 4 * v;
+      const float* w = in.Weights[s] + 4 * v;
+      const char* palette = c.Palette;
+      const __m512 j0 = _mm512_load_ps(reinterpret_cast<const float*>(palette + o[0]));
+      const __m512 j1 = _mm512_load_ps(reinterpret_cast<const float*>(palette + o[1]));
+      const __m512 j2 = _mm512_load_ps(reinterpret_cast<const float*>(palette + o[2]));
+      const __m512 j3 = _mm512_load_ps(reinterpret_cast<const float*>(palette + o[3]));
+      const __m512 x =
+        _mm512_fmadd_ps(_mm512_set1_ps(w[1]), j1, _mm512_mul_ps(_mm512_set1_ps(w[0]), j0));
+      const __m512 y =
+        _mm512_fmadd_ps(_mm512_set1_ps(w[3]), j3, _mm512_mul_ps(_mm512_set1_ps(w[2]), j2));
+      sum = s == 0 ? _mm512_add_ps(x, y) : _mm512_add_ps(sum, _mm512_add_ps(x, y));
+    }
+    r[v] = sum;
+  }
+  __m256 lo[8], hi[8];
+  for (int v = 0; v < 8; ++v)
+  {
+    lo[v] = _mm512_castps512_ps256(r[v]);
+    hi[v] = _mm512_extractf32x8_ps(r[v], 1);
+  }
+  Transpose8x8(lo);
+  Transpose8x8(hi);
+  for (int e = 0; e < 8; ++e)
+  {
+    b[e] = lo[e];
+  }
+  for (int e = 0; e < 4; ++e)
+  {
+    b[8 + e] = hi[e];
+  }
+  const __mmask8 zero = in.Zero;
+  if (zero)
+  {
+    // Rest position: the identity about the origin c, so its translation is c.
+    for (int e = 0; e < 12; ++e)
+    {
+      const float id = (e == 0 || e == 5 || e == 10) ? 1.0f
+        : e == 3                                     ? c.Centre[0]
+        : e == 7                                     ? c.Centre[1]
+        : e == 11                                    ? c.Centre[2]
+                                                     : 0.0f;
+      b[e] = _mm256_mask_mov_ps(b[e], zero, _mm256_set1_ps(id));
+    }
+  }
+  return zero;
+}
+
+// 8 interleaved xyz float vectors to x, y, z across the vertices, and back.
+ARMATURE_TARGET_AVX512 inline void Load3(const float* p, __m256& x, __m256& y, __m256& z)
+{
+  const __m512 a = _mm512_loadu_ps(p);
+  const __m512 b = _mm512_castps256_ps512(_mm256_loadu_ps(p + 16));
+  const __m512i ix = _mm512_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21, 0, 0, 0, 0, 0, 0, 0, 0);
+  const __m512i iy = _mm512_setr_epi32(1, 4, 7, 10, 13, 16, 19, 22, 0, 0, 0, 0, 0, 0, 0, 0);
+  const __m512i iz = _mm512_setr_epi32(2, 5, 8, 11, 14, 17, 20, 23, 0, 0, 0, 0, 0, 0, 0, 0);
+  x = _mm512_castps512_ps256(_mm512_permutex2var_ps(a, ix, b));
+  y = _mm512_castps512_ps256(_mm512_permutex2var_ps(a, iy, b));
+  z = _mm512_castps512_ps256(_mm512_permutex2var_ps(a, iz, b));
+}
+
+ARMATURE_TARGET_AVX512 inline void Store3(float* p, __m256 x, __m256 y, __m256 z)
+{
+  const __m512 xy = _mm512_insertf32x8(_mm512_castps256_ps512(x), y, 1);
+  const __m512 zz = _mm512_castps256_ps512(z);
+  const __m512i i0 = _mm512_setr_epi32(0, 8, 16, 1, 9, 17, 2, 10, 18, 3, 11, 19, 4, 12, 20, 5);
+  const __m512i i1 = _mm512_setr_epi32(13, 21, 6, 14, 22, 7, 15, 23, 0, 0, 0, 0, 0, 0, 0, 0);
+  _mm512_storeu_ps(p, _mm512_permutex2var_ps(xy, i0, zz));
+  _mm256_storeu_ps(p + 16, _mm512_castps512_ps256(_mm512_permutex2var_ps(xy, i1, zz)));
+}
+
+ARMATURE_TARGET_AVX512 inline void Normalize(__m256& x, __m256& y, __m256& z)
+{
+  const __m256 len2 = _mm256_fmadd_ps(z, z, _mm256_fmadd_ps(y, y, _mm256_mul_ps(x, x)));
+  const __m256 one = _mm256_set1_ps(1.0f);
+  const __mmask8 positive = _mm256_cmp_ps_mask(len2, _mm256_setzero_ps(), _CMP_GT_OQ);
+  const __m256 inv = _mm256_mask_div_ps(one, positive, one, _mm256_sqrt_ps(len2));
+  x = _mm256_mul_ps(x, inv);
+  y = _mm256_mul_ps(y, inv);
+  z = _mm256_mul_ps(z, inv);
+}
+
+// Transforms the points, normals and tangents of the 8 vertices at p by their blends b.
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(const FastConstants& c,
+  const StreamPointers<float>& p,
+  const __m256 b[12])
+{
+  __m256 x, y, z;
+  Load3(p.PointsIn, x, y, z);
+  {
+    x = _mm256_sub_ps(x, _mm256_set1_ps(c.Centre[0]));
+    y = _mm256_sub_ps(y, _mm256_set1_ps(c.Centre[1]));
+    z = _mm256_sub_ps(z, _mm256_set1_ps(c.Centre[2]));
+    const __m256 px =
+      _mm256_fmadd_ps(b[2], z, _mm256_fmadd_ps(b[1], y, _mm256_fmadd_ps(b[0], x, b[3])));
+    const __m256 py =
+      _mm256_fmadd_ps(b[6], z, _mm256_fmadd_ps(b[5], y, _mm256_fmadd_ps(b[4], x, b[7])));
+    const __m256 pz =
+      _mm256_fmadd_ps(b[10], z, _mm256_fmadd_ps(b[9], y, _mm256_fmadd_ps(b[8], x, b[11])));
+    Store3(p.PointsOut, px, py, pz);
+  }
+  if (p.NormalsIn)
+  {
+    Load3(p.NormalsIn, x, y, z);
+    const __m256 ax = _mm256_fmsub_ps(b[5], b[10], _mm256_mul_ps(b[9], b[6]));
+    const __m256 ay = _mm256_fmsub_ps(b[9], b[2], _mm256_mul_ps(b[1], b[10]));
+    const __m256 az = _mm256_fmsub_ps(b[1], b[6], _mm256_mul_ps(b[5], b[2]));
+    const __m256 bx = _mm256_fmsub_ps(b[6], b[8], _mm256_mul_ps(b[10], b[4]));
+    const __m256 by = _mm256_fmsub_ps(b[10], b[0], _mm256_mul_ps(b[2], b[8]));
+    const __m256 bz = _mm256_fmsub_ps(b[2], b[4], _mm256_mul_ps(b[6], b[0]));
+    const __m256 cx = _mm256_fmsub_ps(b[4], b[9], _mm256_mul_ps(b[8], b[5]));
+    const __m256 cy = _mm256_fmsub_ps(b[8], b[1], _mm256_mul_ps(b[0], b[9]));
+    const __m256 cz = _mm256_fmsub_ps(b[0], b[5], _mm256_mul_ps(b[4], b[1]));
+    const __m256 det =
+      _mm256_fmadd_ps(b[8], az, _mm256_fmadd_ps(b[4], ay, _mm256_mul_ps(b[0], ax)));
+    const __mmask8 flip = _mm256_cmp_ps_mask(det, _mm256_setzero_ps(), _CMP_LT_OQ);
+    const __m256 sign = _mm256_set1_ps(-0.0f);
+    __m256 nx = _mm256_fmadd_ps(cx, z, _mm256_fmadd_ps(bx, y, _mm256_mul_ps(ax, x)));
+    __m256 ny = _mm256_fmadd_ps(cy, z, _mm256_fmadd_ps(by, y, _mm256_mul_ps(ay, x)));
+    __m256 nz = _mm256_fmadd_ps(cz, z, _mm256_fmadd_ps(bz, y, _mm256_mul_ps(az, x)));
+    nx = _mm256_mask_xor_ps(nx, flip, nx, sign);
+    ny = _mm256_mask_xor_ps(ny, flip, ny, sign);
+    nz = _mm256_mask_xor_ps(nz, flip, nz, sign);
+    Normalize(nx, ny, nz);
+    Store3(p.NormalsOut, nx, ny, nz);
+  }
+  if (p.TangentsIn)
+  {
+    __m512d w = _mm512_setzero_pd();
+    if (c.TangentComponents == 4)
+    {
+      __m512d dx, dy, dz;
+      simd::avx512::Load4(p.TangentsIn, dx, dy, dz, w); // exact: float -> double -> float
+      x = _mm512_cvtpd_ps(dx);
+      y = _mm512_cvtpd_ps(dy);
+      z = _mm512_cvtpd_ps(dz);
+    }
+    else
+    {
+      Load3(p.TangentsIn, x, y, z);
+    }
+    __m256 tx = _mm256_fmadd_ps(b[2], z, _mm256_fmadd_ps(b[1], y, _mm256_mul_ps(b[0], x)));
+    __m256 ty = _mm256_fmadd_ps(b[6], z, _mm256_fmadd_ps(b[5], y, _mm256_mul_ps(b[4], x)));
+    __m256 tz = _mm256_fmadd_ps(b[10], z, _mm256_fmadd_ps(b[9], y, _mm256_mul_ps(b[8], x)));
+    Normalize(tx, ty, tz);
+    if (c.TangentComponents == 4)
+    {
+      simd::avx512::Store4(
+        p.TangentsOut, _mm512_cvtps_pd(tx), _mm512_cvtps_pd(ty), _mm512_cvtps_pd(tz), w);
+    }
+    else
+    {
+      Store3(p.TangentsOut, tx, ty, tz);
+    }
+  }
+}
+
+// Applies b to `count` (< 8) vertices at p through zero-padded copies of their streams.
+ARMATURE_TARGET_AVX512 void ApplyPartial(const FastConstants& c,
+  const StreamPointers<float>& p,
+  std::size_t count,
+  const __m256 b[12])
+{
+  float pointsIn[24] = {}, pointsOut[24], normalsIn[24] = {}, normalsOut[24];
+  float tangentsIn[32] = {}, tangentsOut[32];
+  const std::size_t tc = static_cast<std::size_t>(c.TangentComponents);
+  StreamPointers<float> l;
+  std::copy(p.PointsIn, p.PointsIn + 3 * count, pointsIn);
+  l.PointsIn = pointsIn;
+  l.PointsOut = pointsOut;
+  if (p.NormalsIn)
+  {
+    std::copy(p.NormalsIn, p.NormalsIn + 3 * count, normalsIn);
+    l.NormalsIn = normalsIn;
+    l.NormalsOut = normalsOut;
+  }
+  if (p.TangentsIn)
+  {
+    std::copy(p.TangentsIn, p.TangentsIn + tc * count, tangentsIn);
+    l.TangentsIn = tangentsIn;
+    l.TangentsOut = tangentsOut;
+  }
+  Apply(c, l, b);
+  std::copy(pointsOut, pointsOut + 3 * count, p.PointsOut);
+  if (p.NormalsIn)
+  {
+    std::copy(normalsOut, normalsOut + 3 * count, p.NormalsOut);
+  }
+  if (p.TangentsIn)
+  {
+    std::copy(tangentsOut, tangentsOut + tc * count, p.TangentsOut);
+  }
+}
+
+using PrepareFunction = void (*)(const FastConstants& c,
+  const InfluenceArrays& arrays,
+  std::size_t first,
+  std::size_t count,
+  PreparedGroup* out);
+
+template <class J, class W>
+ARMATURE_TARGET_AVX512 void PrepareGroups(const FastConstants& c,
+  const InfluencePointers<J, W>& p,
+  std::size_t groups,
+  PreparedGroup* out)
+{
+  switch (c.NumberOfSets)
+  {
+    case 1:
+      for (std::size_t g = 0; g < groups; ++g)
+      {
+        Prepare<1>(c, p.At(8 * g, 1), out[g]);
+      }
+      break;
+    case 2:
+      for (std::size_t g = 0; g < groups; ++g)
+      {
+        Prepare<2>(c, p.At(8 * g, 2), out[g]);
+      }
+      break;
+    default:
+      for (std::size_t g = 0; g < groups; ++g)
+      {
+        Prepare<0>(c, p.At(8 * g, c.NumberOfSets), out[g]);
+      }
+  }
+}
+
+template <class J, class W>
+ARMATURE_TARGET_AVX512 void PrepareBlock(const FastConstants& c,
+  const InfluenceArrays& arrays,
+  std::size_t first,
+  std::size_t count,
+  PreparedGroup* out)
+{
+  const std::size_t sets = c.NumberOfSets;
+  const InfluencePointers<J, W> p = InfluencePointers<J, W>::From(arrays, first, sets);
+  const std::size_t full = count / 8;
+  PrepareGroups(c, p, full, out);
+  const std::size_t rest = count - full * 8;
+  if (rest)
+  {
+    simd::PaddedInfluences<8, J, W> padded;
+    PrepareGroups(c, padded.Copy(p.At(full * 8, sets), sets, rest), 1, out + full);
+  }
+}
+
+template <std::size_t Sets>
+ARMATURE_TARGET_AVX512 std::size_t RunBlocks(const FastConstants& c,
+  PrepareFunction prepare,
+  const InfluenceArrays& arrays,
+  const StreamPointers<float>& streams,
+  std::size_t begin,
+  std::size_t end)
+{
+  const int tc = c.TangentComponents;
+  PreparedGroup prepared[simd::BlockVertices / 8];
+  std::size_t zero = 0;
+  for (std::size_t first = begin; first < end; first += simd::BlockVertices)
+  {
+    const std::size_t count = std::min(simd::BlockVertices, end - first);
+    prepare(c, arrays, first, count, prepared);
+    const std::size_t full = count / 8;
+    for (std::size_t g = 0; g < full; ++g)
+    {
+      __m256 b[12];
+      zero += Count(Blend<Sets>(c, prepared[g], b));
+      Apply(c, streams.At(first + 8 * g, tc), b);
+    }
+    const std::size_t rest = count - full * 8;
+    if (rest)
+    {
+      __m256 b[12];
+      zero += Count(Blend<Sets>(c, prepared[full], b)) - (8 - rest);
+      ApplyPartial(c, streams.At(first + 8 * full, tc), rest, b);
+    }
+  }
+  return zero;
+}
+
+std::size_t Run(const SkinningJob& job, const FastConstants& c, std::size_t begin, std::size_t end)
+{
+  const PrepareFunction prepare = simd::WithInfluenceTypes(
+    job, [](auto j, auto w) { return PrepareFunction(&PrepareBlock<decltype(j), decltype(w)>); });
+  const InfluenceArrays arrays = simd::MakeInfluenceArrays(job);
+  const StreamPointers<float> streams = simd::MakeStreamPointers<float>(job);
+  switch (c.NumberOfSets)
+  {
+    case 1:
+      return RunBlocks<1>(c, prepare, arrays, streams, begin, end);
+    case 2:
+      return RunBlocks<2>(c, prepare, arrays, streams, begin, end);
+    default:
+      return RunBlocks<0>(c, prepare, arrays, streams, begin, end);
+  }
+}
+
+} // namespace single
+
 #endif // ARMATURE_SKINNING_X86
 
 } // namespace
@@ -674,6 +1224,11 @@ std::string SkinningJob::Validate() const
   {
     e = "the palette is null but has " + std::to_string(this->Palette.size()) + " joints";
   }
+  if (e.empty() && !this->PointBounds.empty() && this->PointBounds.size() != 6)
+  {
+    e = "the point bounds have " + std::to_string(this->PointBounds.size()) +
+      " values; they need 6 (xmin, xmax, ymin, ymax, zmin, zmax) or none";
+  }
   return e;
 }
 
@@ -682,14 +1237,37 @@ SkinningKernel SkinningJob::SelectedKernel() const
   return skinning::SelectKernel(this->Kernel, FastEligible(*this));
 }
 
+SkinningPrecision SkinningJob::SelectedPrecision() const
+{
+  return PrecisionOf(*this, this->SelectedKernel());
+}
+
+void SkinningJob::SinglePrecisionBound(double& bound, double& diagonal) const
+{
+  float centre[3];
+  PrecisionBound(*this, bound, diagonal, centre);
+}
+
 void SkinningJob::PreparePalette(PreparedPalette& out)
 {
   this->Prepared = nullptr;
-  if (this->SelectedKernel() == SkinningKernel::Reference)
+  const SkinningKernel kernel = this->SelectedKernel();
+  if (kernel == SkinningKernel::Reference)
   {
     return;
   }
-  out.Data = LayOutPalette(this->Palette, out.Storage);
+  if (SingleAdmitted(*this, kernel, out.Centre))
+  {
+    out.Data =
+      reinterpret_cast<const double*>(LayOutSinglePalette(this->Palette, out.Centre, out.Storage));
+    out.Precision = SkinningPrecision::Single;
+  }
+  else
+  {
+    out.Data = LayOutPalette(this->Palette, out.Storage);
+    out.Precision = SkinningPrecision::Double;
+    std::fill(out.Centre, out.Centre + 3, 0.0f);
+  }
   out.Source = this->Palette.data();
   out.NumberOfJoints = this->Palette.size();
   this->Prepared = &out;
@@ -714,6 +1292,10 @@ std::size_t SkinningJob::Run(std::size_t begin, std::size_t end) const
     case SkinningKernel::AVX2:
       return simd::avx2::RunKernel<avx2::LinearKernel>(*this, MakeFastConstants(*this), begin, end);
     case SkinningKernel::AVX512:
+      if (PrecisionOf(*this, SkinningKernel::AVX512) == SkinningPrecision::Single)
+      {
+        return single::Run(*this, MakeSingleConstants(*this), begin, end);
+      }
       return simd::avx512::RunKernel<avx512::LinearKernel>(
         *this, MakeFastConstants(*this), begin, end);
 #endif

@@ -91,9 +91,10 @@ VertexStream MakeVertexStream(const InArray& in, OutArray& out, int components)
   return s;
 }
 
-/// The implementations behind SkinningJob::Run. All compute the blend and the transforms in
-/// double precision with the same semantics; the SIMD ones agree with Reference to a few ulps
-/// (they fuse multiply-adds, so they round differently, not less accurately).
+/// The implementations behind SkinningJob::Run. All have the same semantics; in double
+/// precision the SIMD ones agree with Reference to a few ulps (they fuse multiply-adds, so
+/// they round differently, not less accurately). AVX512 also has a single-precision blend for
+/// float data, used only where the precision rule (see SkinningJob) admits it.
 enum class SkinningKernel : std::uint8_t
 {
   Auto,      ///< the fastest kernel that supports the job on this CPU (the default)
@@ -102,15 +103,27 @@ enum class SkinningKernel : std::uint8_t
   AVX512     ///< AVX-512 (F, DQ, VL, BW), 8 vertices per step, runtime-dispatched; fast-path jobs
 };
 
+/// How SkinningJob::Run blends and transforms: in double (the default and the fallback), or,
+/// for float data where the precision rule admits it, in single precision.
+enum class SkinningPrecision : std::uint8_t
+{
+  Double,
+  Single
+};
+
 /// The palette laid out for the SIMD kernels (16 doubles per joint from a 64-byte boundary,
-/// then an all-zero joint), built once per pose by SkinningJob::PreparePalette. A job without
-/// one builds a copy in every Run call: correct, but a cost proportional to #J per call.
+/// then an all-zero joint; for the single-precision blend 16 floats per joint, translations
+/// taken about the points' bounding-box centre), built once per pose by
+/// SkinningJob::PreparePalette with the precision it chose. A job without one builds a copy in
+/// every Run call: correct, but a cost proportional to #J per call.
 struct PreparedPalette
 {
   std::vector<double> Storage;
   const double* Data = nullptr;             ///< into Storage; null: not built
   const Affine34<double>* Source = nullptr; ///< the palette it was built from
   std::size_t NumberOfJoints = 0;
+  SkinningPrecision Precision = SkinningPrecision::Double; ///< Data's layout
+  float Centre[3] = { 0, 0, 0 };                           ///< single precision: the origin
 };
 
 /// Skins positions, normals and tangents of #V vertices.
@@ -118,9 +131,31 @@ struct PreparedPalette
 /// Positions are transformed by the blended matrix B = sum w_i S_i (S = palette), normals by
 /// B's cofactor matrix (det(L) L^-T for the linear part L: correct also when the blend is not
 /// rigid, the sign keeps mirrored joints facing out) and renormalised, tangents by L and
-/// renormalised (w kept). Whatever the storage type, the blend and the transforms are computed
-/// in double precision and rounded once when stored: float points then stay within a few ulps
-/// of the exact result (a single-precision blend loses up to ~1e-6 relative on deep skeletons).
+/// renormalised (w kept).
+///
+/// Precision rule. By default the blend and the transforms are computed in double precision
+/// and rounded once when stored: float points stay within a few ulps of the exact result.
+/// For float data the AVX512 kernel blends and transforms in single precision (a quarter of
+/// the arithmetic: the memory bound instead of the compute bound) when the job guarantees that
+/// every skinned point stays within 1e-6 of the bounding-box diagonal D of the input points:
+/// when AllowSinglePrecision is set, NormalizeWeights is set, Points (and the normals and
+/// tangents) are Float32, and PointBounds gives the box (finite, non-empty). With the
+/// box centre c (rounded to float), half extents h_j = max |box_j - c_j|, and for every joint
+/// k with linear part L_k and translation about c t'_k = L_k c + t_k, let
+///   a_i = max_k ( sum_j |L_k,ij| h_j + |t'_k,i| )          (i, j = x, y, z)
+///   E   = (S + 8) u sqrt(a_x^2 + a_y^2 + a_z^2),   u = 2^-24, S = number of influence sets.
+/// E bounds the error to first order (with 1% for the higher-order terms): the kernel rounds
+/// q = p - c (1 rounding), the float palette (1) and the normalised weights (1), blends each
+/// set's 4 influences as two fused pairs and adds the sets in order (S + 2 roundings, each at
+/// most the magnitude of a convex combination of the joints' entries, so of a_i), and
+/// transforms q by 3 fused multiply-adds (3): S + 8 roundings of magnitude at most a_i in each
+/// coordinate. The single-precision blend runs when 1.01 E <= 1e-6 D; otherwise the job runs
+/// in double. With 4 or 8 influences that admits palettes whose a is up to about the diagonal
+/// (a mesh near the origin, as skinned characters are); a small mesh far from the origin, or
+/// huge translations, keep double. Normals and tangents then go through the single-precision
+/// cofactor and renormalisation (relative error a few u times the blend's condition number).
+/// SelectedPrecision() tells which a job gets; weights are assumed non-negative (as
+/// CheckInfluences requires).
 ///
 /// Weights: with NormalizeWeights the blend is divided by the weight sum (as VTK's glTF reader
 /// does); a vertex whose weights are all zero keeps its rest position and is counted. Zero
@@ -146,6 +181,11 @@ struct SkinningJob
   VertexStream Tangents;                ///< optional
   bool NormalizeWeights = true;
   SkinningKernel Kernel = SkinningKernel::Auto; ///< see above
+  /// The input points' bounding box (xmin, xmax, ymin, ymax, zmin, zmax: vtkDataSet::GetBounds)
+  /// or empty. It must contain every input point; it lets Run choose the single-precision
+  /// blend under the precision rule above (empty: always double).
+  Span<const double> PointBounds;
+  bool AllowSinglePrecision = true; ///< false: always double
   /// Optional, from PreparePalette on this Palette after its last change (a stale one whose
   /// source or size differs from Palette's is ignored, not used).
   const PreparedPalette* Prepared = nullptr;
@@ -157,9 +197,17 @@ struct SkinningJob
   /// The kernel Run uses for this job on this CPU (never Auto).
   SkinningKernel SelectedKernel() const;
 
-  /// Lays Palette out for the selected kernel into `out` (allocating only when #J grows) and
-  /// points Prepared at it; does nothing for the Reference kernel. Call once per pose, before
-  /// the parallel Run calls.
+  /// The precision Run uses for this job on this CPU (the precision rule above).
+  SkinningPrecision SelectedPrecision() const;
+
+  /// The rule's error bound E for this job's palette, influences and PointBounds (whatever
+  /// the kernel), and the diagonal D it is compared with (1.01 E <= 1e-6 D admits single
+  /// precision); both 0 when PointBounds is empty.
+  void SinglePrecisionBound(double& bound, double& diagonal) const;
+
+  /// Lays Palette out for the selected kernel and precision into `out` (allocating only when
+  /// #J grows) and points Prepared at it; does nothing for the Reference kernel. Call once per
+  /// pose (and after PointBounds changes), before the parallel Run calls.
   void PreparePalette(PreparedPalette& out);
 
   /// Skins vertices [begin, end) clamped to [0, #V). Thread-safe for disjoint ranges.

@@ -10,6 +10,7 @@ add_executable(ArmatureCoreTests
   TestJobContract.cxx
   TestSkinningJob.cxx
   TestSkinningFastPath.cxx
+  TestSkinningPrecision.cxx
   TestDualQuaternionSkinning.cxx
   TestSkinWeights.cxx
   TestKeyframeTrack.cxx
