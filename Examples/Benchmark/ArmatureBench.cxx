@@ -8,7 +8,9 @@
 //    vtkKeyframeAnimation), a new time each step, vertices per second of the best step;
 //  - ours dqs: the same pipeline with Method DUAL_QUATERNION (JSON "dqs" rows, with the linear
 //    figure beside it);
-//  - kernel: the bare SkinningJob over the same arrays with vtkSMPTools, as the filter runs it;
+//  - kernel: the bare SkinningJob over the same arrays with vtkSMPTools, as the filter runs it
+//    (with the points' bounds, so under the precision rule); kernel f64: the same job held to
+//    the double-precision blend (AllowSinglePrecision off), interleaved with it;
 //  - vtk: vtkWeightedTransformFilter on the same mesh set up as VTK's glTF reader does (one
 //    vtkTransform per joint, a "joints_0" unsigned short TransformIndexArray and a "weights_0"
 //    float WeightArray with 4 or 8 components, active normals), best of a few updates;
@@ -29,10 +31,11 @@
 // against VTK 9.1's vtkGLTFReader (ApplyDeformationsToGeometry) on the same file, best of a few
 // UpdateTimeStep calls.
 //
-// Usage: armature-bench [--quick] [--json] [--vertices N]
+// Usage: armature-bench [--quick] [--json] [--vertices N] [--threads N]
 //   --quick       100k and 1M vertices only, fewer repeats (well under a minute)
 //   --json        one JSON object on stdout instead of the tables
 //   --vertices N  one mesh size N for the skinning rows and the pipeline (smoke tests)
+//   --threads N   vtkSMPTools::Initialize(N): N threads for every row (1: single-threaded)
 #include "BlendingJob.h"
 #include "LocalToWorldJob.h"
 #include "Skeleton.h"
@@ -357,11 +360,14 @@ struct BareKernel
   std::vector<float> PointsOut, NormalsOut;
   armature::Skeleton Pose; // owns the palette the job spans
   armature::PreparedPalette Prepared;
+  double Bounds[6];
   armature::SkinningJob Job;
 
-  BareKernel(const Mesh& m, armature::Skeleton pose)
+  // allowSingle false: always the double-precision blend (SkinningJob::AllowSinglePrecision).
+  BareKernel(const Mesh& m, armature::Skeleton pose, bool allowSingle = true)
     : Pose(std::move(pose))
   {
+    Job.AllowSinglePrecision = allowSingle;
     vtkPointData* pd = m.Ours->GetPointData();
     for (int set = 0; set < m.Influences / 4; ++set)
     {
@@ -389,6 +395,8 @@ struct BareKernel
     Job.Normals.In = armature::RawBytes(
       pd->GetNormals()->GetVoidPointer(0), values, armature::ScalarType::Float32);
     Job.Normals.Out = armature::AsWritableBytes(armature::Span<float>(NormalsOut));
+    m.Ours->GetPoints()->GetBounds(Bounds);
+    Job.PointBounds = armature::Span<const double>(Bounds, 6);
     // As the filter does once per time step: validate, then lay out the palette.
     const std::string error = Job.Validate();
     if (!error.empty())
@@ -449,6 +457,7 @@ struct LbsRow
   vtkIdType Vertices = 0;
   int Influences = 0;
   double Ours = 0, Kernel = 0, Vtk = 0, Memcpy = 0; // M vertices / s
+  double KernelDouble = 0;   // the bare kernel held to the double-precision blend, M vertices / s
   double DualQuaternion = 0; // ours with Method DUAL_QUATERNION, M vertices / s
   double VtkDifference = 0;  // max |ours - vtk| over the points
 };
@@ -471,15 +480,19 @@ LbsRow MeasureLbs(vtkIdType n, int k, int steps, int vtkRuns, const MemcpyResult
   // Ours through the pipeline, and the bare kernel, interleaved.
   Pipeline pipeline(mesh.Ours);
   BareKernel kernel(mesh, pose);
+  BareKernel kernelDouble(mesh, pose, false);
   kernel.Run();
-  std::vector<double> ours, bare;
+  kernelDouble.Run();
+  std::vector<double> ours, bare, bareDouble;
   for (int i = 0; i < steps; ++i)
   {
     ours.push_back(pipeline.Update());
     bare.push_back(kernel.Run());
+    bareDouble.push_back(kernelDouble.Run());
   }
   row.Ours = static_cast<double>(n) / Min(ours) / 1e6;
   row.Kernel = static_cast<double>(n) / Min(bare) / 1e6;
+  row.KernelDouble = static_cast<double>(n) / Min(bareDouble) / 1e6;
 
   // Dual-quaternion skinning through the same pipeline (issue 10).
   {
@@ -989,6 +1002,7 @@ int main(int argc, char* argv[])
 {
   bool quick = false, json = false;
   vtkIdType only = 0;
+  int threads = 0;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -1009,11 +1023,25 @@ int main(int argc, char* argv[])
         return 2;
       }
     }
+    else if (a == "--threads" && i + 1 < argc)
+    {
+      threads = std::atoi(argv[++i]);
+      if (threads < 1)
+      {
+        std::fprintf(stderr, "--threads needs at least 1\n");
+        return 2;
+      }
+    }
     else
     {
-      std::fprintf(stderr, "usage: %s [--quick] [--json] [--vertices N]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--json] [--vertices N] [--threads N]\n", argv[0]);
       return a == "--help" || a == "-h" ? 0 : 2;
     }
+  }
+
+  if (threads)
+  {
+    vtkSMPTools::Initialize(threads);
   }
 
   std::vector<vtkIdType> sizes = { 100000, 1000000, 4000000 };
@@ -1039,10 +1067,12 @@ int main(int argc, char* argv[])
     const Mesh probe = MakeMesh(1024, 4);
     const armature::Skeleton s = PosedChain(0);
     const BareKernel k(probe, s);
-    std::printf("armature-bench: %d threads (vtkSMPTools %s), skinning kernel: %s\n",
+    std::printf("armature-bench: %d threads (vtkSMPTools %s), skinning kernel: %s, %s "
+                "precision on the chain mesh\n",
       vtkSMPTools::GetEstimatedNumberOfThreads(),
       vtkSMPTools::GetBackend(),
-      armature::SkinningKernelName(k.Job.SelectedKernel()));
+      armature::SkinningKernelName(k.Job.SelectedKernel()),
+      k.Job.SelectedPrecision() == armature::SkinningPrecision::Single ? "single" : "double");
     std::printf("memcpy of 256 MB: %.1f GB/s copied = %.1f GB/s of traffic (two threads: %.1f GB/s "
                 "of traffic)\n\n",
       memcpyRate.TrafficBytesPerSecond / 2e9,
@@ -1051,11 +1081,12 @@ int main(int argc, char* argv[])
     std::printf(
       "Linear blend skinning, float points + normals, %d joints (M vertices/s, best step)\n",
       ChainJoints);
-    std::printf("%10s %3s %10s %10s %10s %10s %8s %9s %12s %10s\n",
+    std::printf("%10s %3s %10s %10s %10s %10s %10s %8s %9s %12s %10s\n",
       "vertices",
       "k",
       "ours",
       "kernel",
+      "kernel f64",
       "vtk",
       "memcpy",
       "ours/vtk",
@@ -1074,11 +1105,12 @@ int main(int argc, char* argv[])
       const LbsRow& r = lbs.back();
       if (!json)
       {
-        std::printf("%10lld %3d %10.1f %10.1f %10.2f %10.1f %7.0fx %9.2f %12.2g %10.1f\n",
+        std::printf("%10lld %3d %10.1f %10.1f %10.1f %10.2f %10.1f %7.0fx %9.2f %12.2g %10.1f\n",
           static_cast<long long>(r.Vertices),
           r.Influences,
           r.Ours,
           r.Kernel,
+          r.KernelDouble,
           r.Vtk,
           r.Memcpy,
           r.Ours / r.Vtk,
@@ -1101,19 +1133,21 @@ int main(int argc, char* argv[])
 
   if (json)
   {
-    std::printf("{\"lbs\": [");
+    std::printf("{\"threads\": %d, \"lbs\": [", vtkSMPTools::GetEstimatedNumberOfThreads());
     for (std::size_t i = 0; i < lbs.size(); ++i)
     {
       const LbsRow& r = lbs[i];
       std::printf("%s{\"vertices\": %lld, \"influences\": %d, \"ours_mvps\": %.2f, "
-                  "\"vtk_mvps\": %.3f, \"memcpy_mvps\": %.2f, \"kernel_mvps\": %.2f}",
+                  "\"vtk_mvps\": %.3f, \"memcpy_mvps\": %.2f, \"kernel_mvps\": %.2f, "
+                  "\"kernel_double_mvps\": %.2f}",
         i ? ", " : "",
         static_cast<long long>(r.Vertices),
         r.Influences,
         r.Ours,
         r.Vtk,
         r.Memcpy,
-        r.Kernel);
+        r.Kernel,
+        r.KernelDouble);
     }
     std::printf("], \"dqs\": [");
     for (std::size_t i = 0; i < lbs.size(); ++i)
