@@ -832,12 +832,23 @@ ARMATURE_TARGET_AVX512 inline void Store4(double* p, __m512d x, __m512d y, __m51
   }
 }
 
+// 1 / sqrt(x) for positive finite x, to a double ulp or two: the 14-bit estimate and two
+// Newton steps (an exact square root and division cost several times more per vector).
+ARMATURE_TARGET_AVX512 inline __m512d InverseSqrt(__m512d x)
+{
+  const __m512d half = _mm512_mul_pd(x, _mm512_set1_pd(0.5));
+  const __m512d threeHalves = _mm512_set1_pd(1.5);
+  __m512d r = _mm512_rsqrt14_pd(x);
+  r = _mm512_mul_pd(r, _mm512_fnmadd_pd(_mm512_mul_pd(half, r), r, threeHalves));
+  return _mm512_mul_pd(r, _mm512_fnmadd_pd(_mm512_mul_pd(half, r), r, threeHalves));
+}
+
 ARMATURE_TARGET_AVX512 inline void Normalize(__m512d& x, __m512d& y, __m512d& z)
 {
   const __m512d len2 = _mm512_fmadd_pd(z, z, _mm512_fmadd_pd(y, y, _mm512_mul_pd(x, x)));
   const __m512d one = _mm512_set1_pd(1.0);
   const __mmask8 positive = _mm512_cmp_pd_mask(len2, _mm512_setzero_pd(), _CMP_GT_OQ);
-  const __m512d inv = _mm512_mask_div_pd(one, positive, one, _mm512_sqrt_pd(len2));
+  const __m512d inv = _mm512_mask_mov_pd(one, positive, InverseSqrt(len2));
   x = _mm512_mul_pd(x, inv);
   y = _mm512_mul_pd(y, inv);
   z = _mm512_mul_pd(z, inv);

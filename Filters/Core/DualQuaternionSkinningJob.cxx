@@ -727,7 +727,7 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(con
   const __m512d n2 = _mm512_fmadd_pd(qe[3],
     qe[3],
     _mm512_fmadd_pd(qe[2], qe[2], _mm512_fmadd_pd(qe[1], qe[1], _mm512_mul_pd(qe[0], qe[0]))));
-  const __m512d inv = _mm512_div_pd(one, _mm512_sqrt_pd(_mm512_mask_mov_pd(n2, in.None, one)));
+  const __m512d inv = InverseSqrt(_mm512_mask_mov_pd(n2, in.None, one));
   const __m512d x = _mm512_mul_pd(qe[0], inv), y = _mm512_mul_pd(qe[1], inv),
                 z = _mm512_mul_pd(qe[2], inv), w = _mm512_mul_pd(qe[3], inv);
   const __m512d ex = _mm512_mul_pd(qe[4], inv), ey = _mm512_mul_pd(qe[5], inv),

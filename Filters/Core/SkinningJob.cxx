@@ -286,9 +286,10 @@ std::size_t RunTyped(const SkinningJob& job,
 //  3. The blended rows are transposed in registers so that each of the 12 entries is one vector
 //     across the group's vertices, normalised by 1 / sum (exact division; vertices whose
 //     weights are all zero get the identity).
-//  4. Apply: positions, normals (cofactor with the det sign, renormalised by an exact square
-//     root and division) and tangents (w copied) are deinterleaved with shuffles, transformed
-//     across the group's vertices, rounded once, reinterleaved and stored.
+//  4. Apply: positions, normals (cofactor with the det sign, renormalised: AVX2 by an exact
+//     square root and division, AVX-512 by 1 / sqrt from the 14-bit estimate and two Newton
+//     steps, a double ulp or two) and tangents (w copied) are deinterleaved with shuffles,
+//     transformed across the group's vertices, rounded once, reinterleaved and stored.
 // Outputs use plain stores: non-temporal ones do not pay off here, even for outputs much
 // larger than the caches. Partial groups at the ends of a range go through small zero-padded
 // copies with the same code, so a vertex's result never depends on how the range was split.
@@ -859,7 +860,12 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const 
   const __m512d one = _mm512_set1_pd(1.0);
   const __mmask8 zeroSum = _mm512_cmp_pd_mask(total, _mm512_setzero_pd(), _CMP_EQ_OQ);
   const __mmask8 scale = c.Normalize ? static_cast<__mmask8>(~zeroSum) : __mmask8(0);
-  const __m512d inv = _mm512_mask_div_pd(one, scale, one, total);
+  // 1 / total from the 14-bit estimate and two Newton steps (to about 2^-52: a double
+  // division's throughput is the cost of the whole group).
+  const __m512d r0 = _mm512_rcp14_pd(total);
+  const __m512d r1 = _mm512_mul_pd(r0, _mm512_fnmadd_pd(total, r0, _mm512_set1_pd(2.0)));
+  const __m512d r2 = _mm512_mul_pd(r1, _mm512_fnmadd_pd(total, r1, _mm512_set1_pd(2.0)));
+  const __m512d inv = _mm512_mask_mov_pd(one, scale, r2);
   for (std::size_t s = 0; s < numberOfSets; ++s)
   {
     for (int m = 0; m < 4; ++m)
@@ -982,10 +988,15 @@ ARMATURE_TARGET_AVX512 inline void Store3(float* p, __m256 x, __m256 y, __m256 z
 
 ARMATURE_TARGET_AVX512 inline void Normalize(__m256& x, __m256& y, __m256& z)
 {
+  // 1 / sqrt(len2) from the 14-bit estimate and one Newton step (a float ulp or two, where an
+  // exact square root and division would cost more than the rest of the transforms).
   const __m256 len2 = _mm256_fmadd_ps(z, z, _mm256_fmadd_ps(y, y, _mm256_mul_ps(x, x)));
-  const __m256 one = _mm256_set1_ps(1.0f);
   const __mmask8 positive = _mm256_cmp_ps_mask(len2, _mm256_setzero_ps(), _CMP_GT_OQ);
-  const __m256 inv = _mm256_mask_div_ps(one, positive, one, _mm256_sqrt_ps(len2));
+  const __m256 r = _mm256_rsqrt14_ps(len2);
+  const __m256 half = _mm256_mul_ps(len2, _mm256_set1_ps(-0.5f));
+  const __m256 refined =
+    _mm256_mul_ps(r, _mm256_fmadd_ps(_mm256_mul_ps(half, r), r, _mm256_set1_ps(1.5f)));
+  const __m256 inv = _mm256_mask_mov_ps(_mm256_set1_ps(1.0f), positive, refined);
   x = _mm256_mul_ps(x, inv);
   y = _mm256_mul_ps(y, inv);
   z = _mm256_mul_ps(z, inv);
