@@ -9,6 +9,7 @@
 #include "Skeleton.h"
 #include "SkinningJob.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -171,6 +172,30 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   job.Points = MakeVertexStream(points, out, 3);
   job.Normals = MakeVertexStream(normals, outNormals, 3);
   job.NormalizeWeights = in.Byte() & 1;
+  // The points' box, fuzzed values, or a wrong count: the precision rule may pick the
+  // single-precision kernel, which must stay in bounds too; 5 values Validate must refuse.
+  double bounds[6] = { 0, 0, 0, 0, 0, 0 };
+  const int boundsMode = in.Byte() % 4;
+  if (boundsMode != 0)
+  {
+    for (std::size_t v = 0; v < vertices; ++v)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double x = points[3 * v + c];
+        bounds[2 * c] = v == 0 ? x : std::min(bounds[2 * c], x);
+        bounds[2 * c + 1] = v == 0 ? x : std::max(bounds[2 * c + 1], x);
+      }
+    }
+    if (boundsMode == 3)
+    {
+      for (double& b : bounds)
+      {
+        b = in.Real();
+      }
+    }
+    job.PointBounds = Span<const double>(bounds, boundsMode == 2 ? 5 : 6);
+  }
   // Run even when the influences are invalid: the kernel must stay in bounds regardless (the
   // validating Run refuses only malformed jobs, and then must write nothing).
   const InfluenceReport report = CheckInfluences(job.Influences, vertices, s.size());
