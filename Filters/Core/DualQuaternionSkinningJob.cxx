@@ -638,7 +638,7 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const 
 {
   const std::size_t numberOfSets = c.NumberOfSets;
   const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
-  unsigned kept[8] = {}; // bit 4 s + k: influence k of set s is kept
+  unsigned keepMasks[MaxFastSets][2]; // bit 4 v + k: influence k of vertex 4 h + v is kept
   for (std::size_t s = 0; s < numberOfSets; ++s)
   {
     for (int h = 0; h < 2; ++h) // vertices 4h .. 4h + 3
@@ -653,33 +653,51 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const 
         out.Weights[s] + 16 * h + 8, _mm512_maskz_mov_pd(static_cast<__mmask8>(keep >> 8), hi));
       _mm512_store_si512(out.Offsets[s] + 16 * h,
         _mm512_slli_epi32(_mm512_mask_mov_epi32(limit, keep, j), JointShift));
-      for (int v = 0; v < 4; ++v)
-      {
-        kept[4 * h + v] |= ((static_cast<unsigned>(keep) >> (4 * v)) & 0xFu) << (4 * s);
-      }
+      keepMasks[s][h] = keep;
     }
   }
+  // Per vertex (a 128-bit lane of 4 influences): the offset of its first kept influence, in
+  // set order, replicated across the lane (the zero joint when none is kept), by folding the
+  // sets and influences from the last to the first; then whether every kept influence is on
+  // that joint.
+  const __m512i zeroJoint = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints << JointShift));
+  const __m512i lanes = _mm512_setr_epi32(0, 4, 8, 12, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
   unsigned single = 0, none = 0;
-  for (int v = 0; v < 8; ++v)
+  for (int h = 0; h < 2; ++h)
   {
-    if (!kept[v])
+    __m512i f = zeroJoint;
+    unsigned any = 0;
+    for (std::size_t s = numberOfSets; s-- > 0;)
     {
-      out.First[v] = c.NumberOfJoints << JointShift;
-      none |= 1u << v;
-      continue;
+      const __m512i o = _mm512_load_si512(out.Offsets[s] + 16 * h);
+      const unsigned k = keepMasks[s][h];
+      any |= k;
+      auto lane = [k](int i) { return static_cast<__mmask16>(((k >> i) & 0x1111u) * 0xFu); };
+      f = _mm512_mask_mov_epi32(f, lane(3), _mm512_shuffle_epi32(o, _MM_PERM_DDDD));
+      f = _mm512_mask_mov_epi32(f, lane(2), _mm512_shuffle_epi32(o, _MM_PERM_CCCC));
+      f = _mm512_mask_mov_epi32(f, lane(1), _mm512_shuffle_epi32(o, _MM_PERM_BBBB));
+      f = _mm512_mask_mov_epi32(f, lane(0), _mm512_shuffle_epi32(o, _MM_PERM_AAAA));
     }
-    const int i = __builtin_ctz(kept[v]);
-    const std::uint32_t first = out.Offsets[i >> 2][4 * v + (i & 3)];
-    out.First[v] = first;
-    const __m128i f = _mm_set1_epi32(static_cast<int>(first));
-    unsigned same = 0;
+    unsigned same = 0xFFFFu;
     for (std::size_t s = 0; s < numberOfSets; ++s)
     {
-      const __m128i o = _mm_load_si128(reinterpret_cast<const __m128i*>(out.Offsets[s] + 4 * v));
-      same |= static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(o, f))))
-        << (4 * s);
+      const __m512i o = _mm512_load_si512(out.Offsets[s] + 16 * h);
+      same &= static_cast<unsigned>(_mm512_cmpeq_epi32_mask(o, f)) | (~keepMasks[s][h] & 0xFFFFu);
     }
-    single |= (kept[v] & ~same) == 0 ? 1u << v : 0u;
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out.First + 4 * h),
+      _mm512_castsi512_si128(_mm512_permutexvar_epi32(lanes, f)));
+    for (int v = 0; v < 4; ++v)
+    {
+      const unsigned bit = 1u << (4 * h + v);
+      if (((any >> (4 * v)) & 0xFu) == 0)
+      {
+        none |= bit;
+      }
+      else if (((same >> (4 * v)) & 0xFu) == 0xFu)
+      {
+        single |= bit;
+      }
+    }
   }
   out.Single = static_cast<__mmask8>(single);
   out.None = static_cast<__mmask8>(none);
