@@ -135,13 +135,13 @@ struct PreparedPalette
 ///
 /// Precision rule. By default the blend and the transforms are computed in double precision
 /// and rounded once when stored: float points stay within a few ulps of the exact result.
-/// For float data the AVX512 kernel blends and transforms in single precision (a quarter of
-/// the arithmetic: the memory bound instead of the compute bound) when the job guarantees that
-/// every skinned point stays within 1e-6 of the bounding-box diagonal D of the input points:
-/// when AllowSinglePrecision is set, NormalizeWeights is set, Points (and the normals and
-/// tangents) are Float32, and PointBounds gives the box (finite, non-empty). With the
-/// box centre c (rounded to float), half extents h_j = max |box_j - c_j|, and for every joint
-/// k with linear part L_k and translation about c t'_k = L_k c + t_k, let
+/// For float data the AVX512 kernel blends and transforms in single precision (one fused
+/// multiply-add per influence instead of two, twice the vertices per vector in the transforms)
+/// when the job guarantees that every skinned point stays within 1e-6 of the bounding-box
+/// diagonal D of the input points: when AllowSinglePrecision is set, NormalizeWeights is set,
+/// Points (and the normals and tangents) are Float32, and PointBounds gives the box (finite,
+/// non-empty). With the box centre c (rounded to float), half extents h_j = max |box_j - c_j|,
+/// and for every joint k with linear part L_k and translation about c t'_k = L_k c + t_k, let
 ///   a_i = max_k ( sum_j |L_k,ij| h_j + |t'_k,i| )          (i, j = x, y, z)
 ///   E   = (S + 8) u sqrt(a_x^2 + a_y^2 + a_z^2),   u = 2^-24, S = number of influence sets.
 /// E bounds the error to first order (with 1% for the higher-order terms): the kernel rounds
