@@ -5,6 +5,7 @@
 #include "ArmatureGLTFAccessor.h"
 #include "KeyframeTrack.h"
 
+#include <sstream>
 #include <utility>
 
 namespace armature
@@ -219,6 +220,14 @@ private:
     if (!e.empty())
     {
       return what + ": " + e;
+    }
+    // glTF key times start at 0 or later (the writer refuses negative ones, so a file read
+    // with them could not be written back).
+    if (!channel.Times.empty() && channel.Times.front() < 0)
+    {
+      std::ostringstream first;
+      first << channel.Times.front();
+      return what + ": key 0 is at t = " + first.str() + "; glTF key times must not be negative";
     }
     for (const int joint : targets)
     {

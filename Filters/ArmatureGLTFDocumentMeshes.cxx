@@ -369,6 +369,20 @@ private:
     {
       return label + " POSITION must be VEC3, not " + TypeName(pos.Type);
     }
+    // glTF 2.0 stores POSITION, NORMAL and TANGENT as floats (other types only with
+    // KHR_mesh_quantization, which this reader does not support): integers read as they are
+    // would be garbage (the float bytes of a position as an unsigned int are ~1e9).
+    for (const char* name : { "POSITION", "NORMAL", "TANGENT" })
+    {
+      const auto found = attributes.find(name);
+      if (found != attributes.end() && found->second.IsInteger())
+      {
+        return label + " " + name + " must have FLOAT components, not " +
+          ComponentTypeName(found->second.ComponentType) +
+          (found->second.Normalized ? " normalized" : "") +
+          " (quantized attributes, KHR_mesh_quantization, are not supported)";
+      }
+    }
     const std::size_t nv = pos.Count;
     for (const auto& a : attributes)
     {

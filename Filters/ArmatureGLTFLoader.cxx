@@ -7,6 +7,7 @@
 #include "vtkNew.h"
 #include "vtk_jsoncpp.h" // VTK::IOGeometry's JSON library, also behind vtkGLTFDocumentLoader
 
+#include <algorithm>
 #include <cstdint>
 #include <exception>
 #include <fstream>
@@ -110,6 +111,99 @@ std::string FixedNumbers(const Json::Value& object, const char* key, Json::Array
   return std::string();
 }
 
+/// "" when `value` is absent (and `required` is false) or an index into `array`; else why not
+/// ("... uses node 9, which does not exist (the file has 3 nodes)").
+std::string CheckIndex(const Json::Value& value,
+  const Json::Value& array,
+  const std::string& what,
+  const char* kind,
+  bool required = false)
+{
+  if (value.isNull() && !required)
+  {
+    return std::string();
+  }
+  const Json::ArrayIndex size = array.isArray() ? array.size() : 0;
+  std::ostringstream problem;
+  if (value.isNull())
+  {
+    problem << what << " has no " << kind;
+  }
+  else if (!value.isIntegral() || value.asLargestInt() < 0 || value.asLargestInt() >= size)
+  {
+    problem << what << " uses " << kind << " " << value.toStyledString().substr(0, 24)
+            << ", which does not exist (the file has " << size << " " << kind << "s)";
+  }
+  std::string text = problem.str();
+  text.erase(std::remove(text.begin(), text.end(), '\n'), text.end());
+  return text;
+}
+
+/// The references VTK 9.1's loader ignores or cannot read, checked before it runs: a required
+/// extension it does not support (glTF requires a reader to refuse the file: Draco-compressed
+/// or quantized meshes would otherwise be read as garbage), the scene index, a scene's root
+/// nodes, a skin's skeleton root and an animation channel's target node (a negative one is
+/// read as "no node" and the channel dropped, as glTF drops a channel without one).
+std::string CheckReferences(const Json::Value& root, const std::vector<std::string>& supported)
+{
+  const Json::Value& required = root["extensionsRequired"];
+  for (Json::ArrayIndex i = 0; required.isArray() && i < required.size(); ++i)
+  {
+    const std::string name = required[i].isString() ? required[i].asString() : "?";
+    if (std::find(supported.begin(), supported.end(), name) == supported.end())
+    {
+      return "the file requires the glTF extension " + name +
+        ", which this reader does not support (its meshes or animations cannot be read "
+        "without it)";
+    }
+  }
+  const Json::Value& nodes = root["nodes"];
+  const Json::Value& scenes = root["scenes"];
+  std::string problem = CheckIndex(root["scene"], scenes, "the document's default scene", "scene");
+  for (Json::ArrayIndex s = 0; problem.empty() && scenes.isArray() && s < scenes.size(); ++s)
+  {
+    const Json::Value& roots = scenes[s].isObject() ? scenes[s]["nodes"] : Json::Value();
+    for (Json::ArrayIndex k = 0; problem.empty() && roots.isArray() && k < roots.size(); ++k)
+    {
+      problem = CheckIndex(
+        roots[k], nodes, "scene " + std::to_string(s) + " root " + std::to_string(k), "node", true);
+    }
+  }
+  const Json::Value& skins = root["skins"];
+  for (Json::ArrayIndex k = 0; problem.empty() && skins.isArray() && k < skins.size(); ++k)
+  {
+    if (!skins[k].isObject())
+    {
+      continue;
+    }
+    const std::string what = "skin " + std::to_string(k);
+    problem = CheckIndex(skins[k]["skeleton"], nodes, what + " skeleton", "node");
+  }
+  const Json::Value& animations = root["animations"];
+  for (Json::ArrayIndex a = 0; problem.empty() && animations.isArray() && a < animations.size();
+       ++a)
+  {
+    const Json::Value& channels =
+      animations[a].isObject() ? animations[a]["channels"] : Json::Value();
+    for (Json::ArrayIndex c = 0; problem.empty() && channels.isArray() && c < channels.size(); ++c)
+    {
+      const Json::Value& target = channels[c].isObject() ? channels[c]["target"] : Json::Value();
+      if (!target.isObject())
+      {
+        continue;
+      }
+      const std::string what = "animation " + std::to_string(a) + " channel " + std::to_string(c);
+      // An index past the nodes is reported with the channel's path once the clip is read.
+      const Json::Value& node = target["node"];
+      if (!(node.isIntegral() && node.asLargestInt() >= 0))
+      {
+        problem = CheckIndex(node, nodes, what, "node");
+      }
+    }
+  }
+  return problem;
+}
+
 /// Checks the parts of the JSON document of `file` (a .gltf, or the JSON chunk of a .glb) that
 /// VTK 9.1's vtkGLTFDocumentLoader::LoadModelMetaDataFromFile trusts, before it runs: a node
 /// "matrix" that is not 16 numbers (the loader then composes a transform from TRS vectors it
@@ -120,6 +214,7 @@ std::string FixedNumbers(const Json::Value& object, const char* key, Json::Array
 /// those.
 std::string CheckDocumentForLoader(const std::string& file,
   bool glb,
+  const std::vector<std::string>& supportedExtensions,
   std::vector<std::vector<std::string>>* targetNames)
 {
   std::ifstream in(file, std::ios::binary);
@@ -173,6 +268,11 @@ std::string CheckDocumentForLoader(const std::string& file,
       }
     }
   }
+  std::string problem = CheckReferences(root, supportedExtensions);
+  if (!problem.empty())
+  {
+    return problem;
+  }
   const Json::Value& nodes = root["nodes"];
   if (!nodes.isArray())
   {
@@ -185,7 +285,7 @@ std::string CheckDocumentForLoader(const std::string& file,
     {
       continue;
     }
-    std::string problem = FixedNumbers(node, "matrix", 16);
+    problem = FixedNumbers(node, "matrix", 16);
     for (const auto& trs : { std::make_pair("translation", 3u),
            std::make_pair("rotation", 4u),
            std::make_pair("scale", 3u) })
@@ -194,6 +294,12 @@ std::string CheckDocumentForLoader(const std::string& file,
       {
         problem = FixedNumbers(node, trs.first, trs.second);
       }
+    }
+    if (problem.empty() && !node["matrix"].isNull() &&
+      (!node["translation"].isNull() || !node["rotation"].isNull() || !node["scale"].isNull()))
+    {
+      problem = "a matrix and translation, rotation or scale together (glTF allows one or "
+                "the other)";
     }
     if (!problem.empty())
     {
@@ -304,7 +410,8 @@ std::string LoadModel(const std::string& file,
   if (!guarded(
         [&]
         {
-          documentError = CheckDocumentForLoader(file, glb, targetNames);
+          documentError =
+            CheckDocumentForLoader(file, glb, loader->GetSupportedExtensions(), targetNames);
           return true;
         }))
   {

@@ -106,6 +106,17 @@ std::string Truncate(const std::string& path, double fraction)
   return path;
 }
 
+/// Replaces the first `from` in the file at `path` by `to` (edits of the document's root).
+std::string EditFile(const std::string& path, const std::string& from, const std::string& to)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  Replace(all, from, to);
+  GLTFTestWriter::WriteFile(path, all);
+  return path;
+}
+
 } // namespace
 
 int TestGLTFBadInput(int argc, char* argv[])
@@ -295,6 +306,101 @@ int TestGLTFBadInput(int argc, char* argv[])
         return WriteCharacter(d + "nan_time.gltf", edited([&](Character& c) { c.Times[1] = nan; }));
       },
       "key 1 has a non-finite time" },
+    { "negative key time (read, then refused by the writer)",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "negative_time.gltf",
+          edited(
+            [&](Character& c) {
+              c.Times = { -1, 1 };
+            }));
+      },
+      "animation 0 ('wave') channel 0 (rotation of node 1 ('b')): key 0 is at t = -1; glTF key "
+      "times must not be negative" },
+    { "POSITION of unsigned ints (the float bytes read as integers: positions near 1e9)",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "position_uint.gltf",
+          json(
+            [](GLTFTestWriter& w)
+            {
+              const int uint = w.AddAccessorJson(
+                "{\"bufferView\": 0, \"componentType\": 5125, \"count\": 3, \"type\": \"VEC3\"}");
+              Replace(w.Meshes, "\"POSITION\": 0", "\"POSITION\": " + std::to_string(uint));
+            }));
+      },
+      "mesh 0 primitive 0 POSITION must have FLOAT components, not UNSIGNED_INT (quantized "
+      "attributes, KHR_mesh_quantization, are not supported)" },
+    { "NORMAL of normalized shorts (KHR_mesh_quantization)",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "normal_short.gltf",
+          json(
+            [](GLTFTestWriter& w)
+            {
+              const int shorts = w.AddAccessorJson("{\"bufferView\": 0, \"componentType\": 5122, "
+                                                   "\"normalized\": true, \"count\": 3, "
+                                                   "\"type\": \"VEC3\"}");
+              Replace(w.Meshes,
+                "\"POSITION\": 0",
+                "\"POSITION\": 0, \"NORMAL\": " + std::to_string(shorts));
+            }));
+      },
+      "mesh 0 primitive 0 NORMAL must have FLOAT components, not SHORT normalized" },
+    { "a required extension the reader does not support (Draco)",
+      [&](const std::string& d)
+      {
+        return EditFile(WriteCharacter(d + "draco.gltf", Character()),
+          "{\"asset\": ",
+          "{\"extensionsRequired\": [\"KHR_draco_mesh_compression\"], "
+          "\"extensionsUsed\": [\"KHR_draco_mesh_compression\"], \"asset\": ");
+      },
+      "the file requires the glTF extension KHR_draco_mesh_compression, which this reader does "
+      "not support" },
+    { "default scene that does not exist (it was ignored)",
+      [&](const std::string& d)
+      {
+        return EditFile(
+          WriteCharacter(d + "bad_scene.gltf", Character()), "\"scene\": 0", "\"scene\": 3");
+      },
+      "the document's default scene uses scene 3, which does not exist (the file has 1 scenes)" },
+    { "scene root node that does not exist (it was ignored)",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(
+          d + "bad_scene_root.gltf", json([](GLTFTestWriter& w) { w.SceneNodes = "0, 2, 11"; }));
+      },
+      "scene 0 root 2 uses node 11, which does not exist (the file has 3 nodes)" },
+    { "skin skeleton root that does not exist (it was ignored)",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "bad_skin_skeleton.gltf",
+          json([](GLTFTestWriter& w)
+            { Replace(w.Skins, "\"joints\"", "\"skeleton\": 5, \"joints\""); }));
+      },
+      "skin 0 skeleton uses node 5, which does not exist (the file has 3 nodes)" },
+    { "channel target node -1 (the channel was dropped, the clip lost)",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "negative_target.gltf",
+          json([](GLTFTestWriter& w) { Replace(w.Animations, "\"node\": 1", "\"node\": -1"); }));
+      },
+      "animation 0 channel 0 uses node -1, which does not exist (the file has 3 nodes)" },
+    { "node with both a matrix and a translation (the translation was ignored)",
+      [&](const std::string& d)
+      {
+        return WriteCharacter(d + "matrix_and_trs.gltf",
+          json(
+            [](GLTFTestWriter& w)
+            {
+              Replace(w.Nodes,
+                "\"translation\": [0, 1, 0]",
+                "\"translation\": [0, 1, 0], \"matrix\": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, "
+                "0, 0, 1]");
+            }));
+      },
+      "node 1 ('b'): a matrix and translation, rotation or scale together (glTF allows one or "
+      "the other)" },
     { "key times not increasing",
       [&](const std::string& d)
       {
