@@ -320,12 +320,21 @@ private:
         }
         pd->SetPolys(cells);
         break;
-      case 5: // TRIANGLE_STRIP
-        if (count >= 3)
+      case 5: // TRIANGLE_STRIP, as triangles (what the writer, the skinning and the
+              // rendering take): glTF's triangle i is (v_i, v_i+1, v_i+2) for even i and
+              // (v_i+1, v_i, v_i+2) for odd i; the degenerate ones that join strips are left out
+        for (vtkIdType i = 0; i + 2 < count; ++i)
         {
-          cells->InsertNextCell(count, index.data());
+          const std::size_t k = static_cast<std::size_t>(i);
+          const vtkIdType tri[3] = {
+            index[k + (i % 2 ? 1 : 0)], index[k + (i % 2 ? 0 : 1)], index[k + 2]
+          };
+          if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2])
+          {
+            cells->InsertNextCell(3, tri);
+          }
         }
-        pd->SetStrips(cells);
+        pd->SetPolys(cells);
         break;
       case 6: // TRIANGLE_FAN
         for (vtkIdType i = 1; i + 1 < count; ++i)

@@ -487,5 +487,48 @@ int TestGLTFRigidMeshes(int argc, char* argv[])
   ARMATURE_CHECK(reader->GetPrimitiveName(0) == std::string("Base/mesh0/0"));
   ARMATURE_CHECK(reader->GetPrimitiveName(2) == std::string("node2/mesh0/0"));
   ARMATURE_CHECK(reader->GetPrimitiveJoint(2) == 2);
+
+  // --- a TRIANGLE_STRIP (mode 5) is read as triangles (the writer, the skinning and the
+  // renderer take polygons; a strip cell made `armature convert` fail): glTF's triangle i is
+  // (v_i, v_i+1, v_i+2) for even i, (v_i+1, v_i, v_i+2) for odd i, so every triangle of this
+  // zigzag in the z = 0 plane faces -z; the last index, repeated, makes a degenerate triangle
+  // that is left out.
+  GLTFTestWriter strip;
+  const int stripPoints =
+    strip.Add(std::vector<float>{ 0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, 2, 0, 0, 2, 1, 0 },
+      GLTF_FLOAT,
+      "VEC3",
+      false,
+      true);
+  const int stripIndices =
+    strip.Add(std::vector<std::uint16_t>{ 0, 1, 2, 3, 4, 5, 5 }, GLTF_UNSIGNED_SHORT, "SCALAR");
+  strip.Nodes = "{\"name\": \"ribbon\", \"mesh\": 0}";
+  strip.Meshes =
+    "{\"primitives\": [{\"attributes\": {\"POSITION\": " + std::to_string(stripPoints) +
+    "}, \"indices\": " + std::to_string(stripIndices) + ", \"mode\": 5}]}";
+  const std::string stripFile = dir + "/rigid_strip.gltf";
+  ARMATURE_CHECK(strip.Write(stripFile));
+  reader->SetFileName(stripFile.c_str());
+  reader->Update(1, nullptr);
+  ARMATURE_CHECK(errors->Errors.empty());
+  auto* ribbon = vtkPolyData::SafeDownCast(reader->GetMeshOutput()->GetBlock(0));
+  ARMATURE_CHECK(ribbon && ribbon->GetNumberOfStrips() == 0 && ribbon->GetNumberOfPolys() == 4);
+  const vtkIdType expected[4][3] = { { 0, 1, 2 }, { 2, 1, 3 }, { 2, 3, 4 }, { 4, 3, 5 } };
+  vtkNew<vtkIdList> tri;
+  for (vtkIdType c = 0; ribbon && c < ribbon->GetNumberOfCells() && c < 4; ++c)
+  {
+    ribbon->GetCellPoints(c, tri);
+    ARMATURE_CHECK(tri->GetNumberOfIds() == 3);
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      ARMATURE_CHECK(tri->GetId(k) == expected[c][k]);
+      ribbon->GetPoint(tri->GetId(k), p[k]);
+    }
+    // z of (p1 - p0) x (p2 - p0): every triangle winds the same way.
+    const double z =
+      (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+    ARMATURE_CHECK(z < 0);
+  }
   return EXIT_SUCCESS;
 }
