@@ -99,6 +99,13 @@ std::string BuildMorphTargets(const vtkGLTFDocumentLoader::Model& model,
       {
         return what + " must be VEC3, not " + TypeName(v.Type);
       }
+      if (v.IsInteger())
+      {
+        // As for the primitive's own POSITION/NORMAL/TANGENT: floats only.
+        return what + " must have FLOAT components, not " + ComponentTypeName(v.ComponentType) +
+          (v.Normalized ? " normalized" : "") +
+          " (quantized attributes, KHR_mesh_quantization, are not supported)";
+      }
       if (v.Count != nv)
       {
         return what + " has " + std::to_string(v.Count) + " elements but the primitive has " +

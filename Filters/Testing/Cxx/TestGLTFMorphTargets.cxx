@@ -749,7 +749,8 @@ int CheckWeightChannels(const std::string& tempDir)
 /// A small morphed character for the bad inputs: one joint, a mesh of `primitives` primitives
 /// of 3 vertices with `targets[p]` targets each (target deltas of `deltaVertices` elements),
 /// an optional weights channel of `weightValues` values over 2 keys, an optional sparse
-/// target whose index is `sparseIndex`.
+/// target whose index is `sparseIndex`, optionally target 0's deltas as unsigned ints (the
+/// bytes of the float deltas).
 struct BadMorph
 {
   std::vector<int> Targets = { 2 };
@@ -757,6 +758,7 @@ struct BadMorph
   int WeightValues = 0;
   int SparseIndex = -1;
   std::string NodeWeights;
+  bool IntegerDeltas = false;
 
   std::string Write(const std::string& path) const
   {
@@ -791,6 +793,12 @@ struct BadMorph
               Str(iv) +
               ", \"byteOffset\": 0, \"componentType\": 5125}, \"values\": {\"bufferView\": " +
               Str(vv) + ", \"byteOffset\": 0}}}");
+        }
+        if (k == 0 && this->IntegerDeltas)
+        {
+          accessor = w.AddAccessorJson("{\"bufferView\": " + Str(delta) +
+            ", \"componentType\": 5125, \"count\": " + Str(this->DeltaVertices) +
+            ", \"type\": \"VEC3\"}");
         }
         targets += (k ? ", " : "") + std::string("{\"POSITION\": ") + Str(accessor) + "}";
       }
@@ -835,7 +843,7 @@ int CheckBadInput(const std::string& tempDir)
     BadMorph File;
     const char* Message;
   };
-  std::vector<Case> cases(6);
+  std::vector<Case> cases(7);
   cases[0] = { "vertex count",
     BadMorph(),
     "morph target 0 POSITION has 2 elements but the primitive has 3 vertices" };
@@ -855,6 +863,10 @@ int CheckBadInput(const std::string& tempDir)
   cases[5] = { "good", BadMorph(), "" };
   cases[5].File.WeightValues = 4;
   cases[5].File.SparseIndex = 2;
+  cases[6] = { "integer deltas",
+    BadMorph(),
+    "morph target 0 POSITION must have FLOAT components, not UNSIGNED_INT" };
+  cases[6].File.IntegerDeltas = true;
   for (const Case& c : cases)
   {
     const std::string file =
