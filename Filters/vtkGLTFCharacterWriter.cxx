@@ -718,6 +718,12 @@ public:
               "; glTF key times must not be negative";
             return false;
           }
+          if (!std::isfinite(times[k]))
+          {
+            this->Error = label + " has a key at t = " + std::to_string(ch.Times[k]) +
+              ", beyond the float range glTF stores";
+            return false;
+          }
           if (k && !(times[k] > times[k - 1]))
           {
             this->Error = label + " has keys too close to stay increasing in float (t = " +
@@ -730,6 +736,21 @@ public:
       }
       const int nc = ch.ValueComponents();
       std::vector<float> values(ch.Values.begin(), ch.Values.end());
+      for (std::size_t i = 0; i < values.size(); ++i)
+      {
+        // A double beyond FLT_MAX (a BVH offset of 1e39) would be written as infinity, which
+        // the validator and every reader, this one included, refuse.
+        if (!std::isfinite(values[i]))
+        {
+          std::ostringstream what;
+          const std::size_t perKey =
+            static_cast<std::size_t>(nc) * (ch.Mode == Interpolation::CubicSpline ? 3 : 1);
+          what << label << " key " << i / perKey << " has the value " << ch.Values[i]
+               << ", beyond the float range glTF stores";
+          this->Error = what.str();
+          return false;
+        }
+      }
       if (ch.Path == TrackPath::Rotation)
       {
         const std::size_t stride = ch.Mode == Interpolation::CubicSpline ? 3 : 1;

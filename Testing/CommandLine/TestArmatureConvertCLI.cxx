@@ -20,6 +20,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -202,6 +203,19 @@ int CheckErrors(const std::string& data)
   ARMATURE_CHECK(r.Code == 1 && Contains(r.Err, "--clip nope: "));
   r = Armature("convert " + figure + " " + Quote(Dir + "/no such folder/x.glb"));
   ARMATURE_CHECK(r.Code == 1 && Contains(r.Err, "does not exist"));
+  ARMATURE_CHECK(!vtksys::SystemTools::FileExists(never));
+  // A BVH value beyond the float range (finite as the take's double) was written to glTF as
+  // infinity: a file the validator and the reader refuse. Now an error, and no file.
+  const std::string huge = Dir + "/huge_offset.bvh";
+  {
+    std::ofstream bvh(huge);
+    bvh << "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition "
+           "Zposition Zrotation Xrotation Yrotation\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n"
+           "}\nMOTION\nFrames: 2\nFrame Time: 0.5\n0 0 0 0 0 0\n1e39 0 0 0 0 0\n";
+  }
+  r = Armature("convert " + Quote(huge) + " " + Quote(never));
+  ARMATURE_CHECK(
+    r.Code == 1 && Contains(r.Err, "key 1 has the value 1e+39, beyond the float range"));
   ARMATURE_CHECK(!vtksys::SystemTools::FileExists(never));
   r = Armature("convert --help");
   ARMATURE_CHECK(r.Code == 0 && Contains(r.Out, "usage: armature convert"));
