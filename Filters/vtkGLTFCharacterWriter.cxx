@@ -187,6 +187,19 @@ public:
     for (std::size_t j = 0; j < n; ++j)
     {
       const std::vector<float> m = ColumnMajor(sk.InverseBind[j]);
+      const std::vector<float> rest = ColumnMajor(sk.RestLocal[j]);
+      // Finite doubles beyond FLT_MAX (a BVH OFFSET of 1e39) would be written as infinity
+      // (or as a node translation no reader can hold in a float).
+      for (std::size_t k = 0; k < 16; ++k)
+      {
+        if (!std::isfinite(m[k]) || !std::isfinite(rest[k]))
+        {
+          this->Error = "joint " + std::to_string(j) + " ('" + sk.Names[j] +
+            "'): its rest transform or inverse bind has an entry beyond the float range glTF "
+            "stores";
+          return false;
+        }
+      }
       ibm.insert(ibm.end(), m.begin(), m.end());
       skin["joints"].append(static_cast<int>(j));
     }
@@ -1119,7 +1132,11 @@ void vtkGLTFCharacterWriter::WriteData()
   DocumentWriter w;
   w.Matrix.assign(sk.size(), false);
   Json::Value sceneNodes(Json::arrayValue);
-  w.AddSkeleton(sk, sceneNodes);
+  if (!w.AddSkeleton(sk, sceneNodes))
+  {
+    vtkErrorMacro("Cannot write " << path << ": " << w.Error);
+    return;
+  }
 
   // The mesh blocks, grouped into meshes by their "<mesh>/<k>" names.
   std::vector<Block> blocks;

@@ -217,6 +217,20 @@ int CheckErrors(const std::string& data)
   ARMATURE_CHECK(
     r.Code == 1 && Contains(r.Err, "key 1 has the value 1e+39, beyond the float range"));
   ARMATURE_CHECK(!vtksys::SystemTools::FileExists(never));
+  // The same for an OFFSET: the node's translation was written as 1e39, which no reader
+  // holds in a float (armature could not read the file back).
+  const std::string far = Dir + "/huge_rest.bvh";
+  {
+    std::ofstream bvh(far);
+    bvh << "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation "
+           "Yrotation\n  JOINT spine\n  {\n    OFFSET 0 1e39 0\n    CHANNELS 3 Zrotation "
+           "Xrotation Yrotation\n    End Site\n    {\n      OFFSET 0 1 0\n    }\n  }\n}\n"
+           "MOTION\nFrames: 1\nFrame Time: 0.5\n0 0 0 0 0 0\n";
+  }
+  r = Armature("convert " + Quote(far) + " " + Quote(never));
+  ARMATURE_CHECK(r.Code == 1 &&
+    Contains(r.Err, "joint 1 ('spine'): its rest transform or inverse bind has an entry beyond"));
+  ARMATURE_CHECK(!vtksys::SystemTools::FileExists(never));
   r = Armature("convert --help");
   ARMATURE_CHECK(r.Code == 0 && Contains(r.Out, "usage: armature convert"));
   return EXIT_SUCCESS;
