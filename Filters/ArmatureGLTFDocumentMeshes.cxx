@@ -284,6 +284,15 @@ private:
       }
     }
     const vtkIdType count = static_cast<vtkIdType>(index.size());
+    // Indices that make no whole line or triangle are left out, as every viewer does; say so.
+    const vtkIdType per = prim.Mode == 4 ? 3 : prim.Mode == 1 ? 2 : 1;
+    if (count % per != 0)
+    {
+      this->Doc.Warnings.push_back(label + " has " + std::to_string(count) + " " +
+        (prim.IndicesId >= 0 ? "indices" : "vertices") + " for " +
+        (per == 3 ? "TRIANGLES" : "LINES") + ", not a multiple of " + std::to_string(per) +
+        ": the last " + std::to_string(count % per) + " are left out");
+    }
     vtkNew<vtkCellArray> cells;
     switch (prim.Mode)
     {

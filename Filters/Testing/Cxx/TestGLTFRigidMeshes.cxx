@@ -530,5 +530,27 @@ int TestGLTFRigidMeshes(int argc, char* argv[])
       (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
     ARMATURE_CHECK(z < 0);
   }
+
+  // --- TRIANGLES with 7 indices: two triangles, and a warning that the last index is left out.
+  GLTFTestWriter partial;
+  const int partialPoints = partial.Add(
+    std::vector<float>{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0 }, GLTF_FLOAT, "VEC3", false, true);
+  const int partialIndices =
+    partial.Add(std::vector<std::uint16_t>{ 0, 1, 2, 2, 1, 3, 0 }, GLTF_UNSIGNED_SHORT, "SCALAR");
+  partial.Nodes = "{\"name\": \"quad\", \"mesh\": 0}";
+  partial.Meshes =
+    "{\"primitives\": [{\"attributes\": {\"POSITION\": " + std::to_string(partialPoints) +
+    "}, \"indices\": " + std::to_string(partialIndices) + "}]}";
+  const std::string partialFile = dir + "/rigid_partial_triangle.gltf";
+  ARMATURE_CHECK(partial.Write(partialFile));
+  errors->Clear();
+  reader->SetFileName(partialFile.c_str());
+  reader->Update(1, nullptr);
+  ARMATURE_CHECK(errors->Errors.empty());
+  ARMATURE_CHECK(
+    errors->Warnings.find("mesh 0 primitive 0 has 7 indices for TRIANGLES, not a "
+                          "multiple of 3: the last 1 are left out") != std::string::npos);
+  auto* quad = vtkPolyData::SafeDownCast(reader->GetMeshOutput()->GetBlock(0));
+  ARMATURE_CHECK(quad && quad->GetNumberOfPolys() == 2);
   return EXIT_SUCCESS;
 }
