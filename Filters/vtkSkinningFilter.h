@@ -11,6 +11,16 @@
  * Port 1: the skeleton (Armature data contract). PoseWorld and Skinning are always recomputed
  * from its PoseLocal, so an edited PoseLocal takes effect.
  *
+ * Crowds (docs/DataContract.md, "Crowds"): a composite mesh is skinned in one parallel loop
+ * over all its blocks' vertices, and each block can have its own pose, in either of two forms:
+ *  - port 1 is a composite of skeletons with the mesh's structure: the block at flat index i
+ *    is posed by the skeleton at flat index i (each pedestrian of a simulation its own);
+ *  - port 1 is one skeleton with clips, and a block carries the field array PoseTime (its own
+ *    time) or PoseTimeOffset (added to the skeleton's time step, else the requested one): the
+ *    skeleton's clip ActiveClip is sampled there for that block (one rig at many phases).
+ *    Blocks without either are posed by the skeleton as it is.
+ * Blocks that share their influence arrays are checked once for all of them.
+ *
  * Output: the mesh with skinned points v_a = sum_i w_i M_ia M_id^-1 v_d (same precision as the
  * input points), normals transformed by the blended matrix's inverse-transpose (its cofactor,
  * exact also when the blend is not rigid) and renormalised, tangents transformed by its linear
@@ -19,7 +29,8 @@
  *
  * Every skinned output block (each vtkPointSet, alone or in a composite) carries the field
  * array `SkinnedAtTime` (GetSkinnedAtTimeArrayName(); one double): the skeleton's time step it
- * was posed at, NaN when the skeleton had none. A mesh that carries it is already posed: it is
+ * was posed at (a block with PoseTime or PoseTimeOffset: its own time), NaN when the skeleton
+ * had none. A mesh that carries it is already posed: it is
  * refused as input (an error naming the array), so a mesh is never skinned twice; skin its bind
  * pose instead.
  *
@@ -81,6 +92,27 @@ public:
    */
   vtkGetMacro(NumberOfZeroWeightVertices, vtkIdType);
 
+  ///@{
+  /**
+   * Blocks with PoseTime or PoseTimeOffset are posed from the skeleton's clip of this index
+   * (its ClipNames order). Default 0.
+   */
+  vtkSetClampMacro(ActiveClip, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ActiveClip, int);
+  ///@}
+
+  /**
+   * "PoseTime": a mesh block's field array (one finite value) giving the time at which the
+   * skeleton's clip poses that block.
+   */
+  static const char* GetPoseTimeArrayName() { return "PoseTime"; }
+
+  /**
+   * "PoseTimeOffset": a mesh block's field array (one finite value) added to the skeleton's
+   * time step (else the requested time) to pose that block from the skeleton's clip.
+   */
+  static const char* GetPoseTimeOffsetArrayName() { return "PoseTimeOffset"; }
+
   /**
    * "SkinnedAtTime": the field array that marks a posed (skinned) mesh.
    */
@@ -126,10 +158,13 @@ protected:
   bool NormalizeWeights = true;
   vtkIdType NumberOfZeroWeightVertices = 0;
   int Method = LINEAR;
+  int ActiveClip = 0;
 
 private:
   vtkSkinningFilter(const vtkSkinningFilter&) = delete;
   void operator=(const vtkSkinningFilter&) = delete;
+
+  int PoseCrowd();
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

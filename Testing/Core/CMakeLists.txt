@@ -7,6 +7,7 @@ add_executable(ArmatureCoreTests
   TestMath.cxx
   TestSkeletonHierarchy.cxx
   TestForwardKinematics.cxx
+  TestCrowdPoseJob.cxx
   TestJobContract.cxx
   TestSkinningJob.cxx
   TestSkinningFastPath.cxx

@@ -7,6 +7,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestKeyframeAnimation.cxx
   TestSkinningFilter.cxx
   TestSkinningBadInput.cxx
+  TestSkinningCrowd.cxx
   TestInfluenceArraysBadInput.cxx
   TestSkinningProgress.cxx
   TestSkinningDualQuaternion.cxx

@@ -1,0 +1,566 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Crowds through vtkSkinningFilter (docs/DataContract.md, "Crowds"): a composite mesh posed by
+// a composite of skeletons of the same structure, and by one skeleton's clip at each block's
+// own time (PoseTime, PoseTimeOffset). The oracle is the same filter skinning each block alone
+// with its own skeleton (a second vtkKeyframeAnimation posed at the block's time), linear and
+// dual-quaternion; then the bad inputs of docs/BadInput.md's crowd rows.
+#include "vtkSkinningFilter.h"
+
+#include "../../../Testing/Common/ArmatureTestUtilities.h"
+
+#include "vtkCompositeDataIterator.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkKeyframeAnimation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkSkeletonBuilder.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+using namespace armature_test;
+
+namespace
+{
+
+constexpr int Joints = 6;
+int Failures = 0;
+
+void Check(bool ok, const std::string& what)
+{
+  if (!ok)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++Failures;
+  }
+}
+
+vtkSmartPointer<vtkSkeletonBuilder> MakeChain()
+{
+  auto b = vtkSmartPointer<vtkSkeletonBuilder>::New();
+  for (int j = 0; j < Joints; ++j)
+  {
+    const std::string name = "j" + std::to_string(j);
+    const std::string parent = "j" + std::to_string(j - 1);
+    b->AddJoint(name.c_str(), j == 0 ? nullptr : parent.c_str(), j == 0 ? 0.0 : 0.3, 0, 0.8);
+  }
+  return b;
+}
+
+// A clip over [0, 1] that moves every joint, so any two times give different poses.
+vtkSmartPointer<vtkKeyframeAnimation> MakeAnimation(vtkSkeletonBuilder* chain)
+{
+  auto a = vtkSmartPointer<vtkKeyframeAnimation>::New();
+  a->SetInputConnection(chain->GetOutputPort());
+  a->AddTranslationKey("j0", 0.0, 0, 0, 0);
+  a->AddTranslationKey("j0", 1.0, 1.5, -0.5, 0.25);
+  for (int j = 0; j < Joints; ++j)
+  {
+    const std::string name = "j" + std::to_string(j);
+    a->AddRotationKey(name.c_str(), 0.0, 0.0, 1, 0, 0);
+    a->AddRotationKey(name.c_str(), 0.5, 25.0 + 5 * j, 1, 0.3, 0);
+    a->AddRotationKey(name.c_str(), 1.0, -30.0, 0.2, 1, 0.4);
+  }
+  return a;
+}
+
+// The skeleton posed by the clip at time t, as a stored pose (no clip, no time).
+vtkSmartPointer<vtkPolyData> PosedAt(double t)
+{
+  vtkSmartPointer<vtkSkeletonBuilder> chain = MakeChain();
+  vtkSmartPointer<vtkKeyframeAnimation> anim = MakeAnimation(chain);
+  anim->UpdateTimeStep(t);
+  auto s = vtkSmartPointer<vtkPolyData>::New();
+  s->DeepCopy(anim->GetOutput());
+  return s;
+}
+
+// A mesh with random influences over the chain and active normals.
+vtkSmartPointer<vtkPolyData> MakeCharacter(std::mt19937& rng, int vertices, int sets = 1)
+{
+  vtkSmartPointer<vtkPolyData> mesh = MakeMesh(rng, vertices, Joints, sets, true);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(vertices);
+  std::normal_distribution<double> g(0, 1);
+  for (int v = 0; v < vertices; ++v)
+  {
+    normals->SetTuple3(v, g(rng), g(rng), g(rng) + 0.1);
+  }
+  mesh->GetPointData()->SetNormals(normals);
+  return mesh;
+}
+
+void SetFieldValue(vtkDataObject* d, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  d->GetFieldData()->AddArray(a);
+}
+
+// A block of its own: a shallow copy shares the points and influence arrays with `mesh`.
+vtkSmartPointer<vtkPolyData> Share(vtkPolyData* mesh)
+{
+  auto b = vtkSmartPointer<vtkPolyData>::New();
+  b->ShallowCopy(mesh);
+  b->GetFieldData()->Initialize();
+  return b;
+}
+
+std::vector<vtkDataObject*> Leaves(vtkDataObject* d)
+{
+  std::vector<vtkDataObject*> out;
+  auto* c = vtkCompositeDataSet::SafeDownCast(d);
+  vtkSmartPointer<vtkCompositeDataIterator> it =
+    vtkSmartPointer<vtkCompositeDataIterator>::Take(c->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    out.push_back(it->GetCurrentDataObject());
+  }
+  return out;
+}
+
+// Max |a - b| over the points and normals of two skinned blocks (infinity when they differ in
+// shape).
+double MaxDifference(vtkPointSet* a, vtkPointSet* b)
+{
+  if (!a || !b || a->GetNumberOfPoints() != b->GetNumberOfPoints() || !a->GetPointData() ||
+    !b->GetPointData()->GetNormals() || !a->GetPointData()->GetNormals())
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  double d = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3], m[3], n[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    a->GetPointData()->GetNormals()->GetTuple(i, m);
+    b->GetPointData()->GetNormals()->GetTuple(i, n);
+    for (int k = 0; k < 3; ++k)
+    {
+      d = std::max({ d, std::abs(p[k] - q[k]), std::abs(m[k] - n[k]) });
+    }
+  }
+  return d;
+}
+
+// The oracle: `mesh` skinned alone by the single-mesh path with `skeleton` (posed as it is:
+// without the block's own time).
+vtkSmartPointer<vtkPolyData> Alone(vtkPolyData* mesh, vtkPolyData* skeleton, int method)
+{
+  vtkNew<vtkPolyData> alone;
+  alone->ShallowCopy(mesh);
+  alone->GetFieldData()->RemoveArray(vtkSkinningFilter::GetPoseTimeArrayName());
+  alone->GetFieldData()->RemoveArray(vtkSkinningFilter::GetPoseTimeOffsetArrayName());
+  vtkNew<vtkSkinningFilter> skin;
+  skin->SetMethod(method);
+  skin->SetInputData(alone);
+  skin->SetSkeletonData(skeleton);
+  skin->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(skin->GetOutput());
+  return out;
+}
+
+double SkinnedAt(vtkDataObject* d)
+{
+  vtkDataArray* a = d->GetFieldData()->GetArray(vtkSkinningFilter::GetSkinnedAtTimeArrayName());
+  return a ? a->GetComponent(0, 0) : -999;
+}
+
+// One skeleton, blocks at their own times.
+void TestPerBlockTime(int method)
+{
+  const std::string tag = std::string(method ? " (dual quaternion)" : " (linear)");
+  std::mt19937 rng(11);
+  vtkSmartPointer<vtkPolyData> shared = MakeCharacter(rng, 700);
+  vtkSmartPointer<vtkPolyData> other = MakeCharacter(rng, 300);
+  // Blocks 0, 1, 3 share one mesh's arrays; 2 and 4 have their own.
+  vtkNew<vtkMultiBlockDataSet> crowd;
+  const char* kinds[5] = { "PoseTime", "PoseTimeOffset", nullptr, "PoseTime", "PoseTimeOffset" };
+  const double values[5] = { 0.2, 0.3, 0, 0.9, -0.1 };
+  std::vector<vtkSmartPointer<vtkPolyData>> blocks;
+  for (int b = 0; b < 5; ++b)
+  {
+    blocks.push_back(Share(
+      b == 2 || b == 4 ? (b == 2 ? other.Get() : MakeCharacter(rng, 450).Get()) : shared.Get()));
+    if (kinds[b])
+    {
+      SetFieldValue(blocks[b], kinds[b], values[b]);
+    }
+  }
+  vtkNew<vtkMultiBlockDataSet> inner;
+  inner->SetBlock(0, blocks[0]);
+  inner->SetBlock(1, blocks[1]);
+  crowd->SetBlock(0, inner);
+  for (int b = 2; b < 5; ++b)
+  {
+    crowd->SetBlock(b - 1, blocks[b]);
+  }
+
+  vtkSmartPointer<vtkSkeletonBuilder> chain = MakeChain();
+  vtkSmartPointer<vtkKeyframeAnimation> anim = MakeAnimation(chain);
+  vtkNew<vtkSkinningFilter> skin;
+  skin->SetMethod(method);
+  skin->SetInputData(crowd);
+  skin->SetSkeletonConnection(anim->GetOutputPort());
+  ErrorObserver* errors = ErrorObserver::New();
+  errors->Observe(skin.Get());
+  for (double t : { 0.4, 0.6 })
+  {
+    skin->UpdateTimeStep(t);
+    Check(errors->Errors.empty(), "no error" + tag + ": " + errors->Errors);
+    const std::vector<vtkDataObject*> out = Leaves(skin->GetOutputDataObject(0));
+    Check(out.size() == 5, "five skinned blocks" + tag);
+    if (out.size() != 5)
+    {
+      break;
+    }
+    const double times[5] = { 0.2, t + 0.3, t, 0.9, t - 0.1 };
+    for (int b = 0; b < 5; ++b)
+    {
+      vtkSmartPointer<vtkPolyData> expected = Alone(blocks[b], PosedAt(times[b]), method);
+      const double d = MaxDifference(vtkPointSet::SafeDownCast(out[b]), expected);
+      Check(d <= 1e-12,
+        "block " + std::to_string(b) + " at " + std::to_string(t) + tag +
+          " equals the block skinned alone at its time (" + std::to_string(d) + ")");
+      Check(std::abs(SkinnedAt(out[b]) - times[b]) < 1e-15,
+        "block " + std::to_string(b) + " records its own time" + tag);
+    }
+    // The oracle itself tells the times apart: blocks 0 and 3 share a mesh, not a pose.
+    Check(
+      MaxDifference(vtkPointSet::SafeDownCast(out[0]), vtkPointSet::SafeDownCast(out[3])) > 1e-2,
+      "blocks 0 and 3 are posed at different times" + tag);
+  }
+  // The input is not modified.
+  Check(!blocks[0]->GetFieldData()->GetArray(vtkSkinningFilter::GetSkinnedAtTimeArrayName()),
+    "the input block is not marked" + tag);
+  errors->Delete();
+}
+
+// A composite of skeletons of the mesh's structure.
+void TestPerBlockSkeleton(int method)
+{
+  const std::string tag = std::string(method ? " (dual quaternion)" : " (linear)");
+  std::mt19937 rng(5);
+  vtkSmartPointer<vtkPolyData> shared = MakeCharacter(rng, 900, 2);
+  const double times[4] = { 0.1, 0.35, 0.35, 0.8 };
+  vtkNew<vtkMultiBlockDataSet> mesh, skeletons, innerMesh, innerSkeletons;
+  std::vector<vtkSmartPointer<vtkPolyData>> blocks, poses;
+  for (int b = 0; b < 4; ++b)
+  {
+    blocks.push_back(Share(b == 2 ? MakeCharacter(rng, 333).Get() : shared.Get()));
+    poses.push_back(PosedAt(times[b]));
+  }
+  innerMesh->SetBlock(0, blocks[0]);
+  innerMesh->SetBlock(1, blocks[1]);
+  innerSkeletons->SetBlock(0, poses[0]);
+  innerSkeletons->SetBlock(1, poses[1]);
+  mesh->SetBlock(0, innerMesh);
+  skeletons->SetBlock(0, innerSkeletons);
+  mesh->SetBlock(1, blocks[2]);
+  mesh->SetBlock(2, blocks[3]);
+  skeletons->SetBlock(1, poses[2]);
+  skeletons->SetBlock(2, poses[3]);
+
+  vtkNew<vtkSkinningFilter> skin;
+  skin->SetMethod(method);
+  skin->SetInputData(mesh);
+  skin->SetSkeletonData(skeletons);
+  ErrorObserver* errors = ErrorObserver::New();
+  errors->Observe(skin.Get());
+  for (int step = 0; step < 2; ++step)
+  {
+    if (step == 1)
+    {
+      // A new pose for skeleton 3 only: its block follows, the others keep theirs.
+      vtkSmartPointer<vtkPolyData> moved = PosedAt(0.55);
+      poses[3]->GetPointData()->AddArray(moved->GetPointData()->GetArray("PoseLocal"));
+      poses[3]->Modified();
+      skeletons->Modified();
+    }
+    skin->Update();
+    Check(errors->Errors.empty(), "no error" + tag + ": " + errors->Errors);
+    const std::vector<vtkDataObject*> out = Leaves(skin->GetOutputDataObject(0));
+    Check(out.size() == 4, "four skinned blocks" + tag);
+    if (out.size() != 4)
+    {
+      break;
+    }
+    for (int b = 0; b < 4; ++b)
+    {
+      vtkSmartPointer<vtkPolyData> expected = Alone(blocks[b], poses[b], method);
+      const double d = MaxDifference(vtkPointSet::SafeDownCast(out[b]), expected);
+      Check(d <= 1e-12,
+        "step " + std::to_string(step) + " block " + std::to_string(b) + tag +
+          " equals the block skinned alone with its skeleton (" + std::to_string(d) + ")");
+    }
+    Check(
+      MaxDifference(vtkPointSet::SafeDownCast(out[0]), vtkPointSet::SafeDownCast(out[1])) > 1e-2,
+      "blocks 0 and 1 have different skeletons" + tag);
+    Check(step == 0 ||
+        MaxDifference(
+          vtkPointSet::SafeDownCast(out[3]), Alone(blocks[3], PosedAt(times[3]), method)) > 1e-2,
+      "block 3 follows its edited skeleton" + tag);
+  }
+  errors->Delete();
+}
+
+// Each bad crowd is an error naming the problem, with an empty output.
+void TestBadInput()
+{
+  std::mt19937 rng(2);
+  vtkSmartPointer<vtkPolyData> character = MakeCharacter(rng, 50);
+  auto crowdOf = [&](int n)
+  {
+    auto c = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    for (int b = 0; b < n; ++b)
+    {
+      c->SetBlock(b, Share(character));
+    }
+    return c;
+  };
+  auto skeletonsOf = [](int n)
+  {
+    auto c = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    for (int b = 0; b < n; ++b)
+    {
+      c->SetBlock(b, PosedAt(0.1 * b));
+    }
+    return c;
+  };
+  auto expectError = [](vtkDataObject* mesh,
+                       vtkAlgorithm* skeletonSource,
+                       vtkDataObject* skeleton,
+                       double time,
+                       const std::string& expected,
+                       const std::string& what)
+  {
+    vtkNew<vtkSkinningFilter> skin;
+    skin->SetInputData(mesh);
+    if (skeletonSource)
+    {
+      skin->SetSkeletonConnection(skeletonSource->GetOutputPort());
+    }
+    else
+    {
+      skin->SetSkeletonData(skeleton);
+    }
+    ErrorObserver* errors = ErrorObserver::New();
+    errors->Observe(skin.Get());
+    if (std::isnan(time))
+    {
+      skin->Update();
+    }
+    else
+    {
+      skin->UpdateTimeStep(time);
+    }
+    Check(errors->HasError(expected),
+      what + ": expected \"" + expected + "\", got \"" + errors->Errors + "\"");
+    vtkDataObject* out = skin->GetOutputDataObject(0);
+    auto* c = vtkCompositeDataSet::SafeDownCast(out);
+    Check(!c || c->GetNumberOfPoints() == 0, what + ": no output");
+    errors->Delete();
+  };
+  const double none = std::numeric_limits<double>::quiet_NaN();
+
+  // A composite of skeletons of another structure.
+  expectError(crowdOf(3),
+    nullptr,
+    skeletonsOf(2),
+    none,
+    "block 3: the skeleton composite has no skeleton (vtkPolyData) at this block's place",
+    "fewer skeletons than blocks");
+  expectError(crowdOf(2),
+    nullptr,
+    skeletonsOf(3),
+    none,
+    "the skeleton composite does not have the mesh's structure: 3 skeletons for 2 mesh blocks",
+    "more skeletons than blocks");
+  {
+    vtkSmartPointer<vtkMultiBlockDataSet> s = skeletonsOf(3);
+    s->SetBlock(1, vtkSmartPointer<vtkUnstructuredGrid>::New());
+    expectError(crowdOf(3),
+      nullptr,
+      s,
+      none,
+      "block 2: the skeleton composite has no skeleton (vtkPolyData)",
+      "a grid for a skeleton");
+  }
+  {
+    vtkSmartPointer<vtkMultiBlockDataSet> nested = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    nested->SetBlock(0, skeletonsOf(3));
+    expectError(crowdOf(3),
+      nullptr,
+      nested,
+      none,
+      "the skeleton composite has no skeleton (vtkPolyData) at this block's place",
+      "the skeletons one level deeper");
+  }
+  expectError(Share(character),
+    nullptr,
+    skeletonsOf(1),
+    none,
+    "a composite of skeletons needs a composite mesh",
+    "one mesh, a composite of skeletons");
+  {
+    // Block 1's skeleton lacks the joints its influences name.
+    vtkSmartPointer<vtkMultiBlockDataSet> s = skeletonsOf(2);
+    vtkNew<vtkSkeletonBuilder> small;
+    small->AddJoint("j0", nullptr, 0, 0, 0);
+    small->AddJoint("j1", "j0", 0, 0, 1);
+    small->Update();
+    s->SetBlock(1, small->GetOutput());
+    expectError(crowdOf(2),
+      nullptr,
+      s,
+      none,
+      "block 2: vertex ",
+      "influences naming joints the block's skeleton lacks");
+    expectError(crowdOf(2),
+      nullptr,
+      s,
+      none,
+      "references joint index",
+      "influences naming joints the block's skeleton lacks (the index)");
+  }
+  {
+    vtkSmartPointer<vtkMultiBlockDataSet> s = skeletonsOf(2);
+    vtkNew<vtkPolyData> broken;
+    broken->DeepCopy(s->GetBlock(1));
+    broken->GetPointData()->RemoveArray("RestLocal");
+    s->SetBlock(1, broken);
+    expectError(
+      crowdOf(2), nullptr, s, none, "block 2: invalid skeleton: ", "an invalid skeleton block");
+  }
+
+  // One skeleton, per-block times.
+  vtkSmartPointer<vtkSkeletonBuilder> chain = MakeChain();
+  vtkSmartPointer<vtkKeyframeAnimation> anim = MakeAnimation(chain);
+  {
+    vtkSmartPointer<vtkMultiBlockDataSet> c = crowdOf(3);
+    SetFieldValue(c->GetBlock(2), "PoseTime", std::numeric_limits<double>::quiet_NaN());
+    expectError(c,
+      anim,
+      nullptr,
+      0.5,
+      "block 3: field array PoseTime is nan: the block's time must be finite",
+      "a NaN time");
+  }
+  {
+    vtkSmartPointer<vtkMultiBlockDataSet> c = crowdOf(3);
+    SetFieldValue(c->GetBlock(1), "PoseTimeOffset", std::numeric_limits<double>::infinity());
+    expectError(
+      c, anim, nullptr, 0.5, "block 2: field array PoseTimeOffset is inf", "an infinite offset");
+  }
+  {
+    vtkSmartPointer<vtkMultiBlockDataSet> c = crowdOf(2);
+    vtkNew<vtkDoubleArray> empty;
+    empty->SetName("PoseTime");
+    c->GetBlock(1)->GetFieldData()->AddArray(empty);
+    expectError(c,
+      anim,
+      nullptr,
+      0.5,
+      "block 2: field array PoseTime must be one numeric value (the block's time), but has 0 "
+      "tuples",
+      "a missing time value");
+  }
+  {
+    vtkSmartPointer<vtkMultiBlockDataSet> c = crowdOf(2);
+    vtkNew<vtkStringArray> text;
+    text->SetName("PoseTime");
+    text->InsertNextValue("0.5");
+    c->GetBlock(0)->GetFieldData()->AddArray(text);
+    expectError(c,
+      anim,
+      nullptr,
+      0.5,
+      "block 1: field array PoseTime must be one numeric value",
+      "a time as text");
+  }
+  {
+    vtkSmartPointer<vtkMultiBlockDataSet> c = crowdOf(2);
+    SetFieldValue(c->GetBlock(1), "PoseTime", 0.1);
+    SetFieldValue(c->GetBlock(1), "PoseTimeOffset", 0.1);
+    expectError(c,
+      anim,
+      nullptr,
+      0.5,
+      "block 2: the block has both PoseTime and PoseTimeOffset",
+      "both time arrays");
+  }
+  {
+    // An offset with no time to add it to: a stored skeleton, no time requested.
+    vtkSmartPointer<vtkMultiBlockDataSet> c = crowdOf(2);
+    SetFieldValue(c->GetBlock(1), "PoseTimeOffset", 0.1);
+    anim->UpdateTimeStep(0.5);
+    vtkNew<vtkPolyData> stored;
+    stored->DeepCopy(anim->GetOutput());
+    stored->GetInformation()->Remove(vtkDataObject::DATA_TIME_STEP());
+    expectError(c,
+      nullptr,
+      stored,
+      none,
+      "block 2: PoseTimeOffset is relative to the skeleton's time, but the skeleton has none",
+      "an offset without a time");
+  }
+  {
+    // A time but no clip to sample there.
+    vtkSmartPointer<vtkMultiBlockDataSet> c = crowdOf(2);
+    SetFieldValue(c->GetBlock(0), "PoseTime", 0.1);
+    chain->Update();
+    expectError(c,
+      nullptr,
+      chain->GetOutput(),
+      0.5,
+      "are posed from the skeleton's clip 0 (ActiveClip), but the skeleton has 0 clips",
+      "a time without a clip");
+  }
+  {
+    // Per-block time: influences naming joints the skeleton lacks.
+    vtkSmartPointer<vtkMultiBlockDataSet> c = crowdOf(2);
+    vtkNew<vtkPolyData> bad;
+    bad->DeepCopy(character);
+    auto* joints = bad->GetPointData()->GetArray("JOINTS_0");
+    joints->SetComponent(7, 0, 40);
+    bad->GetPointData()->GetArray("WEIGHTS_0")->SetComponent(7, 0, 0.5);
+    c->SetBlock(1, bad);
+    SetFieldValue(bad, "PoseTime", 0.25);
+    expectError(c,
+      anim,
+      nullptr,
+      0.5,
+      "block 2: vertex 7 references joint index 40",
+      "a timed block naming a joint the skeleton lacks");
+  }
+}
+
+} // namespace
+
+int TestSkinningCrowd(int, char*[])
+{
+  for (int method : { static_cast<int>(vtkSkinningFilter::LINEAR),
+         static_cast<int>(vtkSkinningFilter::DUAL_QUATERNION) })
+  {
+    TestPerBlockTime(method);
+    TestPerBlockSkeleton(method);
+  }
+  TestBadInput();
+  if (Failures)
+  {
+    std::cerr << Failures << " checks failed\n";
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
