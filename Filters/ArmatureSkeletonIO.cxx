@@ -197,6 +197,25 @@ void WriteSkeleton(const Skeleton& s, vtkPolyData* out)
   pd->AddArray(MatrixArray("Skinning", s.Skinning));
 }
 
+std::string ReadPose(vtkPolyData* skeleton, Skeleton& out)
+{
+  if (!skeleton || skeleton->GetNumberOfPoints() != static_cast<vtkIdType>(out.size()))
+  {
+    return "the skeleton's joints changed";
+  }
+  // ReadMatrices clears and refills the vector: its capacity is kept, so nothing is allocated.
+  std::string e = ReadMatrices(skeleton, "PoseLocal", false, out.PoseLocal);
+  if (!e.empty())
+  {
+    return e;
+  }
+  if (out.PoseLocal.empty())
+  {
+    out.PoseLocal = out.RestLocal;
+  }
+  return out.UpdatePose();
+}
+
 std::string PoseFromClip(const AnimationClip& clip, double time, Skeleton& skeleton)
 {
   ClipSampler sampler;

@@ -31,6 +31,12 @@ namespace vtk
 /// message naming the array, the joint and the problem.
 VTKARMATUREFILTERS_EXPORT std::string ReadSkeleton(vtkPolyData* skeleton, Skeleton& out);
 
+/// Poses `out` again from `skeleton`'s PoseLocal alone (RestLocal when absent): PoseWorld,
+/// Skinning and the palette are recomputed, nothing is allocated. For a skeleton `out` was
+/// read from by ReadSkeleton whose joints, RestLocal and InverseBind have not changed since
+/// (the caller checks). Returns "" or the message ReadSkeleton would give for the pose.
+std::string ReadPose(vtkPolyData* skeleton, Skeleton& out);
+
 /// Writes the skeleton into `out` following the data contract: one point per joint at its
 /// PoseWorld origin, one line (parent, child) per non-root joint, and the point arrays
 /// JointName, JointParent, RestLocal, InverseBind, PoseLocal, PoseWorld, Skinning. Other point,

@@ -9,6 +9,7 @@
 #include "DualQuaternionSkinningJob.h"
 #include "SkinningJob.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkCompositeDataIterator.h"
@@ -65,6 +66,12 @@ vtkDataArray* OutputArray(vtkDataArray* like,
   return cached;
 }
 
+// A block's input MTime, its field data included (vtkDataObject's MTime leaves it out).
+vtkMTimeType InputStamp(vtkPointSet* input)
+{
+  return std::max(input->GetMTime(), input->GetFieldData()->GetMTime());
+}
+
 armature::VertexStream Stream(vtkDataArray* in, vtkDataArray* out)
 {
   armature::VertexStream s;
@@ -94,6 +101,9 @@ struct vtkSkinningFilter::vtkInternals
     armature::Skeleton Skeleton;
     vtkPolyData* SkeletonSource = nullptr;
     vtkMTimeType SkeletonMTime = 0;
+    // Its joints' arrays (JointName, JointParent, RestLocal, InverseBind) when read: while they
+    // stay the same, a new pose re-reads PoseLocal alone.
+    std::vector<std::pair<vtkAbstractArray*, vtkMTimeType>> SkeletonStamp;
     std::vector<armature::Vec3> BindPositions;
     // A palette of the block's own (its own skeleton or its own time): laid out per step.
     armature::PreparedPalette Prepared;
@@ -124,10 +134,18 @@ struct vtkSkinningFilter::vtkInternals
     vtkDataArray* OutNormals = nullptr;
     vtkDataArray* OutTangents = nullptr;
     bool Skinned = false; // has vertices to skin (Job is valid)
+
+    // The last execution's input (and its MTime) when the block's output, its arrays and its
+    // job can be reused as they are: only the palette and the SkinnedAtTime value change.
+    vtkPointSet* LastInput = nullptr;
+    vtkMTimeType LastInputMTime = 0;
+    bool Reusable = false;
+    bool Reuse = false; // this execution reuses them
   };
   std::map<unsigned int, Block> Blocks;
   std::vector<Block*> Active;       // the blocks of this execution, in traversal order
   std::vector<std::size_t> Offsets; // #Active + 1: each block's first vertex in the crowd
+  std::vector<std::pair<vtkAbstractArray*, vtkMTimeType>> Stamp; // scratch
 
   // Influence arrays already checked (shared by blocks that share them), per joint count.
   std::map<std::pair<std::vector<std::pair<vtkDataArray*, vtkMTimeType>>, std::size_t>, std::size_t>
@@ -156,6 +174,7 @@ struct vtkSkinningFilter::vtkInternals
 
   bool PrepareMorph(vtkSkinningFilter* self, Block& b);
   bool Prepare(vtkSkinningFilter* self, Block& b);
+  bool PrepareJob(vtkSkinningFilter* self, Block& b);
   void Finish(vtkSkinningFilter* self, Block& b);
   bool RunAll(vtkSkinningFilter* self);
   bool ReadCrowdTime(vtkSkinningFilter* self, Block& b, double base, bool hasBase, double& t);
@@ -451,10 +470,38 @@ bool vtkSkinningFilter::vtkInternals::Prepare(vtkSkinningFilter* self, Block& b)
   vtkPointSet* output = b.Output;
   const std::string& where = b.Where;
   b.Skinned = false;
+  const char* const marker = vtkSkinningFilter::GetSkinnedAtTimeArrayName();
+  if (b.Reuse)
+  {
+    // The same input as last time and the output nobody else holds: its structure, passed
+    // arrays and skinned arrays stay; the job gets this step's palette.
+    auto held = [](vtkDataArray* a, int references)
+    { return !a || a->GetReferenceCount() == references; };
+    vtkPoints* points = output->GetPoints();
+    vtkDataArray* at = output->GetFieldData()->GetArray(marker);
+    b.Reuse = points && points->GetReferenceCount() == 1 && points->GetData() == b.OutPoints &&
+      held(b.Points, 2) && (!b.OutNormals || held(b.Normals, 2)) &&
+      (!b.OutTangents || held(b.Tangents, 2)) && at && at->GetReferenceCount() == 1;
+    if (b.Reuse)
+    {
+      at->SetComponent(0, 0, b.SkinnedAtTime);
+      at->Modified();
+      for (vtkDataArray* a : { b.OutPoints, b.OutNormals, b.OutTangents })
+      {
+        if (a)
+        {
+          a->Modified();
+        }
+      }
+      output->Modified();
+      return this->PrepareJob(self, b);
+    }
+    output->Initialize();
+  }
+  b.Reusable = false;
   b.Morphed = false;
   b.Keep.clear();
   b.InNormals = b.OutPoints = b.OutNormals = b.OutTangents = nullptr;
-  const char* const marker = vtkSkinningFilter::GetSkinnedAtTimeArrayName();
   if (input->GetFieldData()->GetAbstractArray(marker))
   {
     vtkErrorWithObjectMacro(self,
@@ -524,7 +571,6 @@ bool vtkSkinningFilter::vtkInternals::Prepare(vtkSkinningFilter* self, Block& b)
   job.NumberOfVertices = static_cast<std::size_t>(n);
   job.Palette = b.Palette;
   job.Influences = sets;
-  job.NormalizeWeights = self->GetNormalizeWeights();
 
   vtkDataArray* inPoints = input->GetPoints()->GetData();
   if (inPoints->GetDataType() != VTK_FLOAT && inPoints->GetDataType() != VTK_DOUBLE)
@@ -572,7 +618,17 @@ bool vtkSkinningFilter::vtkInternals::Prepare(vtkSkinningFilter* self, Block& b)
   {
     return false;
   }
+  return this->PrepareJob(self, b);
+}
 
+// The part of block b's job that changes per step: its palette and the options.
+bool vtkSkinningFilter::vtkInternals::PrepareJob(vtkSkinningFilter* self, Block& b)
+{
+  armature::SkinningJob& job = b.Job;
+  const std::string& where = b.Where;
+  job.Palette = b.Palette;
+  job.NormalizeWeights = self->GetNormalizeWeights();
+  job.Prepared = nullptr;
   const std::string error = job.Validate();
   if (!error.empty())
   {
@@ -601,10 +657,7 @@ bool vtkSkinningFilter::vtkInternals::Prepare(vtkSkinningFilter* self, Block& b)
     // One skeleton: its palette is laid out once per kernel for every block.
     job.PreparePalette(this->LinearPalette[static_cast<int>(job.SelectedKernel())]);
   }
-  else
-  {
-    job.PreparePalette(b.Prepared);
-  }
+  // else: its own palette, laid out by RequestData for all such blocks in parallel
   b.Skinned = true;
   return true;
 }
@@ -615,6 +668,14 @@ void vtkSkinningFilter::vtkInternals::Finish(vtkSkinningFilter* self, Block& b)
   if (!b.Skinned)
   {
     return;
+  }
+  self->NumberOfZeroWeightVertices += static_cast<vtkIdType>(b.ZeroWeightVertices);
+  b.LastInput = b.Input;
+  b.LastInputMTime = InputStamp(b.Input);
+  b.Reusable = !b.Morphed;
+  if (b.Reuse)
+  {
+    return; // the arrays are in place
   }
   vtkPointSet* output = b.Output;
   vtkPointData* pd = b.Input->GetPointData();
@@ -640,10 +701,6 @@ void vtkSkinningFilter::vtkInternals::Finish(vtkSkinningFilter* self, Block& b)
       outPD->SetActiveTangents(b.OutTangents->GetName());
     }
   }
-  self->NumberOfZeroWeightVertices += static_cast<vtkIdType>(b.ZeroWeightVertices);
-  // Release the input's arrays until the next execution.
-  b.Keep.clear();
-  b.Influences = armature::vtk::InfluenceArrays();
 }
 
 // A block's own time, from its field array PoseTime (the time itself) or PoseTimeOffset (added
@@ -771,6 +828,7 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   if (inSet)
   {
     vtkInternals::Block& b = internals.Blocks[0];
+    b.Reuse = false;
     b.Input = inSet;
     b.Output = vtkPointSet::SafeDownCast(output);
     b.Where.clear();
@@ -792,8 +850,16 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
       }
       const unsigned int index = it->GetCurrentFlatIndex();
       vtkInternals::Block& b = internals.Blocks[index];
+      // The last output of this block, when only this filter holds it (CopyStructure above
+      // released the output's), is reused with its arrays if the input has not changed.
+      b.Reuse = b.Reusable && b.Output && b.Output->GetReferenceCount() == 1 &&
+        b.LastInput == blockSet && b.LastInputMTime == InputStamp(blockSet) &&
+        b.Output->GetDataObjectType() == blockSet->GetDataObjectType();
+      if (!b.Reuse || !b.Output)
+      {
+        b.Output = vtkSmartPointer<vtkPointSet>::Take(blockSet->NewInstance());
+      }
       b.Input = blockSet;
-      b.Output = vtkSmartPointer<vtkPointSet>::Take(blockSet->NewInstance());
       b.Where = "block " + std::to_string(index) + ": ";
       b.Index = index;
       outComposite->SetDataSet(it, b.Output);
@@ -810,6 +876,7 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
       vtkSmartPointer<vtkCompositeDataIterator>::Take(skeletons->NewIterator());
     sit->InitTraversal();
     std::size_t meshLeaves = 0, skeletonLeaves = 0;
+    std::vector<std::pair<vtkInternals::Block*, vtkPolyData*>> reposed;
     for (sit->InitTraversal(); !sit->IsDoneWithTraversal(); sit->GoToNextItem())
     {
       ++skeletonLeaves;
@@ -838,31 +905,40 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
       if (own != b->SkeletonSource || own->GetMTime() != b->SkeletonMTime ||
         b->Skeleton.size() == 0)
       {
+        vtkPointData* spd = own->GetPointData();
+        std::vector<std::pair<vtkAbstractArray*, vtkMTimeType>>& stamp = internals.Stamp;
+        stamp.clear();
+        stamp.emplace_back(nullptr, static_cast<vtkMTimeType>(own->GetNumberOfPoints()));
+        for (const char* name : { "JointName", "JointParent", "RestLocal", "InverseBind" })
+        {
+          vtkAbstractArray* a = spd->GetAbstractArray(name);
+          stamp.emplace_back(a, a ? a->GetMTime() : 0);
+        }
+        // The same joints: only the pose is read again (no allocation, no re-validation).
+        const bool sameJoints = own == b->SkeletonSource && stamp == b->SkeletonStamp &&
+          b->Skeleton.size() > 0 && (!dq || b->BindPositions.size() == b->Skeleton.size());
         b->SkeletonSource = nullptr;
-        const std::string error = armature::vtk::ReadSkeleton(own, b->Skeleton);
-        if (!error.empty())
+        if (sameJoints)
         {
-          vtkErrorMacro(<< b->Where << "invalid skeleton: " << error);
-          ok = false;
-          break;
+          reposed.emplace_back(b, own); // read in parallel below
         }
-        if (dq)
+        else
         {
-          armature::BindPositions(b->Skeleton.InverseBind, b->BindPositions);
+          const std::string error = armature::vtk::ReadSkeleton(own, b->Skeleton);
+          if (!error.empty())
+          {
+            vtkErrorMacro(<< b->Where << "invalid skeleton: " << error);
+            ok = false;
+            break;
+          }
+          if (dq)
+          {
+            armature::BindPositions(b->Skeleton.InverseBind, b->BindPositions);
+          }
+          b->SkeletonSource = own;
         }
-        b->SkeletonSource = own;
         b->SkeletonMTime = own->GetMTime();
-      }
-      if (dq)
-      {
-        const std::string dqError = b->DualQuaternion.Build(b->Skeleton.Skinning, b->BindPositions);
-        if (!dqError.empty())
-        {
-          vtkErrorMacro(<< b->Where
-                        << "invalid skeleton for dual-quaternion skinning: " << dqError);
-          ok = false;
-          break;
-        }
+        b->SkeletonStamp = stamp;
       }
       b->SkeletonFields = own->GetFieldData();
       b->SkinnedAtTime = skeletonTime;
@@ -871,6 +947,60 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
       b->OwnPalette = true;
       b->Palette = b->Skeleton.Palette;
       b->Skinning = b->Skeleton.Skinning;
+    }
+    // The new poses of skeletons whose joints are unchanged, and every dual-quaternion
+    // palette, in parallel over the blocks (each writes its own block only).
+    std::vector<std::string> errors(ok ? internals.Active.size() : 0);
+    if (ok)
+    {
+      vtkSMPTools::For(0,
+        static_cast<vtkIdType>(reposed.size()),
+        16,
+        [&](vtkIdType first, vtkIdType last)
+        {
+          for (vtkIdType k = first; k < last; ++k)
+          {
+            vtkInternals::Block* b = reposed[k].first;
+            const std::string e = armature::vtk::ReadPose(reposed[k].second, b->Skeleton);
+            errors[k] = e.empty() ? e : "invalid skeleton: " + e;
+            if (e.empty())
+            {
+              b->SkeletonSource = reposed[k].second;
+            }
+          }
+        });
+      for (std::size_t k = 0; k < reposed.size() && ok; ++k)
+      {
+        if (!errors[k].empty())
+        {
+          vtkErrorMacro(<< reposed[k].first->Where << errors[k]);
+          ok = false;
+        }
+      }
+    }
+    if (ok && dq)
+    {
+      std::vector<vtkInternals::Block*>& blocks = internals.Active;
+      vtkSMPTools::For(0,
+        static_cast<vtkIdType>(blocks.size()),
+        8,
+        [&](vtkIdType first, vtkIdType last)
+        {
+          for (vtkIdType k = first; k < last; ++k)
+          {
+            const std::string e = blocks[k]->DualQuaternion.Build(
+              blocks[k]->Skeleton.Skinning, blocks[k]->BindPositions);
+            errors[k] = e.empty() ? e : "invalid skeleton for dual-quaternion skinning: " + e;
+          }
+        });
+      for (std::size_t k = 0; k < blocks.size() && ok; ++k)
+      {
+        if (!errors[k].empty())
+        {
+          vtkErrorMacro(<< blocks[k]->Where << errors[k]);
+          ok = false;
+        }
+      }
     }
     if (ok && meshLeaves != skeletonLeaves)
     {
@@ -919,6 +1049,24 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
     internals.Offsets.push_back(
       internals.Offsets.back() + (b->Skinned ? b->Job.NumberOfVertices : 0));
   }
+  if (ok && !dq)
+  {
+    // The palettes of the blocks' own poses in the kernels' layout, in parallel.
+    std::vector<vtkInternals::Block*>& blocks = internals.Active;
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(blocks.size()),
+      32,
+      [&blocks](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType k = first; k < last; ++k)
+        {
+          if (blocks[k]->Skinned && blocks[k]->OwnPalette)
+          {
+            blocks[k]->Job.PreparePalette(blocks[k]->Prepared);
+          }
+        }
+      });
+  }
   internals.PointsDone = 0;
   internals.PointsTotal = static_cast<vtkIdType>(internals.Offsets.back());
   internals.Aborted = false;
@@ -932,10 +1080,13 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
     {
       internals.Finish(this, *b);
     }
+    if (!ok || inSet)
+    {
+      b->Output = nullptr; // the filter's own output is not held (nor a failed one)
+      b->Reusable = false;
+    }
     b->Input = nullptr;
-    b->Output = nullptr;
     b->SkeletonFields = nullptr;
-    b->Keep.clear();
   }
   internals.Active.clear();
   if (internals.Aborted)

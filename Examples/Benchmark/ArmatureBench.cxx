@@ -29,6 +29,15 @@
 // against VTK 9.1's vtkGLTFReader (ApplyDeformationsToGeometry) on the same file, best of a few
 // UpdateTimeStep calls.
 //
+// Then crowds (JSON "characters", issue 20): a vtkMultiBlockDataSet of C characters of V
+// vertices each (1000 x 2000 and 4000 x 500; --quick 250 x 2000 and 1000 x 500; --vertices N:
+// 20 and 80 characters of N in all), every block a shallow copy of one tube mesh (the bind pose
+// and influences shared, as a crowd of one model is), each posed on its own, in two forms:
+// "time", one animated skeleton and a PoseTimeOffset per block (vtkSkinningFilter samples the
+// clip per block), best UpdateTimeStep; "skeletons", a composite of C skeletons each given a new
+// PoseLocal before the step (not timed), best Update. Against one mesh of C x V vertices
+// through the same pipeline in the same run (single_mesh_mvps).
+//
 // Usage: armature-bench [--quick] [--json] [--vertices N]
 //   --quick       100k and 1M vertices only, fewer repeats (well under a minute)
 //   --json        one JSON object on stdout instead of the tables
@@ -44,6 +53,8 @@
 #include "vtkCellArray.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkGLTFCharacterReader.h"
 #include "vtkGLTFCharacterWriter.h"
@@ -669,6 +680,151 @@ BlendRow MeasureBlend(int joints, int layers, int runs, std::mt19937& rng)
 }
 
 // ---------------------------------------------------------------------------------------------
+// Crowds (issue 20): many small characters in one composite, each with its own pose
+
+struct CrowdRow
+{
+  const char* Form = ""; // "time": one skeleton, PoseTimeOffset per block; "skeletons": one each
+  int Characters = 0;
+  vtkIdType VerticesEach = 0;
+  double Ours = 0;       // M vertices / s over the whole crowd, best step
+  double SingleMesh = 0; // one mesh of Characters x VerticesEach vertices, same run
+};
+
+// Best step of vtkSkinningFilter::UpdateTimeStep on one mesh of `n` vertices (4 influences).
+double SingleMeshRate(vtkIdType n, int steps)
+{
+  const Mesh mesh = MakeMesh(n, 4);
+  Pipeline p(mesh.Ours);
+  double best = 1e30;
+  for (int s = 0; s < steps; ++s)
+  {
+    best = std::min(best, p.Update());
+  }
+  return static_cast<double>(n) / best / 1e6;
+}
+
+// One character mesh shared by every block (a shallow copy each: the bind pose and influence
+// arrays are shared, as a crowd of one model is), in a vtkMultiBlockDataSet.
+vtkSmartPointer<vtkMultiBlockDataSet> MakeCrowd(vtkPolyData* character, int characters, bool timed)
+{
+  auto crowd = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  crowd->SetNumberOfBlocks(static_cast<unsigned int>(characters));
+  for (int c = 0; c < characters; ++c)
+  {
+    vtkNew<vtkPolyData> block;
+    block->ShallowCopy(character);
+    if (timed)
+    {
+      vtkNew<vtkDoubleArray> offset;
+      offset->SetName(vtkSkinningFilter::GetPoseTimeOffsetArrayName());
+      offset->InsertNextValue(0.618 * c - std::floor(0.618 * c) - 0.5);
+      block->GetFieldData()->AddArray(offset);
+    }
+    crowd->SetBlock(static_cast<unsigned int>(c), block);
+  }
+  return crowd;
+}
+
+// One skeleton with its clip, each character at its own phase (PoseTimeOffset): best step of
+// UpdateTimeStep, M vertices / s.
+double CrowdByTimeRate(int characters, vtkIdType each, int steps)
+{
+  const Mesh character = MakeMesh(each, 4);
+  vtkSmartPointer<vtkMultiBlockDataSet> crowd = MakeCrowd(character.Ours, characters, true);
+  vtkSmartPointer<vtkSkeletonBuilder> chain = MakeChain();
+  vtkSmartPointer<vtkKeyframeAnimation> animation = MakeAnimation();
+  animation->SetInputConnection(chain->GetOutputPort());
+  vtkNew<vtkSkinningFilter> skinning;
+  skinning->SetInputData(crowd);
+  skinning->SetSkeletonConnection(animation->GetOutputPort());
+  skinning->UpdateTimeStep(0.0);
+  double best = 1e30;
+  for (int s = 1; s <= steps; ++s)
+  {
+    const double t = 0.013 + 0.987 * std::fmod(0.0731 * s, 1.0);
+    const auto t0 = Clock::now();
+    skinning->UpdateTimeStep(t);
+    best = std::min(best, Seconds(t0, Clock::now()));
+  }
+  return static_cast<double>(characters) * static_cast<double>(each) / best / 1e6;
+}
+
+// A composite of skeletons, one per character (a simulation's pedestrians): before each step
+// every skeleton gets a new PoseLocal (untimed: the simulation's work), then the skinning
+// filter's Update is timed, M vertices / s.
+double CrowdBySkeletonsRate(int characters, vtkIdType each, int steps)
+{
+  const Mesh character = MakeMesh(each, 4);
+  vtkSmartPointer<vtkMultiBlockDataSet> crowd = MakeCrowd(character.Ours, characters, false);
+  vtkSmartPointer<vtkSkeletonBuilder> chain = MakeChain();
+  vtkSmartPointer<vtkKeyframeAnimation> animation = MakeAnimation();
+  animation->SetInputConnection(chain->GetOutputPort());
+  // A few poses of the clip, handed out to the skeletons in turn.
+  std::vector<vtkSmartPointer<vtkDataArray>> poses;
+  for (int k = 0; k < 8; ++k)
+  {
+    animation->UpdateTimeStep(0.1 + 0.1 * k);
+    vtkDataArray* a = animation->GetOutput()->GetPointData()->GetArray("PoseLocal");
+    poses.push_back(vtkSmartPointer<vtkDataArray>::Take(a->NewInstance()));
+    poses.back()->DeepCopy(a);
+  }
+  vtkNew<vtkMultiBlockDataSet> skeletons;
+  skeletons->SetNumberOfBlocks(static_cast<unsigned int>(characters));
+  std::vector<vtkSmartPointer<vtkPolyData>> blocks;
+  for (int c = 0; c < characters; ++c)
+  {
+    blocks.push_back(vtkSmartPointer<vtkPolyData>::New());
+    blocks.back()->DeepCopy(animation->GetOutput());
+    skeletons->SetBlock(static_cast<unsigned int>(c), blocks.back());
+  }
+  auto pose = [&](int step)
+  {
+    for (int c = 0; c < characters; ++c)
+    {
+      blocks[c]->GetPointData()->AddArray(poses[static_cast<std::size_t>(c + step) % poses.size()]);
+      blocks[c]->Modified();
+    }
+    skeletons->Modified();
+  };
+  vtkNew<vtkSkinningFilter> skinning;
+  skinning->SetInputData(crowd);
+  skinning->SetSkeletonData(skeletons);
+  pose(0);
+  skinning->Update();
+  double best = 1e30;
+  for (int s = 1; s <= steps; ++s)
+  {
+    pose(s);
+    const auto t0 = Clock::now();
+    skinning->Update();
+    best = std::min(best, Seconds(t0, Clock::now()));
+  }
+  return static_cast<double>(characters) * static_cast<double>(each) / best / 1e6;
+}
+
+std::vector<CrowdRow> MeasureCrowds(const std::vector<std::pair<int, vtkIdType>>& sizes, int steps)
+{
+  std::vector<CrowdRow> rows;
+  for (const auto& size : sizes)
+  {
+    const double single = SingleMeshRate(size.first * size.second, steps);
+    for (const char* form : { "time", "skeletons" })
+    {
+      CrowdRow r;
+      r.Form = form;
+      r.Characters = size.first;
+      r.VerticesEach = size.second;
+      r.SingleMesh = single;
+      r.Ours = std::string(form) == "time" ? CrowdByTimeRate(size.first, size.second, steps)
+                                           : CrowdBySkeletonsRate(size.first, size.second, steps);
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+// ---------------------------------------------------------------------------------------------
 // Pipeline overhead
 
 struct PipelineRow
@@ -1098,6 +1254,13 @@ int main(int argc, char* argv[])
   const BlendRow blend = MeasureBlend(100, 4, fkRuns, rng);
   const MorphRow morph = MeasureMorph(only ? only : 1000000, steps, vtkRuns + 1, memcpyRate);
   const PipelineRow pipeline = MeasurePipeline(pipelineVertices, pipelineSteps);
+  // Crowds: 1000 x 2000 and 4000 x 500 vertices (--vertices N: 20 and 80 characters of N in
+  // all), each form against one mesh of the same total size.
+  const std::vector<std::pair<int, vtkIdType>> crowdSizes = only
+    ? std::vector<std::pair<int, vtkIdType>>{ { 20, only / 20 }, { 80, only / 80 } }
+    : (quick ? std::vector<std::pair<int, vtkIdType>>{ { 250, 2000 }, { 1000, 500 } }
+             : std::vector<std::pair<int, vtkIdType>>{ { 1000, 2000 }, { 4000, 500 } });
+  const std::vector<CrowdRow> crowds = MeasureCrowds(crowdSizes, steps);
 
   if (json)
   {
@@ -1158,6 +1321,20 @@ int main(int argc, char* argv[])
       write.Seconds,
       write.PeakMB,
       write.FileMB);
+    std::printf(", \"characters\": [");
+    for (std::size_t i = 0; i < crowds.size(); ++i)
+    {
+      const CrowdRow& r = crowds[i];
+      std::printf("%s{\"form\": \"%s\", \"characters\": %d, \"vertices_each\": %lld, "
+                  "\"ours_mvps\": %.2f, \"single_mesh_mvps\": %.2f}",
+        i ? ", " : "",
+        r.Form,
+        r.Characters,
+        static_cast<long long>(r.VerticesEach),
+        r.Ours,
+        r.SingleMesh);
+    }
+    std::printf("]");
     std::printf(", \"memcpy_gbps\": %.2f}\n", memcpyRate.TrafficBytesPerSecond / 1e9);
     return 0;
   }
@@ -1207,6 +1384,27 @@ int main(int argc, char* argv[])
     pipeline.UpdateBest / pipeline.KernelBest,
     pipeline.UpdateMedian / pipeline.KernelMedian,
     pipeline.ArraysReused ? "yes" : "NO");
+  std::printf("\nCrowds (vtkSkinningFilter on a composite of characters sharing one mesh, %d "
+              "joints each, 4 influences), M vertices/s, best step, against one mesh of the "
+              "same total size\n",
+    ChainJoints);
+  std::printf("%10s %11s %9s %10s %12s %8s\n",
+    "form",
+    "characters",
+    "vertices",
+    "ours",
+    "single mesh",
+    "ratio");
+  for (const CrowdRow& r : crowds)
+  {
+    std::printf("%10s %11d %9lld %10.1f %12.1f %8.2f\n",
+      r.Form,
+      r.Characters,
+      static_cast<long long>(r.VerticesEach),
+      r.Ours,
+      r.SingleMesh,
+      r.Ours / r.SingleMesh);
+  }
   std::printf("\nWriting a character (vtkGLTFCharacterWriter to .glb): %lld vertices, 4 "
               "influences, %d joints, one clip of %d keys per joint (10 s at 60 fps)\n",
     static_cast<long long>(write.Vertices),

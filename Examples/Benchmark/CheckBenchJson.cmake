@@ -1,7 +1,7 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 # SPDX-License-Identifier: BSD-3-Clause
 # Runs `armature-bench --quick --json --vertices 20000` and checks that it prints one JSON
-# object with the keys of issue 6 (no timing is checked). Usage: cmake -DBENCH=<exe> -P this.
+# object with the keys of issues 6 and 20 (no timing is checked). Usage: cmake -DBENCH=<exe> -P this.
 execute_process(COMMAND "${BENCH}" --quick --json --vertices 20000
   OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -10,7 +10,8 @@ endif()
 string(STRIP "${out}" out)
 message(STATUS "${out}")
 if(CMAKE_VERSION VERSION_LESS 3.19)
-  foreach(key lbs ours_mvps vtk_mvps memcpy_mvps fk microseconds pipeline kernel_ms update_ms)
+  foreach(key lbs ours_mvps vtk_mvps memcpy_mvps fk microseconds pipeline kernel_ms update_ms
+      characters vertices_each single_mesh_mvps)
     if(NOT out MATCHES "\"${key}\"")
       message(FATAL_ERROR "no \"${key}\" in the output")
     endif()
@@ -70,5 +71,21 @@ foreach(key vertices keys seconds file_mb)
   string(JSON value GET "${out}" gltf_write ${key})
   if(NOT value GREATER 0)
     message(FATAL_ERROR "gltf_write.${key} = ${value}")
+  endif()
+endforeach()
+string(JSON rows LENGTH "${out}" characters)
+if(NOT rows EQUAL 4)
+  message(FATAL_ERROR "expected 4 characters rows (two crowd sizes, two forms), got ${rows}")
+endif()
+foreach(i 0 1 2 3)
+  foreach(key characters vertices_each ours_mvps single_mesh_mvps)
+    string(JSON value GET "${out}" characters ${i} ${key})
+    if(NOT value GREATER 0)
+      message(FATAL_ERROR "characters[${i}].${key} = ${value}")
+    endif()
+  endforeach()
+  string(JSON form GET "${out}" characters ${i} form)
+  if(NOT form MATCHES "^(time|skeletons)$")
+    message(FATAL_ERROR "characters[${i}].form = ${form}")
   endif()
 endforeach()
