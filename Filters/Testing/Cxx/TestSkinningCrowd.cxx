@@ -215,7 +215,10 @@ void TestPerBlockTime(int method)
   skin->SetSkeletonConnection(anim->GetOutputPort());
   ErrorObserver* errors = ErrorObserver::New();
   errors->Observe(skin.Get());
-  for (double t : { 0.4, 0.6 })
+  // A block of the first step that the caller keeps: the next steps must not write into it.
+  vtkSmartPointer<vtkPointSet> held;
+  vtkNew<vtkPolyData> heldCopy;
+  for (double t : { 0.4, 0.6, 0.8 })
   {
     skin->UpdateTimeStep(t);
     Check(errors->Errors.empty(), "no error" + tag + ": " + errors->Errors);
@@ -235,6 +238,17 @@ void TestPerBlockTime(int method)
           " equals the block skinned alone at its time (" + std::to_string(d) + ")");
       Check(std::abs(SkinnedAt(out[b]) - times[b]) < 1e-15,
         "block " + std::to_string(b) + " records its own time" + tag);
+    }
+    if (!held)
+    {
+      held = vtkPointSet::SafeDownCast(out[1]);
+      heldCopy->DeepCopy(held);
+    }
+    else
+    {
+      Check(
+        MaxDifference(held, heldCopy) == 0, "a block the caller holds is not overwritten" + tag);
+      Check(held != out[1], "a held block is replaced by a new one" + tag);
     }
     // The oracle itself tells the times apart: blocks 0 and 3 share a mesh, not a pose.
     Check(
