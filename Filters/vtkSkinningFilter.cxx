@@ -704,8 +704,8 @@ void vtkSkinningFilter::vtkInternals::Finish(vtkSkinningFilter* self, Block& b)
 }
 
 // A block's own time, from its field array PoseTime (the time itself) or PoseTimeOffset (added
-// to the skeleton's time `base`). False with b.Timed false when it has neither; false with an
-// error (reported) when one is malformed: *error set.
+// to the skeleton's time `base`, when hasBase) into t, with b.Timed true; b.Timed false when it
+// has neither. False, with the error reported, when the array is malformed or not finite.
 bool vtkSkinningFilter::vtkInternals::ReadCrowdTime(vtkSkinningFilter* self,
   Block& b,
   double base,

@@ -24,8 +24,12 @@ add_test(NAME Armature.Python.Writers
   COMMAND "${ARMATURE_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureWriters.py")
 set_tests_properties(Armature.Python.Writers PROPERTIES
   PASS_REGULAR_EXPRESSION "writers: all checks passed")
+add_test(NAME Armature.Python.Crowd
+  COMMAND "${ARMATURE_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestArmatureCrowd.py")
+set_tests_properties(Armature.Python.Crowd PROPERTIES
+  PASS_REGULAR_EXPRESSION "crowd: all checks passed")
 set_tests_properties(Armature.Python.Pipeline Armature.Python.Example Armature.Python.Blend
-  Armature.Python.Writers PROPERTIES
+  Armature.Python.Writers Armature.Python.Crowd PROPERTIES
   ENVIRONMENT "PYTHONPATH=${_armature_pythonpath}"
   TIMEOUT 120)
 # The example prints the hand's tip at each time; the last one is the elbow at 90 degrees
