@@ -45,7 +45,8 @@ void WriteSkeleton(const Skeleton& skeleton, vtkPolyData* out);
 
 /// Reads the clips stored in field data (ClipNames, ClipChannels, ClipChannelKeyOffsets,
 /// ClipKeyTimes, ClipKeyValues; see docs/DataContract.md). No ClipNames array: no clips, "".
-std::string ReadClips(vtkFieldData* fd, std::vector<AnimationClip>& clips);
+VTKARMATUREFILTERS_EXPORT std::string ReadClips(vtkFieldData* fd,
+  std::vector<AnimationClip>& clips);
 
 /// Replaces the MorphWeights_<node> arrays of `fd` with the weights that `clip`'s weights
 /// channels give at `time` (clamped), one array per morph node it animates, named after the

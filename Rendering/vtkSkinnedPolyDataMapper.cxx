@@ -4,6 +4,7 @@
 
 #include "ArmatureInfluenceIO.h"
 #include "ArmatureSkeletonIO.h"
+#include "CrowdPoseJob.h"
 #include "DualQuaternionSkinningJob.h"
 #include "SkinningJob.h"
 #include "vtkSkinningFilter.h"
@@ -107,8 +108,29 @@ struct vtkSkinnedPolyDataMapper::vtkInternals
   int PaletteMethod = -1;
   armature::DualQuaternionPalette DualQuaternions;
   std::vector<armature::Vec3> BindPositions;
-  std::vector<float> Palette; // VectorsPerJoint vec4 per joint
+  std::vector<float> Palette; // VectorsPerJoint vec4 per joint (and per instance)
   int VectorsPerJoint = 3;
+
+  // Crowds: the instances' times, their clip, poses and palettes.
+  vtkSmartPointer<vtkDataArray> InstanceTimes;
+  vtkMTimeType InstanceStamp = 0; // the times' MTime the palettes were built for
+  std::size_t Instances = 1;
+  int CurrentInstance = 0;
+  std::vector<armature::AnimationClip> Clips;
+  armature::ClipSampler Sampler;
+  std::vector<double> Times;
+  std::vector<armature::Affine34<double>> InstancePalettes;
+  std::vector<armature::Mat4> InstanceSkinning;
+  std::vector<float> InstancePalette; // scratch
+  // Makes instance i's pose the skeleton's (Palette, Skinning) for BuildPalette and the bounds.
+  void UseInstance(std::size_t i)
+  {
+    const std::size_t joints = this->Skeleton.size();
+    std::copy_n(
+      this->InstancePalettes.begin() + i * joints, joints, this->Skeleton.Palette.begin());
+    std::copy_n(
+      this->InstanceSkinning.begin() + i * joints, joints, this->Skeleton.Skinning.begin());
+  }
   bool PaletteValid = false;
 
   // The mesh's influences, checked once per change of the arrays.
@@ -455,16 +477,17 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::VertexShaderDeclarations(boo
   {
     s << "in vec4 armJoints" << set << ";\nin vec4 armWeights" << set << ";\n";
   }
-  s << "uniform int armNumberOfJoints;\n";
+  s << "uniform int armNumberOfJoints;\n"
+    << "uniform int armPaletteOffset;\n"; // the instance's first vector
   if (this->Storage == vtkSkinnedPolyDataMapper::UNIFORMS)
   {
     s << "uniform vec4 armPalette[" << this->NumberOfVectors() << "];\n"
-      << "vec4 armFetch(int i) { return armPalette[i]; }\n";
+      << "vec4 armFetch(int i) { return armPalette[armPaletteOffset + i]; }\n";
   }
   else
   {
     s << "uniform samplerBuffer armPaletteTexture;\n"
-      << "vec4 armFetch(int i) { return texelFetch(armPaletteTexture, i); }\n";
+      << "vec4 armFetch(int i) { return texelFetch(armPaletteTexture, armPaletteOffset + i); }\n";
   }
   // Unused components of a set (fewer than 4) read as 0, except w which reads as 1: mask it.
   auto mask = [](int components)
@@ -737,6 +760,86 @@ bool vtkSkinnedPolyDataMapper::PreparePose()
     in.SkeletonData = skeleton;
     in.SkeletonMTime = skeleton->GetMTime();
     in.PaletteMethod = this->Method;
+    in.InstanceStamp = 0; // the instances' palettes follow
+  }
+  vtkDataArray* times = in.InstanceTimes;
+  const vtkIdType instances = times ? times->GetNumberOfTuples() : 0;
+  if (instances == 0)
+  {
+    if (in.Instances > 1)
+    {
+      // Back to one instance: the skeleton's own palette.
+      in.Instances = 1;
+      const std::string paletteError = in.BuildPalette(this->Method);
+      if (!paletteError.empty())
+      {
+        in.SkeletonData = nullptr;
+        return this->ReportError(paletteError);
+      }
+    }
+  }
+  else if (in.InstanceStamp == 0 || in.InstanceStamp != times->GetMTime())
+  {
+    in.Instances = 1;
+    in.Times.resize(static_cast<std::size_t>(instances));
+    for (vtkIdType i = 0; i < instances; ++i)
+    {
+      in.Times[i] = times->GetComponent(i, 0);
+      if (times->GetNumberOfComponents() != 1 || !std::isfinite(in.Times[i]))
+      {
+        in.SkeletonData = nullptr;
+        std::ostringstream message;
+        message << "InstanceTimes must hold one finite value per instance; instance " << i << " is "
+                << in.Times[i] << " (" << times->GetNumberOfComponents() << " components)";
+        return this->ReportError(message.str());
+      }
+    }
+    const std::string clipError = armature::vtk::ReadClips(skeleton->GetFieldData(), in.Clips);
+    if (!clipError.empty() || this->ActiveClip >= static_cast<int>(in.Clips.size()))
+    {
+      in.SkeletonData = nullptr;
+      std::ostringstream message;
+      message << "instances are posed from the skeleton's clip " << this->ActiveClip
+              << " (ActiveClip), but the skeleton has " << in.Clips.size() << " clips"
+              << (clipError.empty() ? "" : ": " + clipError);
+      return this->ReportError(message.str());
+    }
+    const std::string samplerError = in.Sampler.Prepare(
+      in.Clips[static_cast<std::size_t>(this->ActiveClip)], in.Skeleton.RestLocal);
+    const std::size_t joints = in.Skeleton.size();
+    in.InstancePalettes.resize(joints * in.Times.size());
+    in.InstanceSkinning.resize(joints * in.Times.size());
+    const armature::CrowdPoseJob job{
+      &in.Skeleton, &in.Sampler, in.Times, in.InstanceSkinning, in.InstancePalettes
+    };
+    if (!samplerError.empty() || !job.Run())
+    {
+      in.SkeletonData = nullptr;
+      return this->ReportError(
+        "the instances' poses: " + (samplerError.empty() ? job.Validate() : samplerError));
+    }
+    // Every instance's palette in the method's layout, one after the other.
+    const std::vector<armature::Affine34<double>> palette = in.Skeleton.Palette;
+    const std::vector<armature::Mat4> skinning = in.Skeleton.Skinning;
+    in.InstancePalette.clear();
+    for (std::size_t i = 0; i < in.Times.size(); ++i)
+    {
+      in.UseInstance(i);
+      const std::string paletteError = in.BuildPalette(this->Method);
+      if (!paletteError.empty())
+      {
+        in.Skeleton.Palette = palette;
+        in.Skeleton.Skinning = skinning;
+        in.SkeletonData = nullptr;
+        return this->ReportError("instance " + std::to_string(i) + ": " + paletteError);
+      }
+      in.InstancePalette.insert(in.InstancePalette.end(), in.Palette.begin(), in.Palette.end());
+    }
+    in.Skeleton.Palette = palette;
+    in.Skeleton.Skinning = skinning;
+    in.Palette.swap(in.InstancePalette);
+    in.Instances = in.Times.size();
+    in.InstanceStamp = times->GetMTime();
   }
   if (mesh->GetNumberOfPoints() == 0)
   {
@@ -794,7 +897,58 @@ void vtkSkinnedPolyDataMapper::ComputeBounds()
   {
     return;
   }
-  this->Internals->SkinnedBounds(this->Method, this->NormalizeWeights, this->Bounds);
+  vtkInternals& in = *this->Internals;
+  in.SkinnedBounds(this->Method, this->NormalizeWeights, this->Bounds);
+  if (in.Instances > 1)
+  {
+    // The union of the instances' bounds.
+    const std::vector<armature::Affine34<double>> palette = in.Skeleton.Palette;
+    const std::vector<armature::Mat4> skinning = in.Skeleton.Skinning;
+    vtkMath::UninitializeBounds(this->Bounds);
+    for (std::size_t i = 0; i < in.Instances; ++i)
+    {
+      double b[6];
+      in.UseInstance(i);
+      in.SkinnedBounds(this->Method, this->NormalizeWeights, b);
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Bounds[2 * k] = i == 0 ? b[2 * k] : std::min(this->Bounds[2 * k], b[2 * k]);
+        this->Bounds[2 * k + 1] =
+          i == 0 ? b[2 * k + 1] : std::max(this->Bounds[2 * k + 1], b[2 * k + 1]);
+      }
+    }
+    in.Skeleton.Palette = palette;
+    in.Skeleton.Skinning = skinning;
+  }
+}
+
+void vtkSkinnedPolyDataMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
+{
+  // One draw of the shared buffers per instance, each with its palette offset.
+  vtkInternals& in = *this->Internals;
+  const int instances = in.PaletteValid ? static_cast<int>(in.Instances) : 1;
+  for (int i = 0; i < instances; ++i)
+  {
+    in.CurrentInstance = i;
+    this->Superclass::RenderPieceDraw(ren, act);
+  }
+  in.CurrentInstance = 0;
+  this->NumberOfInstancesDrawn = instances;
+}
+
+void vtkSkinnedPolyDataMapper::SetInstanceTimes(vtkDataArray* times)
+{
+  if (this->Internals->InstanceTimes != times)
+  {
+    this->Internals->InstanceTimes = times;
+    this->Internals->InstanceStamp = 0;
+    this->Modified(); // the times' own changes are seen at each render, without re-uploads
+  }
+}
+
+vtkDataArray* vtkSkinnedPolyDataMapper::GetInstanceTimes()
+{
+  return this->Internals->InstanceTimes;
 }
 
 void vtkSkinnedPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
@@ -968,6 +1122,8 @@ void vtkSkinnedPolyDataMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO
     return;
   }
   program->SetUniformi("armNumberOfJoints", static_cast<int>(in.Skeleton.size()));
+  program->SetUniformi("armPaletteOffset",
+    in.CurrentInstance * in.VectorsPerJoint * static_cast<int>(in.Skeleton.size()));
   if (in.Storage == UNIFORMS)
   {
     program->SetUniform4fv("armPalette", static_cast<int>(in.NumberOfVectors()), in.Palette.data());
@@ -997,4 +1153,7 @@ void vtkSkinnedPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfJoints: " << this->GetNumberOfJoints() << "\n";
   os << indent << "NumberOfZeroWeightVertices: " << this->NumberOfZeroWeightVertices << "\n";
   os << indent << "NumberOfMeshUploads: " << this->NumberOfMeshUploads << "\n";
+  os << indent << "InstanceTimes: " << this->Internals->InstanceTimes.Get() << "\n";
+  os << indent << "ActiveClip: " << this->ActiveClip << "\n";
+  os << indent << "NumberOfInstancesDrawn: " << this->NumberOfInstancesDrawn << "\n";
 }

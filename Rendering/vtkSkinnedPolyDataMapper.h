@@ -50,6 +50,12 @@
  * with more than 4 components) is an error too: the mapper never drops influences silently;
  * limit them with vtkSkinWeightTools::SetMaximumInfluences or skin with vtkSkinningFilter.
  *
+ * Crowds: with InstanceTimes set (one value per instance), the mesh is uploaded once and drawn
+ * once per instance, instance i posed by the skeleton's clip ActiveClip at InstanceTimes[i]
+ * (as vtkSkinningFilter poses a block that carries PoseTime). All the instances' palettes go
+ * to one buffer (uniforms while they fit, else the texture buffer), each draw reads its own
+ * with an offset uniform; the bounds are the union of the instances' bounds.
+ *
  * The VBO shift and scale of vtkOpenGLPolyDataMapper is disabled: the palette acts on the
  * mesh's own coordinates.
  *
@@ -65,6 +71,7 @@
 #include <string> // For std::string
 
 class vtkAlgorithmOutput;
+class vtkDataArray;
 class vtkPolyData;
 
 class VTKARMATURERENDERING_EXPORT vtkSkinnedPolyDataMapper : public vtkOpenGLPolyDataMapper
@@ -140,6 +147,23 @@ public:
   vtkGetMacro(MaximumUniformJoints, int);
   ///@}
 
+  ///@{
+  /**
+   * Crowd drawing (see the class notes): one instance per value, posed at that time by the
+   * skeleton's clip ActiveClip. None (the default) or an empty array: one instance, the
+   * skeleton as it arrives. Values must be finite (an error names the instance).
+   */
+  void SetInstanceTimes(vtkDataArray* times);
+  vtkDataArray* GetInstanceTimes();
+  vtkSetClampMacro(ActiveClip, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ActiveClip, int);
+  ///@}
+
+  /**
+   * Instances drawn by the last render (1 without InstanceTimes).
+   */
+  vtkGetMacro(NumberOfInstancesDrawn, int);
+
   /**
    * The storage the last render used: UNIFORMS or TEXTURE_BUFFER, AUTOMATIC before the first
    * successful render.
@@ -171,6 +195,7 @@ public:
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
   /**
@@ -198,6 +223,8 @@ protected:
   int PaletteStorageInUse = AUTOMATIC;
   vtkIdType NumberOfZeroWeightVertices = 0;
   int NumberOfMeshUploads = 0;
+  int ActiveClip = 0;
+  int NumberOfInstancesDrawn = 0;
 
 private:
   vtkSkinnedPolyDataMapper(const vtkSkinnedPolyDataMapper&) = delete;

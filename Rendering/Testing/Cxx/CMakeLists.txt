@@ -22,6 +22,7 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkinnedPolyDataMapper.cxx
   TestSkinnedPolyDataMapperManyJoints.cxx
   TestSkinnedPolyDataMapperRiggedFigure.cxx
+  TestSkinnedPolyDataMapperCrowd.cxx
   TestGLTFRigidMechanism.cxx
   TestGLTFMaterialRendering.cxx
   TestSkinnedPolyDataMapperErrors.cxx,NO_VALID
