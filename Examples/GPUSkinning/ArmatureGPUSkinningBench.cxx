@@ -6,7 +6,7 @@
 // once, only the joint palette per frame), off screen, in one process and one window size.
 //
 //   armature-gpu-skinning-bench [--vertices N] [--joints J] [--frame-count F] [--size WxH]
-//                               [--method linear|dualquat] [--quick]
+//                               [--method linear|dualquat] [--crowd C] [--quick]
 //
 // The character is the synthetic tentacle (Examples/Common/ArmatureSyntheticCharacter.h): J
 // joints (default 200) playing a travelling wave, about N vertices (default 1M) with 4
@@ -16,6 +16,12 @@
 // draws the bind pose with a plain vtkPolyDataMapper (no skinning at all): the renderer's own
 // bound. Prints the OpenGL renderer and one line per run:
 // "<path>: F frames in S s = X fps (first frame Y ms)".
+//
+// Then a crowd (issue 20): C characters (default 1000; --quick 16) of a 20-joint tentacle of
+// about N / C vertices each, every one at its own phase of the wave, on the CPU
+// (vtkSkinningFilter on a composite of C shallow copies with PoseTimeOffset ->
+// vtkCompositePolyDataMapper2) and on the GPU (vtkSkinnedPolyDataMapper with C InstanceTimes,
+// set anew each frame: the mesh uploaded once, the C palettes per frame), same lines.
 #include "ArmatureSyntheticCharacter.h"
 
 #include "vtkSkeletonAnimationPlayer.h"
@@ -24,6 +30,10 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCompositePolyDataMapper2.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -38,6 +48,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -74,13 +85,27 @@ struct Timing
   double Rest = 0;  // s, frames 2..F
 };
 
-Timing Play(vtkRenderWindow* window, vtkRenderer* renderer, int frames, double period)
+Timing Play(vtkRenderWindow* window,
+  vtkRenderer* renderer,
+  int frames,
+  double period,
+  vtkDoubleArray* instanceTimes = nullptr,
+  const std::vector<double>* phases = nullptr)
 {
   Timing t;
   for (int f = 0; f < frames; ++f)
   {
     const double start = vtkTimerLog::GetUniversalTime();
-    vtkSkeletonAnimationPlayer::SetRendererTime(renderer, period * f / frames);
+    const double time = period * f / frames;
+    vtkSkeletonAnimationPlayer::SetRendererTime(renderer, time);
+    if (instanceTimes)
+    {
+      for (std::size_t i = 0; i < phases->size(); ++i)
+      {
+        instanceTimes->SetValue(static_cast<vtkIdType>(i), time + (*phases)[i]);
+      }
+      instanceTimes->Modified();
+    }
     window->Render();
     window->WaitForCompletion();
     const double seconds = vtkTimerLog::GetUniversalTime() - start;
@@ -96,6 +121,7 @@ int main(int argc, char* argv[])
   double vertices = 1.0e6;
   int joints = 200, frames = 30, width = 800, height = 600;
   bool dualQuaternion = false;
+  int crowd = 1000;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -107,6 +133,11 @@ int main(int argc, char* argv[])
       frames = 4;
       width = 200;
       height = 150;
+      crowd = 16;
+    }
+    else if (a == "--crowd" && value)
+    {
+      crowd = std::atoi(argv[++i]);
     }
     else if (a == "--vertices" && value)
     {
@@ -148,9 +179,10 @@ int main(int argc, char* argv[])
     }
   }
   if (!(vertices >= 1000) || joints < 2 || joints > 60000 || frames < 2 || width < 16 ||
-    height < 16)
+    height < 16 || crowd < 1 || crowd > 100000)
   {
-    return Usage("need --vertices >= 1000, --joints in [2, 60000], --frame-count >= 2");
+    return Usage(
+      "need --vertices >= 1000, --joints in [2, 60000], --frame-count >= 2, --crowd in [1, 1e5]");
   }
 
   // About `vertices` vertices: 64 sides, rings spread over the joints.
@@ -246,6 +278,86 @@ int main(int argc, char* argv[])
                 << gpuMapper->GetNumberOfMeshUploads() << " times (expected once)\n";
       return 1;
     }
+  }
+  cpu->SetVisibility(0);
+  gpu->SetVisibility(0);
+  still->SetVisibility(0);
+
+  // The crowd: C small characters sharing one mesh, each at its own phase.
+  armature::example::TentacleShape small = shape;
+  small.Joints = 20;
+  small.RingsPerJoint =
+    std::max(1, static_cast<int>(std::lround(vertices / crowd / (64.0 * small.Joints))));
+  small.JointLength = length / small.Joints;
+  vtkSmartPointer<vtkSkeletonBuilder> smallSkeleton =
+    armature::example::MakeTentacleSkeleton(small);
+  vtkSmartPointer<vtkKeyframeAnimation> smallClip =
+    armature::example::MakeTentacleWave(smallSkeleton->GetOutputPort(), small, 4.0, period, 60.0);
+  vtkSmartPointer<vtkPolyData> character = armature::example::MakeTentacleMesh(small);
+  std::vector<double> phases(static_cast<std::size_t>(crowd));
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  vtkNew<vtkDoubleArray> instanceTimes;
+  instanceTimes->SetNumberOfValues(crowd);
+  for (int c = 0; c < crowd; ++c)
+  {
+    phases[c] = period * (0.618 * c - std::floor(0.618 * c));
+    instanceTimes->SetValue(c, phases[c]);
+    vtkNew<vtkPolyData> block;
+    block->ShallowCopy(character);
+    vtkNew<vtkDoubleArray> offset;
+    offset->SetName(vtkSkinningFilter::GetPoseTimeOffsetArrayName());
+    offset->InsertNextValue(phases[c]);
+    block->GetFieldData()->AddArray(offset);
+    blocks->SetBlock(static_cast<unsigned int>(c), block);
+  }
+  vtkNew<vtkSkinningFilter> crowdSkinning;
+  crowdSkinning->SetInputData(blocks);
+  crowdSkinning->SetSkeletonConnection(smallClip->GetOutputPort());
+  crowdSkinning->SetMethod(skinning->GetMethod());
+  vtkNew<vtkCompositePolyDataMapper2> crowdCpuMapper;
+  crowdCpuMapper->SetInputConnection(crowdSkinning->GetOutputPort());
+  crowdCpuMapper->ScalarVisibilityOff();
+  vtkNew<vtkSkinnedPolyDataMapper> crowdGpuMapper;
+  crowdGpuMapper->SetInputData(character);
+  crowdGpuMapper->SetSkeletonConnection(smallClip->GetOutputPort());
+  crowdGpuMapper->SetMethod(gpuMapper->GetMethod());
+  crowdGpuMapper->SetInstanceTimes(instanceTimes);
+  crowdGpuMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> crowdCpu, crowdGpu;
+  crowdCpu->SetMapper(crowdCpuMapper);
+  crowdGpu->SetMapper(crowdGpuMapper);
+  crowdCpu->SetProperty(cpu->GetProperty());
+  crowdGpu->SetProperty(cpu->GetProperty());
+  renderer->AddActor(crowdCpu);
+  renderer->AddActor(crowdGpu);
+  std::cout << "crowd: " << crowd << " characters of " << character->GetNumberOfPoints()
+            << " vertices, " << small.Joints << " joints each\n";
+  for (int path = 0; path < 2; ++path)
+  {
+    crowdCpu->SetVisibility(path == 0);
+    crowdGpu->SetVisibility(path == 1);
+    const Timing t = Play(window,
+      renderer,
+      frames,
+      period,
+      path == 1 ? instanceTimes.Get() : nullptr,
+      path == 1 ? &phases : nullptr);
+    std::printf("%s (%d characters): %d frames in %.3f s = %.2f fps (first frame %.0f ms)\n",
+      path == 0 ? "CPU crowd vtkSkinningFilter" : "GPU crowd vtkSkinnedPolyDataMapper",
+      crowd,
+      frames - 1,
+      t.Rest,
+      (frames - 1) / t.Rest,
+      1000.0 * t.First);
+  }
+  if (crowdGpuMapper->GetNumberOfInstancesDrawn() != crowd ||
+    crowdGpuMapper->GetNumberOfMeshUploads() != 1)
+  {
+    std::cerr << "armature-gpu-skinning-bench: error: the GPU crowd drew "
+              << crowdGpuMapper->GetNumberOfInstancesDrawn() << " instances with "
+              << crowdGpuMapper->GetNumberOfMeshUploads() << " mesh uploads (expected " << crowd
+              << ", 1)\n";
+    return 1;
   }
   return 0;
 }

@@ -14,5 +14,5 @@ if(BUILD_TESTING)
   # Smoke test (needs a display: ctest under xvfb-run): both paths run and report; never timing.
   add_test(NAME Example.GPUSkinningBench COMMAND armature-gpu-skinning-bench --quick)
   set_tests_properties(Example.GPUSkinningBench PROPERTIES
-    PASS_REGULAR_EXPRESSION "CPU vtkSkinningFilter: 3 frames .* fps.*GPU vtkSkinnedPolyDataMapper: 3 frames .* fps")
+    PASS_REGULAR_EXPRESSION "CPU vtkSkinningFilter: 3 frames .* fps.*GPU vtkSkinnedPolyDataMapper: 3 frames .* fps.*CPU crowd vtkSkinningFilter \\(16 characters\\): 3 frames .* fps.*GPU crowd vtkSkinnedPolyDataMapper \\(16 characters\\): 3 frames .* fps")
 endif()
