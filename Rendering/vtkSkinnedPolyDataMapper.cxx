@@ -18,11 +18,13 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
@@ -478,16 +480,19 @@ std::string vtkSkinnedPolyDataMapper::vtkInternals::VertexShaderDeclarations(boo
     s << "in vec4 armJoints" << set << ";\nin vec4 armWeights" << set << ";\n";
   }
   s << "uniform int armNumberOfJoints;\n"
-    << "uniform int armPaletteOffset;\n"; // the instance's first vector
+    << "uniform int armPaletteOffset;\n"    // the instance's first vector (one draw each)
+    << "uniform int armInstanceVectors;\n"; // vectors per instance (instanced draws)
   if (this->Storage == vtkSkinnedPolyDataMapper::UNIFORMS)
   {
     s << "uniform vec4 armPalette[" << this->NumberOfVectors() << "];\n"
-      << "vec4 armFetch(int i) { return armPalette[armPaletteOffset + i]; }\n";
+      << "vec4 armFetch(int i) { return armPalette[armPaletteOffset + gl_InstanceID * "
+         "armInstanceVectors + i]; }\n";
   }
   else
   {
     s << "uniform samplerBuffer armPaletteTexture;\n"
-      << "vec4 armFetch(int i) { return texelFetch(armPaletteTexture, armPaletteOffset + i); }\n";
+      << "vec4 armFetch(int i) { return texelFetch(armPaletteTexture, armPaletteOffset + "
+         "gl_InstanceID * armInstanceVectors + i); }\n";
   }
   // Unused components of a set (fewer than 4) read as 0, except w which reads as 1: mask it.
   auto mask = [](int components)
@@ -924,16 +929,45 @@ void vtkSkinnedPolyDataMapper::ComputeBounds()
 
 void vtkSkinnedPolyDataMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 {
-  // One draw of the shared buffers per instance, each with its palette offset.
   vtkInternals& in = *this->Internals;
   const int instances = in.PaletteValid ? static_cast<int>(in.Instances) : 1;
+  this->NumberOfInstancesDrawn = instances;
+  in.CurrentInstance = 0;
+  vtkProperty* property = act->GetProperty();
+  if (instances > 1 && !ren->GetSelector() && !property->GetEdgeVisibility() &&
+    !property->GetVertexVisibility())
+  {
+    // Surfaces, lines and points: each primitive's shaders set up once, then one instanced
+    // draw of the shared buffers (gl_InstanceID picks each instance's palette), as
+    // vtkOpenGLGlyph3DHelper draws its glyphs.
+    const int representation = property->GetRepresentation();
+    for (int i = PrimitiveStart; i <= PrimitiveTriStrips; ++i)
+    {
+      this->DrawingVertices = false;
+      this->DrawingSelection = false;
+      if (this->Primitives[i].IBO->IndexCount)
+      {
+        this->UpdateShaders(this->Primitives[i], ren, act);
+        const GLenum mode = this->GetOpenGLMode(representation, i);
+        this->Primitives[i].IBO->Bind();
+        glDrawElementsInstanced(mode,
+          static_cast<GLsizei>(this->Primitives[i].IBO->IndexCount),
+          GL_UNSIGNED_INT,
+          nullptr,
+          instances);
+        this->Primitives[i].IBO->Release();
+      }
+    }
+    return;
+  }
+  // Otherwise (picking, edges, vertices) VTK's own draw once per instance, each with its
+  // palette offset.
   for (int i = 0; i < instances; ++i)
   {
     in.CurrentInstance = i;
     this->Superclass::RenderPieceDraw(ren, act);
   }
   in.CurrentInstance = 0;
-  this->NumberOfInstancesDrawn = instances;
 }
 
 void vtkSkinnedPolyDataMapper::SetInstanceTimes(vtkDataArray* times)
@@ -1122,8 +1156,9 @@ void vtkSkinnedPolyDataMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO
     return;
   }
   program->SetUniformi("armNumberOfJoints", static_cast<int>(in.Skeleton.size()));
-  program->SetUniformi("armPaletteOffset",
-    in.CurrentInstance * in.VectorsPerJoint * static_cast<int>(in.Skeleton.size()));
+  const int vectors = in.VectorsPerJoint * static_cast<int>(in.Skeleton.size());
+  program->SetUniformi("armPaletteOffset", in.CurrentInstance * vectors);
+  program->SetUniformi("armInstanceVectors", vectors);
   if (in.Storage == UNIFORMS)
   {
     program->SetUniform4fv("armPalette", static_cast<int>(in.NumberOfVectors()), in.Palette.data());

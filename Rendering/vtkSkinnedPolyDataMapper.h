@@ -53,8 +53,10 @@
  * Crowds: with InstanceTimes set (one value per instance), the mesh is uploaded once and drawn
  * once per instance, instance i posed by the skeleton's clip ActiveClip at InstanceTimes[i]
  * (as vtkSkinningFilter poses a block that carries PoseTime). All the instances' palettes go
- * to one buffer (uniforms while they fit, else the texture buffer), each draw reads its own
- * with an offset uniform; the bounds are the union of the instances' bounds.
+ * to one buffer (uniforms while they fit, else the texture buffer); each primitive is drawn
+ * once for all of them (glDrawElementsInstanced, gl_InstanceID picking the palette), or once
+ * per instance with an offset uniform when picking or drawing edges or vertices. The bounds are
+ * the union of the instances' bounds.
  *
  * The VBO shift and scale of vtkOpenGLPolyDataMapper is disabled: the palette acts on the
  * mesh's own coordinates.
