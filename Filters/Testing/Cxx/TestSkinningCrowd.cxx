@@ -255,6 +255,24 @@ void TestPerBlockTime(int method)
       MaxDifference(vtkPointSet::SafeDownCast(out[0]), vtkPointSet::SafeDownCast(out[3])) > 1e-2,
       "blocks 0 and 3 are posed at different times" + tag);
   }
+  // An input block edited in place (its points moved, Modified) is skinned again, not reused.
+  vtkPoints* moved = blocks[2]->GetPoints();
+  for (vtkIdType i = 0; i < moved->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    moved->GetPoint(i, p);
+    moved->SetPoint(i, p[0] + 0.5, p[1], p[2] - 0.25);
+  }
+  moved->Modified();
+  crowd->Modified(); // a composite's MTime leaves its blocks out: the pipeline needs this
+  skin->UpdateTimeStep(0.8);
+  {
+    const std::vector<vtkDataObject*> out = Leaves(skin->GetOutputDataObject(0));
+    const double d = out.size() == 5
+      ? MaxDifference(vtkPointSet::SafeDownCast(out[2]), Alone(blocks[2], PosedAt(0.8), method))
+      : 1.0;
+    Check(d <= 1e-12, "an edited block is skinned again" + tag + " (" + std::to_string(d) + ")");
+  }
   // The input is not modified.
   Check(!blocks[0]->GetFieldData()->GetArray(vtkSkinningFilter::GetSkinnedAtTimeArrayName()),
     "the input block is not marked" + tag);
