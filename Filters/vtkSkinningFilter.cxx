@@ -133,7 +133,8 @@ struct vtkSkinningFilter::vtkInternals
     vtkDataArray* OutPoints = nullptr;
     vtkDataArray* OutNormals = nullptr;
     vtkDataArray* OutTangents = nullptr;
-    bool Skinned = false; // has vertices to skin (Job is valid)
+    bool Skinned = false;                         // has vertices to skin (Job is valid)
+    double PointBounds[6] = { 0, 0, 0, 0, 0, 0 }; // the input points' box (Job.PointBounds)
 
     // The last execution's input (and its MTime) when the block's output, its arrays and its
     // job can be reused as they are: only the palette and the SkinnedAtTime value change.
@@ -152,9 +153,6 @@ struct vtkSkinningFilter::vtkInternals
     CheckedShared;
 
   armature::Skeleton Skeleton;
-  // Method LINEAR with one skeleton: its palette in each kernel's layout, laid out once per
-  // step rather than per block or in every parallel task.
-  armature::PreparedPalette LinearPalette[4];
 
   // Method DUAL_QUATERNION with one skeleton: the palette, built once per execution.
   armature::DualQuaternionPalette DualQuaternionPalette;
@@ -618,6 +616,7 @@ bool vtkSkinningFilter::vtkInternals::Prepare(vtkSkinningFilter* self, Block& b)
   {
     return false;
   }
+  input->GetPoints()->GetBounds(b.PointBounds);
   return this->PrepareJob(self, b);
 }
 
@@ -629,6 +628,11 @@ bool vtkSkinningFilter::vtkInternals::PrepareJob(vtkSkinningFilter* self, Block&
   job.Palette = b.Palette;
   job.NormalizeWeights = self->GetNormalizeWeights();
   job.Prepared = nullptr;
+  // The input points' box (cached by vtkPoints, read by Prepare) lets the job choose the
+  // single-precision blend under SkinningJob's precision rule; morphed points may leave it, so
+  // they keep double.
+  job.PointBounds =
+    b.Morphed ? armature::Span<const double>() : armature::Span<const double>(b.PointBounds, 6);
   const std::string error = job.Validate();
   if (!error.empty())
   {
@@ -652,12 +656,8 @@ bool vtkSkinningFilter::vtkInternals::PrepareJob(vtkSkinningFilter* self, Block&
       return false;
     }
   }
-  else if (!b.OwnPalette)
-  {
-    // One skeleton: its palette is laid out once per kernel for every block.
-    job.PreparePalette(this->LinearPalette[static_cast<int>(job.SelectedKernel())]);
-  }
-  // else: its own palette, laid out by RequestData for all such blocks in parallel
+  // LINEAR: the palette is laid out by RequestData for every block, in parallel (its layout
+  // depends on the block's kernel, precision and, in single precision, its points' centre).
   b.Skinned = true;
   return true;
 }
@@ -1051,7 +1051,7 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   }
   if (ok && !dq)
   {
-    // The palettes of the blocks' own poses in the kernels' layout, in parallel.
+    // Every block's palette in its kernel's layout, in parallel.
     std::vector<vtkInternals::Block*>& blocks = internals.Active;
     vtkSMPTools::For(0,
       static_cast<vtkIdType>(blocks.size()),
@@ -1060,7 +1060,7 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
       {
         for (vtkIdType k = first; k < last; ++k)
         {
-          if (blocks[k]->Skinned && blocks[k]->OwnPalette)
+          if (blocks[k]->Skinned)
           {
             blocks[k]->Job.PreparePalette(blocks[k]->Prepared);
           }

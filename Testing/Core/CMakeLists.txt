@@ -11,6 +11,7 @@ add_executable(ArmatureCoreTests
   TestJobContract.cxx
   TestSkinningJob.cxx
   TestSkinningFastPath.cxx
+  TestSkinningPrecision.cxx
   TestDualQuaternionSkinning.cxx
   TestSkinWeights.cxx
   TestKeyframeTrack.cxx

@@ -25,6 +25,8 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestSkinnedPolyDataMapperCrowd.cxx
   TestGLTFRigidMechanism.cxx
   TestGLTFMaterialRendering.cxx
+  TestGLTFMaterialFeatures.cxx
+  TestGLTFWrittenMaterialRendering.cxx,NO_VALID
   TestSkinnedPolyDataMapperErrors.cxx,NO_VALID
   TestSkinnedPolyDataMapperOptions.cxx,NO_VALID
   )
