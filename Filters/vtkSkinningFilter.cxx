@@ -169,6 +169,7 @@ struct vtkSkinningFilter::vtkInternals
   vtkIdType PointsTotal = 0;
   vtkIdType PointsDone = 0;
   bool Aborted = false;
+  bool PieceRequest = false; // this execution makes one of several pieces: double precision
 
   bool PrepareMorph(vtkSkinningFilter* self, Block& b);
   bool Prepare(vtkSkinningFilter* self, Block& b);
@@ -627,6 +628,7 @@ bool vtkSkinningFilter::vtkInternals::PrepareJob(vtkSkinningFilter* self, Block&
   const std::string& where = b.Where;
   job.Palette = b.Palette;
   job.NormalizeWeights = self->GetNormalizeWeights();
+  job.AllowSinglePrecision = self->GetAllowSinglePrecision() && !this->PieceRequest;
   job.Prepared = nullptr;
   // The input points' box (cached by vtkPoints, read by Prepare) lets the job choose the
   // single-precision blend under SkinningJob's precision rule; morphed points may leave it, so
@@ -813,9 +815,11 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   const bool hasTime = skeletonData->Has(vtkDataObject::DATA_TIME_STEP());
   const double skeletonTime = hasTime ? skeletonData->Get(vtkDataObject::DATA_TIME_STEP())
                                       : std::numeric_limits<double>::quiet_NaN();
-  // PoseTimeOffset is relative to the skeleton's time, else to the requested one.
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
   using SDDP = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  internals.PieceRequest = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) &&
+    outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) > 1;
+  // PoseTimeOffset is relative to the skeleton's time, else to the requested one.
   const bool hasBase = hasTime || outInfo->Has(SDDP::UPDATE_TIME_STEP());
   const double base =
     hasTime ? skeletonTime : (hasBase ? outInfo->Get(SDDP::UPDATE_TIME_STEP()) : 0.0);
@@ -1218,6 +1222,7 @@ void vtkSkinningFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NormalizeWeights: " << (this->NormalizeWeights ? "On" : "Off") << "\n";
+  os << indent << "AllowSinglePrecision: " << (this->AllowSinglePrecision ? "On" : "Off") << "\n";
   os << indent << "Method: " << this->GetMethodAsString() << "\n";
   os << indent << "ActiveClip: " << this->ActiveClip << "\n";
   os << indent << "NumberOfZeroWeightVertices: " << this->NumberOfZeroWeightVertices << "\n";

@@ -87,6 +87,19 @@ public:
   vtkBooleanMacro(NormalizeWeights, bool);
   ///@}
 
+  ///@{
+  /**
+   * Let linear blending of float points run in single precision where SkinningJob's precision
+   * rule keeps the error within 1e-6 of the points' bounding-box diagonal (the rule depends on
+   * that box). Default on. A piece request (UPDATE_NUMBER_OF_PIECES > 1) always blends in
+   * double: each piece sees only its own box, and double makes the gathered pieces equal, bit
+   * for bit, a serial run with this off.
+   */
+  vtkSetMacro(AllowSinglePrecision, bool);
+  vtkGetMacro(AllowSinglePrecision, bool);
+  vtkBooleanMacro(AllowSinglePrecision, bool);
+  ///@}
+
   /**
    * Vertices whose weights were all zero in the last execution (kept at rest).
    */
@@ -156,6 +169,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool NormalizeWeights = true;
+  bool AllowSinglePrecision = true;
   vtkIdType NumberOfZeroWeightVertices = 0;
   int Method = LINEAR;
   int ActiveClip = 0;

@@ -85,6 +85,8 @@ void Run(vtkMultiProcessController* controller, const std::string& temp)
     vtkNew<vtkSkinningFilter> serialSkin;
     serialSkin->SetInputData(tube);
     serialSkin->SetSkeletonConnection(clip->GetOutputPort());
+    // Pieces blend in double (their boxes differ from the whole mesh's): so does the reference.
+    serialSkin->AllowSinglePrecisionOff();
     serialSkin->UpdateTimeStep(t, 0, 1, 0);
     vtkPolyData* serial = vtkPolyData::SafeDownCast(serialSkin->GetOutputDataObject(0));
     Check(serial && serial->GetNumberOfPoints() == tube->GetNumberOfPoints(),

@@ -18,6 +18,8 @@
 
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace
@@ -110,6 +112,13 @@ int main(int argc, char* argv[])
   vtkNew<vtkSkinningFilter> serialSkin;
   serialSkin->SetInputData(tube);
   serialSkin->SetSkeletonConnection(clip->GetOutputPort());
+  // Pieces blend in double (their boxes differ from the whole mesh's): so does the reference.
+  serialSkin->AllowSinglePrecisionOff();
+
+  // The default whole-mesh run may blend in single precision: within 1e-6 of the diagonal.
+  vtkNew<vtkSkinningFilter> defaultSkin;
+  defaultSkin->SetInputData(tube);
+  defaultSkin->SetSkeletonConnection(clip->GetOutputPort());
 
   vtkNew<vtkXMLPPolyDataReader> pieceReader;
   pieceReader->SetFileName(meshFile.c_str());
@@ -124,6 +133,22 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyData> serial;
     serial->DeepCopy(serialSkin->GetOutput());
     Check(serial->GetNumberOfPoints() == tube->GetNumberOfPoints(), at + "serial: every point");
+    defaultSkin->UpdateTimeStep(t);
+    vtkPolyData* fast = vtkPolyData::SafeDownCast(defaultSkin->GetOutputDataObject(0));
+    Check(fast && fast->GetNumberOfPoints() == tube->GetNumberOfPoints(), at + "default run");
+    double worst = fast ? 0.0 : 1e300;
+    for (vtkIdType v = 0; fast && v < tube->GetNumberOfPoints(); ++v)
+    {
+      double a[3], b[3];
+      serial->GetPoint(v, a);
+      fast->GetPoint(v, b);
+      worst = std::max(worst,
+        std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+          (a[2] - b[2]) * (a[2] - b[2])));
+    }
+    Check(worst <= 1e-6 * tube->GetLength(),
+      at + "the default run is within 1e-6 of the diagonal of the double one (" +
+        std::to_string(worst) + ")");
 
     std::vector<char> covered(static_cast<std::size_t>(tube->GetNumberOfPoints()), 0);
     for (int piece = 0; piece < 3; ++piece)
