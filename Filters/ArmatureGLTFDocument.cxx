@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ArmatureGLTFDocument.h"
 
+#include "ArmatureImageIO.h"
 #include "ArmatureSkeletonIO.h"
 
 #include "vtkFieldData.h"
@@ -69,6 +70,8 @@ std::string BuildDocument(const vtkGLTFDocumentLoader::Model& model,
       doc.MaterialNames.push_back(m.Name);
     }
     e = BuildMeshes(model, normalizeWeights, doc);
+    // The encoded images travel with the mesh (a .vtm, a pipeline without the reader).
+    armature::vtk::WriteImages(doc.Images, doc.ImageNames, doc.Mesh->GetFieldData());
   }
   if (e.empty())
   {

@@ -30,6 +30,7 @@ set(private_headers
   ArmatureGLTFDocument.h
   ArmatureGLTFLoader.h
   ArmatureIKIO.h
+  ArmatureImageIO.h
   ArmatureInfluenceIO.h
   ArmatureMorphIO.h
   ArmatureSkeletonIO.h
@@ -51,6 +52,7 @@ set(sources
   ArmatureGLTFDocumentSkeleton.cxx
   ArmatureGLTFLoader.cxx
   ArmatureIKIO.cxx
+  ArmatureImageIO.cxx
   ArmatureInfluenceIO.cxx
   ArmatureMorphIO.cxx
   ArmatureSkeletonIO.cxx

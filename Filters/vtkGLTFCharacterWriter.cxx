@@ -3,6 +3,7 @@
 #include "vtkGLTFCharacterWriter.h"
 
 #include "ArmatureGLTFBuilder.h"
+#include "ArmatureImageIO.h"
 #include "ArmatureInfluenceIO.h"
 #include "ArmatureSkeletonIO.h"
 #include "ArmatureTimeIO.h"
@@ -1031,7 +1032,7 @@ public:
       {
         this->Warnings.push_back(where + " uses image " + std::to_string(v[0]) +
           ", which the writer was not given (it has " + std::to_string(this->Images.size()) +
-          " images, see AddImage); the texture is left out");
+          " images, from AddImage or else the mesh's field data); the texture is left out");
         continue;
       }
       const std::string set = "TEXCOORD_" + std::to_string(v[1]);
@@ -1777,6 +1778,21 @@ void vtkGLTFCharacterWriter::WriteData()
   {
     w.Images.push_back(this->Images[k]);
     w.ImageNames.push_back(this->ImageNames[k]);
+  }
+  // Without AddImage, the images the mesh carries in its field data (the reader's, through a
+  // .vtm or a pipeline that does not reach the reader).
+  std::vector<armature::vtk::FieldImage> meshImages;
+  if (this->Images.empty() && mesh)
+  {
+    for (const std::string& warning : armature::vtk::ReadImages(mesh->GetFieldData(), meshImages))
+    {
+      w.Warnings.push_back(warning);
+    }
+    for (const armature::vtk::FieldImage& image : meshImages)
+    {
+      w.Images.push_back(image.Image);
+      w.ImageNames.push_back(image.Name);
+    }
   }
   std::string previous;
   bool previousSkinned = false;

@@ -194,7 +194,9 @@ public:
    * indices): AddImage appends one with an optional name. Only the images a written texture
    * uses are written, as their "EncodedImage" bytes when they are PNG or JPEG (what the
    * reader keeps), else encoded as PNG. The images are not copied: do not modify them before
-   * Write().
+   * Write(). Without AddImage the writer takes the images its mesh input carries in its field
+   * data (the reader's mesh composite or a .vtm of it: docs/DataContract.md, "glTF images");
+   * AddImage keeps priority.
    */
   void AddImage(vtkImageData* image, const char* name = nullptr);
   void RemoveAllImages();

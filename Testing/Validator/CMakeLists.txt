@@ -39,8 +39,15 @@ add_test(NAME Armature::Validator-GLTFWriterMaterials
     "${CMAKE_BINARY_DIR}/Testing/Temporary/gltf-writer-materials")
 set_tests_properties(Armature::Validator-GLTFWriterMaterials PROPERTIES
   FIXTURES_REQUIRED ArmatureGLTFWriterMaterialFiles)
+# Every file TestGLTFImageFieldData writes (textures from the mesh's field data, bad images).
+add_test(NAME Armature::Validator-GLTFImageFieldData
+  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/gltf-image-field-data")
+set_tests_properties(Armature::Validator-GLTFImageFieldData PROPERTIES
+  FIXTURES_REQUIRED ArmatureGLTFImageFieldDataFiles)
 set_tests_properties(Armature::Validator-Samples Armature::Validator-RejectsInvalid
-  Armature::Validator-GLTFCharacterWriter Armature::Validator-GLTFWriterMaterials PROPERTIES
+  Armature::Validator-GLTFCharacterWriter Armature::Validator-GLTFWriterMaterials
+  Armature::Validator-GLTFImageFieldData PROPERTIES
   ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
   LABELS "Armature::Validator")
 # Every glTF file the `armature convert` test writes.

@@ -26,6 +26,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <cctype>
 #include <iostream>
 
@@ -144,9 +146,22 @@ int Convert(int argc, char** argv)
   {
     error = "--scale must be positive, got '" + args.Get("--scale") + "'";
   }
-  const std::string in = error.empty() ? args.Positional[args.Positional.size() - 2] : "";
+  std::string in = error.empty() ? args.Positional[args.Positional.size() - 2] : "";
   const std::string out = error.empty() ? args.Positional.back() : "";
-  const bool pair = args.Positional.size() == 3;
+  bool pair = args.Positional.size() == 3;
+  std::string meshFile = pair ? args.Positional[0] : "";
+  // `convert IN OUT.vtm` writes the skeleton beside the mesh as OUT_skeleton.vtp: a .vtm given
+  // alone is read with it.
+  if (error.empty() && !pair && Extension(in) == ".vtm")
+  {
+    const std::string beside = in.substr(0, in.size() - 4) + "_skeleton.vtp";
+    if (vtksys::SystemTools::FileExists(beside, true) && IsSkeletonFile(beside))
+    {
+      meshFile = in;
+      in = beside;
+      pair = true;
+    }
+  }
   if (error.empty() && args.Has("--scale") && (pair || !IsBVHFile(in)))
   {
     error = "--scale applies to a .bvh input (it sets the take's units)";
@@ -204,7 +219,6 @@ int Convert(int argc, char** argv)
   }
   if (pair)
   {
-    const std::string meshFile = args.Positional[0];
     mesh = ReadMesh(meshFile, error);
     if (!mesh)
     {
@@ -275,14 +289,8 @@ int Convert(int argc, char** argv)
     {
       writer->SetMeshData(mesh);
     }
-    if (gltf && mesh)
-    {
-      // The images the blocks' materials use, in the reader's order (their original bytes).
-      for (int i = 0; i < gltf->GetNumberOfImages(); ++i)
-      {
-        writer->AddImage(gltf->GetImage(i), gltf->GetImageName(i));
-      }
-    }
+    // The images the blocks' materials use travel in the mesh's field data (the reader's, or
+    // a .vtm of it), and the writer takes them from there.
     writer->SetFileName(out.c_str());
     writer->SetClipIndex(clip);
     if (fps > 0)

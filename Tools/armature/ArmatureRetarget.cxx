@@ -415,16 +415,8 @@ int Retarget(int argc, char** argv)
     writer->SetInputConnection(retarget->GetOutputPort());
     if (characterMesh)
     {
+      // The images of the character's materials come with its mesh's field data.
       writer->SetMeshConnection(characterMesh);
-      if (auto* g = vtkGLTFCharacterReader::SafeDownCast(characterReader))
-      {
-        // The images the character's materials use, in the reader's order.
-        g->UpdateInformation();
-        for (int i = 0; i < g->GetNumberOfImages(); ++i)
-        {
-          writer->AddImage(g->GetImage(i), g->GetImageName(i));
-        }
-      }
     }
     writer->SetBakedClipName("retargeted");
     writer->SetSampleRate(fps);

@@ -23,6 +23,7 @@ vtk_add_test_cxx(vtkArmatureFiltersCxxTests tests
   TestGLTFRigidMeshes.cxx
   TestGLTFMaterials.cxx
   TestGLTFWriterMaterials.cxx
+  TestGLTFImageFieldData.cxx
   TestBVHReader.cxx
   TestBVHReaderBadInput.cxx
   TestBVHWriter.cxx
@@ -52,6 +53,9 @@ set_tests_properties(Armature::FiltersCxx-TestGLTFCharacterWriter PROPERTIES
 # The same for the files of the writer's materials test (Testing/Temporary/gltf-writer-materials).
 set_tests_properties(Armature::FiltersCxx-TestGLTFWriterMaterials PROPERTIES
   FIXTURES_SETUP ArmatureGLTFWriterMaterialFiles)
+# And of the images-in-field-data test (Testing/Temporary/gltf-image-field-data).
+set_tests_properties(Armature::FiltersCxx-TestGLTFImageFieldData PROPERTIES
+  FIXTURES_SETUP ArmatureGLTFImageFieldDataFiles)
 
 # The same filter-level oracles (sample arm numbers, dual quaternions, vtkGLTFReader's skinning,
 # more than 4 influences) on each skinning kernel forced in turn: the SIMD kernels are chosen at run time,

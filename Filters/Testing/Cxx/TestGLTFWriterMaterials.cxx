@@ -13,7 +13,8 @@
 //   and images embedded and in a buffer view: the same field data and pixels back, and the
 //   samplers, textures and materials written once each however many blocks use them; an
 //   image given without encoded bytes is encoded as PNG (pixels back exactly);
-// - bad input: a slot whose image the writer was not given, and one whose texcoord set the
+// - bad input: a slot whose image the writer was not given (by AddImage or the mesh's field
+//   data), and one whose texcoord set the
 //   block lacks, are left out with a warning naming them (the file still valid); an image that
 //   cannot be encoded (float pixels) is an error and nothing is written.
 // Every file lands in <temp>/gltf-writer-materials, which the ctest
@@ -414,13 +415,26 @@ int CheckBadInput(const std::string& dir)
   reader->SetFileName((std::string(ARMATURE_TEST_DATA_DIR) + "/Fox.glb").c_str());
   reader->Update();
 
-  // The image was not given to the writer: a warning, the texture left out.
+  // The image was not given to the writer, and the mesh's field data lacks it: a warning, the
+  // texture left out.
   const std::string noImage = dir + "/fox-no-image.glb";
-  ARMATURE_CHECK(WriteCharacter(reader, noImage, false, errors));
+  {
+    vtkNew<vtkMultiBlockDataSet> stripped;
+    stripped->ShallowCopy(reader->GetMeshOutput());
+    vtkNew<vtkFieldData> none;
+    stripped->SetFieldData(none);
+    vtkNew<vtkGLTFCharacterWriter> writer;
+    errors->Observe(writer);
+    writer->SetInputData(reader->GetSkeletonOutput());
+    writer->SetMeshData(stripped);
+    writer->SetFileName(noImage.c_str());
+    ARMATURE_CHECK(writer->Write() == 1);
+  }
   ARMATURE_CHECK(errors->Errors.empty());
-  ARMATURE_CHECK(errors->Warnings.find("BaseColorTexture uses image 0, which the writer was not "
-                                       "given (it has 0 images, see AddImage); the texture is "
-                                       "left out") != std::string::npos);
+  ARMATURE_CHECK(
+    errors->Warnings.find("BaseColorTexture uses image 0, which the writer was not "
+                          "given (it has 0 images, from AddImage or else the mesh's "
+                          "field data); the texture is left out") != std::string::npos);
   errors->Clear();
   vtkNew<vtkGLTFCharacterReader> back;
   back->SetFileName(noImage.c_str());
