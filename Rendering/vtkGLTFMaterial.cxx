@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGLTFMaterial.h"
 
+#include "ArmatureImageIO.h"
 #include "vtkGLTFCharacterReader.h"
 
 #include "vtkDataArray.h"
@@ -16,6 +17,7 @@
 #include "vtkTexture.h"
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,9 @@ vtkStandardNewMacro(vtkGLTFMaterial);
 struct vtkGLTFMaterial::vtkInternals
 {
   vtkSmartPointer<vtkGLTFCharacterReader> Reader;
+  vtkSmartPointer<vtkDataObject> Mesh;               ///< SetImages: images from its field data
+  std::vector<armature::vtk::FieldImage> MeshImages; ///< decoded from Mesh
+  std::set<int> Missing;                             ///< slots' images warned about
   /// (image, sRGB, wrap, mipmap) -> texture.
   std::map<std::vector<int>, vtkSmartPointer<vtkTexture>> Textures;
   std::string Notes; ///< of the last Apply
@@ -68,6 +73,58 @@ void vtkGLTFMaterial::SetReader(vtkGLTFCharacterReader* reader)
 vtkGLTFCharacterReader* vtkGLTFMaterial::GetReader()
 {
   return this->Internals->Reader;
+}
+
+void vtkGLTFMaterial::SetImages(vtkDataObject* mesh)
+{
+  if (this->Internals->Mesh != mesh)
+  {
+    this->Internals->Mesh = mesh;
+    this->Internals->MeshImages.clear();
+    this->Internals->Missing.clear();
+    this->Internals->Textures.clear();
+    this->Modified();
+  }
+}
+
+vtkDataObject* vtkGLTFMaterial::GetImages()
+{
+  return this->Internals->Mesh;
+}
+
+vtkImageData* vtkGLTFMaterial::MeshImage(int image)
+{
+  vtkInternals& in = *this->Internals;
+  std::vector<vtkImageData*> before;
+  for (const auto& decoded : in.MeshImages)
+  {
+    before.push_back(decoded.Image);
+  }
+  for (const std::string& warning :
+    armature::vtk::ReadImages(in.Mesh->GetFieldData(), in.MeshImages))
+  {
+    vtkWarningMacro(<< warning);
+  }
+  bool changed = before.size() != in.MeshImages.size();
+  for (std::size_t i = 0; !changed && i < before.size(); ++i)
+  {
+    changed = before[i] != in.MeshImages[i].Image;
+  }
+  if (changed)
+  {
+    in.Textures.clear(); // keyed by image index: the images behind the indices changed
+  }
+  if (image >= 0 && image < static_cast<int>(in.MeshImages.size()))
+  {
+    return in.MeshImages[static_cast<std::size_t>(image)].Image;
+  }
+  if (in.Missing.insert(image).second)
+  {
+    vtkWarningMacro(<< "a texture uses image " << image << ", which the mesh's field data lacks"
+                    << " (it has " << in.MeshImages.size()
+                    << " images): the meshes that use it are drawn without it");
+  }
+  return nullptr;
 }
 
 const char* vtkGLTFMaterial::GetNotes()
@@ -130,8 +187,9 @@ bool vtkGLTFMaterial::Apply(vtkDataObject* block, vtkProperty* property)
         ": drawn without it (a mapper draws TEXCOORD_0 only)");
       return nullptr;
     }
-    vtkImageData* data =
-      this->Internals->Reader ? this->Internals->Reader->GetImage(image) : nullptr;
+    vtkImageData* data = this->Internals->Reader ? this->Internals->Reader->GetImage(image)
+      : this->Internals->Mesh                    ? this->MeshImage(image)
+                                                 : nullptr;
     if (!data)
     {
       note(std::string(slot) + ": image " + std::to_string(image) + " is not available");
@@ -201,5 +259,6 @@ void vtkGLTFMaterial::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Reader: " << this->Internals->Reader.Get() << "\n";
+  os << indent << "Images: " << this->Internals->Mesh.Get() << "\n";
   os << indent << "CachedTextures: " << this->Internals->Textures.size() << "\n";
 }

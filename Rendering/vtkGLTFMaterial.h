@@ -32,6 +32,7 @@
 
 class vtkDataObject;
 class vtkGLTFCharacterReader;
+class vtkImageData;
 class vtkProperty;
 
 class VTKARMATURERENDERING_EXPORT vtkGLTFMaterial : public vtkObject
@@ -42,10 +43,20 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * The reader whose images the texture slots refer to (nullptr: no textures).
+   * The reader whose images the texture slots refer to (nullptr: the SetImages mesh's, or no
+   * textures).
    */
   void SetReader(vtkGLTFCharacterReader* reader);
   vtkGLTFCharacterReader* GetReader();
+
+  /**
+   * Without a reader, the images come from the field data of `mesh` (the reader's mesh
+   * composite, or a .vtm of it: docs/DataContract.md, "glTF images"), decoded once and again
+   * only when an image array changes. An image that does not decode, or a texture slot whose
+   * image the field data lacks, is a warning naming it; the block is drawn without it.
+   */
+  void SetImages(vtkDataObject* mesh);
+  vtkDataObject* GetImages();
 
   /**
    * Sets `property` from the material field data of `block` (a vtkPolyData block of the
@@ -67,6 +78,10 @@ protected:
 private:
   vtkGLTFMaterial(const vtkGLTFMaterial&) = delete;
   void operator=(const vtkGLTFMaterial&) = delete;
+
+  /// Image `image` of the SetImages mesh's field data (decoded on first use), or null with a
+  /// warning.
+  vtkImageData* MeshImage(int image);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

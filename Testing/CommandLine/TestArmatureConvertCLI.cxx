@@ -216,8 +216,8 @@ int CheckErrors(const std::string& data)
 
 } // namespace
 
-/// Fox.glb (a textured character) to an embedded .gltf: the material and its texture come
-/// with it, the image's pixels and encoded bytes the same, without a warning.
+/// Fox.glb (a textured character) to an embedded .gltf, and to a .vtm and from it to .glb:
+/// the material and its texture come with it, the image's pixels the same, without a warning.
 int CheckTextured(const std::string& data)
 {
   const std::string fox = data + "/Fox.glb";
@@ -243,6 +243,31 @@ int CheckTextured(const std::string& data)
     ARMATURE_CHECK(pa->GetVariantValue(i) == pb->GetVariantValue(i));
   }
   auto* block = vtkPolyData::SafeDownCast(back->GetMeshOutput()->GetBlock(0));
+  ARMATURE_CHECK(block && block->GetFieldData()->GetArray("BaseColorTexture"));
+
+  // Through a .vtm (the images travel in the mesh's field data) and back to .glb: the same
+  // texture, its pixels equal (the .glb is validated with the other converted files).
+  const std::string vtm = Dir + "/fox-textured.vtm";
+  const std::string glb = Dir + "/fox-from-vtm.glb";
+  r = Armature("convert " + Quote(fox) + " " + Quote(vtm));
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(vtksys::SystemTools::FileExists(Dir + "/fox-textured_skeleton.vtp"));
+  r = Armature("convert " + Quote(vtm) + " " + Quote(glb)); // its skeleton found beside it
+  ARMATURE_CHECK(r.Code == 0);
+  ARMATURE_CHECK(!Contains(r.Err, "left out") && !Contains(r.Err, "warning"));
+  vtkNew<vtkGLTFCharacterReader> fromVtm;
+  fromVtm->SetFileName(glb.c_str());
+  fromVtm->Update();
+  ARMATURE_CHECK(fromVtm->GetNumberOfImages() == 1 && fromVtm->GetNumberOfMaterials() == 1);
+  vtkImageData* c = fromVtm->GetImage(0);
+  ARMATURE_CHECK(c);
+  vtkDataArray* pc = c->GetPointData()->GetScalars();
+  ARMATURE_CHECK(pa->GetNumberOfValues() == pc->GetNumberOfValues());
+  for (vtkIdType i = 0; i < pa->GetNumberOfValues(); ++i)
+  {
+    ARMATURE_CHECK(pa->GetVariantValue(i) == pc->GetVariantValue(i));
+  }
+  block = vtkPolyData::SafeDownCast(fromVtm->GetMeshOutput()->GetBlock(0));
   ARMATURE_CHECK(block && block->GetFieldData()->GetArray("BaseColorTexture"));
   return EXIT_SUCCESS;
 }

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `armature render` shows a glTF file's materials by default, end to end: Fox.glb (textured)
 // differs from its --no-materials picture and equals its --gpu picture within the regression
-// threshold; RiggedSimple.gltf is drawn green (its base colour factor) by default and not with
+// threshold; a .vtm written by `armature convert Fox.glb fox.vtm` is drawn textured like the
+// .glb; RiggedSimple.gltf is drawn green (its base colour factor) by default and not with
 // --no-materials; a file whose image is missing and one whose texture asks for a texcoord set
 // the mesh lacks are drawn untextured, exit 0, with a warning naming the image or the set.
 // Needs a display (ctest under xvfb-run).
@@ -149,6 +150,18 @@ int main(int argc, char* argv[])
   CHECK(Run("render " + fox + " --no-materials -o " + png("fox-plain")).Code == 0);
   CHECK(Difference(file("fox"), file("fox-plain")) > Threshold);
   CHECK(Difference(file("fox"), file("fox-gpu")) <= Threshold);
+  // A .vtm of the fox (`convert`): its texture travels in the mesh's field data, drawn as the
+  // .glb draws it (the skeleton found beside it; its Walk clip is clip 1).
+  CHECK(Run("convert \"" + data + "/Fox.glb\" \"" + Dir + "/fox.vtm\"").Code == 0);
+  CHECK(Run("render \"" + data + "/Fox.glb\" --clip 1 --time 0.3 --size 320x240 -o " +
+          png("fox-by-index"))
+          .Code == 0);
+  Result fromVtm =
+    Run("render \"" + Dir + "/fox.vtm\" --clip 1 --time 0.3 --size 320x240 -o " + png("fox-vtm"));
+  CHECK(fromVtm.Code == 0 && fromVtm.Out.find("with its materials") != std::string::npos);
+  CHECK(fromVtm.Err.find("warning") == std::string::npos);
+  CHECK(Difference(file("fox-vtm"), file("fox-by-index")) <= Threshold);
+  CHECK(Difference(file("fox-vtm"), file("fox-plain")) > Threshold);
 
   const std::string simple = "\"" + data + "/RiggedSimple.gltf\" --size 320x240";
   CHECK(Run("render " + simple + " -o " + png("simple")).Code == 0);

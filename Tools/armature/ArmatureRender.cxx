@@ -31,6 +31,7 @@
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkExtractBlock.h"
+#include "vtkFieldData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
@@ -83,6 +84,8 @@ struct Scene
   int SkeletonPort = 0;
   vtkSmartPointer<vtkGLTFCharacterReader> Reader; ///< glTF input: hide the non-skin nodes
   std::string Posed; ///< a mesh posed already (PosedMeshNote), drawn as is; "" otherwise
+  /// A mesh file's blocks (before skinning), whose material and image field data draw it.
+  vtkSmartPointer<vtkMultiBlockDataSet> Blocks;
   std::vector<vtkSmartPointer<vtkObject>> Keep; ///< upstream objects kept alive
 };
 
@@ -201,6 +204,13 @@ std::string LoadScene(const std::vector<std::string>& files,
   {
     return "unsupported file type '" + ext + "' (expected .gltf, .glb, .bvh, .vtp, .vtu or .vtm)";
   }
+  // `armature convert IN OUT.vtm` writes the skeleton beside the mesh as OUT_skeleton.vtp.
+  const std::string beside = file.substr(0, file.size() - ext.size()) + "_skeleton.vtp";
+  if (files.size() == 1 && ext == ".vtm" && vtksys::SystemTools::FileExists(beside, true) &&
+    IsSkeletonFile(beside))
+  {
+    return LoadScene({ file, beside }, clip, storedPose, scene, errors);
+  }
   auto skeletonReader = vtkSmartPointer<vtkSkeletonReader>::New();
   errors.Watch(skeletonReader);
   if (!clip.empty())
@@ -275,7 +285,33 @@ std::string LoadScene(const std::vector<std::string>& files,
   scene.Skinning = skinning;
   scene.BindMesh = skinning->GetInputAlgorithm(0, 0);
   scene.SkeletonSource = skeletonReader;
+  scene.Blocks = vtkMultiBlockDataSet::SafeDownCast(mesh);
   return std::string();
+}
+
+/// Whether `blocks` is a flat composite of vtkPolyData blocks with glTF material field data
+/// (the reader's mesh output, or a .vtm of it), drawn one actor per block.
+bool HasMaterials(vtkMultiBlockDataSet* blocks)
+{
+  bool any = false;
+  for (unsigned int b = 0; blocks && b < blocks->GetNumberOfBlocks(); ++b)
+  {
+    auto* block = vtkPolyData::SafeDownCast(blocks->GetBlock(b));
+    if (!block)
+    {
+      return false;
+    }
+    any = any || block->GetFieldData()->GetArray("MaterialIndex") != nullptr;
+  }
+  return any;
+}
+
+/// Block b's name (its composite NAME), or its index.
+std::string BlockName(vtkMultiBlockDataSet* blocks, unsigned int b)
+{
+  vtkInformation* meta = blocks->HasMetaData(b) ? blocks->GetMetaData(b) : nullptr;
+  return meta && meta->Has(vtkCompositeDataSet::NAME()) ? meta->Get(vtkCompositeDataSet::NAME())
+                                                        : std::to_string(b);
 }
 
 void MergeBounds(vtkDataObject* data, vtkBoundingBox& box)
@@ -632,17 +668,24 @@ int Render(int argc, char** argv)
     }
     // A glTF file's materials, one actor per block (each has its own textures), unless
     // --no-materials asks for the plain look.
-    if (scene.Reader && !args.Has("--no-materials"))
+    // A .vtm of the reader's mesh carries the same materials, and the images in its field data.
+    if ((scene.Reader || HasMaterials(scene.Blocks)) && !args.Has("--no-materials"))
     {
-      scene.Reader->Update(0);
+      if (scene.Reader)
+      {
+        scene.Reader->Update(0);
+      }
       if (errors.Failed())
       {
         return Fail("render", errors.Message("cannot read the input"));
       }
       auto material = vtkSmartPointer<vtkGLTFMaterial>::New();
+      errors.Watch(material);
       material->SetReader(scene.Reader);
+      vtkMultiBlockDataSet* blocks =
+        scene.Reader ? scene.Reader->GetMeshOutput() : scene.Blocks.Get();
+      material->SetImages(blocks);
       scene.Keep.push_back(material);
-      vtkMultiBlockDataSet* blocks = scene.Reader->GetMeshOutput();
       std::set<std::string> reported;
       for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
       {
@@ -652,8 +695,7 @@ int Render(int argc, char** argv)
         for (std::size_t at = 0; !notes.empty() && at != std::string::npos;)
         {
           const std::size_t end = notes.find('\n', at);
-          const std::string line = "block '" +
-            std::string(scene.Reader->GetPrimitiveName(static_cast<int>(b))) +
+          const std::string line = "block '" + BlockName(blocks, b) +
             "': " + notes.substr(at, end == std::string::npos ? end : end - at);
           if (reported.insert(line).second)
           {

@@ -25,6 +25,7 @@ vtk_add_test_cxx(vtkArmatureRenderingCxxTests tests
   TestGLTFRigidMechanism.cxx
   TestGLTFMaterialRendering.cxx
   TestGLTFWrittenMaterialRendering.cxx,NO_VALID
+  TestGLTFMaterialImages.cxx,NO_VALID
   TestSkinnedPolyDataMapperErrors.cxx,NO_VALID
   TestSkinnedPolyDataMapperOptions.cxx,NO_VALID
   )
