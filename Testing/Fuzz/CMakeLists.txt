@@ -68,6 +68,7 @@ if(ARMATURE_BUILD_FUZZERS)
     "${_armature_filters}/ArmatureGLTFDocumentRigid.cxx"
     "${_armature_filters}/ArmatureGLTFDocumentSkeleton.cxx"
     "${_armature_filters}/ArmatureGLTFLoader.cxx"
+    "${_armature_filters}/ArmatureImageIO.cxx"
     "${_armature_filters}/ArmatureSkeletonIO.cxx")
   target_compile_options(ArmatureGLTFReaderFuzz PRIVATE ${_armature_fuzz_instrument})
   target_include_directories(ArmatureGLTFReaderFuzz PUBLIC
