@@ -4,7 +4,8 @@
 // - vtkGLTFCharacterReader's mesh composite carries Fox.glb's image in its field data: the
 //   name, the MIME type and the very bytes of the file's buffer view (VTK 9.1's own
 //   vtkGLTFDocumentLoader finds them), compressed (no array of decoded pixels);
-// - vtkSkinningFilter passes that field data through, and a .vtm (VTK's XML writer and reader)
+// - vtkSkinningFilter and vtkSkinWeightTools pass that field data through, and a .vtm (VTK's XML
+// writer and reader)
 //   keeps it;
 // - armature::vtk::ReadImages decodes it to the pixels VTK's loader decodes, again only when
 //   the array changes;
@@ -18,6 +19,7 @@
 #include "ArmatureImageIO.h"
 #include "vtkGLTFCharacterReader.h"
 #include "vtkGLTFCharacterWriter.h"
+#include "vtkSkinWeightTools.h"
 #include "vtkSkinningFilter.h"
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
@@ -175,6 +177,15 @@ int TestGLTFImageFieldData(int argc, char* argv[])
   vtkDataObject* skinned = skinning->GetOutputDataObject(0);
   ARMATURE_CHECK(FieldBytes(skinned, "GLTFImage_0") == fileBytes);
   ARMATURE_CHECK(skinned->GetFieldData()->GetAbstractArray("GLTFImageNames"));
+  // A per-block polydata filter (VTK's composite pipeline runs it block by block).
+  vtkNew<vtkSkinWeightTools> tools;
+  errors->Observe(tools);
+  tools->SetInputConnection(reader->GetOutputPort(0));
+  tools->Update();
+  ARMATURE_CHECK(errors->Errors.empty());
+  vtkDataObject* limited = tools->GetOutputDataObject(0);
+  ARMATURE_CHECK(limited->IsA("vtkMultiBlockDataSet"));
+  ARMATURE_CHECK(FieldBytes(limited, "GLTFImage_0") == fileBytes);
   const std::string vtm = dir + "/fox.vtm";
   {
     vtkNew<vtkXMLMultiBlockDataWriter> writer;
