@@ -4,7 +4,8 @@
 proxies. A skeleton read by the plugin's readers is offered both writers (and polydata that is
 no skeleton neither), SaveData writes through them, and the files read back with the plugin's
 readers give the source's joint names, clips, durations and joint positions (1e-5 of the
-skeleton's size through glTF's floats, 1e-9 for BVH to BVH). The written .glb files go through
+skeleton's size through glTF's floats, 1e-9 for BVH to BVH); Fox.glb's mesh keeps its texture
+(the PNG bytes the mesh carries in its field data). The written .glb files go through
 the Khronos glTF-Validator when the test is given node, validate.js and the validator's
 node_modules (--validator NODE SCRIPT MODULES).
 
@@ -253,6 +254,49 @@ def check_gltf():
         compare_skeletons("RiggedFigure -> .gltf + .bin", source, 1, copy, 1, 1e-5, times)
 
 
+def image_bytes(mesh, name="GLTFImage_0"):
+    """The bytes of a mesh composite's image field array, or None."""
+    array = mesh.GetFieldData().GetAbstractArray(name) if mesh else None
+    return bytes(array.GetValue(i) for i in range(array.GetNumberOfValues())) if array else None
+
+
+def first_block(mesh):
+    it = mesh.NewIterator()
+    it.InitTraversal()
+    return it.GetCurrentDataObject() if not it.IsDoneWithTraversal() else None
+
+
+def check_textured():
+    """Fox.glb's mesh and skeleton saved as .glb: the texture comes with it (the images travel
+    in the mesh's field data), its PNG bytes unchanged, without a warning."""
+    source = ArmatureglTFCharacterReader(FileName=os.path.join(DATA, "Fox.glb"))  # noqa: F821
+    out = os.path.join(TEMP, "fox.glb")
+    if os.path.exists(out):
+        os.remove(out)
+    previous = vtkOutputWindow.GetInstance()
+    log = vtkStringOutputWindow()
+    vtkOutputWindow.SetInstance(log)
+    try:
+        SaveData(out, proxy=servermanager.OutputPort(source, 1),
+                 Mesh=servermanager.OutputPort(source, 0))
+    finally:
+        vtkOutputWindow.SetInstance(previous)
+    check("left out" not in log.GetOutput(),
+          "Fox.glb -> .glb: no texture left out (%s)" % log.GetOutput().strip())
+    if not check(os.path.exists(out), "SaveData wrote %s" % out):
+        return
+    copy = ArmatureglTFCharacterReader(FileName=out)  # noqa: F821
+    a, b = fetch_at(source, 0.0, 0), fetch_at(copy, 0.0, 0)
+    png = image_bytes(a)
+    check(png is not None and png[1:4] == b"PNG", "the reader's mesh carries Fox's PNG bytes")
+    check(image_bytes(b) == png, "the written .glb holds the same PNG bytes")
+    block = first_block(b)
+    check(block is not None and block.GetFieldData().GetArray("BaseColorTexture") is not None,
+          "the written fox's block has its base colour texture")
+    print("Fox.glb -> .glb through Save Data: %d PNG bytes kept" % len(png or b""))
+    validate(out)
+
+
 def check_bvh():
     """walk.bvh to .bvh (1e-9) and to .glb (1e-5)."""
     source = ArmatureBVHReader(FileName=WALK)  # noqa: F821
@@ -374,6 +418,7 @@ def main():
     LoadPlugin(PLUGIN, ns=globals())
     check_factory()
     check_gltf()
+    check_textured()
     check_bvh()
     check_baked()
     check_not_a_skeleton()
