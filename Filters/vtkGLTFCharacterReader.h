@@ -210,7 +210,10 @@ public:
    * .gltf. The texture slots of the blocks' material field data refer to them by index.
    * GetImage gives nullptr out of range and for an image that cannot be used (missing,
    * undecodable: a warning names it when the file is read, and the blocks that use it are
-   * drawn without it). The images are shared, not copied: do not modify them.
+   * drawn without it). The images are shared, not copied: do not modify them. The mesh
+   * output carries the same images, still encoded, in its field data (GLTFImage_<i>,
+   * GLTFImageNames, GLTFImageMimeTypes: docs/DataContract.md, "glTF images"), so that they
+   * travel with the mesh where the reader object does not (a .vtm, ParaView's Save Data).
    */
   int GetNumberOfImages() const;
   const char* GetImageName(int index) const;
