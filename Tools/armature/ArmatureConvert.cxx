@@ -42,12 +42,12 @@ namespace
 const char* const ConvertUsage =
   "convert IN OUT [--clip K|NAME] [--fps N] [--scale S]\n"
   "       armature convert MESH.vtp|.vtu|.vtm SKELETON.vtp OUT [--clip K|NAME] [--fps N]\n"
-  "  IN: .gltf, .glb, .bvh or a skeleton .vtp with clips; OUT: .gltf, .glb, .bvh, .vtp (the\n"
-  "  skeleton and its clips) or .vtm (the mesh, and the skeleton beside it as\n"
-  "  OUT_skeleton.vtp). Every clip is kept unless --clip names one (.bvh holds one: the\n"
-  "  first by default). --fps: the frame rate of a .bvh output, or resamples the clip of a\n"
-  "  glTF output at N frames per second. --scale: multiplies a BVH input's units (kept by\n"
-  "  default)";
+  "  IN: .gltf, .glb, .bvh, a skeleton .vtp with clips, or a .vtm with its _skeleton.vtp\n"
+  "  beside it; OUT: .gltf, .glb, .bvh, .vtp (the skeleton and its clips) or .vtm (the mesh,\n"
+  "  its images in its field data, and the skeleton beside it as OUT_skeleton.vtp).\n"
+  "  Every clip is kept unless --clip names one (.bvh holds one: the first by default).\n"
+  "  --fps: the frame rate of a .bvh output, or resamples the clip of a glTF output at N\n"
+  "  frames per second. --scale: multiplies a BVH input's units (kept by default)";
 
 bool IsIndex(const std::string& s)
 {
