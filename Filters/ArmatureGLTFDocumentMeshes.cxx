@@ -284,6 +284,15 @@ private:
       }
     }
     const vtkIdType count = static_cast<vtkIdType>(index.size());
+    // Indices that make no whole line or triangle are left out, as every viewer does; say so.
+    const vtkIdType per = prim.Mode == 4 ? 3 : prim.Mode == 1 ? 2 : 1;
+    if (count % per != 0)
+    {
+      this->Doc.Warnings.push_back(label + " has " + std::to_string(count) + " " +
+        (prim.IndicesId >= 0 ? "indices" : "vertices") + " for " +
+        (per == 3 ? "TRIANGLES" : "LINES") + ", not a multiple of " + std::to_string(per) +
+        ": the last " + std::to_string(count % per) + " are left out");
+    }
     vtkNew<vtkCellArray> cells;
     switch (prim.Mode)
     {
@@ -320,12 +329,21 @@ private:
         }
         pd->SetPolys(cells);
         break;
-      case 5: // TRIANGLE_STRIP
-        if (count >= 3)
+      case 5: // TRIANGLE_STRIP, as triangles (what the writer, the skinning and the
+              // rendering take): glTF's triangle i is (v_i, v_i+1, v_i+2) for even i and
+              // (v_i+1, v_i, v_i+2) for odd i; the degenerate ones that join strips are left out
+        for (vtkIdType i = 0; i + 2 < count; ++i)
         {
-          cells->InsertNextCell(count, index.data());
+          const std::size_t k = static_cast<std::size_t>(i);
+          const vtkIdType tri[3] = {
+            index[k + (i % 2 ? 1 : 0)], index[k + (i % 2 ? 0 : 1)], index[k + 2]
+          };
+          if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2])
+          {
+            cells->InsertNextCell(3, tri);
+          }
         }
-        pd->SetStrips(cells);
+        pd->SetPolys(cells);
         break;
       case 6: // TRIANGLE_FAN
         for (vtkIdType i = 1; i + 1 < count; ++i)
@@ -368,6 +386,20 @@ private:
     if (pos.Type != Loader::AccessorType::VEC3)
     {
       return label + " POSITION must be VEC3, not " + TypeName(pos.Type);
+    }
+    // glTF 2.0 stores POSITION, NORMAL and TANGENT as floats (other types only with
+    // KHR_mesh_quantization, which this reader does not support): integers read as they are
+    // would be garbage (the float bytes of a position as an unsigned int are ~1e9).
+    for (const char* name : { "POSITION", "NORMAL", "TANGENT" })
+    {
+      const auto found = attributes.find(name);
+      if (found != attributes.end() && found->second.IsInteger())
+      {
+        return label + " " + name + " must have FLOAT components, not " +
+          ComponentTypeName(found->second.ComponentType) +
+          (found->second.Normalized ? " normalized" : "") +
+          " (quantized attributes, KHR_mesh_quantization, are not supported)";
+      }
     }
     const std::size_t nv = pos.Count;
     for (const auto& a : attributes)

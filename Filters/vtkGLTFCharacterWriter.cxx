@@ -197,6 +197,19 @@ public:
     for (std::size_t j = 0; j < n; ++j)
     {
       const std::vector<float> m = ColumnMajor(sk.InverseBind[j]);
+      const std::vector<float> rest = ColumnMajor(sk.RestLocal[j]);
+      // Finite doubles beyond FLT_MAX (a BVH OFFSET of 1e39) would be written as infinity
+      // (or as a node translation no reader can hold in a float).
+      for (std::size_t k = 0; k < 16; ++k)
+      {
+        if (!std::isfinite(m[k]) || !std::isfinite(rest[k]))
+        {
+          this->Error = "joint " + std::to_string(j) + " ('" + sk.Names[j] +
+            "'): its rest transform or inverse bind has an entry beyond the float range glTF "
+            "stores";
+          return false;
+        }
+      }
       ibm.insert(ibm.end(), m.begin(), m.end());
       skin["joints"].append(static_cast<int>(j));
     }
@@ -1307,6 +1320,12 @@ public:
               "; glTF key times must not be negative";
             return false;
           }
+          if (!std::isfinite(times[k]))
+          {
+            this->Error = label + " has a key at t = " + std::to_string(ch.Times[k]) +
+              ", beyond the float range glTF stores";
+            return false;
+          }
           if (k && !(times[k] > times[k - 1]))
           {
             this->Error = label + " has keys too close to stay increasing in float (t = " +
@@ -1319,6 +1338,21 @@ public:
       }
       const int nc = ch.ValueComponents();
       std::vector<float> values(ch.Values.begin(), ch.Values.end());
+      for (std::size_t i = 0; i < values.size(); ++i)
+      {
+        // A double beyond FLT_MAX (a BVH offset of 1e39) would be written as infinity, which
+        // the validator and every reader, this one included, refuse.
+        if (!std::isfinite(values[i]))
+        {
+          std::ostringstream what;
+          const std::size_t perKey =
+            static_cast<std::size_t>(nc) * (ch.Mode == Interpolation::CubicSpline ? 3 : 1);
+          what << label << " key " << i / perKey << " has the value " << ch.Values[i]
+               << ", beyond the float range glTF stores";
+          this->Error = what.str();
+          return false;
+        }
+      }
       if (ch.Path == TrackPath::Rotation)
       {
         const std::size_t stride = ch.Mode == Interpolation::CubicSpline ? 3 : 1;
@@ -1734,7 +1768,11 @@ void vtkGLTFCharacterWriter::WriteData()
   DocumentWriter w;
   w.Matrix.assign(sk.size(), false);
   Json::Value sceneNodes(Json::arrayValue);
-  w.AddSkeleton(sk, sceneNodes);
+  if (!w.AddSkeleton(sk, sceneNodes))
+  {
+    vtkErrorMacro("Cannot write " << path << ": " << w.Error);
+    return;
+  }
 
   // The mesh blocks, grouped into meshes by their "<mesh>/<k>" names.
   std::vector<Block> blocks;
