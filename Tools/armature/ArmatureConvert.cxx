@@ -26,6 +26,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <cctype>
 #include <iostream>
 
@@ -40,12 +42,12 @@ namespace
 const char* const ConvertUsage =
   "convert IN OUT [--clip K|NAME] [--fps N] [--scale S]\n"
   "       armature convert MESH.vtp|.vtu|.vtm SKELETON.vtp OUT [--clip K|NAME] [--fps N]\n"
-  "  IN: .gltf, .glb, .bvh or a skeleton .vtp with clips; OUT: .gltf, .glb, .bvh, .vtp (the\n"
-  "  skeleton and its clips) or .vtm (the mesh, and the skeleton beside it as\n"
-  "  OUT_skeleton.vtp). Every clip is kept unless --clip names one (.bvh holds one: the\n"
-  "  first by default). --fps: the frame rate of a .bvh output, or resamples the clip of a\n"
-  "  glTF output at N frames per second. --scale: multiplies a BVH input's units (kept by\n"
-  "  default)";
+  "  IN: .gltf, .glb, .bvh, a skeleton .vtp with clips, or a .vtm with its _skeleton.vtp\n"
+  "  beside it; OUT: .gltf, .glb, .bvh, .vtp (the skeleton and its clips) or .vtm (the mesh,\n"
+  "  its images in its field data, and the skeleton beside it as OUT_skeleton.vtp).\n"
+  "  Every clip is kept unless --clip names one (.bvh holds one: the first by default).\n"
+  "  --fps: the frame rate of a .bvh output, or resamples the clip of a glTF output at N\n"
+  "  frames per second. --scale: multiplies a BVH input's units (kept by default)";
 
 bool IsIndex(const std::string& s)
 {
@@ -144,9 +146,22 @@ int Convert(int argc, char** argv)
   {
     error = "--scale must be positive, got '" + args.Get("--scale") + "'";
   }
-  const std::string in = error.empty() ? args.Positional[args.Positional.size() - 2] : "";
+  std::string in = error.empty() ? args.Positional[args.Positional.size() - 2] : "";
   const std::string out = error.empty() ? args.Positional.back() : "";
-  const bool pair = args.Positional.size() == 3;
+  bool pair = args.Positional.size() == 3;
+  std::string meshFile = pair ? args.Positional[0] : "";
+  // `convert IN OUT.vtm` writes the skeleton beside the mesh as OUT_skeleton.vtp: a .vtm given
+  // alone is read with it.
+  if (error.empty() && !pair && Extension(in) == ".vtm")
+  {
+    const std::string beside = in.substr(0, in.size() - 4) + "_skeleton.vtp";
+    if (vtksys::SystemTools::FileExists(beside, true) && IsSkeletonFile(beside))
+    {
+      meshFile = in;
+      in = beside;
+      pair = true;
+    }
+  }
   if (error.empty() && args.Has("--scale") && (pair || !IsBVHFile(in)))
   {
     error = "--scale applies to a .bvh input (it sets the take's units)";
@@ -204,7 +219,6 @@ int Convert(int argc, char** argv)
   }
   if (pair)
   {
-    const std::string meshFile = args.Positional[0];
     mesh = ReadMesh(meshFile, error);
     if (!mesh)
     {
@@ -275,14 +289,8 @@ int Convert(int argc, char** argv)
     {
       writer->SetMeshData(mesh);
     }
-    if (gltf && mesh)
-    {
-      // The images the blocks' materials use, in the reader's order (their original bytes).
-      for (int i = 0; i < gltf->GetNumberOfImages(); ++i)
-      {
-        writer->AddImage(gltf->GetImage(i), gltf->GetImageName(i));
-      }
-    }
+    // The images the blocks' materials use travel in the mesh's field data (the reader's, or
+    // a .vtm of it), and the writer takes them from there.
     writer->SetFileName(out.c_str());
     writer->SetClipIndex(clip);
     if (fps > 0)
