@@ -46,7 +46,8 @@
  * joint's PoseLocal becomes LINEAR translation, rotation and scale keys (a channel whose value
  * never changes is left out), and the posed skeleton's MorphWeights_<node> arrays (present at every
  * time) LINEAR weights keys. Bake selects: BAKE_AUTO (the default, as just described), BAKE_ALWAYS
- * (bake even when the skeleton carries clips, e.g. to resample a clip at SampleRate), BAKE_NEVER (the clips, or the rest pose only).
+ * (bake even when the skeleton carries clips, e.g. to resample a clip at SampleRate), BAKE_NEVER
+ * (the clips, or the rest pose only).
  *
  * Materials: a block's material field data (vtkGLTFCharacterReader's: MaterialIndex,
  * MaterialName, BaseColorFactor, MetallicRoughnessFactor, EmissiveFactor, AlphaMode,
