@@ -31,29 +31,45 @@ std::string ReadMatrices(vtkPolyData* skeleton,
   bool required,
   std::vector<Mat4>& out)
 {
-  out.clear();
   vtkAbstractArray* abstract = skeleton->GetPointData()->GetAbstractArray(name);
   if (!abstract)
   {
+    out.clear();
     return required ? std::string("the skeleton has no ") + name + " point array" : std::string();
   }
   vtkDataArray* a = vtkDataArray::SafeDownCast(abstract);
   if (!a)
   {
+    out.clear();
     return std::string(name) + " must be a numeric array";
   }
   if (a->GetNumberOfComponents() != 16)
   {
+    out.clear();
     return std::string(name) + " must have 16 components (a row-major 4x4 matrix), not " +
       std::to_string(a->GetNumberOfComponents());
   }
   const vtkIdType n = skeleton->GetNumberOfPoints();
   if (a->GetNumberOfTuples() != n)
   {
+    out.clear();
     return std::string(name) + " has " + std::to_string(a->GetNumberOfTuples()) + " tuples for " +
       std::to_string(n) + " joints";
   }
+  // Every entry is overwritten below: a vector of the right size (a crowd's skeletons re-read
+  // each step) is neither reallocated nor first reset to identities.
   out.resize(static_cast<std::size_t>(n));
+  if (auto* doubles = vtkDoubleArray::FastDownCast(a))
+  {
+    // The usual case (the data contract writes doubles): straight from the array's memory,
+    // no virtual GetTuple per joint.
+    const double* m = doubles->GetPointer(0);
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      out[j] = FromRowMajor(m + 16 * j);
+    }
+    return std::string();
+  }
   double m[16];
   for (vtkIdType j = 0; j < n; ++j)
   {
@@ -203,7 +219,7 @@ std::string ReadPose(vtkPolyData* skeleton, Skeleton& out)
   {
     return "the skeleton's joints changed";
   }
-  // ReadMatrices clears and refills the vector: its capacity is kept, so nothing is allocated.
+  // ReadMatrices overwrites the vector in place: its size is kept, so nothing is allocated.
   std::string e = ReadMatrices(skeleton, "PoseLocal", false, out.PoseLocal);
   if (!e.empty())
   {

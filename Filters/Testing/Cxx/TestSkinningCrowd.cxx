@@ -13,6 +13,7 @@
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkKeyframeAnimation.h"
 #include "vtkMultiBlockDataSet.h"
@@ -310,7 +311,7 @@ void TestPerBlockSkeleton(int method)
   skin->SetSkeletonData(skeletons);
   ErrorObserver* errors = ErrorObserver::New();
   errors->Observe(skin.Get());
-  for (int step = 0; step < 2; ++step)
+  for (int step = 0; step < 3; ++step)
   {
     if (step == 1)
     {
@@ -318,6 +319,17 @@ void TestPerBlockSkeleton(int method)
       vtkSmartPointer<vtkPolyData> moved = PosedAt(0.55);
       poses[3]->GetPointData()->AddArray(moved->GetPointData()->GetArray("PoseLocal"));
       poses[3]->Modified();
+      skeletons->Modified();
+    }
+    if (step == 2)
+    {
+      // Skeleton 2's new pose in float (read through GetTuple, not the double fast path),
+      // over the double pose its block read before.
+      vtkNew<vtkFloatArray> later;
+      later->DeepCopy(PosedAt(0.9)->GetPointData()->GetArray("PoseLocal"));
+      later->SetName("PoseLocal");
+      poses[2]->GetPointData()->AddArray(later);
+      poses[2]->Modified();
       skeletons->Modified();
     }
     skin->Update();
@@ -343,6 +355,10 @@ void TestPerBlockSkeleton(int method)
         MaxDifference(
           vtkPointSet::SafeDownCast(out[3]), Alone(blocks[3], PosedAt(times[3]), method)) > 1e-2,
       "block 3 follows its edited skeleton" + tag);
+    Check(step < 2 ||
+        MaxDifference(
+          vtkPointSet::SafeDownCast(out[2]), Alone(blocks[2], PosedAt(times[2]), method)) > 1e-2,
+      "block 2 follows its skeleton's float pose" + tag);
   }
   errors->Delete();
 }
