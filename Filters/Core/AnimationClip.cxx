@@ -152,16 +152,30 @@ std::string ClipSampler::Prepare(const AnimationClip& clip, Span<const Mat4> res
     }
     this->Animated[slot[j]].Channel[static_cast<int>(clip.Channels[c].Path)] = static_cast<int>(c);
   }
+  this->Still.clear();
+  for (std::size_t j = 0; j < restLocal.size(); ++j)
+  {
+    if (slot[j] < 0)
+    {
+      this->Still.push_back(static_cast<int>(j));
+    }
+  }
   this->Clip = &clip;
   return std::string();
 }
 
 void ClipSampler::Sample(double time, Span<Mat4> poseLocal) const
 {
-  std::copy(this->Rest.begin(), this->Rest.end(), poseLocal.begin());
   if (!this->Clip)
   {
+    std::copy(this->Rest.begin(), this->Rest.end(), poseLocal.begin());
     return;
+  }
+  // Only the joints the clip does not animate get their rest transform (in a crowd, Sample
+  // runs once per character per step: the animated ones are all written below).
+  for (const int j : this->Still)
+  {
+    poseLocal[j] = this->Rest[j];
   }
   for (const JointTRS& a : this->Animated)
   {

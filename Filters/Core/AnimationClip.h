@@ -85,6 +85,7 @@ private:
     int Channel[3]; // per path, -1 when not animated
   };
   std::vector<JointTRS> Animated;
+  std::vector<int> Still; // joints without a T/R/S channel: Sample copies their rest transform
 };
 
 } // namespace armature

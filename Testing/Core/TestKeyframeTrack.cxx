@@ -7,7 +7,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace armature;
 
@@ -140,6 +142,73 @@ TEST(Clip, SamplerOverridesRestTRS)
   clip.TimeRange(range);
   EXPECT_EQ(range[0], 0);
   EXPECT_EQ(range[1], 2);
+}
+
+// Sample writes every joint of the pose, also into a buffer that held another pose (a crowd
+// reuses one per thread): the joints without channels get their rest transform, the animated
+// ones their sample, whatever was there; a sampler prepared again for another clip forgets
+// which joints the first one animated.
+TEST(Clip, SampleOverwritesAReusedPose)
+{
+  Mat4 moved(1.0);
+  moved[3] = glm::dvec4(1, 2, 3, 1);
+  const std::vector<Mat4> rest = { Mat4(1.0), moved, glm::scale(Mat4(1.0), Vec3(2, 2, 2)) };
+  AnimationChannel ch;
+  ch.Joint = 1;
+  ch.Path = TrackPath::Translation;
+  ch.Times = { 0, 1 };
+  ch.Values = { 0, 0, 0, 10, 0, 0 };
+  AnimationClip first;
+  first.Name = "first";
+  first.Channels.push_back(ch);
+  ClipSampler sampler;
+  ASSERT_EQ(sampler.Prepare(first, rest), "");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Mat4> pose(3, Mat4(nan));
+  sampler.Sample(0.25, pose);
+  EXPECT_EQ(pose[0], rest[0]);
+  EXPECT_EQ(pose[2], rest[2]);
+  Mat4 expected(1.0); // the rest has no rotation or scale: the translation alone is replaced
+  expected[3] = glm::dvec4(2.5, 0, 0, 1);
+  auto near = [](const Mat4& a, const Mat4& b)
+  {
+    double d = 0;
+    for (int c = 0; c < 4; ++c)
+    {
+      for (int r = 0; r < 4; ++r)
+      {
+        d = std::max(d, std::abs(a[c][r] - b[c][r]));
+        if (std::isnan(a[c][r]))
+        {
+          return false;
+        }
+      }
+    }
+    return d < 1e-14;
+  };
+  EXPECT_TRUE(near(pose[1], expected));
+
+  AnimationClip second;
+  second.Name = "second";
+  ch.Joint = 2;
+  second.Channels.push_back(ch);
+  ASSERT_EQ(sampler.Prepare(second, rest), "");
+  sampler.Sample(1.0, pose); // the buffer still holds the first clip's joint 1
+  EXPECT_EQ(pose[0], rest[0]);
+  EXPECT_EQ(pose[1], rest[1]);
+  EXPECT_TRUE(near(pose[2], glm::scale(glm::translate(Mat4(1.0), Vec3(10, 0, 0)), Vec3(2, 2, 2))));
+
+  // A failed Prepare leaves a sampler that poses the rest.
+  Mat4 shear(1.0);
+  shear[1][0] = 0.4;
+  const std::vector<Mat4> sheared = { Mat4(1.0), Mat4(1.0), shear };
+  EXPECT_NE(sampler.Prepare(second, sheared), "");
+  std::fill(pose.begin(), pose.end(), Mat4(nan));
+  sampler.Sample(0.5, pose);
+  for (std::size_t j = 0; j < 3; ++j)
+  {
+    EXPECT_EQ(pose[j], sheared[j]) << "joint " << j;
+  }
 }
 
 TEST(Clip, ValidationErrors)
