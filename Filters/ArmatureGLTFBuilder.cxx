@@ -40,9 +40,9 @@ std::size_t ComponentBytes(int componentType)
   }
 }
 
-std::size_t Aligned(std::size_t n)
+std::size_t Aligned(std::size_t n, std::size_t alignment = 4)
 {
-  return (n + 3) / 4 * 4;
+  return (n + alignment - 1) / alignment * alignment;
 }
 
 std::string Base64(const unsigned char* data, std::size_t n)
@@ -111,9 +111,9 @@ Builder::Builder()
   this->Root["asset"]["generator"] = "Armature vtkGLTFCharacterWriter";
 }
 
-int Builder::AddView(std::size_t bytes, int target)
+int Builder::AddView(std::size_t bytes, int target, std::size_t alignment)
 {
-  const std::size_t offset = Aligned(this->Size);
+  const std::size_t offset = Aligned(this->Size, alignment);
   this->Size = offset + bytes;
   Json::Value view;
   view["buffer"] = 0;
@@ -143,7 +143,7 @@ int Builder::AddStream(std::size_t count,
   v.ElementBytes = ComponentBytes(componentType) * static_cast<std::size_t>(components);
   v.Fill = std::move(fill);
   const int index = this->AddView(count * v.ElementBytes, target);
-  v.Offset = Aligned(this->Size - count * v.ElementBytes);
+  v.Offset = this->Size - count * v.ElementBytes;
   this->Views.push_back(std::move(v));
   Json::Value accessor;
   accessor["bufferView"] = index;
@@ -168,6 +168,32 @@ int Builder::AddStream(std::size_t count,
   Json::Value& accessors = this->Root["accessors"];
   accessors.append(accessor);
   return static_cast<int>(accessors.size()) - 1;
+}
+
+int Builder::AddDoubles(const std::vector<double>& values)
+{
+  const std::size_t bytes = values.size() * sizeof(double);
+  const int index = this->AddView(bytes, 0, 8);
+  View v;
+  v.Offset = this->Size - bytes;
+  v.Count = values.size();
+  v.ElementBytes = sizeof(double);
+  auto kept = std::make_shared<const std::vector<double>>(values);
+  v.Fill = [kept](std::size_t first, std::size_t count, unsigned char* out)
+  {
+    // Little-endian IEEE 754 doubles, whatever the host's byte order.
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &(*kept)[first + i], sizeof(bits));
+      for (int b = 0; b < 8; ++b)
+      {
+        out[8 * i + static_cast<std::size_t>(b)] = static_cast<unsigned char>(bits >> (8 * b));
+      }
+    }
+  };
+  this->Views.push_back(std::move(v));
+  return index;
 }
 
 int Builder::AddFloats(const std::vector<float>& values,
@@ -263,7 +289,7 @@ std::string Builder::StreamBuffer(const std::vector<View>& views,
   std::size_t size,
   const std::function<bool(const unsigned char*, std::size_t)>& emit) const
 {
-  static const unsigned char Zeros[4] = { 0, 0, 0, 0 };
+  static const unsigned char Zeros[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
   std::vector<unsigned char> chunk;
   std::size_t at = 0;
   for (const View& v : views)

@@ -6,7 +6,8 @@
 // exposes jsoncpp.
 //
 // Accessors are appended one buffer view each, 4-byte aligned (every glTF component type
-// divides 4, so each view is aligned for its type). A view's bytes are not held: the caller
+// divides 4, so each view is aligned for its type); float64 views (AddDoubles, no accessor)
+// are 8-byte aligned. A view's bytes are not held: the caller
 // gives their size and a function that fills them, and Write() lays the views out, writes the
 // JSON and then streams the buffer view by view in bounded chunks (BIN chunk, .bin file or
 // base64), so the peak memory of a write is a chunk, not the document. Small data (key
@@ -94,6 +95,11 @@ public:
     int target,
     bool normalized);
 
+  /// A buffer view (no accessor: glTF has no float64 component type) of `values` as
+  /// little-endian doubles, 8-byte aligned in the buffer; returns the view's index. Kept until
+  /// the file is written (small data only).
+  int AddDoubles(const std::vector<double>& values);
+
   /// An image (its encoded bytes, "image/png" or "image/jpeg", and its name, left out when
   /// empty); returns its index in "images". Write() puts it in a buffer view after the
   /// accessors' views (.glb, .bin) or in a data URI (embedded .gltf).
@@ -123,7 +129,7 @@ private:
     std::string MimeType;
     std::string Name;
   };
-  int AddView(std::size_t bytes, int target);
+  int AddView(std::size_t bytes, int target, std::size_t alignment = 4);
   /// Streams the buffer (`size` bytes: the views, zero padding between and after them).
   std::string StreamBuffer(const std::vector<View>& views,
     std::size_t size,

@@ -35,6 +35,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,13 @@ struct Document
   /// Per mesh, its morph target names (LoadModel's targetNames), set before BuildDocument;
   /// a mesh's names become its blocks' MorphTargetNames when there is one per target.
   std::vector<std::vector<std::string>> MeshTargetNames;
+  /// Per animation and sampler, the buffer views of its float64 keys (LoadModel's
+  /// samplerFloat64), set before BuildDocument; used in place of the float32 accessors when
+  /// they agree with them.
+  std::vector<std::vector<std::array<int, 2>>> SamplerFloat64;
+  /// Per node, its translation, rotation and scale as the JSON's doubles (LoadModel's
+  /// nodeTRS), set before BuildDocument; used in place of the loader's floats.
+  std::vector<std::vector<double>> NodeTRS;
   std::vector<std::string> Warnings; ///< for the reader to report, one line each
 };
 

@@ -5,6 +5,9 @@
 #include "ArmatureGLTFAccessor.h"
 #include "KeyframeTrack.h"
 
+#include <array>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <utility>
 
@@ -17,6 +20,60 @@ namespace
 {
 
 using Loader = vtkGLTFDocumentLoader;
+
+/// The float64 copy of `floats` (an accessor's values) that Armature's writer keeps in buffer
+/// view `view`: "" with `out` set, or why it cannot stand for them (a view out of range or of
+/// the wrong size, a double that does not round to the accessor's float).
+std::string ReadFloat64View(const Loader::Model& m,
+  int view,
+  const AccessorValues& floats,
+  std::vector<double>& out)
+{
+  out.clear();
+  if (view < 0 || static_cast<std::size_t>(view) >= m.BufferViews.size())
+  {
+    return "bufferView " + std::to_string(view) + " does not exist";
+  }
+  const Loader::BufferView& bv = m.BufferViews[static_cast<std::size_t>(view)];
+  const std::size_t n = floats.Values.size();
+  if (bv.ByteLength < 0 || static_cast<std::size_t>(bv.ByteLength) != 8 * n)
+  {
+    return "bufferView " + std::to_string(view) + " has " + std::to_string(bv.ByteLength) +
+      " bytes, not 8 for each of the accessor's " + std::to_string(n) + " values";
+  }
+  if (bv.Buffer < 0 || static_cast<std::size_t>(bv.Buffer) >= m.Buffers.size() ||
+    bv.ByteOffset < 0 ||
+    static_cast<std::size_t>(bv.ByteOffset) + 8 * n >
+      m.Buffers[static_cast<std::size_t>(bv.Buffer)].size())
+  {
+    return "bufferView " + std::to_string(view) + " lies outside its buffer";
+  }
+  const unsigned char* bytes =
+    reinterpret_cast<const unsigned char*>(m.Buffers[static_cast<std::size_t>(bv.Buffer)].data()) +
+    bv.ByteOffset;
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::uint64_t bits = 0;
+    for (int b = 7; b >= 0; --b)
+    {
+      bits = (bits << 8) | bytes[8 * i + static_cast<std::size_t>(b)];
+    }
+    double d = 0;
+    std::memcpy(&d, &bits, sizeof(d));
+    if (!(static_cast<float>(d) == static_cast<float>(floats.Values[i])))
+    {
+      std::ostringstream why;
+      why.precision(17);
+      why << "value " << i << " is " << d << ", which does not round to the accessor's "
+          << floats.Values[i];
+      out.clear();
+      return why.str();
+    }
+    out[i] = d;
+  }
+  return std::string();
+}
 
 /// Clips, ClipInfos and Animations of a Document: one clip per animation that moves a joint of
 /// the skeleton, one channel per animated property of each joint.
@@ -47,7 +104,7 @@ public:
       for (std::size_t c = 0; c < animation.Channels.size(); ++c)
       {
         std::string e = this->BuildChannel(
-          animation, c, label + " channel " + std::to_string(c), clip, info.MorphChannels);
+          a, c, label + " channel " + std::to_string(c), clip, info.MorphChannels);
         if (!e.empty())
         {
           return e;
@@ -71,13 +128,14 @@ public:
   }
 
 private:
-  std::string BuildChannel(const Loader::Animation& animation,
+  std::string BuildChannel(std::size_t a,
     std::size_t c,
     const std::string& label,
     armature::AnimationClip& clip,
     int& morphChannels)
   {
     const Loader::Model& m = this->Model;
+    const Loader::Animation& animation = m.Animations[a];
     const Loader::Animation::Channel& ch = animation.Channels[c];
     if (ch.Sampler < 0 || ch.Sampler >= static_cast<int>(animation.Samplers.size()))
     {
@@ -213,6 +271,37 @@ private:
     }
     channel.Times = input.Values;
     channel.Values = output.Values;
+    // Armature's writer keeps keys that float32 rounds as doubles too (sampler extras); they
+    // are used when they agree with the accessors, else (a file another tool edited) the
+    // floats are.
+    const std::vector<std::vector<std::array<int, 2>>>& f64 = this->Doc.SamplerFloat64;
+    const std::size_t s = static_cast<std::size_t>(ch.Sampler);
+    if (a < f64.size() && s < f64[a].size() && f64[a][s][0] != -1)
+    {
+      std::vector<double> times, values;
+      std::string why = f64[a][s][0] < 0
+        ? "extras.armature does not name two buffer views (inputFloat64, outputFloat64)"
+        : ReadFloat64View(m, f64[a][s][0], input, times);
+      if (why.empty())
+      {
+        why = ReadFloat64View(m, f64[a][s][1], output, values);
+        why = why.empty() ? why : "outputFloat64: " + why;
+      }
+      else if (f64[a][s][0] >= 0)
+      {
+        why = "inputFloat64: " + why;
+      }
+      if (why.empty())
+      {
+        channel.Times.swap(times);
+        channel.Values.swap(values);
+      }
+      else
+      {
+        this->Doc.Warnings.push_back(what + ": its float64 keys (sampler " + std::to_string(s) +
+          " extras) do not match its accessors (" + why + "); the float32 keys are used");
+      }
+    }
     // Rotation keys are kept as stored: SampleTrack slerps them and normalises the result,
     // which is what VTK's reader does too. (Normalising the keys first would differ by up to
     // the keys' deviation from unit length, 2e-4 in SimpleSkin.gltf.)

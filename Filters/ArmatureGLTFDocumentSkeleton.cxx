@@ -129,18 +129,35 @@ private:
       local = node.Matrix ? armature::FromRowMajor(node.Matrix->GetData()) : armature::Mat4(1.0);
       return std::string();
     }
-    auto get = [](const std::vector<float>& v, std::size_t n, double fallback, std::size_t i)
-    { return v.size() == n ? static_cast<double>(v[i]) : fallback; };
-    const armature::Vec3 t(get(node.InitialTranslation, 3, 0, 0),
-      get(node.InitialTranslation, 3, 0, 1),
-      get(node.InitialTranslation, 3, 0, 2));
-    const armature::Vec3 s(get(node.InitialScale, 3, 1, 0),
-      get(node.InitialScale, 3, 1, 1),
-      get(node.InitialScale, 3, 1, 2));
-    const double q[4] = { get(node.InitialRotation, 4, 0, 0),
-      get(node.InitialRotation, 4, 0, 1),
-      get(node.InitialRotation, 4, 0, 2),
-      get(node.InitialRotation, 4, 1, 3) };
+    // The JSON's doubles when the reader has them (VTK's loader rounds them to float): a
+    // written BVH take's offsets come back exactly.
+    const std::vector<double>* exact = static_cast<std::size_t>(index) < this->Doc.NodeTRS.size() &&
+        this->Doc.NodeTRS[static_cast<std::size_t>(index)].size() == 10
+      ? &this->Doc.NodeTRS[static_cast<std::size_t>(index)]
+      : nullptr;
+    // get(v, n, fallback, i, at): component i of v (n values, else fallback), as the JSON's
+    // double exact[at + i] when it is there.
+    auto get =
+      [&](
+        const std::vector<float>& v, std::size_t n, double fallback, std::size_t i, std::size_t at)
+    {
+      if (v.size() != n)
+      {
+        return fallback;
+      }
+      return exact && static_cast<float>((*exact)[at + i]) == v[i] ? (*exact)[at + i]
+                                                                   : static_cast<double>(v[i]);
+    };
+    const armature::Vec3 t(get(node.InitialTranslation, 3, 0, 0, 0),
+      get(node.InitialTranslation, 3, 0, 1, 0),
+      get(node.InitialTranslation, 3, 0, 2, 0));
+    const armature::Vec3 s(get(node.InitialScale, 3, 1, 0, 7),
+      get(node.InitialScale, 3, 1, 1, 7),
+      get(node.InitialScale, 3, 1, 2, 7));
+    const double q[4] = { get(node.InitialRotation, 4, 0, 0, 3),
+      get(node.InitialRotation, 4, 0, 1, 3),
+      get(node.InitialRotation, 4, 0, 2, 3),
+      get(node.InitialRotation, 4, 1, 3, 3) };
     armature::Quat r = armature::QuatFromXYZW(q);
     const double len = glm::length(r);
     if (!(len > 1e-12) || !std::isfinite(len))

@@ -8,6 +8,8 @@
 #include "vtk_jsoncpp.h" // VTK::IOGeometry's JSON library, also behind vtkGLTFDocumentLoader
 
 #include <algorithm>
+#include <array>
+#include <climits>
 #include <cstdint>
 #include <exception>
 #include <fstream>
@@ -215,7 +217,9 @@ std::string CheckReferences(const Json::Value& root, const std::vector<std::stri
 std::string CheckDocumentForLoader(const std::string& file,
   bool glb,
   const std::vector<std::string>& supportedExtensions,
-  std::vector<std::vector<std::string>>* targetNames)
+  std::vector<std::vector<std::string>>* targetNames,
+  std::vector<std::vector<std::array<int, 2>>>* samplerFloat64,
+  std::vector<std::vector<double>>* nodeTRS)
 {
   std::ifstream in(file, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -265,6 +269,75 @@ std::string CheckDocumentForLoader(const std::string& file,
           break;
         }
         out.push_back((*names)[k].asString());
+      }
+    }
+  }
+  // The float64 key times and values Armature's writer adds to a sampler:
+  // sampler.extras.armature.inputFloat64 / outputFloat64, two buffer view indices.
+  const Json::Value& animations = root["animations"];
+  if (samplerFloat64 && animations.isArray())
+  {
+    samplerFloat64->assign(animations.size(), std::vector<std::array<int, 2>>());
+    for (Json::ArrayIndex a = 0; a < animations.size(); ++a)
+    {
+      const Json::Value& samplers =
+        animations[a].isObject() ? animations[a]["samplers"] : Json::Value();
+      for (Json::ArrayIndex k = 0; samplers.isArray() && k < samplers.size(); ++k)
+      {
+        std::array<int, 2> views = { { -1, -1 } };
+        const Json::Value& sampler = samplers[k];
+        if (sampler.isObject() && sampler["extras"].isObject() &&
+          sampler["extras"].isMember("armature"))
+        {
+          const Json::Value& extra = sampler["extras"]["armature"];
+          views = { { -2, -2 } }; // present but not two view indices
+          if (extra.isObject() && extra["inputFloat64"].isUInt() &&
+            extra["outputFloat64"].isUInt() &&
+            extra["inputFloat64"].asUInt() <= static_cast<unsigned>(INT_MAX) &&
+            extra["outputFloat64"].asUInt() <= static_cast<unsigned>(INT_MAX))
+          {
+            views = { { static_cast<int>(extra["inputFloat64"].asUInt()),
+              static_cast<int>(extra["outputFloat64"].asUInt()) } };
+          }
+        }
+        (*samplerFloat64)[a].push_back(views);
+      }
+    }
+  }
+  // Node translation / rotation / scale as the JSON's doubles (VTK's loader keeps floats).
+  const Json::Value& jsonNodes = root["nodes"];
+  if (nodeTRS && jsonNodes.isArray())
+  {
+    nodeTRS->assign(jsonNodes.size(), std::vector<double>());
+    for (Json::ArrayIndex n = 0; n < jsonNodes.size(); ++n)
+    {
+      const Json::Value& node = jsonNodes[n];
+      if (!node.isObject())
+      {
+        continue;
+      }
+      std::vector<double> trs = { 0, 0, 0, 0, 0, 0, 1, 1, 1, 1 };
+      bool ok = true;
+      std::size_t at = 0;
+      for (const auto& property : { std::make_pair("translation", 3u),
+             std::make_pair("rotation", 4u),
+             std::make_pair("scale", 3u) })
+      {
+        const Json::Value& v = node[property.first];
+        if (!v.isNull())
+        {
+          ok = ok && v.isArray() && v.size() == property.second;
+          for (Json::ArrayIndex i = 0; ok && i < property.second; ++i)
+          {
+            ok = v[i].isNumeric();
+            trs[at + i] = ok ? v[i].asDouble() : 0;
+          }
+        }
+        at += property.second;
+      }
+      if (ok)
+      {
+        (*nodeTRS)[n] = std::move(trs);
       }
     }
   }
@@ -374,12 +447,22 @@ std::string LoadModel(const std::string& file,
   bool glb,
   std::shared_ptr<vtkGLTFDocumentLoader::Model>& model,
   std::vector<std::string>& warnings,
-  std::vector<std::vector<std::string>>* targetNames)
+  std::vector<std::vector<std::string>>* targetNames,
+  std::vector<std::vector<std::array<int, 2>>>* samplerFloat64,
+  std::vector<std::vector<double>>* nodeTRS)
 {
   model.reset();
+  if (nodeTRS)
+  {
+    nodeTRS->clear();
+  }
   if (targetNames)
   {
     targetNames->clear();
+  }
+  if (samplerFloat64)
+  {
+    samplerFloat64->clear();
   }
   vtkNew<vtkGLTFDocumentLoader> loader;
   vtkNew<LoaderMessages> messages;
@@ -410,8 +493,8 @@ std::string LoadModel(const std::string& file,
   if (!guarded(
         [&]
         {
-          documentError =
-            CheckDocumentForLoader(file, glb, loader->GetSupportedExtensions(), targetNames);
+          documentError = CheckDocumentForLoader(
+            file, glb, loader->GetSupportedExtensions(), targetNames, samplerFloat64, nodeTRS);
           return true;
         }))
   {

@@ -23,6 +23,7 @@
 #include "vtkArmatureFiltersModule.h" // For export macro
 #include "vtkGLTFDocumentLoader.h"    // For vtkGLTFDocumentLoader::Model
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,12 +40,19 @@ namespace gltf
 /// document (...)", "node 0 ('root'): matrix must be an array of 16 numbers, it has 12
 /// values", "buffer 0 declares a byteLength of ...", the loader's own messages), with `model`
 /// reset. With `targetNames`, also the morph target names of each mesh (mesh.extras.targetNames,
-/// VTK's loader skips extras; empty for a mesh without them).
+/// VTK's loader skips extras; empty for a mesh without them). With `samplerFloat64`, per
+/// animation and sampler the buffer views of its float64 key times and values
+/// (sampler.extras.armature.inputFloat64 / outputFloat64, docs/DataContract.md): {-1, -1}
+/// without them, {-2, -2} when extras.armature is there but does not hold two view indices.
+/// With `nodeTRS`, per node its translation, rotation (x, y, z, w) and scale as the JSON's
+/// doubles, glTF's defaults for those left out (10 values; empty when one is malformed).
 VTKARMATUREFILTERS_EXPORT std::string LoadModel(const std::string& file,
   bool glb,
   std::shared_ptr<vtkGLTFDocumentLoader::Model>& model,
   std::vector<std::string>& warnings,
-  std::vector<std::vector<std::string>>* targetNames = nullptr);
+  std::vector<std::vector<std::string>>* targetNames = nullptr,
+  std::vector<std::vector<std::array<int, 2>>>* samplerFloat64 = nullptr,
+  std::vector<std::vector<double>>* nodeTRS = nullptr);
 
 } // namespace gltf
 } // namespace armature

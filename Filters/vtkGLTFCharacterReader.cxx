@@ -143,8 +143,10 @@ bool vtkGLTFCharacterReader::Load()
   std::shared_ptr<vtkGLTFDocumentLoader::Model> model;
   std::vector<std::string> warnings;
   std::vector<std::vector<std::string>> targetNames;
-  const std::string loadError =
-    armature::gltf::LoadModel(file, ext == ".glb", model, warnings, &targetNames);
+  std::vector<std::vector<std::array<int, 2>>> samplerFloat64;
+  std::vector<std::vector<double>> nodeTRS;
+  const std::string loadError = armature::gltf::LoadModel(
+    file, ext == ".glb", model, warnings, &targetNames, &samplerFloat64, &nodeTRS);
   if (!loadError.empty())
   {
     return fail(loadError);
@@ -156,6 +158,8 @@ bool vtkGLTFCharacterReader::Load()
 
   std::unique_ptr<Document> doc(new Document);
   doc->MeshTargetNames = std::move(targetNames);
+  doc->SamplerFloat64 = std::move(samplerFloat64);
+  doc->NodeTRS = std::move(nodeTRS);
   const std::string error = armature::gltf::BuildDocument(*model, this->NormalizeWeights, *doc);
   if (!error.empty())
   {

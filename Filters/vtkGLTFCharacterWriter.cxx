@@ -56,6 +56,19 @@ namespace gltf = armature::gltf;
 const char* const PathNames[4] = { "translation", "rotation", "scale", "weights" };
 const char* const ModeNames[3] = { "STEP", "LINEAR", "CUBICSPLINE" };
 
+/// Whether every double of `exact` is its float in `stored` (then float32 loses nothing).
+bool RoundsExactly(const std::vector<double>& exact, const std::vector<float>& stored)
+{
+  for (std::size_t i = 0; i < exact.size(); ++i)
+  {
+    if (static_cast<double>(stored[i]) != exact[i])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<float> ColumnMajor(const Mat4& m)
 {
   std::vector<float> out(16);
@@ -1260,6 +1273,8 @@ public:
     Json::Value animation;
     animation["name"] = clip.Name;
     std::map<std::vector<double>, int> inputs;
+    // The float64 copy of each input accessor's key times (-1: they are floats exactly).
+    std::map<int, int> inputDoubles;
     for (std::size_t c = 0; c < clip.Channels.size(); ++c)
     {
       const AnimationChannel& ch = clip.Channels[c];
@@ -1335,9 +1350,12 @@ public:
         }
         input = this->Doc.AddFloats(times, "SCALAR", 1, 0, true);
         inputs.emplace(ch.Times, input);
+        inputDoubles.emplace(
+          input, RoundsExactly(ch.Times, times) ? -1 : this->Doc.AddDoubles(ch.Times));
       }
       const int nc = ch.ValueComponents();
       std::vector<float> values(ch.Values.begin(), ch.Values.end());
+      std::vector<double> exact(ch.Values); // what the floats round
       for (std::size_t i = 0; i < values.size(); ++i)
       {
         // A double beyond FLT_MAX (a BVH offset of 1e39) would be written as infinity, which
@@ -1370,7 +1388,8 @@ public:
           }
           for (int i = 0; i < 4; ++i)
           {
-            values[4 * k + i] = static_cast<float>(q[i] / len);
+            exact[4 * k + i] = q[i] / len;
+            values[4 * k + i] = static_cast<float>(exact[4 * k + i]);
           }
         }
       }
@@ -1382,6 +1401,21 @@ public:
         ? this->Doc.AddFloats(values, "SCALAR", 1, 0, false)
         : this->Doc.AddFloats(values, nc == 4 ? "VEC4" : "VEC3", nc, 0, false);
       sampler["interpolation"] = ModeNames[static_cast<int>(ch.Mode)];
+      // Float32 keys lose a double's precision (a BVH take would come back 1e-7 of its size
+      // off): keys that do not survive float32 are also stored as doubles, in buffer views
+      // the sampler's extras name (docs/DataContract.md); vtkGLTFCharacterReader reads them.
+      const int timesDoubles = inputDoubles[input];
+      const bool valuesExact = RoundsExactly(exact, values);
+      if (timesDoubles >= 0 || !valuesExact)
+      {
+        Json::Value& extra = sampler["extras"]["armature"];
+        if (timesDoubles < 0)
+        {
+          inputDoubles[input] = this->Doc.AddDoubles(ch.Times);
+        }
+        extra["inputFloat64"] = inputDoubles[input];
+        extra["outputFloat64"] = this->Doc.AddDoubles(exact);
+      }
       Json::Value& samplers = animation["samplers"];
       samplers.append(sampler);
       Json::Value channel;

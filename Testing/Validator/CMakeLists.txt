@@ -45,8 +45,14 @@ add_test(NAME Armature::Validator-GLTFImageFieldData
     "${CMAKE_BINARY_DIR}/Testing/Temporary/gltf-image-field-data")
 set_tests_properties(Armature::Validator-GLTFImageFieldData PROPERTIES
   FIXTURES_REQUIRED ArmatureGLTFImageFieldDataFiles)
+# Every file TestBVHWriter's BVH -> glTF -> BVH round trip writes (float64 keys in extras).
+add_test(NAME Armature::Validator-BVHThroughGLTF
+  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/bvh-gltf")
+set_tests_properties(Armature::Validator-BVHThroughGLTF PROPERTIES
+  FIXTURES_REQUIRED ArmatureBVHGLTFFiles)
 set_tests_properties(Armature::Validator-Samples Armature::Validator-RejectsInvalid
-  Armature::Validator-GLTFCharacterWriter Armature::Validator-GLTFWriterMaterials
+  Armature::Validator-BVHThroughGLTF Armature::Validator-GLTFCharacterWriter Armature::Validator-GLTFWriterMaterials
   Armature::Validator-GLTFImageFieldData PROPERTIES
   ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
   LABELS "Armature::Validator")

@@ -51,6 +51,9 @@ target_link_libraries(vtkArmatureFiltersCxxTests PRIVATE glm::glm)
 # Armature::Validator-GLTFCharacterWriter (Testing/Validator) when the validator is found.
 set_tests_properties(Armature::FiltersCxx-TestGLTFCharacterWriter PROPERTIES
   FIXTURES_SETUP ArmatureGLTFWriterFiles)
+# And of the BVH writer's BVH -> glTF -> BVH round trip (Testing/Temporary/bvh-gltf).
+set_tests_properties(Armature::FiltersCxx-TestBVHWriter PROPERTIES
+  FIXTURES_SETUP ArmatureBVHGLTFFiles)
 # The same for the files of the writer's materials test (Testing/Temporary/gltf-writer-materials).
 set_tests_properties(Armature::FiltersCxx-TestGLTFWriterMaterials PROPERTIES
   FIXTURES_SETUP ArmatureGLTFWriterMaterialFiles)

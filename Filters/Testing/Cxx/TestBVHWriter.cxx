@@ -9,15 +9,21 @@
 // - a pose computed over time (a vtkSkeletonBlend, no clips) sampled at the input's steps;
 // - glTF -> BVH (RiggedFigure at 30 fps) matches the glTF joints' world positions, End Sites
 //   at the leaf joints, at each frame time;
+// - BVH -> glTF -> BVH (walk.bvh and a random 40-joint take, .glb and .gltf) keeps every
+//   joint's world position at every frame to 1e-9 of the size (the writer's float64 keys in
+//   the samplers' extras); VTK's vtkGLTFReader reads those files, the validator checks them;
+//   a file whose float64 keys were edited falls back to the floats with a warning;
 // - bad input: a missing folder, a name BVH cannot hold, an unknown clip; the file on disk is
 //   untouched by a failed write.
 #include "vtkBVHReader.h"
 #include "vtkBVHWriter.h"
 #include "vtkGLTFCharacterReader.h"
+#include "vtkGLTFCharacterWriter.h"
 #include "vtkSkeletonBlend.h"
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
+#include "vtkGLTFReader.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -31,6 +37,7 @@
 #include <iterator>
 #include <map>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -402,6 +409,155 @@ int CheckBadInput(const std::string& dir)
   ARMATURE_CHECK(!vtksys::SystemTools::FileExists(good + ".armature-tmp"));
   return EXIT_SUCCESS;
 }
+/// `take` -> glTF (`gltf`, a .glb or .gltf) -> BVH (`bvh`), compared with the take at every
+/// frame: the worst joint distance over the skeleton's size, or -1 (with a message) when a step
+/// fails. `warnings` gets the glTF reader's warnings.
+double ThroughGLTF(vtkBVHReader* take,
+  const std::string& gltf,
+  const std::string& bvh,
+  std::string& warnings,
+  const std::function<void(const std::string&)>& edit = nullptr)
+{
+  vtkNew<ErrorObserver> errors;
+  vtkNew<vtkGLTFCharacterWriter> writer;
+  errors->Observe(writer);
+  writer->SetInputConnection(take->GetOutputPort());
+  writer->SetFileName(gltf.c_str());
+  if (writer->Write() != 1 || !errors->Errors.empty())
+  {
+    std::cerr << gltf << ": " << errors->Errors << "\n";
+    return -1;
+  }
+  if (edit)
+  {
+    edit(gltf);
+  }
+  vtkNew<vtkGLTFCharacterReader> reader;
+  errors->Observe(reader);
+  reader->SetFileName(gltf.c_str());
+  vtkNew<vtkBVHWriter> back;
+  errors->Observe(back);
+  back->SetInputConnection(reader->GetOutputPort(1));
+  back->SetFileName(bvh.c_str());
+  back->SetFrameTime(take->GetFrameTime());
+  if (back->Write() != 1 || !errors->Errors.empty())
+  {
+    std::cerr << bvh << ": " << errors->Errors << "\n";
+    return -1;
+  }
+  warnings = errors->Warnings;
+  vtkNew<vtkBVHReader> again;
+  errors->Observe(again);
+  again->SetFileName(bvh.c_str());
+  again->UpdateInformation();
+  // With float32 key times only (an edited file), the last key can round past the take's last
+  // frame time, which adds a frame at the end.
+  const int extra = again->GetNumberOfFrames() - take->GetNumberOfFrames();
+  if (!errors->Errors.empty() || extra < 0 || extra > (edit ? 1 : 0) ||
+    again->GetNumberOfJoints() != take->GetNumberOfJoints())
+  {
+    std::cerr << bvh << ": " << again->GetNumberOfFrames() << " frames of "
+              << again->GetNumberOfJoints() << " joints, expected " << take->GetNumberOfFrames()
+              << " of " << take->GetNumberOfJoints() << "\n"
+              << errors->Errors;
+    return -1;
+  }
+  double worst = 0;
+  for (int f = 0; f < take->GetNumberOfFrames(); ++f)
+  {
+    take->UpdateTimeStep(f * take->GetFrameTime());
+    again->UpdateTimeStep(f * again->GetFrameTime());
+    const double d = Compare(take->GetOutput(), again->GetOutput());
+    if (d < 0)
+    {
+      return -1;
+    }
+    worst = std::max(worst, d / Size(take->GetOutput()));
+  }
+  std::cout << take->GetFileName() << " -> " << gltf << " -> BVH: max joint distance " << worst
+            << " of the skeleton's size over " << take->GetNumberOfFrames() << " frames\n";
+  return worst;
+}
+
+/// BVH -> glTF -> BVH keeps every joint's world position at every frame to 1e-9 of the
+/// skeleton's size (the writer's float64 keys in the samplers' extras; float32 alone holds
+/// only to about 1e-7), for walk.bvh and a random deep take, as .glb and .gltf. The files go
+/// to `gltfDir`, which the Khronos validator checks (Testing/Validator). VTK's vtkGLTFReader
+/// still reads them. A file whose float64 keys do not match its accessors falls back to the
+/// floats with a warning.
+int CheckBVHToGLTFToBVH(const std::string& dir, const std::string& gltfDir)
+{
+  std::mt19937 rng(1664);
+  const std::string deep = dir + "/random-deep.bvh";
+  {
+    // 40 joints in a random tree (about ten deep), 30 frames.
+    std::ofstream out(deep, std::ios::binary);
+    out << RandomTake(rng, 40, 30);
+  }
+  const std::string walk = std::string(ARMATURE_TEST_DATA_DIR) + "/walk.bvh";
+  for (const std::string& source : { walk, deep })
+  {
+    vtkNew<vtkBVHReader> take;
+    take->SetFileName(source.c_str());
+    take->UpdateInformation();
+    const std::string base = vtksys::SystemTools::GetFilenameWithoutLastExtension(source);
+    for (const char* ext : { ".glb", ".gltf" })
+    {
+      const std::string gltf = gltfDir + "/" + base + ext;
+      std::string warnings;
+      const double d =
+        ThroughGLTF(take, gltf, dir + "/" + base + "-via" + (ext + 1) + ".bvh", warnings);
+      ARMATURE_CHECK(d >= 0 && d <= 1e-9);
+      ARMATURE_CHECK(warnings.find("float64") == std::string::npos);
+      // The written samplers name their float64 keys (the writing table of DataContract.md).
+      if (std::string(ext) == ".gltf")
+      {
+        const std::string text = Slurp(gltf);
+        ARMATURE_CHECK(std::regex_search(text,
+          std::regex("\"extras\":\\{\"armature\":\\{\"inputFloat64\":[0-9]+,"
+                     "\"outputFloat64\":[0-9]+\\}\\}")));
+      }
+      // VTK's own reader still reads the file, its animation included.
+      vtkNew<ErrorObserver> errors;
+      vtkNew<vtkGLTFReader> vtk;
+      errors->Observe(vtk);
+      vtk->SetFileName(gltf.c_str());
+      vtk->UpdateInformation();
+      ARMATURE_CHECK(errors->Errors.empty());
+      ARMATURE_CHECK(vtk->GetNumberOfAnimations() == 1);
+      vtk->EnableAnimation(0);
+      vtk->UpdateInformation();
+      double range[2] = { 0, 0 };
+      vtk->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range);
+      ARMATURE_CHECK(
+        std::abs(range[1] - (take->GetNumberOfFrames() - 1) * take->GetFrameTime()) <= 1e-5);
+      vtk->Update();
+      ARMATURE_CHECK(errors->Errors.empty());
+    }
+  }
+  // Another tool's edit: outputFloat64 now names bufferView 0 (the first key times, floats):
+  // the reader warns and uses the float32 keys, which hold to about 1e-7 of the size only.
+  vtkNew<vtkBVHReader> take;
+  take->SetFileName(walk.c_str());
+  take->UpdateInformation();
+  std::string warnings;
+  const double d = ThroughGLTF(take,
+    dir + "/walk-edited.gltf",
+    dir + "/walk-edited.bvh",
+    warnings,
+    [](const std::string& file)
+    {
+      const std::string text = Slurp(file);
+      std::ofstream out(file, std::ios::binary);
+      out << std::regex_replace(
+        text, std::regex("\"outputFloat64\":[0-9]+"), "\"outputFloat64\":0");
+    });
+  ARMATURE_CHECK(warnings.find("do not match its accessors (outputFloat64: bufferView 0 has") !=
+    std::string::npos);
+  ARMATURE_CHECK(warnings.find("the float32 keys are used") != std::string::npos);
+  ARMATURE_CHECK(d > 1e-9 && d < 1e-5);
+  return EXIT_SUCCESS;
+}
 
 } // namespace
 
@@ -409,11 +565,14 @@ int TestBVHWriter(int argc, char* argv[])
 {
   char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
   const std::string dir = std::string(temp) + "/bvh-writer";
+  const std::string gltfDir = std::string(temp) + "/bvh-gltf";
   delete[] temp;
   vtksys::SystemTools::MakeDirectory(dir);
+  vtksys::SystemTools::MakeDirectory(gltfDir);
   ARMATURE_CHECK(CheckBVHToBVH(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckComputedPose(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckGLTFToBVH(dir) == EXIT_SUCCESS);
+  ARMATURE_CHECK(CheckBVHToGLTFToBVH(dir, gltfDir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckBadInput(dir) == EXIT_SUCCESS);
   return EXIT_SUCCESS;
 }
