@@ -28,6 +28,7 @@
 #include "vtkMath.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTestUtilities.h"
+#include "vtk_jsoncpp.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -509,10 +510,34 @@ int CheckBVHToGLTFToBVH(const std::string& dir, const std::string& gltfDir)
         ThroughGLTF(take, gltf, dir + "/" + base + "-via" + (ext + 1) + ".bvh", warnings);
       ARMATURE_CHECK(d >= 0 && d <= 1e-9);
       ARMATURE_CHECK(warnings.find("float64") == std::string::npos);
-      // The written samplers name their float64 keys (the writing table of DataContract.md).
+      // The written samplers name their float64 keys (the writing table of DataContract.md):
+      // every sampler here (BVH keys at k x 0.04 s and Euler-angle quaternions are not
+      // floats), two views each of 8 bytes per accessor value, 8-byte aligned, no accessor.
       if (std::string(ext) == ".gltf")
       {
         const std::string text = Slurp(gltf);
+        Json::Value root;
+        std::string why;
+        std::istringstream json(text);
+        ARMATURE_CHECK(Json::parseFromStream(Json::CharReaderBuilder(), json, &root, &why));
+        const Json::Value& samplers = root["animations"][0]["samplers"];
+        ARMATURE_CHECK(samplers.size() > 0);
+        for (const Json::Value& sampler : samplers)
+        {
+          const Json::Value& extra = sampler["extras"]["armature"];
+          for (const char* key : { "inputFloat64", "outputFloat64" })
+          {
+            ARMATURE_CHECK(extra[key].isUInt());
+            const Json::Value& view = root["bufferViews"][extra[key].asUInt()];
+            const Json::Value& accessor =
+              root["accessors"][sampler[key[0] == 'i' ? "input" : "output"].asUInt()];
+            const std::string type = accessor["type"].asString();
+            const unsigned per = type == "SCALAR" ? 1 : type == "VEC3" ? 3 : 4;
+            ARMATURE_CHECK(view["byteOffset"].asUInt64() % 8 == 0);
+            ARMATURE_CHECK(view["byteLength"].asUInt64() == 8 * per * accessor["count"].asUInt64());
+            ARMATURE_CHECK(!view.isMember("byteStride") && !view.isMember("target"));
+          }
+        }
         ARMATURE_CHECK(std::regex_search(text,
           std::regex("\"extras\":\\{\"armature\":\\{\"inputFloat64\":[0-9]+,"
                      "\"outputFloat64\":[0-9]+\\}\\}")));
