@@ -26,7 +26,7 @@ std::string WriteOne(const std::string& path, const FileProducer& produce)
   {
     return "cannot create '" + path + "': " + std::strerror(errno);
   }
-  const std::string e = produce(out);
+  std::string e = produce(out);
   if (!e.empty())
   {
     return e;

@@ -108,8 +108,11 @@ const char* MimeType(const unsigned char* u, std::size_t n)
 
 } // namespace
 
-vtkSmartPointer<vtkImageData> DecodeImage(const unsigned char* u, std::size_t n, std::string& why)
+vtkSmartPointer<vtkImageData> DecodeImage(const unsigned char* bytes,
+  std::size_t n,
+  std::string& why)
 {
+  const unsigned char* u = bytes;
   vtkSmartPointer<vtkImageReader2> reader;
   if (n >= 8 && u[0] == 0x89 && u[1] == 'P' && u[2] == 'N' && u[3] == 'G')
   {

@@ -379,25 +379,24 @@ public:
     int nc,
     const char* type,
     bool bounds,
-    std::function<void(vtkIdType, float*)> tuple)
+    const std::function<void(vtkIdType, float*)>& tuple)
   {
     std::vector<double> lo, hi;
     if (bounds && n > 0)
     {
-      float a[4], b[4], x[4];
-      std::fill(a, a + 4, std::numeric_limits<float>::max());
-      std::fill(b, b + 4, -std::numeric_limits<float>::max());
+      // Floats widen to double exactly: the bounds are the floats' own.
+      lo.assign(static_cast<std::size_t>(nc), std::numeric_limits<float>::max());
+      hi.assign(static_cast<std::size_t>(nc), -std::numeric_limits<float>::max());
+      float x[4];
       for (vtkIdType v = 0; v < n; ++v)
       {
         tuple(v, x);
         for (int c = 0; c < nc; ++c)
         {
-          a[c] = std::min(a[c], x[c]);
-          b[c] = std::max(b[c], x[c]);
+          lo[c] = std::min(lo[c], static_cast<double>(x[c]));
+          hi[c] = std::max(hi[c], static_cast<double>(x[c]));
         }
       }
-      lo.assign(a, a + nc);
-      hi.assign(b, b + nc);
     }
     const std::size_t bytes = sizeof(float) * static_cast<std::size_t>(nc);
     return this->Doc.AddStream(
@@ -412,7 +411,7 @@ public:
         float x[4];
         for (std::size_t i = 0; i < count; ++i, out += bytes)
         {
-          tuple(static_cast<vtkIdType>(first + i), x);
+          tuple(static_cast<vtkIdType>(first) + static_cast<vtkIdType>(i), x);
           std::memcpy(out, x, bytes);
         }
       },
@@ -749,7 +748,7 @@ public:
           float w[4];
           for (std::size_t i = 0; i < count; ++i)
           {
-            set(static_cast<vtkIdType>(first + i), s, influences, j, w);
+            set(static_cast<vtkIdType>(first) + static_cast<vtkIdType>(i), s, influences, j, w);
             for (int c = 0; c < 4; ++c, out += jointBytes)
             {
               if (jointBytes == 1)
@@ -777,7 +776,7 @@ public:
           float w[4];
           for (std::size_t i = 0; i < count; ++i, out += sizeof(w))
           {
-            set(static_cast<vtkIdType>(first + i), s, influences, j, w);
+            set(static_cast<vtkIdType>(first) + static_cast<vtkIdType>(i), s, influences, j, w);
             std::memcpy(out, w, sizeof(w));
           }
         });

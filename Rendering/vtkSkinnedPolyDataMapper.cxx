@@ -107,17 +107,14 @@ struct vtkSkinnedPolyDataMapper::vtkInternals
   armature::Skeleton Skeleton;
   vtkPolyData* SkeletonData = nullptr; // identity and MTime of what Skeleton was read from
   vtkMTimeType SkeletonMTime = 0;
-  int PaletteMethod = -1;
   armature::DualQuaternionPalette DualQuaternions;
   std::vector<armature::Vec3> BindPositions;
   std::vector<float> Palette; // VectorsPerJoint vec4 per joint (and per instance)
-  int VectorsPerJoint = 3;
 
   // Crowds: the instances' times, their clip, poses and palettes.
   vtkSmartPointer<vtkDataArray> InstanceTimes;
   vtkMTimeType InstanceStamp = 0; // the times' MTime the palettes were built for
   std::size_t Instances = 1;
-  int CurrentInstance = 0;
   std::vector<armature::AnimationClip> Clips;
   armature::ClipSampler Sampler;
   std::vector<double> Times;
@@ -133,37 +130,42 @@ struct vtkSkinnedPolyDataMapper::vtkInternals
     std::copy_n(
       this->InstanceSkinning.begin() + i * joints, joints, this->Skeleton.Skinning.begin());
   }
-  bool PaletteValid = false;
 
   // The mesh's influences, checked once per change of the arrays.
   std::vector<std::pair<vtkDataArray*, vtkMTimeType>> CheckedArrays;
   vtkMTimeType CheckedPointsMTime = 0;
   std::size_t CheckedJoints = 0;
-  bool MeshValid = false;
-  int NumberOfSets = 0;
-  int Components[2] = { 0, 0 };
   std::vector<Box> JointBoxes; // bind-pose vertices each joint influences
   Box RestBox;                 // vertices without weights
   // Bind-pose boxes of the vertices each pair of joints shares ((a << 32) | b, a < b), for the
   // dual-quaternion bounds.
   std::vector<std::pair<std::uint64_t, Box>> PairBoxes;
   double MinWeightSum = 1.0, MaxWeightSum = 1.0;
-  int MappedSets = 0; // JOINTS_s/WEIGHTS_s mapped to vertex attributes
 
   // GPU state.
-  int MaxUniformVectors = 256; // GL 3.2's minimum (1024 components), queried at render
-  int Storage = vtkSkinnedPolyDataMapper::AUTOMATIC;
   std::string ShaderKey;
   vtkTimeStamp ShaderKeyTime;
   vtkNew<vtkTextureObject> PaletteTexture;
   vtkNew<vtkOpenGLBufferObject> PaletteBuffer;
   std::size_t TextureVectors = 0;
-  bool TextureActive = false;
 
   // The last error and the inputs' state it was reported for (reported once, not at every
   // bounds request and render while nothing changes).
   std::string LastError;
   vtkMTimeType LastErrorStamp = 0;
+
+  // The small members of the sections above, together so that the struct packs.
+  int PaletteMethod = -1;
+  int VectorsPerJoint = 3; // vec4 per joint in Palette
+  int CurrentInstance = 0;
+  int NumberOfSets = 0;
+  int Components[2] = { 0, 0 };
+  int MappedSets = 0;          // JOINTS_s/WEIGHTS_s mapped to vertex attributes
+  int MaxUniformVectors = 256; // GL 3.2's minimum (1024 components), queried at render
+  int Storage = vtkSkinnedPolyDataMapper::AUTOMATIC;
+  bool PaletteValid = false;
+  bool MeshValid = false;
+  bool TextureActive = false;
 
   std::size_t NumberOfVectors() const { return this->Palette.size() / 4; }
 

@@ -389,6 +389,8 @@ const float* LayOutSinglePalette(Span<const Affine34<double>> palette,
   const std::size_t n = palette.size();
   storage.resize(8 * (n + 1) + 8);
   const std::size_t misalignment = reinterpret_cast<std::uintptr_t>(storage.data()) % 64;
+  // The double vector is raw 64-byte-aligned storage for the float layout.
+  // cppcheck-suppress invalidPointerCast
   float* out = reinterpret_cast<float*>(storage.data() + (64 - misalignment) % 64 / sizeof(double));
   for (std::size_t j = 0; j < n; ++j)
   {
@@ -1269,8 +1271,10 @@ void SkinningJob::PreparePalette(PreparedPalette& out)
   }
   if (SingleAdmitted(*this, kernel, out.Centre))
   {
-    out.Data =
-      reinterpret_cast<const double*>(LayOutSinglePalette(this->Palette, out.Centre, out.Storage));
+    // Data points at the float layout inside the double storage (read back as floats).
+    const float* layout = LayOutSinglePalette(this->Palette, out.Centre, out.Storage);
+    // cppcheck-suppress invalidPointerCast
+    out.Data = reinterpret_cast<const double*>(layout);
     out.Precision = SkinningPrecision::Single;
   }
   else
