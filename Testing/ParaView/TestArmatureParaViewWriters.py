@@ -4,7 +4,8 @@
 proxies. A skeleton read by the plugin's readers is offered both writers (and polydata that is
 no skeleton neither), SaveData writes through them, and the files read back with the plugin's
 readers give the source's joint names, clips, durations and joint positions (1e-5 of the
-skeleton's size through glTF's floats, 1e-9 for BVH to BVH); Fox.glb's mesh keeps its texture
+skeleton's size from a glTF source, 1e-9 from walk.bvh to BVH and to glTF, whose float64 key
+copies the reader uses); Fox.glb's mesh keeps its texture
 (the PNG bytes the mesh carries in its field data). The written .glb files go through
 the Khronos glTF-Validator when the test is given node, validate.js and the validator's
 node_modules (--validator NODE SCRIPT MODULES).
@@ -298,7 +299,7 @@ def check_textured():
 
 
 def check_bvh():
-    """walk.bvh to .bvh (1e-9) and to .glb (1e-5)."""
+    """walk.bvh to .bvh and to .glb (1e-9: the glTF carries float64 copies of its keys)."""
     source = ArmatureBVHReader(FileName=WALK)  # noqa: F821
     out = os.path.join(TEMP, "walk.bvh")
     if os.path.exists(out):
@@ -331,7 +332,7 @@ def check_bvh():
     SaveData(glb, proxy=source)
     if check(os.path.exists(glb), "SaveData wrote %s" % glb):
         copy = ArmatureglTFCharacterReader(FileName=glb)  # noqa: F821
-        compare_skeletons("walk.bvh -> .glb", source, 0, copy, 1, 1e-5, (0.0, 0.33, 0.5, 1.0))
+        compare_skeletons("walk.bvh -> .glb", source, 0, copy, 1, 1e-9, (0.0, 0.33, 0.5, 1.0))
         validate(glb)
 
 
