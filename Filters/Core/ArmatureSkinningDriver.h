@@ -2,8 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Private to Filters/Core: the block loop the SIMD skinning kernels share, included by
 // ArmatureSkinningSimd.h once per instruction set, inside namespace simd::avx2 and
-// simd::avx512, which define GroupSize (vertices per group), Vector (a register of GroupSize
-// doubles), Count, Apply and ARMATURE_DRIVER_TARGET. No include guard on purpose.
+// simd::avx512, and by SkinningJob.cxx for its single-precision blend; each defines GroupSize
+// (vertices per group), Vector (a register of GroupSize doubles, or floats), Count, Apply and
+// ARMATURE_DRIVER_TARGET. No include guard on purpose.
 //
 // A Kernel (the linear and the dual-quaternion blends) provides
 //   Prepared                          the prepared influences of one group;

@@ -812,9 +812,8 @@ struct LinearKernel
 
 namespace single
 {
+using namespace ::armature::simd;
 using namespace ::armature::simd::avx512;
-using simd::InfluenceArrays;
-using simd::StreamPointers;
 
 struct PreparedGroup
 {
@@ -906,7 +905,8 @@ ARMATURE_TARGET_AVX512 inline void Transpose8x8(__m256 r[8])
 // b[e] = entry e of the blended 3x4 matrices of the 8 vertices prepared in `in` (identity for
 // those whose weights are all zero); returns their mask.
 template <std::size_t Sets>
-ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 Blend(const FastConstants& c,
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline __mmask8 BlendGroup(
+  const FastConstants& c,
   const PreparedGroup& in,
   __m256 b[12])
 {
@@ -1079,143 +1079,71 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(const Fa
   }
 }
 
-// Applies b to `count` (< 8) vertices at p through zero-padded copies of their streams.
-ARMATURE_TARGET_AVX512 void ApplyPartial(const FastConstants& c,
-  const StreamPointers<float>& p,
-  std::size_t count,
-  const __m256 b[12])
+// The single-precision blend for the shared block loop (ArmatureSkinningDriver.h, included
+// here once more with 8 float vertices a group: its padded partial groups and block loop).
+struct Kernel
 {
-  float pointsIn[24] = {}, pointsOut[24], normalsIn[24] = {}, normalsOut[24];
-  float tangentsIn[32] = {}, tangentsOut[32];
-  const std::size_t tc = static_cast<std::size_t>(c.TangentComponents);
-  StreamPointers<float> l;
-  std::copy(p.PointsIn, p.PointsIn + 3 * count, pointsIn);
-  l.PointsIn = pointsIn;
-  l.PointsOut = pointsOut;
-  if (p.NormalsIn)
-  {
-    std::copy(p.NormalsIn, p.NormalsIn + 3 * count, normalsIn);
-    l.NormalsIn = normalsIn;
-    l.NormalsOut = normalsOut;
-  }
-  if (p.TangentsIn)
-  {
-    std::copy(p.TangentsIn, p.TangentsIn + tc * count, tangentsIn);
-    l.TangentsIn = tangentsIn;
-    l.TangentsOut = tangentsOut;
-  }
-  Apply(c, l, b);
-  std::copy(pointsOut, pointsOut + 3 * count, p.PointsOut);
-  if (p.NormalsIn)
-  {
-    std::copy(normalsOut, normalsOut + 3 * count, p.NormalsOut);
-  }
-  if (p.TangentsIn)
-  {
-    std::copy(tangentsOut, tangentsOut + tc * count, p.TangentsOut);
-  }
-}
+  using Prepared = PreparedGroup;
+  static constexpr bool SpecialisesSets = true;
 
-using PrepareFunction = void (*)(const FastConstants& c,
-  const InfluenceArrays& arrays,
-  std::size_t first,
-  std::size_t count,
-  PreparedGroup* out);
-
-template <class J, class W>
-ARMATURE_TARGET_AVX512 void PrepareGroups(const FastConstants& c,
-  const InfluencePointers<J, W>& p,
-  std::size_t groups,
-  PreparedGroup* out)
-{
-  switch (c.NumberOfSets)
+  template <class J, class W>
+  ARMATURE_TARGET_AVX512 static void PrepareGroups(const FastConstants& c,
+    const InfluencePointers<J, W>& p,
+    std::size_t groups,
+    Prepared* out)
   {
-    case 1:
-      for (std::size_t g = 0; g < groups; ++g)
-      {
-        Prepare<1>(c, p.At(8 * g, 1), out[g]);
-      }
-      break;
-    case 2:
-      for (std::size_t g = 0; g < groups; ++g)
-      {
-        Prepare<2>(c, p.At(8 * g, 2), out[g]);
-      }
-      break;
-    default:
-      for (std::size_t g = 0; g < groups; ++g)
-      {
-        Prepare<0>(c, p.At(8 * g, c.NumberOfSets), out[g]);
-      }
-  }
-}
-
-template <class J, class W>
-ARMATURE_TARGET_AVX512 void PrepareBlock(const FastConstants& c,
-  const InfluenceArrays& arrays,
-  std::size_t first,
-  std::size_t count,
-  PreparedGroup* out)
-{
-  const std::size_t sets = c.NumberOfSets;
-  const InfluencePointers<J, W> p = InfluencePointers<J, W>::From(arrays, first, sets);
-  const std::size_t full = count / 8;
-  PrepareGroups(c, p, full, out);
-  const std::size_t rest = count - full * 8;
-  if (rest)
-  {
-    simd::PaddedInfluences<8, J, W> padded;
-    PrepareGroups(c, padded.Copy(p.At(full * 8, sets), sets, rest), 1, out + full);
-  }
-}
-
-template <std::size_t Sets>
-ARMATURE_TARGET_AVX512 std::size_t RunBlocks(const FastConstants& c,
-  PrepareFunction prepare,
-  const InfluenceArrays& arrays,
-  const StreamPointers<float>& streams,
-  std::size_t begin,
-  std::size_t end)
-{
-  const int tc = c.TangentComponents;
-  PreparedGroup prepared[simd::BlockVertices / 8];
-  std::size_t zero = 0;
-  for (std::size_t first = begin; first < end; first += simd::BlockVertices)
-  {
-    const std::size_t count = std::min(simd::BlockVertices, end - first);
-    prepare(c, arrays, first, count, prepared);
-    const std::size_t full = count / 8;
-    for (std::size_t g = 0; g < full; ++g)
+    switch (c.NumberOfSets)
     {
-      __m256 b[12];
-      zero += Count(Blend<Sets>(c, prepared[g], b));
-      Apply(c, streams.At(first + 8 * g, tc), b);
-    }
-    const std::size_t rest = count - full * 8;
-    if (rest)
-    {
-      __m256 b[12];
-      zero += Count(Blend<Sets>(c, prepared[full], b)) - (8 - rest);
-      ApplyPartial(c, streams.At(first + 8 * full, tc), rest, b);
+      case 1:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<1>(c, p.At(8 * g, 1), out[g]);
+        }
+        break;
+      case 2:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<2>(c, p.At(8 * g, 2), out[g]);
+        }
+        break;
+      default:
+        for (std::size_t g = 0; g < groups; ++g)
+        {
+          Prepare<0>(c, p.At(8 * g, c.NumberOfSets), out[g]);
+        }
     }
   }
-  return zero;
-}
 
+  template <std::size_t Sets>
+  ARMATURE_TARGET_AVX512 static __mmask8 Blend(const FastConstants& c,
+    const Prepared& in,
+    __m256 b[12])
+  {
+    return BlendGroup<Sets>(c, in, b);
+  }
+};
+
+constexpr std::size_t GroupSize = 8;
+using Vector = __m256;
+#define ARMATURE_DRIVER_TARGET ARMATURE_TARGET_AVX512
+#include "ArmatureSkinningDriver.h"
+#undef ARMATURE_DRIVER_TARGET
+
+// Float streams only (the precision rule admits float data), so not RunKernel, which
+// instantiates the block loop for double streams too.
 std::size_t Run(const SkinningJob& job, const FastConstants& c, std::size_t begin, std::size_t end)
 {
-  const PrepareFunction prepare = simd::WithInfluenceTypes(
-    job, [](auto j, auto w) { return PrepareFunction(&PrepareBlock<decltype(j), decltype(w)>); });
-  const InfluenceArrays arrays = simd::MakeInfluenceArrays(job);
-  const StreamPointers<float> streams = simd::MakeStreamPointers<float>(job);
+  const PrepareBlockFunction<PreparedGroup> prepare = SelectPrepareBlock<Kernel>(job);
+  const InfluenceArrays arrays = MakeInfluenceArrays(job);
+  const StreamPointers<float> streams = MakeStreamPointers<float>(job);
   switch (c.NumberOfSets)
   {
     case 1:
-      return RunBlocks<1>(c, prepare, arrays, streams, begin, end);
+      return RunBlocks<Kernel, 1>(c, prepare, arrays, streams, begin, end);
     case 2:
-      return RunBlocks<2>(c, prepare, arrays, streams, begin, end);
+      return RunBlocks<Kernel, 2>(c, prepare, arrays, streams, begin, end);
     default:
-      return RunBlocks<0>(c, prepare, arrays, streams, begin, end);
+      return RunBlocks<Kernel, 0>(c, prepare, arrays, streams, begin, end);
   }
 }
 
