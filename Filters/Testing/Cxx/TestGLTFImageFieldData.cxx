@@ -24,6 +24,7 @@
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 #include "GLTFTestCompare.h"
+#include "GLTFTestImages.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -50,6 +51,8 @@
 
 using namespace armature_test;
 
+using namespace gltf_test;
+
 namespace
 {
 
@@ -63,36 +66,6 @@ std::string Bytes(vtkUnsignedCharArray* a)
 std::string FieldBytes(vtkDataObject* data, const char* name)
 {
   return Bytes(vtkUnsignedCharArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name)));
-}
-
-bool SameImage(vtkImageData* a, vtkImageData* b)
-{
-  if (!a || !b)
-  {
-    std::cerr << "an image is missing\n";
-    return false;
-  }
-  int da[3], db[3];
-  a->GetDimensions(da);
-  b->GetDimensions(db);
-  vtkDataArray* sa = a->GetPointData()->GetScalars();
-  vtkDataArray* sb = b->GetPointData()->GetScalars();
-  if (da[0] != db[0] || da[1] != db[1] || !sa || !sb ||
-    sa->GetNumberOfComponents() != sb->GetNumberOfComponents() ||
-    sa->GetNumberOfTuples() != sb->GetNumberOfTuples())
-  {
-    std::cerr << "images differ in size or components\n";
-    return false;
-  }
-  for (vtkIdType i = 0; i < sa->GetNumberOfValues(); ++i)
-  {
-    if (sa->GetVariantValue(i) != sb->GetVariantValue(i))
-    {
-      std::cerr << "images differ at value " << i << "\n";
-      return false;
-    }
-  }
-  return true;
 }
 
 /// The mesh `source` with its image array GLTFImage_0 replaced by `array`, the image named.

@@ -15,6 +15,7 @@
 #include "vtkSkinningFilter.h"
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
+#include "GLTFTestImages.h"
 #include "GLTFTestWriter.h"
 
 #include "vtkDataArray.h"
@@ -38,63 +39,10 @@
 
 using namespace armature_test;
 
+using namespace gltf_test;
+
 namespace
 {
-
-/// A w x h image with `components` channels whose values are a function of the pixel.
-vtkSmartPointer<vtkImageData> Pattern(int w, int h, int components, int seed)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(w, h, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, components);
-  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
-  for (int i = 0; i < w * h * components; ++i)
-  {
-    p[i] = static_cast<unsigned char>((37 * i + 11 * seed) % 251);
-  }
-  return image;
-}
-
-std::string PNGBytes(vtkImageData* image)
-{
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->WriteToMemoryOn();
-  writer->Write();
-  vtkUnsignedCharArray* bytes = writer->GetResult();
-  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-    static_cast<std::size_t>(bytes->GetNumberOfTuples()));
-}
-
-bool SameImage(vtkImageData* a, vtkImageData* b)
-{
-  if (!a || !b)
-  {
-    return false;
-  }
-  int da[3], db[3];
-  a->GetDimensions(da);
-  b->GetDimensions(db);
-  vtkDataArray* sa = a->GetPointData()->GetScalars();
-  vtkDataArray* sb = b->GetPointData()->GetScalars();
-  if (da[0] != db[0] || da[1] != db[1] || !sa || !sb ||
-    sa->GetNumberOfComponents() != sb->GetNumberOfComponents() ||
-    sa->GetNumberOfTuples() != sb->GetNumberOfTuples())
-  {
-    std::cerr << "images differ in size: " << da[0] << "x" << da[1] << " and " << db[0] << "x"
-              << db[1] << "\n";
-    return false;
-  }
-  for (vtkIdType i = 0; i < sa->GetNumberOfValues(); ++i)
-  {
-    if (sa->GetVariantValue(i) != sb->GetVariantValue(i))
-    {
-      std::cerr << "images differ at value " << i << "\n";
-      return false;
-    }
-  }
-  return true;
-}
 
 /// The values of field array `name` of `block` ({} when absent).
 std::vector<double> Field(vtkPolyData* block, const char* name)

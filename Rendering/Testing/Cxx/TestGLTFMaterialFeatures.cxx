@@ -44,6 +44,7 @@
 #include "vtkSkinnedPolyDataMapper.h"
 #include "vtkSkinningFilter.h"
 
+#include "../../../Filters/Testing/Cxx/GLTFTestImages.h"
 #include "../../../Filters/Testing/Cxx/GLTFTestWriter.h"
 
 #include "vtkActor.h"
@@ -75,6 +76,8 @@
 #include <functional>
 #include <string>
 #include <vector>
+
+using namespace gltf_test;
 
 namespace
 {
@@ -110,17 +113,6 @@ vtkSmartPointer<vtkImageData> Image(int w,
     }
   }
   return image;
-}
-
-std::string PNGBytes(vtkImageData* image)
-{
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->WriteToMemoryOn();
-  writer->Write();
-  vtkUnsignedCharArray* bytes = writer->GetResult();
-  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-    static_cast<std::size_t>(bytes->GetNumberOfTuples()));
 }
 
 /// The six quads' file (see the top of the file).

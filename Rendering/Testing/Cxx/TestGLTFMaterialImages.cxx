@@ -8,6 +8,7 @@
 #include "vtkGLTFCharacterReader.h"
 #include "vtkGLTFMaterial.h"
 
+#include "../../../Filters/Testing/Cxx/GLTFTestImages.h"
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
 #include "vtkDataArray.h"
@@ -33,34 +34,10 @@
 
 using namespace armature_test;
 
+using namespace gltf_test;
+
 namespace
 {
-
-bool SameImage(vtkImageData* a, vtkImageData* b)
-{
-  if (!a || !b)
-  {
-    return false;
-  }
-  int da[3], db[3];
-  a->GetDimensions(da);
-  b->GetDimensions(db);
-  vtkDataArray* sa = a->GetPointData()->GetScalars();
-  vtkDataArray* sb = b->GetPointData()->GetScalars();
-  if (da[0] != db[0] || da[1] != db[1] || !sa || !sb ||
-    sa->GetNumberOfValues() != sb->GetNumberOfValues())
-  {
-    return false;
-  }
-  for (vtkIdType i = 0; i < sa->GetNumberOfValues(); ++i)
-  {
-    if (sa->GetVariantValue(i) != sb->GetVariantValue(i))
-    {
-      return false;
-    }
-  }
-  return true;
-}
 
 vtkImageData* TextureImage(vtkProperty* property)
 {
