@@ -8,11 +8,49 @@
 //
 // A Kernel (the linear and the dual-quaternion blends) provides
 //   Prepared                          the prepared influences of one group;
-//   PrepareGroups<J, W>(c, p, n, out) prepares n whole groups of vertices from p;
+//   PrepareGroup<Sets, J, W>(c, p, out) prepares the group of vertices at p;
 //   Blend<Sets>(c, prepared, b)       blends one group into the 12 entries b of its 3x4
 //                                     matrices; returns the mask of unweighted vertices;
-//   SpecialisesSets                   whether Blend gains from Sets known at compile time
-//                                     (1, 2; else 0: c.NumberOfSets).
+//   SpecialisesSets                   whether PrepareGroup and Blend gain from Sets known at
+//                                     compile time (1, 2; else 0: c.NumberOfSets).
+
+// Prepares `groups` whole groups from p, Sets influence sets (0: c.NumberOfSets).
+template <class Kernel, std::size_t Sets, class J, class W>
+ARMATURE_DRIVER_TARGET void PrepareGroupsOf(const FastConstants& c,
+  const InfluencePointers<J, W>& p,
+  std::size_t groups,
+  typename Kernel::Prepared* out)
+{
+  const std::size_t sets = Sets ? Sets : c.NumberOfSets;
+  for (std::size_t g = 0; g < groups; ++g)
+  {
+    Kernel::template PrepareGroup<Sets, J, W>(c, p.At(GroupSize * g, sets), out[g]);
+  }
+}
+
+// The same, the number of sets made a compile-time constant where the kernel gains from it.
+template <class Kernel, class J, class W>
+ARMATURE_DRIVER_TARGET void PrepareGroups(const FastConstants& c,
+  const InfluencePointers<J, W>& p,
+  std::size_t groups,
+  typename Kernel::Prepared* out)
+{
+  if constexpr (Kernel::SpecialisesSets)
+  {
+    switch (c.NumberOfSets)
+    {
+      case 1:
+        PrepareGroupsOf<Kernel, 1>(c, p, groups, out);
+        return;
+      case 2:
+        PrepareGroupsOf<Kernel, 2>(c, p, groups, out);
+        return;
+      default:
+        break;
+    }
+  }
+  PrepareGroupsOf<Kernel, 0>(c, p, groups, out);
+}
 
 // Prepares the influences of vertices [first, first + count), count <= BlockVertices.
 template <class Kernel, class J, class W>
@@ -25,13 +63,12 @@ ARMATURE_DRIVER_TARGET void PrepareBlock(const FastConstants& c,
   const std::size_t sets = c.NumberOfSets;
   const InfluencePointers<J, W> p = InfluencePointers<J, W>::From(arrays, first, sets);
   const std::size_t full = count / GroupSize;
-  Kernel::template PrepareGroups<J, W>(c, p, full, out);
+  PrepareGroups<Kernel>(c, p, full, out);
   const std::size_t rest = count - full * GroupSize;
   if (rest)
   {
     PaddedInfluences<GroupSize, J, W> padded;
-    Kernel::template PrepareGroups<J, W>(
-      c, padded.Copy(p.At(full * GroupSize, sets), sets, rest), 1, out + full);
+    PrepareGroups<Kernel>(c, padded.Copy(p.At(full * GroupSize, sets), sets, rest), 1, out + full);
   }
 }
 

@@ -588,16 +588,13 @@ struct DualQuaternionKernel
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = false;
 
-  template <class J, class W>
-  ARMATURE_TARGET_AVX2 static void PrepareGroups(const FastConstants& c,
+  template <std::size_t, class J, class W>
+  ARMATURE_TARGET_AVX2 __attribute__((always_inline)) static void PrepareGroup(
+    const FastConstants& c,
     const InfluencePointers<J, W>& p,
-    std::size_t groups,
-    Prepared* out)
+    Prepared& out)
   {
-    for (std::size_t g = 0; g < groups; ++g)
-    {
-      Prepare(c, p.At(4 * g, c.NumberOfSets), out[g]);
-    }
+    Prepare(c, p, out);
   }
 
   template <std::size_t>
@@ -810,16 +807,13 @@ struct DualQuaternionKernel
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = false;
 
-  template <class J, class W>
-  ARMATURE_TARGET_AVX512 static void PrepareGroups(const FastConstants& c,
+  template <std::size_t, class J, class W>
+  ARMATURE_TARGET_AVX512 __attribute__((always_inline)) static void PrepareGroup(
+    const FastConstants& c,
     const InfluencePointers<J, W>& p,
-    std::size_t groups,
-    Prepared* out)
+    Prepared& out)
   {
-    for (std::size_t g = 0; g < groups; ++g)
-    {
-      Prepare(c, p.At(8 * g, c.NumberOfSets), out[g]);
-    }
+    Prepare(c, p, out);
   }
 
   template <std::size_t>

@@ -596,32 +596,13 @@ struct LinearKernel
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
 
-  template <class J, class W>
-  ARMATURE_TARGET_AVX2 static void PrepareGroups(const FastConstants& c,
+  template <std::size_t Sets, class J, class W>
+  ARMATURE_TARGET_AVX2 __attribute__((always_inline)) static void PrepareGroup(
+    const FastConstants& c,
     const InfluencePointers<J, W>& p,
-    std::size_t groups,
-    Prepared* out)
+    Prepared& out)
   {
-    switch (c.NumberOfSets)
-    {
-      case 1:
-        for (std::size_t g = 0; g < groups; ++g)
-        {
-          Prepare<1>(c, p.At(4 * g, 1), out[g]);
-        }
-        break;
-      case 2:
-        for (std::size_t g = 0; g < groups; ++g)
-        {
-          Prepare<2>(c, p.At(4 * g, 2), out[g]);
-        }
-        break;
-      default:
-        for (std::size_t g = 0; g < groups; ++g)
-        {
-          Prepare<0>(c, p.At(4 * g, c.NumberOfSets), out[g]);
-        }
-    }
+    Prepare<Sets>(c, p, out);
   }
 
   template <std::size_t Sets>
@@ -759,32 +740,13 @@ struct LinearKernel
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
 
-  template <class J, class W>
-  ARMATURE_TARGET_AVX512 static void PrepareGroups(const FastConstants& c,
+  template <std::size_t Sets, class J, class W>
+  ARMATURE_TARGET_AVX512 __attribute__((always_inline)) static void PrepareGroup(
+    const FastConstants& c,
     const InfluencePointers<J, W>& p,
-    std::size_t groups,
-    Prepared* out)
+    Prepared& out)
   {
-    switch (c.NumberOfSets)
-    {
-      case 1:
-        for (std::size_t g = 0; g < groups; ++g)
-        {
-          Prepare<1>(c, p.At(8 * g, 1), out[g]);
-        }
-        break;
-      case 2:
-        for (std::size_t g = 0; g < groups; ++g)
-        {
-          Prepare<2>(c, p.At(8 * g, 2), out[g]);
-        }
-        break;
-      default:
-        for (std::size_t g = 0; g < groups; ++g)
-        {
-          Prepare<0>(c, p.At(8 * g, c.NumberOfSets), out[g]);
-        }
-    }
+    Prepare<Sets>(c, p, out);
   }
 
   template <std::size_t Sets>
@@ -1086,32 +1048,13 @@ struct Kernel
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
 
-  template <class J, class W>
-  ARMATURE_TARGET_AVX512 static void PrepareGroups(const FastConstants& c,
+  template <std::size_t Sets, class J, class W>
+  ARMATURE_TARGET_AVX512 __attribute__((always_inline)) static void PrepareGroup(
+    const FastConstants& c,
     const InfluencePointers<J, W>& p,
-    std::size_t groups,
-    Prepared* out)
+    Prepared& out)
   {
-    switch (c.NumberOfSets)
-    {
-      case 1:
-        for (std::size_t g = 0; g < groups; ++g)
-        {
-          Prepare<1>(c, p.At(8 * g, 1), out[g]);
-        }
-        break;
-      case 2:
-        for (std::size_t g = 0; g < groups; ++g)
-        {
-          Prepare<2>(c, p.At(8 * g, 2), out[g]);
-        }
-        break;
-      default:
-        for (std::size_t g = 0; g < groups; ++g)
-        {
-          Prepare<0>(c, p.At(8 * g, c.NumberOfSets), out[g]);
-        }
-    }
+    Prepare<Sets>(c, p, out);
   }
 
   template <std::size_t Sets>
