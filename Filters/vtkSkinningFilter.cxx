@@ -828,7 +828,6 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   internals.Active.clear();
   auto* outComposite = vtkCompositeDataSet::SafeDownCast(output);
   vtkSmartPointer<vtkCompositeDataIterator> it;
-  std::vector<vtkSmartPointer<vtkCompositeDataIterator>> places;
   if (inSet)
   {
     vtkInternals::Block& b = internals.Blocks[0];
