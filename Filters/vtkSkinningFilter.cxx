@@ -1158,13 +1158,13 @@ int vtkSkinningFilter::PoseCrowd()
     vtkErrorMacro("posing the crowd: " << error);
     return 0;
   }
-  vtkSMPThreadLocal<std::vector<armature::Mat4>> scratch;
+  vtkSMPThreadLocal<std::vector<double>> scratch;
   vtkSMPTools::For(0,
     static_cast<vtkIdType>(count),
     16,
     [&job, &scratch](vtkIdType b, vtkIdType e)
     {
-      std::vector<armature::Mat4>& s = scratch.Local();
+      std::vector<double>& s = scratch.Local();
       s.resize(job.ScratchSize());
       job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e), s);
     });

@@ -152,6 +152,7 @@ std::string ClipSampler::Prepare(const AnimationClip& clip, Span<const Mat4> res
     }
     this->Animated[slot[j]].Channel[static_cast<int>(clip.Channels[c].Path)] = static_cast<int>(c);
   }
+  this->Slot = slot;
   this->Still.clear();
   for (std::size_t j = 0; j < restLocal.size(); ++j)
   {

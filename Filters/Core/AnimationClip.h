@@ -73,18 +73,32 @@ public:
   /// the clip's range.
   void Sample(double time, Span<Mat4> poseLocal) const;
 
-private:
-  const AnimationClip* Clip = nullptr;
-  std::vector<Mat4> Rest;
+  /// An animated joint: its rest transform as T, R, S and its clip's channels.
   struct JointTRS
   {
     int Joint;
     Vec3 T;
     Quat R;
     Vec3 S;
-    int Channel[3]; // per path, -1 when not animated
+    int Channel[3]; ///< per path (TrackPath), -1 when not animated (the rest value holds)
   };
+  /// For sampling many times at once (CrowdPoseJob), after a successful Prepare: the clip,
+  /// the number of joints, joint j's entry (null when the clip does not animate j: its pose
+  /// is its rest transform) and its rest transform.
+  const AnimationClip* GetClip() const { return this->Clip; }
+  std::size_t NumberOfJoints() const { return this->Clip ? this->Rest.size() : 0; }
+  const JointTRS* Animation(std::size_t joint) const
+  {
+    const int slot = this->Slot[joint];
+    return slot < 0 ? nullptr : &this->Animated[static_cast<std::size_t>(slot)];
+  }
+  const Mat4& RestLocal(std::size_t joint) const { return this->Rest[joint]; }
+
+private:
+  const AnimationClip* Clip = nullptr;
+  std::vector<Mat4> Rest;
   std::vector<JointTRS> Animated;
+  std::vector<int> Slot;  // #J: index in Animated, -1 for a joint without a T/R/S channel
   std::vector<int> Still; // joints without a T/R/S channel: Sample copies their rest transform
 };
 

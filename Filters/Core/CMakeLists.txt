@@ -42,3 +42,11 @@ target_link_libraries(ArmatureCore PUBLIC glm::glm)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
 target_link_libraries(ArmatureCore PRIVATE Eigen3::Eigen OpenMeshCore)
+# CrowdPoseJob's AVX2 and AVX-512 lanes compute the same bits as the scalar sampling, FK and
+# palette code only if no multiply-add is fused (GCC in GNU mode and Clang fuse by default);
+# square roots vectorise only without errno (which nothing reads); its vectors never cross a
+# function boundary (always inlined), so GCC's note on their calling convention is moot.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(CrowdPoseJob.cxx PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-Wno-psabi")
+endif()

@@ -2,16 +2,96 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CrowdPoseJob.h"
 
-#include "LocalToWorldJob.h"
-#include "SkinningPaletteJob.h"
+#include "ArmatureSkinningSimd.h"
+#include "SlerpMath.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <vector>
+
+// The lanes must round like the scalar functions they mirror: this file is compiled with
+// -ffp-contract=off (Filters/Core/CMakeLists.txt), so that no variant fuses a multiply-add.
 
 namespace armature
 {
+
+namespace
+{
+
+#if !defined(__GNUC__) && !defined(__clang__)
+#error "CrowdPoseJob's lanes are GCC / Clang vectors (vector_size)"
+#endif
+
+// Each instruction set poses L characters at once, one per element of a Lane: a GCC vector of L
+// doubles, one register (SSE2 2, AVX2 4, AVX-512 8); unaligned.
+constexpr int MaxLanes = 8;
+
+namespace reference
+{
+constexpr int L = 2;
+typedef double Lane __attribute__((vector_size(L * sizeof(double)), aligned(sizeof(double))));
+#define ARMATURE_LANES_TARGET
+#define ARMATURE_LANES ARMATURE_ALWAYS_INLINE
+#define ARMATURE_LANES_WIDTH 128
+#include "CrowdPoseLanes.h"
+#undef ARMATURE_LANES_TARGET
+#undef ARMATURE_LANES
+#undef ARMATURE_LANES_WIDTH
+} // namespace reference
+
+#if ARMATURE_SKINNING_X86
+namespace avx2
+{
+constexpr int L = 4;
+typedef double Lane __attribute__((vector_size(L * sizeof(double)), aligned(sizeof(double))));
+#define ARMATURE_LANES_TARGET __attribute__((target("avx2")))
+#define ARMATURE_LANES ARMATURE_ALWAYS_INLINE ARMATURE_LANES_TARGET
+#define ARMATURE_LANES_WIDTH 256
+#include "CrowdPoseLanes.h"
+#undef ARMATURE_LANES_TARGET
+#undef ARMATURE_LANES
+#undef ARMATURE_LANES_WIDTH
+} // namespace avx2
+
+namespace avx512
+{
+constexpr int L = 8;
+typedef double Lane __attribute__((vector_size(L * sizeof(double)), aligned(sizeof(double))));
+#define ARMATURE_LANES_TARGET __attribute__((target("avx512f")))
+#define ARMATURE_LANES ARMATURE_ALWAYS_INLINE ARMATURE_LANES_TARGET
+#define ARMATURE_LANES_WIDTH 512
+#include "CrowdPoseLanes.h"
+#undef ARMATURE_LANES_TARGET
+#undef ARMATURE_LANES
+#undef ARMATURE_LANES_WIDTH
+} // namespace avx512
+#endif
+
+// Poses characters [begin, end) with a scratch of ScratchSize() doubles.
+using PoseFunction = void (*)(const CrowdPoseJob&, std::size_t, std::size_t, double*);
+
+PoseFunction ChoosePose(SkinningKernel kernel)
+{
+  if (kernel == SkinningKernel::Auto)
+  {
+    kernel = simd::EnvironmentKernel();
+  }
+#if ARMATURE_SKINNING_X86
+  if ((kernel == SkinningKernel::Auto || kernel == SkinningKernel::AVX512) && simd::CpuHasAvx512())
+  {
+    return avx512::PoseRange;
+  }
+  if (kernel != SkinningKernel::Reference && simd::CpuHasAvx2())
+  {
+    return avx2::PoseRange;
+  }
+#endif
+  return reference::PoseRange;
+}
+
+} // namespace
 
 std::string CrowdPoseJob::Validate() const
 {
@@ -28,6 +108,11 @@ std::string CrowdPoseJob::Validate() const
   if (!this->Sampler)
   {
     return "Sampler is null";
+  }
+  if (this->Sampler->NumberOfJoints() != joints)
+  {
+    return "Sampler is prepared for " + std::to_string(this->Sampler->NumberOfJoints()) +
+      " joints, not the skeleton's " + std::to_string(joints) + " (ClipSampler::Prepare)";
   }
   const std::size_t n = this->Times.size();
   if (n > 0 && !this->Times.data())
@@ -53,32 +138,18 @@ std::string CrowdPoseJob::Validate() const
 
 std::size_t CrowdPoseJob::ScratchSize() const
 {
-  return this->Skeleton ? 2 * this->Skeleton->size() : 0;
+  return this->Skeleton ? this->Skeleton->size() * 12 * MaxLanes : 0;
 }
 
-void CrowdPoseJob::Run(std::size_t begin, std::size_t end, Span<Mat4> scratch) const
+void CrowdPoseJob::Run(std::size_t begin, std::size_t end, Span<double> scratch) const
 {
   assert(this->Validate().empty());
-  const std::size_t joints = this->Skeleton->size();
   end = std::min(end, this->Times.size());
-  if (scratch.size() < 2 * joints)
+  if (scratch.size() < this->ScratchSize() || begin >= end)
   {
     return;
   }
-  const Span<Mat4> local(scratch.data(), joints);
-  const Span<Mat4> world(scratch.data() + joints, joints);
-  for (std::size_t b = begin; b < end; ++b)
-  {
-    this->Sampler->Sample(this->Times[b], local);
-    // Both jobs were validated by the sizes above: their Run checks them again (#J entries).
-    LocalToWorldJob{ this->Skeleton->Parents, this->Skeleton->Order, local, world }.Run();
-    SkinningPaletteJob{ world,
-      this->Skeleton->InverseBind,
-      this->Skinning.empty() ? Span<Mat4>()
-                             : Span<Mat4>(this->Skinning.data() + b * joints, joints),
-      Span<Affine34<double>>(this->Palettes.data() + b * joints, joints) }
-      .Run();
-  }
+  ChoosePose(this->Kernel)(*this, begin, end, scratch.data());
 }
 
 bool CrowdPoseJob::Run() const
@@ -87,7 +158,7 @@ bool CrowdPoseJob::Run() const
   {
     return false;
   }
-  std::vector<Mat4> scratch(this->ScratchSize());
+  std::vector<double> scratch(this->ScratchSize());
   this->Run(0, this->Times.size(), scratch);
   return true;
 }

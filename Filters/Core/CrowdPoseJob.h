@@ -9,6 +9,7 @@
 #include "ArmatureMath.h"
 #include "ArmatureSpan.h"
 #include "Skeleton.h"
+#include "SkinningJob.h"
 
 #include <cstddef>
 #include <string>
@@ -31,9 +32,16 @@ namespace armature
 ///   Skinning   #B x #J 4x4 skinning matrices, or empty (not written)
 ///   Palettes   #B x #J 3x4 palettes (SkinningJob::Palette of character b: the b-th #J)
 ///
+/// Several characters are posed at once (2, 4 or 8: SSE2, AVX2 or AVX-512, chosen like
+/// SkinningJob's kernels: Kernel, or ARMATURE_SKINNING_KERNEL when Auto), joint by joint in
+/// Order, each step one vector operation over the characters. The lanes do the arithmetic of
+/// SampleTrack, ComposeTRS, LocalToWorldJob and SkinningPaletteJob in their order (slerp's
+/// trigonometry is SlerpMath.h's polynomials on both sides), so every kernel writes the same
+/// bits as posing each character alone with those functions.
+///
 /// A range job over characters (ArmatureJob.h): Run(begin, end, scratch) poses characters
 /// [begin, end) clamped to [0, #B), thread-safe for disjoint ranges with one scratch each
-/// (ScratchSize() matrices), and allocates nothing; Run() validates, then poses all #B.
+/// (ScratchSize() doubles), and allocates nothing; Run() validates, then poses all #B.
 struct CrowdPoseJob
 {
   const armature::Skeleton* Skeleton = nullptr;
@@ -41,14 +49,18 @@ struct CrowdPoseJob
   Span<const double> Times;
   Span<Mat4> Skinning;
   Span<Affine34<double>> Palettes;
+  /// The instruction set of the lanes (Reference: portable C++); Auto picks the fastest.
+  SkinningKernel Kernel = SkinningKernel::Auto;
 
-  /// "" when the job can run (a finalized skeleton, a sampler, finite times, outputs of
-  /// #B x #J entries), else the reason naming the member (and the character for a time).
+  /// "" when the job can run (a finalized skeleton, a sampler prepared for its #J joints,
+  /// finite times, outputs of #B x #J entries), else the reason naming the member (and the
+  /// character for a time).
   std::string Validate() const;
-  /// Matrices of scratch Run(begin, end, scratch) needs: 2 #J (the local and world poses).
+  /// Doubles of scratch Run(begin, end, scratch) needs: up to 8 world poses of each joint
+  /// (96 #J).
   std::size_t ScratchSize() const;
   /// Poses characters [begin, end); requires Validate() == "" and a scratch of ScratchSize().
-  void Run(std::size_t begin, std::size_t end, Span<Mat4> scratch) const;
+  void Run(std::size_t begin, std::size_t end, Span<double> scratch) const;
   /// Validates, then poses all #B characters on this thread. False (nothing written) when
   /// Validate() reports an error.
   bool Run() const;

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "KeyframeTrack.h"
 
+#include "SlerpMath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -73,7 +75,7 @@ void NormalizeQuat(double* q)
   }
 }
 
-// Shortest-path slerp of (x, y, z, w) quaternions.
+// Shortest-path slerp of (x, y, z, w) quaternions (slerp::Weights; SampleTrack normalises).
 void Slerp(const double* a, const double* bIn, double u, double* out)
 {
   double b[4] = { bIn[0], bIn[1], bIn[2], bIn[3] };
@@ -86,20 +88,14 @@ void Slerp(const double* a, const double* bIn, double u, double* out)
       x = -x;
     }
   }
-  double wa = 1.0 - u;
-  double wb = u;
-  if (d < 1.0 - 1e-12)
-  {
-    const double theta = std::acos(std::min(d, 1.0));
-    const double s = std::sin(theta);
-    wa = std::sin((1.0 - u) * theta) / s;
-    wb = std::sin(u * theta) / s;
-  }
+  double wa = 0;
+  double wb = 0;
+  d = std::min(d, 1.0);
+  slerp::Weights(d, std::sqrt((1.0 - d) * 0.5), u, wa, wb);
   for (int i = 0; i < 4; ++i)
   {
     out[i] = wa * a[i] + wb * b[i];
   }
-  NormalizeQuat(out);
 }
 
 } // namespace

@@ -3,12 +3,14 @@
 // Keyframe sampling against closed forms (glTF sampler semantics).
 #include "AnimationClip.h"
 #include "KeyframeTrack.h"
+#include "SlerpMath.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 using namespace armature;
@@ -62,6 +64,47 @@ TEST(Track, SlerpShortestPath)
     EXPECT_NEAR(std::remainder(angle - expected, 2 * M_PI), 0.0, 1e-12) << u;
     EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-14);
   }
+}
+
+// Slerp's polynomials against libm on dense grids: sin on [0, pi/2], acos on [0, 1] (with the
+// last ulps below 1, where the angle is tiny), within 2 ulp of libm's value.
+TEST(Track, SlerpPolynomialsMatchLibm)
+{
+  const int n = 200000;
+  double worstSin = 0;
+  double worstAcos = 0;
+  for (int i = 0; i <= n; ++i)
+  {
+    const double x = 1.5707963267948966 * i / n;
+    const double s = std::sin(x);
+    if (s > 0)
+    {
+      worstSin =
+        std::max(worstSin, std::abs(slerp::SinQuadrant(x) - s) / (std::nextafter(s, 2.0) - s));
+    }
+    else
+    {
+      EXPECT_EQ(slerp::SinQuadrant(x), 0.0);
+    }
+    for (double d : { static_cast<double>(i) / n, 1.0 - std::ldexp(static_cast<double>(i), -60) })
+    {
+      const double a = std::acos(d);
+      const double ulp = std::nextafter(a, 4.0) - a;
+      const double ours = slerp::AcosUnit(d, std::sqrt((1.0 - d) * 0.5));
+      if (a > 0)
+      {
+        worstAcos = std::max(worstAcos, std::abs(ours - a) / ulp);
+      }
+      else
+      {
+        EXPECT_EQ(ours, 0.0);
+      }
+    }
+  }
+  EXPECT_LE(worstSin, 2.5); // 2.00 with glibc 2.36
+  EXPECT_LE(worstAcos, 2.0);
+  std::printf(
+    "slerp polynomials: sin within %.2f ulp, acos within %.2f ulp of libm\n", worstSin, worstAcos);
 }
 
 TEST(Track, CubicSplineHermite)
