@@ -17,46 +17,47 @@ namespace armature
 namespace slerp
 {
 
-/// sin x for x in [0, pi/2]: its Taylor polynomial to x^21 (truncation below 1.2e-18; within
-/// 2 ulp of sin).
+/// sin x for x in [0, pi/2]: x - x^3 / 6 + x^5 r(y), y = x^2, r the rest of sin's Taylor
+/// polynomial to x^21 (truncation below 1.2e-18) by Estrin's scheme (a short dependency chain
+/// for the lanes); within 2 ulp of sin.
 template <class T>
 ARMATURE_ALWAYS_INLINE T SinQuadrant(const T& x)
 {
-  const T x2 = x * x;
-  T p = x2 * (1.0 / 51090942171709440000.0); // 1 / 21!
-  p = (p - 1.0 / 121645100408832000.0) * x2;
-  p = (p + 1.0 / 355687428096000.0) * x2;
-  p = (p - 1.0 / 1307674368000.0) * x2;
-  p = (p + 1.0 / 6227020800.0) * x2;
-  p = (p - 1.0 / 39916800.0) * x2;
-  p = (p + 1.0 / 362880.0) * x2;
-  p = (p - 1.0 / 5040.0) * x2;
-  p = (p + 1.0 / 120.0) * x2;
-  p = (p - 1.0 / 6.0) * x2;
-  return x + x * p;
+  const T y = x * x;
+  const T y2 = y * y;
+  const T y4 = y2 * y2;
+  const T e0 = y * (-1.0 / 5040.0) + 1.0 / 120.0;
+  const T e1 = y * (-1.0 / 39916800.0) + 1.0 / 362880.0;
+  const T e2 = y * (-1.0 / 1307674368000.0) + 1.0 / 6227020800.0;
+  const T e3 = y * (-1.0 / 121645100408832000.0) + 1.0 / 355687428096000.0;
+  const T f0 = y2 * e1 + e0;
+  const T f1 = y2 * e3 + e2;
+  const T r = (y4 * f1 + f0) + (y4 * y4) * (1.0 / 51090942171709440000.0);
+  return x + x * (y * (-1.0 / 6.0) + y2 * r);
 }
 
-/// asin x for x in [0, 1/2]: x + x^3 g(x^2), g a polynomial of degree 12 fitted to
-/// (asin x - x) / x^3 by Chebyshev interpolation (mpmath.chebyfit, fit error 1.5e-17);
-/// within 1 ulp of asin in 200000 random points.
+/// asin x for x in [0, 1/2]: x + x z g(z), z = x^2, g a polynomial of degree 12 fitted to
+/// (asin x - x) / x^3 by Chebyshev interpolation (mpmath.chebyfit, fit error 1.5e-17) and
+/// evaluated by Estrin's scheme; within 1 ulp of asin in 200000 random points.
 template <class T>
 ARMATURE_ALWAYS_INLINE T AsinHalf(const T& x)
 {
-  const T x2 = x * x;
-  T p = x2 * 0.028757851367421566;
-  p = (p - 0.014851887071247204) * x2;
-  p = (p + 0.01740087944269402) * x2;
-  p = (p + 0.005457506718640358) * x2;
-  p = (p + 0.01032281435018578) * x2;
-  p = (p + 0.011479177415184906) * x2;
-  p = (p + 0.013971212973552933) * x2;
-  p = (p + 0.017352392720869973) * x2;
-  p = (p + 0.02237217294214989) * x2;
-  p = (p + 0.030381944138531247) * x2;
-  p = (p + 0.04464285714635543) * x2;
-  p = (p + 0.07499999999998433) * x2;
-  p = p + 0.16666666666666669;
-  return x + x * (x2 * p);
+  const T z = x * x;
+  const T z2 = z * z;
+  const T z4 = z2 * z2;
+  const T e0 = z * 0.07499999999998433 + 0.16666666666666669;
+  const T e1 = z * 0.030381944138531247 + 0.04464285714635543;
+  const T e2 = z * 0.017352392720869973 + 0.02237217294214989;
+  const T e3 = z * 0.011479177415184906 + 0.013971212973552933;
+  const T e4 = z * 0.005457506718640358 + 0.01032281435018578;
+  const T e5 = z * -0.014851887071247204 + 0.01740087944269402;
+  const T f0 = z2 * e1 + e0;
+  const T f1 = z2 * e3 + e2;
+  const T f2 = z2 * e5 + e4;
+  const T g0 = z4 * f1 + f0;
+  const T g1 = z4 * 0.028757851367421566 + f2;
+  const T g = (z4 * z4) * g1 + g0;
+  return x + x * (z * g);
 }
 
 /// acos d for d in [0, 1], given root = sqrt((1 - d) / 2) (correctly rounded: std::sqrt, or a
