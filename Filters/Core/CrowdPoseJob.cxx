@@ -3,11 +3,12 @@
 #include "CrowdPoseJob.h"
 
 #include "ArmatureSkinningSimd.h"
-#include "SlerpMath.h"
+#include "TrackMath.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -24,48 +25,30 @@ namespace
 #error "CrowdPoseJob's lanes are GCC / Clang vectors (vector_size)"
 #endif
 
-// Each instruction set poses L characters at once, one per element of a Lane: a GCC vector of L
-// doubles, one register (SSE2 2, AVX2 4, AVX-512 8); unaligned.
+// Each instruction set poses L characters at once (SSE2 2, AVX2 4, AVX-512 8: one register of
+// doubles), in its own namespace.
 constexpr int MaxLanes = 8;
 
 namespace reference
 {
-constexpr int L = 2;
-typedef double Lane __attribute__((vector_size(L * sizeof(double)), aligned(sizeof(double))));
 #define ARMATURE_LANES_TARGET
-#define ARMATURE_LANES ARMATURE_ALWAYS_INLINE
 #define ARMATURE_LANES_WIDTH 128
 #include "CrowdPoseLanes.h"
-#undef ARMATURE_LANES_TARGET
-#undef ARMATURE_LANES
-#undef ARMATURE_LANES_WIDTH
 } // namespace reference
 
 #if ARMATURE_SKINNING_X86
 namespace avx2
 {
-constexpr int L = 4;
-typedef double Lane __attribute__((vector_size(L * sizeof(double)), aligned(sizeof(double))));
 #define ARMATURE_LANES_TARGET __attribute__((target("avx2")))
-#define ARMATURE_LANES ARMATURE_ALWAYS_INLINE ARMATURE_LANES_TARGET
 #define ARMATURE_LANES_WIDTH 256
 #include "CrowdPoseLanes.h"
-#undef ARMATURE_LANES_TARGET
-#undef ARMATURE_LANES
-#undef ARMATURE_LANES_WIDTH
 } // namespace avx2
 
 namespace avx512
 {
-constexpr int L = 8;
-typedef double Lane __attribute__((vector_size(L * sizeof(double)), aligned(sizeof(double))));
 #define ARMATURE_LANES_TARGET __attribute__((target("avx512f")))
-#define ARMATURE_LANES ARMATURE_ALWAYS_INLINE ARMATURE_LANES_TARGET
 #define ARMATURE_LANES_WIDTH 512
 #include "CrowdPoseLanes.h"
-#undef ARMATURE_LANES_TARGET
-#undef ARMATURE_LANES
-#undef ARMATURE_LANES_WIDTH
 } // namespace avx512
 #endif
 
@@ -138,7 +121,8 @@ std::string CrowdPoseJob::Validate() const
 
 std::size_t CrowdPoseJob::ScratchSize() const
 {
-  return this->Skeleton ? this->Skeleton->size() * 12 * MaxLanes : 0;
+  // #J Lanes34 of the widest lanes, and room to align them to 64 bytes.
+  return this->Skeleton ? this->Skeleton->size() * 12 * MaxLanes + 8 : 0;
 }
 
 void CrowdPoseJob::Run(std::size_t begin, std::size_t end, Span<double> scratch) const

@@ -36,7 +36,7 @@ namespace armature
 /// SkinningJob's kernels: Kernel, or ARMATURE_SKINNING_KERNEL when Auto), joint by joint in
 /// Order, each step one vector operation over the characters. The lanes do the arithmetic of
 /// SampleTrack, ComposeTRS, LocalToWorldJob and SkinningPaletteJob in their order (slerp's
-/// trigonometry is SlerpMath.h's polynomials on both sides), so every kernel writes the same
+/// trigonometry is TrackMath.h's polynomials on both sides), so every kernel writes the same
 /// bits as posing each character alone with those functions.
 ///
 /// A range job over characters (ArmatureJob.h): Run(begin, end, scratch) poses characters
@@ -57,7 +57,7 @@ struct CrowdPoseJob
   /// character for a time).
   std::string Validate() const;
   /// Doubles of scratch Run(begin, end, scratch) needs: up to 8 world poses of each joint
-  /// (96 #J).
+  /// and room to align them (96 #J + 8).
   std::size_t ScratchSize() const;
   /// Poses characters [begin, end); requires Validate() == "" and a scratch of ScratchSize().
   void Run(std::size_t begin, std::size_t end, Span<double> scratch) const;

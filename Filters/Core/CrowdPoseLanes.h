@@ -1,11 +1,17 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Private to CrowdPoseJob.cxx, included once per instruction set inside its own namespace, after
-// L (characters at once) and Lane (a vector of L doubles) and with ARMATURE_LANES_TARGET (the
-// target attribute), ARMATURE_LANES (inline, always inlined, the target) and
-// ARMATURE_LANES_WIDTH (128, 256 or 512: the square root's instruction) defined: the lanes'
-// sampling, TRS, FK and palette, each function compiled for that target, and PoseRange. No include
-// guard on purpose.
+// Private to CrowdPoseJob.cxx, included once per instruction set inside its own namespace with
+// ARMATURE_LANES_TARGET (the target attribute) and ARMATURE_LANES_WIDTH (128, 256 or 512: the
+// register's bits) defined, which it undefines: the lanes' sampling, TRS, FK and palette for L
+// characters at once, each function compiled for that target, and PoseRange. No include guard
+// on purpose.
+
+#define ARMATURE_LANES ARMATURE_ALWAYS_INLINE ARMATURE_LANES_TARGET
+
+constexpr int L = ARMATURE_LANES_WIDTH / 64; // characters at once
+
+// L doubles, one per character, operated on element by element (aligned to their size).
+typedef double Lane __attribute__((vector_size(L * sizeof(double))));
 
 // 3x4 affine matrices of L characters: row-major entry k (as in Affine34) in m[k].
 struct Lanes34
@@ -91,13 +97,7 @@ ARMATURE_LANES void SampleLanes(const TrackView& track, const double* times, Lan
   }
   if (cubic)
   {
-    // glTF 2.0 Appendix C, as SampleTrack writes it.
-    const Lane u2 = u * u;
-    const Lane u3 = u2 * u;
-    const Lane h00 = 2 * u3 - 3 * u2 + 1;
-    const Lane h10 = u3 - 2 * u2 + u;
-    const Lane h01 = -2 * u3 + 3 * u2;
-    const Lane h11 = u3 - u2;
+    // glTF 2.0 Appendix C (track::Hermite, as SampleTrack).
     for (int c = 0; c < C; ++c)
     {
       Lane v0;
@@ -111,7 +111,7 @@ ARMATURE_LANES void SampleLanes(const TrackView& track, const double* times, Lan
         v1[l] = second[l][C + c];
         m1[l] = second[l][c];
       }
-      out[c] = h00 * v0 + h10 * dt * m0 + h01 * v1 + h11 * dt * m1;
+      track::Hermite(u, dt, v0, m0, v1, m1, out[c]);
     }
   }
   else
@@ -126,10 +126,15 @@ ARMATURE_LANES void SampleLanes(const TrackView& track, const double* times, Lan
         b[c][l] = second[l][c];
       }
     }
-    if (track.IsRotation)
+    // Rotations (C = 4, IsRotation): shortest-path slerp (track::SlerpWeights); else lerp.
+    const bool rotation = C == 4 && track.IsRotation;
+    if (rotation)
     {
-      // Shortest-path slerp (slerp::Weights).
-      Lane d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+      Lane d = a[0] * b[0];
+      for (int c = 1; c < C; ++c)
+      {
+        d = d + a[c] * b[c];
+      }
       for (int c = 0; c < C; ++c)
       {
         b[c] = d < 0.0 ? -b[c] : b[c];
@@ -138,7 +143,7 @@ ARMATURE_LANES void SampleLanes(const TrackView& track, const double* times, Lan
       d = d > 1.0 ? Splat(1.0) : d; // std::min(d, 1.0)
       Lane wa;
       Lane wb;
-      slerp::Weights(d, Sqrt((1.0 - d) * 0.5), u, wa, wb);
+      track::SlerpWeights(d, Sqrt((1.0 - d) * 0.5), u, wa, wb);
       for (int c = 0; c < C; ++c)
       {
         out[c] = wa * a[c] + wb * b[c];
@@ -152,14 +157,38 @@ ARMATURE_LANES void SampleLanes(const TrackView& track, const double* times, Lan
       }
     }
   }
-  if (track.IsRotation)
+  if (C == 4 && track.IsRotation)
   {
-    const Lane squared = out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3];
+    Lane squared = out[0] * out[0];
+    for (int c = 1; c < C; ++c)
+    {
+      squared = squared + out[c] * out[c];
+    }
     const Lane len = Sqrt(squared);
     for (int c = 0; c < C; ++c)
     {
       out[c] /= len;
     }
+  }
+}
+
+// Channel `channel` of the clip at each lane's time (SampleLanes), or, for -1, the joint's rest
+// value `rest` on every lane.
+template <int C>
+ARMATURE_LANES void SampleOrHold(const AnimationClip& clip,
+  int channel,
+  const double* times,
+  const double* rest,
+  Lane* out)
+{
+  if (channel >= 0)
+  {
+    SampleLanes<C>(clip.Channels[static_cast<std::size_t>(channel)].View(), times, out);
+    return;
+  }
+  for (int c = 0; c < C; ++c)
+  {
+    out[c] = Splat(rest[c]);
   }
 }
 
@@ -245,38 +274,12 @@ ARMATURE_LANES void PoseLanes(const CrowdPoseJob& job,
       Lane t[3];
       Lane q[4];
       Lane s[3];
-      const AnimationChannel* channels = clip->Channels.data();
-      if (a->Channel[0] >= 0)
-      {
-        SampleLanes<3>(channels[a->Channel[0]].View(), times, t);
-      }
-      else
-      {
-        t[0] = Splat(a->T.x);
-        t[1] = Splat(a->T.y);
-        t[2] = Splat(a->T.z);
-      }
-      if (a->Channel[1] >= 0)
-      {
-        SampleLanes<4>(channels[a->Channel[1]].View(), times, q);
-      }
-      else
-      {
-        q[0] = Splat(a->R.x);
-        q[1] = Splat(a->R.y);
-        q[2] = Splat(a->R.z);
-        q[3] = Splat(a->R.w);
-      }
-      if (a->Channel[2] >= 0)
-      {
-        SampleLanes<3>(channels[a->Channel[2]].View(), times, s);
-      }
-      else
-      {
-        s[0] = Splat(a->S.x);
-        s[1] = Splat(a->S.y);
-        s[2] = Splat(a->S.z);
-      }
+      const double translation[3] = { a->T.x, a->T.y, a->T.z };
+      const double rotation[4] = { a->R.x, a->R.y, a->R.z, a->R.w };
+      const double scale[3] = { a->S.x, a->S.y, a->S.z };
+      SampleOrHold<3>(*clip, a->Channel[0], times, translation, t);
+      SampleOrHold<4>(*clip, a->Channel[1], times, rotation, q);
+      SampleOrHold<3>(*clip, a->Channel[2], times, scale, s);
       ComposeLanes(t, q, s, local);
     }
     Lanes34& w = world[j];
@@ -320,15 +323,20 @@ ARMATURE_LANES void PoseLanes(const CrowdPoseJob& job,
   }
 }
 
-// Characters [begin, end), L at a time; scratch: #J Lanes34.
+// Characters [begin, end), L at a time; scratch: #J Lanes34 from its first 64-byte boundary.
 ARMATURE_LANES_TARGET void PoseRange(const CrowdPoseJob& job,
   std::size_t begin,
   std::size_t end,
   double* scratch)
 {
-  auto* world = reinterpret_cast<Lanes34*>(scratch);
+  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(scratch);
+  auto* world = reinterpret_cast<Lanes34*>(scratch + ((64 - at % 64) % 64) / sizeof(double));
   for (std::size_t b = begin; b < end; b += L)
   {
     PoseLanes(job, b, std::min<std::size_t>(L, end - b), world);
   }
 }
+
+#undef ARMATURE_LANES
+#undef ARMATURE_LANES_TARGET
+#undef ARMATURE_LANES_WIDTH

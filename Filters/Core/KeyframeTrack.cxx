@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "KeyframeTrack.h"
 
-#include "SlerpMath.h"
+#include "TrackMath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,7 +75,7 @@ void NormalizeQuat(double* q)
   }
 }
 
-// Shortest-path slerp of (x, y, z, w) quaternions (slerp::Weights; SampleTrack normalises).
+// Shortest-path slerp of (x, y, z, w) quaternions (track::SlerpWeights; SampleTrack normalises).
 void Slerp(const double* a, const double* bIn, double u, double* out)
 {
   double b[4] = { bIn[0], bIn[1], bIn[2], bIn[3] };
@@ -91,7 +91,7 @@ void Slerp(const double* a, const double* bIn, double u, double* out)
   double wa = 0;
   double wb = 0;
   d = std::min(d, 1.0);
-  slerp::Weights(d, std::sqrt((1.0 - d) * 0.5), u, wa, wb);
+  track::SlerpWeights(d, std::sqrt((1.0 - d) * 0.5), u, wa, wb);
   for (int i = 0; i < 4; ++i)
   {
     out[i] = wa * a[i] + wb * b[i];
@@ -154,15 +154,9 @@ void SampleTrack(const TrackView& track, double t, double* out)
         // glTF 2.0 Appendix C: Hermite spline with tangents scaled by the key interval.
         const double* outTangent0 = track.Values.data() + i * perKey + 2 * c;
         const double* inTangent1 = track.Values.data() + (i + 1) * perKey;
-        const double u2 = u * u;
-        const double u3 = u2 * u;
-        const double h00 = 2 * u3 - 3 * u2 + 1;
-        const double h10 = u3 - 2 * u2 + u;
-        const double h01 = -2 * u3 + 3 * u2;
-        const double h11 = u3 - u2;
         for (int j = 0; j < c; ++j)
         {
-          out[j] = h00 * v0[j] + h10 * dt * outTangent0[j] + h01 * v1[j] + h11 * dt * inTangent1[j];
+          track::Hermite(u, dt, v0[j], outTangent0[j], v1[j], inTangent1[j], out[j]);
         }
         break;
       }

@@ -3,7 +3,7 @@
 // Keyframe sampling against closed forms (glTF sampler semantics).
 #include "AnimationClip.h"
 #include "KeyframeTrack.h"
-#include "SlerpMath.h"
+#include "TrackMath.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -77,20 +77,22 @@ TEST(Track, SlerpPolynomialsMatchLibm)
   {
     const double x = 1.5707963267948966 * i / n;
     const double s = std::sin(x);
+    double ourSin = -1;
+    track::SinQuadrant(x, ourSin);
     if (s > 0)
     {
-      worstSin =
-        std::max(worstSin, std::abs(slerp::SinQuadrant(x) - s) / (std::nextafter(s, 2.0) - s));
+      worstSin = std::max(worstSin, std::abs(ourSin - s) / (std::nextafter(s, 2.0) - s));
     }
     else
     {
-      EXPECT_EQ(slerp::SinQuadrant(x), 0.0);
+      EXPECT_EQ(ourSin, 0.0);
     }
     for (double d : { static_cast<double>(i) / n, 1.0 - std::ldexp(static_cast<double>(i), -60) })
     {
       const double a = std::acos(d);
       const double ulp = std::nextafter(a, 4.0) - a;
-      const double ours = slerp::AcosUnit(d, std::sqrt((1.0 - d) * 0.5));
+      double ours = -1;
+      track::AcosUnit(d, std::sqrt((1.0 - d) * 0.5), ours);
       if (a > 0)
       {
         worstAcos = std::max(worstAcos, std::abs(ours - a) / ulp);
