@@ -129,6 +129,16 @@ MutableBytes AsWritableBytes(Span<T> s)
   return MutableBytes(reinterpret_cast<std::byte*>(s.data()), s.size() * sizeof(T));
 }
 
+/// Whether `bytes` holds `count` x `components` elements of `type` (more is allowed): the test
+/// of CheckRawArray without its message, for validations that run every step and build the
+/// message only for an array that fails.
+inline bool RawArrayFits(ConstBytes bytes, std::size_t count, int components, ScalarType type)
+{
+  const std::size_t needed =
+    count * static_cast<std::size_t>(components < 0 ? 0 : components) * ScalarSize(type);
+  return (bytes.data() || bytes.empty()) && bytes.size() >= needed;
+}
+
 /// "" when `bytes` holds `count` x `components` elements of `type` (more is allowed), else
 /// the reason, naming `what`: null data with a non-zero size, or too few bytes.
 std::string CheckRawArray(ConstBytes bytes,

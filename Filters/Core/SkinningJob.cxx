@@ -319,8 +319,30 @@ const double* LayOutPalette(Span<const Affine34<double>> palette, std::vector<do
   return out;
 }
 
+// Storage for the single-precision palette of `n` joints: 16 floats per joint from a 64-byte
+// boundary, then an all-zero joint (written here), inside the double vector.
+float* SingleLayoutStorage(std::size_t n, std::vector<double>& storage)
+{
+  storage.resize(8 * (n + 1) + 8);
+  const std::size_t misalignment = reinterpret_cast<std::uintptr_t>(storage.data()) % 64;
+  // The double vector is raw 64-byte-aligned storage for the float layout.
+  // cppcheck-suppress invalidPointerCast
+  float* out = reinterpret_cast<float*>(storage.data() + (64 - misalignment) % 64 / sizeof(double));
+  std::fill(out + 16 * n, out + 16 * n + 16, 0.0f);
+  return out;
+}
+
 // The precision rule's bound (see the header): E, the box diagonal D and the float centre c.
-void PrecisionBound(const SkinningJob& job, double& bound, double& diagonal, float centre[3])
+// With Layout, the same pass over the palette lays it out for the single-precision blend into
+// `layout` (from SingleLayoutStorage): joint j at 16 j floats, rows 0..2 of [L_j | L_j c + t_j]
+// (the translations about c that the bound measures), then 4 zeros, one cache line; written
+// only when the box is valid (a finite bound), which single precision needs.
+template <bool Layout>
+void PrecisionPass(const SkinningJob& job,
+  double& bound,
+  double& diagonal,
+  float centre[3],
+  float* layout)
 {
   bound = 0;
   diagonal = 0;
@@ -345,9 +367,10 @@ void PrecisionBound(const SkinningJob& job, double& bound, double& diagonal, flo
   }
   diagonal = std::sqrt(d2);
   double a[3] = { 0, 0, 0 };
-  for (const Affine34<double>& joint : job.Palette)
+  const std::size_t n = job.Palette.size();
+  for (std::size_t k = 0; k < n; ++k)
   {
-    const double* m = joint.m;
+    const double* m = job.Palette[k].m;
     for (int i = 0; i < 3; ++i)
     {
       double t = m[4 * i + 3], l = 0;
@@ -359,6 +382,19 @@ void PrecisionBound(const SkinningJob& job, double& bound, double& diagonal, flo
       const double ai = l + std::abs(t);
       // Not finite (or beyond what float holds with room to sum): never single precision.
       a[i] = ai < 1e30 ? std::max(a[i], ai) : std::numeric_limits<double>::infinity();
+      if constexpr (Layout)
+      {
+        float* o = layout + 16 * k + 4 * i;
+        for (int j = 0; j < 3; ++j)
+        {
+          o[j] = static_cast<float>(m[4 * i + j]);
+        }
+        o[3] = static_cast<float>(t);
+      }
+    }
+    if constexpr (Layout)
+    {
+      std::fill(layout + 16 * k + 12, layout + 16 * k + 16, 0.0f);
     }
   }
   const double u = std::ldexp(1.0, -24);
@@ -366,50 +402,48 @@ void PrecisionBound(const SkinningJob& job, double& bound, double& diagonal, flo
   bound = roundings * u * std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
 }
 
-// Whether the job may use the single-precision blend (AVX-512 kernel, float data, normalised
-// weights, the bound within 1e-6 of the diagonal); the centre goes to `centre`.
+void PrecisionBound(const SkinningJob& job, double& bound, double& diagonal, float centre[3])
+{
+  PrecisionPass<false>(job, bound, diagonal, centre, nullptr);
+}
+
+// Whether the job can take the single-precision blend at all (AVX-512 kernel, float data,
+// normalised weights, a box), before the bound decides.
+bool SingleEligible(const SkinningJob& job, SkinningKernel kernel)
+{
+  return kernel == SkinningKernel::AVX512 && job.AllowSinglePrecision && job.NormalizeWeights &&
+    job.Points.Type == ScalarType::Float32 && job.PointBounds.size() == 6;
+}
+
+// The rule's test: the bound within 1e-6 of the diagonal.
+bool BoundAdmits(double bound, double diagonal)
+{
+  return diagonal > 0 && 1.01 * bound <= 1e-6 * diagonal;
+}
+
+// Whether the job may use the single-precision blend (SingleEligible, and the bound admits
+// it); the centre goes to `centre`.
 bool SingleAdmitted(const SkinningJob& job, SkinningKernel kernel, float centre[3])
 {
-  if (kernel != SkinningKernel::AVX512 || !job.AllowSinglePrecision || !job.NormalizeWeights ||
-    job.Points.Type != ScalarType::Float32 || job.PointBounds.size() != 6)
+  if (!SingleEligible(job, kernel))
   {
     return false;
   }
   double bound = 0, diagonal = 0;
   PrecisionBound(job, bound, diagonal, centre);
-  return diagonal > 0 && 1.01 * bound <= 1e-6 * diagonal;
+  return BoundAdmits(bound, diagonal);
 }
 
-// The palette for the single-precision blend: joint j at 16 j floats from a 64-byte boundary
-// (rows 0..2 of [L_j | L_j c + t_j], then 4 zeros: one cache line), then an all-zero joint.
-const float* LayOutSinglePalette(Span<const Affine34<double>> palette,
-  const float centre[3],
+// The bound and, when it admits single precision, the float palette laid out in `storage` in
+// the same pass: the layout, else null. `centre` gets the box's float centre.
+const float* LayOutSingleIfAdmitted(const SkinningJob& job,
+  float centre[3],
   std::vector<double>& storage)
 {
-  const std::size_t n = palette.size();
-  storage.resize(8 * (n + 1) + 8);
-  const std::size_t misalignment = reinterpret_cast<std::uintptr_t>(storage.data()) % 64;
-  // The double vector is raw 64-byte-aligned storage for the float layout.
-  // cppcheck-suppress invalidPointerCast
-  float* out = reinterpret_cast<float*>(storage.data() + (64 - misalignment) % 64 / sizeof(double));
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    const double* m = palette[j].m;
-    float* o = out + 16 * j;
-    for (int i = 0; i < 3; ++i)
-    {
-      double t = m[4 * i + 3];
-      for (int k = 0; k < 3; ++k)
-      {
-        o[4 * i + k] = static_cast<float>(m[4 * i + k]);
-        t += m[4 * i + k] * static_cast<double>(centre[k]);
-      }
-      o[4 * i + 3] = static_cast<float>(t);
-    }
-    std::fill(o + 12, o + 16, 0.0f);
-  }
-  std::fill(out + 16 * n, out + 16 * n + 16, 0.0f);
-  return out;
+  double bound = 0, diagonal = 0;
+  float* layout = SingleLayoutStorage(job.Palette.size(), storage);
+  PrecisionPass<true>(job, bound, diagonal, centre, layout);
+  return BoundAdmits(bound, diagonal) ? layout : nullptr;
 }
 
 bool PreparedMatches(const SkinningJob& job)
@@ -457,10 +491,9 @@ FastConstants MakeSingleConstants(const SkinningJob& job)
   }
   else
   {
-    double bound = 0, diagonal = 0;
-    PrecisionBound(job, bound, diagonal, c.Centre);
+    // Reached when the rule admits single precision: the pass lays the palette out.
     thread_local std::vector<double> storage;
-    c.Palette = reinterpret_cast<const char*>(LayOutSinglePalette(job.Palette, c.Centre, storage));
+    c.Palette = reinterpret_cast<const char*>(LayOutSingleIfAdmitted(job, c.Centre, storage));
   }
   c.NumberOfJoints = static_cast<std::uint32_t>(job.Palette.size());
   c.NumberOfSets = job.Influences.size();
@@ -1140,10 +1173,14 @@ void SkinningJob::PreparePalette(PreparedPalette& out)
   {
     return;
   }
-  if (SingleAdmitted(*this, kernel, out.Centre))
+  // One pass computes the bound and lays out the float palette; the double layout replaces it
+  // when the bound refuses single precision.
+  const float* layout = SingleEligible(*this, kernel)
+    ? LayOutSingleIfAdmitted(*this, out.Centre, out.Storage)
+    : nullptr;
+  if (layout)
   {
     // Data points at the float layout inside the double storage (read back as floats).
-    const float* layout = LayOutSinglePalette(this->Palette, out.Centre, out.Storage);
     // cppcheck-suppress invalidPointerCast
     out.Data = reinterpret_cast<const double*>(layout);
     out.Precision = SkinningPrecision::Single;

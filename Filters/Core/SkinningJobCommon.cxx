@@ -72,6 +72,12 @@ std::string CheckStream(const VertexStream& s, const char* what, bool tangent)
 
 std::string CheckStreamSize(const VertexStream& s, const char* what, std::size_t numberOfVertices)
 {
+  // Jobs validate every step: the messages are built only for a stream that fails.
+  if (RawArrayFits(s.In, numberOfVertices, s.Components, s.Type) &&
+    RawArrayFits(s.Out, numberOfVertices, s.Components, s.Type))
+  {
+    return std::string();
+  }
   std::string e =
     CheckRawArray(s.In, numberOfVertices, s.Components, s.Type, std::string("the input ") + what);
   if (e.empty())
@@ -86,6 +92,12 @@ std::string CheckInfluenceSet(const InfluenceSet& set,
   std::size_t index,
   std::size_t numberOfVertices)
 {
+  if (simd::IsInteger(set.JointType) && simd::IsReal(set.WeightType) && set.Components >= 1 &&
+    RawArrayFits(set.Joints, numberOfVertices, set.Components, set.JointType) &&
+    RawArrayFits(set.Weights, numberOfVertices, set.Components, set.WeightType))
+  {
+    return std::string(); // no message built for a set that passes
+  }
   const std::string s = std::to_string(index);
   if (!simd::IsInteger(set.JointType))
   {
