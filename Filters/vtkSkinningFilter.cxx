@@ -32,9 +32,11 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -72,6 +74,23 @@ vtkMTimeType InputStamp(vtkPointSet* input)
   return std::max(input->GetMTime(), input->GetFieldData()->GetMTime());
 }
 
+// What a skeleton's joints are read from (its number of points, then JointName, JointParent,
+// RestLocal and InverseBind with their MTimes): while it stays the same, a new pose re-reads
+// PoseLocal alone.
+std::array<std::pair<vtkAbstractArray*, vtkMTimeType>, 5> JointsStamp(vtkPolyData* skeleton)
+{
+  std::array<std::pair<vtkAbstractArray*, vtkMTimeType>, 5> stamp{};
+  stamp[0] = { nullptr, static_cast<vtkMTimeType>(skeleton->GetNumberOfPoints()) };
+  vtkPointData* pd = skeleton->GetPointData();
+  std::size_t i = 1;
+  for (const char* name : { "JointName", "JointParent", "RestLocal", "InverseBind" })
+  {
+    vtkAbstractArray* a = pd->GetAbstractArray(name);
+    stamp[i++] = { a, a ? a->GetMTime() : 0 };
+  }
+  return stamp;
+}
+
 armature::VertexStream Stream(vtkDataArray* in, vtkDataArray* out)
 {
   armature::VertexStream s;
@@ -89,64 +108,92 @@ armature::VertexStream Stream(vtkDataArray* in, vtkDataArray* out)
 struct vtkSkinningFilter::vtkInternals
 {
   // Per block (flat index): validation results, reusable output arrays, the block's own
-  // skeleton and palettes (crowds), and the job of the current execution.
+  // skeleton and palettes (crowds), and the job of the current execution. The members read
+  // or written every step come first, together: a crowd step visits every block, and after
+  // the kernel has streamed the vertices through the cache each block is cold.
   struct Block
   {
-    std::vector<std::pair<vtkDataArray*, vtkMTimeType>> CheckedArrays;
-    std::size_t CheckedJoints = 0;
-    std::size_t ZeroWeightVertices = 0;
-    vtkSmartPointer<vtkDataArray> Points, Normals, Tangents;
-
-    // A composite of skeletons: this block's skeleton, read again only when it changes.
-    armature::Skeleton Skeleton;
-    vtkPolyData* SkeletonSource = nullptr;
-    vtkMTimeType SkeletonMTime = 0;
-    // Its joints' arrays (JointName, JointParent, RestLocal, InverseBind) when read: while they
-    // stay the same, a new pose re-reads PoseLocal alone.
-    std::vector<std::pair<vtkAbstractArray*, vtkMTimeType>> SkeletonStamp;
-    std::vector<armature::Vec3> BindPositions;
-    // A palette of the block's own (its own skeleton or its own time): laid out per step.
-    armature::PreparedPalette Prepared;
-    armature::DualQuaternionPalette DualQuaternion;
-
     // This execution.
-    vtkPointSet* Input = nullptr;
-    vtkSmartPointer<vtkPointSet> Output;
-    std::string Where;
-    unsigned int Index = 0;  // flat index in the composite (0 for a single mesh)
+    unsigned int Index = 0; // flat index in the composite (0 for a single mesh)
+    bool Recycled = false;  // Output is last execution's, held by nobody else: filled again
+    bool Reuse = false;     // ... and its arrays and job are reused as they are
+    bool Skinned = false;   // has vertices to skin (Job is valid)
+    bool Morphed = false;
+    bool Timed = false;      // posed from the skeleton's clip at its own time
     bool OwnPalette = false; // its own skeleton or its own time: Palette is not shared
+    vtkPointSet* Input = nullptr;
+    vtkMTimeType InputMTime = 0; // InputStamp(Input), taken once per execution
+    vtkSmartPointer<vtkPointSet> Output;
     vtkFieldData* SkeletonFields = nullptr;
     double SkinnedAtTime = 0;
-    bool Timed = false;         // posed from the skeleton's clip at its own time
     std::size_t CrowdIndex = 0; // when Timed: its row in the crowd palettes
     std::size_t Joints = 0;     // of the skeleton that poses it
     armature::Span<const armature::Affine34<double>> Palette;
     armature::Span<const armature::Mat4> Skinning;
-    armature::vtk::InfluenceArrays Influences;
-    armature::vtk::MorphArrays Morphs;
-    armature::MorphJob Morph;
-    bool Morphed = false;
-    std::vector<vtkSmartPointer<vtkDataArray>> Keep;
-    armature::SkinningJob Job;
-    armature::DualQuaternionSkinningJob DualQuaternionJob;
-    vtkDataArray* InNormals = nullptr;
-    vtkDataArray* OutPoints = nullptr;
-    vtkDataArray* OutNormals = nullptr;
-    vtkDataArray* OutTangents = nullptr;
-    bool Skinned = false;                         // has vertices to skin (Job is valid)
-    double PointBounds[6] = { 0, 0, 0, 0, 0, 0 }; // the input points' box (Job.PointBounds)
 
     // The last execution's input (and its MTime) when the block's output, its arrays and its
     // job can be reused as they are: only the palette and the SkinnedAtTime value change.
     vtkPointSet* LastInput = nullptr;
     vtkMTimeType LastInputMTime = 0;
     bool Reusable = false;
-    bool Reuse = false; // this execution reuses them
+    int SkinnedAtIndex = -1; // the output's SkinnedAtTime array: its index in the field data
+    vtkDataArray* SkinnedAt = nullptr;
+    vtkDataArray* InNormals = nullptr;
+    vtkDataArray* OutPoints = nullptr;
+    vtkDataArray* OutNormals = nullptr;
+    vtkDataArray* OutTangents = nullptr;
+    std::size_t CheckedJoints = 0;
+    std::size_t ZeroWeightVertices = 0;
+    double PointBounds[6] = { 0, 0, 0, 0, 0, 0 }; // the input points' box (Job.PointBounds)
+    // Its PoseTime or PoseTimeOffset as read from TimeInput at TimeMTime (ReadCrowdTime).
+    enum TimeKinds : unsigned char
+    {
+      NoTime,
+      AbsoluteTime,
+      OffsetTime
+    };
+    TimeKinds TimeKind = NoTime;
+    double TimeValue = 0;
+    vtkPointSet* TimeInput = nullptr;
+    vtkMTimeType TimeMTime = 0;
+    armature::SkinningJob Job;
+    // A palette of the block's own (its own skeleton or its own time): laid out per step.
+    armature::PreparedPalette Prepared;
+
+    // Set up when the input changes.
+    std::string Where; // "block <Index>: ", for errors (set once: Index does not change)
+    std::vector<std::pair<vtkDataArray*, vtkMTimeType>> CheckedArrays;
+    vtkSmartPointer<vtkDataArray> Points, Normals, Tangents;
+    armature::vtk::InfluenceArrays Influences;
+    armature::vtk::MorphArrays Morphs;
+    armature::MorphJob Morph;
+    std::vector<vtkSmartPointer<vtkDataArray>> Keep;
+    armature::DualQuaternionSkinningJob DualQuaternionJob;
+    armature::DualQuaternionPalette DualQuaternion;
+
+    // A composite of skeletons: this block's skeleton, read again only when it changes.
+    armature::Skeleton Skeleton;
+    vtkPolyData* SkeletonSource = nullptr;
+    vtkMTimeType SkeletonMTime = 0;
+    // Its joints' arrays (JointName, JointParent, RestLocal, InverseBind) and its number of
+    // points when read: while they stay the same, a new pose re-reads PoseLocal alone.
+    std::array<std::pair<vtkAbstractArray*, vtkMTimeType>, 5> SkeletonStamp{};
+    std::vector<armature::Vec3> BindPositions;
   };
   std::map<unsigned int, Block> Blocks;
   std::vector<Block*> Active;       // the blocks of this execution, in traversal order
+  std::vector<Block*> Previous;     // those of the last one (entries of Blocks)
   std::vector<std::size_t> Offsets; // #Active + 1: each block's first vertex in the crowd
-  std::vector<std::pair<vtkAbstractArray*, vtkMTimeType>> Stamp; // scratch
+  // Per active block, in traversal order (dense, so that serial passes over them do not visit
+  // the blocks): an error of a parallel pass, a value of it.
+  std::vector<std::string> Errors;
+  std::vector<double> Values;             // a block's own time
+  std::vector<std::size_t> Counts, Zeros; // its vertices and zero-weight vertices
+  std::vector<unsigned char> Reused;      // its Reuse
+  std::vector<unsigned char> Timed;       // its Timed
+  std::vector<unsigned char> Whole;       // its skeleton is read whole (joints changed)
+  std::vector<vtkPolyData*> Owners;       // a composite of skeletons: the block's skeleton
+  std::vector<Block*> Fresh;              // the blocks set up anew this execution (not Reuse)
 
   // Influence arrays already checked (shared by blocks that share them), per joint count.
   std::map<std::pair<std::vector<std::pair<vtkDataArray*, vtkMTimeType>>, std::size_t>, std::size_t>
@@ -171,13 +218,48 @@ struct vtkSkinningFilter::vtkInternals
   bool Aborted = false;
   bool PieceRequest = false; // this execution makes one of several pieces: double precision
 
+  Block& BlockAt(std::size_t k, unsigned int index);
   bool PrepareMorph(vtkSkinningFilter* self, Block& b);
   bool Prepare(vtkSkinningFilter* self, Block& b);
-  bool PrepareJob(vtkSkinningFilter* self, Block& b);
-  void Finish(vtkSkinningFilter* self, Block& b);
+  bool OutputHeld(const Block& b) const;
+  std::string Refresh(vtkSkinningFilter* self, Block& b);
+  std::string PrepareJob(vtkSkinningFilter* self, Block& b);
+  void Finish(Block& b);
   bool RunAll(vtkSkinningFilter* self);
-  bool ReadCrowdTime(vtkSkinningFilter* self, Block& b, double base, bool hasBase, double& t);
+  std::string ReadCrowdTime(Block& b, double base, bool hasBase, double& t);
+  bool ReadBlockPose(Block& b, vtkPolyData* own, bool dq, std::string& error);
+  std::string ReadBlockSkeleton(Block& b, vtkPolyData* own, bool dq);
+  bool ReportFirstError(vtkSkinningFilter* self, std::size_t count);
 };
+
+// The block at flat index `index`, the k-th of this execution: the k-th of the last one when
+// the structure is the same (no search in Blocks).
+vtkSkinningFilter::vtkInternals::Block& vtkSkinningFilter::vtkInternals::BlockAt(std::size_t k,
+  unsigned int index)
+{
+  if (k < this->Previous.size() && this->Previous[k]->Index == index)
+  {
+    return *this->Previous[k];
+  }
+  Block& b = this->Blocks[index];
+  b.Index = index;
+  return b;
+}
+
+// Reports the first of Errors[0, count) (in traversal order, as a serial loop would), naming
+// its block. False when there was one.
+bool vtkSkinningFilter::vtkInternals::ReportFirstError(vtkSkinningFilter* self, std::size_t count)
+{
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    if (!this->Errors[k].empty())
+    {
+      vtkErrorWithObjectMacro(self, << this->Active[k]->Where << this->Errors[k]);
+      return false;
+    }
+  }
+  return true;
+}
 
 // The block's morph targets, when it has some with a non-zero weight: `morph` reads the
 // skinning job's input streams and writes its output arrays, and the job then skins those in
@@ -461,8 +543,40 @@ int vtkSkinningFilter::RequestUpdateExtent(vtkInformation*,
   return 1;
 }
 
-// Sets up block b's output and skinning job (palette b.Palette, of b.Joints joints); the
-// kernel runs later, over all blocks at once (RunAll). False after an error.
+// Whether block b's output, last execution's (Recycled), still holds the arrays this filter
+// gave it and nobody else holds them: then they are reused (Reuse) when its input is unchanged.
+bool vtkSkinningFilter::vtkInternals::OutputHeld(const Block& b) const
+{
+  auto held = [](vtkDataArray* a, int references)
+  { return !a || a->GetReferenceCount() == references; };
+  vtkPointSet* output = b.Output;
+  vtkPoints* points = output->GetPoints();
+  return b.SkinnedAt && output->GetFieldData()->GetAbstractArray(b.SkinnedAtIndex) == b.SkinnedAt &&
+    b.SkinnedAt->GetReferenceCount() == 1 && points && points->GetReferenceCount() == 1 &&
+    points->GetData() == b.OutPoints && held(b.Points, 2) &&
+    (!b.OutNormals || held(b.Normals, 2)) && (!b.OutTangents || held(b.Tangents, 2));
+}
+
+// Block b reused (Reuse): its output's structure, passed arrays and skinned arrays stay; the
+// SkinnedAtTime value and the job's palette change. Touches only block b: runs in parallel over
+// the blocks. "" or the error.
+std::string vtkSkinningFilter::vtkInternals::Refresh(vtkSkinningFilter* self, Block& b)
+{
+  b.SkinnedAt->SetComponent(0, 0, b.SkinnedAtTime);
+  b.SkinnedAt->Modified();
+  for (vtkDataArray* a : { b.OutPoints, b.OutNormals, b.OutTangents })
+  {
+    if (a)
+    {
+      a->Modified();
+    }
+  }
+  b.Output->Modified();
+  return this->PrepareJob(self, b);
+}
+
+// Sets up block b's output and skinning job (palette b.Palette, of b.Joints joints) anew; the
+// kernel runs later, over all blocks at once (RunAll). False after an error (reported).
 bool vtkSkinningFilter::vtkInternals::Prepare(vtkSkinningFilter* self, Block& b)
 {
   vtkPointSet* input = b.Input;
@@ -470,33 +584,12 @@ bool vtkSkinningFilter::vtkInternals::Prepare(vtkSkinningFilter* self, Block& b)
   const std::string& where = b.Where;
   b.Skinned = false;
   const char* const marker = vtkSkinningFilter::GetSkinnedAtTimeArrayName();
-  if (b.Reuse)
+  if (b.Recycled)
   {
-    // The same input as last time and the output nobody else holds: its structure, passed
-    // arrays and skinned arrays stay; the job gets this step's palette.
-    auto held = [](vtkDataArray* a, int references)
-    { return !a || a->GetReferenceCount() == references; };
-    vtkPoints* points = output->GetPoints();
-    vtkDataArray* at = output->GetFieldData()->GetArray(marker);
-    b.Reuse = points && points->GetReferenceCount() == 1 && points->GetData() == b.OutPoints &&
-      held(b.Points, 2) && (!b.OutNormals || held(b.Normals, 2)) &&
-      (!b.OutTangents || held(b.Tangents, 2)) && at && at->GetReferenceCount() == 1;
-    if (b.Reuse)
-    {
-      at->SetComponent(0, 0, b.SkinnedAtTime);
-      at->Modified();
-      for (vtkDataArray* a : { b.OutPoints, b.OutNormals, b.OutTangents })
-      {
-        if (a)
-        {
-          a->Modified();
-        }
-      }
-      output->Modified();
-      return this->PrepareJob(self, b);
-    }
-    output->Initialize();
+    output->Initialize(); // last execution's, which nobody else holds
   }
+  b.SkinnedAt = nullptr;
+  b.SkinnedAtIndex = -1;
   b.Reusable = false;
   b.Morphed = false;
   b.Keep.clear();
@@ -515,7 +608,8 @@ bool vtkSkinningFilter::vtkInternals::Prepare(vtkSkinningFilter* self, Block& b)
   vtkNew<vtkDoubleArray> skinnedAt;
   skinnedAt->SetName(marker);
   skinnedAt->InsertNextValue(b.SkinnedAtTime);
-  output->GetFieldData()->AddArray(skinnedAt);
+  b.SkinnedAtIndex = output->GetFieldData()->AddArray(skinnedAt);
+  b.SkinnedAt = skinnedAt;
 
   const vtkIdType n = input->GetNumberOfPoints();
   if (n == 0)
@@ -618,14 +712,21 @@ bool vtkSkinningFilter::vtkInternals::Prepare(vtkSkinningFilter* self, Block& b)
     return false;
   }
   input->GetPoints()->GetBounds(b.PointBounds);
-  return this->PrepareJob(self, b);
+  const std::string error = this->PrepareJob(self, b);
+  if (!error.empty())
+  {
+    vtkErrorWithObjectMacro(self, << where << error);
+    return false;
+  }
+  return true;
 }
 
-// The part of block b's job that changes per step: its palette and the options.
-bool vtkSkinningFilter::vtkInternals::PrepareJob(vtkSkinningFilter* self, Block& b)
+// The part of block b's job that changes per step: its palette and the options. Touches only
+// block b (it runs in parallel over reused blocks). "" or the error.
+std::string vtkSkinningFilter::vtkInternals::PrepareJob(vtkSkinningFilter* self, Block& b)
 {
   armature::SkinningJob& job = b.Job;
-  const std::string& where = b.Where;
+  b.Skinned = false;
   job.Palette = b.Palette;
   job.NormalizeWeights = self->GetNormalizeWeights();
   job.AllowSinglePrecision = self->GetAllowSinglePrecision() && !this->PieceRequest;
@@ -635,11 +736,10 @@ bool vtkSkinningFilter::vtkInternals::PrepareJob(vtkSkinningFilter* self, Block&
   // they keep double.
   job.PointBounds =
     b.Morphed ? armature::Span<const double>() : armature::Span<const double>(b.PointBounds, 6);
-  const std::string error = job.Validate();
+  std::string error = job.Validate();
   if (!error.empty())
   {
-    vtkErrorWithObjectMacro(self, << where << error);
-    return false;
+    return error;
   }
   if (self->GetMethod() == vtkSkinningFilter::DUAL_QUATERNION)
   {
@@ -651,29 +751,27 @@ bool vtkSkinningFilter::vtkInternals::PrepareJob(vtkSkinningFilter* self, Block&
     dq.Points = job.Points;
     dq.Normals = job.Normals;
     dq.Tangents = job.Tangents;
-    const std::string dqError = dq.Validate();
-    if (!dqError.empty())
+    error = dq.Validate();
+    if (!error.empty())
     {
-      vtkErrorWithObjectMacro(self, << where << "dual-quaternion skinning: " << dqError);
-      return false;
+      return "dual-quaternion skinning: " + error;
     }
   }
   // LINEAR: the palette is laid out by RequestData for every block, in parallel (its layout
   // depends on the block's kernel, precision and, in single precision, its points' centre).
   b.Skinned = true;
-  return true;
+  return std::string();
 }
 
 // After the kernel ran: the skinned arrays into block b's output.
-void vtkSkinningFilter::vtkInternals::Finish(vtkSkinningFilter* self, Block& b)
+void vtkSkinningFilter::vtkInternals::Finish(Block& b)
 {
   if (!b.Skinned)
   {
     return;
   }
-  self->NumberOfZeroWeightVertices += static_cast<vtkIdType>(b.ZeroWeightVertices);
   b.LastInput = b.Input;
-  b.LastInputMTime = InputStamp(b.Input);
+  b.LastInputMTime = b.InputMTime;
   b.Reusable = !b.Morphed;
   if (b.Reuse)
   {
@@ -707,57 +805,117 @@ void vtkSkinningFilter::vtkInternals::Finish(vtkSkinningFilter* self, Block& b)
 
 // A block's own time, from its field array PoseTime (the time itself) or PoseTimeOffset (added
 // to the skeleton's time `base`, when hasBase) into t, with b.Timed true; b.Timed false when it
-// has neither. False, with the error reported, when the array is malformed or not finite.
-bool vtkSkinningFilter::vtkInternals::ReadCrowdTime(vtkSkinningFilter* self,
-  Block& b,
+// has neither. The error when the array is malformed or not finite, else "". The array is read
+// again only when the block's input (b.InputMTime, its field data included) changed. Touches
+// block b only: runs in parallel over the blocks.
+std::string vtkSkinningFilter::vtkInternals::ReadCrowdTime(Block& b,
   double base,
   bool hasBase,
   double& t)
 {
-  vtkFieldData* fd = b.Input->GetFieldData();
-  vtkAbstractArray* absolute = fd->GetAbstractArray(vtkSkinningFilter::GetPoseTimeArrayName());
-  vtkAbstractArray* offset = fd->GetAbstractArray(vtkSkinningFilter::GetPoseTimeOffsetArrayName());
+  const char* const absoluteName = vtkSkinningFilter::GetPoseTimeArrayName();
+  const char* const offsetName = vtkSkinningFilter::GetPoseTimeOffsetArrayName();
   b.Timed = false;
-  if (!absolute && !offset)
+  if (b.TimeInput != b.Input || b.TimeMTime != b.InputMTime)
+  {
+    b.TimeInput = nullptr;
+    vtkFieldData* fd = b.Input->GetFieldData();
+    vtkAbstractArray* absolute = fd->GetAbstractArray(absoluteName);
+    vtkAbstractArray* offset = fd->GetAbstractArray(offsetName);
+    vtkAbstractArray* a = absolute ? absolute : offset;
+    auto* data = vtkDataArray::SafeDownCast(a);
+    const double v = data && data->GetNumberOfTuples() == 1 && data->GetNumberOfComponents() == 1
+      ? data->GetComponent(0, 0)
+      : 0.0;
+    if (absolute && offset)
+    {
+      return std::string("the block has both ") + absoluteName + " and " + offsetName +
+        ": give one";
+    }
+    if (a && (!data || data->GetNumberOfTuples() != 1 || data->GetNumberOfComponents() != 1))
+    {
+      std::ostringstream e;
+      e << "field array " << a->GetName()
+        << " must be one numeric value (the block's time), but has " << a->GetNumberOfTuples()
+        << " tuples of " << a->GetNumberOfComponents() << " components";
+      return e.str();
+    }
+    if (a && !std::isfinite(v))
+    {
+      std::ostringstream e;
+      e << "field array " << a->GetName() << " is " << v << ": the block's time must be finite";
+      return e.str();
+    }
+    b.TimeKind = absolute ? Block::AbsoluteTime : (offset ? Block::OffsetTime : Block::NoTime);
+    b.TimeValue = v;
+    b.TimeInput = b.Input;
+    b.TimeMTime = b.InputMTime;
+  }
+  if (b.TimeKind == Block::NoTime)
+  {
+    return std::string();
+  }
+  if (b.TimeKind == Block::OffsetTime && !hasBase)
+  {
+    return std::string(offsetName) +
+      " is relative to the skeleton's time, but the skeleton has none and no time step was "
+      "requested (UpdateTimeStep)";
+  }
+  t = b.TimeKind == Block::AbsoluteTime ? b.TimeValue : base + b.TimeValue;
+  b.Timed = true;
+  return std::string();
+}
+
+// A composite of skeletons: block b's skeleton `own`, when its joints are those read before:
+// nothing to do while `own` is unchanged, else its new pose (PoseLocal, FK, palette), the error
+// into `error`. False when the skeleton must be read whole (ReadBlockSkeleton): another
+// skeleton, or its joints changed. Touches block b only: runs in parallel over the blocks.
+bool vtkSkinningFilter::vtkInternals::ReadBlockPose(Block& b,
+  vtkPolyData* own,
+  bool dq,
+  std::string& error)
+{
+  const bool read = b.Skeleton.size() > 0 && (!dq || b.BindPositions.size() == b.Skeleton.size());
+  if (read && own == b.SkeletonSource && own->GetMTime() == b.SkeletonMTime)
   {
     return true;
   }
-  if (absolute && offset)
+  const auto stamp = JointsStamp(own);
+  if (!read || own != b.SkeletonSource || stamp != b.SkeletonStamp)
   {
-    vtkErrorWithObjectMacro(self,
-      << b.Where << "the block has both " << vtkSkinningFilter::GetPoseTimeArrayName() << " and "
-      << vtkSkinningFilter::GetPoseTimeOffsetArrayName() << ": give one");
     return false;
   }
-  vtkAbstractArray* a = absolute ? absolute : offset;
-  auto* data = vtkDataArray::SafeDownCast(a);
-  if (!data || data->GetNumberOfTuples() != 1 || data->GetNumberOfComponents() != 1)
+  b.SkeletonSource = nullptr;
+  const std::string e = armature::vtk::ReadPose(own, b.Skeleton);
+  if (!e.empty())
   {
-    vtkErrorWithObjectMacro(self,
-      << b.Where << "field array " << a->GetName()
-      << " must be one numeric value (the block's time), but has " << a->GetNumberOfTuples()
-      << " tuples of " << a->GetNumberOfComponents() << " components");
-    return false;
+    error = "invalid skeleton: " + e;
+    return true;
   }
-  const double v = data->GetComponent(0, 0);
-  if (!std::isfinite(v))
-  {
-    vtkErrorWithObjectMacro(self,
-      << b.Where << "field array " << a->GetName() << " is " << v
-      << ": the block's time must be finite");
-    return false;
-  }
-  if (offset && !hasBase)
-  {
-    vtkErrorWithObjectMacro(self,
-      << b.Where << vtkSkinningFilter::GetPoseTimeOffsetArrayName()
-      << " is relative to the skeleton's time, but the skeleton has none and no time step was "
-         "requested (UpdateTimeStep)");
-    return false;
-  }
-  t = absolute ? v : base + v;
-  b.Timed = true;
+  b.SkeletonSource = own;
+  b.SkeletonMTime = own->GetMTime();
+  b.SkeletonStamp = stamp;
   return true;
+}
+
+// Block b's skeleton `own` read whole (and, for DUAL_QUATERNION, its bind positions). Serial:
+// it reads the joints' arrays through VTK's generic accessors. "" or the error.
+std::string vtkSkinningFilter::vtkInternals::ReadBlockSkeleton(Block& b, vtkPolyData* own, bool dq)
+{
+  b.SkeletonSource = nullptr;
+  const std::string e = armature::vtk::ReadSkeleton(own, b.Skeleton);
+  if (!e.empty())
+  {
+    return "invalid skeleton: " + e;
+  }
+  if (dq)
+  {
+    armature::BindPositions(b.Skeleton.InverseBind, b.BindPositions);
+  }
+  b.SkeletonSource = own;
+  b.SkeletonMTime = own->GetMTime();
+  b.SkeletonStamp = JointsStamp(own);
+  return std::string();
 }
 
 int vtkSkinningFilter::RequestData(vtkInformation*,
@@ -824,24 +982,27 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   const double base =
     hasTime ? skeletonTime : (hasBase ? outInfo->Get(SDDP::UPDATE_TIME_STEP()) : 0.0);
 
-  // The blocks to skin, in traversal order; the others pass through.
+  // The blocks to skin, in traversal order; the others pass through. The serial passes over
+  // the blocks are those that need the composites' iterators or report errors; the per-block
+  // work runs in parallel passes (each touching its own block only), with the errors kept per
+  // block and the first one in traversal order reported, as a serial loop would.
+  std::swap(internals.Previous, internals.Active);
   internals.Active.clear();
   auto* outComposite = vtkCompositeDataSet::SafeDownCast(output);
-  vtkSmartPointer<vtkCompositeDataIterator> it;
   if (inSet)
   {
-    vtkInternals::Block& b = internals.Blocks[0];
-    b.Reuse = false;
+    vtkInternals::Block& b = internals.BlockAt(0, 0);
+    b.Recycled = false; // the filter's own output, which the executive prepared
     b.Input = inSet;
     b.Output = vtkPointSet::SafeDownCast(output);
     b.Where.clear();
-    b.Index = 0;
     internals.Active.push_back(&b);
   }
   else
   {
     outComposite->CopyStructure(inComposite);
-    it = vtkSmartPointer<vtkCompositeDataIterator>::Take(inComposite->NewIterator());
+    vtkSmartPointer<vtkCompositeDataIterator> it =
+      vtkSmartPointer<vtkCompositeDataIterator>::Take(inComposite->NewIterator());
     for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
     {
       vtkDataObject* block = it->GetCurrentDataObject();
@@ -852,23 +1013,46 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
         continue;
       }
       const unsigned int index = it->GetCurrentFlatIndex();
-      vtkInternals::Block& b = internals.Blocks[index];
+      vtkInternals::Block& b = internals.BlockAt(internals.Active.size(), index);
       // The last output of this block, when only this filter holds it (CopyStructure above
-      // released the output's), is reused with its arrays if the input has not changed.
-      b.Reuse = b.Reusable && b.Output && b.Output->GetReferenceCount() == 1 &&
-        b.LastInput == blockSet && b.LastInputMTime == InputStamp(blockSet) &&
+      // released the output's), is filled again; while its input is unchanged, with its arrays
+      // as they are (Reuse, decided below).
+      b.Recycled = b.Output && b.Output->GetReferenceCount() == 1 &&
         b.Output->GetDataObjectType() == blockSet->GetDataObjectType();
-      if (!b.Reuse || !b.Output)
+      if (!b.Recycled)
       {
         b.Output = vtkSmartPointer<vtkPointSet>::Take(blockSet->NewInstance());
+        b.Reusable = false;
       }
       b.Input = blockSet;
-      b.Where = "block " + std::to_string(index) + ": ";
-      b.Index = index;
+      if (b.Where.empty())
+      {
+        b.Where = "block " + std::to_string(index) + ": ";
+      }
       outComposite->SetDataSet(it, b.Output);
       internals.Active.push_back(&b);
     }
   }
+  std::vector<vtkInternals::Block*>& blocks = internals.Active;
+  const std::size_t count = blocks.size();
+  const vtkIdType blockCount = static_cast<vtkIdType>(count);
+  std::vector<std::string>& errors = internals.Errors;
+  errors.assign(count, std::string());
+  internals.Values.resize(count);
+  internals.Counts.resize(count);
+  internals.Zeros.resize(count);
+  internals.Reused.resize(count);
+  internals.Timed.resize(count);
+  internals.Whole.resize(count);
+  // Whether block b is reused as it is: the same input, unchanged, and its output still as this
+  // filter left it, checked against the joints that pose it now (b.Joints, set first).
+  auto survey = [&internals](vtkInternals::Block& b, std::size_t k)
+  {
+    b.InputMTime = InputStamp(b.Input);
+    b.Reuse = b.Recycled && b.Reusable && b.LastInput == b.Input &&
+      b.LastInputMTime == b.InputMTime && b.CheckedJoints == b.Joints && internals.OutputHeld(b);
+    internals.Reused[k] = b.Reuse;
+  };
 
   bool ok = true;
   if (skeletons)
@@ -877,165 +1061,137 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
     // skeleton composite; both are traversed in increasing flat index.
     vtkSmartPointer<vtkCompositeDataIterator> sit =
       vtkSmartPointer<vtkCompositeDataIterator>::Take(skeletons->NewIterator());
-    sit->InitTraversal();
-    std::size_t meshLeaves = 0, skeletonLeaves = 0;
-    std::vector<std::pair<vtkInternals::Block*, vtkPolyData*>> reposed;
+    std::size_t skeletonLeaves = 0;
     for (sit->InitTraversal(); !sit->IsDoneWithTraversal(); sit->GoToNextItem())
     {
       ++skeletonLeaves;
     }
+    std::vector<vtkPolyData*>& owners = internals.Owners;
+    owners.assign(count, nullptr);
     sit->InitTraversal();
-    for (vtkInternals::Block* b : internals.Active)
+    for (std::size_t k = 0; k < count; ++k)
     {
-      ++meshLeaves;
-      const unsigned int index = b->Index;
+      const unsigned int index = blocks[k]->Index;
       while (!sit->IsDoneWithTraversal() && sit->GetCurrentFlatIndex() < index)
       {
         sit->GoToNextItem();
       }
-      auto* own = sit->IsDoneWithTraversal() || sit->GetCurrentFlatIndex() != index
+      owners[k] = sit->IsDoneWithTraversal() || sit->GetCurrentFlatIndex() != index
         ? nullptr
         : vtkPolyData::SafeDownCast(sit->GetCurrentDataObject());
-      if (!own)
+      if (!owners[k])
       {
-        vtkErrorMacro(<< b->Where
+        vtkErrorMacro(<< blocks[k]->Where
                       << "the skeleton composite has no skeleton (vtkPolyData) at this block's "
                          "place: it must have the mesh's structure (mesh and skeletons: "
-                      << internals.Active.size() << " and " << skeletonLeaves << " leaves)");
+                      << count << " and " << skeletonLeaves << " leaves)");
         ok = false;
         break;
       }
-      if (own != b->SkeletonSource || own->GetMTime() != b->SkeletonMTime ||
-        b->Skeleton.size() == 0)
-      {
-        vtkPointData* spd = own->GetPointData();
-        std::vector<std::pair<vtkAbstractArray*, vtkMTimeType>>& stamp = internals.Stamp;
-        stamp.clear();
-        stamp.emplace_back(nullptr, static_cast<vtkMTimeType>(own->GetNumberOfPoints()));
-        for (const char* name : { "JointName", "JointParent", "RestLocal", "InverseBind" })
-        {
-          vtkAbstractArray* a = spd->GetAbstractArray(name);
-          stamp.emplace_back(a, a ? a->GetMTime() : 0);
-        }
-        // The same joints: only the pose is read again (no allocation, no re-validation).
-        const bool sameJoints = own == b->SkeletonSource && stamp == b->SkeletonStamp &&
-          b->Skeleton.size() > 0 && (!dq || b->BindPositions.size() == b->Skeleton.size());
-        b->SkeletonSource = nullptr;
-        if (sameJoints)
-        {
-          reposed.emplace_back(b, own); // read in parallel below
-        }
-        else
-        {
-          const std::string error = armature::vtk::ReadSkeleton(own, b->Skeleton);
-          if (!error.empty())
-          {
-            vtkErrorMacro(<< b->Where << "invalid skeleton: " << error);
-            ok = false;
-            break;
-          }
-          if (dq)
-          {
-            armature::BindPositions(b->Skeleton.InverseBind, b->BindPositions);
-          }
-          b->SkeletonSource = own;
-        }
-        b->SkeletonMTime = own->GetMTime();
-        b->SkeletonStamp = stamp;
-      }
-      b->SkeletonFields = own->GetFieldData();
-      b->SkinnedAtTime = skeletonTime;
-      b->Timed = false;
-      b->Joints = b->Skeleton.size();
-      b->OwnPalette = true;
-      b->Palette = b->Skeleton.Palette;
-      b->Skinning = b->Skeleton.Skinning;
     }
-    // The new poses of skeletons whose joints are unchanged, and every dual-quaternion
-    // palette, in parallel over the blocks (each writes its own block only).
-    std::vector<std::string> errors(ok ? internals.Active.size() : 0);
     if (ok)
     {
+      // Each block's skeleton: its new pose (PoseLocal alone while its joints are unchanged),
+      // in parallel; a skeleton whose joints changed is read whole below (Whole[k]).
       vtkSMPTools::For(0,
-        static_cast<vtkIdType>(reposed.size()),
+        blockCount,
         16,
         [&](vtkIdType first, vtkIdType last)
         {
           for (vtkIdType k = first; k < last; ++k)
           {
-            vtkInternals::Block* b = reposed[k].first;
-            const std::string e = armature::vtk::ReadPose(reposed[k].second, b->Skeleton);
-            errors[k] = e.empty() ? e : "invalid skeleton: " + e;
-            if (e.empty())
-            {
-              b->SkeletonSource = reposed[k].second;
-            }
+            vtkInternals::Block& b = *blocks[k];
+            internals.Whole[k] = !internals.ReadBlockPose(b, owners[k], dq, errors[k]);
+            b.SkeletonFields = owners[k]->GetFieldData();
+            b.SkinnedAtTime = skeletonTime;
+            b.Timed = false;
+            b.Joints = b.Skeleton.size();
+            b.OwnPalette = true;
+            b.Palette = b.Skeleton.Palette;
+            b.Skinning = b.Skeleton.Skinning;
+            survey(b, static_cast<std::size_t>(k));
           }
         });
-      for (std::size_t k = 0; k < reposed.size() && ok; ++k)
+      for (std::size_t k = 0; k < count; ++k)
       {
-        if (!errors[k].empty())
+        if (internals.Whole[k])
         {
-          vtkErrorMacro(<< reposed[k].first->Where << errors[k]);
-          ok = false;
+          vtkInternals::Block& b = *blocks[k];
+          errors[k] = internals.ReadBlockSkeleton(b, owners[k], dq);
+          b.Joints = b.Skeleton.size();
+          b.Palette = b.Skeleton.Palette;
+          b.Skinning = b.Skeleton.Skinning;
+          survey(b, k);
         }
       }
-    }
-    if (ok && dq)
-    {
-      std::vector<vtkInternals::Block*>& blocks = internals.Active;
-      vtkSMPTools::For(0,
-        static_cast<vtkIdType>(blocks.size()),
-        8,
-        [&](vtkIdType first, vtkIdType last)
-        {
-          for (vtkIdType k = first; k < last; ++k)
+      if (dq)
+      {
+        // Every block's dual-quaternion palette (a polar decomposition per joint).
+        vtkSMPTools::For(0,
+          blockCount,
+          8,
+          [&](vtkIdType first, vtkIdType last)
           {
-            const std::string e = blocks[k]->DualQuaternion.Build(
-              blocks[k]->Skeleton.Skinning, blocks[k]->BindPositions);
-            errors[k] = e.empty() ? e : "invalid skeleton for dual-quaternion skinning: " + e;
-          }
-        });
-      for (std::size_t k = 0; k < blocks.size() && ok; ++k)
-      {
-        if (!errors[k].empty())
-        {
-          vtkErrorMacro(<< blocks[k]->Where << errors[k]);
-          ok = false;
-        }
+            for (vtkIdType k = first; k < last; ++k)
+            {
+              if (errors[k].empty())
+              {
+                const std::string e = blocks[k]->DualQuaternion.Build(
+                  blocks[k]->Skeleton.Skinning, blocks[k]->BindPositions);
+                errors[k] = e.empty() ? e : "invalid skeleton for dual-quaternion skinning: " + e;
+              }
+            }
+          });
       }
+      ok = internals.ReportFirstError(this, count);
     }
-    if (ok && meshLeaves != skeletonLeaves)
+    if (ok && count != skeletonLeaves)
     {
       vtkErrorMacro("the skeleton composite does not have the mesh's structure: "
-        << skeletonLeaves << " skeletons for " << meshLeaves << " mesh blocks");
+        << skeletonLeaves << " skeletons for " << count << " mesh blocks");
       ok = false;
     }
   }
   else
   {
     // One skeleton; blocks with PoseTime or PoseTimeOffset are posed from its clip at their
-    // own time (CrowdPoseJob, in parallel over the blocks).
-    internals.CrowdTimes.clear();
+    // own time (CrowdPoseJob, in parallel over the blocks). Each block's time, in parallel.
     const std::size_t joints = internals.Skeleton.size();
-    for (vtkInternals::Block* b : internals.Active)
+    vtkFieldData* skeletonFields = skeleton->GetFieldData();
+    const armature::Span<const armature::Affine34<double>> palette = internals.Skeleton.Palette;
+    vtkSMPTools::For(0,
+      blockCount,
+      32,
+      [&](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType k = first; k < last; ++k)
+        {
+          vtkInternals::Block& b = *blocks[k];
+          b.Joints = joints;
+          survey(b, static_cast<std::size_t>(k));
+          double t = 0;
+          errors[k] = internals.ReadCrowdTime(b, base, hasBase, t);
+          b.SkeletonFields = skeletonFields;
+          b.SkinnedAtTime = b.Timed ? t : skeletonTime;
+          b.OwnPalette = b.Timed;
+          b.Palette = palette;
+          b.Skinning = armature::Span<const armature::Mat4>();
+          b.CrowdIndex = static_cast<std::size_t>(k); // when all blocks are timed
+          internals.Values[k] = t;
+          internals.Timed[k] = b.Timed;
+        }
+      });
+    ok = internals.ReportFirstError(this, count);
+    internals.CrowdTimes.clear();
+    for (std::size_t k = 0; ok && k < count; ++k)
     {
-      double t = 0;
-      if (!internals.ReadCrowdTime(this, *b, base, hasBase, t))
+      if (internals.Timed[k])
       {
-        ok = false;
-        break;
-      }
-      b->SkeletonFields = skeleton->GetFieldData();
-      b->Joints = joints;
-      b->SkinnedAtTime = b->Timed ? t : skeletonTime;
-      b->OwnPalette = b->Timed;
-      b->Palette = internals.Skeleton.Palette;
-      b->Skinning = armature::Span<const armature::Mat4>();
-      if (b->Timed)
-      {
-        b->CrowdIndex = internals.CrowdTimes.size();
-        internals.CrowdTimes.push_back(t);
+        if (internals.CrowdTimes.size() != k)
+        {
+          blocks[k]->CrowdIndex = internals.CrowdTimes.size();
+        }
+        internals.CrowdTimes.push_back(internals.Values[k]);
       }
     }
     if (ok && !internals.CrowdTimes.empty())
@@ -1044,31 +1200,47 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
     }
   }
 
-  // Set up every block, then skin them all in one parallel loop over their vertices.
-  internals.Offsets.assign(1, 0);
-  for (vtkInternals::Block* b : internals.Active)
+  // Set up the blocks whose input changed (serially: they read and check their arrays), then
+  // every block's job and palette in parallel, then skin them all in one parallel loop over
+  // their vertices.
+  internals.Fresh.clear();
+  for (std::size_t k = 0; ok && k < count; ++k)
   {
-    ok = ok && internals.Prepare(this, *b);
-    internals.Offsets.push_back(
-      internals.Offsets.back() + (b->Skinned ? b->Job.NumberOfVertices : 0));
+    if (!internals.Reused[k])
+    {
+      internals.Fresh.push_back(blocks[k]);
+      ok = internals.Prepare(this, *blocks[k]);
+    }
   }
-  if (ok && !dq)
+  if (ok)
   {
-    // Every block's palette in its kernel's layout, in parallel.
-    std::vector<vtkInternals::Block*>& blocks = internals.Active;
     vtkSMPTools::For(0,
-      static_cast<vtkIdType>(blocks.size()),
-      32,
-      [&blocks](vtkIdType first, vtkIdType last)
+      blockCount,
+      16,
+      [&](vtkIdType first, vtkIdType last)
       {
         for (vtkIdType k = first; k < last; ++k)
         {
-          if (blocks[k]->Skinned)
+          vtkInternals::Block& b = *blocks[k];
+          if (internals.Reused[k])
           {
-            blocks[k]->Job.PreparePalette(blocks[k]->Prepared);
+            errors[k] = internals.Refresh(this, b);
           }
+          if (b.Skinned && !dq)
+          {
+            // The palette in its kernel's layout.
+            b.Job.PreparePalette(b.Prepared);
+          }
+          internals.Counts[k] = b.Skinned ? b.Job.NumberOfVertices : 0;
+          internals.Zeros[k] = b.Skinned ? b.ZeroWeightVertices : 0;
         }
       });
+    ok = internals.ReportFirstError(this, count);
+  }
+  internals.Offsets.assign(1, 0);
+  for (std::size_t k = 0; ok && k < count; ++k)
+  {
+    internals.Offsets.push_back(internals.Offsets.back() + internals.Counts[k]);
   }
   internals.PointsDone = 0;
   internals.PointsTotal = static_cast<vtkIdType>(internals.Offsets.back());
@@ -1077,21 +1249,25 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   {
     ok = internals.RunAll(this);
   }
-  for (vtkInternals::Block* b : internals.Active)
+  if (ok)
   {
-    if (ok)
+    for (std::size_t k = 0; k < count; ++k)
     {
-      internals.Finish(this, *b);
+      this->NumberOfZeroWeightVertices += static_cast<vtkIdType>(internals.Zeros[k]);
     }
-    if (!ok || inSet)
+    for (vtkInternals::Block* b : internals.Fresh)
+    {
+      internals.Finish(*b); // a reused block's arrays are in place
+    }
+  }
+  if (!ok || inSet)
+  {
+    for (vtkInternals::Block* b : blocks)
     {
       b->Output = nullptr; // the filter's own output is not held (nor a failed one)
       b->Reusable = false;
     }
-    b->Input = nullptr;
-    b->SkeletonFields = nullptr;
   }
-  internals.Active.clear();
   if (internals.Aborted)
   {
     output->Initialize(); // stopped by AbortExecute: no half-skinned mesh

@@ -594,6 +594,49 @@ void TestBadInput()
   }
 }
 
+// A block whose mesh is unchanged is reused from step to step, but its influences are checked
+// again against the joints that pose it now: its skeleton swapped for a shorter one is an
+// error naming the joint, not a silent skinning that skips the missing joints.
+void TestReusedBlockRechecksJoints()
+{
+  std::mt19937 rng(9);
+  vtkSmartPointer<vtkPolyData> character = MakeCharacter(rng, 60);
+  vtkNew<vtkMultiBlockDataSet> mesh, skeletons;
+  for (int b = 0; b < 2; ++b)
+  {
+    mesh->SetBlock(b, Share(character));
+    skeletons->SetBlock(b, PosedAt(0.2 + 0.3 * b));
+  }
+  vtkNew<vtkSkinningFilter> skin;
+  skin->SetInputData(mesh);
+  skin->SetSkeletonData(skeletons);
+  ErrorObserver* errors = ErrorObserver::New();
+  errors->Observe(skin.Get());
+  skin->Update();
+  Check(errors->Errors.empty(), "a crowd of two skinned: " + errors->Errors);
+  skeletons->SetBlock(1, PosedAt(0.7)); // a new pose, the same joints: reused, no error
+  skin->Update();
+  Check(errors->Errors.empty(), "a new skeleton with the same joints: " + errors->Errors);
+  vtkNew<vtkSkeletonBuilder> shorter;
+  for (int j = 0; j < 3; ++j)
+  {
+    const std::string name = "j" + std::to_string(j);
+    const std::string parent = "j" + std::to_string(j - 1);
+    shorter->AddJoint(name.c_str(), j == 0 ? nullptr : parent.c_str(), 0, 0, 0.8);
+  }
+  shorter->Update();
+  vtkNew<vtkPolyData> three;
+  three->DeepCopy(shorter->GetOutput());
+  skeletons->SetBlock(1, three);
+  skin->Update();
+  Check(errors->HasError("block 2: vertex") && errors->HasError("but the skeleton has 3 joints"),
+    "a reused block's skeleton with fewer joints than its influences name: got \"" +
+      errors->Errors + "\"");
+  auto* out = vtkCompositeDataSet::SafeDownCast(skin->GetOutputDataObject(0));
+  Check(!out || out->GetNumberOfPoints() == 0, "no output after the error");
+  errors->Delete();
+}
+
 } // namespace
 
 int TestSkinningCrowd(int, char*[])
@@ -605,6 +648,7 @@ int TestSkinningCrowd(int, char*[])
     TestPerBlockSkeleton(method);
   }
   TestBadInput();
+  TestReusedBlockRechecksJoints();
   if (Failures)
   {
     std::cerr << Failures << " checks failed\n";
