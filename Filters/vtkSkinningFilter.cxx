@@ -19,6 +19,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -1000,23 +1001,13 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   }
   else
   {
-    outComposite->CopyStructure(inComposite);
-    vtkSmartPointer<vtkCompositeDataIterator> it =
-      vtkSmartPointer<vtkCompositeDataIterator>::Take(inComposite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    // Block `index` (flat) of the mesh, to be skinned: its output, in the output composite.
+    auto add = [&internals](vtkPointSet* blockSet, unsigned int index) -> vtkPointSet*
     {
-      vtkDataObject* block = it->GetCurrentDataObject();
-      auto* blockSet = vtkPointSet::SafeDownCast(block);
-      if (!blockSet)
-      {
-        outComposite->SetDataSet(it, block); // not skinnable: passed through
-        continue;
-      }
-      const unsigned int index = it->GetCurrentFlatIndex();
       vtkInternals::Block& b = internals.BlockAt(internals.Active.size(), index);
-      // The last output of this block, when only this filter holds it (CopyStructure above
-      // released the output's), is filled again; while its input is unchanged, with its arrays
-      // as they are (Reuse, decided below).
+      // The last output of this block, when only this filter holds it (CopyStructure released
+      // the output's), is filled again; while its input is unchanged, with its arrays as they
+      // are (Reuse, decided below).
       b.Recycled = b.Output && b.Output->GetReferenceCount() == 1 &&
         b.Output->GetDataObjectType() == blockSet->GetDataObjectType();
       if (!b.Recycled)
@@ -1029,8 +1020,46 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
       {
         b.Where = "block " + std::to_string(index) + ": ";
       }
-      outComposite->SetDataSet(it, b.Output);
       internals.Active.push_back(&b);
+      return b.Output;
+    };
+    // A flat vtkMultiBlockDataSet (each child a dataset or empty: the usual crowd) is walked by
+    // its children, child i at flat index i + 1, without an iterator; any other tree, or one
+    // found to nest, by its iterator.
+    outComposite->CopyStructure(inComposite);
+    auto* inBlocks = vtkMultiBlockDataSet::SafeDownCast(inComposite);
+    auto* outBlocks = vtkMultiBlockDataSet::SafeDownCast(outComposite);
+    bool flat = inBlocks && outBlocks;
+    const unsigned int children = flat ? inBlocks->GetNumberOfBlocks() : 0;
+    for (unsigned int i = 0; flat && i < children; ++i)
+    {
+      vtkDataObject* block = inBlocks->GetBlock(i);
+      if (auto* blockSet = vtkPointSet::SafeDownCast(block))
+      {
+        outBlocks->SetBlock(i, add(blockSet, i + 1));
+      }
+      else if (vtkCompositeDataSet::SafeDownCast(block))
+      {
+        flat = false;
+      }
+      else if (block)
+      {
+        outBlocks->SetBlock(i, block); // not skinnable: passed through
+      }
+    }
+    if (!flat)
+    {
+      internals.Active.clear();
+      outComposite->CopyStructure(inComposite);
+      vtkSmartPointer<vtkCompositeDataIterator> it =
+        vtkSmartPointer<vtkCompositeDataIterator>::Take(inComposite->NewIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      {
+        vtkDataObject* block = it->GetCurrentDataObject();
+        auto* blockSet = vtkPointSet::SafeDownCast(block);
+        // A dataset to skin, else passed through.
+        outComposite->SetDataSet(it, blockSet ? add(blockSet, it->GetCurrentFlatIndex()) : block);
+      }
     }
   }
   std::vector<vtkInternals::Block*>& blocks = internals.Active;
