@@ -877,7 +877,8 @@ bool vtkSkinningFilter::vtkInternals::ReadBlockPose(Block& b,
   std::string& error)
 {
   const bool read = b.Skeleton.size() > 0 && (!dq || b.BindPositions.size() == b.Skeleton.size());
-  if (read && own == b.SkeletonSource && own->GetMTime() == b.SkeletonMTime)
+  const vtkMTimeType mtime = own->GetMTime(); // visits every point array: taken once
+  if (read && own == b.SkeletonSource && mtime == b.SkeletonMTime)
   {
     return true;
   }
@@ -894,7 +895,7 @@ bool vtkSkinningFilter::vtkInternals::ReadBlockPose(Block& b,
     return true;
   }
   b.SkeletonSource = own;
-  b.SkeletonMTime = own->GetMTime();
+  b.SkeletonMTime = mtime;
   b.SkeletonStamp = stamp;
   return true;
 }
