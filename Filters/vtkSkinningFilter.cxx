@@ -193,6 +193,7 @@ struct vtkSkinningFilter::vtkInternals
   std::vector<unsigned char> Reused;      // its Reuse
   std::vector<unsigned char> Timed;       // its Timed
   std::vector<unsigned char> Whole;       // its skeleton is read whole (joints changed)
+  std::vector<unsigned char> Deferred;    // its objects are marked modified serially (observed)
   std::vector<vtkPolyData*> Owners;       // a composite of skeletons: the block's skeleton
   std::vector<Block*> Fresh;              // the blocks set up anew this execution (not Reuse)
 
@@ -223,7 +224,8 @@ struct vtkSkinningFilter::vtkInternals
   bool PrepareMorph(vtkSkinningFilter* self, Block& b);
   bool Prepare(vtkSkinningFilter* self, Block& b);
   bool OutputHeld(const Block& b) const;
-  std::string Refresh(vtkSkinningFilter* self, Block& b);
+  std::string Refresh(vtkSkinningFilter* self, Block& b, bool& deferred);
+  static void Touch(Block& b);
   std::string PrepareJob(vtkSkinningFilter* self, Block& b);
   void Finish(Block& b);
   bool RunAll(vtkSkinningFilter* self);
@@ -560,10 +562,34 @@ bool vtkSkinningFilter::vtkInternals::OutputHeld(const Block& b) const
 
 // Block b reused (Reuse): its output's structure, passed arrays and skinned arrays stay; the
 // SkinnedAtTime value and the job's palette change. Touches only block b: runs in parallel over
-// the blocks. "" or the error.
-std::string vtkSkinningFilter::vtkInternals::Refresh(vtkSkinningFilter* self, Block& b)
+// the blocks. Its objects are marked modified here (Touch), unless one of them has observers of
+// ModifiedEvent: their callbacks run on the calling thread, so `deferred` asks for a serial
+// Touch. "" or the error.
+std::string vtkSkinningFilter::vtkInternals::Refresh(vtkSkinningFilter* self,
+  Block& b,
+  bool& deferred)
 {
   b.SkinnedAt->SetComponent(0, 0, b.SkinnedAtTime);
+  deferred = false;
+  for (vtkObject* o : { static_cast<vtkObject*>(b.SkinnedAt),
+         static_cast<vtkObject*>(b.OutPoints),
+         static_cast<vtkObject*>(b.OutNormals),
+         static_cast<vtkObject*>(b.OutTangents),
+         static_cast<vtkObject*>(b.Output.Get()) })
+  {
+    deferred = deferred || (o && o->HasObserver(vtkCommand::ModifiedEvent));
+  }
+  if (!deferred)
+  {
+    Touch(b);
+  }
+  return this->PrepareJob(self, b);
+}
+
+// Marks a reused block's changed objects modified: its SkinnedAtTime array, its skinned arrays
+// and the block itself.
+void vtkSkinningFilter::vtkInternals::Touch(Block& b)
+{
   b.SkinnedAt->Modified();
   for (vtkDataArray* a : { b.OutPoints, b.OutNormals, b.OutTangents })
   {
@@ -573,7 +599,6 @@ std::string vtkSkinningFilter::vtkInternals::Refresh(vtkSkinningFilter* self, Bl
     }
   }
   b.Output->Modified();
-  return this->PrepareJob(self, b);
 }
 
 // Sets up block b's output and skinning job (palette b.Palette, of b.Joints joints) anew; the
@@ -1074,6 +1099,7 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   internals.Reused.resize(count);
   internals.Timed.resize(count);
   internals.Whole.resize(count);
+  internals.Deferred.resize(count);
   // Whether block b is reused as it is: the same input, unchanged, and its output still as this
   // filter left it, checked against the joints that pose it now (b.Joints, set first).
   auto survey = [&internals](vtkInternals::Block& b, std::size_t k)
@@ -1252,10 +1278,12 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
         for (vtkIdType k = first; k < last; ++k)
         {
           vtkInternals::Block& b = *blocks[k];
+          bool deferred = false;
           if (internals.Reused[k])
           {
-            errors[k] = internals.Refresh(this, b);
+            errors[k] = internals.Refresh(this, b, deferred);
           }
+          internals.Deferred[k] = deferred;
           if (b.Skinned && !dq)
           {
             // The palette in its kernel's layout.
@@ -1266,6 +1294,13 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
         }
       });
     ok = internals.ReportFirstError(this, count);
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      if (internals.Deferred[k])
+      {
+        vtkInternals::Touch(*blocks[k]); // observed: on this thread
+      }
+    }
   }
   internals.Offsets.assign(1, 0);
   for (std::size_t k = 0; ok && k < count; ++k)

@@ -9,6 +9,7 @@
 
 #include "../../../Testing/Common/ArmatureTestUtilities.h"
 
+#include "vtkCommand.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDoubleArray.h"
@@ -20,9 +21,11 @@
 #include "vtkSkeletonBuilder.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 #include <vector>
 
 using namespace armature_test;
@@ -637,6 +640,71 @@ void TestReusedBlockRechecksJoints()
   errors->Delete();
 }
 
+// Counts ModifiedEvent callbacks and whether any ran off the thread that created it.
+class ModifiedCounter : public vtkCommand
+{
+public:
+  static ModifiedCounter* New() { return new ModifiedCounter; }
+  void Execute(vtkObject*, unsigned long, void*) override
+  {
+    ++this->Calls; // atomic: a callback on another thread must not lose a count
+    if (std::this_thread::get_id() != this->Owner)
+    {
+      this->OffThread = true;
+    }
+  }
+  std::atomic<int> Calls{ 0 };
+  std::atomic<bool> OffThread{ false };
+  std::thread::id Owner = std::this_thread::get_id();
+};
+
+// The reused blocks of a crowd step are refreshed in parallel, but an output array observed
+// for ModifiedEvent gets its callback on the thread that runs the filter, once per step.
+void TestObservedOutputsAreModifiedOnTheCallingThread()
+{
+  std::mt19937 rng(4);
+  vtkSmartPointer<vtkPolyData> character = MakeCharacter(rng, 40);
+  constexpr int count = 96; // several parallel tasks
+  vtkNew<vtkMultiBlockDataSet> crowd;
+  for (int b = 0; b < count; ++b)
+  {
+    vtkSmartPointer<vtkPolyData> block = Share(character);
+    SetFieldValue(block, "PoseTimeOffset", 0.01 * b);
+    crowd->SetBlock(b, block);
+  }
+  vtkSmartPointer<vtkSkeletonBuilder> chain = MakeChain();
+  vtkSmartPointer<vtkKeyframeAnimation> anim = MakeAnimation(chain);
+  vtkNew<vtkSkinningFilter> skin;
+  skin->SetInputData(crowd);
+  skin->SetSkeletonConnection(anim->GetOutputPort());
+  skin->UpdateTimeStep(0.1);
+  std::vector<vtkDataObject*> out = Leaves(skin->GetOutputDataObject(0));
+  Check(out.size() == count, "the observed crowd is skinned");
+  vtkNew<ModifiedCounter> counter;
+  std::vector<vtkDataArray*> observed;
+  for (vtkDataObject* d : out)
+  {
+    vtkDataArray* points = vtkPointSet::SafeDownCast(d)->GetPoints()->GetData();
+    points->AddObserver(vtkCommand::ModifiedEvent, counter);
+    observed.push_back(points);
+  }
+  skin->UpdateTimeStep(0.2);
+  out = Leaves(skin->GetOutputDataObject(0));
+  bool reused = out.size() == count;
+  for (std::size_t b = 0; reused && b < out.size(); ++b)
+  {
+    reused = vtkPointSet::SafeDownCast(out[b])->GetPoints()->GetData() == observed[b];
+  }
+  Check(reused, "the blocks' output arrays are reused");
+  Check(counter->Calls == count,
+    "one ModifiedEvent per observed block and step (" + std::to_string(counter->Calls) + ")");
+  Check(!counter->OffThread, "every ModifiedEvent callback on the filter's thread");
+  for (vtkDataArray* a : observed)
+  {
+    a->RemoveObserver(counter);
+  }
+}
+
 } // namespace
 
 int TestSkinningCrowd(int, char*[])
@@ -649,6 +717,7 @@ int TestSkinningCrowd(int, char*[])
   }
   TestBadInput();
   TestReusedBlockRechecksJoints();
+  TestObservedOutputsAreModifiedOnTheCallingThread();
   if (Failures)
   {
     std::cerr << Failures << " checks failed\n";
