@@ -213,6 +213,12 @@ struct vtkSkinningFilter::vtkInternals
   std::vector<double> CrowdTimes;
   std::vector<armature::Affine34<double>> CrowdPalettes;
   std::vector<armature::Mat4> CrowdSkinning;
+  // LINEAR: the crowd is posed in the parallel pass that lays out the blocks' palettes, each
+  // task its own blocks' characters just before their layout, while they are in cache.
+  armature::CrowdPoseJob CrowdJob;
+  bool CrowdDeferred = false;
+  vtkSMPThreadLocal<std::vector<double>> CrowdScratch;
+  void PoseCrowdOf(const std::vector<Block*>& blocks, vtkIdType first, vtkIdType last);
 
   // Progress over all blocks of one execution, and whether AbortExecute stopped it.
   vtkIdType PointsTotal = 0;
@@ -956,6 +962,7 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   auto* skeletons = vtkCompositeDataSet::SafeDownCast(skeletonObject);
   vtkInternals& internals = *this->Internals;
   this->NumberOfZeroWeightVertices = 0;
+  internals.CrowdDeferred = false;
   if (!skeleton && !skeletons)
   {
     vtkErrorMacro("no skeleton: connect one to port 1 (SetSkeletonConnection)");
@@ -1278,6 +1285,10 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
         for (vtkIdType k = first; k < last; ++k)
         {
           vtkInternals::Block& b = *blocks[k];
+          if (k == first && internals.CrowdDeferred)
+          {
+            internals.PoseCrowdOf(blocks, first, last);
+          }
           bool deferred = false;
           if (internals.Reused[k])
           {
@@ -1355,6 +1366,31 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   return 1;
 }
 
+// The characters of the timed blocks among blocks [first, last): their crowd indices are one
+// run (CrowdIndex grows with the block's position), posed by one CrowdJob range.
+void vtkSkinningFilter::vtkInternals::PoseCrowdOf(const std::vector<Block*>& blocks,
+  vtkIdType first,
+  vtkIdType last)
+{
+  std::size_t begin = this->CrowdTimes.size();
+  std::size_t end = 0;
+  for (vtkIdType k = first; k < last; ++k)
+  {
+    const Block& b = *blocks[static_cast<std::size_t>(k)];
+    if (b.Timed)
+    {
+      begin = std::min(begin, b.CrowdIndex);
+      end = std::max(end, b.CrowdIndex + 1);
+    }
+  }
+  if (begin < end)
+  {
+    std::vector<double>& s = this->CrowdScratch.Local();
+    s.resize(this->CrowdJob.ScratchSize());
+    this->CrowdJob.Run(begin, end, s);
+  }
+}
+
 // One skeleton, blocks at their own times: the skeleton's clip ActiveClip sampled at each
 // block's time into its palette (and, for DUAL_QUATERNION, its dual-quaternion palette).
 int vtkSkinningFilter::PoseCrowd()
@@ -1387,7 +1423,7 @@ int vtkSkinningFilter::PoseCrowd()
   const bool dq = this->Method == DUAL_QUATERNION;
   internals.CrowdPalettes.resize(count * joints);
   internals.CrowdSkinning.resize(dq ? count * joints : 0);
-  armature::CrowdPoseJob job;
+  armature::CrowdPoseJob& job = internals.CrowdJob;
   job.Skeleton = &internals.Skeleton;
   job.Sampler = &internals.Sampler;
   job.Times = internals.CrowdTimes;
@@ -1399,16 +1435,22 @@ int vtkSkinningFilter::PoseCrowd()
     vtkErrorMacro("posing the crowd: " << error);
     return 0;
   }
-  vtkSMPThreadLocal<std::vector<double>> scratch;
-  vtkSMPTools::For(0,
-    static_cast<vtkIdType>(count),
-    16,
-    [&job, &scratch](vtkIdType b, vtkIdType e)
-    {
-      std::vector<double>& s = scratch.Local();
-      s.resize(job.ScratchSize());
-      job.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e), s);
-    });
+  if (dq)
+  {
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(count),
+      16,
+      [&internals](vtkIdType b, vtkIdType e)
+      {
+        std::vector<double>& s = internals.CrowdScratch.Local();
+        s.resize(internals.CrowdJob.ScratchSize());
+        internals.CrowdJob.Run(static_cast<std::size_t>(b), static_cast<std::size_t>(e), s);
+      });
+  }
+  else
+  {
+    internals.CrowdDeferred = true; // PoseCrowdOf, in the palettes' parallel pass
+  }
   for (vtkInternals::Block* b : internals.Active)
   {
     if (!b->Timed)
