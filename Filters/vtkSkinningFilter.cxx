@@ -37,6 +37,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -219,6 +220,20 @@ struct vtkSkinningFilter::vtkInternals
   bool CrowdDeferred = false;
   vtkSMPThreadLocal<std::vector<double>> CrowdScratch;
   void PoseCrowdOf(const std::vector<Block*>& blocks, vtkIdType first, vtkIdType last);
+
+  // LINEAR: influence arrays used by several blocks (a crowd of one model), prepared once for
+  // the single-precision blend (SkinningJob::PrepareInfluences) per arrays' stamp and joint
+  // count; kept while some block uses them.
+  struct SharedEntry
+  {
+    armature::PreparedInfluences Prepared;
+    bool Tried = false; // PrepareInfluences ran (Prepared.Data null: the blend does not apply)
+    bool Normalize = true;
+    int Users = 0;
+  };
+  using InfluenceKey = std::pair<std::vector<std::pair<vtkDataArray*, vtkMTimeType>>, std::size_t>;
+  std::map<InfluenceKey, std::unique_ptr<SharedEntry>> SharedInfluences;
+  void ShareInfluences();
 
   // Progress over all blocks of one execution, and whether AbortExecute stopped it.
   vtkIdType PointsTotal = 0;
@@ -415,15 +430,18 @@ bool vtkSkinningFilter::vtkInternals::RunAll(vtkSkinningFilter* self)
       this->Aborted = true;
       return false;
     }
-    const vtkIdType begin = n * c / chunks;
-    const vtkIdType end = n * (c + 1) / chunks;
-    vtkSMPTools::For(begin,
-      end,
-      2048,
-      [&](vtkIdType first, vtkIdType last)
+    // In groups of 8 vertices (the offsets are multiples of 8): every range a task gets
+    // starts a group in its block.
+    const vtkIdType groups = n / 8;
+    const vtkIdType begin = groups * c / chunks * 8;
+    const vtkIdType end = groups * (c + 1) / chunks * 8;
+    vtkSMPTools::For(begin / 8,
+      end / 8,
+      256,
+      [&](vtkIdType firstGroup, vtkIdType lastGroup)
       {
-        std::size_t s = static_cast<std::size_t>(first);
-        const std::size_t e = static_cast<std::size_t>(last);
+        std::size_t s = static_cast<std::size_t>(firstGroup) * 8;
+        const std::size_t e = static_cast<std::size_t>(lastGroup) * 8;
         // The last block starting at or before s (empty blocks share their offset).
         std::size_t k = static_cast<std::size_t>(
           std::upper_bound(offsets.begin(), offsets.end(), s) - offsets.begin() - 1);
@@ -433,6 +451,7 @@ bool vtkSkinningFilter::vtkInternals::RunAll(vtkSkinningFilter* self)
           const std::size_t lo = s - offsets[k];
           const std::size_t hi = std::min(e, offsets[k + 1]) - offsets[k];
           s = offsets[k] + hi;
+          // (Run clamps hi to the block's vertices: the rest of its last group is padding.)
           if (lo >= hi)
           {
             continue;
@@ -1313,10 +1332,16 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
       }
     }
   }
+  if (ok && !dq)
+  {
+    internals.ShareInfluences();
+  }
+  // Each block's first vertex in the crowd, from a group of 8 (the kernels' unit, so that
+  // shared prepared influences apply to whole groups).
   internals.Offsets.assign(1, 0);
   for (std::size_t k = 0; ok && k < count; ++k)
   {
-    internals.Offsets.push_back(internals.Offsets.back() + internals.Counts[k]);
+    internals.Offsets.push_back(internals.Offsets.back() + (internals.Counts[k] + 7) / 8 * 8);
   }
   internals.PointsDone = 0;
   internals.PointsTotal = static_cast<vtkIdType>(internals.Offsets.back());
@@ -1364,6 +1389,60 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), skeletonTime);
   }
   return 1;
+}
+
+// Points the jobs of blocks that share their influence arrays (and joint count) at one
+// PreparedInfluences, prepared when first shared or when the arrays change.
+void vtkSkinningFilter::vtkInternals::ShareInfluences()
+{
+  std::map<InfluenceKey, std::unique_ptr<SharedEntry>> used;
+  std::vector<std::pair<Block*, SharedEntry*>> users;
+  const Block* previous = nullptr;
+  SharedEntry* entry = nullptr;
+  for (Block* b : this->Active)
+  {
+    if (!b->Skinned || b->Job.NumberOfVertices > armature::SkinningJob::MaxSharedInfluenceVertices)
+    {
+      continue;
+    }
+    // Blocks of one model usually come one after the other: compare with the last one first.
+    if (!previous || b->CheckedArrays != previous->CheckedArrays ||
+      b->CheckedJoints != previous->CheckedJoints)
+    {
+      InfluenceKey key(b->CheckedArrays, b->CheckedJoints);
+      auto it = used.find(key);
+      if (it == used.end())
+      {
+        auto kept = this->SharedInfluences.find(key);
+        std::unique_ptr<SharedEntry> e = kept != this->SharedInfluences.end()
+          ? std::move(kept->second)
+          : std::unique_ptr<SharedEntry>(new SharedEntry);
+        e->Users = 0;
+        it = used.emplace(std::move(key), std::move(e)).first;
+      }
+      entry = it->second.get();
+    }
+    previous = b;
+    ++entry->Users;
+    users.emplace_back(b, entry);
+  }
+  for (auto& user : users)
+  {
+    SharedEntry& e = *user.second;
+    armature::SkinningJob& job = user.first->Job;
+    if (e.Users < 2)
+    {
+      continue;
+    }
+    if (!e.Tried || e.Normalize != job.NormalizeWeights)
+    {
+      job.PrepareInfluences(e.Prepared);
+      e.Tried = true;
+      e.Normalize = job.NormalizeWeights;
+    }
+    job.SharedInfluences = e.Prepared.Data ? &e.Prepared : nullptr;
+  }
+  this->SharedInfluences.swap(used); // drops the entries no block uses any more
 }
 
 // The characters of the timed blocks among blocks [first, last): their crowd indices are one

@@ -125,36 +125,53 @@ ARMATURE_DRIVER_TARGET void ApplyPartial(const FastConstants& c,
 }
 
 // Skins vertices [begin, end) block by block. Sets: the number of influence sets when known
-// at compile time (1, 2), else 0. Returns the number of unweighted vertices.
+// at compile time (1, 2), else 0. cached: all the job's groups prepared beforehand (group g:
+// vertices 8 g ..), read instead of preparing when begin is a group's first vertex. Returns the
+// number of unweighted vertices.
 template <class Kernel, std::size_t Sets, class T>
 ARMATURE_DRIVER_TARGET std::size_t RunBlocks(const FastConstants& c,
   PrepareBlockFunction<typename Kernel::Prepared> prepare,
   const InfluenceArrays& arrays,
   const StreamPointers<T>& streams,
   std::size_t begin,
-  std::size_t end)
+  std::size_t end,
+  const typename Kernel::Prepared* cached = nullptr)
 {
   static_assert(BlockVertices % GroupSize == 0, "whole groups per block");
   const int tc = c.TangentComponents;
   typename Kernel::Prepared prepared[BlockVertices / GroupSize];
+  if (begin % GroupSize != 0)
+  {
+    cached = nullptr;
+  }
   std::size_t zero = 0;
   for (std::size_t first = begin; first < end; first += BlockVertices)
   {
     const std::size_t count = std::min(BlockVertices, end - first);
-    prepare(c, arrays, first, count, prepared);
+    const typename Kernel::Prepared* groups = prepared;
+    if (cached)
+    {
+      groups = cached + first / GroupSize;
+    }
+    else
+    {
+      prepare(c, arrays, first, count, prepared);
+    }
     const std::size_t full = count / GroupSize;
     for (std::size_t g = 0; g < full; ++g)
     {
       Vector b[12];
-      zero += Count(Kernel::template Blend<Sets>(c, prepared[g], b));
+      zero += Count(Kernel::template Blend<Sets>(c, groups[g], b));
       Apply(c, streams.At(first + g * GroupSize, tc), b);
     }
     const std::size_t rest = count - full * GroupSize;
     if (rest)
     {
       Vector b[12];
-      // The padding vertices have no weight: they are not counted.
-      zero += Count(Kernel::template Blend<Sets>(c, prepared[full], b)) - (GroupSize - rest);
+      // Only the first `rest` vertices count: the others are padding (prepared here, with no
+      // weight) or, in a cached group, the next range's.
+      const auto mask = Kernel::template Blend<Sets>(c, groups[full], b);
+      zero += Count(static_cast<decltype(mask)>(mask & ((1u << rest) - 1)));
       ApplyPartial(c, streams.At(first + full * GroupSize, tc), rest, b);
     }
   }

@@ -1105,6 +1105,31 @@ using Vector = __m256;
 #include "ArmatureSkinningDriver.h"
 #undef ARMATURE_DRIVER_TARGET
 
+// Whether the job's SharedInfluences were prepared from its influences.
+bool SharedInfluencesMatch(const SkinningJob& job)
+{
+  const PreparedInfluences* p = job.SharedInfluences;
+  if (!p || !p->Data || p->NumberOfVertices != job.NumberOfVertices ||
+    p->NumberOfJoints != job.Palette.size() || p->NormalizeWeights != job.NormalizeWeights ||
+    p->Sets.size() != job.Influences.size())
+  {
+    return false;
+  }
+  for (std::size_t s = 0; s < p->Sets.size(); ++s)
+  {
+    const InfluenceSet& a = p->Sets[s];
+    const InfluenceSet& b = job.Influences[s];
+    if (a.Joints.data() != b.Joints.data() || a.Joints.size() != b.Joints.size() ||
+      a.JointType != b.JointType || a.Weights.data() != b.Weights.data() ||
+      a.Weights.size() != b.Weights.size() || a.WeightType != b.WeightType ||
+      a.Components != b.Components)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Float streams only (the precision rule admits float data), so not RunKernel, which
 // instantiates the block loop for double streams too.
 std::size_t Run(const SkinningJob& job, const FastConstants& c, std::size_t begin, std::size_t end)
@@ -1112,15 +1137,48 @@ std::size_t Run(const SkinningJob& job, const FastConstants& c, std::size_t begi
   const PrepareBlockFunction<PreparedGroup> prepare = SelectPrepareBlock<Kernel>(job);
   const InfluenceArrays arrays = MakeInfluenceArrays(job);
   const StreamPointers<float> streams = MakeStreamPointers<float>(job);
+  const PreparedGroup* cached = SharedInfluencesMatch(job)
+    ? static_cast<const PreparedGroup*>(job.SharedInfluences->Data)
+    : nullptr;
   switch (c.NumberOfSets)
   {
     case 1:
-      return RunBlocks<Kernel, 1>(c, prepare, arrays, streams, begin, end);
+      return RunBlocks<Kernel, 1>(c, prepare, arrays, streams, begin, end, cached);
     case 2:
-      return RunBlocks<Kernel, 2>(c, prepare, arrays, streams, begin, end);
+      return RunBlocks<Kernel, 2>(c, prepare, arrays, streams, begin, end, cached);
     default:
-      return RunBlocks<Kernel, 0>(c, prepare, arrays, streams, begin, end);
+      return RunBlocks<Kernel, 0>(c, prepare, arrays, streams, begin, end, cached);
   }
+}
+
+// All of the job's groups, for PrepareInfluences; false when they are not needed (the job
+// cannot take the single-precision blend) or too many.
+bool PrepareAll(const SkinningJob& job, PreparedInfluences& out)
+{
+  const std::size_t n = job.NumberOfVertices;
+  if (!SingleEligible(job, job.SelectedKernel()) || n == 0 ||
+    n > SkinningJob::MaxSharedInfluenceVertices)
+  {
+    return false;
+  }
+  const std::size_t groups = (n + GroupSize - 1) / GroupSize;
+  static_assert(alignof(PreparedGroup) == 64, "groups on cache lines");
+  out.Storage.resize((groups * sizeof(PreparedGroup) + 64) / sizeof(double));
+  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(out.Storage.data());
+  auto* first = reinterpret_cast<PreparedGroup*>(
+    reinterpret_cast<char*>(out.Storage.data()) + (64 - at % 64) % 64);
+  FastConstants c;
+  c.NumberOfJoints = static_cast<std::uint32_t>(job.Palette.size());
+  c.NumberOfSets = job.Influences.size();
+  c.Normalize = job.NormalizeWeights;
+  const PrepareBlockFunction<PreparedGroup> prepare = SelectPrepareBlock<Kernel>(job);
+  const InfluenceArrays arrays = MakeInfluenceArrays(job);
+  for (std::size_t v = 0; v < n; v += BlockVertices)
+  {
+    prepare(c, arrays, v, std::min(BlockVertices, n - v), first + v / GroupSize);
+  }
+  out.Data = first;
+  return true;
 }
 
 } // namespace single
@@ -1194,6 +1252,24 @@ void SkinningJob::PreparePalette(PreparedPalette& out)
   out.Source = this->Palette.data();
   out.NumberOfJoints = this->Palette.size();
   this->Prepared = &out;
+}
+
+void SkinningJob::PrepareInfluences(PreparedInfluences& out)
+{
+  this->SharedInfluences = nullptr;
+  out.Data = nullptr;
+  out.Sets.assign(this->Influences.begin(), this->Influences.end());
+  out.NumberOfVertices = this->NumberOfVertices;
+  out.NumberOfJoints = this->Palette.size();
+  out.NormalizeWeights = this->NormalizeWeights;
+#if ARMATURE_SKINNING_X86
+  if (single::PrepareAll(*this, out))
+  {
+    this->SharedInfluences = &out;
+    return;
+  }
+#endif
+  out.Storage.clear();
 }
 
 bool SkinningJob::Run(std::size_t* zeroWeightVertices) const

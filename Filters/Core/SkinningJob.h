@@ -126,6 +126,22 @@ struct PreparedPalette
   float Centre[3] = { 0, 0, 0 };                           ///< single precision: the origin
 };
 
+/// A job's influences prepared once for the single-precision blend (SkinningJob::
+/// PrepareInfluences: joint offsets and normalised float weights, 8 vertices a group), for
+/// jobs that share their influence arrays and joint count (the blocks of a crowd of one model)
+/// to read instead of preparing them again in every Run. Run uses it only for a job with the
+/// same influence views, #V, #J and NormalizeWeights; the arrays' values must not change while
+/// it is in use (the caller keys it by them).
+struct PreparedInfluences
+{
+  std::vector<double> Storage;
+  const void* Data = nullptr; ///< the groups, into Storage; null: not prepared
+  std::vector<InfluenceSet> Sets;
+  std::size_t NumberOfVertices = 0;
+  std::size_t NumberOfJoints = 0;
+  bool NormalizeWeights = true;
+};
+
 /// Skins positions, normals and tangents of #V vertices.
 ///
 /// Positions are transformed by the blended matrix B = sum w_i S_i (S = palette), normals by
@@ -189,6 +205,8 @@ struct SkinningJob
   /// Optional, from PreparePalette on this Palette after its last change (a stale one whose
   /// source or size differs from Palette's is ignored, not used).
   const PreparedPalette* Prepared = nullptr;
+  /// Optional, from PrepareInfluences on a job with the same influences (see there).
+  const PreparedInfluences* SharedInfluences = nullptr;
 
   /// "" when the job is well formed (supported types and components, every array's size
   /// covering #V vertices, a non-empty palette), else the reason (see ArmatureJob.h).
@@ -209,6 +227,14 @@ struct SkinningJob
   /// #J grows) and points Prepared at it; does nothing for the Reference kernel. Call once per
   /// pose (and after PointBounds changes), before the parallel Run calls.
   void PreparePalette(PreparedPalette& out);
+
+  /// Prepares the influences for the single-precision blend into `out` and points
+  /// SharedInfluences at it, when the job can take that blend (the AVX-512 kernel, float data,
+  /// NormalizeWeights, a box) and has at most MaxSharedInfluenceVertices vertices (the groups
+  /// take 136 bytes a vertex); else empties `out` and leaves SharedInfluences null. The same
+  /// results as without it, bit for bit.
+  void PrepareInfluences(PreparedInfluences& out);
+  static constexpr std::size_t MaxSharedInfluenceVertices = 16384;
 
   /// Skins vertices [begin, end) clamped to [0, #V). Thread-safe for disjoint ranges.
   /// Returns the number of vertices in the range whose weights are all zero. Requires

@@ -276,9 +276,12 @@ struct Result
 {
   std::vector<float> Points, Normals, Tangents;
   SkinningPrecision Precision = SkinningPrecision::Double;
+  std::size_t ZeroWeight = 0;
+  bool Shared = false; // PrepareInfluences prepared them
 };
 
-Result Skin(const Case& c, SkinningKernel kernel, bool prepare)
+// share: the influences prepared once (PrepareInfluences), as a crowd's blocks share them.
+Result Skin(const Case& c, SkinningKernel kernel, bool prepare, bool share = false)
 {
   const Mesh& m = c.Data;
   std::vector<InfluenceSet> sets;
@@ -324,10 +327,19 @@ Result Skin(const Case& c, SkinningKernel kernel, bool prepare)
   {
     job.PreparePalette(prepared);
   }
+  PreparedInfluences influences;
+  if (share)
+  {
+    job.PrepareInfluences(influences);
+    r.Shared = job.SharedInfluences != nullptr;
+  }
   r.Precision = job.SelectedPrecision();
-  // Two uneven ranges: partial groups at both ends of each.
-  job.Run(0, 1237);
-  job.Run(1237, m.Vertices);
+  // Uneven ranges: partial groups at either end, starts on a group's first vertex and not.
+  const std::size_t ends[] = { 0, 1237, 1240, 2000, m.Vertices };
+  for (std::size_t k = 0; k + 1 < sizeof(ends) / sizeof(ends[0]); ++k)
+  {
+    r.ZeroWeight += job.Run(ends[k], ends[k + 1]);
+  }
   return r;
 }
 
@@ -442,6 +454,64 @@ TEST(SkinningPrecision, SmallMeshFarFromTheOriginKeepsDouble)
 TEST(SkinningPrecision, HugeTranslationsKeepDouble)
 {
   CheckAllKernels(MakeCase(42, 200, false, 8, 0.0, 5.0), false, "huge translations");
+}
+
+// Influences prepared once (SkinningJob::PrepareInfluences, a crowd of one model) give the
+// same bits and zero-weight counts as influences prepared in every Run, on ranges that start
+// inside groups and end inside them; a job whose influences differ ignores them.
+TEST(SkinningPrecision, SharedInfluencesGiveTheSameBits)
+{
+  for (int influences : { 4, 8 })
+  {
+    const Case c = MakeCase(61, 200, false, influences);
+    const Result fresh = Skin(c, SkinningKernel::AVX512, true);
+    const Result shared = Skin(c, SkinningKernel::AVX512, true, true);
+    EXPECT_EQ(shared.Shared, fresh.Precision == SkinningPrecision::Single) << influences;
+    EXPECT_EQ(shared.Precision, fresh.Precision);
+    EXPECT_GT(fresh.ZeroWeight, 0u);
+    EXPECT_EQ(shared.ZeroWeight, fresh.ZeroWeight) << influences;
+    EXPECT_EQ(shared.Points, fresh.Points) << influences;
+    EXPECT_EQ(shared.Normals, fresh.Normals) << influences;
+    EXPECT_EQ(shared.Tangents, fresh.Tangents) << influences;
+  }
+  // Another job's prepared influences are not used: other weights, the same sizes.
+  const Case c = MakeCase(62, 50, false, 4);
+  std::vector<std::uint16_t> joints(c.Data.Joints);
+  std::vector<float> weights(c.Data.Weights), other(c.Data.Weights.size(), 0.25f);
+  std::vector<float> out(c.Data.Points.size()), expected(c.Data.Points.size());
+  const InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
+  const InfluenceSet otherSet = MakeInfluenceSet(joints, other, 4);
+  SkinningJob job;
+  job.NumberOfVertices = c.Data.Vertices;
+  job.Palette = c.Palette;
+  job.Influences = Span<const InfluenceSet>(&otherSet, 1);
+  job.Points = MakeVertexStream(c.Data.Points, expected, 3);
+  job.PointBounds = Span<const double>(c.Data.Bounds.data(), 6);
+  job.Kernel = SkinningKernel::AVX512;
+  ASSERT_TRUE(job.Run());
+  SkinningJob first = job;
+  first.Influences = Span<const InfluenceSet>(&set, 1);
+  PreparedInfluences prepared;
+  first.PrepareInfluences(prepared);
+  EXPECT_EQ(prepared.Data != nullptr, IsSkinningKernelAvailable(SkinningKernel::AVX512));
+  job.SharedInfluences = &prepared;
+  job.Points = MakeVertexStream(c.Data.Points, out, 3);
+  ASSERT_TRUE(job.Run());
+  EXPECT_EQ(out, expected);
+  // Beyond MaxSharedInfluenceVertices: not prepared.
+  const std::size_t many = SkinningJob::MaxSharedInfluenceVertices + 1;
+  std::vector<float> points(3 * many, 0.5f), outMany(3 * many);
+  std::vector<std::uint16_t> manyJoints(4 * many, 0);
+  std::vector<float> manyWeights(4 * many, 0.25f);
+  const InfluenceSet manySet = MakeInfluenceSet(manyJoints, manyWeights, 4);
+  SkinningJob big = job;
+  big.NumberOfVertices = many;
+  big.Influences = Span<const InfluenceSet>(&manySet, 1);
+  big.Points = MakeVertexStream(points, outMany, 3);
+  PreparedInfluences none;
+  big.PrepareInfluences(none);
+  EXPECT_EQ(big.SharedInfluences, nullptr);
+  EXPECT_EQ(none.Data, nullptr);
 }
 
 TEST(SkinningPrecision, SinglePrecisionNeedsBoundsNormalisedWeightsAndFloat)

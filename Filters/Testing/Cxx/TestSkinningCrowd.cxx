@@ -705,6 +705,97 @@ void TestObservedOutputsAreModifiedOnTheCallingThread()
   }
 }
 
+// Blocks sharing their influence arrays (shallow copies of two models, interleaved) against
+// the same crowd of deep copies (nothing shared): the same bits, before and after the shared
+// weights change (the influences prepared once for the shared arrays follow them).
+void TestSharedInfluences()
+{
+  std::mt19937 rng(77);
+  for (int sets : { 1, 2 })
+  {
+    vtkSmartPointer<vtkPolyData> models[2] = { MakeCharacter(rng, 1003, sets),
+      MakeCharacter(rng, 517, sets) };
+    const int count = 13;
+    vtkNew<vtkMultiBlockDataSet> shared, copied;
+    for (int c = 0; c < count; ++c)
+    {
+      vtkPolyData* model = models[c % 3 == 1 ? 1 : 0];
+      vtkSmartPointer<vtkPolyData> a = Share(model);
+      auto b = vtkSmartPointer<vtkPolyData>::New();
+      b->DeepCopy(model);
+      b->GetFieldData()->Initialize();
+      for (vtkPolyData* block : { a.Get(), b.Get() })
+      {
+        SetFieldValue(block, vtkSkinningFilter::GetPoseTimeOffsetArrayName(), 0.037 * c);
+      }
+      shared->SetBlock(static_cast<unsigned int>(c), a);
+      copied->SetBlock(static_cast<unsigned int>(c), b);
+    }
+    vtkSmartPointer<vtkSkeletonBuilder> chain = MakeChain();
+    vtkSmartPointer<vtkKeyframeAnimation> anim = MakeAnimation(chain);
+    vtkNew<vtkSkinningFilter> skinShared, skinCopied;
+    skinShared->SetInputData(shared);
+    skinCopied->SetInputData(copied);
+    for (vtkSkinningFilter* f : { skinShared.Get(), skinCopied.Get() })
+    {
+      f->SetSkeletonConnection(anim->GetOutputPort());
+    }
+    auto compare = [&](double t, const std::string& when)
+    {
+      skinShared->UpdateTimeStep(t);
+      skinCopied->UpdateTimeStep(t);
+      const std::vector<vtkDataObject*> a = Leaves(skinShared->GetOutputDataObject(0));
+      const std::vector<vtkDataObject*> b = Leaves(skinCopied->GetOutputDataObject(0));
+      Check(a.size() == static_cast<std::size_t>(count) && b.size() == a.size(),
+        "shared influences: every block skinned " + when);
+      double worst = a.size() == b.size() ? 0 : 1;
+      for (std::size_t k = 0; k < a.size() && k < b.size(); ++k)
+      {
+        worst = std::max(
+          worst, MaxDifference(vtkPointSet::SafeDownCast(a[k]), vtkPointSet::SafeDownCast(b[k])));
+      }
+      Check(worst == 0,
+        "shared influences give the bits of unshared ones " + when + " (" + std::to_string(sets) +
+          " sets, " + std::to_string(worst) + ")");
+      Check(
+        skinShared->GetNumberOfZeroWeightVertices() == skinCopied->GetNumberOfZeroWeightVertices(),
+        "shared influences: the same zero-weight count " + when);
+      auto out = vtkSmartPointer<vtkPolyData>::New();
+      out->DeepCopy(vtkPolyData::SafeDownCast(a.empty() ? nullptr : a[0]));
+      return out;
+    };
+    const vtkSmartPointer<vtkPolyData> before = compare(0.3, "at first");
+    compare(0.7, "at the next step");
+    // Vertex 9 of model 0 now follows joint 2 alone, in the shared arrays and in the copies.
+    auto reweigh = [](vtkPolyData* mesh)
+    {
+      vtkDataArray* joints = mesh->GetPointData()->GetArray("JOINTS_0");
+      vtkDataArray* weights = mesh->GetPointData()->GetArray("WEIGHTS_0");
+      joints->SetTuple4(9, 2, 0, 0, 0);
+      weights->SetTuple4(9, 1, 0, 0, 0);
+      joints->Modified();
+      weights->Modified();
+    };
+    reweigh(models[0]);
+    for (int c = 0; c < count; ++c)
+    {
+      if (c % 3 != 1)
+      {
+        reweigh(vtkPolyData::SafeDownCast(copied->GetBlock(static_cast<unsigned int>(c))));
+      }
+    }
+    shared->Modified();
+    copied->Modified();
+    const vtkSmartPointer<vtkPolyData> after = compare(0.3, "after the weights change");
+    double moved = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      moved = std::max(moved, std::abs(before->GetPoint(9)[k] - after->GetPoint(9)[k]));
+    }
+    Check(moved > 1e-3, "the reweighed vertex moves (" + std::to_string(moved) + ")");
+  }
+}
+
 } // namespace
 
 int TestSkinningCrowd(int, char*[])
@@ -718,6 +809,7 @@ int TestSkinningCrowd(int, char*[])
   TestBadInput();
   TestReusedBlockRechecksJoints();
   TestObservedOutputsAreModifiedOnTheCallingThread();
+  TestSharedInfluences();
   if (Failures)
   {
     std::cerr << Failures << " checks failed\n";
