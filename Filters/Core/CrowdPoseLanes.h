@@ -8,7 +8,7 @@
 
 #define ARMATURE_LANES ARMATURE_ALWAYS_INLINE ARMATURE_LANES_TARGET
 
-constexpr int L = ARMATURE_LANES_WIDTH / 64; // characters at once
+inline constexpr int L = ARMATURE_LANES_WIDTH / 64; // characters at once
 
 // L doubles, one per character, operated on element by element (aligned to their size).
 typedef double Lane __attribute__((vector_size(L * sizeof(double))));
@@ -324,7 +324,7 @@ ARMATURE_LANES void PoseLanes(const CrowdPoseJob& job,
 }
 
 // Characters [begin, end), L at a time; scratch: #J Lanes34 from its first 64-byte boundary.
-ARMATURE_LANES_TARGET void PoseRange(const CrowdPoseJob& job,
+inline ARMATURE_LANES_TARGET void PoseRange(const CrowdPoseJob& job,
   std::size_t begin,
   std::size_t end,
   double* scratch)
