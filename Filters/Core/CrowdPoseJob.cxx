@@ -21,12 +21,8 @@ namespace armature
 namespace
 {
 
-#if !defined(__GNUC__) && !defined(__clang__)
-#error "CrowdPoseJob's lanes are GCC / Clang vectors (vector_size)"
-#endif
-
 // Each instruction set poses L characters at once (SSE2 2, AVX2 4, AVX-512 8: one register of
-// doubles), in its own namespace.
+// doubles), in its own namespace; the lanes are GCC / Clang vectors (vector_size).
 constexpr int MaxLanes = 8;
 
 namespace reference

@@ -100,10 +100,10 @@ ARMATURE_LANES void SampleLanes(const TrackView& track, const double* times, Lan
     // glTF 2.0 Appendix C (track::Hermite, as SampleTrack).
     for (int c = 0; c < C; ++c)
     {
-      Lane v0;
-      Lane m0;
-      Lane v1;
-      Lane m1;
+      Lane v0 = {};
+      Lane m0 = {};
+      Lane v1 = {};
+      Lane m1 = {};
       for (int l = 0; l < L; ++l)
       {
         v0[l] = first[l][C + c];
@@ -116,8 +116,8 @@ ARMATURE_LANES void SampleLanes(const TrackView& track, const double* times, Lan
   }
   else
   {
-    Lane a[C];
-    Lane b[C];
+    Lane a[C] = {};
+    Lane b[C] = {};
     for (int c = 0; c < C; ++c)
     {
       for (int l = 0; l < L; ++l)

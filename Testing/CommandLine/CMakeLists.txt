@@ -1,55 +1,50 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Armature developers
 # SPDX-License-Identifier: BSD-3-Clause
 # End-to-end tests of the `armature` tool: files in, files out, exit codes and messages.
-add_executable(TestArmatureCLI TestArmatureCLI.cxx)
-target_link_libraries(TestArmatureCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_test(NAME Armature.CLI.SkinAndInfo
-  COMMAND TestArmatureCLI $<TARGET_FILE:armature> "${CMAKE_CURRENT_BINARY_DIR}/cli-temp")
-add_executable(TestArmatureSkinMethodCLI TestArmatureSkinMethodCLI.cxx)
-target_link_libraries(TestArmatureSkinMethodCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_test(NAME Armature.CLI.SkinMethod
-  COMMAND TestArmatureSkinMethodCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+
+# armature_cli_test(<test> <executable> LIBS <libraries...> ARGS <arguments...>): builds
+# <executable>.cxx linked with the libraries and registers the test that runs it with the
+# `armature` tool's path, then the arguments.
+function(armature_cli_test name exe)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "LIBS;ARGS")
+  add_executable(${exe} ${exe}.cxx)
+  target_link_libraries(${exe} PRIVATE ${arg_LIBS})
+  add_test(NAME ${name} COMMAND ${exe} $<TARGET_FILE:armature> ${arg_ARGS})
+endfunction()
+
+armature_cli_test(Armature.CLI.SkinAndInfo TestArmatureCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  ARGS "${CMAKE_CURRENT_BINARY_DIR}/cli-temp")
+armature_cli_test(Armature.CLI.SkinMethod TestArmatureSkinMethodCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-method-temp")
-add_executable(TestArmatureGLTFCLI TestArmatureGLTFCLI.cxx)
-target_link_libraries(TestArmatureGLTFCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML)
-add_test(NAME Armature.CLI.GLTF
-  COMMAND TestArmatureGLTFCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.GLTF TestArmatureGLTFCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-gltf-temp")
-add_executable(TestArmatureBVHCLI TestArmatureBVHCLI.cxx)
-target_link_libraries(TestArmatureBVHCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_test(NAME Armature.CLI.BVH
-  COMMAND TestArmatureBVHCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data/walk.bvh"
+armature_cli_test(Armature.CLI.BVH TestArmatureBVHCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data/walk.bvh"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-bvh-temp")
-add_executable(TestArmatureIKCLI TestArmatureIKCLI.cxx)
-target_link_libraries(TestArmatureIKCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_test(NAME Armature.CLI.IK
-  COMMAND TestArmatureIKCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.IK TestArmatureIKCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-ik-temp")
 # `armature pose --layer/--mask` and `armature ik --solver aim` / --pole (issue 17).
-add_executable(TestArmatureLayersCLI TestArmatureLayersCLI.cxx)
-target_link_libraries(TestArmatureLayersCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_test(NAME Armature.CLI.Layers
-  COMMAND TestArmatureLayersCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.Layers TestArmatureLayersCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-layers-temp")
 # `armature render --method` and `--gpu`: pictures compared with vtkImageDifference (needs a
 # display: ctest under xvfb-run).
-add_executable(TestArmatureRenderCLI TestArmatureRenderCLI.cxx)
-target_link_libraries(TestArmatureRenderCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::IOXML)
-add_test(NAME Armature.CLI.RenderGPUAndMethod
-  COMMAND TestArmatureRenderCLI $<TARGET_FILE:armature> "${CMAKE_CURRENT_BINARY_DIR}/cli-render-temp")
+armature_cli_test(Armature.CLI.RenderGPUAndMethod TestArmatureRenderCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::IOXML
+  ARGS "${CMAKE_CURRENT_BINARY_DIR}/cli-render-temp")
 # glTF materials in `armature render`: textures, colours, --no-materials, unusable textures.
-add_executable(TestArmatureRenderMaterialsCLI TestArmatureRenderMaterialsCLI.cxx)
-target_link_libraries(TestArmatureRenderMaterialsCLI PRIVATE
-  VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOCore VTK::IOImage)
-add_test(NAME Armature.CLI.RenderMaterials
-  COMMAND TestArmatureRenderMaterialsCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.RenderMaterials TestArmatureRenderMaterialsCLI
+  LIBS VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOCore VTK::IOImage
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-render-materials-temp")
 # Both render tests start many `armature render` processes on one X server; run side by side
 # they were seen to fail opening the display (":101"), so they take turns.
@@ -57,11 +52,9 @@ set_tests_properties(Armature.CLI.RenderGPUAndMethod Armature.CLI.RenderMaterial
   RESOURCE_LOCK ArmatureRenderCLI)
 # The conventions of every command: --help, exit codes, times outside the clip, no display,
 # numbers and JSON, stderr free of VTK's raw output.
-add_executable(TestArmatureCLIConventions TestArmatureCLIConventions.cxx)
-target_link_libraries(TestArmatureCLIConventions PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_test(NAME Armature.CLI.Conventions
-  COMMAND TestArmatureCLIConventions $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.Conventions TestArmatureCLIConventions
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-conventions-temp")
 # The install (issue 18): the runtime and Python components into a fresh prefix, then the
 # installed tool and package run without LD_LIBRARY_PATH (the RPATH of the top-level
@@ -85,36 +78,28 @@ set_tests_properties(Armature.CLI.Installed PROPERTIES
   TIMEOUT 300
   PASS_REGULAR_EXPRESSION "installed: all checks passed")
 # Commands compose: a skeleton .vtp carries its pose; .bvh takes as inputs.
-add_executable(TestArmatureComposableCLI TestArmatureComposableCLI.cxx)
-target_link_libraries(TestArmatureComposableCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOXML)
-add_test(NAME Armature.CLI.Composable
-  COMMAND TestArmatureComposableCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.Composable TestArmatureComposableCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-composable-temp")
 # `armature convert`: formats round trip, units, exit codes (its glTF files are validated by
 # Armature::Validator-Convert when the glTF-Validator is found).
-add_executable(TestArmatureConvertCLI TestArmatureConvertCLI.cxx)
-target_link_libraries(TestArmatureConvertCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_test(NAME Armature.CLI.Convert
-  COMMAND TestArmatureConvertCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.Convert TestArmatureConvertCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-convert")
 set_tests_properties(Armature.CLI.Convert PROPERTIES FIXTURES_SETUP ArmatureConvertFiles)
 # Pictures (issue 18 item 4): --frames framing every frame, --follow, --view, --labels, checked
 # on the written PNGs' pixels (needs a display: ctest under xvfb-run).
-add_executable(TestArmatureRenderFramingCLI TestArmatureRenderFramingCLI.cxx)
-target_link_libraries(TestArmatureRenderFramingCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
-add_test(NAME Armature.CLI.RenderFraming
-  COMMAND TestArmatureRenderFramingCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.RenderFraming TestArmatureRenderFramingCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOImage
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-framing-temp")
 # One option vocabulary (issue 18 item 5): every subcommand's and example's usage spells the
 # shared options one way; the tool's other spellings write the same files.
-add_executable(TestArmatureCLIVocabulary TestArmatureCLIVocabulary.cxx)
-target_link_libraries(TestArmatureCLIVocabulary PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_test(NAME Armature.CLI.Vocabulary
-  COMMAND TestArmatureCLIVocabulary $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.Vocabulary TestArmatureCLIVocabulary
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_CURRENT_BINARY_DIR}/cli-vocabulary-temp"
     $<TARGET_FILE:armature-arm-skinning> $<TARGET_FILE:armature-gltf-character>
     $<TARGET_FILE:armature-ik-reach> $<TARGET_FILE:armature-bvh-playback>
@@ -122,10 +107,8 @@ add_test(NAME Armature.CLI.Vocabulary
 # `armature retarget`: the CMU walk onto RiggedFigure and Fox with the automatic map (printed,
 # read back), as .glb compared with the same retargeting in-process and as .bvh; bad maps,
 # inputs and outputs.
-add_executable(TestArmatureRetargetCLI TestArmatureRetargetCLI.cxx)
-target_link_libraries(TestArmatureRetargetCLI PRIVATE
-  Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_test(NAME Armature.CLI.Retarget
-  COMMAND TestArmatureRetargetCLI $<TARGET_FILE:armature> "${PROJECT_SOURCE_DIR}/Testing/Data"
+armature_cli_test(Armature.CLI.Retarget TestArmatureRetargetCLI
+  LIBS Armature::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-retarget")
 set_tests_properties(Armature.CLI.Retarget PROPERTIES FIXTURES_SETUP ArmatureRetargetFiles)
