@@ -226,8 +226,7 @@ struct vtkSkinningFilter::vtkInternals
   // count; kept while some block uses them.
   struct SharedEntry
   {
-    armature::PreparedInfluences Prepared;
-    bool Tried = false; // PrepareInfluences ran (Prepared.Data null: the blend does not apply)
+    armature::PreparedInfluences Prepared; // Data null: not prepared (the blend does not apply)
     bool Normalize = true;
     int Users = 0;
   };
@@ -1434,10 +1433,11 @@ void vtkSkinningFilter::vtkInternals::ShareInfluences()
     {
       continue;
     }
-    if (!e.Tried || e.Normalize != job.NormalizeWeights)
+    // (Again when it did not apply: PrepareInfluences returns at once while the blend cannot
+    // run, and prepares as soon as it can, e.g. after AllowSinglePrecision is turned on.)
+    if (!e.Prepared.Data || e.Normalize != job.NormalizeWeights)
     {
       job.PrepareInfluences(e.Prepared);
-      e.Tried = true;
       e.Normalize = job.NormalizeWeights;
     }
     job.SharedInfluences = e.Prepared.Data ? &e.Prepared : nullptr;
