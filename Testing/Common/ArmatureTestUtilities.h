@@ -20,8 +20,10 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkTestUtilities.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <iostream>
 #include <string>
@@ -29,6 +31,18 @@
 
 namespace armature_test
 {
+
+/// The folder `name` in the test's temporary directory (-T, else VTK_TEMP_DIR, else "."),
+/// removed and made anew, empty.
+inline std::string FreshTestDirectory(int argc, char* argv[], const std::string& name)
+{
+  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string dir = std::string(temp) + "/" + name;
+  delete[] temp;
+  vtksys::SystemTools::RemoveADirectory(dir);
+  vtksys::SystemTools::MakeDirectory(dir);
+  return dir;
+}
 
 /// Records ErrorEvent and WarningEvent messages of the objects it observes.
 class ErrorObserver : public vtkCommand

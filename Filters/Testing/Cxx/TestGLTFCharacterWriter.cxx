@@ -1322,11 +1322,7 @@ int CheckStreaming(const std::string& dir)
 
 int TestGLTFCharacterWriter(int argc, char* argv[])
 {
-  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
-  const std::string dir = std::string(temp) + "/gltf-writer";
-  delete[] temp;
-  vtksys::SystemTools::RemoveADirectory(dir);
-  vtksys::SystemTools::MakeDirectory(dir);
+  const std::string dir = FreshTestDirectory(argc, argv, "gltf-writer");
   for (const char* file : { "RiggedSimple.gltf", "RiggedFigure.gltf", "SimpleSkin.gltf" })
   {
     if (CheckSample(file, dir) != EXIT_SUCCESS)

@@ -97,11 +97,7 @@ vtkSmartPointer<vtkUnsignedCharArray> ByteArray(const std::string& bytes)
 
 int TestGLTFImageFieldData(int argc, char* argv[])
 {
-  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
-  const std::string dir = std::string(temp) + "/gltf-image-field-data";
-  delete[] temp;
-  vtksys::SystemTools::RemoveADirectory(dir);
-  vtksys::SystemTools::MakeDirectory(dir);
+  const std::string dir = FreshTestDirectory(argc, argv, "gltf-image-field-data");
   const std::string source = std::string(ARMATURE_TEST_DATA_DIR) + "/Fox.glb";
 
   vtkNew<ErrorObserver> errors;

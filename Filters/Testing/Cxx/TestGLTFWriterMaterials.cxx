@@ -433,11 +433,7 @@ int CheckBadInput(const std::string& dir)
 
 int TestGLTFWriterMaterials(int argc, char* argv[])
 {
-  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
-  const std::string dir = std::string(temp) + "/gltf-writer-materials";
-  delete[] temp;
-  vtksys::SystemTools::RemoveADirectory(dir);
-  vtksys::SystemTools::MakeDirectory(dir);
+  const std::string dir = FreshTestDirectory(argc, argv, "gltf-writer-materials");
   ARMATURE_CHECK(CheckFox(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckSeveralMaterials(dir) == EXIT_SUCCESS);
   ARMATURE_CHECK(CheckBadInput(dir) == EXIT_SUCCESS);
