@@ -45,7 +45,9 @@
 //   --json        one JSON object on stdout instead of the tables
 //   --vertices N  one mesh size N for the skinning rows and the pipeline (smoke tests)
 //   --threads N   vtkSMPTools::Initialize(N): N threads for every row (1: single-threaded)
+#include "AnimationClip.h"
 #include "BlendingJob.h"
+#include "CrowdPoseJob.h"
 #include "LocalToWorldJob.h"
 #include "Skeleton.h"
 #include "SkinningJob.h"
@@ -624,6 +626,95 @@ FkRow MeasureFk(int joints, int runs, std::mt19937& rng)
   row.Joints = joints;
   row.Median = Median(times);
   row.Best = Min(times);
+  return row;
+}
+
+// Posing a crowd on one thread (issue 20): the 64-joint chain with a clip of 3 rotation keys
+// per joint, at `characters` times, ns per joint and character: each character alone
+// (ClipSampler::Sample, LocalToWorldJob, SkinningPaletteJob) and CrowdPoseJob on each kernel
+// its lanes have (the same bits: Core.CrowdPose.EveryKernelMatches...); best of `runs`.
+struct CrowdPoseRow
+{
+  int Joints = 0;
+  int Characters = 0;
+  double Alone = 0;
+  std::vector<std::pair<armature::SkinningKernel, double>> Lanes;
+};
+
+CrowdPoseRow MeasureCrowdPose(int characters, int runs)
+{
+  armature::Skeleton s = PosedChain(0.0);
+  armature::AnimationClip clip;
+  for (int j = 0; j < ChainJoints; ++j)
+  {
+    armature::AnimationChannel ch;
+    ch.Joint = j;
+    ch.Path = armature::TrackPath::Rotation;
+    ch.Times = { 0.0, 0.5, 1.0 };
+    const double sj = std::sin(0.3 * j);
+    for (const double degrees : { 0.0, 6.0 * sj, -4.0 })
+    {
+      const double h = degrees * 3.14159265358979323846 / 360.0;
+      ch.Values.insert(ch.Values.end(), { std::sin(h), 0.0, 0.0, std::cos(h) });
+    }
+    clip.Channels.push_back(ch);
+  }
+  armature::ClipSampler sampler;
+  if (!s.Finalize().empty() || !sampler.Prepare(clip, s.RestLocal).empty())
+  {
+    std::fprintf(stderr, "armature-bench: the crowd pose rig failed\n");
+    std::exit(1);
+  }
+  const std::size_t joints = s.size();
+  std::vector<double> times(static_cast<std::size_t>(characters));
+  for (std::size_t b = 0; b < times.size(); ++b)
+  {
+    times[b] = 0.618 * static_cast<double>(b) - std::floor(0.618 * static_cast<double>(b));
+  }
+  std::vector<armature::Affine34<double>> palettes(times.size() * joints);
+  std::vector<armature::Mat4> local(joints), world(joints);
+  auto best = [runs](auto&& step)
+  {
+    double t = 1e30;
+    for (int r = 0; r < runs; ++r)
+    {
+      const auto t0 = Clock::now();
+      step();
+      t = std::min(t, Seconds(t0, Clock::now()));
+    }
+    return t;
+  };
+  const double perJoint = 1e9 / (static_cast<double>(joints) * static_cast<double>(characters));
+  CrowdPoseRow row;
+  row.Joints = static_cast<int>(joints);
+  row.Characters = characters;
+  row.Alone = perJoint *
+    best(
+      [&]()
+      {
+        for (std::size_t b = 0; b < times.size(); ++b)
+        {
+          sampler.Sample(times[b], local);
+          armature::LocalToWorldJob{ s.Parents, s.Order, local, world }.Run();
+          armature::SkinningPaletteJob{ world,
+            s.InverseBind,
+            {},
+            armature::Span<armature::Affine34<double>>(palettes.data() + b * joints, joints) }
+            .Run();
+        }
+      });
+  for (armature::SkinningKernel k : { armature::SkinningKernel::Reference,
+         armature::SkinningKernel::AVX2,
+         armature::SkinningKernel::AVX512 })
+  {
+    if (!armature::IsSkinningKernelAvailable(k))
+    {
+      continue;
+    }
+    const armature::CrowdPoseJob job{ &s, &sampler, times, {}, palettes, k };
+    std::vector<double> scratch(job.ScratchSize());
+    row.Lanes.emplace_back(k, perJoint * best([&]() { job.Run(0, times.size(), scratch); }));
+  }
   return row;
 }
 
@@ -1283,6 +1374,7 @@ int main(int argc, char* argv[])
   {
     fk.push_back(MeasureFk(joints, fkRuns, rng));
   }
+  const CrowdPoseRow crowdPose = MeasureCrowdPose(quick ? 250 : 1000, fkRuns / 10 + 5);
   const BlendRow blend = MeasureBlend(100, 4, fkRuns, rng);
   const MorphRow morph = MeasureMorph(only ? only : 1000000, steps, vtkRuns + 1, memcpyRate);
   const PipelineRow pipeline = MeasurePipeline(pipelineVertices, pipelineSteps);
@@ -1369,6 +1461,15 @@ int main(int argc, char* argv[])
         r.SingleMesh);
     }
     std::printf("]");
+    std::printf(", \"crowd_pose\": {\"joints\": %d, \"characters\": %d, \"alone_ns\": %.2f",
+      crowdPose.Joints,
+      crowdPose.Characters,
+      crowdPose.Alone);
+    for (const auto& lane : crowdPose.Lanes)
+    {
+      std::printf(", \"%s_ns\": %.2f", armature::SkinningKernelName(lane.first), lane.second);
+    }
+    std::printf("}");
     std::printf(", \"memcpy_gbps\": %.2f}\n", memcpyRate.TrafficBytesPerSecond / 1e9);
     return 0;
   }
@@ -1377,6 +1478,16 @@ int main(int argc, char* argv[])
   for (const FkRow& r : fk)
   {
     std::printf("%10d %14.2f %14.2f\n", r.Joints, r.Median, r.Best);
+  }
+  std::printf("\nCrowd posing on one thread (%d joints x %d characters), ns per joint and "
+              "character\n%10s %8.2f\n",
+    crowdPose.Joints,
+    crowdPose.Characters,
+    "alone",
+    crowdPose.Alone);
+  for (const auto& lane : crowdPose.Lanes)
+  {
+    std::printf("%10s %8.2f\n", armature::SkinningKernelName(lane.first), lane.second);
   }
   std::printf("\nAnimation layers (BlendingJob, validated Run), %d joints x %d layers, masked, the "
               "last additive\n",
