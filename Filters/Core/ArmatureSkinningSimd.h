@@ -315,6 +315,9 @@ struct FastConstants
   bool Normalize = true;
   int TangentComponents = 3;
   float Centre[3] = { 0, 0, 0 }; ///< single-precision blend: the origin of its palette
+  /// Dual quaternions: the palette's hemisphere bits (DualQuaternionPalette::Hemispheres).
+  const std::uint64_t* Hemispheres = nullptr;
+  std::uint32_t HemisphereWords = 0; ///< words per row
 };
 
 // The kernels prepare the influences of this many vertices at a time (a whole number of

@@ -153,6 +153,53 @@ Affine34<double> Identity34()
   return r;
 }
 
+// <a, b> of two real parts, left to right: the one expression every kernel's hemisphere signs
+// come from (through Hemispheres, or Opposite without them).
+inline double HemisphereDot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+}
+
+// Bit i: HemisphereDot(r, joint i) < 0 for the 64 joints whose components start at x[0],
+// x[stride], x[2 stride], x[3 stride].
+std::uint64_t HemisphereWord(const double* r, const double* x, std::size_t stride)
+{
+  std::uint64_t bits = 0;
+  for (std::size_t i = 0; i < 64; ++i)
+  {
+    const double b[4] = { x[i], x[stride + i], x[2 * stride + i], x[3 * stride + i] };
+    bits |= std::uint64_t(HemisphereDot(r, b) < 0.0) << i;
+  }
+  return bits;
+}
+
+#if ARMATURE_SKINNING_X86
+// The same, 4 joints at a time, with HemisphereDot's operations in its order (no fused
+// multiply-adds: the same bits).
+ARMATURE_TARGET_AVX2 std::uint64_t HemisphereWordAVX2(const double* r,
+  const double* x,
+  std::size_t stride)
+{
+  std::uint64_t bits = 0;
+  for (std::size_t i = 0; i < 64; i += 4)
+  {
+    const __m256d p0 = _mm256_mul_pd(_mm256_set1_pd(r[0]), _mm256_loadu_pd(x + i));
+    const __m256d p1 = _mm256_mul_pd(_mm256_set1_pd(r[1]), _mm256_loadu_pd(x + stride + i));
+    const __m256d p2 = _mm256_mul_pd(_mm256_set1_pd(r[2]), _mm256_loadu_pd(x + 2 * stride + i));
+    const __m256d p3 = _mm256_mul_pd(_mm256_set1_pd(r[3]), _mm256_loadu_pd(x + 3 * stride + i));
+    const __m256d dot = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(p0, p1), p2), p3);
+    const int negative = _mm256_movemask_pd(_mm256_cmp_pd(dot, _mm256_setzero_pd(), _CMP_LT_OQ));
+    bits |= static_cast<std::uint64_t>(negative) << i;
+  }
+  return bits;
+}
+#else
+std::uint64_t HemisphereWordAVX2(const double* r, const double* x, std::size_t stride)
+{
+  return HemisphereWord(r, x, stride);
+}
+#endif
+
 // --- The kernel ------------------------------------------------------------------------------
 
 using simd::WithRealType;
@@ -170,8 +217,8 @@ struct Chunk
   double Dual[ChunkSize][4];
   double Stretch[ChunkSize][12];
   double WeightSum[ChunkSize];
-  std::int64_t Joint[ChunkSize];  // the single joint, NoJoint or SeveralJoints
-  const double* First[ChunkSize]; // real part of the first influence (hemisphere)
+  std::int64_t Joint[ChunkSize]; // the single joint, NoJoint or SeveralJoints
+  std::size_t First[ChunkSize];  // the joint of the first influence (hemisphere)
   Affine34<double> Blend[ChunkSize];
 };
 
@@ -179,14 +226,14 @@ template <class J, class W>
 void Accumulate(const InfluenceSet& set,
   std::size_t first,
   std::size_t count,
-  const DualQuaternionJoint* palette,
-  std::size_t numberOfJoints,
+  const DualQuaternionPalette& palette,
   bool stretch,
   Chunk& chunk)
 {
   const int c = set.Components;
   const J* joints = simd::Typed<J>(set.Joints) + first * c;
   const W* weights = simd::Typed<W>(set.Weights) + first * c;
+  const std::size_t numberOfJoints = palette.Joints.size();
   for (std::size_t v = 0; v < count; ++v)
   {
     double* real = chunk.Real[v];
@@ -200,20 +247,18 @@ void Accumulate(const InfluenceSet& set,
         continue;
       }
       const auto index = static_cast<std::int64_t>(j);
-      const DualQuaternionJoint& joint = palette[index];
+      const DualQuaternionJoint& joint = palette.Joints[static_cast<std::size_t>(index)];
       if (chunk.Joint[v] == NoJoint)
       {
         chunk.Joint[v] = index;
-        chunk.First[v] = joint.Real;
+        chunk.First[v] = static_cast<std::size_t>(index);
       }
       else if (chunk.Joint[v] != index)
       {
         chunk.Joint[v] = SeveralJoints;
       }
-      const double* r0 = chunk.First[v];
       const double* r = joint.Real;
-      const double dot = r0[0] * r[0] + r0[1] * r[1] + r0[2] * r[2] + r0[3] * r[3];
-      const double sw = dot < 0.0 ? -w : w;
+      const double sw = palette.Opposite(chunk.First[v], static_cast<std::size_t>(index)) ? -w : w;
       for (int i = 0; i < 4; ++i)
       {
         real[i] += sw * r[i];
@@ -393,10 +438,10 @@ void ApplyTangents(const VertexStream& s, std::size_t first, std::size_t count, 
 //  1. Prepare: per set, the indices and weights are loaded and checked as in SkinningJob's
 //     kernel (rejected influences: weight +0 and the all-zero joint #J); per vertex the first
 //     kept influence (its rotation picks the hemisphere), whether all kept influences are on one
-//     joint (then the joint's own matrix is used, exactly as linear blending), or none is.
-//  2. Blend, per vertex: the real parts' dot products with the first one, four at a time
-//     (hadd), give the signs; the signed weights are broadcast from memory and the real and
-//     dual parts accumulate by fused multiply-adds, in set order.
+//     joint (then the joint's own matrix is used, exactly as linear blending), or none is;
+//     then each weight takes its sign from the first joint's row of the hemisphere table.
+//  2. Blend, per vertex: the signed weights are broadcast from memory and the real and dual
+//     parts accumulate by fused multiply-adds, in set order.
 //  3. The blended dual quaternions are transposed to one vector per component across the 4
 //     vertices, normalised and turned into 3x4 matrices; single-joint lanes take their joint's
 //     matrix, unweighted lanes the identity.
@@ -467,6 +512,27 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(const Fa
     }
     out.Single |= (kept[v] & ~same) == 0 ? 1 << v : 0;
   }
+  // The weights in the hemisphere of each vertex's first kept influence: bit j of the first
+  // joint's row of the table (joint #J when none is kept: a clear row).
+  const __m256i one = _mm256_set1_epi64x(1);
+  for (int v = 0; c.Hemispheres && v < 4; ++v)
+  {
+    const auto row = static_cast<int>((out.First[v] >> JointShift) * c.HemisphereWords);
+    for (std::size_t s = 0; s < numberOfSets; ++s)
+    {
+      const __m128i j = _mm_srli_epi32(
+        _mm_load_si128(reinterpret_cast<const __m128i*>(out.Offsets[s] + 4 * v)), JointShift);
+      const __m256i words =
+        _mm256_i32gather_epi64(reinterpret_cast<const long long*>(c.Hemispheres),
+          _mm_add_epi32(_mm_set1_epi32(row), _mm_srli_epi32(j, 6)),
+          8);
+      const __m256i bit = _mm256_and_si256(
+        _mm256_srlv_epi64(words, _mm256_cvtepu32_epi64(_mm_and_si128(j, _mm_set1_epi32(63)))), one);
+      double* w = out.Weights[s] + 4 * v;
+      _mm256_store_pd(
+        w, _mm256_xor_pd(_mm256_load_pd(w), _mm256_castsi256_pd(_mm256_slli_epi64(bit, 63))));
+    }
+  }
 }
 
 // All-ones lanes where bit v of `bits` is set.
@@ -482,36 +548,18 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(const
   __m256d b[12])
 {
   const __m256d zero = _mm256_setzero_pd();
-  const __m256d signBit = _mm256_set1_pd(-0.0);
   __m256d q[4], e[4]; // per vertex: blended real and dual parts (x, y, z, w)
-  alignas(32) double signedWeights[4];
   for (int v = 0; v < 4; ++v)
   {
-    const __m256d r0 = _mm256_load_pd(reinterpret_cast<const double*>(c.Palette + in.First[v]));
     __m256d real = zero, dual = zero;
     for (std::size_t s = 0; s < c.NumberOfSets; ++s)
     {
-      const double* m[4];
-      __m256d r[4];
       for (int k = 0; k < 4; ++k)
       {
-        m[k] = reinterpret_cast<const double*>(c.Palette + in.Offsets[s][4 * v + k]);
-        r[k] = _mm256_load_pd(m[k]);
-      }
-      // <r0, r_k> for k = 0..3 in one vector: (p0 + p1) + (p2 + p3) per product.
-      const __m256d h01 = _mm256_hadd_pd(_mm256_mul_pd(r0, r[0]), _mm256_mul_pd(r0, r[1]));
-      const __m256d h23 = _mm256_hadd_pd(_mm256_mul_pd(r0, r[2]), _mm256_mul_pd(r0, r[3]));
-      const __m256d dots = _mm256_add_pd(
-        _mm256_permute2f128_pd(h01, h23, 0x20), _mm256_permute2f128_pd(h01, h23, 0x31));
-      // dot < 0: the other hemisphere, weight negated (NaN and -0 keep the sign, as the
-      // reference's `dot < 0.0 ? -w : w`).
-      const __m256d flip = _mm256_and_pd(_mm256_cmp_pd(dots, zero, _CMP_LT_OQ), signBit);
-      _mm256_store_pd(signedWeights, _mm256_xor_pd(_mm256_load_pd(in.Weights[s] + 4 * v), flip));
-      for (int k = 0; k < 4; ++k)
-      {
-        const __m256d w = _mm256_broadcast_sd(signedWeights + k);
-        real = _mm256_fmadd_pd(w, r[k], real);
-        dual = _mm256_fmadd_pd(w, _mm256_load_pd(m[k] + 4), dual);
+        const double* m = reinterpret_cast<const double*>(c.Palette + in.Offsets[s][4 * v + k]);
+        const __m256d w = _mm256_broadcast_sd(in.Weights[s] + 4 * v + k);
+        real = _mm256_fmadd_pd(w, _mm256_load_pd(m), real);
+        dual = _mm256_fmadd_pd(w, _mm256_load_pd(m + 4), dual);
       }
     }
     q[v] = real;
@@ -608,8 +656,10 @@ struct DualQuaternionKernel
 } // namespace dqavx2
 
 // --- The AVX-512 kernel: the same steps, 8 vertices per step ----------------------------------
-// Each vertex's real and dual parts accumulate as one 8-double vector (one fused multiply-add
-// per influence); the 8 vertices' blends are then transposed in registers.
+// The hemisphere signs come from the palette's table, looked up (gathered) while the
+// influences are prepared, so the blend is one fused multiply-add per influence on the joint's
+// real and dual parts as one 8-double vector; the 8 vertices' blends are then transposed in
+// registers.
 namespace dqavx512
 {
 
@@ -622,116 +672,146 @@ using simd::MaxFastSets;
 struct PreparedGroup
 {
   alignas(64) std::uint32_t Offsets[MaxFastSets][32]; ///< bytes in the SIMD palette
-  alignas(64) double Weights[MaxFastSets][32];        ///< rejected influences: +0
-  std::uint32_t First[8];                             ///< first kept influence (or joint #J)
-  __mmask8 Single = 0;                                ///< bit v: all kept on one joint
-  __mmask8 None = 0;                                  ///< bit v: no kept influence
+  /// In the hemisphere of the vertex's first kept influence; rejected influences +0.
+  alignas(64) double Weights[MaxFastSets][32];
+  std::uint32_t First[8]; ///< offset of the first kept influence (or joint #J)
+  __mmask8 Single = 0;    ///< bit v: all kept on one joint
+  __mmask8 None = 0;      ///< bit v: no kept influence
 };
 
-template <class J, class W>
+template <std::size_t Sets, class J, class W>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const FastConstants& c,
   const InfluencePointers<J, W>& p,
   PreparedGroup& out)
 {
-  const std::size_t numberOfSets = c.NumberOfSets;
+  const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m512i limit = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints));
-  unsigned keepMasks[MaxFastSets][2]; // bit 4 v + k: influence k of vertex 4 h + v is kept
-  for (std::size_t s = 0; s < numberOfSets; ++s)
-  {
-    for (int h = 0; h < 2; ++h) // vertices 4h .. 4h + 3
-    {
-      const __m512i j = Joints16(p.Joints[s] + 16 * h);
-      __m512d lo, hi;
-      const __mmask16 nonZero = Weights16(p.Weights[s] + 16 * h, lo, hi);
-      const __mmask16 keep = _mm512_mask_cmplt_epu32_mask(nonZero, j, limit);
-      _mm512_store_pd(
-        out.Weights[s] + 16 * h, _mm512_maskz_mov_pd(static_cast<__mmask8>(keep), lo));
-      _mm512_store_pd(
-        out.Weights[s] + 16 * h + 8, _mm512_maskz_mov_pd(static_cast<__mmask8>(keep >> 8), hi));
-      _mm512_store_si512(out.Offsets[s] + 16 * h,
-        _mm512_slli_epi32(_mm512_mask_mov_epi32(limit, keep, j), JointShift));
-      keepMasks[s][h] = keep;
-    }
-  }
-  // Per vertex (a 128-bit lane of 4 influences): the offset of its first kept influence, in
-  // set order, replicated across the lane (the zero joint when none is kept), by folding the
-  // sets and influences from the last to the first; then whether every kept influence is on
-  // that joint.
-  const __m512i zeroJoint = _mm512_set1_epi32(static_cast<int>(c.NumberOfJoints << JointShift));
+  const __m512d signBit = _mm512_set1_pd(-0.0);
   const __m512i lanes = _mm512_setr_epi32(0, 4, 8, 12, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
   unsigned single = 0, none = 0;
-  for (int h = 0; h < 2; ++h)
+  for (int h = 0; h < 2; ++h) // vertices 4h .. 4h + 3, a 128-bit lane of 4 influences each
   {
-    __m512i f = zeroJoint;
+    __m512i joints[MaxFastSets]; // kept: the joint; rejected: joint #J (all zero)
+    __m512d lo[MaxFastSets], hi[MaxFastSets];
+    __mmask16 keep[MaxFastSets] = {}; // FastLayoutEligible admits 1 to MaxFastSets sets
     unsigned any = 0;
-    for (std::size_t s = numberOfSets; s-- > 0;)
+    for (std::size_t s = 0; s < numberOfSets; ++s)
     {
-      const __m512i o = _mm512_load_si512(out.Offsets[s] + 16 * h);
-      const unsigned k = keepMasks[s][h];
-      any |= k;
-      auto lane = [k](int i) { return static_cast<__mmask16>(((k >> i) & 0x1111u) * 0xFu); };
-      f = _mm512_mask_mov_epi32(f, lane(3), _mm512_shuffle_epi32(o, _MM_PERM_DDDD));
-      f = _mm512_mask_mov_epi32(f, lane(2), _mm512_shuffle_epi32(o, _MM_PERM_CCCC));
-      f = _mm512_mask_mov_epi32(f, lane(1), _mm512_shuffle_epi32(o, _MM_PERM_BBBB));
-      f = _mm512_mask_mov_epi32(f, lane(0), _mm512_shuffle_epi32(o, _MM_PERM_AAAA));
+      const __m512i j = Joints16(p.Joints[s] + 16 * h);
+      const __mmask16 nonZero = Weights16(p.Weights[s] + 16 * h, lo[s], hi[s]);
+      keep[s] = _mm512_mask_cmplt_epu32_mask(nonZero, j, limit);
+      joints[s] = _mm512_mask_mov_epi32(limit, keep[s], j);
+      any |= keep[s];
+    }
+    // The joint of each vertex's first kept influence, in set order, replicated across its
+    // lane (joint #J when none is kept): influence 0 of set 0 when it is kept for all four,
+    // else by folding the sets and influences from the last to the first.
+    __m512i first;
+    if ((keep[0] & 0x1111u) == 0x1111u)
+    {
+      first = _mm512_shuffle_epi32(joints[0], _MM_PERM_AAAA);
+    }
+    else
+    {
+      first = limit;
+      for (std::size_t s = numberOfSets; s-- > 0;)
+      {
+        const unsigned k = keep[s];
+        auto lane = [k](int i) { return static_cast<__mmask16>(((k >> i) & 0x1111u) * 0xFu); };
+        const __m512i o = joints[s];
+        first = _mm512_mask_mov_epi32(first, lane(3), _mm512_shuffle_epi32(o, _MM_PERM_DDDD));
+        first = _mm512_mask_mov_epi32(first, lane(2), _mm512_shuffle_epi32(o, _MM_PERM_CCCC));
+        first = _mm512_mask_mov_epi32(first, lane(1), _mm512_shuffle_epi32(o, _MM_PERM_BBBB));
+        first = _mm512_mask_mov_epi32(first, lane(0), _mm512_shuffle_epi32(o, _MM_PERM_AAAA));
+      }
+    }
+    // The row of each vertex's first joint: one word when #J <= 64 (its 4 words gathered once,
+    // each influence's bit shifted out), else each influence's byte gathered.
+    const __m128i firstOf4 = _mm512_castsi512_si128(_mm512_permutexvar_epi32(lanes, first));
+    __m512i rows = _mm512_setzero_si512();
+    __m512i rowBits = _mm512_setzero_si512();
+    const bool opposites = c.Hemispheres != nullptr; // else every sign is +
+    if (!opposites)
+    {
+    }
+    else if (c.HemisphereWords == 1)
+    {
+      rows = _mm512_castsi256_si512(
+        _mm256_i32gather_epi64(reinterpret_cast<const long long*>(c.Hemispheres), firstOf4, 8));
+    }
+    else
+    {
+      rowBits =
+        _mm512_mullo_epi32(first, _mm512_set1_epi32(static_cast<int>(64 * c.HemisphereWords)));
     }
     unsigned same = 0xFFFFu;
     for (std::size_t s = 0; s < numberOfSets; ++s)
     {
-      const __m512i o = _mm512_load_si512(out.Offsets[s] + 16 * h);
-      same &= static_cast<unsigned>(_mm512_cmpeq_epi32_mask(o, f)) | (~keepMasks[s][h] & 0xFFFFu);
-    }
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out.First + 4 * h),
-      _mm512_castsi512_si128(_mm512_permutexvar_epi32(lanes, f)));
-    for (int v = 0; v < 4; ++v)
-    {
-      const unsigned bit = 1u << (4 * h + v);
-      if (((any >> (4 * v)) & 0xFu) == 0)
+      same &=
+        static_cast<unsigned>(_mm512_cmpeq_epi32_mask(joints[s], first)) | (~keep[s] & 0xFFFFu);
+      const auto keepLo = static_cast<__mmask8>(keep[s]),
+                 keepHi = static_cast<__mmask8>(keep[s] >> 8);
+      __mmask8 flipLo = 0, flipHi = 0;
+      if (!opposites)
       {
-        none |= bit;
       }
-      else if (((same >> (4 * v)) & 0xFu) == 0xFu)
+      else if (c.HemisphereWords == 1)
       {
-        single |= bit;
+        const __m512i one = _mm512_set1_epi64(1);
+        const __m512i jLo = _mm512_cvtepu32_epi64(_mm512_castsi512_si256(joints[s]));
+        const __m512i jHi = _mm512_cvtepu32_epi64(_mm512_extracti64x4_epi64(joints[s], 1));
+        const __m512i rowLo =
+          _mm512_permutexvar_epi64(_mm512_setr_epi64(0, 0, 0, 0, 1, 1, 1, 1), rows);
+        const __m512i rowHi =
+          _mm512_permutexvar_epi64(_mm512_setr_epi64(2, 2, 2, 2, 3, 3, 3, 3), rows);
+        flipLo = _mm512_mask_test_epi64_mask(keepLo, _mm512_srlv_epi64(rowLo, jLo), one);
+        flipHi = _mm512_mask_test_epi64_mask(keepHi, _mm512_srlv_epi64(rowHi, jHi), one);
       }
+      else
+      {
+        const __m512i bit = _mm512_add_epi32(rowBits, joints[s]);
+        const __m512i bytes = _mm512_i32gather_epi32(_mm512_srli_epi32(bit, 3), c.Hemispheres, 1);
+        const __mmask16 opposite = _mm512_mask_test_epi32_mask(keep[s],
+          _mm512_srlv_epi32(bytes, _mm512_and_si512(bit, _mm512_set1_epi32(7))),
+          _mm512_set1_epi32(1));
+        flipLo = static_cast<__mmask8>(opposite);
+        flipHi = static_cast<__mmask8>(opposite >> 8);
+      }
+      _mm512_store_pd(out.Weights[s] + 16 * h,
+        _mm512_mask_xor_pd(_mm512_maskz_mov_pd(keepLo, lo[s]), flipLo, lo[s], signBit));
+      _mm512_store_pd(out.Weights[s] + 16 * h + 8,
+        _mm512_mask_xor_pd(_mm512_maskz_mov_pd(keepHi, hi[s]), flipHi, hi[s], signBit));
+      _mm512_store_si512(out.Offsets[s] + 16 * h, _mm512_slli_epi32(joints[s], JointShift));
     }
+    _mm_storeu_si128(
+      reinterpret_cast<__m128i*>(out.First + 4 * h), _mm_slli_epi32(firstOf4, JointShift));
+    // Per vertex (a nibble of the masks): none kept, or every kept one on the first joint.
+    const auto nibbles = [](unsigned m) { return (((m & 0x1111u) * 0x1248u) >> 12) & 0xFu; };
+    const unsigned anyKept = nibbles(any | any >> 1 | any >> 2 | any >> 3);
+    const unsigned allSame = nibbles(same & same >> 1 & same >> 2 & same >> 3);
+    none |= (~anyKept & 0xFu) << (4 * h);
+    single |= (allSame & anyKept) << (4 * h);
   }
   out.Single = static_cast<__mmask8>(single);
   out.None = static_cast<__mmask8>(none);
 }
 
+template <std::size_t Sets>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(const FastConstants& c,
   const PreparedGroup& in,
   __m512d b[12])
 {
-  const __m256d zero4 = _mm256_setzero_pd();
-  const __m256d signBit = _mm256_set1_pd(-0.0);
+  const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   __m512d qe[8]; // per vertex: blended real (lanes 0-3) and dual (4-7) parts
-  alignas(32) double signedWeights[4];
   for (int v = 0; v < 8; ++v)
   {
-    const __m256d r0 = _mm256_load_pd(reinterpret_cast<const double*>(c.Palette + in.First[v]));
     __m512d acc = _mm512_setzero_pd();
-    for (std::size_t s = 0; s < c.NumberOfSets; ++s)
+    for (std::size_t s = 0; s < numberOfSets; ++s)
     {
-      __m512d m[4];
       for (int k = 0; k < 4; ++k)
       {
-        m[k] =
-          _mm512_load_pd(reinterpret_cast<const double*>(c.Palette + in.Offsets[s][4 * v + k]));
-      }
-      // <r0, r_k> for k = 0..3, as in the AVX2 kernel.
-      const __m256d h01 = _mm256_hadd_pd(_mm256_mul_pd(r0, _mm512_castpd512_pd256(m[0])),
-        _mm256_mul_pd(r0, _mm512_castpd512_pd256(m[1])));
-      const __m256d h23 = _mm256_hadd_pd(_mm256_mul_pd(r0, _mm512_castpd512_pd256(m[2])),
-        _mm256_mul_pd(r0, _mm512_castpd512_pd256(m[3])));
-      const __m256d dots = _mm256_add_pd(
-        _mm256_permute2f128_pd(h01, h23, 0x20), _mm256_permute2f128_pd(h01, h23, 0x31));
-      const __m256d flip = _mm256_and_pd(_mm256_cmp_pd(dots, zero4, _CMP_LT_OQ), signBit);
-      _mm256_store_pd(signedWeights, _mm256_xor_pd(_mm256_load_pd(in.Weights[s] + 4 * v), flip));
-      for (int k = 0; k < 4; ++k)
-      {
-        acc = _mm512_fmadd_pd(_mm512_set1_pd(signedWeights[k]), m[k], acc);
+        const double* m = reinterpret_cast<const double*>(c.Palette + in.Offsets[s][4 * v + k]);
+        acc = _mm512_fmadd_pd(_mm512_set1_pd(in.Weights[s][4 * v + k]), _mm512_load_pd(m), acc);
       }
     }
     qe[v] = acc;
@@ -768,27 +848,16 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(con
   b[11] = _mm512_mul_pd(two,
     _mm512_add_pd(
       _mm512_fmsub_pd(w, ez, _mm512_mul_pd(ew, z)), _mm512_fmsub_pd(x, ey, _mm512_mul_pd(y, ex))));
-  if (in.Single)
+  // Single-joint lanes: their joint's matrix (doubles 8..19 of its SIMD joint), entry by
+  // entry into the lane (cheaper than transposing 8 matrices for the few lanes that need it).
+  for (unsigned single = in.Single; single; single &= single - 1)
   {
-    // The joints' matrices: rows 0-1 at doubles 8..15 of the SIMD joint, row 2 at 16..19.
-    __m512d r01[8];
-    __m256d r2[8];
-    for (int v = 0; v < 8; ++v)
+    const int v = __builtin_ctz(single);
+    const double* m = reinterpret_cast<const double*>(c.Palette + in.First[v]) + 8;
+    const auto lane = static_cast<__mmask8>(1u << v);
+    for (int e = 0; e < 12; ++e)
     {
-      const double* m = reinterpret_cast<const double*>(c.Palette + in.First[v]);
-      r01[v] = _mm512_load_pd(m + 8);
-      r2[v] = _mm256_load_pd(m + 16);
-    }
-    Transpose8(r01);
-    __m512d row2[4];
-    Transpose8x4(r2, row2);
-    for (int e = 0; e < 8; ++e)
-    {
-      b[e] = _mm512_mask_mov_pd(b[e], in.Single, r01[e]);
-    }
-    for (int e = 0; e < 4; ++e)
-    {
-      b[8 + e] = _mm512_mask_mov_pd(b[8 + e], in.Single, row2[e]);
+      b[e] = _mm512_mask_broadcastsd_pd(b[e], lane, _mm_load_sd(m + e));
     }
   }
   if (in.None)
@@ -805,23 +874,23 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(con
 struct DualQuaternionKernel
 {
   using Prepared = PreparedGroup;
-  static constexpr bool SpecialisesSets = false;
+  static constexpr bool SpecialisesSets = true;
 
-  template <std::size_t, class J, class W>
+  template <std::size_t Sets, class J, class W>
   ARMATURE_TARGET_AVX512 __attribute__((always_inline)) static void PrepareGroup(
     const FastConstants& c,
     const InfluencePointers<J, W>& p,
     Prepared& out)
   {
-    Prepare(c, p, out);
+    Prepare<Sets>(c, p, out);
   }
 
-  template <std::size_t>
+  template <std::size_t Sets>
   ARMATURE_TARGET_AVX512 static __mmask8 Blend(const FastConstants& c,
     const Prepared& in,
     __m512d b[12])
   {
-    BlendGroup(c, in, b);
+    BlendGroup<Sets>(c, in, b);
     return in.None;
   }
 };
@@ -896,13 +965,55 @@ std::string DualQuaternionPalette::Build(Span<const Mat4> skinning, Span<const V
     out.Dual[2] = d.z;
     out.Dual[3] = d.w;
   }
+  this->UpdateLayouts();
+  return std::string();
+}
+
+void DualQuaternionPalette::UpdateLayouts()
+{
+  // Hemisphere bits, row by row, 64 at a time, from the real parts laid out by component.
+  if (this->Joints.size() <= MaxHemisphereJoints)
+  {
+    const std::size_t n = this->Joints.size(), words = this->HemisphereWords();
+    const std::size_t padded = 64 * words;
+    this->RealParts.resize(4 * padded);
+    std::fill(this->RealParts.begin(), this->RealParts.end(), 0.0); // padding: dot 0, clear
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        this->RealParts[i * padded + j] = this->Joints[j].Real[i];
+      }
+    }
+    this->Hemispheres.resize((n + 1) * words + 1);
+    std::fill(this->Hemispheres.begin(), this->Hemispheres.end(), std::uint64_t(0));
+    const bool avx2 = IsSkinningKernelAvailable(SkinningKernel::AVX2);
+    std::uint64_t any = 0;
+    for (std::size_t a = 0; a < n; ++a)
+    {
+      for (std::size_t w = 0; w < words; ++w)
+      {
+        const std::uint64_t bits = avx2
+          ? HemisphereWordAVX2(this->Joints[a].Real, this->RealParts.data() + 64 * w, padded)
+          : HemisphereWord(this->Joints[a].Real, this->RealParts.data() + 64 * w, padded);
+        this->Hemispheres[a * words + w] = bits;
+        any |= bits;
+      }
+    }
+    this->Opposites = any != 0;
+  }
+  else
+  {
+    this->Hemispheres.clear();
+    this->Opposites = true;
+  }
   // The SIMD layout: Real, Dual, Matrix rows, zero padding; then the all-zero joint #J.
-  this->Simd.resize(skinning.size() + 1);
-  for (std::size_t j = 0; j <= skinning.size(); ++j)
+  this->Simd.resize(this->Joints.size() + 1);
+  for (std::size_t j = 0; j <= this->Joints.size(); ++j)
   {
     double* d = this->Simd[j].Data;
     std::fill(d, d + 32, 0.0);
-    if (j < skinning.size())
+    if (j < this->Joints.size())
     {
       const DualQuaternionJoint& joint = this->Joints[j];
       std::copy(joint.Real, joint.Real + 4, d);
@@ -910,7 +1021,15 @@ std::string DualQuaternionPalette::Build(Span<const Mat4> skinning, Span<const V
       std::copy(joint.Matrix.m, joint.Matrix.m + 12, d + 8);
     }
   }
-  return std::string();
+}
+
+bool DualQuaternionPalette::Opposite(std::size_t first, std::size_t j) const
+{
+  if (this->Hemispheres.empty())
+  {
+    return HemisphereDot(this->Joints[first].Real, this->Joints[j].Real) < 0.0;
+  }
+  return (this->Hemispheres[first * this->HemisphereWords() + (j >> 6)] >> (j & 63)) & 1u;
 }
 
 void BindPositions(Span<const Mat4> inverseBind, std::vector<Vec3>& out)
@@ -936,9 +1055,17 @@ std::string DualQuaternionSkinningJob::Validate() const
 SkinningKernel DualQuaternionSkinningJob::SelectedKernel() const
 {
   const DualQuaternionPalette* palette = this->Palette;
-  return skinning::SelectKernel(this->Kernel,
+  const SkinningKernel kernel = skinning::SelectKernel(this->Kernel,
     palette && palette->AllRigid && palette->Simd.size() == palette->Joints.size() + 1 &&
       simd::FastLayoutEligible(*this, palette->Joints.size()));
+  // The SIMD kernels take their signs from the hemisphere table (palettes of up to
+  // MaxHemisphereJoints joints); larger ones run the reference path.
+  if (kernel != SkinningKernel::Reference &&
+    palette->Hemispheres.size() != (palette->Joints.size() + 1) * palette->HemisphereWords() + 1)
+  {
+    return SkinningKernel::Reference;
+  }
+  return kernel;
 }
 
 bool DualQuaternionSkinningJob::Run(std::size_t* zeroWeightVertices) const
@@ -964,13 +1091,14 @@ std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) c
     c.NumberOfJoints = static_cast<std::uint32_t>(this->Palette->Joints.size());
     c.NumberOfSets = this->Influences.size();
     c.TangentComponents = this->Tangents.Components;
+    c.Hemispheres = this->Palette->Opposites ? this->Palette->Hemispheres.data() : nullptr;
+    c.HemisphereWords = static_cast<std::uint32_t>(this->Palette->HemisphereWords());
     return kernel == SkinningKernel::AVX512
       ? simd::avx512::RunKernel<dqavx512::DualQuaternionKernel>(*this, c, begin, end)
       : simd::avx2::RunKernel<dqavx2::DualQuaternionKernel>(*this, c, begin, end);
   }
 #endif
   const DualQuaternionJoint* palette = this->Palette->Joints.data();
-  const std::size_t numberOfJoints = this->Palette->Joints.size();
   const bool stretch = !this->Palette->AllRigid;
   Chunk chunk;
   std::size_t zero = 0;
@@ -993,7 +1121,7 @@ std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) c
       }
       chunk.WeightSum[v] = 0.0;
       chunk.Joint[v] = NoJoint;
-      chunk.First[v] = nullptr;
+      chunk.First[v] = 0;
     }
     for (const InfluenceSet& set : this->Influences)
     {
@@ -1007,7 +1135,7 @@ std::size_t DualQuaternionSkinningJob::Run(std::size_t begin, std::size_t end) c
               [&](auto w)
               {
                 using W = decltype(w);
-                Accumulate<J, W>(set, first, count, palette, numberOfJoints, stretch, chunk);
+                Accumulate<J, W>(set, first, count, *this->Palette, stretch, chunk);
               });
           }
         });

@@ -14,6 +14,7 @@
 #include "ArmatureSpan.h"
 #include "SkinningJob.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,22 @@ struct DualQuaternionPalette
   /// #J + 1, built with Joints for the SIMD kernel (the last one all zero: rejected
   /// influences read it with weight +0, so they add exactly nothing).
   std::vector<DualQuaternionSimdJoint> Simd;
+  /// The hemisphere signs, built with Joints for palettes of up to MaxHemisphereJoints joints
+  /// (else empty): rows of W = ceil(#J / 64) words, bit b % 64 of word a W + b / 64 set when
+  /// the real parts of joints a and b have a negative dot product, so that a vertex whose
+  /// first influence is on joint a blends joint b with its weight negated. Every kernel takes
+  /// its signs from here, so they all decide alike however close a dot product is to zero.
+  /// A last row (joint #J, the all-zero joint) and one word of padding are clear.
+  std::vector<std::uint64_t> Hemispheres;
+  static constexpr std::size_t MaxHemisphereJoints = 1024; ///< at most 128 KiB
+  bool Opposites = true;         ///< some bit of Hemispheres is set (else every sign is +)
+  std::vector<double> RealParts; ///< scratch for Hemispheres: the real parts by component
+  /// W, the words in a row of Hemispheres.
+  std::size_t HemisphereWords() const { return (this->Joints.size() + 63) / 64; }
+
+  /// Whether a vertex whose first influence is on joint `first` blends joint j in the other
+  /// hemisphere: <r_first, r_j> < 0, from Hemispheres when built.
+  bool Opposite(std::size_t first, std::size_t j) const;
 
   /// skinning: #J skinning matrices S_j (finite, affine; singular allowed: a bone scaled to
   /// zero); pivots: #J bind positions c_j (the origin of M_jd), or empty for the origin.
@@ -59,6 +76,9 @@ struct DualQuaternionPalette
   /// joint scaled in place scales its vertices about the joint, not about the world origin.
   /// Returns "" or a message naming the joint and the problem. Allocates only when #J grows.
   std::string Build(Span<const Mat4> skinning, Span<const Vec3> pivots);
+
+  /// Lays Simd and Hemispheres out from Joints: Build calls it; call it after editing Joints.
+  void UpdateLayouts();
 };
 
 /// The bind positions c_j = origin of inverse(InverseBind_j), the pivots for Build.
@@ -90,9 +110,11 @@ void BindPositions(Span<const Mat4> inverseBind, std::vector<Vec3>& out);
 /// Kernels: palettes whose joints are all rigid, in SkinningJob's fast-path layout (4-component
 /// sets of 8/16/32-bit indices, one weight type, normals and tangents of the points' type),
 /// run an AVX-512 (8 vertices per step) or AVX2 + FMA (4) kernel on CPUs that have them,
-/// detected at run time; anything else runs the reference path. They agree to a few ulps
-/// (fused multiply-adds and the order of the quaternion dot products differ). `Kernel` or
-/// ARMATURE_SKINNING_KERNEL forces one as for SkinningJob.
+/// detected at run time, for palettes of up to MaxHemisphereJoints joints; anything else runs
+/// the reference path. Every path takes the hemisphere signs s_i from the palette's table
+/// (larger palettes: the reference path computes the same dot products), so they all make
+/// the same choices; their results agree to a few ulps (fused multiply-adds).
+/// `Kernel` or ARMATURE_SKINNING_KERNEL forces one as for SkinningJob.
 ///
 /// Accuracy: computed in double precision and rounded once when stored. For rigid skeletons
 /// the result is the exact DQS; for joints with scale or shear it is the two-phase

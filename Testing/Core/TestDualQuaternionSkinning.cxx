@@ -680,6 +680,7 @@ TEST(DualQuaternionSkinning, BlendsInTheHemisphereOfTheFirstInfluence)
         }
       }
     }
+    flipped.UpdateLayouts();
     double out[3];
     DualQuaternionSkinningJob job;
     job.NumberOfVertices = 1;

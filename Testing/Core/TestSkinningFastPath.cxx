@@ -723,11 +723,11 @@ TEST(SkinningFastPath, PreparedPaletteGivesTheSameBitsAndAStaleOneIsIgnored)
 namespace
 {
 
-// Rigid skinning matrices: random rotations (any angle, so many pairs of joints lie in
-// opposite hemispheres) and translations.
-std::vector<Mat4> RandomRigid(std::mt19937& rng, int joints)
+// Rigid skinning matrices: random rotations (by default any angle, so many pairs of joints
+// lie in opposite hemispheres) and translations.
+std::vector<Mat4> RandomRigid(std::mt19937& rng, int joints, double maxAngle = 3.14159)
 {
-  std::uniform_real_distribution<double> u(-1, 1), angle(-3.14159, 3.14159), t(-3, 3);
+  std::uniform_real_distribution<double> u(-1, 1), angle(-maxAngle, maxAngle), t(-3, 3);
   std::vector<Mat4> m;
   for (int j = 0; j < joints; ++j)
   {
@@ -740,22 +740,28 @@ std::vector<Mat4> RandomRigid(std::mt19937& rng, int joints)
   return m;
 }
 
+// numberOfJoints 0: 20 to 59 by the seed; maxAngle: of the joints' rotations (small: no
+// pair of joints in opposite hemispheres).
 template <class J, class W, class T>
 void CompareDualQuaternionKernels(SkinningKernel kernel,
   unsigned seed,
   int sets,
   bool normals,
   bool tangents,
-  int tangentComponents)
+  int tangentComponents,
+  int numberOfJoints = 0,
+  double maxAngle = 3.14159)
 {
   SCOPED_TRACE(::testing::Message()
     << "DQS " << SkinningKernelName(kernel) << " seed " << seed << " J " << sizeof(J) << " W "
-    << sizeof(W) << " T " << sizeof(T) << " sets " << sets);
+    << sizeof(W) << " T " << sizeof(T) << " sets " << sets << " joints " << numberOfJoints
+    << " angle " << maxAngle);
   std::mt19937 rng(seed);
-  const int joints = 20 + static_cast<int>(seed % 40);
+  const int joints = numberOfJoints ? numberOfJoints : 20 + static_cast<int>(seed % 40);
   DualQuaternionPalette palette;
-  ASSERT_EQ(palette.Build(RandomRigid(rng, joints), {}), "");
+  ASSERT_EQ(palette.Build(RandomRigid(rng, joints, maxAngle), {}), "");
   ASSERT_TRUE(palette.AllRigid);
+  ASSERT_EQ(palette.Opposites, maxAngle > 3) << "the palette does not test the intended path";
   Mesh<J, W, T> mesh(rng, 1003, sets, joints, tangentComponents);
   // Every 7th vertex on a single joint (all sets), which must give that joint's matrix.
   for (std::size_t v = 0; v < mesh.Vertices; v += 7)
@@ -859,6 +865,12 @@ TEST(SkinningFastPath, DualQuaternionKernelsMatchTheReference)
     CompareDualQuaternionKernels<std::int16_t, double, double>(k, 74, 4, true, false, 3);
     CompareDualQuaternionKernels<std::uint32_t, float, float>(k, 75, 2, true, true, 3);
     CompareDualQuaternionKernels<std::int8_t, float, double>(k, 76, 1, true, true, 4);
+    // Hemisphere rows of exactly one word, of two and of five (gathered bit by bit), and a
+    // palette with no opposite pair (its signs are not looked up).
+    CompareDualQuaternionKernels<std::uint16_t, float, float>(k, 77, 1, true, false, 3, 64);
+    CompareDualQuaternionKernels<std::uint16_t, float, float>(k, 78, 2, true, false, 3, 65);
+    CompareDualQuaternionKernels<std::uint16_t, double, double>(k, 79, 1, true, true, 4, 300);
+    CompareDualQuaternionKernels<std::uint8_t, float, float>(k, 80, 1, true, false, 3, 40, 0.5);
   }
 }
 
@@ -903,4 +915,138 @@ TEST(SkinningFastPath, DualQuaternionKernelSelection)
   job.Palette = &rigid;
   job.Influences = three;
   EXPECT_EQ(job.SelectedKernel(), SkinningKernel::Reference) << "3 components";
+}
+
+// The hemisphere table holds, for every pair of joints, whether their real parts' dot product
+// (left to right, as the reference defines it) is negative; beyond MaxHemisphereJoints there is
+// none and the SIMD kernels give way to the reference path.
+TEST(SkinningFastPath, DualQuaternionHemisphereTable)
+{
+  std::mt19937 rng(81);
+  for (int joints : { 1, 63, 64, 65, 200, 1024, 1025 })
+  {
+    SCOPED_TRACE(joints);
+    DualQuaternionPalette palette;
+    ASSERT_EQ(palette.Build(RandomRigid(rng, joints), {}), "");
+    const auto n = static_cast<std::size_t>(joints);
+    auto dot = [&](std::size_t a, std::size_t b)
+    {
+      const double* p = palette.Joints[a].Real;
+      const double* q = palette.Joints[b].Real;
+      return ((p[0] * q[0] + p[1] * q[1]) + p[2] * q[2]) + p[3] * q[3];
+    };
+    if (n > DualQuaternionPalette::MaxHemisphereJoints)
+    {
+      EXPECT_TRUE(palette.Hemispheres.empty());
+      const Mesh<std::uint16_t, float, float> mesh(rng, 8, 1, joints, 3);
+      std::vector<float> out(mesh.Points.size());
+      DualQuaternionSkinningJob job;
+      job.NumberOfVertices = mesh.Vertices;
+      job.Palette = &palette;
+      job.Influences = mesh.InfluenceSets;
+      job.Points = MakeVertexStream(mesh.Points, out, 3);
+      EXPECT_EQ(job.SelectedKernel(), SkinningKernel::Reference);
+    }
+    else
+    {
+      const std::size_t words = (n + 63) / 64;
+      ASSERT_EQ(palette.HemisphereWords(), words);
+      ASSERT_EQ(palette.Hemispheres.size(), (n + 1) * words + 1);
+      for (std::size_t w = n * words; w < palette.Hemispheres.size(); ++w)
+      {
+        EXPECT_EQ(palette.Hemispheres[w], 0u) << "the zero joint's row and the padding";
+      }
+    }
+    bool any = false;
+    std::size_t wrong = 0;
+    for (std::size_t a = 0; a < n; ++a)
+    {
+      for (std::size_t b = 0; b < n; ++b)
+      {
+        const bool opposite = dot(a, b) < 0.0;
+        any = any || opposite;
+        wrong += palette.Opposite(a, b) != opposite;
+        if (!palette.Hemispheres.empty())
+        {
+          const std::uint64_t word = palette.Hemispheres[a * palette.HemisphereWords() + b / 64];
+          wrong += ((word >> (b % 64)) & 1u) != (opposite ? 1u : 0u);
+        }
+      }
+    }
+    EXPECT_EQ(wrong, 0u);
+    EXPECT_EQ(palette.Opposites, any || palette.Hemispheres.empty());
+    EXPECT_EQ(any, joints > 1) << "random rotations: some pairs lie in opposite hemispheres";
+  }
+}
+
+// Joints whose rotations are half a turn apart, to rounding: their real parts' dot product is
+// within rounding of zero, where a different sign turns the blend by a quarter turn. Every
+// kernel takes the signs the reference takes.
+TEST(SkinningFastPath, DualQuaternionKernelsAgreeOnHemispheresAtTheBoundary)
+{
+  std::mt19937 rng(82);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Mat4> skinning;
+  const int pairs = 200;
+  for (int i = 0; i < pairs; ++i)
+  {
+    const Mat4 a = RandomRigid(rng, 1)[0];
+    glm::dvec3 axis(u(rng), u(rng), u(rng));
+    axis = glm::normalize(axis + glm::dvec3(0, 0, 1e-3));
+    const double delta = (i % 5 - 2) * 1e-16;
+    skinning.push_back(a);
+    skinning.push_back(a * glm::rotate(Mat4(1.0), 3.141592653589793 + delta, axis));
+  }
+  DualQuaternionPalette palette;
+  ASSERT_EQ(palette.Build(skinning, {}), "");
+  ASSERT_TRUE(palette.AllRigid);
+  std::size_t tiny = 0;
+  for (int i = 0; i < pairs; ++i)
+  {
+    const double* p = palette.Joints[2 * i].Real;
+    const double* q = palette.Joints[2 * i + 1].Real;
+    tiny += std::abs(p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]) < 1e-15;
+  }
+  EXPECT_GT(tiny, 100u) << "the pairs must lie at the hemisphere boundary";
+  // Vertex 2 i + k blends pair i half and half, the first influence on joint 2 i + k.
+  const std::size_t vertices = 2 * pairs;
+  std::vector<std::uint16_t> joints(4 * vertices);
+  std::vector<float> weights(4 * vertices, 0.0f), points(3 * vertices);
+  for (std::size_t v = 0; v < vertices; ++v)
+  {
+    const std::size_t i = v / 2, k = v % 2;
+    joints[4 * v] = static_cast<std::uint16_t>(2 * i + k);
+    joints[4 * v + 1] = static_cast<std::uint16_t>(2 * i + 1 - k);
+    weights[4 * v] = weights[4 * v + 1] = 0.5f;
+    for (int c = 0; c < 3; ++c)
+    {
+      points[3 * v + c] = static_cast<float>(u(rng));
+    }
+  }
+  const InfluenceSet set = MakeInfluenceSet(joints, weights, 4);
+  auto run = [&](SkinningKernel kernel)
+  {
+    std::vector<float> out(points.size());
+    DualQuaternionSkinningJob job;
+    job.NumberOfVertices = vertices;
+    job.Palette = &palette;
+    job.Influences = Span<const InfluenceSet>(&set, 1);
+    job.Points = MakeVertexStream(points, out, 3);
+    job.Kernel = kernel;
+    EXPECT_EQ(job.SelectedKernel(), kernel);
+    job.Run(0, vertices);
+    return out;
+  };
+  const std::vector<float> reference = run(SkinningKernel::Reference);
+  for (SkinningKernel k : FastKernels)
+  {
+    if (!IsSkinningKernelAvailable(k))
+    {
+      continue;
+    }
+    SCOPED_TRACE(SkinningKernelName(k));
+    std::size_t where = 0;
+    // Points within about 5 of the origin: a different sign moves them by about that much.
+    EXPECT_LE(WorstDifference(run(k), reference, 3, 8.0, &where), 1.0) << "point " << where;
+  }
 }
