@@ -163,7 +163,8 @@ struct vtkSkinningFilter::vtkInternals
     armature::PreparedPalette Prepared;
 
     // Set up when the input changes.
-    std::string Where; // "block <Index>: ", for errors (set once: Index does not change)
+    std::string Where; // "block <Index>: " or "block <Index> (<name>): ", for errors
+    std::string Name;  // the block's name (vtkCompositeDataSet::NAME()) that Where holds
     std::vector<std::pair<vtkDataArray*, vtkMTimeType>> CheckedArrays;
     vtkSmartPointer<vtkDataArray> Points, Normals, Tangents;
     armature::vtk::InfluenceArrays Influences;
@@ -1053,7 +1054,8 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   else
   {
     // Block `index` (flat) of the mesh, to be skinned: its output, in the output composite.
-    auto add = [&internals](vtkPointSet* blockSet, unsigned int index) -> vtkPointSet*
+    auto add = [&internals](
+                 vtkPointSet* blockSet, unsigned int index, vtkInformation* meta) -> vtkPointSet*
     {
       vtkInternals::Block& b = internals.BlockAt(internals.Active.size(), index);
       // The last output of this block, when only this filter holds it (CopyStructure released
@@ -1067,9 +1069,12 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
         b.Reusable = false;
       }
       b.Input = blockSet;
-      if (b.Where.empty())
+      // Errors name the block by its flat index and, when it has one, its name.
+      const char* name = meta ? meta->Get(vtkCompositeDataSet::NAME()) : nullptr;
+      if (b.Where.empty() || (name ? b.Name != name : !b.Name.empty()))
       {
-        b.Where = "block " + std::to_string(index) + ": ";
+        b.Name = name ? name : "";
+        b.Where = "block " + std::to_string(index) + (name ? " (" + b.Name + "): " : ": ");
       }
       internals.Active.push_back(&b);
       return b.Output;
@@ -1087,7 +1092,8 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
       vtkDataObject* block = inBlocks->GetBlock(i);
       if (auto* blockSet = vtkPointSet::SafeDownCast(block))
       {
-        outBlocks->SetBlock(i, add(blockSet, i + 1));
+        outBlocks->SetBlock(
+          i, add(blockSet, i + 1, inBlocks->HasMetaData(i) ? inBlocks->GetMetaData(i) : nullptr));
       }
       else if (vtkCompositeDataSet::SafeDownCast(block))
       {
@@ -1109,7 +1115,11 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
         vtkDataObject* block = it->GetCurrentDataObject();
         auto* blockSet = vtkPointSet::SafeDownCast(block);
         // A dataset to skin, else passed through.
-        outComposite->SetDataSet(it, blockSet ? add(blockSet, it->GetCurrentFlatIndex()) : block);
+        outComposite->SetDataSet(it,
+          blockSet ? add(blockSet,
+                       it->GetCurrentFlatIndex(),
+                       it->HasCurrentMetaData() ? it->GetCurrentMetaData() : nullptr)
+                   : block);
       }
     }
   }

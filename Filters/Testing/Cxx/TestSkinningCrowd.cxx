@@ -493,6 +493,24 @@ void TestBadInput()
     s->SetBlock(1, broken);
     expectError(
       crowdOf(2), nullptr, s, none, "block 2: invalid skeleton: ", "an invalid skeleton block");
+    // Named blocks are named too, with the name they have now.
+    vtkSmartPointer<vtkMultiBlockDataSet> named = crowdOf(2);
+    named->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "walker 2");
+    vtkNew<vtkSkinningFilter> skin;
+    skin->SetInputData(named);
+    skin->SetSkeletonData(s);
+    ErrorObserver* errors = ErrorObserver::New();
+    errors->Observe(skin.Get());
+    skin->Update();
+    Check(errors->HasError("block 2 (walker 2): invalid skeleton: "),
+      "a named block's error: got \"" + errors->Errors + "\"");
+    errors->Errors.clear();
+    named->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "runner");
+    named->Modified();
+    skin->Update();
+    Check(errors->HasError("block 2 (runner): invalid skeleton: "),
+      "a renamed block's error: got \"" + errors->Errors + "\"");
+    errors->Delete();
   }
 
   // One skeleton, per-block times.
