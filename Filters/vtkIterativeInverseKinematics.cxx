@@ -56,6 +56,24 @@ int vtkIterativeInverseKinematics::AddGoalAtTargetPoint(const char* effector,
   return static_cast<int>(this->GoalList->Added.size()) - 1;
 }
 
+int vtkIterativeInverseKinematics::AddGoalWithPole(const char* effector,
+  const char* root,
+  double x,
+  double y,
+  double z,
+  int usePole,
+  double px,
+  double py,
+  double pz)
+{
+  const int goal = this->AddGoal(effector, root, x, y, z);
+  if (usePole)
+  {
+    this->SetGoalPole(goal, px, py, pz);
+  }
+  return goal;
+}
+
 void vtkIterativeInverseKinematics::RemoveAllGoals()
 {
   if (!this->GoalList->Added.empty())

@@ -93,6 +93,19 @@ public:
    */
   void SetGoalPole(int goal, double x, double y, double z);
   void RemoveGoalPole(int goal);
+  /**
+   * AddGoal and, when usePole is non-zero, SetGoalPole(goal, px, py, pz) in one call (the
+   * ParaView plugin's Goals property, one command per goal). Returns the goal's index.
+   */
+  int AddGoalWithPole(const char* effector,
+    const char* root,
+    double x,
+    double y,
+    double z,
+    int usePole,
+    double px,
+    double py,
+    double pz);
   int GetNumberOfGoals() const;
   ///@}
 

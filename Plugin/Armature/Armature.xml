@@ -74,10 +74,11 @@
                             default_values="0 0 0">
         <Documentation>World point the single goal's chain bends toward (with UsePole).</Documentation>
       </DoubleVectorProperty>
-      <StringVectorProperty name="Goals" command="AddGoal" clean_command="RemoveAllGoals"
-                            repeat_command="1" number_of_elements_per_command="5"
-                            element_types="2 2 1 1 1" number_of_elements="0">
-        <Documentation>More goals: (effector, chain root or "", target x, y, z) each.</Documentation>
+      <StringVectorProperty name="Goals" command="AddGoalWithPole" clean_command="RemoveAllGoals"
+                            repeat_command="1" number_of_elements_per_command="9"
+                            element_types="2 2 1 1 1 0 1 1 1" number_of_elements="0">
+        <Documentation>More goals: (effector, chain root or "", target x, y, z, use a pole 0 or
+          1, pole x, y, z) each; the pole is the world point the goal's chain bends toward.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
                          number_of_elements="1" default_values="200">

@@ -282,6 +282,21 @@ def check_iterative_ik():
         check(not missing, "%s lacks %s" % (name, missing))
         miss = fetch_at(solver, 0.0).GetFieldData().GetArray("IKDistance").GetValue(0)
         check(miss < 1e-3, "%s: the hand misses the goal by %g" % (name, miss))
+        # The same goal through the Goals property, with a pole in front of the figure, then
+        # behind it: the hand stays on the target, the elbow turns toward each pole.
+        solver.Effector = ""
+        elbows = []
+        for side in (1.0, -1.0):
+            pole = [shoulder[0], shoulder[1] - 0.3, shoulder[2] + side]
+            solver.Goals = ["arm_joint_L_3", "arm_joint_L_1"] + [str(v) for v in target + [1] + pole]
+            out = fetch_at(solver, 0.0)
+            miss = out.GetFieldData().GetArray("IKDistance").GetValue(0)
+            check(out.GetFieldData().GetArray("IKDistance").GetNumberOfTuples() == 1 and miss < 1e-3,
+                  "%s, Goals with a pole %g: the hand misses the goal by %g" % (name, side, miss))
+            elbows.append(out.GetPoint(by["arm_joint_L_2"]))
+        check(elbows[0][2] - elbows[1][2] > 0.05,
+              "%s: the elbow follows the goal's pole (z %g, then %g)"
+              % (name, elbows[0][2], elbows[1][2]))
 
 
 def check_picture(skin, reader, t):

@@ -257,6 +257,19 @@ def test_ik(temp, require):
         check(reached is not None and reached.GetValue(0) == 1, name + ": IKReached")
         solver.RemoveAllGoals()
         check(solver.GetNumberOfGoals() == 0, name + ": RemoveAllGoals")
+        # AddGoalWithPole: the goal and its pole in one call (the ParaView Goals property).
+        elbows = []
+        for side in (1.0, -1.0):
+            solver.RemoveAllGoals()
+            check(solver.AddGoalWithPole("hand", "", *target, 1, 1.5, 10.0 * side, 2.0) == 0,
+                  name + ": AddGoalWithPole returns the goal's index")
+            solver.SetTolerance(1e-6)
+            solver.UpdateTimeStep(0.5)
+            out = solver.GetOutput()
+            check(dist(out.GetPoint(2), target) < 1e-6, "%s, goal pole %g: hand on the target" % (name, side))
+            elbows.append(out.GetPoint(1)[1] * side)
+        check(min(elbows) > 1.0, "%s: the elbow on each goal pole's side (%s)" % (name, elbows))
+        solver.RemoveAllGoals()
         # A pole target: the elbow bends toward +y, then -y; the hand stays on the target.
         solver.SetEffector("hand")
         solver.SetTarget(*target)
