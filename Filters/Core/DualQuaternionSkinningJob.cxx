@@ -469,12 +469,12 @@ struct PreparedGroup
   int None = 0;                                       ///< bit v: no kept influence
 };
 
-template <class J, class W>
+template <std::size_t Sets, class J, class W>
 ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Prepare(const FastConstants& c,
   const InfluencePointers<J, W>& p,
   PreparedGroup& out)
 {
-  const std::size_t numberOfSets = c.NumberOfSets;
+  const std::size_t numberOfSets = Sets ? Sets : c.NumberOfSets;
   const __m128i bias = _mm_set1_epi32(static_cast<int>(0x80000000u));
   const __m128i limit = _mm_set1_epi32(static_cast<int>(c.NumberOfJoints ^ 0x80000000u));
   const __m128i zeroJoint = _mm_set1_epi32(static_cast<int>(c.NumberOfJoints));
@@ -543,6 +543,7 @@ ARMATURE_TARGET_AVX2 inline __m256d LaneMask(int bits)
     _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), select), select));
 }
 
+template <std::size_t Sets>
 ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(const FastConstants& c,
   const PreparedGroup& in,
   __m256d b[12])
@@ -552,7 +553,7 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(const
   for (int v = 0; v < 4; ++v)
   {
     __m256d real = zero, dual = zero;
-    for (std::size_t s = 0; s < c.NumberOfSets; ++s)
+    for (std::size_t s = 0; s < (Sets ? Sets : c.NumberOfSets); ++s)
     {
       for (int k = 0; k < 4; ++k)
       {
@@ -634,21 +635,21 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(const
 struct DualQuaternionKernel
 {
   using Prepared = PreparedGroup;
-  static constexpr bool SpecialisesSets = false;
+  static constexpr bool SpecialisesSets = true;
 
-  template <std::size_t, class J, class W>
+  template <std::size_t Sets, class J, class W>
   ARMATURE_TARGET_AVX2 __attribute__((always_inline)) static void PrepareGroup(
     const FastConstants& c,
     const InfluencePointers<J, W>& p,
     Prepared& out)
   {
-    Prepare(c, p, out);
+    Prepare<Sets>(c, p, out);
   }
 
-  template <std::size_t>
+  template <std::size_t Sets>
   ARMATURE_TARGET_AVX2 static int Blend(const FastConstants& c, const Prepared& in, __m256d b[12])
   {
-    BlendGroup(c, in, b);
+    BlendGroup<Sets>(c, in, b);
     return in.None;
   }
 };
