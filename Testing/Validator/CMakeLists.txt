@@ -19,56 +19,40 @@ message(STATUS "Armature: glTF-Validator in ${ARMATURE_GLTF_VALIDATOR_MODULES}")
 
 set(_validate "${CMAKE_CURRENT_SOURCE_DIR}/validate.js")
 set(_data "${PROJECT_SOURCE_DIR}/Testing/Data")
+# armature_validator_test(NAME [FIXTURE f] [PASS regex] PATHS files or folders...): validates
+# the files (a folder: every glTF file in it), after the tests that set up fixture f.
+function(armature_validator_test name)
+  cmake_parse_arguments(_v "" "FIXTURE;PASS" "PATHS" ${ARGN})
+  add_test(NAME Armature::Validator-${name}
+    COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}" ${_v_PATHS})
+  set_tests_properties(Armature::Validator-${name} PROPERTIES
+    ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
+    LABELS "Armature::Validator")
+  if(_v_FIXTURE)
+    set_tests_properties(Armature::Validator-${name} PROPERTIES FIXTURES_REQUIRED ${_v_FIXTURE})
+  endif()
+  if(_v_PASS)
+    set_tests_properties(Armature::Validator-${name} PROPERTIES PASS_REGULAR_EXPRESSION ${_v_PASS})
+  endif()
+endfunction()
+set(_written "${CMAKE_BINARY_DIR}/Testing/Temporary")
+
 # The validator itself: the Khronos samples pass, a file with a dangling reference fails.
-add_test(NAME Armature::Validator-Samples
-  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
-    "${_data}/RiggedSimple.gltf" "${_data}/RiggedFigure.gltf" "${_data}/SimpleSkin.gltf")
-add_test(NAME Armature::Validator-RejectsInvalid
-  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}" "${_data}/InvalidReference.gltf")
-set_tests_properties(Armature::Validator-RejectsInvalid PROPERTIES
-  PASS_REGULAR_EXPRESSION "UNRESOLVED_REFERENCE")
-# Every file TestGLTFCharacterWriter writes (it sets up the fixture).
-add_test(NAME Armature::Validator-GLTFCharacterWriter
-  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
-    "${CMAKE_BINARY_DIR}/Testing/Temporary/gltf-writer")
-set_tests_properties(Armature::Validator-GLTFCharacterWriter PROPERTIES
-  FIXTURES_REQUIRED ArmatureGLTFWriterFiles)
+armature_validator_test(Samples
+  PATHS "${_data}/RiggedSimple.gltf" "${_data}/RiggedFigure.gltf" "${_data}/SimpleSkin.gltf")
+armature_validator_test(RejectsInvalid PASS "UNRESOLVED_REFERENCE"
+  PATHS "${_data}/InvalidReference.gltf")
+# Every file TestGLTFCharacterWriter writes.
+armature_validator_test(GLTFCharacterWriter FIXTURE ArmatureGLTFWriterFiles
+  PATHS "${_written}/gltf-writer")
 # Every file TestGLTFWriterMaterials writes (materials, textures, samplers, images).
-add_test(NAME Armature::Validator-GLTFWriterMaterials
-  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
-    "${CMAKE_BINARY_DIR}/Testing/Temporary/gltf-writer-materials")
-set_tests_properties(Armature::Validator-GLTFWriterMaterials PROPERTIES
-  FIXTURES_REQUIRED ArmatureGLTFWriterMaterialFiles)
+armature_validator_test(GLTFWriterMaterials FIXTURE ArmatureGLTFWriterMaterialFiles
+  PATHS "${_written}/gltf-writer-materials")
 # Every file TestGLTFImageFieldData writes (textures from the mesh's field data, bad images).
-add_test(NAME Armature::Validator-GLTFImageFieldData
-  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
-    "${CMAKE_BINARY_DIR}/Testing/Temporary/gltf-image-field-data")
-set_tests_properties(Armature::Validator-GLTFImageFieldData PROPERTIES
-  FIXTURES_REQUIRED ArmatureGLTFImageFieldDataFiles)
+armature_validator_test(GLTFImageFieldData FIXTURE ArmatureGLTFImageFieldDataFiles
+  PATHS "${_written}/gltf-image-field-data")
 # Every file TestBVHWriter's BVH -> glTF -> BVH round trip writes (float64 keys in extras).
-add_test(NAME Armature::Validator-BVHThroughGLTF
-  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
-    "${CMAKE_BINARY_DIR}/Testing/Temporary/bvh-gltf")
-set_tests_properties(Armature::Validator-BVHThroughGLTF PROPERTIES
-  FIXTURES_REQUIRED ArmatureBVHGLTFFiles)
-set_tests_properties(Armature::Validator-Samples Armature::Validator-RejectsInvalid
-  Armature::Validator-BVHThroughGLTF Armature::Validator-GLTFCharacterWriter Armature::Validator-GLTFWriterMaterials
-  Armature::Validator-GLTFImageFieldData PROPERTIES
-  ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
-  LABELS "Armature::Validator")
-# Every glTF file the `armature convert` test writes.
-add_test(NAME Armature::Validator-Convert
-  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
-    "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-convert")
-set_tests_properties(Armature::Validator-Convert PROPERTIES
-  FIXTURES_REQUIRED ArmatureConvertFiles
-  ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
-  LABELS "Armature::Validator")
-# Every glTF file the `armature retarget` test writes.
-add_test(NAME Armature::Validator-Retarget
-  COMMAND "${ARMATURE_NODE_EXECUTABLE}" "${_validate}"
-    "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-retarget")
-set_tests_properties(Armature::Validator-Retarget PROPERTIES
-  FIXTURES_REQUIRED ArmatureRetargetFiles
-  ENVIRONMENT "NODE_PATH=${ARMATURE_GLTF_VALIDATOR_MODULES}"
-  LABELS "Armature::Validator")
+armature_validator_test(BVHThroughGLTF FIXTURE ArmatureBVHGLTFFiles PATHS "${_written}/bvh-gltf")
+# Every glTF file the `armature convert` and `armature retarget` tests write.
+armature_validator_test(Convert FIXTURE ArmatureConvertFiles PATHS "${_written}/cli-convert")
+armature_validator_test(Retarget FIXTURE ArmatureRetargetFiles PATHS "${_written}/cli-retarget")
