@@ -32,13 +32,19 @@
 namespace armature_test
 {
 
-/// The folder `name` in the test's temporary directory (-T, else VTK_TEMP_DIR, else "."),
-/// removed and made anew, empty.
-inline std::string FreshTestDirectory(int argc, char* argv[], const std::string& name)
+/// The test's temporary directory: -T, else VTK_TEMP_DIR, else ".".
+inline std::string TestTemporaryDirectory(int argc, char* argv[])
 {
   char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
-  const std::string dir = std::string(temp) + "/" + name;
+  const std::string dir = temp;
   delete[] temp;
+  return dir;
+}
+
+/// The folder `name` in the test's temporary directory, removed and made anew, empty.
+inline std::string FreshTestDirectory(int argc, char* argv[], const std::string& name)
+{
+  const std::string dir = TestTemporaryDirectory(argc, argv) + "/" + name;
   vtksys::SystemTools::RemoveADirectory(dir);
   vtksys::SystemTools::MakeDirectory(dir);
   return dir;

@@ -439,10 +439,8 @@ const char* const kOrders =
 
 int TestBVHReader(int argc, char* argv[])
 {
-  char* tempDirC =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDirC = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string tempDir = tempDirC;
-  delete[] tempDirC;
   const std::string walkPath = std::string(ARMATURE_TEST_DATA_DIR) + "/walk.bvh";
   const std::string walkText = Slurp(walkPath);
   ARMATURE_CHECK(!walkText.empty());

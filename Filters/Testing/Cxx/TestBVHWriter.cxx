@@ -588,10 +588,9 @@ int CheckBVHToGLTFToBVH(const std::string& dir, const std::string& gltfDir)
 
 int TestBVHWriter(int argc, char* argv[])
 {
-  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string temp = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string dir = std::string(temp) + "/bvh-writer";
   const std::string gltfDir = std::string(temp) + "/bvh-gltf";
-  delete[] temp;
   vtksys::SystemTools::MakeDirectory(dir);
   vtksys::SystemTools::MakeDirectory(gltfDir);
   ARMATURE_CHECK(CheckBVHToBVH(dir) == EXIT_SUCCESS);

@@ -121,10 +121,8 @@ std::string EditFile(const std::string& path, const std::string& from, const std
 
 int TestGLTFBadInput(int argc, char* argv[])
 {
-  char* tempDirC =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDirC = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string dir = std::string(tempDirC) + "/";
-  delete[] tempDirC;
   const float nan = std::numeric_limits<float>::quiet_NaN();
 
   auto edited = [](std::function<void(Character&)> change)

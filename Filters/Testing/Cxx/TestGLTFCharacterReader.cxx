@@ -213,10 +213,8 @@ int CheckSample(const Sample& sample, const std::string& tempDir)
 
 int TestGLTFCharacterReader(int argc, char* argv[])
 {
-  char* tempDirC =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDirC = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string tempDir = tempDirC;
-  delete[] tempDirC;
 
   const Sample samples[] = {
     // Z_UP and Armature are non-joint ancestors of the two bones.

@@ -271,10 +271,8 @@ struct BadCase
 
 int TestGLTFDocument(int argc, char* argv[])
 {
-  char* tempDirC =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDirC = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string dir = std::string(tempDirC) + "/";
-  delete[] tempDirC;
 
   const std::string good = dir + "document_good.gltf";
   ARMATURE_CHECK(Character().Write(good));

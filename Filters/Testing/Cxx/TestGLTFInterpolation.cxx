@@ -243,10 +243,8 @@ std::string ChannelsJson(const std::vector<Channel>& clip, GLTFTestWriter& w, co
 
 int TestGLTFInterpolation(int argc, char* argv[])
 {
-  char* tempDirC =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDirC = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string tempDir = tempDirC;
-  delete[] tempDirC;
 
   const float h = std::sqrt(0.5f);
   const std::vector<std::vector<Channel>> clips = {

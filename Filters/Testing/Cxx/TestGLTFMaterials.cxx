@@ -94,10 +94,8 @@ bool Has(const std::string& text, const std::string& what)
 
 int TestGLTFMaterials(int argc, char* argv[])
 {
-  char* temp =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string temp = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string dir = temp;
-  delete[] temp;
 
   // --- images: embedded, in a buffer view, external; then three that cannot be used.
   vtkSmartPointer<vtkImageData> rgb = Pattern(4, 2, 3, 1);

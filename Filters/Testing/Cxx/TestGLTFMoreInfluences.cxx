@@ -202,10 +202,8 @@ double Error(const MeshSpec& mesh,
 
 int TestGLTFMoreInfluences(int argc, char* argv[])
 {
-  char* tempDirC =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDirC = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string tempDir = tempDirC;
-  delete[] tempDirC;
   std::mt19937 rng(20240611);
 
   // Nodes: World (non-joint, scaled) -> Hips -> {Spine -> Head, Leg -> Foot};

@@ -1059,10 +1059,8 @@ int CheckBindFrameDirections(const std::string& tempDir, bool rigid)
 
 int TestGLTFMorphTargets(int argc, char* argv[])
 {
-  char* tempDirC =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDirC = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string tempDir = tempDirC;
-  delete[] tempDirC;
   if (CheckAgainstVTK(tempDir, false) != EXIT_SUCCESS ||
     CheckAgainstVTK(tempDir, true) != EXIT_SUCCESS ||
     CheckBindFrameDirections(tempDir, false) != EXIT_SUCCESS ||

@@ -386,10 +386,8 @@ int CompareWithVTK(const std::string& path, const std::vector<double>& times, bo
 
 int TestGLTFRigidMeshes(int argc, char* argv[])
 {
-  char* temp =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string temp = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string dir = temp;
-  delete[] temp;
 
   // --- the character with props, three containers of the same document.
   const GLTFTestWriter character = Character();

@@ -486,9 +486,8 @@ int TestGLTFCharacterArm(const std::string& dir)
 
 int TestInverseKinematicsAnimatedTarget(int argc, char* argv[])
 {
-  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string temp = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string dir = temp;
-  delete[] temp;
   int failed = 0;
   if (TestStaticArmMovingTarget() != EXIT_SUCCESS)
   {

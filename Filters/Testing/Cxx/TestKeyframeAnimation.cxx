@@ -111,10 +111,8 @@ int TestKeyframeAnimation(int argc, char* argv[])
   }
 
   // Round trip: save the animated skeleton, read it back, it plays the same.
-  char* tempDir =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDir = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string file = std::string(tempDir) + "/TestKeyframeAnimation.vtp";
-  delete[] tempDir;
   anim->UpdateTimeStep(0.5);
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputConnection(anim->GetOutputPort());

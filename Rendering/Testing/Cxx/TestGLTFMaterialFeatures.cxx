@@ -47,6 +47,7 @@
 #include "../../../Filters/Testing/Cxx/GLTFTestImages.h"
 #include "../../../Filters/Testing/Cxx/GLTFTestWriter.h"
 
+#include "../../../Testing/Common/ArmatureTestUtilities.h"
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -540,10 +541,8 @@ int TestGLTFMaterialFeatures(int argc, char* argv[])
   {
     return 1;
   }
-  char* temp =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string temp = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string file = std::string(temp) + "/material_features.gltf";
-  delete[] temp;
   if (!Quads().Write(file))
   {
     std::printf("FAIL: cannot write %s\n", file.c_str());

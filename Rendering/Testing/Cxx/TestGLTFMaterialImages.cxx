@@ -49,9 +49,8 @@ vtkImageData* TextureImage(vtkProperty* property)
 
 int TestGLTFMaterialImages(int argc, char* argv[])
 {
-  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string temp = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string vtm = std::string(temp) + "/gltf-material-images/fox.vtm";
-  delete[] temp;
   vtksys::SystemTools::MakeDirectory(vtksys::SystemTools::GetFilenamePath(vtm));
 
   vtkNew<vtkGLTFCharacterReader> reader;

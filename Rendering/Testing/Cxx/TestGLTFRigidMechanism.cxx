@@ -16,6 +16,7 @@
 
 #include "../../../Filters/Testing/Cxx/GLTFTestWriter.h"
 
+#include "../../../Testing/Common/ArmatureTestUtilities.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCompositeDataGeometryFilter.h"
@@ -136,10 +137,8 @@ armature_test::GLTFTestWriter RobotArm()
 
 int TestGLTFRigidMechanism(int argc, char* argv[])
 {
-  char* temp =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string temp = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string file = std::string(temp) + "/robot_arm.gltf";
-  delete[] temp;
   if (!RobotArm().Write(file))
   {
     std::printf("FAIL: cannot write %s\n", file.c_str());

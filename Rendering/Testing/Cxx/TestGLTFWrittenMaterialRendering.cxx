@@ -14,6 +14,7 @@
 #include "vtkSkeletonAnimationPlayer.h"
 #include "vtkSkinningFilter.h"
 
+#include "../../../Testing/Common/ArmatureTestUtilities.h"
 #include "vtkActor.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCompositePolyDataMapper2.h"
@@ -103,9 +104,8 @@ vtkSmartPointer<vtkImageData> Render(vtkRenderWindow* window,
 
 int TestGLTFWrittenMaterialRendering(int argc, char* argv[])
 {
-  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string temp = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string written = std::string(temp) + "/written-fox.glb";
-  delete[] temp;
   const std::string source = std::string(ARMATURE_TEST_DATA_DIR) + "/Fox.glb";
   armature_test::ErrorCounter errors;
   bool ok = true;

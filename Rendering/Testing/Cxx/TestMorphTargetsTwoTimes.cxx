@@ -10,6 +10,7 @@
 #include "vtkSkeletonReader.h"
 #include "vtkSkinningFilter.h"
 
+#include "../../../Testing/Common/ArmatureTestUtilities.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
@@ -142,10 +143,8 @@ bool WriteSkeleton(const std::string& file)
 
 int TestMorphTargetsTwoTimes(int argc, char* argv[])
 {
-  char* tempDirC =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDirC = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string file = std::string(tempDirC) + "/TestMorphTargetsTwoTimes.vtp";
-  delete[] tempDirC;
   if (!WriteSkeleton(file))
   {
     std::cerr << "cannot write " << file << "\n";

@@ -54,10 +54,8 @@ double Difference(const std::string& a, const std::string& b)
 
 int TestSkeletonAnimationPlayer(int argc, char* argv[])
 {
-  char* tempDir =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tempDir = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string out = std::string(tempDir) + "/TestSkeletonAnimationPlayer";
-  delete[] tempDir;
   std::filesystem::remove_all(out);
 
   vtkNew<vtkRenderWindow> window;

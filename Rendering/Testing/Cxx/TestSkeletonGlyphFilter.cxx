@@ -251,9 +251,8 @@ int TestSkeletonGlyphFilter(int argc, char* argv[])
   vtkNew<vtkGLTFCharacterReader> figure;
   figure->SetFileName((std::string(ARMATURE_TEST_DATA_DIR) + "/RiggedFigure.gltf").c_str());
   figure->Update(1);
-  char* temp = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string temp = armature_test::TestTemporaryDirectory(argc, argv);
   const std::string saved = std::string(temp) + "/TestSkeletonGlyphFilter_figure.vtp";
-  delete[] temp;
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputConnection(figure->GetOutputPort(1));
   writer->SetFileName(saved.c_str());
