@@ -46,7 +46,12 @@ target_link_libraries(ArmatureCore PRIVATE Eigen3::Eigen OpenMeshCore)
 # palette code only if no multiply-add is fused (GCC in GNU mode and Clang fuse by default);
 # square roots vectorise only without errno (which nothing reads); its vectors never cross a
 # function boundary (always inlined), so GCC's note on their calling convention is moot.
+# The dual-quaternion hemisphere table, built 4 pairs at a time, holds the same bits as the
+# scalar dot product only if no multiply-add is fused either (the kernels' fused
+# multiply-adds are explicit).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(CrowdPoseJob.cxx PROPERTIES
     COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-Wno-psabi")
+  set_source_files_properties(DualQuaternionSkinningJob.cxx PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off")
 endif()

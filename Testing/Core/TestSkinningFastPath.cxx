@@ -917,24 +917,59 @@ TEST(SkinningFastPath, DualQuaternionKernelSelection)
   EXPECT_EQ(job.SelectedKernel(), SkinningKernel::Reference) << "3 components";
 }
 
+namespace
+{
+
+// Joints in pairs half a turn apart, to rounding: their real parts' dot products lie within
+// rounding of zero.
+std::vector<Mat4> HalfTurnPairs(std::mt19937& rng, int pairs)
+{
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Mat4> skinning;
+  for (int i = 0; i < pairs; ++i)
+  {
+    const Mat4 a = RandomRigid(rng, 1)[0];
+    glm::dvec3 axis(u(rng), u(rng), u(rng));
+    axis = glm::normalize(axis + glm::dvec3(0, 0, 1e-3));
+    const double delta = (i % 5 - 2) * 1e-16;
+    skinning.push_back(a);
+    skinning.push_back(a * glm::rotate(Mat4(1.0), 3.141592653589793 + delta, axis));
+  }
+  return skinning;
+}
+
+// <p, q> left to right with every product rounded (through volatiles: no multiply-add is fused,
+// whatever the compiler's flags), as the reference path defines it.
+double DotLeftToRight(const double* p, const double* q)
+{
+  volatile double s = p[0] * q[0];
+  volatile double t = p[1] * q[1];
+  s = s + t;
+  t = p[2] * q[2];
+  s = s + t;
+  t = p[3] * q[3];
+  return s + t;
+}
+
+} // namespace
+
 // The hemisphere table holds, for every pair of joints, whether their real parts' dot product
-// (left to right, as the reference defines it) is negative; beyond MaxHemisphereJoints there is
-// none and the SIMD kernels give way to the reference path.
+// (left to right, as the reference defines it) is negative, also for pairs within rounding of
+// zero; beyond MaxHemisphereJoints there is none and the SIMD kernels give way to the
+// reference path.
 TEST(SkinningFastPath, DualQuaternionHemisphereTable)
 {
   std::mt19937 rng(81);
-  for (int joints : { 1, 63, 64, 65, 200, 1024, 1025 })
+  for (int joints : { 1, 63, 64, 65, 200, 400, 1024, 1025 })
   {
     SCOPED_TRACE(joints);
     DualQuaternionPalette palette;
-    ASSERT_EQ(palette.Build(RandomRigid(rng, joints), {}), "");
+    // 400: half-turn pairs, whose signs a fused multiply-add would change.
+    ASSERT_EQ(
+      palette.Build(joints == 400 ? HalfTurnPairs(rng, 200) : RandomRigid(rng, joints), {}), "");
     const auto n = static_cast<std::size_t>(joints);
     auto dot = [&](std::size_t a, std::size_t b)
-    {
-      const double* p = palette.Joints[a].Real;
-      const double* q = palette.Joints[b].Real;
-      return ((p[0] * q[0] + p[1] * q[1]) + p[2] * q[2]) + p[3] * q[3];
-    };
+    { return DotLeftToRight(palette.Joints[a].Real, palette.Joints[b].Real); };
     if (n > DualQuaternionPalette::MaxHemisphereJoints)
     {
       EXPECT_TRUE(palette.Hemispheres.empty());
@@ -986,19 +1021,9 @@ TEST(SkinningFastPath, DualQuaternionKernelsAgreeOnHemispheresAtTheBoundary)
 {
   std::mt19937 rng(82);
   std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<Mat4> skinning;
   const int pairs = 200;
-  for (int i = 0; i < pairs; ++i)
-  {
-    const Mat4 a = RandomRigid(rng, 1)[0];
-    glm::dvec3 axis(u(rng), u(rng), u(rng));
-    axis = glm::normalize(axis + glm::dvec3(0, 0, 1e-3));
-    const double delta = (i % 5 - 2) * 1e-16;
-    skinning.push_back(a);
-    skinning.push_back(a * glm::rotate(Mat4(1.0), 3.141592653589793 + delta, axis));
-  }
   DualQuaternionPalette palette;
-  ASSERT_EQ(palette.Build(skinning, {}), "");
+  ASSERT_EQ(palette.Build(HalfTurnPairs(rng, pairs), {}), "");
   ASSERT_TRUE(palette.AllRigid);
   std::size_t tiny = 0;
   for (int i = 0; i < pairs; ++i)
