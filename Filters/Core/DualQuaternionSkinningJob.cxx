@@ -726,21 +726,20 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const 
         first = _mm512_mask_mov_epi32(first, lane(0), _mm512_shuffle_epi32(o, _MM_PERM_AAAA));
       }
     }
-    // The row of each vertex's first joint: one word when #J <= 64 (its 4 words gathered once,
-    // each influence's bit shifted out), else each influence's byte gathered.
+    // The row of each vertex's first joint: one word when #J <= 64 (the 4 vertices' words
+    // gathered once, each influence's bit shifted out), else each influence's bit gathered (the
+    // 4 bytes from its byte). Without opposite pairs every sign is +.
     const __m128i firstOf4 = _mm512_castsi512_si128(_mm512_permutexvar_epi32(lanes, first));
+    const bool oneWord = c.Hemispheres && c.HemisphereWords == 1;
+    const bool gathered = c.Hemispheres && c.HemisphereWords > 1;
     __m512i rows = _mm512_setzero_si512();
     __m512i rowBits = _mm512_setzero_si512();
-    const bool opposites = c.Hemispheres != nullptr; // else every sign is +
-    if (!opposites)
-    {
-    }
-    else if (c.HemisphereWords == 1)
+    if (oneWord)
     {
       rows = _mm512_castsi256_si512(
         _mm256_i32gather_epi64(reinterpret_cast<const long long*>(c.Hemispheres), firstOf4, 8));
     }
-    else
+    else if (gathered)
     {
       rowBits =
         _mm512_mullo_epi32(first, _mm512_set1_epi32(static_cast<int>(64 * c.HemisphereWords)));
@@ -753,10 +752,7 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const 
       const auto keepLo = static_cast<__mmask8>(keep[s]),
                  keepHi = static_cast<__mmask8>(keep[s] >> 8);
       __mmask8 flipLo = 0, flipHi = 0;
-      if (!opposites)
-      {
-      }
-      else if (c.HemisphereWords == 1)
+      if (oneWord)
       {
         const __m512i one = _mm512_set1_epi64(1);
         const __m512i jLo = _mm512_cvtepu32_epi64(_mm512_castsi512_si256(joints[s]));
@@ -768,7 +764,7 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const 
         flipLo = _mm512_mask_test_epi64_mask(keepLo, _mm512_srlv_epi64(rowLo, jLo), one);
         flipHi = _mm512_mask_test_epi64_mask(keepHi, _mm512_srlv_epi64(rowHi, jHi), one);
       }
-      else
+      else if (gathered)
       {
         const __m512i bit = _mm512_add_epi32(rowBits, joints[s]);
         const __m512i bytes = _mm512_i32gather_epi32(_mm512_srli_epi32(bit, 3), c.Hemispheres, 1);
