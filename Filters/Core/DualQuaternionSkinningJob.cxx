@@ -193,11 +193,6 @@ ARMATURE_TARGET_AVX2 std::uint64_t HemisphereWordAVX2(const double* r,
   }
   return bits;
 }
-#else
-std::uint64_t HemisphereWordAVX2(const double* r, const double* x, std::size_t stride)
-{
-  return HemisphereWord(r, x, stride);
-}
 #endif
 
 // --- The kernel ------------------------------------------------------------------------------
@@ -984,15 +979,19 @@ void DualQuaternionPalette::UpdateLayouts()
     }
     this->Hemispheres.resize((n + 1) * words + 1);
     std::fill(this->Hemispheres.begin(), this->Hemispheres.end(), std::uint64_t(0));
-    const bool avx2 = IsSkinningKernelAvailable(SkinningKernel::AVX2);
+#if ARMATURE_SKINNING_X86
+    auto* word =
+      IsSkinningKernelAvailable(SkinningKernel::AVX2) ? HemisphereWordAVX2 : HemisphereWord;
+#else
+    auto* word = HemisphereWord;
+#endif
     std::uint64_t any = 0;
     for (std::size_t a = 0; a < n; ++a)
     {
       for (std::size_t w = 0; w < words; ++w)
       {
-        const std::uint64_t bits = avx2
-          ? HemisphereWordAVX2(this->Joints[a].Real, this->RealParts.data() + 64 * w, padded)
-          : HemisphereWord(this->Joints[a].Real, this->RealParts.data() + 64 * w, padded);
+        const std::uint64_t bits =
+          word(this->Joints[a].Real, this->RealParts.data() + 64 * w, padded);
         this->Hemispheres[a * words + w] = bits;
         any |= bits;
       }
@@ -1057,8 +1056,7 @@ SkinningKernel DualQuaternionSkinningJob::SelectedKernel() const
       simd::FastLayoutEligible(*this, palette->Joints.size()));
   // The SIMD kernels take their signs from the hemisphere table (palettes of up to
   // MaxHemisphereJoints joints); larger ones run the reference path.
-  if (kernel != SkinningKernel::Reference &&
-    palette->Hemispheres.size() != (palette->Joints.size() + 1) * palette->HemisphereWords() + 1)
+  if (kernel != SkinningKernel::Reference && !palette->HemispheresBuilt())
   {
     return SkinningKernel::Reference;
   }

@@ -61,10 +61,16 @@ struct DualQuaternionPalette
   /// A last row (joint #J, the all-zero joint) and one word of padding are clear.
   std::vector<std::uint64_t> Hemispheres;
   static constexpr std::size_t MaxHemisphereJoints = 1024; ///< at most 128 KiB
-  bool Opposites = true;         ///< some bit of Hemispheres is set (else every sign is +)
+  /// Some bit of Hemispheres is set, or there is no table (false: every sign is +).
+  bool Opposites = true;
   std::vector<double> RealParts; ///< scratch for Hemispheres: the real parts by component
   /// W, the words in a row of Hemispheres.
   std::size_t HemisphereWords() const { return (this->Joints.size() + 63) / 64; }
+  /// Whether Hemispheres is built for the current Joints ((#J + 1) W + 1 words).
+  bool HemispheresBuilt() const
+  {
+    return this->Hemispheres.size() == (this->Joints.size() + 1) * this->HemisphereWords() + 1;
+  }
 
   /// Whether a vertex whose first influence is on joint `first` blends joint j in the other
   /// hemisphere: <r_first, r_j> < 0, from Hemispheres when built.

@@ -1028,9 +1028,8 @@ TEST(SkinningFastPath, DualQuaternionKernelsAgreeOnHemispheresAtTheBoundary)
   std::size_t tiny = 0;
   for (int i = 0; i < pairs; ++i)
   {
-    const double* p = palette.Joints[2 * i].Real;
-    const double* q = palette.Joints[2 * i + 1].Real;
-    tiny += std::abs(p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]) < 1e-15;
+    tiny +=
+      std::abs(DotLeftToRight(palette.Joints[2 * i].Real, palette.Joints[2 * i + 1].Real)) < 1e-15;
   }
   EXPECT_GT(tiny, 100u) << "the pairs must lie at the hemisphere boundary";
   // Vertex 2 i + k blends pair i half and half, the first influence on joint 2 i + k.
