@@ -7,6 +7,7 @@
 #include "ArmatureSkeletonIO.h"
 #include "CrowdPoseJob.h"
 #include "DualQuaternionSkinningJob.h"
+#include "PosePaletteJob.h"
 #include "SkinningJob.h"
 
 #include "vtkAbstractArray.h"
@@ -195,9 +196,14 @@ struct vtkSkinningFilter::vtkInternals
   std::vector<unsigned char> Reused;      // its Reuse
   std::vector<unsigned char> Timed;       // its Timed
   std::vector<unsigned char> Whole;       // its skeleton is read whole (joints changed)
-  std::vector<unsigned char> Deferred;    // its objects are marked modified serially (observed)
-  std::vector<vtkPolyData*> Owners;       // a composite of skeletons: the block's skeleton
-  std::vector<Block*> Fresh;              // the blocks set up anew this execution (not Reuse)
+  // A composite of skeletons, LINEAR: the block's new PoseLocal (16 doubles a joint), posed
+  // straight to its palette in the pass that lays the palette out (PosePending); its
+  // Skeleton's PoseLocal and 4x4 Skinning are then left as they were (only DUAL_QUATERNION
+  // reads Skinning).
+  std::vector<const double*> Poses;
+  std::vector<unsigned char> Deferred; // its objects are marked modified serially (observed)
+  std::vector<vtkPolyData*> Owners;    // a composite of skeletons: the block's skeleton
+  std::vector<Block*> Fresh;           // the blocks set up anew this execution (not Reuse)
 
   // Influence arrays already checked (shared by blocks that share them), per joint count.
   std::map<std::pair<std::vector<std::pair<vtkDataArray*, vtkMTimeType>>, std::size_t>, std::size_t>
@@ -251,7 +257,12 @@ struct vtkSkinningFilter::vtkInternals
   void Finish(Block& b);
   bool RunAll(vtkSkinningFilter* self);
   std::string ReadCrowdTime(Block& b, double base, bool hasBase, double& t);
-  bool ReadBlockPose(Block& b, vtkPolyData* own, bool dq, std::string& error);
+  bool ReadBlockPose(Block& b,
+    vtkPolyData* own,
+    bool dq,
+    const double*& pending,
+    std::string& error);
+  std::string PosePending(Block& b, vtkPolyData* own, const double* pose);
   std::string ReadBlockSkeleton(Block& b, vtkPolyData* own, bool dq);
   bool ReportFirstError(vtkSkinningFilter* self, std::size_t count);
 };
@@ -918,14 +929,18 @@ std::string vtkSkinningFilter::vtkInternals::ReadCrowdTime(Block& b,
 }
 
 // A composite of skeletons: block b's skeleton `own`, when its joints are those read before:
-// nothing to do while `own` is unchanged, else its new pose (PoseLocal, FK, palette), the error
-// into `error`. False when the skeleton must be read whole (ReadBlockSkeleton): another
-// skeleton, or its joints changed. Touches block b only: runs in parallel over the blocks.
+// nothing to do while `own` is unchanged, else its new pose: for LINEAR, a PoseLocal of
+// doubles is left `pending` for PosePending; else it is read (ReadPose: PoseLocal, FK, palette),
+// the error into `error`. False when the skeleton must be read whole (ReadBlockSkeleton):
+// another skeleton, or its joints changed. Touches block b only: runs in parallel over the
+// blocks.
 bool vtkSkinningFilter::vtkInternals::ReadBlockPose(Block& b,
   vtkPolyData* own,
   bool dq,
+  const double*& pending,
   std::string& error)
 {
+  pending = nullptr;
   const bool read = b.Skeleton.size() > 0 && (!dq || b.BindPositions.size() == b.Skeleton.size());
   const vtkMTimeType mtime = own->GetMTime(); // visits every point array: taken once
   if (read && own == b.SkeletonSource && mtime == b.SkeletonMTime)
@@ -937,7 +952,19 @@ bool vtkSkinningFilter::vtkInternals::ReadBlockPose(Block& b,
   {
     return false;
   }
+  // The skeleton counts as read (SkeletonSource) only once its pose is: a pose left pending
+  // and never posed (another block failed first) is read again at the next execution.
   b.SkeletonSource = nullptr;
+  b.SkeletonMTime = mtime;
+  auto* pose =
+    dq ? nullptr : vtkDoubleArray::SafeDownCast(own->GetPointData()->GetAbstractArray("PoseLocal"));
+  if (pose && pose->GetNumberOfComponents() == 16 &&
+    pose->GetNumberOfTuples() == static_cast<vtkIdType>(b.Skeleton.size()))
+  {
+    pending = pose->GetPointer(0);
+    return true;
+  }
+  // A pose of another type or shape (ReadPose names what is wrong), or none (the rest pose).
   const std::string e = armature::vtk::ReadPose(own, b.Skeleton);
   if (!e.empty())
   {
@@ -945,9 +972,33 @@ bool vtkSkinningFilter::vtkInternals::ReadBlockPose(Block& b,
     return true;
   }
   b.SkeletonSource = own;
-  b.SkeletonMTime = mtime;
-  b.SkeletonStamp = stamp;
   return true;
+}
+
+// Block b's pending pose (ReadBlockPose) of its skeleton `own` into its palette, in the pass
+// that lays the palette out, while the block is in cache. "" or the error, as ReadPose names
+// it. Touches block b only.
+std::string vtkSkinningFilter::vtkInternals::PosePending(Block& b,
+  vtkPolyData* own,
+  const double* pose)
+{
+  armature::Skeleton& s = b.Skeleton;
+  const armature::PosePaletteJob job{
+    &s, armature::Span<const double>(pose, 16 * s.size()), s.PoseWorld, s.Palette
+  };
+  if (job.Run())
+  {
+    b.SkeletonSource = own;
+    return std::string();
+  }
+  // ReadPose checks the pose again in index order, and names the joint at fault.
+  const std::string e = armature::vtk::ReadPose(own, s);
+  if (e.empty())
+  {
+    b.SkeletonSource = own;
+    return e;
+  }
+  return "invalid skeleton: " + e;
 }
 
 // Block b's skeleton `own` read whole (and, for DUAL_QUATERNION, its bind positions). Serial:
@@ -1134,6 +1185,7 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
   internals.Reused.resize(count);
   internals.Timed.resize(count);
   internals.Whole.resize(count);
+  internals.Poses.assign(count, nullptr);
   internals.Deferred.resize(count);
   // Whether block b is reused as it is: the same input, unchanged, and its output still as this
   // filter left it, checked against the joints that pose it now (b.Joints, set first).
@@ -1192,7 +1244,8 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
           for (vtkIdType k = first; k < last; ++k)
           {
             vtkInternals::Block& b = *blocks[k];
-            internals.Whole[k] = !internals.ReadBlockPose(b, owners[k], dq, errors[k]);
+            internals.Whole[k] =
+              !internals.ReadBlockPose(b, owners[k], dq, internals.Poses[k], errors[k]);
             b.SkeletonFields = owners[k]->GetFieldData();
             b.SkinnedAtTime = skeletonTime;
             b.Timed = false;
@@ -1317,8 +1370,12 @@ int vtkSkinningFilter::RequestData(vtkInformation*,
           {
             internals.PoseCrowdOf(blocks, first, last);
           }
+          if (internals.Poses[k])
+          {
+            errors[k] = internals.PosePending(b, internals.Owners[k], internals.Poses[k]);
+          }
           bool deferred = false;
-          if (internals.Reused[k])
+          if (errors[k].empty() && internals.Reused[k])
           {
             errors[k] = internals.Refresh(this, b, deferred);
           }

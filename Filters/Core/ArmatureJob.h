@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The job contract of the VTK-free core, and the raw-array types its jobs share.
 //
-// Every job in Filters/Core (LocalToWorldJob, SkinningPaletteJob, SkinningJob,
+// Every job in Filters/Core (LocalToWorldJob, SkinningPaletteJob, PosePaletteJob, SkinningJob,
 // DualQuaternionSkinningJob, MorphJob, SkinWeightsJob, BlendingJob, the IK solvers including
 // AimSolver) follows one contract, as ozz-animation's jobs do:
 //

@@ -8,6 +8,7 @@ add_library(ArmatureCore OBJECT
   Skeleton.cxx
   LocalToWorldJob.cxx
   SkinningPaletteJob.cxx
+  PosePaletteJob.cxx
   CrowdPoseJob.cxx
   SkinningJob.cxx
   SkinningJobCommon.cxx

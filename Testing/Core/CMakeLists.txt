@@ -7,6 +7,7 @@ add_executable(ArmatureCoreTests
   TestMath.cxx
   TestSkeletonHierarchy.cxx
   TestForwardKinematics.cxx
+  TestPosePaletteJob.cxx
   TestCrowdPoseJob.cxx
   TestJobContract.cxx
   TestSkinningJob.cxx

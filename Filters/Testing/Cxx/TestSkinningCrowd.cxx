@@ -615,6 +615,98 @@ void TestBadInput()
   }
 }
 
+// A new pose of a block's skeleton (its joints unchanged: PoseLocal alone is read) is checked as
+// a whole skeleton's is: NaN, an infinity or a bottom row off is an error naming the block and
+// the joint, with no output, and the next good pose skins again. A new pose left unread because
+// another block failed is read at the next execution, not lost.
+void TestNewPosesAreChecked(int method)
+{
+  const std::string tag = std::string(method ? " (dual quaternion)" : " (linear)");
+  std::mt19937 rng(13);
+  vtkSmartPointer<vtkPolyData> character = MakeCharacter(rng, 80);
+  vtkNew<vtkMultiBlockDataSet> mesh, skeletons;
+  std::vector<vtkSmartPointer<vtkPolyData>> blocks, poses;
+  for (int b = 0; b < 3; ++b)
+  {
+    blocks.push_back(Share(character));
+    poses.push_back(PosedAt(0.2 + 0.3 * b));
+    mesh->SetBlock(b, blocks[b]);
+    skeletons->SetBlock(b, poses[b]);
+  }
+  vtkNew<vtkSkinningFilter> skin;
+  skin->SetMethod(method);
+  skin->SetInputData(mesh);
+  skin->SetSkeletonData(skeletons);
+  ErrorObserver* errors = ErrorObserver::New();
+  errors->Observe(skin.Get());
+  // Skeleton b's PoseLocal replaced by the clip's pose at t, entry `entry` of joint 3 set to
+  // `value` unless NaN is not asked for (entry < 0).
+  auto pose = [&](int b, double t, int entry, double value)
+  {
+    vtkNew<vtkDoubleArray> p;
+    p->DeepCopy(PosedAt(t)->GetPointData()->GetArray("PoseLocal"));
+    p->SetName("PoseLocal");
+    if (entry >= 0)
+    {
+      p->SetComponent(3, entry, value);
+    }
+    poses[b]->GetPointData()->AddArray(p);
+    poses[b]->Modified();
+    skeletons->Modified();
+  };
+  auto matches = [&](int b, double t, const std::string& what)
+  {
+    const std::vector<vtkDataObject*> out = Leaves(skin->GetOutputDataObject(0));
+    const double d = out.size() == 3
+      ? MaxDifference(vtkPointSet::SafeDownCast(out[b]), Alone(blocks[b], PosedAt(t), method))
+      : std::numeric_limits<double>::infinity();
+    Check(d <= 1e-12, what + tag + " (" + std::to_string(d) + ")");
+  };
+  auto fails = [&](const std::string& expected, const std::string& what)
+  {
+    errors->Errors.clear();
+    skin->Update();
+    Check(errors->HasError(expected),
+      what + tag + ": expected \"" + expected + "\", got \"" + errors->Errors + "\"");
+    auto* out = vtkCompositeDataSet::SafeDownCast(skin->GetOutputDataObject(0));
+    Check(!out || out->GetNumberOfPoints() == 0, what + tag + ": no output");
+  };
+  skin->Update();
+  Check(errors->Errors.empty(), "a crowd of three" + tag + ": " + errors->Errors);
+  matches(1, 0.5, "block 1 posed by its skeleton");
+
+  pose(1, 0.6, 5, std::numeric_limits<double>::quiet_NaN());
+  fails("block 2: invalid skeleton: PoseLocal of joint 3 ('j3') has a NaN or infinite entry",
+    "a new pose with a NaN");
+  pose(1, 0.6, 14, 1e-6);
+  fails("block 2: invalid skeleton: PoseLocal of joint 3 ('j3') is not affine",
+    "a new pose with a bottom row off");
+  pose(1, 0.6, 11, std::numeric_limits<double>::infinity());
+  fails("block 2: invalid skeleton: PoseLocal of joint 3 ('j3') has a NaN or infinite entry",
+    "a new pose with an infinity");
+  pose(1, 0.6, -1, 0);
+  errors->Errors.clear();
+  skin->Update();
+  Check(errors->Errors.empty(), "a good pose again" + tag + ": " + errors->Errors);
+  matches(1, 0.6, "block 1 follows its good pose again");
+
+  // Skeleton 0's new pose, in the execution that block 2's bad mesh fails.
+  pose(0, 0.9, -1, 0);
+  vtkNew<vtkPolyData> bad;
+  bad->DeepCopy(character);
+  bad->GetPointData()->GetArray("JOINTS_0")->SetComponent(7, 0, 40);
+  bad->GetPointData()->GetArray("WEIGHTS_0")->SetComponent(7, 0, 0.5);
+  mesh->SetBlock(2, bad);
+  fails("block 3: vertex 7 references joint index 40", "a bad mesh beside a new pose");
+  mesh->SetBlock(2, blocks[2]);
+  errors->Errors.clear();
+  skin->Update();
+  Check(errors->Errors.empty(), "the mesh mended" + tag + ": " + errors->Errors);
+  matches(0, 0.9, "block 0 has the new pose of the failed execution");
+  matches(2, 0.8, "block 2 skinned again");
+  errors->Delete();
+}
+
 // A block whose mesh is unchanged is reused from step to step, but its influences are checked
 // again against the joints that pose it now: its skeleton swapped for a shorter one is an
 // error naming the joint, not a silent skinning that skips the missing joints.
@@ -823,6 +915,7 @@ int TestSkinningCrowd(int, char*[])
   {
     TestPerBlockTime(method);
     TestPerBlockSkeleton(method);
+    TestNewPosesAreChecked(method);
   }
   TestBadInput();
   TestReusedBlockRechecksJoints();
