@@ -36,6 +36,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -183,6 +185,8 @@ struct vtkSkinningFilter::vtkInternals
     // points when read: while they stay the same, a new pose re-reads PoseLocal alone.
     std::array<std::pair<vtkAbstractArray*, vtkMTimeType>, 5> SkeletonStamp{};
     std::vector<armature::Vec3> BindPositions;
+    // Skeleton.InverseBind, shared with the blocks whose skeletons have the same (SharedRig).
+    std::shared_ptr<const std::vector<armature::Mat4>> InverseBind;
   };
   std::map<unsigned int, Block> Blocks;
   std::vector<Block*> Active;       // the blocks of this execution, in traversal order
@@ -198,12 +202,20 @@ struct vtkSkinningFilter::vtkInternals
   std::vector<unsigned char> Whole;       // its skeleton is read whole (joints changed)
   // A composite of skeletons, LINEAR: the block's new PoseLocal (16 doubles a joint), posed
   // straight to its palette in the pass that lays the palette out (PosePending); its
-  // Skeleton's PoseLocal and 4x4 Skinning are then left as they were (only DUAL_QUATERNION
-  // reads Skinning).
+  // Skeleton's PoseLocal, PoseWorld and 4x4 Skinning are then left as they were (only
+  // DUAL_QUATERNION reads Skinning).
   std::vector<const double*> Poses;
   std::vector<unsigned char> Deferred; // its objects are marked modified serially (observed)
   std::vector<vtkPolyData*> Owners;    // a composite of skeletons: the block's skeleton
   std::vector<Block*> Fresh;           // the blocks set up anew this execution (not Reuse)
+
+  // A composite of skeletons: PosePending's world poses, per thread (they stay in cache), and
+  // the inverse bind matrices of the rigs the skeletons have, keyed by a hash of their bits
+  // (SharedRig): the skeletons of one rig (a crowd's) read one copy.
+  vtkSMPThreadLocal<std::vector<armature::Mat4>> PoseScratch;
+  std::multimap<std::uint64_t, std::weak_ptr<const std::vector<armature::Mat4>>> Rigs;
+  std::shared_ptr<const std::vector<armature::Mat4>> SharedRig(
+    const std::vector<armature::Mat4>& inverseBind);
 
   // Influence arrays already checked (shared by blocks that share them), per joint count.
   std::map<std::pair<std::vector<std::pair<vtkDataArray*, vtkMTimeType>>, std::size_t>, std::size_t>
@@ -983,9 +995,15 @@ std::string vtkSkinningFilter::vtkInternals::PosePending(Block& b,
   const double* pose)
 {
   armature::Skeleton& s = b.Skeleton;
-  const armature::PosePaletteJob job{
-    &s, armature::Span<const double>(pose, 16 * s.size()), s.PoseWorld, s.Palette
+  std::vector<armature::Mat4>& world = this->PoseScratch.Local();
+  world.resize(s.size());
+  armature::PosePaletteJob job{
+    &s, armature::Span<const double>(pose, 16 * s.size()), world, s.Palette
   };
+  if (b.InverseBind)
+  {
+    job.InverseBind = *b.InverseBind;
+  }
   if (job.Run())
   {
     b.SkeletonSource = own;
@@ -1015,10 +1033,46 @@ std::string vtkSkinningFilter::vtkInternals::ReadBlockSkeleton(Block& b, vtkPoly
   {
     armature::BindPositions(b.Skeleton.InverseBind, b.BindPositions);
   }
+  b.InverseBind = this->SharedRig(b.Skeleton.InverseBind);
   b.SkeletonSource = own;
   b.SkeletonMTime = own->GetMTime();
   b.SkeletonStamp = JointsStamp(own);
   return std::string();
+}
+
+// The shared copy of `inverseBind`: one already held by another block when its bits are the
+// same, else a new one. Serial (ReadBlockSkeleton's loop).
+std::shared_ptr<const std::vector<armature::Mat4>> vtkSkinningFilter::vtkInternals::SharedRig(
+  const std::vector<armature::Mat4>& inverseBind)
+{
+  const std::size_t bytes = inverseBind.size() * sizeof(armature::Mat4);
+  std::uint64_t key = 1469598103934665603ull; // FNV-1a over the bits
+  const auto* p = reinterpret_cast<const unsigned char*>(inverseBind.data());
+  for (std::size_t i = 0; i < bytes; ++i)
+  {
+    key = (key ^ p[i]) * 1099511628211ull;
+  }
+  const auto range = this->Rigs.equal_range(key);
+  for (auto it = range.first; it != range.second; ++it)
+  {
+    std::shared_ptr<const std::vector<armature::Mat4>> rig = it->second.lock();
+    if (rig && rig->size() == inverseBind.size() &&
+      std::memcmp(rig->data(), inverseBind.data(), bytes) == 0)
+    {
+      return rig;
+    }
+  }
+  if (this->Rigs.size() > 4096)
+  {
+    // Rigs that come and go: forget those no block holds any more.
+    for (auto it = this->Rigs.begin(); it != this->Rigs.end();)
+    {
+      it = it->second.expired() ? this->Rigs.erase(it) : std::next(it);
+    }
+  }
+  auto rig = std::make_shared<const std::vector<armature::Mat4>>(inverseBind);
+  this->Rigs.emplace(key, rig);
+  return rig;
 }
 
 int vtkSkinningFilter::RequestData(vtkInformation*,

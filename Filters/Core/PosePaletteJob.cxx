@@ -27,7 +27,7 @@ inline bool PoseToPalette(const PosePaletteJob& job)
 {
   const Skeleton& s = *job.Skeleton;
   const int* parents = s.Parents.data();
-  const Mat4* inverseBind = s.InverseBind.data();
+  const Mat4* inverseBind = job.InverseBind.empty() ? s.InverseBind.data() : job.InverseBind.data();
   const double* local = job.PoseLocal.data();
   Mat4* world = job.World.data();
   Affine34<double>* palette = job.Palette.data();
@@ -86,6 +86,10 @@ std::string PosePaletteJob::Validate() const
   if (e.empty())
   {
     e = CheckSpan(this->Palette, n, "Palette");
+  }
+  if (e.empty() && !this->InverseBind.empty())
+  {
+    e = CheckSpan(this->InverseBind, n, "InverseBind (when not empty)");
   }
   return e.empty() ? e : e + " (PoseLocal 16 doubles a joint, " + std::to_string(n) + " joints)";
 }

@@ -25,7 +25,8 @@ namespace armature
 /// PoseLocal, PoseWorld or 4x4 Skinning copies, which a crowd of skeletons re-posed every step
 /// would stream through memory (World is a scratch the caller can keep in cache).
 ///
-/// Inputs:  Skeleton (finalized: Parents, Order, InverseBind), PoseLocal (16 #J doubles)
+/// Inputs:  Skeleton (finalized: Parents, Order, InverseBind), PoseLocal (16 #J doubles),
+///          InverseBind (#J, or empty: the skeleton's own)
 /// Outputs: World (#J, scratch), Palette (#J)
 struct PosePaletteJob
 {
@@ -33,9 +34,12 @@ struct PosePaletteJob
   Span<const double> PoseLocal;
   Span<Mat4> World;
   Span<Affine34<double>> Palette;
+  /// M_id^-1 when not the skeleton's own: an equal copy that the skeletons of one rig (a
+  /// crowd's) share, so that it stays in cache from one skeleton to the next.
+  Span<const Mat4> InverseBind;
 
-  /// "" when the job can run (a finalized skeleton, spans of 16 #J and #J entries), else the
-  /// reason naming the member.
+  /// "" when the job can run (a finalized skeleton, spans of 16 #J and #J entries, InverseBind
+  /// empty or #J), else the reason naming the member.
   std::string Validate() const;
   /// Validates, then poses. False when Validate() reports an error (nothing written) or when a
   /// local is not finite and affine or a world transform overflows: World and Palette are then

@@ -640,7 +640,7 @@ void TestNewPosesAreChecked(int method)
   ErrorObserver* errors = ErrorObserver::New();
   errors->Observe(skin.Get());
   // Skeleton b's PoseLocal replaced by the clip's pose at t, entry `entry` of joint 3 set to
-  // `value` unless NaN is not asked for (entry < 0).
+  // `value` (none when entry < 0).
   auto pose = [&](int b, double t, int entry, double value)
   {
     vtkNew<vtkDoubleArray> p;
@@ -704,6 +704,71 @@ void TestNewPosesAreChecked(int method)
   Check(errors->Errors.empty(), "the mesh mended" + tag + ": " + errors->Errors);
   matches(0, 0.9, "block 0 has the new pose of the failed execution");
   matches(2, 0.8, "block 2 skinned again");
+  errors->Delete();
+}
+
+// Skeletons of two rigs (other inverse bind matrices, the same joints) in turn: the blocks of a
+// rig share its matrices, and each block is posed by its own rig, after a whole read and after
+// new poses alone.
+void TestTwoRigs()
+{
+  std::mt19937 rng(17);
+  vtkSmartPointer<vtkPolyData> character = MakeCharacter(rng, 70);
+  vtkNew<vtkMultiBlockDataSet> mesh, skeletons;
+  std::vector<vtkSmartPointer<vtkPolyData>> blocks, poses;
+  for (int b = 0; b < 4; ++b)
+  {
+    blocks.push_back(Share(character));
+    poses.push_back(PosedAt(0.1 + 0.2 * b));
+    if (b % 2)
+    {
+      // Rig B: joint 2's bind pose moved, so its inverse bind matrix differs.
+      vtkDataArray* inverseBind = poses[b]->GetPointData()->GetArray("InverseBind");
+      inverseBind->SetComponent(2, 3, inverseBind->GetComponent(2, 3) + 0.25);
+    }
+    mesh->SetBlock(b, blocks[b]);
+    skeletons->SetBlock(b, poses[b]);
+  }
+  vtkNew<vtkSkinningFilter> skin;
+  skin->SetInputData(mesh);
+  skin->SetSkeletonData(skeletons);
+  ErrorObserver* errors = ErrorObserver::New();
+  errors->Observe(skin.Get());
+  for (int step = 0; step < 2; ++step)
+  {
+    if (step == 1)
+    {
+      for (int b = 0; b < 4; ++b)
+      {
+        poses[b]->GetPointData()->AddArray(
+          PosedAt(0.9 - 0.2 * b)->GetPointData()->GetArray("PoseLocal"));
+        poses[b]->Modified();
+      }
+      skeletons->Modified();
+    }
+    skin->Update();
+    Check(errors->Errors.empty(), "two rigs: " + errors->Errors);
+    const std::vector<vtkDataObject*> out = Leaves(skin->GetOutputDataObject(0));
+    Check(out.size() == 4, "two rigs: four skinned blocks");
+    for (std::size_t b = 0; b < out.size() && out.size() == 4; ++b)
+    {
+      const double d = MaxDifference(
+        vtkPointSet::SafeDownCast(out[b]), Alone(blocks[b], poses[b], vtkSkinningFilter::LINEAR));
+      Check(d <= 1e-12,
+        "step " + std::to_string(step) + " block " + std::to_string(b) +
+          " is posed by its own rig (" + std::to_string(d) + ")");
+    }
+    // Block 1's pose with rig A's matrices: what sharing the wrong rig would give.
+    vtkNew<vtkPolyData> asA;
+    asA->DeepCopy(poses[1]);
+    vtkNew<vtkDoubleArray> inverseBindA;
+    inverseBindA->DeepCopy(poses[0]->GetPointData()->GetArray("InverseBind"));
+    asA->GetPointData()->AddArray(inverseBindA);
+    Check(out.size() == 4 &&
+        MaxDifference(vtkPointSet::SafeDownCast(out[1]),
+          Alone(blocks[1], asA, vtkSkinningFilter::LINEAR)) > 1e-3,
+      "block 1 is not posed by rig A");
+  }
   errors->Delete();
 }
 
@@ -917,6 +982,7 @@ int TestSkinningCrowd(int, char*[])
     TestPerBlockSkeleton(method);
     TestNewPosesAreChecked(method);
   }
+  TestTwoRigs();
   TestBadInput();
   TestReusedBlockRechecksJoints();
   TestObservedOutputsAreModifiedOnTheCallingThread();
