@@ -107,6 +107,35 @@ TEST(PosePalette, SameBitsAsUpdatePose)
   }
 }
 
+TEST(PosePalette, AnInverseBindOfItsOwn)
+{
+  std::mt19937 rng(11);
+  Posed p = RandomPosed(rng, 20, 2);
+  std::vector<Affine34<double>> own;
+  ASSERT_TRUE(Job(p.S, p.Pose, own));
+  // An equal copy (a rig's, shared) gives the same bits; other matrices give their palette.
+  std::vector<Mat4> copy = p.S.InverseBind, moved = p.S.InverseBind;
+  moved[7][3][1] += 0.5;
+  for (const bool same : { true, false })
+  {
+    std::vector<Mat4> world(p.S.size());
+    std::vector<Affine34<double>> palette(p.S.size());
+    PosePaletteJob job{ &p.S, p.Pose, world, palette };
+    job.InverseBind = same ? copy : moved;
+    ASSERT_TRUE(job.Run());
+    Skeleton other = p.S;
+    other.InverseBind = same ? copy : moved;
+    std::vector<Affine34<double>> expected;
+    ASSERT_EQ(Reference(other, p.Pose, expected), "");
+    for (std::size_t j = 0; j < palette.size(); ++j)
+    {
+      EXPECT_EQ(std::memcmp(palette[j].m, expected[j].m, sizeof(palette[j].m)), 0) << j;
+      const bool differs = std::memcmp(palette[j].m, own[j].m, sizeof(palette[j].m)) != 0;
+      EXPECT_EQ(differs, !same && j == 7) << j;
+    }
+  }
+}
+
 TEST(PosePalette, FailsWhereUpdatePoseReportsAnError)
 {
   std::mt19937 rng(7);
@@ -179,6 +208,10 @@ TEST(PosePalette, Validation)
   job.World = Span<Mat4>(world.data(), 4);
   EXPECT_TRUE(Contains(job.Validate(), "World")) << job.Validate();
   job.World = world;
+  std::vector<Mat4> inverseBind(4);
+  job.InverseBind = inverseBind;
+  EXPECT_TRUE(Contains(job.Validate(), "InverseBind")) << job.Validate();
+  job.InverseBind = Span<const Mat4>();
   job.Palette = Span<Affine34<double>>(palette.data(), 6);
   EXPECT_TRUE(Contains(job.Validate(), "Palette")) << job.Validate();
 
