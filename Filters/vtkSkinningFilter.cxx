@@ -81,17 +81,59 @@ vtkMTimeType InputStamp(vtkPointSet* input)
 
 // What a skeleton's joints are read from (its number of points, then JointName, JointParent,
 // RestLocal and InverseBind with their MTimes): while it stays the same, a new pose re-reads
-// PoseLocal alone.
-std::array<std::pair<vtkAbstractArray*, vtkMTimeType>, 5> JointsStamp(vtkPolyData* skeleton)
+// PoseLocal alone, which `pose` gets when asked for. One pass over the point arrays, each
+// name compared once (a crowd's skeletons are stamped at every step): the first array of a name
+// is the one GetAbstractArray(name) finds.
+std::array<std::pair<vtkAbstractArray*, vtkMTimeType>, 5> JointsStamp(vtkPolyData* skeleton,
+  vtkAbstractArray** pose = nullptr)
 {
+  static const char* const names[5] = {
+    "JointName", "JointParent", "RestLocal", "InverseBind", "PoseLocal"
+  };
+  vtkAbstractArray* found[5] = { nullptr, nullptr, nullptr, nullptr, nullptr };
+  vtkPointData* pd = skeleton->GetPointData();
+  const int n = pd->GetNumberOfArrays();
+  for (int i = 0; i < n; ++i)
+  {
+    vtkAbstractArray* a = pd->GetAbstractArray(i);
+    const char* name = a ? a->GetName() : nullptr;
+    if (!name)
+    {
+      continue;
+    }
+    // The name's first letter picks the one name it can be.
+    int k = -1;
+    switch (name[0])
+    {
+      case 'J':
+        k = std::strncmp(name, "JointN", 6) == 0 ? 0 : 1;
+        break;
+      case 'R':
+        k = 2;
+        break;
+      case 'I':
+        k = 3;
+        break;
+      case 'P':
+        k = 4;
+        break;
+      default:
+        break;
+    }
+    if (k >= 0 && !found[k] && std::strcmp(name, names[k]) == 0)
+    {
+      found[k] = a;
+    }
+  }
   std::array<std::pair<vtkAbstractArray*, vtkMTimeType>, 5> stamp{};
   stamp[0] = { nullptr, static_cast<vtkMTimeType>(skeleton->GetNumberOfPoints()) };
-  vtkPointData* pd = skeleton->GetPointData();
-  std::size_t i = 1;
-  for (const char* name : { "JointName", "JointParent", "RestLocal", "InverseBind" })
+  for (int k = 0; k < 4; ++k)
   {
-    vtkAbstractArray* a = pd->GetAbstractArray(name);
-    stamp[i++] = { a, a ? a->GetMTime() : 0 };
+    stamp[k + 1] = { found[k], found[k] ? found[k]->GetMTime() : 0 };
+  }
+  if (pose)
+  {
+    *pose = found[4];
   }
   return stamp;
 }
@@ -959,7 +1001,8 @@ bool vtkSkinningFilter::vtkInternals::ReadBlockPose(Block& b,
   {
     return true;
   }
-  const auto stamp = JointsStamp(own);
+  vtkAbstractArray* poseArray = nullptr;
+  const auto stamp = JointsStamp(own, &poseArray);
   if (!read || own != b.SkeletonSource || stamp != b.SkeletonStamp)
   {
     return false;
@@ -968,8 +1011,7 @@ bool vtkSkinningFilter::vtkInternals::ReadBlockPose(Block& b,
   // and never posed (another block failed first) is read again at the next execution.
   b.SkeletonSource = nullptr;
   b.SkeletonMTime = mtime;
-  auto* pose =
-    dq ? nullptr : vtkDoubleArray::SafeDownCast(own->GetPointData()->GetAbstractArray("PoseLocal"));
+  auto* pose = dq ? nullptr : vtkDoubleArray::SafeDownCast(poseArray);
   if (pose && pose->GetNumberOfComponents() == 16 &&
     pose->GetNumberOfTuples() == static_cast<vtkIdType>(b.Skeleton.size()))
   {

@@ -734,7 +734,7 @@ void TestTwoRigs()
   skin->SetSkeletonData(skeletons);
   ErrorObserver* errors = ErrorObserver::New();
   errors->Observe(skin.Get());
-  for (int step = 0; step < 2; ++step)
+  for (int step = 0; step < 4; ++step)
   {
     if (step == 1)
     {
@@ -744,8 +744,29 @@ void TestTwoRigs()
           PosedAt(0.9 - 0.2 * b)->GetPointData()->GetArray("PoseLocal"));
         poses[b]->Modified();
       }
-      skeletons->Modified();
     }
+    if (step == 2)
+    {
+      // Skeleton 0's inverse bind matrices edited in place: it is read whole again, its rig
+      // now its own.
+      vtkDataArray* inverseBind = poses[0]->GetPointData()->GetArray("InverseBind");
+      inverseBind->SetComponent(4, 7, inverseBind->GetComponent(4, 7) - 0.3);
+      inverseBind->Modified();
+    }
+    if (step == 3)
+    {
+      // Arrays whose names are like the joints' (and one unnamed) change nothing.
+      for (const char* name : { "J", "JointNames", "Joint", "P", "RestLocalCopy", "" })
+      {
+        vtkNew<vtkDoubleArray> decoy;
+        decoy->SetName(*name ? name : nullptr);
+        decoy->SetNumberOfTuples(poses[2]->GetNumberOfPoints());
+        decoy->Fill(1.0);
+        poses[2]->GetPointData()->AddArray(decoy);
+      }
+      poses[2]->Modified();
+    }
+    skeletons->Modified();
     skin->Update();
     Check(errors->Errors.empty(), "two rigs: " + errors->Errors);
     const std::vector<vtkDataObject*> out = Leaves(skin->GetOutputDataObject(0));
