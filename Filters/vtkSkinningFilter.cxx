@@ -138,6 +138,18 @@ std::array<std::pair<vtkAbstractArray*, vtkMTimeType>, 5> JointsStamp(vtkPolyDat
   return stamp;
 }
 
+// What a skeleton's pose is read from besides its joints: the skeleton's and its point data's
+// own MTimes (Modified() on either, without visiting every array as GetMTime does) and its
+// PoseLocal array (JointsStamp's `pose`) with its MTime.
+std::array<std::pair<const void*, vtkMTimeType>, 3> PoseStamp(vtkPolyData* skeleton,
+  vtkAbstractArray* pose)
+{
+  vtkPointData* pd = skeleton->GetPointData();
+  return { { { skeleton, skeleton->vtkObject::GetMTime() },
+    { pd, pd->vtkObject::GetMTime() },
+    { pose, pose ? pose->GetMTime() : 0 } } };
+}
+
 armature::VertexStream Stream(vtkDataArray* in, vtkDataArray* out)
 {
   armature::VertexStream s;
@@ -222,10 +234,11 @@ struct vtkSkinningFilter::vtkInternals
     // A composite of skeletons: this block's skeleton, read again only when it changes.
     armature::Skeleton Skeleton;
     vtkPolyData* SkeletonSource = nullptr;
-    vtkMTimeType SkeletonMTime = 0;
     // Its joints' arrays (JointName, JointParent, RestLocal, InverseBind) and its number of
-    // points when read: while they stay the same, a new pose re-reads PoseLocal alone.
+    // points when read: while they stay the same, a new pose re-reads PoseLocal alone, when
+    // it changed (PoseStamp).
     std::array<std::pair<vtkAbstractArray*, vtkMTimeType>, 5> SkeletonStamp{};
+    std::array<std::pair<const void*, vtkMTimeType>, 3> SkeletonPoseStamp{};
     std::vector<armature::Vec3> BindPositions;
     // Skeleton.InverseBind, shared with the blocks whose skeletons have the same (SharedRig).
     std::shared_ptr<const std::vector<armature::Mat4>> InverseBind;
@@ -983,8 +996,8 @@ std::string vtkSkinningFilter::vtkInternals::ReadCrowdTime(Block& b,
 }
 
 // A composite of skeletons: block b's skeleton `own`, when its joints are those read before:
-// nothing to do while `own` is unchanged, else its new pose: for LINEAR, a PoseLocal of
-// doubles is left `pending` for PosePending; else it is read (ReadPose: PoseLocal, FK, palette),
+// nothing to do while its pose is unchanged (PoseStamp), else its new pose: for LINEAR, a PoseLocal
+// of doubles is left `pending` for PosePending; else it is read (ReadPose: PoseLocal, FK, palette),
 // the error into `error`. False when the skeleton must be read whole (ReadBlockSkeleton):
 // another skeleton, or its joints changed. Touches block b only: runs in parallel over the
 // blocks.
@@ -996,21 +1009,21 @@ bool vtkSkinningFilter::vtkInternals::ReadBlockPose(Block& b,
 {
   pending = nullptr;
   const bool read = b.Skeleton.size() > 0 && (!dq || b.BindPositions.size() == b.Skeleton.size());
-  const vtkMTimeType mtime = own->GetMTime(); // visits every point array: taken once
-  if (read && own == b.SkeletonSource && mtime == b.SkeletonMTime)
-  {
-    return true;
-  }
   vtkAbstractArray* poseArray = nullptr;
   const auto stamp = JointsStamp(own, &poseArray);
   if (!read || own != b.SkeletonSource || stamp != b.SkeletonStamp)
   {
     return false;
   }
+  const auto poseStamp = PoseStamp(own, poseArray);
+  if (poseStamp == b.SkeletonPoseStamp)
+  {
+    return true;
+  }
   // The skeleton counts as read (SkeletonSource) only once its pose is: a pose left pending
   // and never posed (another block failed first) is read again at the next execution.
   b.SkeletonSource = nullptr;
-  b.SkeletonMTime = mtime;
+  b.SkeletonPoseStamp = poseStamp;
   auto* pose = dq ? nullptr : vtkDoubleArray::SafeDownCast(poseArray);
   if (pose && pose->GetNumberOfComponents() == 16 &&
     pose->GetNumberOfTuples() == static_cast<vtkIdType>(b.Skeleton.size()))
@@ -1077,8 +1090,9 @@ std::string vtkSkinningFilter::vtkInternals::ReadBlockSkeleton(Block& b, vtkPoly
   }
   b.InverseBind = this->SharedRig(b.Skeleton.InverseBind);
   b.SkeletonSource = own;
-  b.SkeletonMTime = own->GetMTime();
-  b.SkeletonStamp = JointsStamp(own);
+  vtkAbstractArray* poseArray = nullptr;
+  b.SkeletonStamp = JointsStamp(own, &poseArray);
+  b.SkeletonPoseStamp = PoseStamp(own, poseArray);
   return std::string();
 }
 

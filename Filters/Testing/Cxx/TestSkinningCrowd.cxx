@@ -707,6 +707,54 @@ void TestNewPosesAreChecked(int method)
   errors->Delete();
 }
 
+// A skeleton's PoseLocal edited in place is read again whichever object the edit marks modified:
+// the array, the skeleton's point data or the skeleton itself (the pipeline's own signal).
+void TestPoseEditedInPlace()
+{
+  std::mt19937 rng(23);
+  vtkSmartPointer<vtkPolyData> character = MakeCharacter(rng, 60);
+  vtkNew<vtkMultiBlockDataSet> mesh, skeletons;
+  vtkSmartPointer<vtkPolyData> block = Share(character), pose = PosedAt(0.2);
+  mesh->SetBlock(0, Share(character));
+  mesh->SetBlock(1, block);
+  skeletons->SetBlock(0, PosedAt(0.7));
+  skeletons->SetBlock(1, pose);
+  vtkNew<vtkSkinningFilter> skin;
+  skin->SetInputData(mesh);
+  skin->SetSkeletonData(skeletons);
+  ErrorObserver* errors = ErrorObserver::New();
+  errors->Observe(skin.Get());
+  skin->Update();
+  const double times[3] = { 0.45, 0.6, 0.95 };
+  for (int kind = 0; kind < 3; ++kind)
+  {
+    vtkDataArray* local = pose->GetPointData()->GetArray("PoseLocal");
+    vtkSmartPointer<vtkPolyData> posed = PosedAt(times[kind]);
+    vtkDataArray* next = posed->GetPointData()->GetArray("PoseLocal");
+    for (vtkIdType j = 0; j < local->GetNumberOfTuples(); ++j)
+    {
+      local->SetTuple(j, next->GetTuple(j)); // SetTuple marks nothing modified
+    }
+    vtkObject* marked = kind == 0 ? static_cast<vtkObject*>(local)
+      : kind == 1                 ? static_cast<vtkObject*>(pose->GetPointData())
+                                  : static_cast<vtkObject*>(pose);
+    marked->Modified();
+    skeletons->Modified();
+    skin->Update();
+    Check(errors->Errors.empty(), "a pose edited in place: " + errors->Errors);
+    const std::vector<vtkDataObject*> out = Leaves(skin->GetOutputDataObject(0));
+    const double d = out.size() == 2
+      ? MaxDifference(vtkPointSet::SafeDownCast(out[1]),
+          Alone(block, PosedAt(times[kind]), vtkSkinningFilter::LINEAR))
+      : std::numeric_limits<double>::infinity();
+    const char* names[3] = { "the array", "the point data", "the skeleton" };
+    Check(d <= 1e-12,
+      std::string("a pose edited in place, ") + names[kind] + " marked modified, is read again (" +
+        std::to_string(d) + ")");
+  }
+  errors->Delete();
+}
+
 // Skeletons of two rigs (other inverse bind matrices, the same joints) in turn: the blocks of a
 // rig share its matrices, and each block is posed by its own rig, after a whole read and after
 // new poses alone.
@@ -1004,6 +1052,7 @@ int TestSkinningCrowd(int, char*[])
     TestNewPosesAreChecked(method);
   }
   TestTwoRigs();
+  TestPoseEditedInPlace();
   TestBadInput();
   TestReusedBlockRechecksJoints();
   TestObservedOutputsAreModifiedOnTheCallingThread();
