@@ -12,7 +12,10 @@
 //   Blend<Sets>(c, prepared, b)       blends one group into the 12 entries b of its 3x4
 //                                     matrices; returns the mask of unweighted vertices;
 //   SpecialisesSets                   whether PrepareGroup and Blend gain from Sets known at
-//                                     compile time (1, 2; else 0: c.NumberOfSets).
+//                                     compile time (1, 2; else 0: c.NumberOfSets);
+//   Rotations                         whether every blend's linear part is a rotation (the
+//                                     dual-quaternion blends of rigid palettes): Apply<true>
+//                                     turns normals by it, its own cofactor.
 
 // Prepares `groups` whole groups from p, Sets influence sets (0: c.NumberOfSets).
 template <class Kernel, std::size_t Sets, class J, class W>
@@ -86,7 +89,7 @@ PrepareBlockFunction<typename Kernel::Prepared> SelectPrepareBlock(const Job& jo
 
 // Applies the blends b to `count` (< GroupSize) vertices at p through zero-padded copies of
 // their streams, so that they go through the same code as whole groups.
-template <class T>
+template <bool Rotations, class T>
 ARMATURE_DRIVER_TARGET void ApplyPartial(const FastConstants& c,
   const StreamPointers<T>& p,
   std::size_t count,
@@ -112,7 +115,7 @@ ARMATURE_DRIVER_TARGET void ApplyPartial(const FastConstants& c,
     l.TangentsIn = tangentsIn;
     l.TangentsOut = tangentsOut;
   }
-  Apply(c, l, b);
+  Apply<Rotations>(c, l, b);
   std::copy(pointsOut, pointsOut + 3 * count, p.PointsOut);
   if (p.NormalsIn)
   {
@@ -162,7 +165,7 @@ ARMATURE_DRIVER_TARGET std::size_t RunBlocks(const FastConstants& c,
     {
       Vector b[12];
       zero += Count(Kernel::template Blend<Sets>(c, groups[g], b));
-      Apply(c, streams.At(first + g * GroupSize, tc), b);
+      Apply<Kernel::Rotations>(c, streams.At(first + g * GroupSize, tc), b);
     }
     const std::size_t rest = count - full * GroupSize;
     if (rest)
@@ -172,7 +175,7 @@ ARMATURE_DRIVER_TARGET std::size_t RunBlocks(const FastConstants& c,
       // weight) or, in a cached group, the next range's.
       const auto mask = Kernel::template Blend<Sets>(c, groups[full], b);
       zero += Count(static_cast<decltype(mask)>(mask & ((1u << rest) - 1)));
-      ApplyPartial(c, streams.At(first + full * GroupSize, tc), rest, b);
+      ApplyPartial<Kernel::Rotations>(c, streams.At(first + full * GroupSize, tc), rest, b);
     }
   }
   return zero;

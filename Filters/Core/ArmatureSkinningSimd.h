@@ -541,7 +541,9 @@ ARMATURE_TARGET_AVX2 inline void Normalize(__m256d& x, __m256d& y, __m256d& z)
 }
 
 // Transforms the points, normals and tangents of the 4 vertices at p by their blends b.
-template <class T>
+// Rotations: every blend's linear part is a rotation, which turns normals as its cofactor does
+// (the dual-quaternion kernels' rigid blends), so the cofactor and the mirror test are skipped.
+template <bool Rotations, class T>
 ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(const FastConstants& c,
   const StreamPointers<T>& p,
   const __m256d b[12])
@@ -561,26 +563,37 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(const Fast
   if (p.NormalsIn)
   {
     Load3(p.NormalsIn, x, y, z);
-    // Cofactor columns c1 x c2, c2 x c0, c0 x c1 of the linear part (columns c_i = b[i], b[4+i],
-    // b[8+i]).
-    const __m256d ax = _mm256_fmsub_pd(b[5], b[10], _mm256_mul_pd(b[9], b[6]));
-    const __m256d ay = _mm256_fmsub_pd(b[9], b[2], _mm256_mul_pd(b[1], b[10]));
-    const __m256d az = _mm256_fmsub_pd(b[1], b[6], _mm256_mul_pd(b[5], b[2]));
-    const __m256d bx = _mm256_fmsub_pd(b[6], b[8], _mm256_mul_pd(b[10], b[4]));
-    const __m256d by = _mm256_fmsub_pd(b[10], b[0], _mm256_mul_pd(b[2], b[8]));
-    const __m256d bz = _mm256_fmsub_pd(b[2], b[4], _mm256_mul_pd(b[6], b[0]));
-    const __m256d cx = _mm256_fmsub_pd(b[4], b[9], _mm256_mul_pd(b[8], b[5]));
-    const __m256d cy = _mm256_fmsub_pd(b[8], b[1], _mm256_mul_pd(b[0], b[9]));
-    const __m256d cz = _mm256_fmsub_pd(b[0], b[5], _mm256_mul_pd(b[4], b[1]));
-    const __m256d det =
-      _mm256_fmadd_pd(b[8], az, _mm256_fmadd_pd(b[4], ay, _mm256_mul_pd(b[0], ax)));
-    const __m256d flip = _mm256_and_pd(_mm256_cmp_pd(det, zero, _CMP_LT_OQ), _mm256_set1_pd(-0.0));
-    __m256d nx =
-      _mm256_xor_pd(_mm256_fmadd_pd(cx, z, _mm256_fmadd_pd(bx, y, _mm256_mul_pd(ax, x))), flip);
-    __m256d ny =
-      _mm256_xor_pd(_mm256_fmadd_pd(cy, z, _mm256_fmadd_pd(by, y, _mm256_mul_pd(ay, x))), flip);
-    __m256d nz =
-      _mm256_xor_pd(_mm256_fmadd_pd(cz, z, _mm256_fmadd_pd(bz, y, _mm256_mul_pd(az, x))), flip);
+    __m256d nx, ny, nz;
+    if constexpr (Rotations)
+    {
+      nx = _mm256_fmadd_pd(b[2], z, _mm256_fmadd_pd(b[1], y, _mm256_mul_pd(b[0], x)));
+      ny = _mm256_fmadd_pd(b[6], z, _mm256_fmadd_pd(b[5], y, _mm256_mul_pd(b[4], x)));
+      nz = _mm256_fmadd_pd(b[10], z, _mm256_fmadd_pd(b[9], y, _mm256_mul_pd(b[8], x)));
+    }
+    else
+    {
+      // Cofactor columns c1 x c2, c2 x c0, c0 x c1 of the linear part (columns c_i = b[i],
+      // b[4+i], b[8+i]).
+      const __m256d ax = _mm256_fmsub_pd(b[5], b[10], _mm256_mul_pd(b[9], b[6]));
+      const __m256d ay = _mm256_fmsub_pd(b[9], b[2], _mm256_mul_pd(b[1], b[10]));
+      const __m256d az = _mm256_fmsub_pd(b[1], b[6], _mm256_mul_pd(b[5], b[2]));
+      const __m256d bx = _mm256_fmsub_pd(b[6], b[8], _mm256_mul_pd(b[10], b[4]));
+      const __m256d by = _mm256_fmsub_pd(b[10], b[0], _mm256_mul_pd(b[2], b[8]));
+      const __m256d bz = _mm256_fmsub_pd(b[2], b[4], _mm256_mul_pd(b[6], b[0]));
+      const __m256d cx = _mm256_fmsub_pd(b[4], b[9], _mm256_mul_pd(b[8], b[5]));
+      const __m256d cy = _mm256_fmsub_pd(b[8], b[1], _mm256_mul_pd(b[0], b[9]));
+      const __m256d cz = _mm256_fmsub_pd(b[0], b[5], _mm256_mul_pd(b[4], b[1]));
+      const __m256d det =
+        _mm256_fmadd_pd(b[8], az, _mm256_fmadd_pd(b[4], ay, _mm256_mul_pd(b[0], ax)));
+      const __m256d flip =
+        _mm256_and_pd(_mm256_cmp_pd(det, zero, _CMP_LT_OQ), _mm256_set1_pd(-0.0));
+      nx =
+        _mm256_xor_pd(_mm256_fmadd_pd(cx, z, _mm256_fmadd_pd(bx, y, _mm256_mul_pd(ax, x))), flip);
+      ny =
+        _mm256_xor_pd(_mm256_fmadd_pd(cy, z, _mm256_fmadd_pd(by, y, _mm256_mul_pd(ay, x))), flip);
+      nz =
+        _mm256_xor_pd(_mm256_fmadd_pd(cz, z, _mm256_fmadd_pd(bz, y, _mm256_mul_pd(az, x))), flip);
+    }
     Normalize(nx, ny, nz);
     Store3(p.NormalsOut, nx, ny, nz);
   }
@@ -907,7 +920,9 @@ ARMATURE_TARGET_AVX512 inline void Transpose8x4(const __m256d r[8], __m512d out[
 }
 
 // Transforms the points, normals and tangents of the 8 vertices at p by their blends b.
-template <class T>
+// Rotations: every blend's linear part is a rotation, which turns normals as its cofactor does
+// (the dual-quaternion kernels' rigid blends), so the cofactor and the mirror test are skipped.
+template <bool Rotations, class T>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(const FastConstants& c,
   const StreamPointers<T>& p,
   const __m512d b[12])
@@ -927,27 +942,37 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(const Fa
   if (p.NormalsIn)
   {
     Load3(p.NormalsIn, x, y, z);
-    // Cofactor columns c1 x c2, c2 x c0, c0 x c1 of the linear part (columns c_i = b[i], b[4+i],
-    // b[8+i]).
-    const __m512d ax = _mm512_fmsub_pd(b[5], b[10], _mm512_mul_pd(b[9], b[6]));
-    const __m512d ay = _mm512_fmsub_pd(b[9], b[2], _mm512_mul_pd(b[1], b[10]));
-    const __m512d az = _mm512_fmsub_pd(b[1], b[6], _mm512_mul_pd(b[5], b[2]));
-    const __m512d bx = _mm512_fmsub_pd(b[6], b[8], _mm512_mul_pd(b[10], b[4]));
-    const __m512d by = _mm512_fmsub_pd(b[10], b[0], _mm512_mul_pd(b[2], b[8]));
-    const __m512d bz = _mm512_fmsub_pd(b[2], b[4], _mm512_mul_pd(b[6], b[0]));
-    const __m512d cx = _mm512_fmsub_pd(b[4], b[9], _mm512_mul_pd(b[8], b[5]));
-    const __m512d cy = _mm512_fmsub_pd(b[8], b[1], _mm512_mul_pd(b[0], b[9]));
-    const __m512d cz = _mm512_fmsub_pd(b[0], b[5], _mm512_mul_pd(b[4], b[1]));
-    const __m512d det =
-      _mm512_fmadd_pd(b[8], az, _mm512_fmadd_pd(b[4], ay, _mm512_mul_pd(b[0], ax)));
-    const __mmask8 flip = _mm512_cmp_pd_mask(det, zero, _CMP_LT_OQ);
-    const __m512d sign = _mm512_set1_pd(-0.0);
-    __m512d nx = _mm512_fmadd_pd(cx, z, _mm512_fmadd_pd(bx, y, _mm512_mul_pd(ax, x)));
-    __m512d ny = _mm512_fmadd_pd(cy, z, _mm512_fmadd_pd(by, y, _mm512_mul_pd(ay, x)));
-    __m512d nz = _mm512_fmadd_pd(cz, z, _mm512_fmadd_pd(bz, y, _mm512_mul_pd(az, x)));
-    nx = _mm512_mask_xor_pd(nx, flip, nx, sign);
-    ny = _mm512_mask_xor_pd(ny, flip, ny, sign);
-    nz = _mm512_mask_xor_pd(nz, flip, nz, sign);
+    __m512d nx, ny, nz;
+    if constexpr (Rotations)
+    {
+      nx = _mm512_fmadd_pd(b[2], z, _mm512_fmadd_pd(b[1], y, _mm512_mul_pd(b[0], x)));
+      ny = _mm512_fmadd_pd(b[6], z, _mm512_fmadd_pd(b[5], y, _mm512_mul_pd(b[4], x)));
+      nz = _mm512_fmadd_pd(b[10], z, _mm512_fmadd_pd(b[9], y, _mm512_mul_pd(b[8], x)));
+    }
+    else
+    {
+      // Cofactor columns c1 x c2, c2 x c0, c0 x c1 of the linear part (columns c_i = b[i],
+      // b[4+i], b[8+i]).
+      const __m512d ax = _mm512_fmsub_pd(b[5], b[10], _mm512_mul_pd(b[9], b[6]));
+      const __m512d ay = _mm512_fmsub_pd(b[9], b[2], _mm512_mul_pd(b[1], b[10]));
+      const __m512d az = _mm512_fmsub_pd(b[1], b[6], _mm512_mul_pd(b[5], b[2]));
+      const __m512d bx = _mm512_fmsub_pd(b[6], b[8], _mm512_mul_pd(b[10], b[4]));
+      const __m512d by = _mm512_fmsub_pd(b[10], b[0], _mm512_mul_pd(b[2], b[8]));
+      const __m512d bz = _mm512_fmsub_pd(b[2], b[4], _mm512_mul_pd(b[6], b[0]));
+      const __m512d cx = _mm512_fmsub_pd(b[4], b[9], _mm512_mul_pd(b[8], b[5]));
+      const __m512d cy = _mm512_fmsub_pd(b[8], b[1], _mm512_mul_pd(b[0], b[9]));
+      const __m512d cz = _mm512_fmsub_pd(b[0], b[5], _mm512_mul_pd(b[4], b[1]));
+      const __m512d det =
+        _mm512_fmadd_pd(b[8], az, _mm512_fmadd_pd(b[4], ay, _mm512_mul_pd(b[0], ax)));
+      const __mmask8 flip = _mm512_cmp_pd_mask(det, zero, _CMP_LT_OQ);
+      const __m512d sign = _mm512_set1_pd(-0.0);
+      nx = _mm512_fmadd_pd(cx, z, _mm512_fmadd_pd(bx, y, _mm512_mul_pd(ax, x)));
+      ny = _mm512_fmadd_pd(cy, z, _mm512_fmadd_pd(by, y, _mm512_mul_pd(ay, x)));
+      nz = _mm512_fmadd_pd(cz, z, _mm512_fmadd_pd(bz, y, _mm512_mul_pd(az, x)));
+      nx = _mm512_mask_xor_pd(nx, flip, nx, sign);
+      ny = _mm512_mask_xor_pd(ny, flip, ny, sign);
+      nz = _mm512_mask_xor_pd(nz, flip, nz, sign);
+    }
     Normalize(nx, ny, nz);
     Store3(p.NormalsOut, nx, ny, nz);
   }

@@ -631,6 +631,7 @@ struct DualQuaternionKernel
 {
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
+  static constexpr bool Rotations = true; // rigid palettes: R from a unit quaternion
 
   template <std::size_t Sets, class J, class W>
   ARMATURE_TARGET_AVX2 __attribute__((always_inline)) static void PrepareGroup(
@@ -867,6 +868,7 @@ struct DualQuaternionKernel
 {
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
+  static constexpr bool Rotations = true; // rigid palettes: R from a unit quaternion
 
   template <std::size_t Sets, class J, class W>
   ARMATURE_TARGET_AVX512 __attribute__((always_inline)) static void PrepareGroup(

@@ -628,6 +628,7 @@ struct LinearKernel
 {
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
+  static constexpr bool Rotations = false;
 
   template <std::size_t Sets, class J, class W>
   ARMATURE_TARGET_AVX2 __attribute__((always_inline)) static void PrepareGroup(
@@ -772,6 +773,7 @@ struct LinearKernel
 {
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
+  static constexpr bool Rotations = false;
 
   template <std::size_t Sets, class J, class W>
   ARMATURE_TARGET_AVX512 __attribute__((always_inline)) static void PrepareGroup(
@@ -999,11 +1001,14 @@ ARMATURE_TARGET_AVX512 inline void Normalize(__m256& x, __m256& y, __m256& z)
   z = _mm256_mul_ps(z, inv);
 }
 
-// Transforms the points, normals and tangents of the 8 vertices at p by their blends b.
+// Transforms the points, normals and tangents of the 8 vertices at p by their blends b (linear
+// blends: the normals by the cofactor).
+template <bool Rotations>
 ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(const FastConstants& c,
   const StreamPointers<float>& p,
   const __m256 b[12])
 {
+  static_assert(!Rotations, "the single-precision blend is linear");
   __m256 x, y, z;
   Load3(p.PointsIn, x, y, z);
   {
@@ -1080,6 +1085,7 @@ struct Kernel
 {
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
+  static constexpr bool Rotations = false;
 
   template <std::size_t Sets, class J, class W>
   ARMATURE_TARGET_AVX512 __attribute__((always_inline)) static void PrepareGroup(
