@@ -850,6 +850,15 @@ ARMATURE_TARGET_AVX512 inline void Store4(double* p, __m512d x, __m512d y, __m51
 
 // 1 / sqrt(x) for positive finite x, to a double ulp or two: the 14-bit estimate and two
 // Newton steps (an exact square root and division cost several times more per vector).
+// 1 / x from the 14-bit estimate and two Newton steps (to about 2^-52).
+ARMATURE_TARGET_AVX512 inline __m512d Reciprocal(__m512d x)
+{
+  const __m512d two = _mm512_set1_pd(2.0);
+  const __m512d r = _mm512_rcp14_pd(x);
+  const __m512d r1 = _mm512_mul_pd(r, _mm512_fnmadd_pd(x, r, two));
+  return _mm512_mul_pd(r1, _mm512_fnmadd_pd(x, r1, two));
+}
+
 ARMATURE_TARGET_AVX512 inline __m512d InverseSqrt(__m512d x)
 {
   const __m512d half = _mm512_mul_pd(x, _mm512_set1_pd(0.5));

@@ -564,17 +564,16 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void BlendGroup(const
   Transpose4(q[0], q[1], q[2], q[3]);
   Transpose4(e[0], e[1], e[2], e[3]);
   const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d two = _mm256_set1_pd(2.0);
   const __m256d n2 = _mm256_fmadd_pd(q[3],
     q[3],
     _mm256_fmadd_pd(q[2], q[2], _mm256_fmadd_pd(q[1], q[1], _mm256_mul_pd(q[0], q[0]))));
-  // Unweighted lanes have n2 = 0; they are replaced by the identity below.
-  const __m256d inv =
-    _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_blendv_pd(n2, one, LaneMask(in.None))));
-  const __m256d x = _mm256_mul_pd(q[0], inv), y = _mm256_mul_pd(q[1], inv),
-                z = _mm256_mul_pd(q[2], inv), w = _mm256_mul_pd(q[3], inv);
-  const __m256d ex = _mm256_mul_pd(e[0], inv), ey = _mm256_mul_pd(e[1], inv),
-                ez = _mm256_mul_pd(e[2], inv), ew = _mm256_mul_pd(e[3], inv);
+  // The matrix is quadratic in the blended dual quaternion (q, e): normalising it is scaling
+  // every entry's products by 1 / |q|^2, so no square root. Unweighted lanes have n2 = 0; they
+  // are replaced by the identity below.
+  const __m256d two =
+    _mm256_div_pd(_mm256_set1_pd(2.0), _mm256_blendv_pd(n2, one, LaneMask(in.None)));
+  const __m256d x = q[0], y = q[1], z = q[2], w = q[3];
+  const __m256d ex = e[0], ey = e[1], ez = e[2], ew = e[3];
   const __m256d xx = _mm256_mul_pd(x, x), yy = _mm256_mul_pd(y, y), zz = _mm256_mul_pd(z, z);
   const __m256d xy = _mm256_mul_pd(x, y), xz = _mm256_mul_pd(x, z), yz = _mm256_mul_pd(y, z);
   const __m256d wx = _mm256_mul_pd(w, x), wy = _mm256_mul_pd(w, y), wz = _mm256_mul_pd(w, z);
@@ -811,15 +810,15 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void BlendGroup(con
   }
   Transpose8(qe); // qe[e]: component e (x y z w of the real part, then of the dual) of 8 vertices
   const __m512d one = _mm512_set1_pd(1.0);
-  const __m512d two = _mm512_set1_pd(2.0);
   const __m512d n2 = _mm512_fmadd_pd(qe[3],
     qe[3],
     _mm512_fmadd_pd(qe[2], qe[2], _mm512_fmadd_pd(qe[1], qe[1], _mm512_mul_pd(qe[0], qe[0]))));
-  const __m512d inv = InverseSqrt(_mm512_mask_mov_pd(n2, in.None, one));
-  const __m512d x = _mm512_mul_pd(qe[0], inv), y = _mm512_mul_pd(qe[1], inv),
-                z = _mm512_mul_pd(qe[2], inv), w = _mm512_mul_pd(qe[3], inv);
-  const __m512d ex = _mm512_mul_pd(qe[4], inv), ey = _mm512_mul_pd(qe[5], inv),
-                ez = _mm512_mul_pd(qe[6], inv), ew = _mm512_mul_pd(qe[7], inv);
+  // The matrix is quadratic in the blended dual quaternion: normalising it is scaling every
+  // entry's products by 1 / |q|^2 (see the AVX2 kernel), so no square root.
+  const __m512d r = Reciprocal(_mm512_mask_mov_pd(n2, in.None, one));
+  const __m512d two = _mm512_add_pd(r, r);
+  const __m512d x = qe[0], y = qe[1], z = qe[2], w = qe[3];
+  const __m512d ex = qe[4], ey = qe[5], ez = qe[6], ew = qe[7];
   const __m512d xx = _mm512_mul_pd(x, x), yy = _mm512_mul_pd(y, y), zz = _mm512_mul_pd(z, z);
   const __m512d xy = _mm512_mul_pd(x, y), xz = _mm512_mul_pd(x, z), yz = _mm512_mul_pd(y, z);
   const __m512d wx = _mm512_mul_pd(w, x), wy = _mm512_mul_pd(w, y), wz = _mm512_mul_pd(w, z);
