@@ -1069,7 +1069,7 @@ std::string vtkSkinningFilter::vtkInternals::PosePending(Block& b,
   if (e.empty())
   {
     b.SkeletonSource = own;
-    return e;
+    return std::string();
   }
   return "invalid skeleton: " + e;
 }
