@@ -67,7 +67,7 @@ Mat4 ComposeTRS(const Vec3& t, const Quat& r, const Vec3& s)
 
 bool DecomposeTRS(const Mat4& m, Vec3& t, Quat& r, Vec3& s)
 {
-  if (!IsAffine(m, 1e-9) || !IsFinite(m))
+  if (!IsAffine(m) || !IsFinite(m))
   {
     return false;
   }

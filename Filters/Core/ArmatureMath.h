@@ -40,8 +40,10 @@ bool DecomposeTRS(const Mat4& m, Vec3& t, Quat& r, Vec3& s);
 
 /// Every entry finite.
 bool IsFinite(const Mat4& m);
+/// How far a transform's bottom row may be from (0, 0, 0, 1), entry by entry, to be affine.
+constexpr double AffineTolerance = 1e-9;
 /// Bottom row (0, 0, 0, 1) exactly up to tol.
-bool IsAffine(const Mat4& m, double tol = 1e-9);
+bool IsAffine(const Mat4& m, double tol = AffineTolerance);
 /// The upper 3x3 block is invertible, judged relative to its column lengths.
 bool IsInvertibleAffine(const Mat4& m);
 

@@ -301,8 +301,9 @@ inline bool IsTRS(const Mat4& m)
   {
     probe += (m[c][0] + m[c][1] + m[c][2] + m[c][3]) * 0.0;
   }
-  if (probe != 0.0 || std::abs(m[0][3]) > 1e-9 || std::abs(m[1][3]) > 1e-9 ||
-    std::abs(m[2][3]) > 1e-9 || std::abs(m[3][3] - 1.0) > 1e-9)
+  const double tol = AffineTolerance;
+  if (probe != 0.0 || std::abs(m[0][3]) > tol || std::abs(m[1][3]) > tol ||
+    std::abs(m[2][3]) > tol || std::abs(m[3][3] - 1.0) > tol)
   {
     return false;
   }

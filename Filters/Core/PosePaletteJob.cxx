@@ -13,11 +13,11 @@ namespace armature
 namespace
 {
 
-// UpdatePose's checks (IsFinite, IsAffine's bottom row within 1e-9) on 16 row-major doubles.
+// UpdatePose's checks (IsFinite, IsAffine's bottom row) on 16 row-major doubles.
 template <class Kernel>
 inline bool FiniteAffineRowMajor(const double* m)
 {
-  const double tol = 1e-9;
+  const double tol = AffineTolerance;
   return Kernel::Finite(m) && std::abs(m[12]) <= tol && std::abs(m[13]) <= tol &&
     std::abs(m[14]) <= tol && std::abs(m[15] - 1.0) <= tol;
 }

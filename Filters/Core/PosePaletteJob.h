@@ -16,9 +16,9 @@ namespace armature
 
 /// Poses a finalized skeleton from #J local transforms given as row-major 4x4 matrices (16
 /// doubles each: a skeleton's PoseLocal point array, as the data contract stores it), joint by
-/// joint in Order: the local is checked (finite, bottom row (0, 0, 0, 1) within 1e-9, as
-/// Skeleton::UpdatePose checks it), M_ia = M_(parent)a M_il into World and checked finite, then
-/// Palette[j] = M_ia M_id^-1 (SkinningJob's 3x4 palette).
+/// joint in Order: the local is checked (finite, bottom row (0, 0, 0, 1) within
+/// AffineTolerance, as Skeleton::UpdatePose checks it), M_ia = M_(parent)a M_il into World and
+/// checked finite, then Palette[j] = M_ia M_id^-1 (SkinningJob's 3x4 palette).
 ///
 /// The products are LocalToWorldJob's and SkinningPaletteJob's (AffineKernels.h), so Palette
 /// has the bits UpdatePose gives the same pose. Nothing else is written: not the skeleton's
