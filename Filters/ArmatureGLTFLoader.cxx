@@ -210,10 +210,11 @@ std::string CheckReferences(const Json::Value& root, const std::vector<std::stri
 /// VTK 9.1's vtkGLTFDocumentLoader::LoadModelMetaDataFromFile trusts, before it runs: a node
 /// "matrix" that is not 16 numbers (the loader then composes a transform from TRS vectors it
 /// never filled, a wild read), and node "translation", "rotation", "scale" of the wrong size
-/// (which it replaces by defaults with a mere warning). Returns "" or what is wrong ("node 0
-/// ('root'): matrix must be an array of 16 numbers, it has 12 values"). A document that does
-/// not parse, or a GLB container it cannot find the JSON chunk of, passes: the loader reports
-/// those.
+/// (which it replaces by defaults with a mere warning), and a GLB whose chunks do not fill the
+/// length its header declares (the loader reads on without end). Returns "" or what is wrong
+/// ("node 0 ('root'): matrix must be an array of 16 numbers, it has 12 values"). A document
+/// that does not parse, or a GLB container it cannot find the JSON chunk of, passes: the loader
+/// reports those.
 std::string CheckDocumentForLoader(const std::string& file,
   bool glb,
   const std::vector<std::string>& supportedExtensions,
@@ -238,6 +239,36 @@ std::string CheckDocumentForLoader(const std::string& file,
     if (text.size() < 20 || u32(16) != 0x4E4F534Au || u32(12) > text.size() - 20)
     {
       return std::string();
+    }
+    // VTK 9.1 walks the chunks up to the header's length and does not stop when the last one
+    // leaves fewer bytes than a chunk header: it reads on without end, appending to a list
+    // until memory runs out. So within a declared length the file holds, the chunks must fill
+    // it exactly. (A declared length past the file's end the loader reports itself.)
+    const std::uint64_t declared = u32(8);
+    if (declared <= text.size())
+    {
+      std::uint64_t at = 20 + static_cast<std::uint64_t>(u32(12));
+      for (int chunk = 1; at < declared; ++chunk)
+      {
+        const std::string where = "GLB chunk " + std::to_string(chunk) + " starts at byte " +
+          std::to_string(at) + " of the " + std::to_string(declared) + " the header declares";
+        if (declared - at < 8)
+        {
+          return where + ": only " + std::to_string(declared - at) +
+            " bytes are left, too few for a chunk header (8)";
+        }
+        const std::uint64_t length = u32(static_cast<std::size_t>(at));
+        if (length > declared - at - 8)
+        {
+          return where + " and is " + std::to_string(length) + " bytes long, past that length";
+        }
+        at += 8 + length;
+      }
+      if (at > declared)
+      {
+        return "the GLB JSON chunk (" + std::to_string(u32(12)) + " bytes) ends past the " +
+          std::to_string(declared) + " bytes the header declares";
+      }
     }
     text = text.substr(20, u32(12));
   }

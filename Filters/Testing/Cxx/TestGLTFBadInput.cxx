@@ -97,6 +97,32 @@ std::string WriteCharacter(const std::string& path,
   return path;
 }
 
+/// The GLB at `path` with its second chunk's length (the BIN chunk's) made `shorter` bytes
+/// shorter than it is, so that its chunks no longer fill the length the header declares.
+std::string ShortenBinChunk(const std::string& path, std::uint32_t shorter)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  auto u32 = [&all](std::size_t at)
+  {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k)
+    {
+      v = (v << 8) | static_cast<unsigned char>(all[at + static_cast<std::size_t>(k)]);
+    }
+    return v;
+  };
+  const std::size_t bin = 20 + u32(12);
+  const std::uint32_t length = u32(bin) - shorter;
+  for (int k = 0; k < 4; ++k)
+  {
+    all[bin + static_cast<std::size_t>(k)] = static_cast<char>((length >> (8 * k)) & 0xFFu);
+  }
+  GLTFTestWriter::WriteFile(path, all);
+  return path;
+}
+
 std::string Truncate(const std::string& path, double fraction)
 {
   std::ifstream in(path, std::ios::binary);
@@ -208,6 +234,31 @@ int TestGLTFBadInput(int argc, char* argv[])
       [](const std::string& d)
       { return Truncate(WriteCharacter(d + "truncated.gltf", Character()), 0.6); },
       "cannot read glTF file" },
+    { "GLB chunks leaving 4 bytes, too few for a chunk header",
+      [](const std::string& d)
+      {
+        // VTK 9.1's loader would read on without end, its memory growing (found by the fuzzer).
+        return ShortenBinChunk(
+          WriteCharacter(d + "short_chunk.glb", Character(), GLTFTestWriter::Container::GLB), 4);
+      },
+      "short_chunk.glb': GLB chunk 2 starts at byte" },
+    { "GLB chunks leaving 4 bytes (the message)",
+      [](const std::string& d)
+      {
+        return ShortenBinChunk(
+          WriteCharacter(d + "short_chunk2.glb", Character(), GLTFTestWriter::Container::GLB), 4);
+      },
+      "only 4 bytes are left, too few for a chunk header (8)" },
+    { "a GLB chunk past the header's length",
+      [](const std::string& d)
+      {
+        // The BIN chunk 16 bytes longer than the file the header declares.
+        return ShortenBinChunk(
+          WriteCharacter(d + "long_chunk.glb", Character(), GLTFTestWriter::Container::GLB),
+          static_cast<std::uint32_t>(-16));
+      },
+      "long_chunk.glb': GLB chunk 1 starts at byte 1508 of the 1788 the header declares and is 288 "
+      "bytes long, past that length" },
     { "truncated .glb",
       [](const std::string& d)
       {
