@@ -540,6 +540,16 @@ ARMATURE_TARGET_AVX2 inline void Normalize(__m256d& x, __m256d& y, __m256d& z)
   z = _mm256_mul_pd(z, inv);
 }
 
+// (ox, oy, oz) = the linear part of the blends b applied to (x, y, z): points (before the
+// translation), tangents, and the normals of rotations.
+ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void
+Turn(const __m256d b[12], __m256d x, __m256d y, __m256d z, __m256d& ox, __m256d& oy, __m256d& oz)
+{
+  ox = _mm256_fmadd_pd(b[2], z, _mm256_fmadd_pd(b[1], y, _mm256_mul_pd(b[0], x)));
+  oy = _mm256_fmadd_pd(b[6], z, _mm256_fmadd_pd(b[5], y, _mm256_mul_pd(b[4], x)));
+  oz = _mm256_fmadd_pd(b[10], z, _mm256_fmadd_pd(b[9], y, _mm256_mul_pd(b[8], x)));
+}
+
 // Transforms the points, normals and tangents of the 4 vertices at p by their blends b.
 // Rotations: every blend's linear part is a rotation, which turns normals as its cofactor does
 // (the dual-quaternion kernels' rigid blends), so the cofactor and the mirror test are skipped.
@@ -552,13 +562,9 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(const Fast
   __m256d x, y, z;
   Load3(p.PointsIn, x, y, z);
   {
-    const __m256d px = _mm256_add_pd(
-      _mm256_fmadd_pd(b[2], z, _mm256_fmadd_pd(b[1], y, _mm256_mul_pd(b[0], x))), b[3]);
-    const __m256d py = _mm256_add_pd(
-      _mm256_fmadd_pd(b[6], z, _mm256_fmadd_pd(b[5], y, _mm256_mul_pd(b[4], x))), b[7]);
-    const __m256d pz = _mm256_add_pd(
-      _mm256_fmadd_pd(b[10], z, _mm256_fmadd_pd(b[9], y, _mm256_mul_pd(b[8], x))), b[11]);
-    Store3(p.PointsOut, px, py, pz);
+    __m256d px, py, pz;
+    Turn(b, x, y, z, px, py, pz);
+    Store3(p.PointsOut, _mm256_add_pd(px, b[3]), _mm256_add_pd(py, b[7]), _mm256_add_pd(pz, b[11]));
   }
   if (p.NormalsIn)
   {
@@ -566,9 +572,7 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(const Fast
     __m256d nx, ny, nz;
     if constexpr (Rotations)
     {
-      nx = _mm256_fmadd_pd(b[2], z, _mm256_fmadd_pd(b[1], y, _mm256_mul_pd(b[0], x)));
-      ny = _mm256_fmadd_pd(b[6], z, _mm256_fmadd_pd(b[5], y, _mm256_mul_pd(b[4], x)));
-      nz = _mm256_fmadd_pd(b[10], z, _mm256_fmadd_pd(b[9], y, _mm256_mul_pd(b[8], x)));
+      Turn(b, x, y, z, nx, ny, nz);
     }
     else
     {
@@ -608,9 +612,8 @@ ARMATURE_TARGET_AVX2 __attribute__((always_inline)) inline void Apply(const Fast
     {
       Load3(p.TangentsIn, x, y, z);
     }
-    __m256d tx = _mm256_fmadd_pd(b[2], z, _mm256_fmadd_pd(b[1], y, _mm256_mul_pd(b[0], x)));
-    __m256d ty = _mm256_fmadd_pd(b[6], z, _mm256_fmadd_pd(b[5], y, _mm256_mul_pd(b[4], x)));
-    __m256d tz = _mm256_fmadd_pd(b[10], z, _mm256_fmadd_pd(b[9], y, _mm256_mul_pd(b[8], x)));
+    __m256d tx, ty, tz;
+    Turn(b, x, y, z, tx, ty, tz);
     Normalize(tx, ty, tz);
     if (c.TangentComponents == 4)
     {
@@ -928,6 +931,16 @@ ARMATURE_TARGET_AVX512 inline void Transpose8x4(const __m256d r[8], __m512d out[
   out[3] = _mm512_shuffle_f64x2(hi[0], hi[1], 0xDD);
 }
 
+// (ox, oy, oz) = the linear part of the blends b applied to (x, y, z): points (before the
+// translation), tangents, and the normals of rotations.
+ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void
+Turn(const __m512d b[12], __m512d x, __m512d y, __m512d z, __m512d& ox, __m512d& oy, __m512d& oz)
+{
+  ox = _mm512_fmadd_pd(b[2], z, _mm512_fmadd_pd(b[1], y, _mm512_mul_pd(b[0], x)));
+  oy = _mm512_fmadd_pd(b[6], z, _mm512_fmadd_pd(b[5], y, _mm512_mul_pd(b[4], x)));
+  oz = _mm512_fmadd_pd(b[10], z, _mm512_fmadd_pd(b[9], y, _mm512_mul_pd(b[8], x)));
+}
+
 // Transforms the points, normals and tangents of the 8 vertices at p by their blends b.
 // Rotations: every blend's linear part is a rotation, which turns normals as its cofactor does
 // (the dual-quaternion kernels' rigid blends), so the cofactor and the mirror test are skipped.
@@ -940,13 +953,9 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(const Fa
   __m512d x, y, z;
   Load3(p.PointsIn, x, y, z);
   {
-    const __m512d px = _mm512_add_pd(
-      _mm512_fmadd_pd(b[2], z, _mm512_fmadd_pd(b[1], y, _mm512_mul_pd(b[0], x))), b[3]);
-    const __m512d py = _mm512_add_pd(
-      _mm512_fmadd_pd(b[6], z, _mm512_fmadd_pd(b[5], y, _mm512_mul_pd(b[4], x))), b[7]);
-    const __m512d pz = _mm512_add_pd(
-      _mm512_fmadd_pd(b[10], z, _mm512_fmadd_pd(b[9], y, _mm512_mul_pd(b[8], x))), b[11]);
-    Store3(p.PointsOut, px, py, pz);
+    __m512d px, py, pz;
+    Turn(b, x, y, z, px, py, pz);
+    Store3(p.PointsOut, _mm512_add_pd(px, b[3]), _mm512_add_pd(py, b[7]), _mm512_add_pd(pz, b[11]));
   }
   if (p.NormalsIn)
   {
@@ -954,9 +963,7 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(const Fa
     __m512d nx, ny, nz;
     if constexpr (Rotations)
     {
-      nx = _mm512_fmadd_pd(b[2], z, _mm512_fmadd_pd(b[1], y, _mm512_mul_pd(b[0], x)));
-      ny = _mm512_fmadd_pd(b[6], z, _mm512_fmadd_pd(b[5], y, _mm512_mul_pd(b[4], x)));
-      nz = _mm512_fmadd_pd(b[10], z, _mm512_fmadd_pd(b[9], y, _mm512_mul_pd(b[8], x)));
+      Turn(b, x, y, z, nx, ny, nz);
     }
     else
     {
@@ -996,9 +1003,8 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Apply(const Fa
     {
       Load3(p.TangentsIn, x, y, z);
     }
-    __m512d tx = _mm512_fmadd_pd(b[2], z, _mm512_fmadd_pd(b[1], y, _mm512_mul_pd(b[0], x)));
-    __m512d ty = _mm512_fmadd_pd(b[6], z, _mm512_fmadd_pd(b[5], y, _mm512_mul_pd(b[4], x)));
-    __m512d tz = _mm512_fmadd_pd(b[10], z, _mm512_fmadd_pd(b[9], y, _mm512_mul_pd(b[8], x)));
+    __m512d tx, ty, tz;
+    Turn(b, x, y, z, tx, ty, tz);
     Normalize(tx, ty, tz);
     if (c.TangentComponents == 4)
     {

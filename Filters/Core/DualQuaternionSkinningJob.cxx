@@ -630,7 +630,7 @@ struct DualQuaternionKernel
 {
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
-  static constexpr bool Rotations = true; // rigid palettes: R from a unit quaternion
+  static constexpr bool Rotations = true; // rigid palettes: every blend is a rotation
 
   template <std::size_t Sets, class J, class W>
   ARMATURE_TARGET_AVX2 __attribute__((always_inline)) static void PrepareGroup(
@@ -867,7 +867,7 @@ struct DualQuaternionKernel
 {
   using Prepared = PreparedGroup;
   static constexpr bool SpecialisesSets = true;
-  static constexpr bool Rotations = true; // rigid palettes: R from a unit quaternion
+  static constexpr bool Rotations = true; // rigid palettes: every blend is a rotation
 
   template <std::size_t Sets, class J, class W>
   ARMATURE_TARGET_AVX512 __attribute__((always_inline)) static void PrepareGroup(

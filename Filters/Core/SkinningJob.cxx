@@ -858,12 +858,8 @@ ARMATURE_TARGET_AVX512 __attribute__((always_inline)) inline void Prepare(const 
   const __m512d one = _mm512_set1_pd(1.0);
   const __mmask8 zeroSum = _mm512_cmp_pd_mask(total, _mm512_setzero_pd(), _CMP_EQ_OQ);
   const __mmask8 scale = c.Normalize ? static_cast<__mmask8>(~zeroSum) : __mmask8(0);
-  // 1 / total from the 14-bit estimate and two Newton steps (to about 2^-52: a double
-  // division's throughput is the cost of the whole group).
-  const __m512d r0 = _mm512_rcp14_pd(total);
-  const __m512d r1 = _mm512_mul_pd(r0, _mm512_fnmadd_pd(total, r0, _mm512_set1_pd(2.0)));
-  const __m512d r2 = _mm512_mul_pd(r1, _mm512_fnmadd_pd(total, r1, _mm512_set1_pd(2.0)));
-  const __m512d inv = _mm512_mask_mov_pd(one, scale, r2);
+  // 1 / total by Reciprocal (a double division's throughput is the cost of the whole group).
+  const __m512d inv = _mm512_mask_mov_pd(one, scale, Reciprocal(total));
   for (std::size_t s = 0; s < numberOfSets; ++s)
   {
     for (int m = 0; m < 4; ++m)
